@@ -1,0 +1,88 @@
+cmake_minimum_required(VERSION 3.20)
+project(aiauv-sim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AIAUV_WERROR "Treat compiler warnings as errors" ON)
+option(AIAUV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AIAUV_BUILD_BENCHMARKS "Build the Google Benchmark suite when Google Benchmark is found" ON)
+option(AIAUV_NATIVE "Optimise for the build machine (-march=native); off keeps binaries portable across cluster nodes" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+# Warnings apply to our own targets only; third-party headers come in as SYSTEM includes.
+add_library(aiauv_warnings INTERFACE)
+target_compile_options(aiauv_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                                -Wconversion -Wno-sign-conversion)
+if(AIAUV_WERROR)
+  target_compile_options(aiauv_warnings INTERFACE -Werror)
+endif()
+if(AIAUV_NATIVE)
+  target_compile_options(aiauv_warnings INTERFACE -march=native)
+endif()
+
+# Version and git revision, for provenance in outputs and `aiauv-sim --version`.
+find_package(Git QUIET)
+set(AIAUV_GIT_REVISION "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
+                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rc)
+  if(_rc EQUAL 0 AND _rev)
+    set(AIAUV_GIT_REVISION "${_rev}")
+  endif()
+endif()
+configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
+
+add_library(aiauv STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
+  src/math/rotation.cpp
+  src/model/robot_model.cpp
+  src/model/hydrodynamics.cpp
+  src/dynamics/workspace.cpp
+  src/dynamics/kinematics.cpp
+  src/dynamics/jacobians.cpp
+  src/dynamics/mass_matrix.cpp
+  src/dynamics/generalized_forces.cpp
+  src/dynamics/forward_dynamics.cpp
+  src/dynamics/plant_state.cpp
+  src/actuation/thruster_map.cpp
+  src/io/input_error.cpp
+  src/io/yaml_reader.cpp
+  src/io/robot_loader.cpp
+  src/io/state_loader.cpp
+)
+target_include_directories(aiauv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(aiauv PUBLIC Eigen3::Eigen PRIVATE yaml-cpp aiauv_warnings)
+
+add_executable(aiauv-sim
+  src/cli/main.cpp
+  src/cli/inspect_command.cpp
+  src/cli/json_writer.cpp
+)
+target_include_directories(aiauv-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(aiauv-sim PRIVATE aiauv CLI11::CLI11 aiauv_warnings)
+set_target_properties(aiauv-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(AIAUV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(AIAUV_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+  endif()
+endif()

@@ -1,0 +1,14 @@
+#pragma once
+// The actuation matrix of eq. (32): tau = B(q) u, B = [T(q) 0; T_q(q) I], u = [f_thr; u_q].
+#include "aiauv/dynamics/workspace.hpp"
+
+namespace aiauv {
+
+/// ws.actuation_matrix = B(q), dim nv x (thrusters + joints). Column k < thrusters is
+/// sum_i J_i^T [e_k; r_k x e_k] for thruster k on link i. Requires updateKinematics.
+void computeActuationMatrix(const RobotModel& model, DynamicsWorkspace& ws);
+
+/// Rank of the 6 x thrusters block T(q) of ws.actuation_matrix (SVD, relative tolerance).
+int thrusterMatrixRank(const RobotModel& model, const DynamicsWorkspace& ws, double rel_tol = 1e-9);
+
+}  // namespace aiauv

@@ -1,0 +1,24 @@
+#pragma once
+#include "aiauv/dynamics/plant_state.hpp"
+#include "aiauv/dynamics/workspace.hpp"
+
+namespace aiauv {
+
+/// Thrown when M(q) cannot be factorised (non-finite state or a broken model).
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// zeta_dot = M^-1 (tau - C zeta - D zeta - g): kinematics, CRBA, one RNEA-style pass for the
+/// nonlinear forces and a Cholesky solve. tau, zeta_dot: dim nv. Leaves M, its factorisation
+/// and the nonlinear forces in ws.
+void forwardDynamics(const RobotModel& model, DynamicsWorkspace& ws, const PlantState& state,
+                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot);
+
+/// Time derivative of the packed state x (plant_state.hpp) under generalized force tau.
+void plantStateDerivative(const RobotModel& model, DynamicsWorkspace& ws, PlantState& scratch,
+                          const Eigen::Ref<const VecX>& x, const Eigen::Ref<const VecX>& tau,
+                          Eigen::Ref<VecX> x_dot);
+
+}  // namespace aiauv

@@ -1,0 +1,29 @@
+#pragma once
+// Generalized forces of eq. (1b), each computed by one recursive pass over the tree: link
+// wrenches in link frames are projected onto zeta by a backward sweep (sum_i J_i^T f_i).
+// All require updateKinematics and updateVelocities.
+#include "aiauv/dynamics/workspace.hpp"
+
+namespace aiauv {
+
+/// C(q, zeta) zeta: Kirchhoff rigid-body and added-mass Coriolis/centripetal terms (with the
+/// Munk moment), added-mass terms on velocities relative to the current. -> ws.bias_force
+void computeBiasForce(const RobotModel& model, DynamicsWorkspace& ws);
+/// D(q, zeta) zeta from the strip-theory drag of every link on relative velocities.
+/// -> ws.drag_force
+void computeDragForce(const RobotModel& model, DynamicsWorkspace& ws);
+/// g(q, R): gravity and buoyancy. -> ws.restoring_force
+void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws);
+/// C zeta + D zeta + g in a single backward pass. -> ws.nonlinear_force
+void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws);
+
+/// Recursive Newton-Euler inverse dynamics: tau = M zeta_dot + C zeta + D zeta + g.
+/// Requires updateKinematics and updateVelocities. zeta_dot, tau: dim nv.
+void inverseDynamics(const RobotModel& model, DynamicsWorkspace& ws,
+                     const Eigen::Ref<const VecX>& zeta_dot, Eigen::Ref<VecX> tau);
+
+/// sum_i J_i^T f_i for link wrenches f_i (link frame, about the link origin), dim numLinks.
+/// Overwrites ws.link_wrench. tau: dim nv.
+void projectLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws, Eigen::Ref<VecX> tau);
+
+}  // namespace aiauv

@@ -1,0 +1,29 @@
+#pragma once
+// Per-link physics as pure functions with explicit inputs: inertia of a solid cylinder,
+// strip-theory added mass and drag, gravity and buoyancy (model.md sections 2-3).
+#include "aiauv/math/types.hpp"
+#include "aiauv/model/robot_model.hpp"
+
+namespace aiauv {
+
+/// Rigid-body spatial inertia of a uniform solid cylinder along x in [0, l], about its end.
+Mat6 solidCylinderInertia(double mass_kg, double length_m, double radius_m);
+
+/// Strip-theory added mass of a cylinder along x in [0, l], about its end (model.md section 3).
+Mat6 cylinderAddedMass(double length_m, double radius_m, double density_kg_m3,
+                       const HydroCoefficients& coefficients);
+
+LinkDragConstants makeDragConstants(double length_m, double radius_m, double density_kg_m3,
+                                    const HydroCoefficients& coefficients, int points,
+                                    CrossflowLeverArm lever_arm);
+
+/// Drag d(nu_r) on the left-hand side of the equations of motion (the force on the link is
+/// -d), for the link's twist relative to the water, link frame, about the link origin.
+Vec6 linkDragWrench(const LinkDragConstants& c, const Vec6& nu_rel);
+
+/// Restoring term g_i (left-hand side) of one link: minus the wrench of gravity at the CG and
+/// buoyancy at the CB, link frame, about the link origin. R_world_link rotates link to world.
+Vec6 linkRestoringWrench(const LinkModel& link, const Mat3& R_world_link, double density_kg_m3,
+                         const Vec3& gravity_world_m_s2);
+
+}  // namespace aiauv

@@ -1,0 +1,80 @@
+#pragma once
+// Plain configuration structs for a vehicle-manipulator system, as read from a robot YAML file
+// (see docs/robot-format.md). Optional fields are defaulted by RobotModel, not by the loader,
+// so a description built in code gets the same defaults as one read from a file.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aiauv/math/types.hpp"
+
+namespace aiauv {
+
+/// Strip-theory hydrodynamic coefficients of a cylindrical link (paper Table 2).
+struct HydroCoefficients {
+  double added_mass_coefficient = 1.0;  ///< C_a, cross-section added-mass coefficient
+  double added_mass_ratio_surge = 0.2;  ///< alpha, surge added mass as a fraction of cross-flow
+  double drag_surge = 0.2;              ///< C_d, nonlinear surge drag
+  double drag_roll = 0.1;               ///< C_d_delta, nonlinear roll drag
+  double drag_crossflow = 0.5;          ///< C_d_beta, nonlinear cross-flow drag
+  double drag_linear_crossflow = 0.1;   ///< C_d_gamma, linear cross-sectional drag
+  double linear_drag_surge = 0.1;       ///< beta, linear surge drag parameter
+  double linear_drag_roll = 0.1;        ///< gamma, linear roll drag parameter
+};
+
+/// Lever arm of the rotation rates in the cross-flow drag integrals (model.md section 3).
+enum class CrossflowLeverArm {
+  kPhysical,    ///< velocity at station s is v + s r (default)
+  kNormalised,  ///< compatibility with the original MATLAB code: s/l in [0,1] replaces s
+};
+
+struct JointDescription {
+  std::string name;
+  Vec3 axis = Vec3::UnitZ();                ///< rotation axis in the joint frame (normalised later)
+  std::optional<Vec3> origin_m;             ///< joint frame origin in the parent link frame;
+                                            ///< default (parent length, 0, 0)
+  Vec3 rpy_rad = Vec3::Zero();              ///< joint frame orientation in the parent frame (ZYX)
+  std::optional<double> torque_limit_nm;    ///< |u_q| limit for allocation; none = unlimited
+};
+
+struct LinkDescription {
+  std::string name;
+  std::string parent;  ///< parent link name; empty for the root of the tree
+  double length_m = 0.0;
+  double radius_m = 0.0;
+  double mass_kg = 0.0;
+  std::optional<Vec3> cg_m;                  ///< centre of gravity, link frame; default (l/2,0,0)
+  std::optional<Vec3> cb_m;                  ///< centre of buoyancy, link frame; default (l/2,0,0)
+  std::optional<double> displaced_volume_m3; ///< buoyancy = rho g V; default mass/rho (neutral)
+  std::optional<Mat6> rigid_body_inertia;    ///< about link origin; default solid cylinder
+  std::optional<Mat6> added_mass;            ///< about link origin; default strip theory
+  std::optional<HydroCoefficients> hydrodynamics;  ///< default: the robot-wide coefficients
+  JointDescription joint;                    ///< joint to the parent (ignored for the root)
+};
+
+struct ThrusterDescription {
+  std::string name;
+  std::string link;
+  Vec3 position_m = Vec3::Zero();  ///< point of application in the link frame
+  Vec3 direction = Vec3::UnitX();  ///< force direction in the link frame (normalised later)
+  double max_thrust_n = 100.0;     ///< symmetric saturation limit |f| <= max
+};
+
+struct FluidDescription {
+  double density_kg_m3 = 1000.0;
+  double gravity_m_s2 = 9.81;
+  Vec3 current_world_m_s = Vec3::Zero();  ///< constant irrotational current, inertial frame
+};
+
+struct RobotDescription {
+  std::string name;
+  FluidDescription fluid;
+  HydroCoefficients hydrodynamics;
+  int crossflow_points = 10;  ///< trapezoid-rule stations of the cross-flow drag integrals
+  CrossflowLeverArm crossflow_lever_arm = CrossflowLeverArm::kPhysical;
+  std::string base_link;  ///< reference link of zeta; empty = the root of the tree
+  std::vector<LinkDescription> links;
+  std::vector<ThrusterDescription> thrusters;
+};
+
+}  // namespace aiauv

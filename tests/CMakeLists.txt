@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every tests/test_*.cpp is a unit or integration test; tests/support/ holds shared helpers
+# (reference implementations, test robots, matrix comparison).
+file(GLOB AIAUV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB AIAUV_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+
+add_executable(aiauv_tests ${AIAUV_TEST_SOURCES} ${AIAUV_TEST_SUPPORT})
+target_include_directories(aiauv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(aiauv_tests PRIVATE aiauv yaml-cpp GTest::gtest GTest::gtest_main aiauv_warnings)
+target_compile_definitions(aiauv_tests PRIVATE
+  AIAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AIAUV_CLI_PATH="$<TARGET_FILE:aiauv-sim>")
+add_dependencies(aiauv_tests aiauv-sim)
+gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
