@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(aiauv-sim VERSION 0.1.0 LANGUAGES CXX)
+project(aiauv-sim VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +17,9 @@ option(AIAUV_NATIVE "Optimise for the build machine (-march=native); off keeps b
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
+             sunnonlinsolfixedpoint)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 # Warnings apply to our own targets only; third-party headers come in as SYSTEM includes.
 add_library(aiauv_warnings INTERFACE)
@@ -45,8 +48,9 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.
 add_library(aiauv STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
   src/math/rotation.cpp
+  src/math/dense_cholesky.cpp
   src/model/robot_model.cpp
-  src/model/hydrodynamics.cpp
+  src/model/link_physics.cpp
   src/dynamics/workspace.cpp
   src/dynamics/kinematics.cpp
   src/dynamics/jacobians.cpp
@@ -59,14 +63,32 @@ add_library(aiauv STATIC
   src/io/yaml_reader.cpp
   src/io/robot_loader.cpp
   src/io/state_loader.cpp
+  src/io/hdf5_writer.cpp
+  src/sim/rk4_integrator.cpp
+  src/sim/cvode_integrator.cpp
+  src/sim/actuators.cpp
+  src/sim/closed_loop.cpp
+  src/sim/schedule.cpp
+  src/sim/open_loop_control.cpp
+  src/sim/recorder.cpp
+  src/sim/run_loop.cpp
+  src/io/scenario_loader.cpp
+  src/io/scenario_runner.cpp
 )
 target_include_directories(aiauv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(aiauv PUBLIC Eigen3::Eigen PRIVATE yaml-cpp aiauv_warnings)
+target_compile_definitions(aiauv PRIVATE
+  AIAUV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  AIAUV_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
+target_link_libraries(aiauv PUBLIC Eigen3::Eigen
+                            PRIVATE yaml-cpp HDF5::HDF5 SUNDIALS::cvode SUNDIALS::nvecserial
+                                    SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+                                    SUNDIALS::sunnonlinsolfixedpoint aiauv_warnings)
 
 add_executable(aiauv-sim
   src/cli/main.cpp
   src/cli/inspect_command.cpp
+  src/cli/run_command.cpp
   src/cli/json_writer.cpp
 )
 target_include_directories(aiauv-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

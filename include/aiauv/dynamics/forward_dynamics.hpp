@@ -16,6 +16,12 @@ class NumericalError : public std::runtime_error {
 void forwardDynamics(const RobotModel& model, DynamicsWorkspace& ws, const PlantState& state,
                      const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot);
 
+/// forwardDynamics for a workspace whose kinematics (updateKinematics) are already current,
+/// so a caller that needed the poses first (e.g. for B(q)) does not compute them twice.
+void forwardDynamicsAfterKinematics(const RobotModel& model, DynamicsWorkspace& ws,
+                                    const Eigen::Ref<const VecX>& zeta,
+                                    const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot);
+
 /// Time derivative of the packed state x (plant_state.hpp) under generalized force tau.
 void plantStateDerivative(const RobotModel& model, DynamicsWorkspace& ws, PlantState& scratch,
                           const Eigen::Ref<const VecX>& x, const Eigen::Ref<const VecX>& tau,

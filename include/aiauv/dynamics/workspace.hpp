@@ -4,8 +4,6 @@
 // are indexed by link index, per-joint arrays by joint index.
 #include <vector>
 
-#include <Eigen/Cholesky>
-
 #include "aiauv/math/spatial.hpp"
 #include "aiauv/model/robot_model.hpp"
 
@@ -38,7 +36,7 @@ struct DynamicsWorkspace {
   VecX nonlinear_force;     ///< C zeta + D zeta + g
   MatX actuation_matrix;    ///< B(q), dim nv x (thrusters + joints)
   VecX rhs;                 ///< scratch for forward dynamics
-  Eigen::LLT<MatX> mass_llt;
+  MatX mass_cholesky;       ///< lower triangle: Cholesky factor L of M (forward dynamics)
 };
 
 }  // namespace aiauv

@@ -87,10 +87,15 @@ inline Vec6 forceCross(const Vec6& nu, const Vec6& h) {
   return out;
 }
 
+/// R M R^T. rotation_axis = 0, 1 or 2 promises that R is a rotation about that coordinate axis
+/// (a plane rotation: 24 instead of 54 multiplications); -1 means a general rotation.
+Mat3 rotateCongruent(const Mat3& R, const Mat3& M, int rotation_axis = -1);
+
 /// Spatial inertia of a body given in frame B (about B's origin) re-expressed in frame A, given
 /// T_AB: I_A = X^T I_B X with X = twistToChildMatrix(T_AB). Exploits the rotation/translation
 /// structure instead of two dense 6x6 products. Accepts any symmetric 6x6 (rigid + added mass).
-Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B);
+/// rotation_axis as in rotateCongruent, for T_AB.R.
+Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis = -1);
 
 /// Rigid-body spatial inertia about the frame origin for mass m [kg], centre of gravity r_g [m]
 /// and rotational inertia I_o about the origin [kg m^2]: [m I, -m S(r_g); m S(r_g), I_o].

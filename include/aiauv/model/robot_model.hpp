@@ -73,6 +73,11 @@ struct TreeEdge {
   Transform pre, post;
   Vec3 axis = Vec3::UnitZ();
   bool has_post = false;
+  bool pre_rotation_identity = true;  ///< pre.R == I: skip a 3x3 product per evaluation
+  /// 0/1/2 when axis is +-x/+-y/+-z (with axis_sign), -1 for a general axis: coordinate-axis
+  /// joints (all of the Eelume's) get their rotation without Rodrigues' formula.
+  int coordinate_axis = -1;
+  double axis_sign = 1.0;
   Vec6 motion_subspace = Vec6::Zero();  ///< S: relative twist per unit joint rate, link frame
 };
 

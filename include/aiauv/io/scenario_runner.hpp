@@ -1,0 +1,35 @@
+#pragma once
+// Runs a loaded scenario end to end: builds the control system and integrator, streams the
+// HDF5 output under a temporary name, writes provenance and status, and moves the file to its
+// final path. A failed or interrupted run still produces its file (status says so).
+#include <atomic>
+#include <string>
+
+#include "aiauv/sim/run_loop.hpp"
+#include "aiauv/sim/scenario.hpp"
+
+namespace aiauv {
+
+/// The output file could not be created or written (exit code 4).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunOptions {
+  std::string output_path;   ///< overrides scenario.output.path when non-empty
+  std::string command_line;  ///< stored as provenance
+  const std::atomic<bool>* interrupt = nullptr;
+  ProgressCallback progress;
+};
+
+struct ScenarioRunResult {
+  RunResult run;
+  std::string output_path;
+  IntegratorStats stats;
+  std::string integrator;
+};
+
+ScenarioRunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace aiauv

@@ -1,0 +1,54 @@
+#pragma once
+// The interface between the simulator and everything that computes actuator commands: the
+// open-loop schedules of this module, and the kinematic + dynamic controllers built on it.
+// A control system may own continuous states (reference filters, integrators, adaptive gains);
+// the simulator integrates them together with the plant.
+#include <vector>
+
+#include "aiauv/dynamics/plant_state.hpp"
+#include "aiauv/sim/record_sink.hpp"
+
+namespace aiauv {
+
+/// What a control system hands to the actuators at one instant.
+struct ActuatorCommand {
+  /// Generalized force the controller asks for (dim nv). Informational when !ideal.
+  VecX tau;
+  /// Actuator inputs [thrusts (k); joint torques (n)] before saturation. Used when !ideal.
+  VecX u;
+  /// Apply `tau` directly to the plant: no allocation, no saturation ("ideal actuation").
+  bool ideal = false;
+  /// False when the control system only sets u (open loop): the commanded generalized force
+  /// is then B(q) u before saturation.
+  bool has_tau = true;
+
+  void resize(int nv, int nu) {
+    tau = VecX::Zero(nv);
+    u = VecX::Zero(nu);
+  }
+};
+
+class ControlSystem {
+ public:
+  virtual ~ControlSystem() = default;
+
+  /// Number of continuous states owned by the control system.
+  virtual int numStates() const { return 0; }
+  virtual void initialState(double /*t0*/, const PlantState& /*plant*/,
+                            Eigen::Ref<VecX> /*xc*/) const {}
+  /// Times at which the control law changes discontinuously (set-point steps, schedule
+  /// changes). Integrators stop and restart there.
+  virtual std::vector<double> eventTimes() const { return {}; }
+
+  /// Evaluates the control law at time t for the measured plant state and the control states
+  /// xc: fills cmd (already sized) and the control states' derivative xc_dot.
+  virtual void evaluate(double t, const PlantState& measured, const Eigen::Ref<const VecX>& xc,
+                        ActuatorCommand& cmd, Eigen::Ref<VecX> xc_dot) = 0;
+
+  /// Declares the component's own recorded signals (task errors, gains, ...).
+  virtual void declareSignals(RecordSink& /*sink*/) {}
+  /// Records the signals of the most recent evaluate() call.
+  virtual void recordSignals(RecordSink& /*sink*/) {}
+};
+
+}  // namespace aiauv

@@ -1,0 +1,73 @@
+#pragma once
+// Time integrators for a first-order system x_dot = f(t, x). Both advance to an exact target
+// time (no step straddles it), so scheduled events and output samples are hit exactly.
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "aiauv/math/types.hpp"
+
+namespace aiauv {
+
+/// The right-hand side. May throw; integrators turn exceptions into IntegrationError (and,
+/// for CVODE, never let them cross the C callback).
+using OdeRhs = std::function<void(double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot)>;
+
+/// The integration could not continue (non-finite state, solver failure, step size too small).
+class IntegrationError : public std::runtime_error {
+ public:
+  IntegrationError(const std::string& message, double time_s)
+      : std::runtime_error(message), time_s_(time_s) {}
+  double time() const { return time_s_; }
+
+ private:
+  double time_s_;
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long error_test_failures = 0;
+  long nonlinear_iterations = 0;
+  long nonlinear_convergence_failures = 0;
+  long jacobian_evaluations = 0;
+  long reinitialisations = 0;
+  double last_step_s = 0.0;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// (Re)starts at (t0, x0): after a discontinuity in f or a jump in x.
+  virtual void reset(double t0, const VecX& x0) = 0;
+  /// Integrates from the current time to exactly t_end; x receives x(t_end).
+  virtual void advanceTo(double t_end, VecX& x) = 0;
+  virtual double time() const = 0;
+  virtual const IntegratorStats& stats() const = 0;
+  virtual std::string name() const = 0;
+};
+
+/// Classical fixed-step fourth-order Runge-Kutta. The last step before t_end is shortened to
+/// land on it exactly.
+std::unique_ptr<Integrator> makeRk4Integrator(OdeRhs rhs, int size, double step_s);
+
+enum class CvodeMethod { kBdf, kAdams };
+
+struct CvodeSettings {
+  CvodeMethod method = CvodeMethod::kBdf;  ///< BDF uses a dense Newton solver
+  double rtol = 1e-6;
+  double atol = 1e-8;
+  double max_step_s = 0.0;   ///< 0 = unlimited
+  double initial_step_s = 0.0;  ///< 0 = CVODE's estimate
+  long max_num_steps = 100000;  ///< per advanceTo call
+  int max_order = 0;         ///< 0 = CVODE's default (5 for BDF, 12 for Adams)
+};
+
+/// SUNDIALS CVODE. advanceTo sets the stop time to t_end every call (it is one-shot in 6.4).
+std::unique_ptr<Integrator> makeCvodeIntegrator(OdeRhs rhs, int size, const CvodeSettings& settings);
+
+/// Library version strings, for provenance.
+std::string sundialsVersion();
+
+}  // namespace aiauv

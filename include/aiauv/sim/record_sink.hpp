@@ -1,0 +1,33 @@
+#pragma once
+// Where recorded signals go. The simulator and control components declare named time series
+// once and put one sample per output time; io/hdf5_record_sink.hpp writes them to HDF5.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "aiauv/math/types.hpp"
+
+namespace aiauv {
+
+class RecordSink {
+ public:
+  virtual ~RecordSink() = default;
+  /// A time series at `path` ("/base/position") whose samples have `shape` ({} = scalar).
+  virtual int declare(const std::string& path, const std::vector<int>& shape,
+                      const std::string& units, const std::string& description) = 0;
+  /// One sample of prod(shape) doubles, row-major.
+  virtual void put(int channel, const double* sample) = 0;
+  void put(int channel, const Eigen::Ref<const VecX>& sample) { put(channel, sample.data()); }
+  virtual void setAttribute(const std::string& object, const std::string& name,
+                            const std::string& value) = 0;
+  virtual void setAttribute(const std::string& object, const std::string& name, double value) = 0;
+  virtual void setAttribute(const std::string& object, const std::string& name,
+                            std::int64_t value) = 0;
+  virtual void writeStrings(const std::string& path, const std::vector<std::string>& values) = 0;
+  virtual void writeArray(const std::string& path, const std::vector<double>& data,
+                          const std::vector<int>& dims, const std::string& units) = 0;
+  /// Makes everything written so far durable (periodic checkpoints of long runs).
+  virtual void flush() = 0;
+};
+
+}  // namespace aiauv

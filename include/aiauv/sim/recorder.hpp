@@ -1,0 +1,42 @@
+#pragma once
+// Records the standard datasets of a run (docs/output.md) at each output time: time, base pose,
+// joints, zeta, every link's pose, commanded and applied generalized forces, thrusts and joint
+// torques, plus whatever the control system declares itself.
+#include "aiauv/dynamics/workspace.hpp"
+#include "aiauv/sim/closed_loop.hpp"
+#include "aiauv/sim/record_sink.hpp"
+
+namespace aiauv {
+
+struct RecorderOptions {
+  bool links = true;  ///< per-link poses (N x L x 3); the largest datasets of a run
+};
+
+class Recorder {
+ public:
+  Recorder(const RobotModel& plant, ControlSystem& control, RecordSink& sink,
+           RecorderOptions options);
+
+  /// Declares every dataset and writes the static model description.
+  void declare();
+  void record(double t, const ClosedLoop::Signals& signals);
+  long samples() const { return samples_; }
+
+ private:
+  const RobotModel& plant_;
+  ControlSystem& control_;
+  RecordSink& sink_;
+  RecorderOptions options_;
+  DynamicsWorkspace ws_;
+  long samples_ = 0;
+  VecX buffer_;
+  struct Channels {
+    int time, position, quaternion, euler, joint_angle, joint_rate, velocity;
+    int link_position = -1, link_euler = -1, link_quaternion = -1;
+    int tau_command, tau_applied, tau_error;
+    int thrust_command, thrust, joint_torque_command, joint_torque;
+    int saturated;
+  } ch_{};
+};
+
+}  // namespace aiauv

@@ -1,0 +1,62 @@
+#pragma once
+// A scenario: everything one run needs, as plain structs (docs/scenario.md documents every key
+// and default). Loaded and validated by io/scenario_loader.hpp; the robots are already parsed.
+#include <optional>
+#include <string>
+
+#include "aiauv/dynamics/plant_state.hpp"
+#include "aiauv/model/robot_description.hpp"
+#include "aiauv/sim/integrator.hpp"
+#include "aiauv/sim/open_loop_control.hpp"
+
+namespace aiauv {
+
+enum class IntegratorMethod { kRk4, kCvodeBdf, kCvodeAdams };
+
+struct IntegratorConfig {
+  IntegratorMethod method = IntegratorMethod::kRk4;
+  double step_s = 1e-4;  ///< RK4 step (the paper's fixed step)
+  CvodeSettings cvode;   ///< CVODE tolerances and limits (method set from `method`)
+  /// Base-quaternion renormalisation threshold; 0 = method default (1e-9 RK4, 1e-6 CVODE).
+  double quaternion_tolerance = 0.0;
+};
+
+struct ControlTimingConfig {
+  bool sampled = false;    ///< false: control law at every RHS evaluation (continuous)
+  double rate_hz = 1000.0; ///< zero-order-hold rate in sampled-data mode
+};
+
+struct OutputConfig {
+  std::string path;          ///< HDF5 file; relative paths are relative to the working directory
+  double rate_hz = 100.0;
+  bool links = true;         ///< record every link's pose
+  int chunk_samples = 512;
+  int compression = 4;       ///< deflate level 0-9
+};
+
+/// Open-loop actuation as read from the file (schedules are built once the robot is known).
+struct OpenLoopScheduleConfig {
+  Interpolation interpolation = Interpolation::kStep;
+  std::vector<ScheduleKnot> thrust_n, joint_torque_nm, generalized_force;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source_file;   ///< the scenario file as given on the command line
+  std::string resolved_yaml; ///< the scenario after --set overrides, as stored in outputs
+
+  RobotDescription robot;               ///< the plant
+  std::string robot_source;             ///< resolved path, or "inline"
+  RobotDescription controller_robot;    ///< the controllers' model (defaults to the plant)
+  std::string controller_robot_source;
+
+  PlantState initial_state;
+  double duration_s = 0.0;
+  IntegratorConfig integrator;
+  ControlTimingConfig control_timing;
+  OpenLoopScheduleConfig open_loop;
+  OutputConfig output;
+};
+
+}  // namespace aiauv

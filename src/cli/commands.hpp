@@ -1,0 +1,15 @@
+#pragma once
+// Subcommands of aiauv-sim. Each registers its options on the app and returns the exit code
+// through the callback it installs (see main.cpp for the error-to-exit-code mapping).
+#include <CLI/CLI.hpp>
+
+namespace aiauv::cli {
+
+/// `aiauv-sim inspect ROBOT.yaml --state STATE.yaml [--json]`
+void registerInspect(CLI::App& app, int& exit_status);
+/// `aiauv-sim run SCENARIO.yaml [--set k=v]... [-o OUT.h5] [-q]`
+void registerRun(CLI::App& app, int& exit_status, int argc, char** argv);
+/// `aiauv-sim validate SCENARIO.yaml [--set k=v]...`
+void registerValidate(CLI::App& app, int& exit_status);
+
+}  // namespace aiauv::cli

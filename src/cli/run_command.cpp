@@ -1,0 +1,145 @@
+// `aiauv-sim run SCENARIO.yaml` and `aiauv-sim validate SCENARIO.yaml`.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "aiauv/io/scenario_loader.hpp"
+#include "aiauv/io/scenario_runner.hpp"
+#include "aiauv/model/robot_model.hpp"
+#include "cli/commands.hpp"
+
+namespace aiauv::cli {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void onSigint(int) {
+  g_interrupted.store(true);
+  // A second Ctrl-C kills the process the usual way.
+  std::signal(SIGINT, SIG_DFL);
+}
+
+struct RunCliOptions {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string output;
+  bool quiet = false;
+  double progress_interval_s = 10.0;
+};
+
+/// Progress on stderr: a redrawn bar on a terminal, plain periodic lines otherwise (logs).
+class ProgressPrinter {
+ public:
+  ProgressPrinter(bool tty, double interval_s) : tty_(tty), interval_s_(interval_s) {}
+
+  void operator()(double t, double t_end) {
+    const auto now = std::chrono::steady_clock::now();
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    const bool done = t >= t_end;
+    if (!done && since < (tty_ ? 0.2 : interval_s_)) return;
+    last_ = now;
+    const double frac = t_end > 0.0 ? t / t_end : 1.0;
+    const double rtf = wall > 0.0 ? t / wall : 0.0;
+    const double eta = rtf > 0.0 ? (t_end - t) / rtf : 0.0;
+    if (tty_) {
+      const int width = 30, filled = static_cast<int>(frac * width);
+      std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  t = %.2f / %.2f s  %.2fx real time  ETA %.0f s ",
+                   filled, "##############################", width - filled, "", 100.0 * frac, t,
+                   t_end, rtf, eta);
+      if (done) std::fprintf(stderr, "\n");
+    } else {
+      std::fprintf(stderr, "progress: t = %.3f / %.3f s (%.1f%%), %.2fx real time, ETA %.0f s\n", t,
+                   t_end, 100.0 * frac, rtf, eta);
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool tty_;
+  double interval_s_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_ = start_;
+};
+
+std::vector<ScenarioOverride> parseOverrides(const std::vector<std::string>& sets) {
+  std::vector<ScenarioOverride> out;
+  for (const std::string& s : sets) out.push_back(parseOverride(s));
+  return out;
+}
+
+std::string joinCommandLine(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
+}  // namespace
+
+void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
+  auto opts = std::make_shared<RunCliOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Simulate a scenario and write one HDF5 file");
+  cmd->add_option("scenario", opts->scenario, "Scenario file (YAML, docs/scenario.md)")->required();
+  cmd->add_option("--set", opts->sets,
+                  "Override a scenario value, e.g. --set integrator.rtol=1e-8 (repeatable)")
+      ->type_name("KEY=VALUE");
+  cmd->add_option("-o,--output", opts->output, "Output file (overrides output.path)");
+  cmd->add_flag("-q,--quiet", opts->quiet, "No progress output");
+  cmd->add_option("--progress-interval", opts->progress_interval_s,
+                  "Seconds between progress lines when stderr is not a terminal")
+      ->check(CLI::PositiveNumber);
+  const std::string command_line = joinCommandLine(argc, argv);
+  cmd->callback([opts, &exit_status, command_line]() {
+    const Scenario scenario = loadScenario(opts->scenario, parseOverrides(opts->sets));
+    RunOptions ro;
+    ro.output_path = opts->output;
+    ro.command_line = command_line;
+    ro.interrupt = &g_interrupted;
+    auto printer = std::make_shared<ProgressPrinter>(::isatty(STDERR_FILENO) == 1,
+                                                     opts->progress_interval_s);
+    if (!opts->quiet) ro.progress = [printer](double t, double t_end) { (*printer)(t, t_end); };
+    std::signal(SIGINT, onSigint);
+    const ScenarioRunResult r = runScenario(scenario, ro);
+    std::signal(SIGINT, SIG_DFL);
+    const RunResult& run = r.run;
+    if (!opts->quiet || run.status != RunStatus::kCompleted) {
+      std::fprintf(stderr, "%s: %s at t = %.4f s, %ld samples, %.2f s wall (%.2fx real time), "
+                   "%s: %ld steps, %ld RHS evaluations -> %s\n",
+                   scenario.name.c_str(), toString(run.status), run.end_time_s, run.samples,
+                   run.wall_time_s, run.wall_time_s > 0 ? run.end_time_s / run.wall_time_s : 0.0,
+                   r.integrator.c_str(), r.stats.steps, r.stats.rhs_evaluations,
+                   r.output_path.c_str());
+      if (!run.message.empty()) std::fprintf(stderr, "  %s\n", run.message.c_str());
+    }
+    switch (run.status) {
+      case RunStatus::kCompleted: exit_status = exit_code::kOk; break;
+      case RunStatus::kFailed: exit_status = exit_code::kRunFailed; break;
+      case RunStatus::kInterrupted: exit_status = exit_code::kInterrupted; break;
+    }
+  });
+}
+
+void registerValidate(CLI::App& app, int& exit_status) {
+  auto opts = std::make_shared<RunCliOptions>();
+  CLI::App* cmd = app.add_subcommand("validate", "Check a scenario without running it");
+  cmd->add_option("scenario", opts->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--set", opts->sets, "Override a scenario value (repeatable)")
+      ->type_name("KEY=VALUE");
+  cmd->add_flag("--print", opts->quiet, "Print the resolved scenario (after --set)");
+  cmd->callback([opts, &exit_status]() {
+    const Scenario sc = loadScenario(opts->scenario, parseOverrides(opts->sets));
+    const RobotModel plant(sc.robot);
+    std::fprintf(stdout, "%s: valid (robot %s: %d links, %d joints, %d thrusters; %.3f s)\n",
+                 opts->scenario.c_str(), plant.name().c_str(), plant.numLinks(),
+                 plant.numJoints(), plant.numThrusters(), sc.duration_s);
+    if (opts->quiet) std::fputs(sc.resolved_yaml.c_str(), stdout);
+    exit_status = exit_code::kOk;
+  });
+}
+
+}  // namespace aiauv::cli

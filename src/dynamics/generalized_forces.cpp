@@ -1,0 +1,88 @@
+#include "aiauv/dynamics/generalized_forces.hpp"
+
+#include "aiauv/model/link_physics.hpp"
+
+namespace aiauv {
+namespace {
+
+// Inertial wrench of link i at body acceleration a (link frame): Kirchhoff's equations for the
+// rigid body on absolute velocities and for the added mass on velocities relative to the
+// current. For a constant irrotational current u_c (link frame), d/dt of the relative twist
+// is a - a_c with a_c = [-w x u_c; 0] (Fossen 2011, section 8.3).
+Vec6 inertialWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i, const Vec6& a) {
+  const LinkModel& link = model.link(i);
+  const Vec6& nu = ws.nu_link[i];
+  if (!model.hasCurrent()) return link.inertia * a + forceCross(nu, link.inertia * nu);
+  const Vec6& nu_r = ws.nu_rel_link[i];
+  const Vec3 u_c = nu.head<3>() - nu_r.head<3>();
+  Vec6 a_c;
+  a_c << -nu.tail<3>().cross(u_c), Vec3::Zero();
+  return link.inertia * a + forceCross(nu, link.rigid_body_inertia * nu) -
+         link.added_mass * a_c + forceCross(nu_r, link.added_mass * nu_r);
+}
+
+Vec6 dragWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
+  return linkDragWrench(model.link(i).drag, ws.nu_rel_link[i]);
+}
+
+Vec6 restoringWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
+  return linkRestoringWrench(model.link(i), ws.T_world_link[i].R, model.fluid().density_kg_m3,
+                             model.gravityWorld());
+}
+
+}  // namespace
+
+void projectLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws, Eigen::Ref<VecX> tau) {
+  const auto& tree = model.tree();
+  for (size_t k = tree.size() - 1; k >= 1; --k) {
+    const TreeEdge& e = tree[k];
+    const Vec6& f = ws.link_wrench[e.link];
+    tau[6 + e.joint] = e.motion_subspace.dot(f);
+    ws.link_wrench[e.tree_parent] += wrenchToParent(ws.T_parent_link[e.link], f);
+  }
+  tau.head<6>() = ws.link_wrench[model.baseLink()];
+}
+
+void computeBiasForce(const RobotModel& model, DynamicsWorkspace& ws) {
+  for (int i = 0; i < model.numLinks(); ++i)
+    ws.link_wrench[i] = inertialWrench(model, ws, i, ws.nu_dot_bias_link[i]);
+  projectLinkWrenches(model, ws, ws.bias_force);
+}
+
+void computeDragForce(const RobotModel& model, DynamicsWorkspace& ws) {
+  for (int i = 0; i < model.numLinks(); ++i) ws.link_wrench[i] = dragWrench(model, ws, i);
+  projectLinkWrenches(model, ws, ws.drag_force);
+}
+
+void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws) {
+  for (int i = 0; i < model.numLinks(); ++i) ws.link_wrench[i] = restoringWrench(model, ws, i);
+  projectLinkWrenches(model, ws, ws.restoring_force);
+}
+
+void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws) {
+  for (int i = 0; i < model.numLinks(); ++i)
+    ws.link_wrench[i] = inertialWrench(model, ws, i, ws.nu_dot_bias_link[i]) +
+                        dragWrench(model, ws, i) + restoringWrench(model, ws, i);
+  projectLinkWrenches(model, ws, ws.nonlinear_force);
+}
+
+void inverseDynamics(const RobotModel& model, DynamicsWorkspace& ws,
+                     const Eigen::Ref<const VecX>& zeta_dot, Eigen::Ref<VecX> tau) {
+  const auto& tree = model.tree();
+  const int base = model.baseLink();
+  // a_i = J_i zeta_dot + J_dot_i zeta: propagate J_i zeta_dot, then add the velocity-product
+  // part left in nu_dot_bias by updateVelocities.
+  ws.link_accel[base] = zeta_dot.head<6>();
+  for (size_t k = 1; k < tree.size(); ++k) {
+    const TreeEdge& e = tree[k];
+    ws.link_accel[e.link] = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent]) +
+                            e.motion_subspace * zeta_dot[6 + e.joint];
+  }
+  for (int i = 0; i < model.numLinks(); ++i) ws.link_accel[i] += ws.nu_dot_bias_link[i];
+  for (int i = 0; i < model.numLinks(); ++i)
+    ws.link_wrench[i] = inertialWrench(model, ws, i, ws.link_accel[i]) + dragWrench(model, ws, i) +
+                        restoringWrench(model, ws, i);
+  projectLinkWrenches(model, ws, tau);
+}
+
+}  // namespace aiauv

@@ -1,0 +1,25 @@
+#include "aiauv/dynamics/workspace.hpp"
+
+namespace aiauv {
+
+DynamicsWorkspace::DynamicsWorkspace(const RobotModel& model)
+    : T_parent_link(model.numLinks()),
+      T_world_link(model.numLinks()),
+      joint_axis_world(model.numJoints(), Vec3::Zero()),
+      joint_point_world(model.numJoints(), Vec3::Zero()),
+      nu_link(model.numLinks(), Vec6::Zero()),
+      nu_rel_link(model.numLinks(), Vec6::Zero()),
+      nu_dot_bias_link(model.numLinks(), Vec6::Zero()),
+      composite_inertia(model.numLinks(), Mat6::Zero()),
+      link_wrench(model.numLinks(), Vec6::Zero()),
+      link_accel(model.numLinks(), Vec6::Zero()),
+      mass_matrix(MatX::Zero(model.numVelocities(), model.numVelocities())),
+      bias_force(VecX::Zero(model.numVelocities())),
+      drag_force(VecX::Zero(model.numVelocities())),
+      restoring_force(VecX::Zero(model.numVelocities())),
+      nonlinear_force(VecX::Zero(model.numVelocities())),
+      actuation_matrix(MatX::Zero(model.numVelocities(), model.numInputs())),
+      rhs(VecX::Zero(model.numVelocities())),
+      mass_cholesky(MatX::Zero(model.numVelocities(), model.numVelocities())) {}
+
+}  // namespace aiauv

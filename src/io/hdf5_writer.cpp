@@ -1,0 +1,244 @@
+#include "aiauv/io/hdf5_writer.hpp"
+
+#include <hdf5.h>
+
+#include <numeric>
+
+namespace aiauv {
+namespace {
+
+/// RAII for one HDF5 identifier with its matching close function.
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*closer)(hid_t), const std::string& what) : id_(id), closer_(closer) {
+    if (id_ < 0) throw Hdf5Error("HDF5: cannot " + what);
+  }
+  ~Handle() { reset(); }
+  Handle(Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = o.id_;
+      closer_ = o.closer_;
+      o.id_ = -1;
+    }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  hid_t get() const { return id_; }
+  void reset() {
+    if (id_ >= 0 && closer_) closer_(id_);
+    id_ = -1;
+  }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*closer_)(hid_t) = nullptr;
+};
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw Hdf5Error("HDF5: cannot " + what);
+}
+
+struct Series {
+  std::string path;
+  Handle dataset;
+  std::vector<hsize_t> sample_dims;
+  hsize_t sample_size = 1;
+  std::int64_t written = 0;       // samples in the file
+  std::vector<double> buffer;     // samples not yet written, at most one chunk
+};
+
+}  // namespace
+
+struct Hdf5Writer::Impl {
+  std::string path;
+  Handle file;
+  int chunk_samples = 512;
+  int deflate_level = 4;
+  std::vector<Series> series;
+
+  Handle linkCreationPlist() const {
+    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "create a property list");
+    check(H5Pset_create_intermediate_group(lcpl.get(), 1), "set intermediate groups");
+    return lcpl;
+  }
+
+  Handle datasetPlist(const std::vector<hsize_t>& chunk) const {
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create a property list");
+    check(H5Pset_obj_track_times(dcpl.get(), 0), "disable time stamps");
+    if (!chunk.empty()) {
+      check(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()), "set chunks");
+      check(H5Pset_shuffle(dcpl.get()), "set shuffle");
+      check(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(deflate_level)), "set deflate");
+    }
+    return dcpl;
+  }
+
+  void writeBuffer(Series& s) {
+    const hsize_t rows = s.buffer.size() / s.sample_size;
+    if (rows == 0) return;
+    std::vector<hsize_t> extent{static_cast<hsize_t>(s.written) + rows};
+    extent.insert(extent.end(), s.sample_dims.begin(), s.sample_dims.end());
+    check(H5Dset_extent(s.dataset.get(), extent.data()), "extend " + s.path);
+    // The file space must be fetched again after every extent change.
+    Handle fspace(H5Dget_space(s.dataset.get()), H5Sclose, "get space of " + s.path);
+    std::vector<hsize_t> start(extent.size(), 0), count = extent;
+    start[0] = static_cast<hsize_t>(s.written);
+    count[0] = rows;
+    check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                              nullptr),
+          "select in " + s.path);
+    Handle mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
+                  H5Sclose, "create memory space");
+    check(H5Dwrite(s.dataset.get(), H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT,
+                   s.buffer.data()),
+          "write " + s.path);
+    s.written += static_cast<std::int64_t>(rows);
+    s.buffer.clear();
+  }
+
+  Handle openObject(const std::string& object) const {
+    return Handle(H5Oopen(file.get(), object.c_str(), H5P_DEFAULT), H5Oclose, "open " + object);
+  }
+
+  void writeAttribute(const std::string& object, const std::string& name, hid_t type,
+                      const void* value) {
+    Handle obj = openObject(object);
+    if (H5Aexists(obj.get(), name.c_str()) > 0) check(H5Adelete(obj.get(), name.c_str()), "");
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "create scalar space");
+    Handle attr(H5Acreate2(obj.get(), name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                H5Aclose, "create attribute " + name + " on " + object);
+    check(H5Awrite(attr.get(), type, value), "write attribute " + name);
+  }
+};
+
+std::string hdf5Version() {
+  unsigned major = 0, minor = 0, release = 0;
+  H5get_libversion(&major, &minor, &release);
+  return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(release);
+}
+
+Hdf5Writer::Hdf5Writer(const std::string& path, int chunk_samples, int deflate_level)
+    : impl_(std::make_unique<Impl>()) {
+  // Errors are reported through exceptions with context; HDF5's own stack dump is noise.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  impl_->path = path;
+  impl_->chunk_samples = chunk_samples;
+  impl_->deflate_level = deflate_level;
+  impl_->file = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                       "create " + path);
+}
+
+Hdf5Writer::~Hdf5Writer() {
+  try {
+    close();
+  } catch (...) {
+    // Destructors must not throw; an explicit close() reports the error.
+  }
+}
+
+int Hdf5Writer::addSeries(const std::string& path, const std::vector<int>& sample_shape,
+                          const std::string& units, const std::string& description) {
+  Series s;
+  s.path = path;
+  for (int d : sample_shape) s.sample_dims.push_back(static_cast<hsize_t>(d));
+  s.sample_size = std::accumulate(s.sample_dims.begin(), s.sample_dims.end(), hsize_t{1},
+                                  std::multiplies<hsize_t>());
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{static_cast<hsize_t>(impl_->chunk_samples)};
+  for (hsize_t d : s.sample_dims) {
+    dims.push_back(d);
+    maxdims.push_back(d);
+    chunk.push_back(d == 0 ? 1 : d);
+  }
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()),
+               H5Sclose, "create space for " + path);
+  s.dataset = Handle(H5Dcreate2(impl_->file.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
+                                impl_->linkCreationPlist().get(), impl_->datasetPlist(chunk).get(),
+                                H5P_DEFAULT),
+                     H5Dclose, "create dataset " + path);
+  s.buffer.reserve(s.sample_size * static_cast<hsize_t>(impl_->chunk_samples));
+  impl_->series.push_back(std::move(s));
+  const int id = static_cast<int>(impl_->series.size()) - 1;
+  if (!units.empty()) setAttribute(path, "units", units);
+  if (!description.empty()) setAttribute(path, "description", description);
+  return id;
+}
+
+void Hdf5Writer::append(int series, const double* sample) {
+  Series& s = impl_->series.at(series);
+  s.buffer.insert(s.buffer.end(), sample, sample + s.sample_size);
+  if (s.buffer.size() >= s.sample_size * static_cast<hsize_t>(impl_->chunk_samples))
+    impl_->writeBuffer(s);
+}
+
+std::int64_t Hdf5Writer::size(int series) const {
+  const Series& s = impl_->series.at(series);
+  return s.written + static_cast<std::int64_t>(s.buffer.size() / s.sample_size);
+}
+
+void Hdf5Writer::writeArray(const std::string& path, const std::vector<double>& data,
+                            const std::vector<int>& dims, const std::string& units) {
+  std::vector<hsize_t> hdims(dims.begin(), dims.end());
+  Handle space(H5Screate_simple(static_cast<int>(hdims.size()), hdims.data(), nullptr), H5Sclose,
+               "create space for " + path);
+  Handle ds(H5Dcreate2(impl_->file.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
+                       impl_->linkCreationPlist().get(), impl_->datasetPlist({}).get(),
+                       H5P_DEFAULT),
+            H5Dclose, "create dataset " + path);
+  check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
+        "write " + path);
+  if (!units.empty()) setAttribute(path, "units", units);
+}
+
+void Hdf5Writer::writeStrings(const std::string& path, const std::vector<std::string>& values) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "copy string type");
+  check(H5Tset_size(type.get(), H5T_VARIABLE), "set string size");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "set UTF-8");
+  const hsize_t n = values.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "create space for " + path);
+  Handle ds(H5Dcreate2(impl_->file.get(), path.c_str(), type.get(), space.get(),
+                       impl_->linkCreationPlist().get(), impl_->datasetPlist({}).get(),
+                       H5P_DEFAULT),
+            H5Dclose, "create dataset " + path);
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  if (n > 0)
+    check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()),
+          "write " + path);
+}
+
+void Hdf5Writer::setAttribute(const std::string& object, const std::string& name,
+                              const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "copy string type");
+  check(H5Tset_size(type.get(), H5T_VARIABLE), "set string size");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "set UTF-8");
+  const char* ptr = value.c_str();
+  impl_->writeAttribute(object, name, type.get(), &ptr);
+}
+
+void Hdf5Writer::setAttribute(const std::string& object, const std::string& name, double value) {
+  impl_->writeAttribute(object, name, H5T_NATIVE_DOUBLE, &value);
+}
+
+void Hdf5Writer::setAttribute(const std::string& object, const std::string& name,
+                              std::int64_t value) {
+  impl_->writeAttribute(object, name, H5T_NATIVE_INT64, &value);
+}
+
+void Hdf5Writer::flush() {
+  if (impl_->file.get() < 0) throw Hdf5Error("HDF5: " + impl_->path + " is closed");
+  for (Series& s : impl_->series) impl_->writeBuffer(s);
+  check(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), "flush " + impl_->path);
+}
+
+void Hdf5Writer::close() {
+  if (!impl_ || impl_->file.get() < 0) return;
+  for (Series& s : impl_->series) impl_->writeBuffer(s);
+  impl_->series.clear();
+  impl_->file.reset();
+}
+
+}  // namespace aiauv

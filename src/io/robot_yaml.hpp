@@ -1,0 +1,17 @@
+#pragma once
+// Readers for the robot and state sections, on an already parsed YAML node, so that a
+// scenario file can embed a robot or an initial state and get the same checks and messages.
+#include "aiauv/dynamics/plant_state.hpp"
+#include "aiauv/model/robot_description.hpp"
+#include "aiauv/model/robot_model.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace aiauv::io {
+
+/// Reads a robot description from a map node (format: docs/robot-format.md).
+RobotDescription readRobotDescription(const YamlNode& node);
+
+/// Reads a plant state for `model` from a map node (docs/robot-format.md, "State files").
+PlantState readPlantState(const YamlNode& node, const RobotModel& model);
+
+}  // namespace aiauv::io

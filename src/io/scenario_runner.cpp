@@ -1,0 +1,159 @@
+#include "aiauv/io/scenario_runner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "aiauv/io/hdf5_writer.hpp"
+#include "aiauv/model/robot_model.hpp"
+#include "aiauv/sim/closed_loop.hpp"
+#include "aiauv/sim/open_loop_control.hpp"
+#include "aiauv/version.hpp"
+
+#ifndef AIAUV_YAML_CPP_VERSION
+#define AIAUV_YAML_CPP_VERSION "unknown"
+#endif
+
+namespace aiauv {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::unique_ptr<ControlSystem> makeControlSystem(const Scenario& sc, const RobotModel& plant) {
+  const OpenLoopScheduleConfig& ol = sc.open_loop;
+  OpenLoopConfig config;
+  config.thrust_n = Schedule(ol.thrust_n, ol.interpolation, plant.numThrusters());
+  config.joint_torque_nm = Schedule(ol.joint_torque_nm, ol.interpolation, plant.numJoints());
+  config.generalized_force = Schedule(ol.generalized_force, ol.interpolation, plant.numVelocities());
+  return std::make_unique<OpenLoopControl>(plant, std::move(config));
+}
+
+std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, ClosedLoop& loop) {
+  OdeRhs rhs = [&loop](double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {
+    loop.rhs(t, x, x_dot);
+  };
+  if (c.method == IntegratorMethod::kRk4) return makeRk4Integrator(rhs, loop.stateSize(), c.step_s);
+  return makeCvodeIntegrator(rhs, loop.stateSize(), c.cvode);
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return buf;
+}
+
+void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
+  w.setAttribute("/", "version", versionString());
+  w.setAttribute("/", "git_revision", gitRevision());
+  w.setAttribute("/", "build_type", buildType());
+  w.setAttribute("/", "scenario", sc.resolved_yaml);
+  w.setAttribute("/", "scenario_name", sc.name);
+  w.setAttribute("/", "scenario_file", sc.source_file);
+  w.setAttribute("/", "command_line", opt.command_line);
+  w.setAttribute("/", "created_utc", utcNow());
+  w.setAttribute("/", "libraries",
+                 "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
+                     std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION) +
+                     ", SUNDIALS " + sundialsVersion() + ", HDF5 " + hdf5Version() +
+                     ", yaml-cpp " + AIAUV_YAML_CPP_VERSION);
+  w.setAttribute("/", "robot_source", sc.robot_source);
+  w.setAttribute("/", "controller_robot_source", sc.controller_robot_source);
+  if (sc.robot_source != "inline") w.writeStrings("/provenance/robot_file", {readText(sc.robot_source)});
+  if (sc.controller_robot_source != "inline" && sc.controller_robot_source != sc.robot_source)
+    w.writeStrings("/provenance/controller_robot_file", {readText(sc.controller_robot_source)});
+  const IntegratorConfig& ic = sc.integrator;
+  const char* methods[] = {"rk4", "cvode_bdf", "cvode_adams"};
+  w.setAttribute("/", "integrator", methods[static_cast<int>(ic.method)]);
+  if (ic.method == IntegratorMethod::kRk4) {
+    w.setAttribute("/", "integrator_step_s", ic.step_s);
+  } else {
+    w.setAttribute("/", "integrator_rtol", ic.cvode.rtol);
+    w.setAttribute("/", "integrator_atol", ic.cvode.atol);
+    w.setAttribute("/", "integrator_max_step_s", ic.cvode.max_step_s);
+  }
+  w.setAttribute("/", "control_timing", sc.control_timing.sampled ? "sampled" : "continuous");
+  if (sc.control_timing.sampled) w.setAttribute("/", "control_rate_hz", sc.control_timing.rate_hz);
+  w.setAttribute("/", "output_rate_hz", sc.output.rate_hz);
+}
+
+void writeOutcome(Hdf5Writer& w, const RunResult& r, const IntegratorStats& st, double duration_s) {
+  w.setAttribute("/", "status", toString(r.status));
+  w.setAttribute("/", "status_message", r.message);
+  w.setAttribute("/", "end_time_s", r.end_time_s);
+  w.setAttribute("/", "samples", static_cast<std::int64_t>(r.samples));
+  w.setAttribute("/", "wall_time_s", r.wall_time_s);
+  w.setAttribute("/", "real_time_factor",
+                 r.wall_time_s > 0.0 ? (r.end_time_s) / r.wall_time_s : 0.0);
+  w.setAttribute("/", "duration_s", duration_s);
+  w.setAttribute("/", "integrator_steps", static_cast<std::int64_t>(st.steps));
+  w.setAttribute("/", "rhs_evaluations", static_cast<std::int64_t>(st.rhs_evaluations));
+  w.setAttribute("/", "error_test_failures", static_cast<std::int64_t>(st.error_test_failures));
+  w.setAttribute("/", "nonlinear_iterations", static_cast<std::int64_t>(st.nonlinear_iterations));
+  w.setAttribute("/", "nonlinear_convergence_failures",
+                 static_cast<std::int64_t>(st.nonlinear_convergence_failures));
+  w.setAttribute("/", "jacobian_evaluations", static_cast<std::int64_t>(st.jacobian_evaluations));
+  w.setAttribute("/", "integrator_resets", static_cast<std::int64_t>(st.reinitialisations));
+}
+
+}  // namespace
+
+ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
+  const RobotModel plant(sc.robot);
+  std::unique_ptr<ControlSystem> control = makeControlSystem(sc, plant);
+  ClosedLoop loop(plant, *control);
+  std::unique_ptr<Integrator> integrator = makeIntegrator(sc.integrator, loop);
+
+  ScenarioRunResult out;
+  out.output_path = opt.output_path.empty() ? sc.output.path : opt.output_path;
+  out.integrator = integrator->name();
+  const fs::path final_path(out.output_path);
+  std::error_code ec;
+  if (final_path.has_parent_path()) fs::create_directories(final_path.parent_path(), ec);
+  // Same directory as the final file, so the closing rename is atomic; a file with this name
+  // is never mistaken for a finished run.
+  const std::string tmp_path =
+      out.output_path + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
+
+  try {
+    Hdf5Writer writer(tmp_path, sc.output.chunk_samples, sc.output.compression);
+    writeProvenance(writer, sc, opt);
+    writer.setAttribute("/", "status", "running");
+    Recorder recorder(plant, *control, writer, RecorderOptions{sc.output.links});
+    recorder.declare();
+
+    RunSettings rs;
+    rs.duration_s = sc.duration_s;
+    rs.output_rate_hz = sc.output.rate_hz;
+    rs.sampled_control = sc.control_timing.sampled;
+    rs.control_rate_hz = sc.control_timing.rate_hz;
+    rs.quaternion_tolerance = sc.integrator.quaternion_tolerance;
+    out.run = runClosedLoop(loop, *integrator, recorder, sc.initial_state, rs, opt.interrupt,
+                            opt.progress);
+    out.stats = integrator->stats();
+    writeOutcome(writer, out.run, out.stats, sc.duration_s);
+    writer.close();
+  } catch (const Hdf5Error& e) {
+    fs::remove(tmp_path, ec);
+    throw OutputError(std::string(e.what()) + " (output " + out.output_path + ")");
+  }
+  fs::rename(tmp_path, final_path, ec);
+  if (ec) {
+    fs::remove(tmp_path, ec);
+    throw OutputError("cannot move the output to " + out.output_path + ": " + ec.message());
+  }
+  return out;
+}
+
+}  // namespace aiauv

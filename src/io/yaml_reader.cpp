@@ -1,0 +1,454 @@
+#include "io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <utility>
+
+namespace aiauv::io {
+namespace {
+
+/// 1-based line of a node, or -1 when yaml-cpp has no position for it.
+int markLine(const YAML::Node& node) {
+  if (!node.IsDefined()) return -1;
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? -1 : mark.line + 1;
+}
+
+int exceptionLine(const YAML::Exception& e) {
+  return e.mark.is_null() ? 0 : e.mark.line + 1;
+}
+
+std::string plural(std::size_t n, const char* singular, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? singular : many);
+}
+
+std::string quotedList(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += "'" + words[i] + "'";
+  }
+  return out;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+/// Optimal-string-alignment distance: Levenshtein plus adjacent transpositions, so that
+/// "lenght" is one edit from "length".
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1, 0));
+  for (std::size_t i = 0; i <= n; ++i)
+    d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j)
+    d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[n][m];
+}
+
+void checkDuplicateKeys(const YamlNode& node) {
+  if (node.isMap()) {
+    std::map<std::string, int> first_line;
+    for (const YamlEntry& entry : node.entries()) {
+      const auto [it, inserted] = first_line.emplace(entry.key, entry.key_line);
+      if (!inserted) {
+        throw InputError(node.file(), node.childPath(entry.key), entry.key_line,
+                         "duplicate key '" + entry.key + "' (first given at line " +
+                             std::to_string(it->second) + ")");
+      }
+      checkDuplicateKeys(entry.value);
+    }
+  } else if (node.isSequence()) {
+    for (const YamlNode& element : node.elements())
+      checkDuplicateKeys(element);
+  }
+}
+
+}  // namespace
+
+YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
+                   int fallback_line)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+  // A null value ("key:") is marked at the next token, often the next line: use the key's.
+  const int own = (node_.IsDefined() && !node_.IsNull()) ? markLine(node_) : -1;
+  line_ = own > 0 ? own : std::max(fallback_line, 0);
+}
+
+const std::string& YamlNode::file() const {
+  static const std::string kNone;
+  return file_ ? *file_ : kNone;
+}
+
+bool YamlNode::isPlainScalar() const {
+  if (!isScalar()) return false;
+  const std::string& tag = node_.Tag();
+  return tag != "!" && tag != "tag:yaml.org,2002:str";
+}
+
+std::string YamlNode::describe() const {
+  if (!isDefined()) return "nothing";
+  switch (node_.Type()) {
+    case YAML::NodeType::Null:
+      return "null";
+    case YAML::NodeType::Scalar: {
+      std::string text = node_.Scalar();
+      if (text.size() > 40) text = text.substr(0, 37) + "...";
+      return isPlainScalar() ? "'" + text + "'" : "the quoted string \"" + text + "\"";
+    }
+    case YAML::NodeType::Sequence:
+      return node_.size() == 0 ? "an empty list"
+                               : "a list of " + plural(node_.size(), "value", "values");
+    case YAML::NodeType::Map:
+      return "a map";
+    default:
+      return "nothing";
+  }
+}
+
+InputError YamlNode::error(const std::string& message) const {
+  return InputError(file(), path_, line_, message);
+}
+
+void YamlNode::fail(const std::string& message) const {
+  throw error(message);
+}
+
+// ---- maps ------------------------------------------------------------------------------
+
+void YamlNode::expectMap(const std::string& what) const {
+  if (!isMap()) fail("expected " + what + ", got " + describe());
+}
+
+std::string YamlNode::childPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::vector<YamlEntry> YamlNode::entries() const {
+  expectMap();
+  std::vector<YamlEntry> out;
+  out.reserve(node_.size());
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const YamlNode key(it->first, file_, path_, line_);
+    if (!key.isScalar()) {
+      throw InputError(file(), path_, key.line(), "expected a plain key, got " + key.describe());
+    }
+    const std::string name = it->first.Scalar();
+    out.push_back({name, key.line(), YamlNode(it->second, file_, childPath(name), key.line())});
+  }
+  return out;
+}
+
+void YamlNode::checkKeys(const std::vector<std::string>& allowed) const {
+  for (const YamlEntry& entry : entries()) {
+    if (std::find(allowed.begin(), allowed.end(), entry.key) != allowed.end()) continue;
+    std::string message = "unknown key '" + entry.key + "'";
+    if (const auto suggestion = closestMatch(entry.key, allowed)) {
+      message += "; did you mean '" + *suggestion + "'?";
+    } else {
+      message += "; allowed keys are " + quotedList(allowed);
+    }
+    throw InputError(file(), childPath(entry.key), entry.key_line, message);
+  }
+}
+
+std::optional<YamlNode> YamlNode::find(const std::string& key) const {
+  expectMap();
+  // Iterate rather than use operator[]: it cannot insert, and it gives the key's line.
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) {
+      return YamlNode(it->second, file_, childPath(key), markLine(it->first));
+    }
+  }
+  return std::nullopt;
+}
+
+bool YamlNode::has(const std::string& key) const {
+  return find(key).has_value();
+}
+
+YamlNode YamlNode::required(const std::string& key) const {
+  if (auto node = find(key)) return *node;
+  throw InputError(file(), childPath(key), line_, "missing required key '" + key + "'");
+}
+
+int YamlNode::keyLine(const std::string& key) const {
+  expectMap();
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) return std::max(markLine(it->first), 0);
+  }
+  return 0;
+}
+
+// ---- sequences -------------------------------------------------------------------------
+
+void YamlNode::expectSequence(const std::string& what) const {
+  if (!isSequence()) fail("expected " + what + ", got " + describe());
+}
+
+std::size_t YamlNode::size() const {
+  expectSequence();
+  return node_.size();
+}
+
+YamlNode YamlNode::element(std::size_t i, const YAML::Node& value) const {
+  return YamlNode(value, file_, path_ + "[" + std::to_string(i) + "]", line_);
+}
+
+YamlNode YamlNode::at(std::size_t i) const {
+  const std::size_t n = size();
+  if (i >= n) fail("no element " + std::to_string(i) + " in a list of " + std::to_string(n));
+  const YAML::Node& seq = node_;
+  return element(i, seq[i]);
+}
+
+std::vector<YamlNode> YamlNode::elements() const {
+  expectSequence();
+  std::vector<YamlNode> out;
+  out.reserve(node_.size());
+  std::size_t i = 0;
+  for (auto it = node_.begin(); it != node_.end(); ++it, ++i)
+    out.push_back(element(i, *it));
+  return out;
+}
+
+// ---- scalars ---------------------------------------------------------------------------
+
+double YamlNode::asDouble() const {
+  double value = 0.0;
+  if (!isPlainScalar() || !YAML::convert<double>::decode(node_, value)) {
+    fail("expected a number, got " + describe());
+  }
+  if (!std::isfinite(value)) fail("expected a finite number, got " + describe());
+  return value;
+}
+
+double YamlNode::asPositiveDouble() const {
+  const double value = asDouble();
+  if (!(value > 0.0)) fail("must be positive, got " + node_.Scalar());
+  return value;
+}
+
+double YamlNode::asNonNegativeDouble() const {
+  const double value = asDouble();
+  if (value < 0.0) fail("must not be negative, got " + node_.Scalar());
+  return value;
+}
+
+double YamlNode::asDoubleInRange(double min, double max) const {
+  const double value = asDouble();
+  if (value < min || value > max) {
+    std::ostringstream range;
+    range << "must be in [" << min << ", " << max << "], got " << node_.Scalar();
+    fail(range.str());
+  }
+  return value;
+}
+
+int YamlNode::asInt() const {
+  int value = 0;
+  if (!isPlainScalar() || !YAML::convert<int>::decode(node_, value)) {
+    fail("expected an integer, got " + describe());
+  }
+  return value;
+}
+
+int YamlNode::asIntAtLeast(int min) const {
+  const int value = asInt();
+  if (value < min) {
+    fail("must be at least " + std::to_string(min) + ", got " + std::to_string(value));
+  }
+  return value;
+}
+
+int YamlNode::asIntInRange(int min, int max) const {
+  const int value = asInt();
+  if (value < min || value > max) {
+    fail("must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+         std::to_string(value));
+  }
+  return value;
+}
+
+bool YamlNode::asBool() const {
+  bool value = false;
+  if (!isPlainScalar() || !YAML::convert<bool>::decode(node_, value)) {
+    fail("expected true or false, got " + describe());
+  }
+  return value;
+}
+
+std::string YamlNode::asString() const {
+  if (!isScalar()) fail("expected a string, got " + describe());
+  return node_.Scalar();
+}
+
+std::string YamlNode::asNonEmptyString() const {
+  std::string value = asString();
+  if (value.empty()) fail("must not be empty");
+  return value;
+}
+
+std::size_t YamlNode::asChoice(const std::vector<std::string>& choices) const {
+  const std::string value = asString();
+  const auto it = std::find(choices.begin(), choices.end(), value);
+  if (it != choices.end()) return static_cast<std::size_t>(it - choices.begin());
+  std::string message = "expected one of " + quotedList(choices) + ", got '" + value + "'";
+  if (const auto suggestion = closestMatch(value, choices)) {
+    message += "; did you mean '" + *suggestion + "'?";
+  }
+  fail(message);
+}
+
+// ---- numeric lists ---------------------------------------------------------------------
+
+VecX YamlNode::numberList(Eigen::Index length) const {
+  const std::size_t expected = static_cast<std::size_t>(length);
+  if (!isSequence()) {
+    fail("expected a list of " + plural(expected, "number", "numbers") + ", got " + describe());
+  }
+  const std::vector<YamlNode> items = elements();
+  if (items.size() != expected) {
+    fail("expected " + plural(expected, "value", "values") + ", got " +
+         std::to_string(items.size()));
+  }
+  VecX out(length);
+  for (Eigen::Index i = 0; i < length; ++i)
+    out[i] = items[static_cast<std::size_t>(i)].asDouble();
+  return out;
+}
+
+Vec3 YamlNode::asVec3() const {
+  return numberList(3);
+}
+
+Vec3 YamlNode::asNonZeroVec3() const {
+  const Vec3 v = asVec3();
+  if (!(v.norm() > 1e-12)) fail("must not be the zero vector");
+  return v;
+}
+
+Vec4 YamlNode::asVec4() const {
+  return numberList(4);
+}
+
+VecX YamlNode::asVecX(Eigen::Index length) const {
+  return numberList(length);
+}
+
+Mat6 YamlNode::asMat6() const {
+  if (!isSequence()) fail("expected a 6x6 matrix as a list of 6 rows, got " + describe());
+  const std::vector<YamlNode> rows = elements();
+  if (rows.size() != 6) fail("expected 6 rows, got " + std::to_string(rows.size()));
+  Mat6 out;
+  for (Eigen::Index r = 0; r < 6; ++r) {
+    out.row(r) = rows[static_cast<std::size_t>(r)].numberList(6).transpose();
+  }
+  return out;
+}
+
+template <>
+double YamlNode::as<double>() const {
+  return asDouble();
+}
+template <>
+int YamlNode::as<int>() const {
+  return asInt();
+}
+template <>
+bool YamlNode::as<bool>() const {
+  return asBool();
+}
+template <>
+std::string YamlNode::as<std::string>() const {
+  return asString();
+}
+template <>
+Vec3 YamlNode::as<Vec3>() const {
+  return asVec3();
+}
+template <>
+Vec4 YamlNode::as<Vec4>() const {
+  return asVec4();
+}
+template <>
+Mat6 YamlNode::as<Mat6>() const {
+  return asMat6();
+}
+
+// ---- documents -------------------------------------------------------------------------
+
+YamlNode parseString(const std::string& text, const std::string& source_name) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name, "", exceptionLine(e), "YAML syntax error: " + e.msg);
+  }
+  if (documents.empty()) throw InputError(source_name, "", 0, "no YAML document (empty input)");
+  if (documents.size() > 1) {
+    throw InputError(source_name, "", std::max(markLine(documents[1]), 0),
+                     "expected a single YAML document, found " + std::to_string(documents.size()));
+  }
+  YamlNode root(documents.front(), std::make_shared<const std::string>(source_name), "", 1);
+  checkDuplicateKeys(root);
+  return root;
+}
+
+YamlNode loadFile(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw InputError(path, "", 0, "file not found");
+  if (std::filesystem::is_directory(status)) {
+    throw InputError(path, "", 0, "is a directory, not a YAML file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path, "", 0, std::string("cannot open file: ") + std::strerror(errno));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", 0, "cannot read file");
+  return parseString(text.str(), path);
+}
+
+std::optional<std::string> closestMatch(const std::string& word,
+                                        const std::vector<std::string>& candidates) {
+  const std::string w = lower(word);
+  // Allow about one typo per four characters, and at least one.
+  const std::size_t limit = std::max<std::size_t>(1, (w.size() + 2) / 4);
+  std::optional<std::string> best;
+  std::size_t best_score = 0;
+  for (const std::string& candidate : candidates) {
+    const std::string c = lower(candidate);
+    std::size_t score = editDistance(w, c);
+    // "mass" for "mass_kg": the unit suffix is missing. Rank it like a single typo.
+    const bool missing_suffix = w.size() >= 3 && c.rfind(w + "_", 0) == 0;
+    if (missing_suffix) score = std::min<std::size_t>(score, 1);
+    if (score > limit && !missing_suffix) continue;
+    if (!best || score < best_score) {
+      best = candidate;
+      best_score = score;
+    }
+  }
+  return best;
+}
+
+}  // namespace aiauv::io

@@ -1,0 +1,98 @@
+#include "aiauv/model/link_physics.hpp"
+
+#include <cmath>
+
+#include "aiauv/math/spatial.hpp"
+
+namespace aiauv {
+
+Mat6 solidCylinderInertia(double mass_kg, double length_m, double radius_m) {
+  const double r2 = radius_m * radius_m, l2 = length_m * length_m;
+  // About the end of the cylinder (parallel-axis theorem applied to the transverse axes).
+  const Mat3 I_o = mass_kg * Vec3(r2 / 2.0, r2 / 4.0 + l2 / 3.0, r2 / 4.0 + l2 / 3.0).asDiagonal();
+  return rigidBodyInertia(mass_kg, Vec3(length_m / 2.0, 0.0, 0.0), I_o);
+}
+
+Mat6 cylinderAddedMass(double length_m, double radius_m, double density_kg_m3,
+                       const HydroCoefficients& c) {
+  const double l = length_m;
+  const double k = density_kg_m3 * M_PI * radius_m * radius_m * c.added_mass_coefficient;
+  Mat6 M = Mat6::Zero();
+  M(0, 0) = k * c.added_mass_ratio_surge * l;
+  M(1, 1) = k * l;
+  M(2, 2) = k * l;
+  M(1, 5) = M(5, 1) = k * l * l / 2.0;
+  M(2, 4) = M(4, 2) = -k * l * l / 2.0;
+  M(4, 4) = k * l * l * l / 3.0;
+  M(5, 5) = k * l * l * l / 3.0;
+  return M;
+}
+
+LinkDragConstants makeDragConstants(double length_m, double radius_m, double density_kg_m3,
+                                    const HydroCoefficients& c, int points,
+                                    CrossflowLeverArm lever_arm) {
+  const double r = radius_m, l = length_m, rho = density_kg_m3;
+  LinkDragConstants d;
+  d.length_m = l;
+  d.surge_quadratic = 0.5 * rho * M_PI * r * r * c.drag_surge;
+  d.roll_quadratic = 0.5 * rho * M_PI * l * r * r * r * r * c.drag_roll;
+  d.crossflow = rho * r * c.drag_crossflow;
+  d.linear = rho * r * l * c.drag_linear_crossflow;  // times the 1 m/s reference speed
+  d.linear_surge_ratio = c.linear_drag_surge;
+  d.linear_roll_r2 = c.linear_drag_roll * r * r;
+  d.points = points;
+  d.lever_arm = lever_arm;
+  return d;
+}
+
+Vec6 linkDragWrench(const LinkDragConstants& c, const Vec6& nu) {
+  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
+  const double l = c.length_m;
+  Vec6 d;
+  d[0] = c.surge_quadratic * std::abs(u) * u;
+  d[3] = c.roll_quadratic * std::abs(p) * p;
+
+  // Cross-flow strip integrals over s in [0, l], trapezoid rule on c.points stations. In the
+  // normalised (MATLAB-compatible) form the lever arm is s/l everywhere in the integrand; both
+  // forms keep nu^T d = c * integral V^3 ds >= 0, so the drag stays dissipative.
+  const double lever_scale = c.lever_arm == CrossflowLeverArm::kNormalised ? 1.0 / l : 1.0;
+  const int n = c.points;
+  const double h = l / (n - 1);
+  double Y = 0.0, Z = 0.0, Mq = 0.0, Nr = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double s = k * h * lever_scale;
+    const double weight = (k == 0 || k == n - 1) ? 0.5 * h : h;
+    const double vy = v + s * r, vz = w - s * q;
+    const double V = std::sqrt(vy * vy + vz * vz) * weight;
+    Y += V * vy;
+    Z += V * vz;
+    Mq -= V * s * vz;
+    Nr += V * s * vy;
+  }
+  d[1] = c.crossflow * Y;
+  d[2] = c.crossflow * Z;
+  d[4] = c.crossflow * Mq;
+  d[5] = c.crossflow * Nr;
+
+  const double kL = c.linear;
+  d[0] += kL * c.linear_surge_ratio * u;
+  d[1] += kL * (v + 0.5 * l * r);
+  d[2] += kL * (w - 0.5 * l * q);
+  d[3] += kL * c.linear_roll_r2 * p;
+  d[4] += kL * (-0.5 * l * w + l * l / 3.0 * q);
+  d[5] += kL * (0.5 * l * v + l * l / 3.0 * r);
+  return d;
+}
+
+Vec6 linkRestoringWrench(const LinkModel& link, const Mat3& R_world_link, double density_kg_m3,
+                         const Vec3& gravity_world_m_s2) {
+  const Vec3 g_link = R_world_link.transpose() * gravity_world_m_s2;
+  const Vec3 weight = link.mass_kg * g_link;
+  const Vec3 buoyancy = -density_kg_m3 * link.displaced_volume_m3 * g_link;
+  Vec6 out;
+  out.head<3>() = -(weight + buoyancy);
+  out.tail<3>() = -(link.cg_m.cross(weight) + link.cb_m.cross(buoyancy));
+  return out;
+}
+
+}  // namespace aiauv

@@ -1,0 +1,208 @@
+#include "aiauv/model/robot_model.hpp"
+
+#include <cmath>
+#include <Eigen/Cholesky>
+#include <unordered_map>
+
+#include "aiauv/math/rotation.hpp"
+#include "aiauv/model/link_physics.hpp"
+
+namespace aiauv {
+namespace {
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw ModelError(message);
+}
+
+bool isFinite(const Vec3& v) { return v.allFinite(); }
+
+}  // namespace
+
+RobotModel::RobotModel(RobotDescription description) : description_(std::move(description)) {
+  const RobotDescription& d = description_;
+  const double rho = d.fluid.density_kg_m3;
+  require(std::isfinite(rho) && rho > 0.0, "fluid density must be positive");
+  require(std::isfinite(d.fluid.gravity_m_s2) && d.fluid.gravity_m_s2 >= 0.0,
+          "gravity must be non-negative");
+  require(isFinite(d.fluid.current_world_m_s), "current must be finite");
+  require(d.crossflow_points >= 2, "crossflow points must be at least 2");
+  require(!d.links.empty(), "a robot needs at least one link");
+
+  std::unordered_map<std::string, int> index;
+  for (int i = 0; i < static_cast<int>(d.links.size()); ++i) {
+    const std::string& name = d.links[i].name;
+    require(!name.empty(), "link " + std::to_string(i + 1) + " has no name");
+    require(index.emplace(name, i).second, "duplicate link name '" + name + "'");
+  }
+
+  links_.resize(d.links.size());
+  int root = -1;
+  for (int i = 0; i < static_cast<int>(d.links.size()); ++i) {
+    const LinkDescription& ld = d.links[i];
+    LinkModel& lm = links_[i];
+    lm.name = ld.name;
+    require(ld.length_m > 0.0 && ld.radius_m > 0.0 && ld.mass_kg > 0.0,
+            "link '" + ld.name + "': length, radius and mass must be positive");
+    lm.length_m = ld.length_m;
+    lm.radius_m = ld.radius_m;
+    lm.mass_kg = ld.mass_kg;
+    const Vec3 centre(ld.length_m / 2.0, 0.0, 0.0);
+    lm.cg_m = ld.cg_m.value_or(centre);
+    lm.cb_m = ld.cb_m.value_or(centre);
+    lm.displaced_volume_m3 = ld.displaced_volume_m3.value_or(ld.mass_kg / rho);
+    require(lm.displaced_volume_m3 >= 0.0, "link '" + ld.name + "': negative displaced volume");
+    lm.hydrodynamics = ld.hydrodynamics.value_or(d.hydrodynamics);
+
+    if (ld.rigid_body_inertia) {
+      lm.rigid_body_inertia = *ld.rigid_body_inertia;
+    } else {
+      lm.rigid_body_inertia = solidCylinderInertia(ld.mass_kg, ld.length_m, ld.radius_m);
+      // A CG offset moves the first moment; the rotational block stays the cylinder's.
+      if (ld.cg_m) {
+        lm.rigid_body_inertia.topRightCorner<3, 3>() = -ld.mass_kg * skew(lm.cg_m);
+        lm.rigid_body_inertia.bottomLeftCorner<3, 3>() = ld.mass_kg * skew(lm.cg_m);
+      }
+    }
+    lm.added_mass = ld.added_mass.value_or(
+        cylinderAddedMass(ld.length_m, ld.radius_m, rho, lm.hydrodynamics));
+    lm.inertia = lm.rigid_body_inertia + lm.added_mass;
+    require(lm.inertia.isApprox(lm.inertia.transpose(), 1e-12),
+            "link '" + ld.name + "': spatial inertia must be symmetric");
+    require(Eigen::LLT<Mat6>(lm.inertia).info() == Eigen::Success,
+            "link '" + ld.name + "': spatial inertia must be positive definite");
+    lm.drag = makeDragConstants(ld.length_m, ld.radius_m, rho, lm.hydrodynamics,
+                                d.crossflow_points, d.crossflow_lever_arm);
+
+    if (ld.parent.empty()) {
+      require(root < 0, "links '" + d.links[root < 0 ? 0 : root].name + "' and '" + ld.name +
+                            "' both have no parent: the robot must be one tree");
+      root = i;
+      continue;
+    }
+    const auto it = index.find(ld.parent);
+    require(it != index.end(), "link '" + ld.name + "': unknown parent '" + ld.parent + "'");
+    require(it->second != i, "link '" + ld.name + "' is its own parent");
+    lm.parent = it->second;
+
+    JointModel jm;
+    jm.name = ld.joint.name.empty() ? "joint" + std::to_string(joints_.size() + 1) : ld.joint.name;
+    jm.parent_link = lm.parent;
+    jm.child_link = i;
+    require(isFinite(ld.joint.axis) && ld.joint.axis.norm() > 1e-12,
+            "joint '" + jm.name + "': axis must be non-zero");
+    jm.axis = ld.joint.axis.normalized();
+    jm.placement.R = rotationFromEulerZYX(ld.joint.rpy_rad);
+    jm.placement.p = ld.joint.origin_m.value_or(Vec3(d.links[lm.parent].length_m, 0.0, 0.0));
+    jm.torque_limit_nm = ld.joint.torque_limit_nm.value_or(0.0);
+    require(jm.torque_limit_nm >= 0.0, "joint '" + jm.name + "': negative torque limit");
+    joints_.push_back(jm);
+  }
+  require(root >= 0, "no root link: every link has a parent, so the parents form a loop");
+
+  // Loops: following parents from any link must reach the root within numLinks steps.
+  for (int i = 0; i < numLinks(); ++i) {
+    int k = i, steps = 0;
+    while (links_[k].parent >= 0 && steps <= numLinks()) {
+      k = links_[k].parent;
+      ++steps;
+    }
+    require(k == root, "link '" + links_[i].name + "': its parents form a loop");
+  }
+
+  for (const ThrusterDescription& td : d.thrusters) {
+    ThrusterModel tm;
+    tm.name = td.name;
+    const auto it = index.find(td.link);
+    require(it != index.end(), "thruster '" + td.name + "': unknown link '" + td.link + "'");
+    tm.link = it->second;
+    tm.position_m = td.position_m;
+    require(isFinite(td.direction) && td.direction.norm() > 1e-12,
+            "thruster '" + td.name + "': direction must be non-zero");
+    tm.direction = td.direction.normalized();
+    require(td.max_thrust_n > 0.0, "thruster '" + td.name + "': limit must be positive");
+    tm.max_thrust_n = td.max_thrust_n;
+    thrusters_.push_back(tm);
+  }
+
+  if (d.base_link.empty()) {
+    base_link_ = root;
+  } else {
+    const auto it = index.find(d.base_link);
+    require(it != index.end(), "unknown base link '" + d.base_link + "'");
+    base_link_ = it->second;
+  }
+  has_current_ = d.fluid.current_world_m_s.squaredNorm() > 0.0;
+  buildTree();
+}
+
+void RobotModel::buildTree() {
+  // Breadth-first over the undirected tree from the base link. An edge followed from a
+  // description parent to its child keeps the joint as described; an edge followed the other
+  // way (towards the description's root) uses the inverse joint transform.
+  const int n_links = numLinks();
+  std::vector<std::vector<int>> joints_of_link(n_links);
+  for (int j = 0; j < numJoints(); ++j) {
+    joints_of_link[joints_[j].parent_link].push_back(j);
+    joints_of_link[joints_[j].child_link].push_back(j);
+  }
+  tree_.clear();
+  tree_index_of_link_.assign(n_links, -1);
+  support_.assign(n_links, {});
+
+  TreeEdge base;
+  base.link = base_link_;
+  tree_.push_back(base);
+  tree_index_of_link_[base_link_] = 0;
+  for (size_t head = 0; head < tree_.size(); ++head) {
+    const int parent = tree_[head].link;
+    for (int j : joints_of_link[parent]) {
+      const JointModel& jm = joints_[j];
+      const bool forward = jm.parent_link == parent;
+      const int child = forward ? jm.child_link : jm.parent_link;
+      if (tree_index_of_link_[child] >= 0) continue;
+      TreeEdge e;
+      e.link = child;
+      e.tree_parent = parent;
+      e.joint = j;
+      if (forward) {
+        e.pre = jm.placement;
+        e.axis = jm.axis;
+        e.has_post = false;
+        e.motion_subspace << Vec3::Zero(), jm.axis;
+      } else {
+        e.axis = -jm.axis;
+        e.post = jm.placement.inverse();
+        e.has_post = true;
+        Vec6 s_joint;
+        s_joint << Vec3::Zero(), e.axis;
+        e.motion_subspace = twistToChild(e.post, s_joint);
+      }
+      e.pre_rotation_identity = e.pre.R.isIdentity(0.0);
+      for (int c = 0; c < 3; ++c) {
+        if (e.axis[(c + 1) % 3] == 0.0 && e.axis[(c + 2) % 3] == 0.0) {
+          e.coordinate_axis = c;
+          e.axis_sign = e.axis[c] > 0.0 ? 1.0 : -1.0;
+        }
+      }
+      support_[child] = support_[parent];
+      support_[child].push_back(j);
+      tree_index_of_link_[child] = static_cast<int>(tree_.size());
+      tree_.push_back(e);
+    }
+  }
+  require(static_cast<int>(tree_.size()) == n_links, "the links do not form a connected tree");
+}
+
+int RobotModel::findLink(const std::string& name) const {
+  for (int i = 0; i < numLinks(); ++i)
+    if (links_[i].name == name) return i;
+  return -1;
+}
+
+int RobotModel::findJoint(const std::string& name) const {
+  for (int j = 0; j < numJoints(); ++j)
+    if (joints_[j].name == name) return j;
+  return -1;
+}
+
+}  // namespace aiauv

@@ -1,0 +1,75 @@
+#include <cmath>
+
+#include "aiauv/sim/integrator.hpp"
+
+namespace aiauv {
+namespace {
+
+class Rk4Integrator final : public Integrator {
+ public:
+  Rk4Integrator(OdeRhs rhs, int size, double step_s)
+      : rhs_(std::move(rhs)), h_(step_s), x_(size), k1_(size), k2_(size), k3_(size), k4_(size),
+        tmp_(size) {
+    if (!(step_s > 0.0)) throw std::invalid_argument("RK4 step must be positive");
+  }
+
+  void reset(double t0, const VecX& x0) override {
+    t_ = t0;
+    x_ = x0;
+    ++stats_.reinitialisations;
+  }
+
+  void advanceTo(double t_end, VecX& x) override {
+    // Steps are counted from the segment start so that t = t0 + k h exactly (no drift from
+    // repeated addition); the final step is shortened if t_end is not on the grid.
+    const double t0 = t_;
+    const double span = t_end - t0;
+    const long n_full = static_cast<long>(std::floor(span / h_ * (1.0 + 1e-12)));
+    for (long k = 0; k < n_full; ++k) step(t0 + static_cast<double>(k) * h_, h_);
+    const double t_grid = t0 + static_cast<double>(n_full) * h_;
+    const double rest = t_end - t_grid;
+    if (rest > 1e-12 * std::max(1.0, std::abs(t_end))) step(t_grid, rest);
+    t_ = t_end;
+    x = x_;
+  }
+
+  double time() const override { return t_; }
+  const IntegratorStats& stats() const override { return stats_; }
+  std::string name() const override { return "rk4"; }
+
+ private:
+  void step(double t, double h) {
+    try {
+      rhs_(t, x_, k1_);
+      tmp_ = x_ + 0.5 * h * k1_;
+      rhs_(t + 0.5 * h, tmp_, k2_);
+      tmp_ = x_ + 0.5 * h * k2_;
+      rhs_(t + 0.5 * h, tmp_, k3_);
+      tmp_ = x_ + h * k3_;
+      rhs_(t + h, tmp_, k4_);
+    } catch (const IntegrationError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw IntegrationError(e.what(), t);
+    }
+    x_ += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+    stats_.rhs_evaluations += 4;
+    ++stats_.steps;
+    stats_.last_step_s = h;
+    if (!x_.allFinite()) throw IntegrationError("state became non-finite", t + h);
+  }
+
+  OdeRhs rhs_;
+  double h_;
+  double t_ = 0.0;
+  VecX x_, k1_, k2_, k3_, k4_, tmp_;
+  IntegratorStats stats_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> makeRk4Integrator(OdeRhs rhs, int size, double step_s) {
+  return std::make_unique<Rk4Integrator>(std::move(rhs), size, step_s);
+}
+
+}  // namespace aiauv
