@@ -29,7 +29,8 @@ if(AIAUV_WERROR)
   target_compile_options(aiauv_warnings INTERFACE -Werror)
 endif()
 if(AIAUV_NATIVE)
-  target_compile_options(aiauv_warnings INTERFACE -march=native)
+  # GCC 12 reports false maybe-uninitialized warnings inside its own AVX-512 intrinsics headers.
+  target_compile_options(aiauv_warnings INTERFACE -march=native -Wno-maybe-uninitialized)
 endif()
 
 # Version and git revision, for provenance in outputs and `aiauv-sim --version`.
@@ -48,6 +49,7 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.
 add_library(aiauv STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
   src/math/rotation.cpp
+  src/math/spatial.cpp
   src/math/dense_cholesky.cpp
   src/model/robot_model.cpp
   src/model/link_physics.cpp
@@ -64,6 +66,7 @@ add_library(aiauv STATIC
   src/io/robot_loader.cpp
   src/io/state_loader.cpp
   src/io/hdf5_writer.cpp
+  src/io/hdf5_reader.cpp
   src/sim/rk4_integrator.cpp
   src/sim/cvode_integrator.cpp
   src/sim/actuators.cpp
@@ -72,6 +75,10 @@ add_library(aiauv STATIC
   src/sim/open_loop_control.cpp
   src/sim/recorder.cpp
   src/sim/run_loop.cpp
+  src/kinematic_control/reference_filter.cpp
+  src/kinematic_control/task.cpp
+  src/kinematic_control/srmtp.cpp
+  src/kinematic_control/kinematic_controller.cpp
   src/io/scenario_loader.cpp
   src/io/scenario_runner.cpp
 )

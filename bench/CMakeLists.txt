@@ -1,4 +1,10 @@
-# Google Benchmark suite; run a Release build:  ./build/bench/aiauv_bench
+# Google Benchmark suites; run them from a Release build:
+#   ./build/bench/aiauv_bench       plant model (forward dynamics and its stages)
+#   ./build/bench/aiauv_bench_sim   end-to-end runs (100 s open loop, RK4 and CVODE)
 add_executable(aiauv_bench bench_dynamics.cpp)
 target_link_libraries(aiauv_bench PRIVATE aiauv benchmark::benchmark aiauv_warnings)
 target_compile_definitions(aiauv_bench PRIVATE AIAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(aiauv_bench_sim bench_simulator.cpp)
+target_link_libraries(aiauv_bench_sim PRIVATE aiauv benchmark::benchmark aiauv_warnings)
+target_compile_definitions(aiauv_bench_sim PRIVATE AIAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -32,8 +32,10 @@ std::vector<PlantState> randomStates(const RobotModel& model, int count) {
     PlantState s = PlantState::zero(model);
     s.config.p_world_base_m = Vec3(U(rng), U(rng), U(rng));
     s.config.q_world_base = Quat(Vec4(U(rng), U(rng), U(rng), U(rng)).normalized());
-    for (int j = 0; j < model.numJoints(); ++j) s.config.joint_angles_rad[j] = 0.8 * U(rng);
-    for (int k = 0; k < model.numVelocities(); ++k) s.zeta[k] = 0.5 * U(rng);
+    for (int j = 0; j < model.numJoints(); ++j)
+      s.config.joint_angles_rad[j] = 0.8 * U(rng);
+    for (int k = 0; k < model.numVelocities(); ++k)
+      s.zeta[k] = 0.5 * U(rng);
     states.push_back(s);
   }
   return states;

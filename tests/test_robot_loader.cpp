@@ -752,8 +752,10 @@ TEST(RobotLoader, Table3RobotIsTable1ScaledByFourFifths) {
   for (int k = 0; k < 7; ++k) {
     EXPECT_EQ(t3.thruster(k).link, t1.thruster(k).link);
     EXPECT_EQ(t3.thruster(k).direction, t1.thruster(k).direction);
-    EXPECT_TRUE(t3.thruster(k).position_m.isApprox(0.8 * t1.thruster(k).position_m, 1e-12))
-        << t3.thruster(k).name;
+    // Positions along the link scale with its length; lateral offsets stay (same radius).
+    const Vec3& p1 = t1.thruster(k).position_m;
+    const Vec3 expected(0.8 * p1.x(), p1.y(), p1.z());
+    EXPECT_TRUE(t3.thruster(k).position_m.isApprox(expected, 1e-12)) << t3.thruster(k).name;
     EXPECT_EQ(t3.thruster(k).max_thrust_n, 100.0);
   }
 }

@@ -92,7 +92,9 @@ links:
     joint: {name: joint8, axis: [0, 1, 0]}
 
 # Seven thrusters, +-100 N each (paper Table 1 "Thrusters" column; positions from
-# model.md section 5, scaled by 0.8 with the links, model.md Decision on Table 3).
+# model.md section 5; the positions along each link scale by 0.8 with the link lengths
+# (model.md Decision on Table 3); the lateral offset of the surge pair (+-0.15 m) stays, since
+# the radius (0.09 m) is the same in Table 3).
 thrusters:
   - name: thruster1
     link: link3
@@ -111,12 +113,12 @@ thrusters:
     max_thrust_n: 100
   - name: thruster4
     link: link5
-    position_m: [0.424, 0.12, 0.0]
+    position_m: [0.424, 0.15, 0.0]
     direction: [1, 0, 0]
     max_thrust_n: 100
   - name: thruster5
     link: link5
-    position_m: [0.424, -0.12, 0.0]
+    position_m: [0.424, -0.15, 0.0]
     direction: [1, 0, 0]
     max_thrust_n: 100
   - name: thruster6

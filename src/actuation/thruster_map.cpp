@@ -20,7 +20,8 @@ void computeActuationMatrix(const RobotModel& model, DynamicsWorkspace& ws) {
     for (int j : model.supportingJoints(t.link))
       B(6 + j, k) = ws.joint_axis_world[j].dot((r - ws.joint_point_world[j]).cross(e));
   }
-  for (int j = 0; j < model.numJoints(); ++j) B(6 + j, model.numThrusters() + j) = 1.0;
+  for (int j = 0; j < model.numJoints(); ++j)
+    B(6 + j, model.numThrusters() + j) = 1.0;
 }
 
 int thrusterMatrixRank(const RobotModel& model, const DynamicsWorkspace& ws, double rel_tol) {

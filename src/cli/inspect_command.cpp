@@ -1,6 +1,7 @@
 // `aiauv-sim inspect`: every term of eq. (1b) and the thruster map for one state, so a user
 // can check a robot description before simulating it. The --json form is a stable contract
 // for scripts (docs/cli.md).
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -39,9 +40,8 @@ InspectResult evaluate(const RobotModel& model, const PlantState& state) {
   computeDragForce(model, ws);
   computeRestoringForce(model, ws);
   computeActuationMatrix(model, ws);
-  return {ws.mass_matrix,     ws.actuation_matrix, ws.bias_force,
-          ws.drag_force,      ws.restoring_force,  thrusterMatrixRank(model, ws),
-          ws.T_world_link};
+  return {ws.mass_matrix,     ws.actuation_matrix,           ws.bias_force,  ws.drag_force,
+          ws.restoring_force, thrusterMatrixRank(model, ws), ws.T_world_link};
 }
 
 void writeJson(const RobotModel& model, const InspectResult& r) {
@@ -71,17 +71,27 @@ void writeJson(const RobotModel& model, const InspectResult& r) {
   std::cout << "\n";
 }
 
+// Rounding residue (|x| below 1e-12 of the largest entry) prints as 0, and -0 as 0: the text
+// form is for reading; --json keeps every digit.
+double tidy(double x, double scale) {
+  return std::abs(x) <= 1e-12 * scale ? 0.0 : x;
+}
+
 void printVector(const char* title, const VecX& v) {
+  const double scale = v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
   std::printf("%s\n ", title);
-  for (Eigen::Index i = 0; i < v.size(); ++i) std::printf(" %10.4g", v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    std::printf(" %10.4g", tidy(v[i], scale));
   std::printf("\n\n");
 }
 
 void printMatrix(const char* title, const MatX& m) {
+  const double scale = m.size() ? m.cwiseAbs().maxCoeff() : 0.0;
   std::printf("%s (%ld x %ld)\n", title, static_cast<long>(m.rows()), static_cast<long>(m.cols()));
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
     std::printf(" ");
-    for (Eigen::Index c = 0; c < m.cols(); ++c) std::printf(" %9.4g", m(r, c));
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
+      std::printf(" %9.4g", tidy(m(r, c), scale));
     std::printf("\n");
   }
   std::printf("\n");

@@ -65,10 +65,18 @@ JsonWriter& JsonWriter::value(const std::string& v) {
   out_ << '"';
   for (char c : v) {
     switch (c) {
-      case '"': out_ << "\\\""; break;
-      case '\\': out_ << "\\\\"; break;
-      case '\n': out_ << "\\n"; break;
-      case '\t': out_ << "\\t"; break;
+      case '"':
+        out_ << "\\\"";
+        break;
+      case '\\':
+        out_ << "\\\\";
+        break;
+      case '\n':
+        out_ << "\\n";
+        break;
+      case '\t':
+        out_ << "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -84,12 +92,14 @@ JsonWriter& JsonWriter::value(const std::string& v) {
 }
 JsonWriter& JsonWriter::vector(const Eigen::Ref<const VecX>& v) {
   beginArray();
-  for (Eigen::Index i = 0; i < v.size(); ++i) value(v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    value(v[i]);
   return endArray();
 }
 JsonWriter& JsonWriter::matrix(const Eigen::Ref<const MatX>& m) {
   beginArray();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) vector(m.row(r).transpose());
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    vector(m.row(r).transpose());
   return endArray();
 }
 

@@ -10,7 +10,8 @@
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"aiauv-sim: simulator and control testbed for underwater vehicle-manipulator systems"};
+  CLI::App app{
+      "aiauv-sim: simulator and control testbed for underwater vehicle-manipulator systems"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(aiauv::versionString()) + " (" +
                                         aiauv::gitRevision() + ", " + aiauv::buildType() + ")");

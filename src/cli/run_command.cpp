@@ -69,13 +69,15 @@ class ProgressPrinter {
 
 std::vector<ScenarioOverride> parseOverrides(const std::vector<std::string>& sets) {
   std::vector<ScenarioOverride> out;
-  for (const std::string& s : sets) out.push_back(parseOverride(s));
+  for (const std::string& s : sets)
+    out.push_back(parseOverride(s));
   return out;
 }
 
 std::string joinCommandLine(int argc, char** argv) {
   std::string s;
-  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  for (int i = 0; i < argc; ++i)
+    s += (i ? " " : "") + std::string(argv[i]);
   return s;
 }
 
@@ -100,15 +102,16 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
     ro.output_path = opts->output;
     ro.command_line = command_line;
     ro.interrupt = &g_interrupted;
-    auto printer = std::make_shared<ProgressPrinter>(::isatty(STDERR_FILENO) == 1,
-                                                     opts->progress_interval_s);
+    auto printer =
+        std::make_shared<ProgressPrinter>(::isatty(STDERR_FILENO) == 1, opts->progress_interval_s);
     if (!opts->quiet) ro.progress = [printer](double t, double t_end) { (*printer)(t, t_end); };
     std::signal(SIGINT, onSigint);
     const ScenarioRunResult r = runScenario(scenario, ro);
     std::signal(SIGINT, SIG_DFL);
     const RunResult& run = r.run;
     if (!opts->quiet || run.status != RunStatus::kCompleted) {
-      std::fprintf(stderr, "%s: %s at t = %.4f s, %ld samples, %.2f s wall (%.2fx real time), "
+      std::fprintf(stderr,
+                   "%s: %s at t = %.4f s, %ld samples, %.2f s wall (%.2fx real time), "
                    "%s: %ld steps, %ld RHS evaluations -> %s\n",
                    scenario.name.c_str(), toString(run.status), run.end_time_s, run.samples,
                    run.wall_time_s, run.wall_time_s > 0 ? run.end_time_s / run.wall_time_s : 0.0,
@@ -117,9 +120,15 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
       if (!run.message.empty()) std::fprintf(stderr, "  %s\n", run.message.c_str());
     }
     switch (run.status) {
-      case RunStatus::kCompleted: exit_status = exit_code::kOk; break;
-      case RunStatus::kFailed: exit_status = exit_code::kRunFailed; break;
-      case RunStatus::kInterrupted: exit_status = exit_code::kInterrupted; break;
+      case RunStatus::kCompleted:
+        exit_status = exit_code::kOk;
+        break;
+      case RunStatus::kFailed:
+        exit_status = exit_code::kRunFailed;
+        break;
+      case RunStatus::kInterrupted:
+        exit_status = exit_code::kInterrupted;
+        break;
     }
   });
 }
@@ -135,8 +144,8 @@ void registerValidate(CLI::App& app, int& exit_status) {
     const Scenario sc = loadScenario(opts->scenario, parseOverrides(opts->sets));
     const RobotModel plant(sc.robot);
     std::fprintf(stdout, "%s: valid (robot %s: %d links, %d joints, %d thrusters; %.3f s)\n",
-                 opts->scenario.c_str(), plant.name().c_str(), plant.numLinks(),
-                 plant.numJoints(), plant.numThrusters(), sc.duration_s);
+                 opts->scenario.c_str(), plant.name().c_str(), plant.numLinks(), plant.numJoints(),
+                 plant.numThrusters(), sc.duration_s);
     if (opts->quiet) std::fputs(sc.resolved_yaml.c_str(), stdout);
     exit_status = exit_code::kOk;
   });

@@ -17,8 +17,8 @@ Vec6 inertialWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i,
   const Vec3 u_c = nu.head<3>() - nu_r.head<3>();
   Vec6 a_c;
   a_c << -nu.tail<3>().cross(u_c), Vec3::Zero();
-  return link.inertia * a + forceCross(nu, link.rigid_body_inertia * nu) -
-         link.added_mass * a_c + forceCross(nu_r, link.added_mass * nu_r);
+  return link.inertia * a + forceCross(nu, link.rigid_body_inertia * nu) - link.added_mass * a_c +
+         forceCross(nu_r, link.added_mass * nu_r);
 }
 
 Vec6 dragWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
@@ -50,12 +50,14 @@ void computeBiasForce(const RobotModel& model, DynamicsWorkspace& ws) {
 }
 
 void computeDragForce(const RobotModel& model, DynamicsWorkspace& ws) {
-  for (int i = 0; i < model.numLinks(); ++i) ws.link_wrench[i] = dragWrench(model, ws, i);
+  for (int i = 0; i < model.numLinks(); ++i)
+    ws.link_wrench[i] = dragWrench(model, ws, i);
   projectLinkWrenches(model, ws, ws.drag_force);
 }
 
 void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws) {
-  for (int i = 0; i < model.numLinks(); ++i) ws.link_wrench[i] = restoringWrench(model, ws, i);
+  for (int i = 0; i < model.numLinks(); ++i)
+    ws.link_wrench[i] = restoringWrench(model, ws, i);
   projectLinkWrenches(model, ws, ws.restoring_force);
 }
 
@@ -78,7 +80,8 @@ void inverseDynamics(const RobotModel& model, DynamicsWorkspace& ws,
     ws.link_accel[e.link] = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent]) +
                             e.motion_subspace * zeta_dot[6 + e.joint];
   }
-  for (int i = 0; i < model.numLinks(); ++i) ws.link_accel[i] += ws.nu_dot_bias_link[i];
+  for (int i = 0; i < model.numLinks(); ++i)
+    ws.link_accel[i] += ws.nu_dot_bias_link[i];
   for (int i = 0; i < model.numLinks(); ++i)
     ws.link_wrench[i] = inertialWrench(model, ws, i, ws.link_accel[i]) + dragWrench(model, ws, i) +
                         restoringWrench(model, ws, i);

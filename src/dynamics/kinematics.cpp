@@ -12,9 +12,15 @@ Mat3 jointRotation(const TreeEdge& e, double q) {
   const double s = e.axis_sign * std::sin(q), c = std::cos(q);
   Mat3 R;
   switch (e.coordinate_axis) {
-    case 0: R << 1, 0, 0, 0, c, -s, 0, s, c; break;
-    case 1: R << c, 0, s, 0, 1, 0, -s, 0, c; break;
-    default: R << c, -s, 0, s, c, 0, 0, 0, 1; break;
+    case 0:
+      R << 1, 0, 0, 0, c, -s, 0, s, c;
+      break;
+    case 1:
+      R << c, 0, s, 0, 1, 0, -s, 0, c;
+      break;
+    default:
+      R << c, -s, 0, s, c, 0, 0, 0, 1;
+      break;
   }
   return R;
 }
@@ -41,7 +47,8 @@ void updateKinematics(const RobotModel& model, DynamicsWorkspace& ws, const Conf
     ws.T_world_link[e.link] = T_wp * T;
     // The joint frame (after `pre`) holds the axis; its origin lies on the axis.
     ws.joint_point_world[e.joint] = T_wp.apply(e.pre.p);
-    ws.joint_axis_world[e.joint].noalias() = T_wp.R * (e.pre_rotation_identity ? e.axis : Vec3(e.pre.R * e.axis));
+    ws.joint_axis_world[e.joint].noalias() =
+        T_wp.R * (e.pre_rotation_identity ? e.axis : Vec3(e.pre.R * e.axis));
   }
 }
 

@@ -5,15 +5,16 @@ namespace aiauv {
 void computeMassMatrix(const RobotModel& model, DynamicsWorkspace& ws) {
   const auto& tree = model.tree();
   const int n_edges = static_cast<int>(tree.size());
-  for (int i = 0; i < model.numLinks(); ++i) ws.composite_inertia[i] = model.link(i).inertia;
+  for (int i = 0; i < model.numLinks(); ++i)
+    ws.composite_inertia[i] = model.link(i).inertia;
   // Children come after their parents in the traversal, so a reverse sweep completes each
   // composite inertia before it is added to its parent's.
   for (int k = n_edges - 1; k >= 1; --k) {
     const TreeEdge& e = tree[k];
     // Edges without fixed rotations rotate about their (coordinate) joint axis only.
     const int axis = (e.pre_rotation_identity && !e.has_post) ? e.coordinate_axis : -1;
-    ws.composite_inertia[e.tree_parent] +=
-        inertiaToParent(ws.T_parent_link[e.link], ws.composite_inertia[e.link], axis);
+    addInertiaToParent(ws.T_parent_link[e.link], ws.composite_inertia[e.link], axis,
+                       ws.composite_inertia[e.tree_parent]);
   }
   MatX& M = ws.mass_matrix;
   M.topLeftCorner<6, 6>() = ws.composite_inertia[model.baseLink()];

@@ -20,7 +20,9 @@ PlantState PlantState::zero(const RobotModel& model) {
   return s;
 }
 
-int packedStateSize(const RobotModel& model) { return 7 + model.numJoints() + model.numVelocities(); }
+int packedStateSize(const RobotModel& model) {
+  return 7 + model.numJoints() + model.numVelocities();
+}
 
 void packState(const PlantState& state, Eigen::Ref<VecX> x) {
   const Eigen::Index n = state.config.joint_angles_rad.size();

@@ -47,8 +47,8 @@ struct Series {
   Handle dataset;
   std::vector<hsize_t> sample_dims;
   hsize_t sample_size = 1;
-  std::int64_t written = 0;       // samples in the file
-  std::vector<double> buffer;     // samples not yet written, at most one chunk
+  std::int64_t written = 0;    // samples in the file
+  std::vector<double> buffer;  // samples not yet written, at most one chunk
 };
 
 }  // namespace
@@ -91,8 +91,8 @@ struct Hdf5Writer::Impl {
     check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
                               nullptr),
           "select in " + s.path);
-    Handle mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
-                  H5Sclose, "create memory space");
+    Handle mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose,
+                  "create memory space");
     check(H5Dwrite(s.dataset.get(), H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT,
                    s.buffer.data()),
           "write " + s.path);
@@ -144,10 +144,12 @@ int Hdf5Writer::addSeries(const std::string& path, const std::vector<int>& sampl
                           const std::string& units, const std::string& description) {
   Series s;
   s.path = path;
-  for (int d : sample_shape) s.sample_dims.push_back(static_cast<hsize_t>(d));
+  for (int d : sample_shape)
+    s.sample_dims.push_back(static_cast<hsize_t>(d));
   s.sample_size = std::accumulate(s.sample_dims.begin(), s.sample_dims.end(), hsize_t{1},
                                   std::multiplies<hsize_t>());
-  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{static_cast<hsize_t>(impl_->chunk_samples)};
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED},
+      chunk{static_cast<hsize_t>(impl_->chunk_samples)};
   for (hsize_t d : s.sample_dims) {
     dims.push_back(d);
     maxdims.push_back(d);
@@ -155,10 +157,10 @@ int Hdf5Writer::addSeries(const std::string& path, const std::vector<int>& sampl
   }
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()),
                H5Sclose, "create space for " + path);
-  s.dataset = Handle(H5Dcreate2(impl_->file.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
-                                impl_->linkCreationPlist().get(), impl_->datasetPlist(chunk).get(),
-                                H5P_DEFAULT),
-                     H5Dclose, "create dataset " + path);
+  s.dataset = Handle(
+      H5Dcreate2(impl_->file.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
+                 impl_->linkCreationPlist().get(), impl_->datasetPlist(chunk).get(), H5P_DEFAULT),
+      H5Dclose, "create dataset " + path);
   s.buffer.reserve(s.sample_size * static_cast<hsize_t>(impl_->chunk_samples));
   impl_->series.push_back(std::move(s));
   const int id = static_cast<int>(impl_->series.size()) - 1;
@@ -184,10 +186,10 @@ void Hdf5Writer::writeArray(const std::string& path, const std::vector<double>& 
   std::vector<hsize_t> hdims(dims.begin(), dims.end());
   Handle space(H5Screate_simple(static_cast<int>(hdims.size()), hdims.data(), nullptr), H5Sclose,
                "create space for " + path);
-  Handle ds(H5Dcreate2(impl_->file.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
-                       impl_->linkCreationPlist().get(), impl_->datasetPlist({}).get(),
-                       H5P_DEFAULT),
-            H5Dclose, "create dataset " + path);
+  Handle ds(
+      H5Dcreate2(impl_->file.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
+                 impl_->linkCreationPlist().get(), impl_->datasetPlist({}).get(), H5P_DEFAULT),
+      H5Dclose, "create dataset " + path);
   check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
         "write " + path);
   if (!units.empty()) setAttribute(path, "units", units);
@@ -199,12 +201,13 @@ void Hdf5Writer::writeStrings(const std::string& path, const std::vector<std::st
   check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "set UTF-8");
   const hsize_t n = values.size();
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "create space for " + path);
-  Handle ds(H5Dcreate2(impl_->file.get(), path.c_str(), type.get(), space.get(),
-                       impl_->linkCreationPlist().get(), impl_->datasetPlist({}).get(),
-                       H5P_DEFAULT),
-            H5Dclose, "create dataset " + path);
+  Handle ds(
+      H5Dcreate2(impl_->file.get(), path.c_str(), type.get(), space.get(),
+                 impl_->linkCreationPlist().get(), impl_->datasetPlist({}).get(), H5P_DEFAULT),
+      H5Dclose, "create dataset " + path);
   std::vector<const char*> ptrs;
-  for (const auto& v : values) ptrs.push_back(v.c_str());
+  for (const auto& v : values)
+    ptrs.push_back(v.c_str());
   if (n > 0)
     check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()),
           "write " + path);
@@ -230,13 +233,15 @@ void Hdf5Writer::setAttribute(const std::string& object, const std::string& name
 
 void Hdf5Writer::flush() {
   if (impl_->file.get() < 0) throw Hdf5Error("HDF5: " + impl_->path + " is closed");
-  for (Series& s : impl_->series) impl_->writeBuffer(s);
+  for (Series& s : impl_->series)
+    impl_->writeBuffer(s);
   check(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), "flush " + impl_->path);
 }
 
 void Hdf5Writer::close() {
   if (!impl_ || impl_->file.get() < 0) return;
-  for (Series& s : impl_->series) impl_->writeBuffer(s);
+  for (Series& s : impl_->series)
+    impl_->writeBuffer(s);
   impl_->series.clear();
   impl_->file.reset();
 }

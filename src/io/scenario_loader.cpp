@@ -21,11 +21,12 @@ namespace {
 using io::YamlNode;
 
 const std::vector<std::string> kScenarioKeys = {
-    "name",     "description",    "robot",    "controller_robot", "initial_state",
-    "duration_s", "integrator",   "control_timing", "open_loop", "output"};
+    "name",       "description", "robot",          "controller_robot", "initial_state",
+    "duration_s", "integrator",  "control_timing", "open_loop",        "output"};
 const std::vector<std::string> kIntegratorKeys = {
-    "method", "step_s", "rtol", "atol", "max_step_s", "initial_step_s", "max_num_steps",
-    "max_order", "quaternion_tolerance"};
+    "method",        "step_s",     "rtol",
+    "atol",          "max_step_s", "initial_step_s",
+    "max_num_steps", "max_order",  "quaternion_tolerance"};
 const std::vector<std::string> kMethods = {"rk4", "cvode_bdf", "cvode_adams"};
 const std::vector<std::string> kTimingKeys = {"mode", "rate_hz"};
 const std::vector<std::string> kTimingModes = {"continuous", "sampled"};
@@ -55,9 +56,12 @@ std::vector<PathSegment> splitKeyPath(const std::string& path) {
       const std::string digits = path.substr(i + 1, close - i - 1);
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
         throw bad("list index '" + digits + "' is not a non-negative integer");
+      if (digits.size() > 9) throw bad("list index '" + digits + "' is too large");
       out.push_back({"", std::stol(digits)});
       i = close + 1;
-      if (i < path.size() && path[i] == '.') ++i;
+      if (i < path.size() && path[i] != '.' && path[i] != '[')
+        throw bad("expected '.' or '[' after ']'");
+      if (i < path.size() && path[i] == '.' && ++i == path.size()) throw bad("empty key");
       continue;
     }
     const size_t end = path.find_first_of(".[", i);
@@ -66,6 +70,7 @@ std::vector<PathSegment> splitKeyPath(const std::string& path) {
     out.push_back({key, -1});
     if (end == std::string::npos) break;
     i = path[end] == '.' ? end + 1 : end;
+    if (i == path.size()) throw bad("empty key");
   }
   if (out.empty()) throw bad("empty");
   return out;
@@ -92,21 +97,24 @@ void setAtPath(YAML::Node node, const std::vector<PathSegment>& segs, size_t i,
     return;
   }
   if (node.IsDefined() && !node.IsNull() && !node.IsMap())
-    throw InputError("--set", full, 0, "cannot set key '" + s.key + "' inside a value that is not a map");
+    throw InputError("--set", full, 0,
+                     "cannot set key '" + s.key + "' inside a value that is not a map");
   if (last) {
     node[s.key] = value;
     return;
   }
-  if (!node[s.key].IsDefined() || node[s.key].IsNull()) node[s.key] = YAML::Node(YAML::NodeType::Map);
+  if (!node[s.key].IsDefined() || node[s.key].IsNull())
+    node[s.key] = YAML::Node(YAML::NodeType::Map);
   setAtPath(node[s.key], segs, i + 1, value, full);
 }
 
 /// An error inside an overridden subtree points at the override, not at a line.
-std::string overrideFor(const std::string& key_path, const std::vector<ScenarioOverride>& overrides) {
+std::string overrideFor(const std::string& key_path,
+                        const std::vector<ScenarioOverride>& overrides) {
   for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
     const std::string& p = it->key_path;
-    if (key_path == p || (key_path.rfind(p, 0) == 0 &&
-                          (key_path[p.size()] == '.' || key_path[p.size()] == '[')))
+    if (key_path == p ||
+        (key_path.rfind(p, 0) == 0 && (key_path[p.size()] == '.' || key_path[p.size()] == '[')))
       return "--set " + p + "=" + it->value;
   }
   return "";
@@ -123,7 +131,8 @@ RobotDescription readRobotReference(const YamlNode& node, const std::string& sce
   const std::string ref = node.asNonEmptyString();
   const std::string path = resolveConfigPath(ref, scenario_dir);
   if (path.empty())
-    node.fail("robot file '" + ref + "' not found (searched the scenario's directory, "
+    node.fail("robot file '" + ref +
+              "' not found (searched the scenario's directory, "
               "$AIAUV_CONFIG_PATH and the configs/ directory)");
   source = path;
   return loadRobotDescription(path);
@@ -144,13 +153,15 @@ IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
   if (auto v = node.find("max_num_steps")) c.cvode.max_num_steps = v->asIntAtLeast(1);
   if (auto v = node.find("max_order")) c.cvode.max_order = v->asIntInRange(1, 12);
   if (auto v = node.find("quaternion_tolerance")) c.quaternion_tolerance = v->asPositiveDouble();
-  c.cvode.method = c.method == IntegratorMethod::kCvodeAdams ? CvodeMethod::kAdams : CvodeMethod::kBdf;
+  c.cvode.method =
+      c.method == IntegratorMethod::kCvodeAdams ? CvodeMethod::kAdams : CvodeMethod::kBdf;
   if (c.method == IntegratorMethod::kCvodeBdf && c.cvode.max_order > 5)
     node.required("max_order").fail("BDF supports orders 1 to 5");
   return c;
 }
 
-std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension, const std::string& what) {
+std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension,
+                                       const std::string& what) {
   std::vector<ScheduleKnot> knots;
   for (const YamlNode& knot : node.elements()) {
     knot.checkKeys({"time_s", "value"});
@@ -239,7 +250,8 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
 
   if (auto v = root.find("integrator")) sc.integrator = readIntegrator(*v, sc.duration_s);
   if (sc.integrator.quaternion_tolerance == 0.0)
-    sc.integrator.quaternion_tolerance = sc.integrator.method == IntegratorMethod::kRk4 ? 1e-9 : 1e-6;
+    sc.integrator.quaternion_tolerance =
+        sc.integrator.method == IntegratorMethod::kRk4 ? 1e-9 : 1e-6;
   if (auto v = root.find("control_timing")) {
     v->checkKeys(kTimingKeys);
     if (auto m = v->find("mode")) sc.control_timing.sampled = m->asChoice(kTimingModes) == 1;

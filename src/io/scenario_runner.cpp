@@ -28,7 +28,8 @@ std::unique_ptr<ControlSystem> makeControlSystem(const Scenario& sc, const Robot
   OpenLoopConfig config;
   config.thrust_n = Schedule(ol.thrust_n, ol.interpolation, plant.numThrusters());
   config.joint_torque_nm = Schedule(ol.joint_torque_nm, ol.interpolation, plant.numJoints());
-  config.generalized_force = Schedule(ol.generalized_force, ol.interpolation, plant.numVelocities());
+  config.generalized_force =
+      Schedule(ol.generalized_force, ol.interpolation, plant.numVelocities());
   return std::make_unique<OpenLoopControl>(plant, std::move(config));
 }
 
@@ -65,12 +66,13 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
   w.setAttribute("/", "created_utc", utcNow());
   w.setAttribute("/", "libraries",
                  "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
-                     std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION) +
-                     ", SUNDIALS " + sundialsVersion() + ", HDF5 " + hdf5Version() +
-                     ", yaml-cpp " + AIAUV_YAML_CPP_VERSION);
+                     std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                     std::to_string(EIGEN_MINOR_VERSION) + ", SUNDIALS " + sundialsVersion() +
+                     ", HDF5 " + hdf5Version() + ", yaml-cpp " + AIAUV_YAML_CPP_VERSION);
   w.setAttribute("/", "robot_source", sc.robot_source);
   w.setAttribute("/", "controller_robot_source", sc.controller_robot_source);
-  if (sc.robot_source != "inline") w.writeStrings("/provenance/robot_file", {readText(sc.robot_source)});
+  if (sc.robot_source != "inline")
+    w.writeStrings("/provenance/robot_file", {readText(sc.robot_source)});
   if (sc.controller_robot_source != "inline" && sc.controller_robot_source != sc.robot_source)
     w.writeStrings("/provenance/controller_robot_file", {readText(sc.controller_robot_source)});
   const IntegratorConfig& ic = sc.integrator;

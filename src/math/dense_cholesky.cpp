@@ -16,12 +16,14 @@ bool choleskyFactorInPlace(Eigen::Ref<MatX> A) {
     const double l_jj = std::sqrt(d);
     col_j[j] = l_jj;
     const double inv = 1.0 / l_jj;
-    for (Eigen::Index i = j + 1; i < n; ++i) col_j[i] *= inv;
+    for (Eigen::Index i = j + 1; i < n; ++i)
+      col_j[i] *= inv;
     // Trailing update, lower triangle only: A(k:, k) -= L(k:, j) L(k, j).
     for (Eigen::Index k = j + 1; k < n; ++k) {
       double* col_k = a + k * ld;
       const double l_kj = col_j[k];
-      for (Eigen::Index i = k; i < n; ++i) col_k[i] -= l_kj * col_j[i];
+      for (Eigen::Index i = k; i < n; ++i)
+        col_k[i] -= l_kj * col_j[i];
     }
   }
   return true;
@@ -36,13 +38,15 @@ void choleskySolveInPlace(const Eigen::Ref<const MatX>& L, Eigen::Ref<VecX> b) {
     const double* col = l + j * ld;
     const double y = x[j] / col[j];
     x[j] = y;
-    for (Eigen::Index i = j + 1; i < n; ++i) x[i] -= y * col[i];
+    for (Eigen::Index i = j + 1; i < n; ++i)
+      x[i] -= y * col[i];
   }
   // L^T x = y (dot products with the contiguous columns of L).
   for (Eigen::Index j = n - 1; j >= 0; --j) {
     const double* col = l + j * ld;
     double s = x[j];
-    for (Eigen::Index i = j + 1; i < n; ++i) s -= col[i] * x[i];
+    for (Eigen::Index i = j + 1; i < n; ++i)
+      s -= col[i] * x[i];
     x[j] = s / col[j];
   }
 }

@@ -2,55 +2,7 @@
 
 #include <cmath>
 
-#include "aiauv/math/spatial.hpp"
-
 namespace aiauv {
-
-Mat3 rotateCongruent(const Mat3& R, const Mat3& M, int rotation_axis) {
-  if (rotation_axis < 0) return R * M * R.transpose();
-  // R is the identity outside the (i, j) plane: mix rows i, j, then columns i, j.
-  const int i = (rotation_axis + 1) % 3, j = (rotation_axis + 2) % 3;
-  const double a = R(i, i), b = R(i, j), c = R(j, i), d = R(j, j);
-  Mat3 X = M;
-  X.row(i) = a * M.row(i) + b * M.row(j);
-  X.row(j) = c * M.row(i) + d * M.row(j);
-  Mat3 Y = X;
-  Y.col(i) = a * X.col(i) + b * X.col(j);
-  Y.col(j) = c * X.col(i) + d * X.col(j);
-  return Y;
-}
-
-namespace {
-/// S(p) M, column by column as cross products.
-Mat3 crossColumns(const Vec3& p, const Mat3& M) {
-  Mat3 out;
-  out.col(0) = p.cross(M.col(0));
-  out.col(1) = p.cross(M.col(1));
-  out.col(2) = p.cross(M.col(2));
-  return out;
-}
-}  // namespace
-
-Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis) {
-  // Rotate the blocks into A's orientation (still about B's origin), then shift the reference
-  // point from B's origin to A's origin: with X = [I -S(p); 0 I] and I' = [A B; B^T C],
-  // X^T I' X = [A, B - A S; B^T + S A, C + S B - B^T S - S A S]. A is symmetric, so
-  // A S = -(S A)^T, and every product with S is a set of cross products.
-  const Mat3& R = T_AB.R;
-  const Mat3 A = rotateCongruent(R, I_B.topLeftCorner<3, 3>(), rotation_axis);
-  const Mat3 B = rotateCongruent(R, I_B.topRightCorner<3, 3>(), rotation_axis);
-  const Mat3 C = rotateCongruent(R, I_B.bottomRightCorner<3, 3>(), rotation_axis);
-  const Vec3& p = T_AB.p;
-  const Mat3 SA = crossColumns(p, A);
-  const Mat3 AS = -SA.transpose();
-  const Mat3 SB = crossColumns(p, B);
-  Mat6 out;
-  out.topLeftCorner<3, 3>() = A;
-  out.topRightCorner<3, 3>() = B - AS;
-  out.bottomLeftCorner<3, 3>() = out.topRightCorner<3, 3>().transpose();
-  out.bottomRightCorner<3, 3>() = C + SB + SB.transpose() - crossColumns(p, AS);
-  return out;
-}
 
 Mat3 rotationFromEulerZYX(const Vec3& rpy_rad) {
   return (Eigen::AngleAxisd(rpy_rad.z(), Vec3::UnitZ()) *

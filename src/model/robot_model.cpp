@@ -1,7 +1,7 @@
 #include "aiauv/model/robot_model.hpp"
 
-#include <cmath>
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <unordered_map>
 
 #include "aiauv/math/rotation.hpp"
@@ -14,7 +14,9 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw ModelError(message);
 }
 
-bool isFinite(const Vec3& v) { return v.allFinite(); }
+bool isFinite(const Vec3& v) {
+  return v.allFinite();
+}
 
 }  // namespace
 
@@ -63,15 +65,15 @@ RobotModel::RobotModel(RobotDescription description) : description_(std::move(de
         lm.rigid_body_inertia.bottomLeftCorner<3, 3>() = ld.mass_kg * skew(lm.cg_m);
       }
     }
-    lm.added_mass = ld.added_mass.value_or(
-        cylinderAddedMass(ld.length_m, ld.radius_m, rho, lm.hydrodynamics));
+    lm.added_mass =
+        ld.added_mass.value_or(cylinderAddedMass(ld.length_m, ld.radius_m, rho, lm.hydrodynamics));
     lm.inertia = lm.rigid_body_inertia + lm.added_mass;
     require(lm.inertia.isApprox(lm.inertia.transpose(), 1e-12),
             "link '" + ld.name + "': spatial inertia must be symmetric");
     require(Eigen::LLT<Mat6>(lm.inertia).info() == Eigen::Success,
             "link '" + ld.name + "': spatial inertia must be positive definite");
-    lm.drag = makeDragConstants(ld.length_m, ld.radius_m, rho, lm.hydrodynamics,
-                                d.crossflow_points, d.crossflow_lever_arm);
+    lm.drag = makeDragConstants(ld.length_m, ld.radius_m, rho, lm.hydrodynamics, d.crossflow_points,
+                                d.crossflow_lever_arm);
 
     if (ld.parent.empty()) {
       require(root < 0, "links '" + d.links[root < 0 ? 0 : root].name + "' and '" + ld.name +

@@ -1,6 +1,7 @@
 #include "aiauv/sim/closed_loop.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
@@ -44,11 +45,17 @@ void ClosedLoop::plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<Vec
 }
 
 void ClosedLoop::rhs(double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {
-  if (!sampled_) evaluateControl(t, x);
+  if (!sampled_) {
+    constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+    const double t_control = t < segment_end_ ? t : std::nextafter(segment_end_, kMinusInf);
+    evaluateControl(t_control, x);
+  }
   plantDerivative(x, x_dot);
 }
 
-void ClosedLoop::sampleControl(double t, const Eigen::Ref<const VecX>& x) { evaluateControl(t, x); }
+void ClosedLoop::sampleControl(double t, const Eigen::Ref<const VecX>& x) {
+  evaluateControl(t, x);
+}
 
 const ClosedLoop::Signals& ClosedLoop::evaluateSignals(double t, const Eigen::Ref<const VecX>& x) {
   if (!sampled_) evaluateControl(t, x);

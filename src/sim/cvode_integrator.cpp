@@ -21,7 +21,8 @@ class CvodeIntegrator final : public Integrator {
  public:
   CvodeIntegrator(OdeRhs rhs, int size, const CvodeSettings& settings)
       : rhs_(std::move(rhs)), size_(size), settings_(settings) {
-    if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create failed");
+    if (SUNContext_Create(nullptr, &ctx_) != 0)
+      throw std::runtime_error("SUNContext_Create failed");
     y_ = N_VNew_Serial(size_, ctx_);
     if (!y_) throw std::runtime_error("N_VNew_Serial failed");
     N_VConst(0.0, y_);
@@ -42,9 +43,16 @@ class CvodeIntegrator final : public Integrator {
     if (!mem_) {
       create(t0);
     } else {
+      // CVodeReInit zeroes CVODE's counters (and its linear solver's, at the next CVode
+      // call): fold the segment that ends here into the running totals first.
+      if (advanced_since_init_) {
+        collectStats();
+        totals_ = stats_;
+      }
       check(CVodeReInit(mem_, t0, y_), "CVodeReInit", t0);
       ++stats_.reinitialisations;
     }
+    advanced_since_init_ = false;
   }
 
   void advanceTo(double t_end, VecX& x) override {
@@ -56,6 +64,7 @@ class CvodeIntegrator final : public Integrator {
     sunrealtype t_reached = t_;
     error_.clear();
     const int flag = CVode(mem_, t_end, y_, &t_reached, CV_NORMAL);
+    advanced_since_init_ = true;
     collectStats();
     if (flag < 0) {
       std::string msg = std::string("CVODE failed (") + CVodeGetReturnFlagName(flag) + ")";
@@ -99,10 +108,12 @@ class CvodeIntegrator final : public Integrator {
     check(CVodeSetUserData(mem_, this), "CVodeSetUserData", t0);
     check(CVodeSStolerances(mem_, settings_.rtol, settings_.atol), "CVodeSStolerances", t0);
     check(CVodeSetMaxNumSteps(mem_, settings_.max_num_steps), "CVodeSetMaxNumSteps", t0);
-    if (settings_.max_step_s > 0.0) check(CVodeSetMaxStep(mem_, settings_.max_step_s), "CVodeSetMaxStep", t0);
+    if (settings_.max_step_s > 0.0)
+      check(CVodeSetMaxStep(mem_, settings_.max_step_s), "CVodeSetMaxStep", t0);
     if (settings_.initial_step_s > 0.0)
       check(CVodeSetInitStep(mem_, settings_.initial_step_s), "CVodeSetInitStep", t0);
-    if (settings_.max_order > 0) check(CVodeSetMaxOrd(mem_, settings_.max_order), "CVodeSetMaxOrd", t0);
+    if (settings_.max_order > 0)
+      check(CVodeSetMaxOrd(mem_, settings_.max_order), "CVodeSetMaxOrd", t0);
     if (bdf) {
       // Stiff: Newton iteration with a dense difference-quotient Jacobian.
       A_ = SUNDenseMatrix(size_, size_, ctx_);
@@ -113,7 +124,8 @@ class CvodeIntegrator final : public Integrator {
       nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
       check(CVodeSetNonlinearSolver(mem_, nls_), "CVodeSetNonlinearSolver", t0);
     }
-    check(CVodeSetErrHandlerFn(mem_, &CvodeIntegrator::errorHandler, this), "CVodeSetErrHandlerFn", t0);
+    check(CVodeSetErrHandlerFn(mem_, &CvodeIntegrator::errorHandler, this), "CVodeSetErrHandlerFn",
+          t0);
   }
 
   static void errorHandler(int, const char* module, const char* function, char* msg, void* user) {
@@ -123,15 +135,20 @@ class CvodeIntegrator final : public Integrator {
     self->error_ = text;
   }
 
+  /// stats_ = totals of the segments before the last CVodeReInit + CVODE's current counters.
   void collectStats() {
     long v = 0;
-    if (CVodeGetNumSteps(mem_, &v) == 0) stats_.steps = v;
-    if (CVodeGetNumRhsEvals(mem_, &v) == 0) stats_.rhs_evaluations = v;
-    if (CVodeGetNumErrTestFails(mem_, &v) == 0) stats_.error_test_failures = v;
-    if (CVodeGetNumNonlinSolvIters(mem_, &v) == 0) stats_.nonlinear_iterations = v;
-    if (CVodeGetNumNonlinSolvConvFails(mem_, &v) == 0) stats_.nonlinear_convergence_failures = v;
+    if (CVodeGetNumSteps(mem_, &v) == 0) stats_.steps = totals_.steps + v;
+    if (CVodeGetNumRhsEvals(mem_, &v) == 0) stats_.rhs_evaluations = totals_.rhs_evaluations + v;
+    if (CVodeGetNumErrTestFails(mem_, &v) == 0)
+      stats_.error_test_failures = totals_.error_test_failures + v;
+    if (CVodeGetNumNonlinSolvIters(mem_, &v) == 0)
+      stats_.nonlinear_iterations = totals_.nonlinear_iterations + v;
+    if (CVodeGetNumNonlinSolvConvFails(mem_, &v) == 0)
+      stats_.nonlinear_convergence_failures = totals_.nonlinear_convergence_failures + v;
     if (settings_.method == CvodeMethod::kBdf) {
-      if (CVodeGetNumJacEvals(mem_, &v) == 0) stats_.jacobian_evaluations = v;
+      if (CVodeGetNumJacEvals(mem_, &v) == 0)
+        stats_.jacobian_evaluations = totals_.jacobian_evaluations + v;
       long fe_ls = 0;
       // Difference-quotient Jacobian evaluations cost RHS calls too; count them.
       if (CVodeGetNumLinRhsEvals(mem_, &fe_ls) == 0) stats_.rhs_evaluations += fe_ls;
@@ -141,8 +158,9 @@ class CvodeIntegrator final : public Integrator {
   }
 
   void check(int flag, const char* what, double t) const {
-    if (flag < 0) throw IntegrationError(std::string(what) + " failed (" +
-                                             CVodeGetReturnFlagName(flag) + ")", t);
+    if (flag < 0)
+      throw IntegrationError(std::string(what) + " failed (" + CVodeGetReturnFlagName(flag) + ")",
+                             t);
   }
 
   OdeRhs rhs_;
@@ -156,12 +174,15 @@ class CvodeIntegrator final : public Integrator {
   void* mem_ = nullptr;
   double t_ = 0.0;
   IntegratorStats stats_;
+  IntegratorStats totals_;  ///< counters of the segments before the last CVodeReInit
+  bool advanced_since_init_ = false;
   std::string error_;
 };
 
 }  // namespace
 
-std::unique_ptr<Integrator> makeCvodeIntegrator(OdeRhs rhs, int size, const CvodeSettings& settings) {
+std::unique_ptr<Integrator> makeCvodeIntegrator(OdeRhs rhs, int size,
+                                                const CvodeSettings& settings) {
   return std::make_unique<CvodeIntegrator>(std::move(rhs), size, settings);
 }
 

@@ -5,12 +5,16 @@
 namespace aiauv {
 
 OpenLoopControl::OpenLoopControl(const RobotModel& model, OpenLoopConfig config)
-    : n_thrusters_(model.numThrusters()), n_joints_(model.numJoints()), config_(std::move(config)) {}
+    : n_thrusters_(model.numThrusters()),
+      n_joints_(model.numJoints()),
+      config_(std::move(config)) {}
 
 std::vector<double> OpenLoopControl::eventTimes() const {
   std::vector<double> t;
-  for (const Schedule* s : {&config_.thrust_n, &config_.joint_torque_nm, &config_.generalized_force})
-    for (double b : s->breakpoints()) t.push_back(b);
+  for (const Schedule* s :
+       {&config_.thrust_n, &config_.joint_torque_nm, &config_.generalized_force})
+    for (double b : s->breakpoints())
+      t.push_back(b);
   std::sort(t.begin(), t.end());
   t.erase(std::unique(t.begin(), t.end()), t.end());
   return t;

@@ -24,8 +24,8 @@ void Recorder::declare() {
   ch_.euler = s.declare("/base/euler", {3}, "rad", "base link roll, pitch, yaw (ZYX)");
   ch_.joint_angle = s.declare("/joints/angle", {n}, "rad", "joint angles q");
   ch_.joint_rate = s.declare("/joints/rate", {n}, "rad/s", "joint rates q_dot");
-  ch_.velocity = s.declare("/velocity", {nv}, "m/s, rad/s",
-                           "zeta = [base body twist (u v w p q r); q_dot]");
+  ch_.velocity =
+      s.declare("/velocity", {nv}, "m/s, rad/s", "zeta = [base body twist (u v w p q r); q_dot]");
   if (options_.links) {
     ch_.link_position = s.declare("/links/position", {L, 3}, "m", "link frame origins, inertial");
     ch_.link_euler = s.declare("/links/euler", {L, 3}, "rad", "link roll, pitch, yaw (ZYX)");
@@ -37,7 +37,8 @@ void Recorder::declare() {
                               "generalized force applied to the plant (after allocation and "
                               "saturation)");
   ch_.tau_error = s.declare("/control/tau_error", {nv}, "N, N m", "tau_applied - tau_command");
-  ch_.thrust_command = s.declare("/actuators/thrust_command", {k}, "N", "thrusts before saturation");
+  ch_.thrust_command =
+      s.declare("/actuators/thrust_command", {k}, "N", "thrusts before saturation");
   ch_.thrust = s.declare("/actuators/thrust", {k}, "N", "thrusts after saturation");
   ch_.joint_torque_command =
       s.declare("/actuators/joint_torque_command", {n}, "N m", "joint torques before saturation");
@@ -47,8 +48,10 @@ void Recorder::declare() {
 
   std::vector<std::string> links, joints, thrusters;
   std::vector<double> limits;
-  for (const LinkModel& l : plant_.links()) links.push_back(l.name);
-  for (const JointModel& j : plant_.joints()) joints.push_back(j.name);
+  for (const LinkModel& l : plant_.links())
+    links.push_back(l.name);
+  for (const JointModel& j : plant_.joints())
+    joints.push_back(j.name);
   for (const ThrusterModel& t : plant_.thrusters()) {
     thrusters.push_back(t.name);
     limits.push_back(t.max_thrust_n);
@@ -75,7 +78,8 @@ void Recorder::record(double t, const ClosedLoop::Signals& sig) {
   s.put(ch_.velocity, st.zeta);
   if (options_.links) {
     updateKinematics(plant_, ws_, st.config);
-    for (int i = 0; i < L; ++i) buffer_.segment<3>(3 * i) = ws_.T_world_link[i].p;
+    for (int i = 0; i < L; ++i)
+      buffer_.segment<3>(3 * i) = ws_.T_world_link[i].p;
     s.put(ch_.link_position, buffer_.data());
     for (int i = 0; i < L; ++i)
       buffer_.segment<3>(3 * i) = eulerZYXFromRotation(ws_.T_world_link[i].R);
@@ -98,7 +102,8 @@ void Recorder::record(double t, const ClosedLoop::Signals& sig) {
   s.put(ch_.joint_torque, sig.command.ideal ? VecX(a.tau.tail(n)) : VecX(a.u.tail(n)));
   VecX sat = VecX::Zero(k + n);
   if (!sig.command.ideal)
-    for (int i = 0; i < k + n; ++i) sat[i] = std::abs(u_cmd[i]) > std::abs(a.u[i]) ? 1.0 : 0.0;
+    for (int i = 0; i < k + n; ++i)
+      sat[i] = std::abs(u_cmd[i]) > std::abs(a.u[i]) ? 1.0 : 0.0;
   s.put(ch_.saturated, sat);
   control_.recordSignals(sink_);
   ++samples_;

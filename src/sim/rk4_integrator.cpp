@@ -8,7 +8,13 @@ namespace {
 class Rk4Integrator final : public Integrator {
  public:
   Rk4Integrator(OdeRhs rhs, int size, double step_s)
-      : rhs_(std::move(rhs)), h_(step_s), x_(size), k1_(size), k2_(size), k3_(size), k4_(size),
+      : rhs_(std::move(rhs)),
+        h_(step_s),
+        x_(size),
+        k1_(size),
+        k2_(size),
+        k3_(size),
+        k4_(size),
         tmp_(size) {
     if (!(step_s > 0.0)) throw std::invalid_argument("RK4 step must be positive");
   }
@@ -16,7 +22,9 @@ class Rk4Integrator final : public Integrator {
   void reset(double t0, const VecX& x0) override {
     t_ = t0;
     x_ = x0;
-    ++stats_.reinitialisations;
+    // The first reset is the start; later ones are restarts (as counted by CVODE's wrapper).
+    if (started_) ++stats_.reinitialisations;
+    started_ = true;
   }
 
   void advanceTo(double t_end, VecX& x) override {
@@ -25,7 +33,8 @@ class Rk4Integrator final : public Integrator {
     const double t0 = t_;
     const double span = t_end - t0;
     const long n_full = static_cast<long>(std::floor(span / h_ * (1.0 + 1e-12)));
-    for (long k = 0; k < n_full; ++k) step(t0 + static_cast<double>(k) * h_, h_);
+    for (long k = 0; k < n_full; ++k)
+      step(t0 + static_cast<double>(k) * h_, h_);
     const double t_grid = t0 + static_cast<double>(n_full) * h_;
     const double rest = t_end - t_grid;
     if (rest > 1e-12 * std::max(1.0, std::abs(t_end))) step(t_grid, rest);
@@ -62,6 +71,7 @@ class Rk4Integrator final : public Integrator {
   OdeRhs rhs_;
   double h_;
   double t_ = 0.0;
+  bool started_ = false;
   VecX x_, k1_, k2_, k3_, k4_, tmp_;
   IntegratorStats stats_;
 };

@@ -9,9 +9,12 @@ namespace aiauv {
 
 const char* toString(RunStatus status) {
   switch (status) {
-    case RunStatus::kCompleted: return "completed";
-    case RunStatus::kFailed: return "failed";
-    case RunStatus::kInterrupted: return "interrupted";
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kFailed:
+      return "failed";
+    case RunStatus::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -19,7 +22,9 @@ const char* toString(RunStatus status) {
 namespace {
 
 /// The k-th instant of a uniform grid, computed from k (no accumulated rounding).
-double gridTime(double t0, double rate_hz, long k) { return t0 + static_cast<double>(k) / rate_hz; }
+double gridTime(double t0, double rate_hz, long k) {
+  return t0 + static_cast<double>(k) / rate_hz;
+}
 
 }  // namespace
 
@@ -43,6 +48,7 @@ RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& reco
   VecX x = loop.initialState(t0, initial);
   double t = t0;
   auto finish = [&](RunStatus status, std::string message) {
+    loop.setSegmentEnd(std::numeric_limits<double>::infinity());  // back to plain rhs calls
     result.status = status;
     result.message = std::move(message);
     result.end_time_s = t;
@@ -61,7 +67,8 @@ RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& reco
     recorder.record(t, loop.evaluateSignals(t, x));
     ++k_out;
     while (t < t_end - eps) {
-      if (interrupt && interrupt->load()) return finish(RunStatus::kInterrupted, "interrupted by signal");
+      if (interrupt && interrupt->load())
+        return finish(RunStatus::kInterrupted, "interrupted by signal");
       const double t_out = std::min(gridTime(t0, settings.output_rate_hz, k_out), t_end);
       const double t_ctrl = settings.sampled_control
                                 ? gridTime(t0, settings.control_rate_hz, k_ctrl)
@@ -69,22 +76,26 @@ RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& reco
       const double t_evt =
           next_event < events.size() ? events[next_event] : std::numeric_limits<double>::infinity();
       const double t_next = std::min({t_out, t_ctrl, t_evt});
+      loop.setSegmentEnd(t_next);
       integrator.advanceTo(t_next, x);
       t = t_next;
 
       bool reset = ClosedLoop::normaliseQuaternion(x, settings.quaternion_tolerance);
       if (t_evt <= t + eps) {
-        while (next_event < events.size() && events[next_event] <= t + eps) ++next_event;
+        while (next_event < events.size() && events[next_event] <= t + eps)
+          ++next_event;
         reset = reset || settings.reset_at_events;
       }
       if (t_ctrl <= t + eps) {
-        while (gridTime(t0, settings.control_rate_hz, k_ctrl) <= t + eps) ++k_ctrl;
+        while (gridTime(t0, settings.control_rate_hz, k_ctrl) <= t + eps)
+          ++k_ctrl;
         loop.sampleControl(t, x);
         reset = true;  // the held command jumps: a new smooth segment starts
       }
       if (reset) integrator.reset(t, x);
       if (t_out <= t + eps) {
-        while (gridTime(t0, settings.output_rate_hz, k_out) <= t + eps) ++k_out;
+        while (gridTime(t0, settings.output_rate_hz, k_out) <= t + eps)
+          ++k_out;
         recorder.record(t, loop.evaluateSignals(t, x));
         if (progress) progress(t, t_end);
       }

@@ -40,7 +40,8 @@ void Schedule::evaluate(double t, Eigen::Ref<VecX> out) const {
 
 std::vector<double> Schedule::breakpoints() const {
   std::vector<double> times;
-  for (const ScheduleKnot& k : knots_) times.push_back(k.time_s);
+  for (const ScheduleKnot& k : knots_)
+    times.push_back(k.time_s);
   return times;
 }
 

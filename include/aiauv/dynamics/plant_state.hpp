@@ -7,9 +7,9 @@ namespace aiauv {
 
 /// Configuration of the floating-base robot. The base is the model's reference link.
 struct Configuration {
-  Vec3 p_world_base_m = Vec3::Zero();        ///< base link origin in the inertial frame
-  Quat q_world_base = Quat::Identity();      ///< base link frame to inertial frame (unit)
-  VecX joint_angles_rad;                     ///< dim model.numJoints()
+  Vec3 p_world_base_m = Vec3::Zero();    ///< base link origin in the inertial frame
+  Quat q_world_base = Quat::Identity();  ///< base link frame to inertial frame (unit)
+  VecX joint_angles_rad;                 ///< dim model.numJoints()
 
   static Configuration zero(const RobotModel& model);
 };

@@ -29,14 +29,14 @@ struct DynamicsWorkspace {
   std::vector<Vec6> link_accel;         ///< body accelerations (inverse dynamics)
 
   // Results.
-  MatX mass_matrix;         ///< M(q), dim nv x nv
-  VecX bias_force;          ///< C(q, zeta) zeta
-  VecX drag_force;          ///< D(q, zeta) zeta
-  VecX restoring_force;     ///< g(q, R)
-  VecX nonlinear_force;     ///< C zeta + D zeta + g
-  MatX actuation_matrix;    ///< B(q), dim nv x (thrusters + joints)
-  VecX rhs;                 ///< scratch for forward dynamics
-  MatX mass_cholesky;       ///< lower triangle: Cholesky factor L of M (forward dynamics)
+  MatX mass_matrix;       ///< M(q), dim nv x nv
+  VecX bias_force;        ///< C(q, zeta) zeta
+  VecX drag_force;        ///< D(q, zeta) zeta
+  VecX restoring_force;   ///< g(q, R)
+  VecX nonlinear_force;   ///< C zeta + D zeta + g
+  MatX actuation_matrix;  ///< B(q), dim nv x (thrusters + joints)
+  VecX rhs;               ///< scratch for forward dynamics
+  MatX mass_cholesky;     ///< lower triangle: Cholesky factor L of M (forward dynamics)
 };
 
 }  // namespace aiauv

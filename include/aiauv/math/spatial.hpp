@@ -96,6 +96,8 @@ Mat3 rotateCongruent(const Mat3& R, const Mat3& M, int rotation_axis = -1);
 /// structure instead of two dense 6x6 products. Accepts any symmetric 6x6 (rigid + added mass).
 /// rotation_axis as in rotateCongruent, for T_AB.R.
 Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis = -1);
+/// I_A += inertiaToParent(T_AB, I_B, rotation_axis), without the temporary (CRBA's hot loop).
+void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis, Mat6& I_A);
 
 /// Rigid-body spatial inertia about the frame origin for mass m [kg], centre of gravity r_g [m]
 /// and rotational inertia I_o about the origin [kg m^2]: [m I, -m S(r_g); m S(r_g), I_o].

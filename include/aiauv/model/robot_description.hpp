@@ -30,11 +30,11 @@ enum class CrossflowLeverArm {
 
 struct JointDescription {
   std::string name;
-  Vec3 axis = Vec3::UnitZ();                ///< rotation axis in the joint frame (normalised later)
-  std::optional<Vec3> origin_m;             ///< joint frame origin in the parent link frame;
-                                            ///< default (parent length, 0, 0)
-  Vec3 rpy_rad = Vec3::Zero();              ///< joint frame orientation in the parent frame (ZYX)
-  std::optional<double> torque_limit_nm;    ///< |u_q| limit for allocation; none = unlimited
+  Vec3 axis = Vec3::UnitZ();              ///< rotation axis in the joint frame (normalised later)
+  std::optional<Vec3> origin_m;           ///< joint frame origin in the parent link frame;
+                                          ///< default (parent length, 0, 0)
+  Vec3 rpy_rad = Vec3::Zero();            ///< joint frame orientation in the parent frame (ZYX)
+  std::optional<double> torque_limit_nm;  ///< |u_q| limit for allocation; none = unlimited
 };
 
 struct LinkDescription {
@@ -43,13 +43,13 @@ struct LinkDescription {
   double length_m = 0.0;
   double radius_m = 0.0;
   double mass_kg = 0.0;
-  std::optional<Vec3> cg_m;                  ///< centre of gravity, link frame; default (l/2,0,0)
-  std::optional<Vec3> cb_m;                  ///< centre of buoyancy, link frame; default (l/2,0,0)
-  std::optional<double> displaced_volume_m3; ///< buoyancy = rho g V; default mass/rho (neutral)
-  std::optional<Mat6> rigid_body_inertia;    ///< about link origin; default solid cylinder
-  std::optional<Mat6> added_mass;            ///< about link origin; default strip theory
+  std::optional<Vec3> cg_m;                   ///< centre of gravity, link frame; default (l/2,0,0)
+  std::optional<Vec3> cb_m;                   ///< centre of buoyancy, link frame; default (l/2,0,0)
+  std::optional<double> displaced_volume_m3;  ///< buoyancy = rho g V; default mass/rho (neutral)
+  std::optional<Mat6> rigid_body_inertia;     ///< about link origin; default solid cylinder
+  std::optional<Mat6> added_mass;             ///< about link origin; default strip theory
   std::optional<HydroCoefficients> hydrodynamics;  ///< default: the robot-wide coefficients
-  JointDescription joint;                    ///< joint to the parent (ignored for the root)
+  JointDescription joint;                          ///< joint to the parent (ignored for the root)
 };
 
 struct ThrusterDescription {

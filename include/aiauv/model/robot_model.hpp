@@ -49,9 +49,9 @@ struct JointModel {
   std::string name;
   int parent_link = -1;  ///< as described (the joint's angle rotates child relative to parent)
   int child_link = -1;
-  Vec3 axis = Vec3::UnitZ();           ///< unit axis in the joint frame
-  Transform placement;                 ///< joint frame in the parent link frame
-  double torque_limit_nm = 0.0;        ///< 0 = unlimited
+  Vec3 axis = Vec3::UnitZ();     ///< unit axis in the joint frame
+  Transform placement;           ///< joint frame in the parent link frame
+  double torque_limit_nm = 0.0;  ///< 0 = unlimited
 };
 
 struct ThrusterModel {

@@ -3,6 +3,8 @@
 // In continuous mode the control law is evaluated at every right-hand-side call (every RK4
 // stage); in sampled-data mode it is evaluated at the sample instants only and its command and
 // state derivative are held in between (zero-order hold, forward-Euler control states).
+#include <limits>
+
 #include "aiauv/dynamics/workspace.hpp"
 #include "aiauv/sim/actuators.hpp"
 #include "aiauv/sim/control_system.hpp"
@@ -22,6 +24,12 @@ class ClosedLoop {
 
   void setSampled(bool sampled) { sampled_ = sampled; }
   bool sampled() const { return sampled_; }
+
+  /// The end of the integration segment in progress; the run loop sets it before every
+  /// advanceTo. In continuous mode a right-hand-side call at (or, by rounding, after) that time
+  /// evaluates the control law at its left limit, std::nextafter(t_end, -inf): the last stage
+  /// of a segment that ends at a scheduled step must not see the value after the step.
+  void setSegmentEnd(double t_end) { segment_end_ = t_end; }
 
   void rhs(double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot);
 
@@ -50,6 +58,7 @@ class ClosedLoop {
   DynamicsWorkspace ws_;
   int n_plant_, n_control_;
   bool sampled_ = false;
+  double segment_end_ = std::numeric_limits<double>::infinity();
   Signals signals_;
   VecX xc_dot_;
 };

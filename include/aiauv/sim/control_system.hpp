@@ -21,10 +21,15 @@ struct ActuatorCommand {
   /// False when the control system only sets u (open loop): the commanded generalized force
   /// is then B(q) u before saturation.
   bool has_tau = true;
+  /// Kinematic-only mode: the plant's velocity is set to `zeta` (no dynamics, no actuators);
+  /// the assumption zeta = zeta_r of the kinematic literature, as a baseline.
+  bool kinematic = false;
+  VecX zeta;
 
   void resize(int nv, int nu) {
     tau = VecX::Zero(nv);
     u = VecX::Zero(nu);
+    zeta = VecX::Zero(nv);
   }
 };
 

@@ -12,7 +12,8 @@ namespace aiauv {
 
 /// The right-hand side. May throw; integrators turn exceptions into IntegrationError (and,
 /// for CVODE, never let them cross the C callback).
-using OdeRhs = std::function<void(double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot)>;
+using OdeRhs =
+    std::function<void(double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot)>;
 
 /// The integration could not continue (non-finite state, solver failure, step size too small).
 class IntegrationError : public std::runtime_error {
@@ -58,14 +59,15 @@ struct CvodeSettings {
   CvodeMethod method = CvodeMethod::kBdf;  ///< BDF uses a dense Newton solver
   double rtol = 1e-6;
   double atol = 1e-8;
-  double max_step_s = 0.0;   ///< 0 = unlimited
+  double max_step_s = 0.0;      ///< 0 = unlimited
   double initial_step_s = 0.0;  ///< 0 = CVODE's estimate
   long max_num_steps = 100000;  ///< per advanceTo call
-  int max_order = 0;         ///< 0 = CVODE's default (5 for BDF, 12 for Adams)
+  int max_order = 0;            ///< 0 = CVODE's default (5 for BDF, 12 for Adams)
 };
 
 /// SUNDIALS CVODE. advanceTo sets the stop time to t_end every call (it is one-shot in 6.4).
-std::unique_ptr<Integrator> makeCvodeIntegrator(OdeRhs rhs, int size, const CvodeSettings& settings);
+std::unique_ptr<Integrator> makeCvodeIntegrator(OdeRhs rhs, int size,
+                                                const CvodeSettings& settings);
 
 /// Library version strings, for provenance.
 std::string sundialsVersion();

@@ -22,16 +22,16 @@ struct IntegratorConfig {
 };
 
 struct ControlTimingConfig {
-  bool sampled = false;    ///< false: control law at every RHS evaluation (continuous)
-  double rate_hz = 1000.0; ///< zero-order-hold rate in sampled-data mode
+  bool sampled = false;     ///< false: control law at every RHS evaluation (continuous)
+  double rate_hz = 1000.0;  ///< zero-order-hold rate in sampled-data mode
 };
 
 struct OutputConfig {
-  std::string path;          ///< HDF5 file; relative paths are relative to the working directory
+  std::string path;  ///< HDF5 file; relative paths are relative to the working directory
   double rate_hz = 100.0;
-  bool links = true;         ///< record every link's pose
+  bool links = true;  ///< record every link's pose
   int chunk_samples = 512;
-  int compression = 4;       ///< deflate level 0-9
+  int compression = 4;  ///< deflate level 0-9
 };
 
 /// Open-loop actuation as read from the file (schedules are built once the robot is known).
@@ -43,12 +43,12 @@ struct OpenLoopScheduleConfig {
 struct Scenario {
   std::string name;
   std::string description;
-  std::string source_file;   ///< the scenario file as given on the command line
-  std::string resolved_yaml; ///< the scenario after --set overrides, as stored in outputs
+  std::string source_file;    ///< the scenario file as given on the command line
+  std::string resolved_yaml;  ///< the scenario after --set overrides, as stored in outputs
 
-  RobotDescription robot;               ///< the plant
-  std::string robot_source;             ///< resolved path, or "inline"
-  RobotDescription controller_robot;    ///< the controllers' model (defaults to the plant)
+  RobotDescription robot;             ///< the plant
+  std::string robot_source;           ///< resolved path, or "inline"
+  RobotDescription controller_robot;  ///< the controllers' model (defaults to the plant)
   std::string controller_robot_source;
 
   PlantState initial_state;

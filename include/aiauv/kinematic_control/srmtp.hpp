@@ -1,0 +1,85 @@
+#pragma once
+// Singularity-robust multiple task-priority inverse kinematics (paper eq. 7 and eq. 34,
+// control.md section 1):
+//
+//   zeta_r = sum_i N_{A,i-1} J_i^+ (sigma_dot_{i,d} + Lambda_i sigma_tilde_i)
+//
+// Each J_i is inverted on its own with damped least squares (Chiaverini's variable damping:
+// lambda^2 = 0 if sigma_min >= eps, else (1 - (sigma_min/eps)^2) lambda_max^2) and then projected;
+// N_{A,i-1} = I - J_A^+ J_A projects onto the null space of the stacked Jacobian of the higher
+// tasks, with an undamped pseudo-inverse and an explicit relative rank threshold so that it is
+// an exact projector. In the "stacked" mode (eq. 7) every task has its own priority and is
+// projected by all tasks above it; in the "per_level" mode (eq. 34) several tasks may share a
+// priority level and each is projected by the levels above only.
+//
+// Velocity coordinates. In "centre link" coordinates (the case study's), the SRMTP works on
+// zeta_c = [nu_c; q_dot] = T(q) zeta, the twist of a chosen link and the joint rates, so that the
+// centre link's pose task has J = [I 0]; zeta_r is mapped back with T^-1. In "model" coordinates
+// it works on the model's zeta directly.
+#include <vector>
+
+#include "aiauv/kinematic_control/task.hpp"
+
+namespace aiauv {
+
+enum class NullSpaceMode { kStacked, kPerLevel };
+
+struct SrmtpSettings {
+  NullSpaceMode null_space = NullSpaceMode::kPerLevel;
+  /// Link whose twist replaces the base twist in the SRMTP's coordinates; -1 = the model's
+  /// own coordinates.
+  int coordinate_link = -1;
+  bool feedforward = false;           ///< add sigma_dot_{i,d} (eq. 7); off in eq. 34
+  double damping_max = 0.1;           ///< lambda_max of the damped least squares
+  double singular_threshold = 0.05;   ///< eps: damping starts below this smallest singular value
+  double projector_tolerance = 1e-9;  ///< relative singular-value threshold of the projectors
+};
+
+struct SrmtpDiagnostics {
+  VecX task_sigma_min;             ///< smallest singular value of each J_i
+  VecX task_damping;               ///< lambda^2 in use for each J_i
+  double stacked_sigma_min = 0.0;  ///< of the stacked Jacobian of all tasks
+  double p_min_eigenvalue = 0.0;   ///< lambda_min(sym(P)) of eq. 16 (Theorem 1: must be > 0)
+};
+
+class Srmtp {
+ public:
+  Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings settings);
+
+  const std::vector<Task>& tasks() const { return tasks_; }
+  const SrmtpSettings& settings() const { return settings_; }
+  int numTasks() const { return static_cast<int>(tasks_.size()); }
+
+  /// zeta_r (model coordinates, dim nv) for the desired values and rates of each task (errors
+  /// and Jacobians evaluated at the workspace's kinematics, updateKinematics for config).
+  /// errors_out: per-task errors sigma_tilde (may be null).
+  void compute(const RobotModel& model, const DynamicsWorkspace& ws, const Configuration& config,
+               const std::vector<VecX>& desired, const std::vector<VecX>& desired_rate,
+               VecX& zeta_r, std::vector<VecX>* errors_out = nullptr,
+               SrmtpDiagnostics* diagnostics = nullptr);
+
+  /// The coordinate change zeta_c = T zeta (identity in model coordinates). Requires kinematics.
+  void coordinateTransform(const RobotModel& model, const DynamicsWorkspace& ws, MatX& T) const;
+
+  /// The task Jacobians in SRMTP coordinates from the last compute().
+  const std::vector<MatX>& lastJacobians() const { return J_; }
+
+ private:
+  std::vector<Task> tasks_;
+  SrmtpSettings settings_;
+  std::vector<int> level_;  ///< priority level of each task, 0 = highest
+  int num_levels_ = 0;
+  // scratch
+  std::vector<MatX> J_;
+  std::vector<VecX> sigma_, error_;
+  MatX scratch6_, T_, T_inv_;
+};
+
+/// Damped least-squares right inverse J^T (J J^T + lambda^2 I)^-1 with variable damping;
+/// returns sigma_min through *sigma_min and lambda^2 through *damping.
+MatX dampedPseudoInverse(const MatX& J, double damping_max, double threshold, double* sigma_min,
+                         double* damping);
+/// I - J^+ J with an undamped pseudo-inverse, singular values below rel_tol * sigma_max dropped.
+MatX nullSpaceProjector(const MatX& J, int n, double rel_tol);
+
+}  // namespace aiauv

@@ -1,0 +1,74 @@
+#pragma once
+// Kinematic tasks (paper Section 3, eq. 3-5): a task maps the configuration to a value sigma
+// (dimension m), has a Jacobian J with sigma_dot ~ J zeta (with respect to the model's zeta),
+// and an error against its set-point, sigma_tilde = sigma_d - sigma (control.md section 1).
+//
+// Types:
+//   link_pose         position (x y z) and ZYX Euler angles (roll pitch yaw) of a link: the
+//                     paper's task 1 when the link is the centre link
+//   link_position     some components of a link point's position
+//   link_orientation  some ZYX Euler components of a link (tasks 2 and 3: pitch and yaw)
+//   joint_configuration  some joint angles
+// Position errors are expressed in the inertial frame or in the link's frame (the paper's
+// task 1: p_tilde = R^T (p_d - p), with the body-velocity Jacobian rows). Orientation rows are
+// the link's body angular rates (the paper's form, "rows 5-6 of the body Jacobian") or the
+// analytic Euler-rate rows T(Theta) J_omega; the error is ssa(Theta_d - Theta) either way.
+#include <string>
+#include <vector>
+
+#include "aiauv/dynamics/plant_state.hpp"
+#include "aiauv/dynamics/workspace.hpp"
+
+namespace aiauv {
+
+enum class TaskType { kLinkPose, kLinkPosition, kLinkOrientation, kJointConfiguration };
+enum class PositionErrorFrame { kInertial, kLink };
+enum class OrientationJacobian { kBodyRates, kAnalytic };
+
+struct TaskSpec {
+  std::string name;
+  TaskType type = TaskType::kLinkPose;
+  int link = -1;                ///< link tasks
+  Vec3 point_m = Vec3::Zero();  ///< position components: the point, link frame
+  PositionErrorFrame position_frame = PositionErrorFrame::kLink;
+  OrientationJacobian orientation_jacobian = OrientationJacobian::kBodyRates;
+  /// Selected components: link_pose 0-5 (x y z roll pitch yaw), link_position 0-2,
+  /// link_orientation 0-2 (roll pitch yaw), joint_configuration joint indices. Empty = all.
+  std::vector<int> components;
+  VecX gain;         ///< diagonal of Lambda_i, one positive entry per selected component
+  int priority = 1;  ///< 1 is the highest
+};
+
+class Task {
+ public:
+  /// Validates the spec against the model (throws std::invalid_argument).
+  Task(const RobotModel& model, TaskSpec spec);
+
+  const TaskSpec& spec() const { return spec_; }
+  const std::string& name() const { return spec_.name; }
+  int dimension() const { return static_cast<int>(components_.size()); }
+  /// Whether component i is an angle (errors wrapped, reference filters take the short way).
+  bool isAngular(int i) const;
+
+  /// sigma: inertial position [m], Euler angles [rad] or joint angles [rad] of the selection.
+  /// Requires updateKinematics on ws for the same configuration.
+  void value(const DynamicsWorkspace& ws, const Configuration& config,
+             Eigen::Ref<VecX> sigma) const;
+  /// sigma_tilde = sigma_d - sigma: angles wrapped to [-pi, pi), link-frame positions rotated.
+  void error(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired,
+             const Eigen::Ref<const VecX>& sigma, Eigen::Ref<VecX> error) const;
+  /// J: dimension x nv with respect to the model's zeta. scratch: 6 x nv.
+  void jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen::Ref<MatX> J,
+                Eigen::Ref<MatX> scratch) const;
+
+ private:
+  // Each selected component as (kind, axis): 0 position, 1 orientation, 2 joint.
+  struct Component {
+    int kind;
+    int index;
+  };
+  TaskSpec spec_;
+  std::vector<Component> components_;
+};
+
+}  // namespace aiauv

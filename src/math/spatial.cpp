@@ -1,0 +1,72 @@
+#include "aiauv/math/spatial.hpp"
+
+namespace aiauv {
+namespace {
+
+/// M <- R M R^T in place. For a plane rotation about coordinate axis c (R is the identity
+/// outside the (i, j) plane) only rows and columns i, j mix.
+inline void rotateCongruentInPlace(const Mat3& R, Mat3& M, int rotation_axis) {
+  if (rotation_axis < 0) {
+    M = R * M * R.transpose();
+    return;
+  }
+  const int i = (rotation_axis + 1) % 3, j = (rotation_axis + 2) % 3;
+  const double a = R(i, i), b = R(i, j), c = R(j, i), d = R(j, j);
+  for (int k = 0; k < 3; ++k) {
+    const double mi = M(i, k), mj = M(j, k);
+    M(i, k) = a * mi + b * mj;
+    M(j, k) = c * mi + d * mj;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const double mi = M(k, i), mj = M(k, j);
+    M(k, i) = a * mi + b * mj;
+    M(k, j) = c * mi + d * mj;
+  }
+}
+
+/// S(p) M, column by column as cross products.
+inline Mat3 crossColumns(const Vec3& p, const Mat3& M) {
+  Mat3 out;
+  out.col(0) = p.cross(M.col(0));
+  out.col(1) = p.cross(M.col(1));
+  out.col(2) = p.cross(M.col(2));
+  return out;
+}
+
+}  // namespace
+
+Mat3 rotateCongruent(const Mat3& R, const Mat3& M, int rotation_axis) {
+  Mat3 out = M;
+  rotateCongruentInPlace(R, out, rotation_axis);
+  return out;
+}
+
+void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis, Mat6& I_A) {
+  // Rotate the blocks into A's orientation (still about B's origin), then shift the reference
+  // point from B's origin to A's origin: with X = [I -S(p); 0 I] and I' = [A B; B^T C],
+  // X^T I' X = [A, B - A S; B^T + S A, C + S B - B^T S - S A S]. A is symmetric, so
+  // A S = -(S A)^T, and every product with S is a set of cross products.
+  Mat3 A = I_B.topLeftCorner<3, 3>();
+  Mat3 B = I_B.topRightCorner<3, 3>();
+  Mat3 C = I_B.bottomRightCorner<3, 3>();
+  rotateCongruentInPlace(T_AB.R, A, rotation_axis);
+  rotateCongruentInPlace(T_AB.R, B, rotation_axis);
+  rotateCongruentInPlace(T_AB.R, C, rotation_axis);
+  const Vec3& p = T_AB.p;
+  const Mat3 SA = crossColumns(p, A);
+  const Mat3 top_right = B + SA.transpose();  // B - A S
+  const Mat3 SB = crossColumns(p, B);
+  const Mat3 SAS = crossColumns(p, SA.transpose());  // = -S A S
+  I_A.topLeftCorner<3, 3>() += A;
+  I_A.topRightCorner<3, 3>() += top_right;
+  I_A.bottomLeftCorner<3, 3>() += top_right.transpose();
+  I_A.bottomRightCorner<3, 3>() += C + SB + SB.transpose() + SAS;
+}
+
+Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis) {
+  Mat6 out = Mat6::Zero();
+  addInertiaToParent(T_AB, I_B, rotation_axis, out);
+  return out;
+}
+
+}  // namespace aiauv

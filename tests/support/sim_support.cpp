@@ -1,0 +1,141 @@
+#include "support/sim_support.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace aiauv::test {
+namespace fs = std::filesystem;
+
+TempDir::TempDir() {
+  std::string pattern = (fs::temp_directory_path() / "aiauv-test-XXXXXX").string();
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back('\0');
+  if (::mkdtemp(buf.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+  path_ = buf.data();
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+std::string TempDir::file(const std::string& name) const {
+  return path_ + "/" + name;
+}
+
+std::string TempDir::write(const std::string& name, const std::string& text) const {
+  const std::string p = file(name);
+  const fs::path parent = fs::path(p).parent_path();
+  fs::create_directories(parent);
+  std::ofstream out(p);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + p);
+  return p;
+}
+
+std::vector<std::string> TempDir::entries(const std::string& sub) const {
+  std::vector<std::string> out;
+  const fs::path dir = sub.empty() ? fs::path(path_) : fs::path(path_) / sub;
+  for (const auto& e : fs::directory_iterator(dir))
+    out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool fileExists(const std::string& path) {
+  std::error_code ec;
+  return fs::exists(path, ec);
+}
+
+std::string sourcePath(const std::string& relative) {
+  return std::string(AIAUV_SOURCE_DIR) + "/" + relative;
+}
+std::string exampleScenarioPath() {
+  return sourcePath("scenarios/examples/open_loop_surge.yaml");
+}
+std::string table1RobotPath() {
+  return sourcePath("configs/robots/eelume_table1.yaml");
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+CliResult runCli(const std::vector<std::string>& args, const std::string& cwd) {
+  const std::string log = cwd + "/.cli-output.txt";
+  std::string command = "cd " + shellQuote(cwd) + " && " + shellQuote(AIAUV_CLI_PATH);
+  for (const std::string& a : args)
+    command += " " + shellQuote(a);
+  command += " >" + shellQuote(log) + " 2>&1 </dev/null";
+  const int status = std::system(command.c_str());
+  CliResult r;
+  r.exit_code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+  r.output = readTextFile(log);
+  std::error_code ec;
+  fs::remove(log, ec);
+  return r;
+}
+
+// ---- MemorySink --------------------------------------------------------------------------
+
+int MemorySink::declare(const std::string& path, const std::vector<int>& shape,
+                        const std::string& units, const std::string& description) {
+  Series s;
+  s.path = path;
+  s.units = units;
+  s.description = description;
+  s.shape = shape;
+  s.sample_size = std::accumulate(shape.begin(), shape.end(), 1, std::multiplies<int>());
+  series_.push_back(std::move(s));
+  return static_cast<int>(series_.size()) - 1;
+}
+
+void MemorySink::put(int channel, const double* sample) {
+  Series& s = series_.at(static_cast<size_t>(channel));
+  s.data.insert(s.data.end(), sample, sample + s.sample_size);
+}
+
+void MemorySink::setAttribute(const std::string& object, const std::string& name,
+                              const std::string& value) {
+  string_attributes_[object + "@" + name] = value;
+}
+void MemorySink::setAttribute(const std::string&, const std::string&, double) {}
+void MemorySink::setAttribute(const std::string&, const std::string&, std::int64_t) {}
+void MemorySink::writeStrings(const std::string&, const std::vector<std::string>&) {}
+void MemorySink::writeArray(const std::string&, const std::vector<double>&, const std::vector<int>&,
+                            const std::string&) {}
+
+const MemorySink::Series& MemorySink::series(const std::string& path) const {
+  for (const Series& s : series_)
+    if (s.path == path) return s;
+  throw std::out_of_range("no series " + path);
+}
+
+bool MemorySink::has(const std::string& path) const {
+  return std::any_of(series_.begin(), series_.end(),
+                     [&](const Series& s) { return s.path == path; });
+}
+
+}  // namespace aiauv::test
