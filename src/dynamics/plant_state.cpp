@@ -43,9 +43,14 @@ void unpackState(const RobotModel& model, const Eigen::Ref<const VecX>& x, Plant
 
 void configurationRate(const RobotModel& model, const Eigen::Ref<const VecX>& x,
                        Eigen::Ref<VecX> x_dot_config) {
+  configurationRate(model, x, x.segment(7 + model.numJoints(), model.numVelocities()),
+                    x_dot_config);
+}
+
+void configurationRate(const RobotModel& model, const Eigen::Ref<const VecX>& x,
+                       const Eigen::Ref<const VecX>& zeta, Eigen::Ref<VecX> x_dot_config) {
   const int n = model.numJoints();
   const Quat quat(x[3], x[4], x[5], x[6]);
-  const Eigen::Ref<const VecX> zeta = x.segment(7 + n, model.numVelocities());
   const Vec3 v = zeta.segment<3>(0), w = zeta.segment<3>(3);
   x_dot_config.segment<3>(0) = quat.normalized().toRotationMatrix() * v;
   // q_dot = 1/2 q (x) [0; w] with w in the body frame.

@@ -1,6 +1,8 @@
 #include "aiauv/io/scenario_loader.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <sstream>
 
@@ -20,7 +22,22 @@ namespace {
 
 using io::YamlNode;
 
-const std::vector<std::string> kScenarioKeys = {
+const std::vector<std::string> kControllerTypes = {"open_loop", "kinematic_only"};
+const std::vector<std::string> kKinematicKeys = {"coordinate_link", "null_space", "feedforward",
+                                                 "damping_max", "singular_threshold",
+                                                 "projector_tolerance", "tasks"};
+const std::vector<std::string> kNullSpaceModes = {"stacked", "per_level"};
+const std::vector<std::string> kTaskKeys = {"name",       "type",     "link",
+                                            "point_m",    "components", "position_frame",
+                                            "orientation_jacobian", "gain", "priority",
+                                            "setpoints",  "interpolation", "filter"};
+const std::vector<std::string> kTaskTypes = {"link_pose", "link_position", "link_orientation",
+                                             "joint_configuration"};
+const std::vector<std::string> kPoseComponents = {"x", "y", "z", "roll", "pitch", "yaw"};
+const std::vector<std::string> kPositionComponents = {"x", "y", "z"};
+const std::vector<std::string> kOrientationComponents = {"roll", "pitch", "yaw"};
+const std::vector<std::string> kFilterKeys = {"natural_frequency_rad_s", "damping", "max_velocity"};
+const std::vector<std::string> kScenarioKeys = {"controller", "kinematic_control",
     "name",       "description", "robot",          "controller_robot", "initial_state",
     "duration_s", "integrator",  "control_timing", "open_loop",        "output"};
 const std::vector<std::string> kIntegratorKeys = {
@@ -212,6 +229,164 @@ OutputConfig readOutput(const std::optional<YamlNode>& section, const std::strin
   return c;
 }
 
+int linkIndex(const YamlNode& node, const RobotModel& model) {
+  if (node.isPlainScalar()) {
+    const std::string text = node.asString();
+    if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) {
+      const int k = node.asIntInRange(1, model.numLinks());
+      return k - 1;  // 1-based position, as in robot files
+    }
+  }
+  const std::string name = node.asNonEmptyString();
+  const int i = model.findLink(name);
+  if (i < 0) {
+    std::vector<std::string> names;
+    for (const LinkModel& l : model.links()) names.push_back(l.name);
+    const auto close = io::closestMatch(name, names);
+    node.fail("unknown link '" + name + "'" + (close ? "; did you mean '" + *close + "'?" : ""));
+  }
+  return i;
+}
+
+/// A scalar (applied to every component) or a list of `size` numbers, each checked by `check`.
+template <typename Check>
+std::vector<double> scalarOrList(const YamlNode& node, int size, Check check) {
+  std::vector<double> out;
+  if (node.isSequence()) {
+    if (static_cast<int>(node.size()) != size)
+      node.fail("expected " + std::to_string(size) + " values (one per task component), got " +
+                node.describe());
+    for (const YamlNode& e : node.elements()) out.push_back(check(e));
+  } else {
+    out.assign(static_cast<size_t>(size), check(node));
+  }
+  return out;
+}
+
+std::vector<int> readComponents(const YamlNode& node, TaskType type, const RobotModel& model) {
+  std::vector<int> out;
+  const std::vector<std::string>* names = nullptr;
+  std::vector<std::string> joint_names;
+  switch (type) {
+    case TaskType::kLinkPose: names = &kPoseComponents; break;
+    case TaskType::kLinkPosition: names = &kPositionComponents; break;
+    case TaskType::kLinkOrientation: names = &kOrientationComponents; break;
+    case TaskType::kJointConfiguration:
+      for (const JointModel& j : model.joints()) joint_names.push_back(j.name);
+      names = &joint_names;
+      break;
+  }
+  for (const YamlNode& e : node.elements()) {
+    const int c = static_cast<int>(e.asChoice(*names));
+    if (std::find(out.begin(), out.end(), c) != out.end()) e.fail("component given twice");
+    out.push_back(c);
+  }
+  if (out.empty()) node.fail("expected at least one component");
+  return out;
+}
+
+KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotModel& model) {
+  node.checkKeys(kKinematicKeys);
+  KinematicControlConfig kc;
+  if (auto v = node.find("coordinate_link")) kc.srmtp.coordinate_link = linkIndex(*v, model);
+  if (auto v = node.find("null_space"))
+    kc.srmtp.null_space = v->asChoice(kNullSpaceModes) == 0 ? NullSpaceMode::kStacked
+                                                            : NullSpaceMode::kPerLevel;
+  if (auto v = node.find("feedforward")) kc.srmtp.feedforward = v->asBool();
+  if (auto v = node.find("damping_max")) kc.srmtp.damping_max = v->asNonNegativeDouble();
+  if (auto v = node.find("singular_threshold")) kc.srmtp.singular_threshold = v->asPositiveDouble();
+  if (auto v = node.find("projector_tolerance"))
+    kc.srmtp.projector_tolerance = v->asDoubleInRange(0.0, 1.0);
+  const YamlNode tasks = node.required("tasks");
+  if (tasks.size() == 0) tasks.fail("expected at least one task");
+  std::vector<std::string> names;
+  std::vector<std::pair<int, int>> priorities;  // (priority, line) for the stacked check
+  for (const YamlNode& t : tasks.elements()) {
+    t.checkKeys(kTaskKeys);
+    TaskSpec spec;
+    const YamlNode name = t.required("name");
+    spec.name = name.asNonEmptyString();
+    if (spec.name.find_first_of("/ ") != std::string::npos)
+      name.fail("task names are HDF5 group names: no '/' or spaces");
+    if (std::find(names.begin(), names.end(), spec.name) != names.end())
+      name.fail("duplicate task name '" + spec.name + "'");
+    names.push_back(spec.name);
+    spec.type = static_cast<TaskType>(t.required("type").asChoice(kTaskTypes));
+    const bool link_task = spec.type != TaskType::kJointConfiguration;
+    if (link_task) {
+      spec.link = linkIndex(t.required("link"), model);
+    } else if (auto v = t.find("link")) {
+      v->fail("a joint_configuration task has no link");
+    }
+    if (auto v = t.find("point_m")) spec.point_m = v->asVec3();
+    if (auto v = t.find("components")) spec.components = readComponents(*v, spec.type, model);
+    if (auto v = t.find("position_frame"))
+      spec.position_frame = v->asChoice({"link", "inertial"}) == 0 ? PositionErrorFrame::kLink
+                                                                   : PositionErrorFrame::kInertial;
+    if (auto v = t.find("orientation_jacobian"))
+      spec.orientation_jacobian = v->asChoice({"body_rates", "analytic"}) == 0
+                                      ? OrientationJacobian::kBodyRates
+                                      : OrientationJacobian::kAnalytic;
+    int m = static_cast<int>(spec.components.size());
+    if (m == 0)
+      m = spec.type == TaskType::kLinkPose ? 6
+          : spec.type == TaskType::kJointConfiguration ? model.numJoints()
+                                                       : 3;
+    const YamlNode gain = t.required("gain");
+    if (!gain.isSequence() || static_cast<int>(gain.size()) != m)
+      gain.fail("expected " + std::to_string(m) + " gains (one per task component), got " +
+                gain.describe());
+    spec.gain = VecX(m);
+    for (int i = 0; i < m; ++i) spec.gain[i] = gain.at(static_cast<size_t>(i)).asPositiveDouble();
+    const YamlNode priority = t.required("priority");
+    spec.priority = priority.asIntAtLeast(1);
+    if (kc.srmtp.null_space == NullSpaceMode::kStacked)
+      for (const auto& [p, line] : priorities)
+        if (p == spec.priority)
+          priority.fail("priority " + std::to_string(p) + " is already taken (line " +
+                        std::to_string(line) + "); the stacked null-space mode needs one task "
+                        "per priority (use null_space: per_level for eq. 34)");
+    priorities.emplace_back(spec.priority, priority.line());
+
+    TaskSetpoints sp;
+    Interpolation interpolation = Interpolation::kStep;
+    if (auto v = t.find("interpolation"))
+      interpolation = static_cast<Interpolation>(v->asChoice(kInterpolations));
+    const YamlNode setpoints = t.required("setpoints");
+    std::vector<ScheduleKnot> knots = readSchedule(setpoints, m, "one per task component");
+    if (knots.empty()) setpoints.fail("expected at least one set-point");
+    sp.setpoint = Schedule(std::move(knots), interpolation, m);
+    if (auto f = t.find("filter")) {
+      if (!(f->isScalar() && f->asString() == "none")) {
+        f->checkKeys(kFilterKeys);
+        const std::vector<double> w = scalarOrList(f->required("natural_frequency_rad_s"), m,
+                                                   [](const YamlNode& e) { return e.asPositiveDouble(); });
+        std::vector<double> zeta(static_cast<size_t>(m), 1.0);
+        if (auto d = f->find("damping"))
+          zeta = scalarOrList(*d, m, [](const YamlNode& e) { return e.asPositiveDouble(); });
+        std::vector<double> vmax(static_cast<size_t>(m), std::numeric_limits<double>::infinity());
+        if (auto d = f->find("max_velocity"))
+          vmax = scalarOrList(*d, m, [](const YamlNode& e) { return e.asPositiveDouble(); });
+        for (int i = 0; i < m; ++i) {
+          ReferenceFilterComponent c;
+          c.natural_frequency_rad_s = w[static_cast<size_t>(i)];
+          c.damping = zeta[static_cast<size_t>(i)];
+          c.max_velocity = vmax[static_cast<size_t>(i)];
+          sp.filter.push_back(c);
+        }
+      }
+    }
+    try {
+      Task check(model, spec);  // remaining consistency checks of the task library
+    } catch (const std::invalid_argument& e) {
+      t.fail(e.what());
+    }
+    kc.tasks.push_back(std::move(spec));
+    kc.setpoints.push_back(std::move(sp));
+  }
+  return kc;
+}
+
 Scenario readScenario(const YamlNode& root, const std::string& path) {
   root.checkKeys(kScenarioKeys);
   Scenario sc;
@@ -258,6 +433,29 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
     if (auto r = v->find("rate_hz")) sc.control_timing.rate_hz = r->asPositiveDouble();
   }
   if (auto v = root.find("open_loop")) sc.open_loop = readOpenLoop(*v, plant);
+  const RobotModel controller_model(sc.controller_robot);
+  if (auto v = root.find("kinematic_control")) {
+    if (v->isScalar()) {
+      // A file holding the section (a ready task stack, e.g. configs/tasks/...).
+      const std::string ref = v->asNonEmptyString();
+      const std::string file = resolveConfigPath(ref, dir);
+      if (file.empty()) v->fail("kinematic-control file '" + ref + "' not found");
+      sc.kinematic_control_source = file;
+      sc.kinematic_control = readKinematicControl(io::loadFile(file), controller_model);
+    } else {
+      sc.kinematic_control_source = "inline";
+      sc.kinematic_control = readKinematicControl(*v, controller_model);
+    }
+  }
+  if (auto v = root.find("controller")) {
+    v->checkKeys({"type"});
+    const YamlNode type = v->required("type");
+    sc.controller = static_cast<ControllerType>(type.asChoice(kControllerTypes));
+    if (sc.controller != ControllerType::kOpenLoop && !sc.kinematic_control)
+      type.fail("controller '" + type.asString() + "' needs a kinematic_control section");
+    if (sc.controller != ControllerType::kOpenLoop && root.has("open_loop"))
+      root.required("open_loop").fail("open_loop schedules only apply to controller type open_loop");
+  }
   sc.output = readOutput(root.find("output"), sc.name + ".h5");
   return sc;
 }

@@ -11,6 +11,7 @@
 #include "aiauv/io/hdf5_writer.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "aiauv/sim/closed_loop.hpp"
+#include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/sim/open_loop_control.hpp"
 #include "aiauv/version.hpp"
 
@@ -23,7 +24,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::unique_ptr<ControlSystem> makeControlSystem(const Scenario& sc, const RobotModel& plant) {
+std::unique_ptr<ControlSystem> makeControlSystem(const Scenario& sc, const RobotModel& plant,
+                                                 const RobotModel& controller_model) {
+  if (sc.controller == ControllerType::kKinematicOnly)
+    return std::make_unique<KinematicOnlyControl>(controller_model, *sc.kinematic_control);
   const OpenLoopScheduleConfig& ol = sc.open_loop;
   OpenLoopConfig config;
   config.thrust_n = Schedule(ol.thrust_n, ol.interpolation, plant.numThrusters());
@@ -75,6 +79,13 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
     w.writeStrings("/provenance/robot_file", {readText(sc.robot_source)});
   if (sc.controller_robot_source != "inline" && sc.controller_robot_source != sc.robot_source)
     w.writeStrings("/provenance/controller_robot_file", {readText(sc.controller_robot_source)});
+  const char* controllers[] = {"open_loop", "kinematic_only"};
+  w.setAttribute("/", "controller", controllers[static_cast<int>(sc.controller)]);
+  if (sc.kinematic_control) {
+    w.setAttribute("/", "kinematic_control_source", sc.kinematic_control_source);
+    if (sc.kinematic_control_source != "inline")
+      w.writeStrings("/provenance/kinematic_control_file", {readText(sc.kinematic_control_source)});
+  }
   const IntegratorConfig& ic = sc.integrator;
   const char* methods[] = {"rk4", "cvode_bdf", "cvode_adams"};
   w.setAttribute("/", "integrator", methods[static_cast<int>(ic.method)]);
@@ -113,7 +124,8 @@ void writeOutcome(Hdf5Writer& w, const RunResult& r, const IntegratorStats& st, 
 
 ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   const RobotModel plant(sc.robot);
-  std::unique_ptr<ControlSystem> control = makeControlSystem(sc, plant);
+  const RobotModel controller_model(sc.controller_robot);
+  std::unique_ptr<ControlSystem> control = makeControlSystem(sc, plant, controller_model);
   ClosedLoop loop(plant, *control);
   std::unique_ptr<Integrator> integrator = makeIntegrator(sc.integrator, loop);
 

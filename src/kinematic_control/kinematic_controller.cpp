@@ -85,8 +85,9 @@ void KinematicController::evaluate(double t, const PlantState& measured,
     f.velocity(state, desired_rate_[i]);
   }
   updateKinematics(model_, ws_, measured.config);
-  srmtp_.compute(model_, ws_, measured.config, desired_, desired_rate_, zeta_r_, &error_,
-                 &diagnostics_);
+  last_config_ = measured.config;
+  // Diagnostics (SVDs, P of eq. 16) cost more than zeta_r itself: computed when recording.
+  srmtp_.compute(model_, ws_, measured.config, desired_, desired_rate_, zeta_r_, &error_);
   for (int i = 0; i < srmtp_.numTasks(); ++i)
     srmtp_.tasks()[i].value(ws_, measured.config, value_[i]);
 }
@@ -127,6 +128,8 @@ void KinematicController::declareSignals(RecordSink& sink) {
 }
 
 void KinematicController::recordSignals(RecordSink& sink) {
+  VecX zeta_r;
+  srmtp_.compute(model_, ws_, last_config_, desired_, desired_rate_, zeta_r, nullptr, &diagnostics_);
   for (int i = 0; i < srmtp_.numTasks(); ++i) {
     const TaskChannels& c = channels_[i];
     sink.put(c.value, value_[i]);

@@ -35,6 +35,13 @@ void ClosedLoop::evaluateControl(double t, const Eigen::Ref<const VecX>& x) {
 void ClosedLoop::plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {
   const int n_config = 7 + plant_.numJoints();
   PlantState& s = signals_.plant;
+  if (signals_.command.kinematic) {
+    // Kinematic-only mode: the configuration moves with zeta_r; zeta is not a state.
+    configurationRate(plant_, x.head(n_plant_), signals_.command.zeta, x_dot.head(n_config));
+    x_dot.segment(n_config, plant_.numVelocities()).setZero();
+    x_dot.tail(n_control_) = xc_dot_;
+    return;
+  }
   unpackState(plant_, x.head(n_plant_), s);
   updateKinematics(plant_, ws_, s.config);
   applyActuators(plant_, ws_, signals_.command, signals_.applied);
@@ -60,6 +67,7 @@ void ClosedLoop::sampleControl(double t, const Eigen::Ref<const VecX>& x) {
 const ClosedLoop::Signals& ClosedLoop::evaluateSignals(double t, const Eigen::Ref<const VecX>& x) {
   if (!sampled_) evaluateControl(t, x);
   unpackState(plant_, x.head(n_plant_), signals_.plant);
+  if (signals_.command.kinematic) signals_.plant.zeta = signals_.command.zeta;
   updateKinematics(plant_, ws_, signals_.plant.config);
   applyActuators(plant_, ws_, signals_.command, signals_.applied);
   return signals_;

@@ -100,6 +100,8 @@ RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& reco
         if (progress) progress(t, t_end);
       }
     }
+  } catch (const RecordSinkError&) {
+    throw;  // an output problem, not a simulation failure (exit code 4)
   } catch (const IntegrationError& e) {
     t = e.time();
     return finish(RunStatus::kFailed, e.what());

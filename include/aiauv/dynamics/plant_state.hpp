@@ -32,6 +32,9 @@ void unpackState(const RobotModel& model, const Eigen::Ref<const VecX>& x, Plant
 /// p_dot = R v_b, quat_dot = 1/2 quat (x) [0; w_b], q_dot = zeta[6:].
 void configurationRate(const RobotModel& model, const Eigen::Ref<const VecX>& x,
                        Eigen::Ref<VecX> x_dot_config);
+/// The same for a velocity zeta given separately (kinematic-only mode: zeta = zeta_r).
+void configurationRate(const RobotModel& model, const Eigen::Ref<const VecX>& x,
+                       const Eigen::Ref<const VecX>& zeta, Eigen::Ref<VecX> x_dot_config);
 
 /// Advance a configuration along zeta for dt seconds: the base by the exponential of the
 /// constant body twist, the joints linearly. Used by finite differences and by tests.

@@ -14,9 +14,9 @@
 namespace aiauv {
 
 /// Failure to create, write or read an HDF5 file (maps to exit code 4 for outputs).
-class Hdf5Error : public std::runtime_error {
+class Hdf5Error : public RecordSinkError {
  public:
-  using std::runtime_error::runtime_error;
+  using RecordSinkError::RecordSinkError;
 };
 
 /// "1.10.8": the HDF5 library in use.

@@ -58,6 +58,7 @@ class KinematicController {
   // Last evaluation, for recording.
   std::vector<VecX> raw_, desired_, desired_rate_, value_, error_;
   VecX zeta_r_;
+  Configuration last_config_;
   SrmtpDiagnostics diagnostics_;
   struct TaskChannels {
     int value, setpoint, reference, reference_rate, error;

@@ -2,12 +2,20 @@
 // Where recorded signals go. The simulator and control components declare named time series
 // once and put one sample per output time; io/hdf5_record_sink.hpp writes them to HDF5.
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "aiauv/math/types.hpp"
 
 namespace aiauv {
+
+/// A sink could not store data (disk full, file removed): the run cannot be recorded, so it
+/// stops with an output error rather than a "failed" simulation status.
+class RecordSinkError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class RecordSink {
  public:

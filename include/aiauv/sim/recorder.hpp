@@ -10,6 +10,9 @@ namespace aiauv {
 
 struct RecorderOptions {
   bool links = true;  ///< per-link poses (N x L x 3); the largest datasets of a run
+  /// Flush the sink at most this often (wall clock), so a long run's temporary file is readable
+  /// while it runs and a crash loses little; 0 = never.
+  double flush_interval_s = 30.0;
 };
 
 class Recorder {
@@ -29,6 +32,7 @@ class Recorder {
   RecorderOptions options_;
   DynamicsWorkspace ws_;
   long samples_ = 0;
+  double last_flush_wall_s_ = 0.0;
   VecX buffer_;
   struct Channels {
     int time, position, quaternion, euler, joint_angle, joint_rate, velocity;

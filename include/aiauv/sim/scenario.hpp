@@ -5,6 +5,7 @@
 #include <string>
 
 #include "aiauv/dynamics/plant_state.hpp"
+#include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/model/robot_description.hpp"
 #include "aiauv/sim/integrator.hpp"
 #include "aiauv/sim/open_loop_control.hpp"
@@ -40,6 +41,13 @@ struct OpenLoopScheduleConfig {
   std::vector<ScheduleKnot> thrust_n, joint_torque_nm, generalized_force;
 };
 
+/// What computes the actuator commands. The dynamic velocity controllers (SMC, GSTA, PID,
+/// feedback linearisation) come on top of the kinematic layer.
+enum class ControllerType {
+  kOpenLoop,       ///< scheduled thrusts / joint torques / generalized forces (open_loop)
+  kKinematicOnly,  ///< zeta = zeta_r of the SRMTP, no dynamics (the kinematic baseline)
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -56,6 +64,11 @@ struct Scenario {
   IntegratorConfig integrator;
   ControlTimingConfig control_timing;
   OpenLoopScheduleConfig open_loop;
+  ControllerType controller = ControllerType::kOpenLoop;
+  /// Tasks, set-points, filters and SRMTP settings, with link and joint indices of the
+  /// controller's robot. Required by every controller but open_loop.
+  std::optional<KinematicControlConfig> kinematic_control;
+  std::string kinematic_control_source;  ///< "inline" or the resolved file
   OutputConfig output;
 };
 
