@@ -38,8 +38,7 @@ const char* kGoodTask = R"(    - name: centre
 class KinematicScenario : public ::testing::Test {
  protected:
   InputError loadExpectingError(const std::string& tasks) {
-    const std::string path =
-        dir_.write("scenario.yaml", std::string(kScenarioHead) + tasks);
+    const std::string path = dir_.write("scenario.yaml", std::string(kScenarioHead) + tasks);
     try {
       loadScenario(path);
     } catch (const InputError& e) {
@@ -102,8 +101,9 @@ TEST_F(KinematicScenario, TwoTasksAtOnePriorityNeedThePerLevelMode) {
       priority: 1
       setpoints: [{time_s: 0, value: [0, 0]}]
 )";
-  const std::string stacked = std::string(kScenarioHead).replace(
-      std::string(kScenarioHead).find("  tasks:"), 8, "  null_space: stacked\n  tasks:");
+  const std::string stacked = std::string(kScenarioHead)
+                                  .replace(std::string(kScenarioHead).find("  tasks:"), 8,
+                                           "  null_space: stacked\n  tasks:");
   const std::string path = dir_.write("stacked.yaml", stacked + kGoodTask + second);
   try {
     loadScenario(path);
@@ -113,7 +113,8 @@ TEST_F(KinematicScenario, TwoTasksAtOnePriorityNeedThePerLevelMode) {
     EXPECT_EQ(e.line(), 20) << e.what();
   }
   // The per_level mode (eq. 34, the default) accepts them.
-  EXPECT_NO_THROW(loadScenario(dir_.write("level.yaml", std::string(kScenarioHead) + kGoodTask + second)));
+  EXPECT_NO_THROW(
+      loadScenario(dir_.write("level.yaml", std::string(kScenarioHead) + kGoodTask + second)));
 }
 
 TEST_F(KinematicScenario, ControllerNeedsTasks) {
@@ -134,9 +135,8 @@ controller: {type: kinematic_only}
 class CaseStudyKinematicOnly : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    Scenario sc =
-        loadScenario(sourcePath("scenarios/kinematic/paper_tasks_kinematic_only.yaml"),
-                     {{"integrator.step_s", "0.01"}, {"output.rate_hz", "2"}});
+    Scenario sc = loadScenario(sourcePath("scenarios/kinematic/paper_tasks_kinematic_only.yaml"),
+                               {{"integrator.step_s", "0.01"}, {"output.rate_hz", "2"}});
     // The front and back ends keep pitch = yaw = 0 throughout, so any error they show comes
     // from the primary task turning the centre link (t = 60 s), not from their own set-points.
     for (int task : {1, 2})
@@ -177,14 +177,16 @@ RunResult CaseStudyKinematicOnly::result_;
 TEST_F(CaseStudyKinematicOnly, AllThreeTasksReachTheirSetPoints) {
   ASSERT_EQ(result_.status, RunStatus::kCompleted) << result_.message;
   // 50 s after the last set-point change (t = 110 s) every error is gone.
-  for (int c = 0; c < 6; ++c) EXPECT_LT(maxError("centre_pose", c, 155, 160), 1e-3) << c;
+  for (int c = 0; c < 6; ++c)
+    EXPECT_LT(maxError("centre_pose", c, 155, 160), 1e-3) << c;
   for (int c = 0; c < 2; ++c) {
     EXPECT_LT(maxError("front_orientation", c, 155, 160), 1e-3) << c;
     EXPECT_LT(maxError("back_orientation", c, 155, 160), 1e-3) << c;
   }
   // The diagnostic of Theorem 1 stays positive throughout.
   const auto& p = sink_->series("/kinematics/p_min_eigenvalue");
-  for (long k = 0; k < p.samples(); ++k) EXPECT_GT(p.at(k), 0.0) << k;
+  for (long k = 0; k < p.samples(); ++k)
+    EXPECT_GT(p.at(k), 0.0) << k;
 }
 
 TEST_F(CaseStudyKinematicOnly, FrontAndBackDeviateWhileTheCentreTurns) {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "aiauv/io/robot_loader.hpp"
@@ -23,23 +23,32 @@ namespace {
 using io::YamlNode;
 
 const std::vector<std::string> kControllerTypes = {"open_loop", "kinematic_only"};
-const std::vector<std::string> kKinematicKeys = {"coordinate_link", "null_space", "feedforward",
-                                                 "damping_max", "singular_threshold",
-                                                 "projector_tolerance", "tasks"};
+const std::vector<std::string> kKinematicKeys = {
+    "coordinate_link",    "null_space",          "feedforward", "damping_max",
+    "singular_threshold", "projector_tolerance", "tasks"};
 const std::vector<std::string> kNullSpaceModes = {"stacked", "per_level"};
-const std::vector<std::string> kTaskKeys = {"name",       "type",     "link",
-                                            "point_m",    "components", "position_frame",
-                                            "orientation_jacobian", "gain", "priority",
-                                            "setpoints",  "interpolation", "filter"};
+const std::vector<std::string> kTaskKeys = {"name",
+                                            "type",
+                                            "link",
+                                            "point_m",
+                                            "components",
+                                            "position_frame",
+                                            "orientation_jacobian",
+                                            "gain",
+                                            "priority",
+                                            "setpoints",
+                                            "interpolation",
+                                            "filter"};
 const std::vector<std::string> kTaskTypes = {"link_pose", "link_position", "link_orientation",
                                              "joint_configuration"};
 const std::vector<std::string> kPoseComponents = {"x", "y", "z", "roll", "pitch", "yaw"};
 const std::vector<std::string> kPositionComponents = {"x", "y", "z"};
 const std::vector<std::string> kOrientationComponents = {"roll", "pitch", "yaw"};
 const std::vector<std::string> kFilterKeys = {"natural_frequency_rad_s", "damping", "max_velocity"};
-const std::vector<std::string> kScenarioKeys = {"controller", "kinematic_control",
-    "name",       "description", "robot",          "controller_robot", "initial_state",
-    "duration_s", "integrator",  "control_timing", "open_loop",        "output"};
+const std::vector<std::string> kScenarioKeys = {
+    "controller", "kinematic_control", "name",          "description",
+    "robot",      "controller_robot",  "initial_state", "duration_s",
+    "integrator", "control_timing",    "open_loop",     "output"};
 const std::vector<std::string> kIntegratorKeys = {
     "method",        "step_s",     "rtol",
     "atol",          "max_step_s", "initial_step_s",
@@ -241,7 +250,8 @@ int linkIndex(const YamlNode& node, const RobotModel& model) {
   const int i = model.findLink(name);
   if (i < 0) {
     std::vector<std::string> names;
-    for (const LinkModel& l : model.links()) names.push_back(l.name);
+    for (const LinkModel& l : model.links())
+      names.push_back(l.name);
     const auto close = io::closestMatch(name, names);
     node.fail("unknown link '" + name + "'" + (close ? "; did you mean '" + *close + "'?" : ""));
   }
@@ -256,7 +266,8 @@ std::vector<double> scalarOrList(const YamlNode& node, int size, Check check) {
     if (static_cast<int>(node.size()) != size)
       node.fail("expected " + std::to_string(size) + " values (one per task component), got " +
                 node.describe());
-    for (const YamlNode& e : node.elements()) out.push_back(check(e));
+    for (const YamlNode& e : node.elements())
+      out.push_back(check(e));
   } else {
     out.assign(static_cast<size_t>(size), check(node));
   }
@@ -268,11 +279,18 @@ std::vector<int> readComponents(const YamlNode& node, TaskType type, const Robot
   const std::vector<std::string>* names = nullptr;
   std::vector<std::string> joint_names;
   switch (type) {
-    case TaskType::kLinkPose: names = &kPoseComponents; break;
-    case TaskType::kLinkPosition: names = &kPositionComponents; break;
-    case TaskType::kLinkOrientation: names = &kOrientationComponents; break;
+    case TaskType::kLinkPose:
+      names = &kPoseComponents;
+      break;
+    case TaskType::kLinkPosition:
+      names = &kPositionComponents;
+      break;
+    case TaskType::kLinkOrientation:
+      names = &kOrientationComponents;
+      break;
     case TaskType::kJointConfiguration:
-      for (const JointModel& j : model.joints()) joint_names.push_back(j.name);
+      for (const JointModel& j : model.joints())
+        joint_names.push_back(j.name);
       names = &joint_names;
       break;
   }
@@ -290,8 +308,8 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
   KinematicControlConfig kc;
   if (auto v = node.find("coordinate_link")) kc.srmtp.coordinate_link = linkIndex(*v, model);
   if (auto v = node.find("null_space"))
-    kc.srmtp.null_space = v->asChoice(kNullSpaceModes) == 0 ? NullSpaceMode::kStacked
-                                                            : NullSpaceMode::kPerLevel;
+    kc.srmtp.null_space =
+        v->asChoice(kNullSpaceModes) == 0 ? NullSpaceMode::kStacked : NullSpaceMode::kPerLevel;
   if (auto v = node.find("feedforward")) kc.srmtp.feedforward = v->asBool();
   if (auto v = node.find("damping_max")) kc.srmtp.damping_max = v->asNonNegativeDouble();
   if (auto v = node.find("singular_threshold")) kc.srmtp.singular_threshold = v->asPositiveDouble();
@@ -329,7 +347,7 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
                                       : OrientationJacobian::kAnalytic;
     int m = static_cast<int>(spec.components.size());
     if (m == 0)
-      m = spec.type == TaskType::kLinkPose ? 6
+      m = spec.type == TaskType::kLinkPose             ? 6
           : spec.type == TaskType::kJointConfiguration ? model.numJoints()
                                                        : 3;
     const YamlNode gain = t.required("gain");
@@ -337,14 +355,16 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
       gain.fail("expected " + std::to_string(m) + " gains (one per task component), got " +
                 gain.describe());
     spec.gain = VecX(m);
-    for (int i = 0; i < m; ++i) spec.gain[i] = gain.at(static_cast<size_t>(i)).asPositiveDouble();
+    for (int i = 0; i < m; ++i)
+      spec.gain[i] = gain.at(static_cast<size_t>(i)).asPositiveDouble();
     const YamlNode priority = t.required("priority");
     spec.priority = priority.asIntAtLeast(1);
     if (kc.srmtp.null_space == NullSpaceMode::kStacked)
       for (const auto& [p, line] : priorities)
         if (p == spec.priority)
           priority.fail("priority " + std::to_string(p) + " is already taken (line " +
-                        std::to_string(line) + "); the stacked null-space mode needs one task "
+                        std::to_string(line) +
+                        "); the stacked null-space mode needs one task "
                         "per priority (use null_space: per_level for eq. 34)");
     priorities.emplace_back(spec.priority, priority.line());
 
@@ -359,8 +379,9 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     if (auto f = t.find("filter")) {
       if (!(f->isScalar() && f->asString() == "none")) {
         f->checkKeys(kFilterKeys);
-        const std::vector<double> w = scalarOrList(f->required("natural_frequency_rad_s"), m,
-                                                   [](const YamlNode& e) { return e.asPositiveDouble(); });
+        const std::vector<double> w =
+            scalarOrList(f->required("natural_frequency_rad_s"), m,
+                         [](const YamlNode& e) { return e.asPositiveDouble(); });
         std::vector<double> zeta(static_cast<size_t>(m), 1.0);
         if (auto d = f->find("damping"))
           zeta = scalarOrList(*d, m, [](const YamlNode& e) { return e.asPositiveDouble(); });
@@ -454,7 +475,8 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
     if (sc.controller != ControllerType::kOpenLoop && !sc.kinematic_control)
       type.fail("controller '" + type.asString() + "' needs a kinematic_control section");
     if (sc.controller != ControllerType::kOpenLoop && root.has("open_loop"))
-      root.required("open_loop").fail("open_loop schedules only apply to controller type open_loop");
+      root.required("open_loop")
+          .fail("open_loop schedules only apply to controller type open_loop");
   }
   sc.output = readOutput(root.find("output"), sc.name + ".h5");
   return sc;

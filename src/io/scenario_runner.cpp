@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "aiauv/io/hdf5_writer.hpp"
+#include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "aiauv/sim/closed_loop.hpp"
-#include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/sim/open_loop_control.hpp"
 #include "aiauv/version.hpp"
 

@@ -129,7 +129,8 @@ void KinematicController::declareSignals(RecordSink& sink) {
 
 void KinematicController::recordSignals(RecordSink& sink) {
   VecX zeta_r;
-  srmtp_.compute(model_, ws_, last_config_, desired_, desired_rate_, zeta_r, nullptr, &diagnostics_);
+  srmtp_.compute(model_, ws_, last_config_, desired_, desired_rate_, zeta_r, nullptr,
+                 &diagnostics_);
   for (int i = 0; i < srmtp_.numTasks(); ++i) {
     const TaskChannels& c = channels_[i];
     sink.put(c.value, value_[i]);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <string>
 
 #include "aiauv/dynamics/jacobians.hpp"
 
@@ -29,7 +30,8 @@ MatX dampedPseudoInverse(const MatX& J, double damping_max, double threshold, do
   // A is symmetric positive definite unless J loses rank with no damping configured; the
   // complete orthogonal decomposition then still gives the minimum-norm solution.
   Eigen::LDLT<MatX> ldlt(A);
-  if (ldlt.info() == Eigen::Success && lambda2 > 0.0) return J.transpose() * ldlt.solve(MatX::Identity(J.rows(), J.rows()));
+  if (ldlt.info() == Eigen::Success && lambda2 > 0.0)
+    return J.transpose() * ldlt.solve(MatX::Identity(J.rows(), J.rows()));
   Eigen::CompleteOrthogonalDecomposition<MatX> cod(A);
   cod.setThreshold(1e-12);
   return J.transpose() * cod.pseudoInverse();
@@ -52,20 +54,22 @@ MatX nullSpaceProjector(const MatX& J, int n, double rel_tol) {
 Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings settings)
     : tasks_(std::move(tasks)), settings_(settings) {
   if (tasks_.empty()) throw std::invalid_argument("the SRMTP needs at least one task");
-  if (settings_.coordinate_link >= model.numLinks())
+  if (settings_.coordinate_link < -1 || settings_.coordinate_link >= model.numLinks())
     throw std::invalid_argument("SRMTP coordinate link out of range");
   // Priority levels: distinct priorities in increasing order.
   std::map<int, std::vector<int>> by_priority;
-  for (int i = 0; i < numTasks(); ++i) by_priority[tasks_[i].spec().priority].push_back(i);
+  for (int i = 0; i < numTasks(); ++i)
+    by_priority[tasks_[i].spec().priority].push_back(i);
   level_.assign(tasks_.size(), 0);
   int level = 0;
   for (const auto& [priority, members] : by_priority) {
     if (settings_.null_space == NullSpaceMode::kStacked && members.size() > 1)
-      throw std::invalid_argument("tasks '" + tasks_[members[0]].name() + "' and '" +
-                                  tasks_[members[1]].name() + "' share priority " +
-                                  std::to_string(priority) +
-                                  ": the stacked null-space mode (eq. 7) needs distinct priorities");
-    for (int i : members) level_[i] = level;
+      throw std::invalid_argument(
+          "tasks '" + tasks_[members[0]].name() + "' and '" + tasks_[members[1]].name() +
+          "' share priority " + std::to_string(priority) +
+          ": the stacked null-space mode (eq. 7) needs distinct priorities");
+    for (int i : members)
+      level_[i] = level;
     ++level;
   }
   num_levels_ = level;
@@ -97,8 +101,22 @@ void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws,
   const int nv = model.numVelocities();
   if (static_cast<int>(desired.size()) != numTasks())
     throw std::invalid_argument("SRMTP: one desired value per task");
+  for (int i = 0; i < numTasks(); ++i) {
+    const Eigen::Index m = tasks_[i].dimension();
+    if (desired[i].size() != m)
+      throw std::invalid_argument("SRMTP: task '" + tasks_[i].name() + "' has " +
+                                  std::to_string(m) + " components, its set-point " +
+                                  std::to_string(desired[i].size()));
+    // Missing or empty rates are zero rates.
+    if (i < static_cast<int>(desired_rate.size()) && desired_rate[i].size() != 0 &&
+        desired_rate[i].size() != m)
+      throw std::invalid_argument("SRMTP: task '" + tasks_[i].name() + "' has " +
+                                  std::to_string(m) + " components, its set-point rate " +
+                                  std::to_string(desired_rate[i].size()));
+  }
 
-  // zeta_c = T zeta with T = [[J_c]; [0 I]], J_c = [Ad, J_cq]; T^-1 = [[Ad^-1, -Ad^-1 J_cq]; [0 I]].
+  // zeta_c = T zeta with T = [[J_c]; [0 I]], J_c = [Ad, J_cq]; T^-1 = [[Ad^-1, -Ad^-1 J_cq]; [0
+  // I]].
   coordinateTransform(model, ws, T_);
   T_inv_.setIdentity();
   if (settings_.coordinate_link >= 0) {
@@ -116,8 +134,12 @@ void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws,
     J_[i] = J_[i] * T_inv_;
     rhs[i] = task.spec().gain.cwiseProduct(error_[i]);
     if (settings_.feedforward && i < static_cast<int>(desired_rate.size()) &&
-        desired_rate[i].size() == task.dimension())
-      rhs[i] += desired_rate[i];
+        desired_rate[i].size() == task.dimension()) {
+      // In the rows of J_i (link-frame positions are body velocities, see Task::feedforward).
+      VecX ff(task.dimension());
+      task.feedforward(ws, desired_rate[i], ff);
+      rhs[i] += ff;
+    }
   }
 
   // Level by level: each task's own damped inverse, projected onto the null space of the

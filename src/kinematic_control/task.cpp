@@ -1,5 +1,6 @@
 #include "aiauv/kinematic_control/task.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "aiauv/dynamics/jacobians.hpp"
@@ -18,27 +19,53 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
   if (link_task && (spec_.link < 0 || spec_.link >= model.numLinks())) bad("unknown link");
   int available = 0;
   switch (spec_.type) {
-    case TaskType::kLinkPose: available = 6; break;
+    case TaskType::kLinkPose:
+      available = 6;
+      break;
     case TaskType::kLinkPosition:
-    case TaskType::kLinkOrientation: available = 3; break;
-    case TaskType::kJointConfiguration: available = model.numJoints(); break;
+    case TaskType::kLinkOrientation:
+      available = 3;
+      break;
+    case TaskType::kJointConfiguration:
+      available = model.numJoints();
+      break;
   }
   std::vector<int> selection = spec_.components;
   if (selection.empty())
-    for (int i = 0; i < available; ++i) selection.push_back(i);
+    for (int i = 0; i < available; ++i)
+      selection.push_back(i);
   std::vector<bool> seen(static_cast<size_t>(available), false);
   for (int c : selection) {
     if (c < 0 || c >= available) bad("component " + std::to_string(c) + " out of range");
     if (seen[static_cast<size_t>(c)]) bad("component " + std::to_string(c) + " given twice");
     seen[static_cast<size_t>(c)] = true;
     switch (spec_.type) {
-      case TaskType::kLinkPose: components_.push_back({c < 3 ? kPosition : kOrientation, c % 3}); break;
-      case TaskType::kLinkPosition: components_.push_back({kPosition, c}); break;
-      case TaskType::kLinkOrientation: components_.push_back({kOrientation, c}); break;
-      case TaskType::kJointConfiguration: components_.push_back({kJoint, c}); break;
+      case TaskType::kLinkPose:
+        components_.push_back({c < 3 ? kPosition : kOrientation, c % 3});
+        break;
+      case TaskType::kLinkPosition:
+        components_.push_back({kPosition, c});
+        break;
+      case TaskType::kLinkOrientation:
+        components_.push_back({kOrientation, c});
+        break;
+      case TaskType::kJointConfiguration:
+        components_.push_back({kJoint, c});
+        break;
     }
   }
   spec_.components = selection;
+  if (dimension() == 0) bad("selects no components");
+  // R^T (p_d - p) needs all of p_d: with part of the position selected, filling the rest with
+  // zero error gives an error that can vanish away from the set-point and disagrees with the
+  // body-velocity Jacobian rows.
+  int position_components = 0;
+  for (const Component& c : components_)
+    position_components += c.kind == kPosition ? 1 : 0;
+  if (spec_.position_frame == PositionErrorFrame::kLink && position_components != 0 &&
+      position_components != 3)
+    bad("a link-frame position error needs all three position components (x y z); select "
+        "them all or use the inertial error frame");
   if (spec_.gain.size() != dimension())
     bad("gain has " + std::to_string(spec_.gain.size()) + " entries, the task " +
         std::to_string(dimension()) + " components");
@@ -69,14 +96,15 @@ void Task::value(const DynamicsWorkspace& ws, const Configuration& config,
 
 void Task::error(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired,
                  const Eigen::Ref<const VecX>& sigma, Eigen::Ref<VecX> err) const {
-  // Position components need all three to rotate into the link frame: rebuild the full
-  // inertial difference from the selected ones (unselected components count as zero error).
+  // Position components need all three to rotate into the link frame (the constructor requires
+  // all three for a link-frame error): rebuild the inertial difference from the selected ones.
   Vec3 dp = Vec3::Zero();
   for (int i = 0; i < dimension(); ++i) {
     const Component& c = components_[static_cast<size_t>(i)];
     if (c.kind == kPosition) dp[c.index] = desired[i] - sigma[i];
   }
-  if (spec_.position_frame == PositionErrorFrame::kLink && spec_.type != TaskType::kJointConfiguration)
+  if (spec_.position_frame == PositionErrorFrame::kLink &&
+      spec_.type != TaskType::kJointConfiguration)
     dp = ws.T_world_link[spec_.link].R.transpose() * dp;
   for (int i = 0; i < dimension(); ++i) {
     const Component& c = components_[static_cast<size_t>(i)];
@@ -86,11 +114,50 @@ void Task::error(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desi
   }
 }
 
+void Task::feedforward(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired_rate,
+                       Eigen::Ref<VecX> out) const {
+  Vec3 p_dot = Vec3::Zero(), euler_dot = Vec3::Zero();
+  int orientation_components = 0;
+  for (int i = 0; i < dimension(); ++i) {
+    const Component& c = components_[static_cast<size_t>(i)];
+    if (c.kind == kPosition) p_dot[c.index] = desired_rate[i];
+    if (c.kind == kOrientation) {
+      euler_dot[c.index] = desired_rate[i];
+      ++orientation_components;
+    }
+  }
+  Vec3 p_rows = p_dot, w_rows = euler_dot;
+  if (spec_.type != TaskType::kJointConfiguration) {
+    const Mat3& R = ws.T_world_link[spec_.link].R;
+    // Link-frame rows are body velocities (all three components selected, see the constructor).
+    if (spec_.position_frame == PositionErrorFrame::kLink) p_rows = R.transpose() * p_dot;
+    // Body-rate rows: omega = T(Theta)^-1 Theta_dot when all three angles are given. With a
+    // partial selection the unselected Euler rates are unknown: the rates are used as they are
+    // (the paper's mixed form, like its Euler-angle errors on body-rate rows).
+    if (spec_.orientation_jacobian == OrientationJacobian::kBodyRates &&
+        orientation_components == 3) {
+      const Vec3 rpy = eulerZYXFromRotation(R);
+      const double sphi = std::sin(rpy.x()), cphi = std::cos(rpy.x());
+      const double sth = std::sin(rpy.y()), cth = std::cos(rpy.y());
+      Mat3 T_inv;
+      T_inv << 1.0, 0.0, -sth, 0.0, cphi, sphi * cth, 0.0, -sphi, cphi * cth;
+      w_rows = T_inv * euler_dot;
+    }
+  }
+  for (int i = 0; i < dimension(); ++i) {
+    const Component& c = components_[static_cast<size_t>(i)];
+    out[i] = c.kind == kPosition      ? p_rows[c.index]
+             : c.kind == kOrientation ? w_rows[c.index]
+                                      : desired_rate[i];
+  }
+}
+
 void Task::jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen::Ref<MatX> J,
                     Eigen::Ref<MatX> scratch) const {
   J.setZero();
   if (spec_.type == TaskType::kJointConfiguration) {
-    for (int i = 0; i < dimension(); ++i) J(i, 6 + components_[static_cast<size_t>(i)].index) = 1.0;
+    for (int i = 0; i < dimension(); ++i)
+      J(i, 6 + components_[static_cast<size_t>(i)].index) = 1.0;
     return;
   }
   pointJacobian(model, ws, spec_.link, spec_.point_m, scratch);  // body frame of the link

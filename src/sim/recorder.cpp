@@ -109,9 +109,8 @@ void Recorder::record(double t, const ClosedLoop::Signals& sig) {
   control_.recordSignals(sink_);
   ++samples_;
   if (options_.flush_interval_s > 0.0) {
-    const double now = std::chrono::duration<double>(
-                           std::chrono::steady_clock::now().time_since_epoch())
-                           .count();
+    const double now =
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     if (last_flush_wall_s_ == 0.0) last_flush_wall_s_ = now;
     if (now - last_flush_wall_s_ >= options_.flush_interval_s) {
       sink_.flush();

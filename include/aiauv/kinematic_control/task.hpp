@@ -10,7 +10,8 @@
 //   link_orientation  some ZYX Euler components of a link (tasks 2 and 3: pitch and yaw)
 //   joint_configuration  some joint angles
 // Position errors are expressed in the inertial frame or in the link's frame (the paper's
-// task 1: p_tilde = R^T (p_d - p), with the body-velocity Jacobian rows). Orientation rows are
+// task 1: p_tilde = R^T (p_d - p), with the body-velocity Jacobian rows; the link frame needs
+// all three position components selected). Orientation rows are
 // the link's body angular rates (the paper's form, "rows 5-6 of the body Jacobian") or the
 // analytic Euler-rate rows T(Theta) J_omega; the error is ssa(Theta_d - Theta) either way.
 #include <string>
@@ -57,6 +58,11 @@ class Task {
   /// sigma_tilde = sigma_d - sigma: angles wrapped to [-pi, pi), link-frame positions rotated.
   void error(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired,
              const Eigen::Ref<const VecX>& sigma, Eigen::Ref<VecX> error) const;
+  /// The set-point rate sigma_dot_d expressed like the Jacobian rows (the feed-forward of eq. 7):
+  /// link-frame position rows R^T p_dot_d; body-rate rows T(Theta)^-1 Theta_dot_d when all three
+  /// Euler angles are selected (as given otherwise); inertial, analytic and joint rows as given.
+  void feedforward(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired_rate,
+                   Eigen::Ref<VecX> out) const;
   /// J: dimension x nv with respect to the model's zeta. scratch: 6 x nv.
   void jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen::Ref<MatX> J,
                 Eigen::Ref<MatX> scratch) const;
