@@ -7,7 +7,6 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -15,13 +14,7 @@
 #include "aiauv/kinematic_control/reference_filter.hpp"
 #include "aiauv/math/rotation.hpp"
 #include "aiauv/sim/integrator.hpp"
-
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#include <malloc.h>
-#define AIAUV_TEST_HEAP_PROBE 1
-#else
-#define AIAUV_TEST_HEAP_PROBE 0
-#endif
+#include "support/allocation_counter.hpp"
 
 namespace aiauv::test {
 namespace {
@@ -428,55 +421,9 @@ TEST(ReferenceFilter, RejectsBadParametersAndSizes) {
 }
 
 // ---- no allocation -----------------------------------------------------------------------------
-// The binary's global operator new and malloc are already replaced by
-// test_dynamics_no_alloc.cpp (counters private to that file), and they can be replaced only
-// once per program. This probe uses glibc's own bookkeeping instead: a thread starts with an
-// empty per-thread cache (tcache), and a chunk freed into it still counts as in use in
-// mallinfo2().uordblks. So in a fresh thread any malloc/free pair of up to 1032 bytes (the
-// tcache's largest size; every buffer the filters could allocate for a few components is far
-// smaller) raises uordblks. Larger blocks might go unnoticed; the positive control below checks
-// that the probe does see a small Eigen temporary and an operator new.
-
-#if AIAUV_TEST_HEAP_PROBE
-template <class F>
-long heapGrowthInFreshThread(F&& f) {
-  long growth = 0;
-  std::thread worker([&] {
-    // Sets up this thread's tcache (and arena) before measuring. A block above the tcache's
-    // size limit leaves nothing cached when freed.
-    void* volatile p = std::malloc(4096);
-    std::free(p);
-    const size_t before = mallinfo2().uordblks;
-    f();
-    const size_t after = mallinfo2().uordblks;
-    growth = static_cast<long>(after) - static_cast<long>(before);
-  });
-  worker.join();
-  return growth;
-}
-#endif
-
-TEST(ReferenceFilter, HeapProbeSeesSmallAllocations) {
-#if AIAUV_TEST_HEAP_PROBE
-  EXPECT_GT(heapGrowthInFreshThread([] {
-              VecX v = VecX::Constant(18, 1.0);
-              double* volatile sink = v.data();
-              (void)sink;
-            }),
-            0);
-  EXPECT_GT(heapGrowthInFreshThread([] {
-              int* volatile p = new int(3);
-              delete p;
-            }),
-            0);
-  EXPECT_EQ(heapGrowthInFreshThread([] {}), 0);
-#else
-  GTEST_SKIP() << "heap probe needs glibc without sanitizers";
-#endif
-}
+// Counted by tests/support/allocation_counter.hpp (operator new and, on glibc, malloc).
 
 TEST(ReferenceFilter, DerivativeAndOutputsDoNotAllocate) {
-#if AIAUV_TEST_HEAP_PROBE
   // Every kind of component, with the clamp both active and inactive.
   const ReferenceFilterBank bank({component(0.5), component(0.7, 0.4, 0.2),
                                   component(0.3, 1.0, kInf, true), component(1.1, 2.0, 0.1, true),
@@ -505,11 +452,17 @@ TEST(ReferenceFilter, DerivativeAndOutputsDoNotAllocate) {
     bank.derivative(state.head(3 * n), r.head(n), state_dot.head(3 * n));
   };
   hot();  // warm-up
-  EXPECT_EQ(heapGrowthInFreshThread(hot), 0);
+  const AllocationCounts c = countAllocations(hot);
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
   EXPECT_TRUE(std::isfinite(sink));
-#else
-  GTEST_SKIP() << "heap probe needs glibc without sanitizers";
-#endif
+  // The counter does see an allocation of the size the filters could make.
+  EXPECT_GT(countAllocations([] {
+              VecX v = VecX::Constant(18, 1.0);
+              double* volatile keep = v.data();
+              (void)keep;
+            }).total(),
+            0);
 }
 
 }  // namespace
