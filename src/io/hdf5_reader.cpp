@@ -8,39 +8,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "io/hdf5_handle.hpp"
+
 namespace aiauv {
 namespace {
 
-/// RAII for one HDF5 identifier with its matching close function.
-class Id {
- public:
-  Id() = default;
-  Id(hid_t id, herr_t (*closer)(hid_t)) : id_(id), closer_(closer) {}
-  ~Id() { reset(); }
-  Id(Id&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
-  Id& operator=(Id&& o) noexcept {
-    if (this != &o) {
-      reset();
-      id_ = o.id_;
-      closer_ = o.closer_;
-      o.id_ = -1;
-    }
-    return *this;
-  }
-  Id(const Id&) = delete;
-  Id& operator=(const Id&) = delete;
-
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-  void reset() {
-    if (id_ >= 0 && closer_) closer_(id_);
-    id_ = -1;
-  }
-
- private:
-  hid_t id_ = -1;
-  herr_t (*closer_)(hid_t) = nullptr;
-};
+using Id = io::Hdf5Handle;
 
 /// "/a/b" -> {"a", "b"}; "/" and "" -> {}.
 std::vector<std::string> splitPath(const std::string& path) {

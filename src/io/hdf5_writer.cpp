@@ -4,39 +4,12 @@
 
 #include <numeric>
 
+#include "io/hdf5_handle.hpp"
+
 namespace aiauv {
 namespace {
 
-/// RAII for one HDF5 identifier with its matching close function.
-class Handle {
- public:
-  Handle() = default;
-  Handle(hid_t id, herr_t (*closer)(hid_t), const std::string& what) : id_(id), closer_(closer) {
-    if (id_ < 0) throw Hdf5Error("HDF5: cannot " + what);
-  }
-  ~Handle() { reset(); }
-  Handle(Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
-  Handle& operator=(Handle&& o) noexcept {
-    if (this != &o) {
-      reset();
-      id_ = o.id_;
-      closer_ = o.closer_;
-      o.id_ = -1;
-    }
-    return *this;
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  hid_t get() const { return id_; }
-  void reset() {
-    if (id_ >= 0 && closer_) closer_(id_);
-    id_ = -1;
-  }
-
- private:
-  hid_t id_ = -1;
-  herr_t (*closer_)(hid_t) = nullptr;
-};
+using Handle = io::Hdf5Handle;
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw Hdf5Error("HDF5: cannot " + what);
