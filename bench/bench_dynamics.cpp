@@ -60,7 +60,10 @@ void BM_ForwardDynamics(benchmark::State& bench) {
 }
 BENCHMARK(BM_ForwardDynamics);
 
-void BM_Kinematics(benchmark::State& bench) {
+/// Runs `stage` once per iteration on the next of 64 random states, after kinematics (and
+/// twists, when with_velocities), so every stage benchmark measures the same way.
+template <typename Stage>
+void benchStage(benchmark::State& bench, bool with_velocities, Stage stage) {
   const RobotModel& model = table1();
   DynamicsWorkspace ws(model);
   const auto states = randomStates(model, 64);
@@ -68,52 +71,39 @@ void BM_Kinematics(benchmark::State& bench) {
   for (auto _ : bench) {
     const PlantState& s = states[i++ % states.size()];
     updateKinematics(model, ws, s.config);
-    updateVelocities(model, ws, s.zeta);
-    benchmark::DoNotOptimize(ws.nu_link.data());
+    if (with_velocities) updateVelocities(model, ws, s.zeta);
+    stage(model, ws);
   }
+}
+
+void BM_Kinematics(benchmark::State& bench) {
+  benchStage(bench, true, [](const RobotModel&, DynamicsWorkspace& ws) {
+    benchmark::DoNotOptimize(ws.nu_link.data());
+  });
 }
 BENCHMARK(BM_Kinematics);
 
 void BM_MassMatrix(benchmark::State& bench) {
-  const RobotModel& model = table1();
-  DynamicsWorkspace ws(model);
-  const auto states = randomStates(model, 64);
-  size_t i = 0;
-  for (auto _ : bench) {
-    updateKinematics(model, ws, states[i++ % states.size()].config);
-    computeMassMatrix(model, ws);
+  benchStage(bench, false, [](const RobotModel& m, DynamicsWorkspace& ws) {
+    computeMassMatrix(m, ws);
     benchmark::DoNotOptimize(ws.mass_matrix.data());
-  }
+  });
 }
 BENCHMARK(BM_MassMatrix);
 
 void BM_NonlinearForce(benchmark::State& bench) {
-  const RobotModel& model = table1();
-  DynamicsWorkspace ws(model);
-  const auto states = randomStates(model, 64);
-  size_t i = 0;
-  for (auto _ : bench) {
-    const PlantState& s = states[i++ % states.size()];
-    updateKinematics(model, ws, s.config);
-    updateVelocities(model, ws, s.zeta);
-    computeNonlinearForce(model, ws);
+  benchStage(bench, true, [](const RobotModel& m, DynamicsWorkspace& ws) {
+    computeNonlinearForce(m, ws);
     benchmark::DoNotOptimize(ws.nonlinear_force.data());
-  }
+  });
 }
 BENCHMARK(BM_NonlinearForce);
 
 void BM_Drag(benchmark::State& bench) {
-  const RobotModel& model = table1();
-  DynamicsWorkspace ws(model);
-  const auto states = randomStates(model, 64);
-  size_t i = 0;
-  for (auto _ : bench) {
-    const PlantState& s = states[i++ % states.size()];
-    updateKinematics(model, ws, s.config);
-    updateVelocities(model, ws, s.zeta);
-    computeDragForce(model, ws);
+  benchStage(bench, true, [](const RobotModel& m, DynamicsWorkspace& ws) {
+    computeDragForce(m, ws);
     benchmark::DoNotOptimize(ws.drag_force.data());
-  }
+  });
 }
 BENCHMARK(BM_Drag);
 
@@ -135,15 +125,10 @@ void BM_MassMatrixSolve(benchmark::State& bench) {
 BENCHMARK(BM_MassMatrixSolve);
 
 void BM_ActuationMatrix(benchmark::State& bench) {
-  const RobotModel& model = table1();
-  DynamicsWorkspace ws(model);
-  const auto states = randomStates(model, 64);
-  size_t i = 0;
-  for (auto _ : bench) {
-    updateKinematics(model, ws, states[i++ % states.size()].config);
-    computeActuationMatrix(model, ws);
+  benchStage(bench, false, [](const RobotModel& m, DynamicsWorkspace& ws) {
+    computeActuationMatrix(m, ws);
     benchmark::DoNotOptimize(ws.actuation_matrix.data());
-  }
+  });
 }
 BENCHMARK(BM_ActuationMatrix);
 
