@@ -61,6 +61,7 @@ add_library(aiauv STATIC
   src/dynamics/forward_dynamics.cpp
   src/dynamics/plant_state.cpp
   src/actuation/thruster_map.cpp
+  src/actuation/allocation.cpp
   src/io/input_error.cpp
   src/io/yaml_reader.cpp
   src/io/robot_loader.cpp
@@ -79,6 +80,7 @@ add_library(aiauv STATIC
   src/kinematic_control/task.cpp
   src/kinematic_control/srmtp.cpp
   src/kinematic_control/kinematic_controller.cpp
+  src/control/velocity_controllers.cpp
   src/io/scenario_loader.cpp
   src/io/scenario_runner.cpp
 )

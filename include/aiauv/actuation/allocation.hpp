@@ -1,0 +1,88 @@
+#pragma once
+// Thruster allocation of eq. (32) (control.md section 4): the commanded generalized force
+// tau = [tau_b (6); tau_q (n)] becomes actuator inputs u = [f (k thrusts); u_q (n torques)] with
+//
+//   f   = T+ tau_b,   T+ = T^T (T T^T + q I_6)^-1   (damped inverse, LDLT of the 6x6 matrix)
+//   u_q = tau_q - T_q f
+//
+// for B(q) = [T 0; T_q I] (ws.actuation_matrix, see thruster_map.hpp), then |f_k| is saturated
+// at each thruster's max_thrust_n and |u_q,j| at each joint's torque_limit_nm where it is > 0.
+// u_q uses the unsaturated f (eq. 32 as written); the gap this leaves is in tau_applied.
+//
+// "Ideal" actuation (the paper's Fig. 6: tau applied directly, no allocation, no saturation) is
+// not handled here: the caller skips the allocator and sets ActuatorCommand::ideal with the
+// commanded tau (sim/control_system.hpp).
+#include "aiauv/dynamics/workspace.hpp"
+#include "aiauv/math/types.hpp"
+#include "aiauv/model/robot_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+namespace aiauv {
+
+enum class AllocationDamping {
+  /// q fixed at AllocationOptions::damping (the paper group's code: 0.02). Note that q = 0 is
+  /// allowed but then T must have full rank.
+  kConstant,
+  /// Damped least squares with a variable factor (Chiaverini 1997 / Nakamura-Hanafusa):
+  /// q = damping * (1 - (sigma_min / singular_threshold)^2) while sigma_min < singular_threshold
+  /// and q = 0 above it, sigma_min the smallest singular value of T. A feasible command with a
+  /// well-conditioned T is then met exactly; q grows smoothly (C^1 in sigma_min^2) to
+  /// `damping` as T loses rank.
+  kVariable,
+};
+
+struct AllocationOptions {
+  AllocationDamping mode = AllocationDamping::kConstant;
+  /// q of the constant mode; the maximum q of the variable mode. >= 0.
+  double damping = 0.02;
+  /// sigma_min below which the variable mode starts damping (units of T: N/N and Nm/N). > 0.
+  double singular_threshold = 0.05;
+};
+
+struct AllocationResult {
+  VecX u_command;        ///< [f; u_q] before saturation (dim k + n)
+  VecX u;                ///< [f; u_q] after saturation
+  VecX tau_achievable;   ///< B u_command (dim nv): what allocation can produce without limits
+  VecX tau_applied;      ///< B u: what the actuators produce
+  double damping = 0.0;  ///< q used for this call
+  /// Smallest singular value of T; computed in the variable mode only (NaN otherwise).
+  double min_singular_value = 0.0;
+
+  void resize(int nv, int nu) {
+    u_command = VecX::Zero(nu);
+    u = VecX::Zero(nu);
+    tau_achievable = VecX::Zero(nv);
+    tau_applied = VecX::Zero(nv);
+  }
+};
+
+/// Holds preallocated scratch: allocate() does not touch the heap after construction (given an
+/// out of the right size, see makeResult()).
+class ThrusterAllocator {
+ public:
+  /// Throws std::invalid_argument for negative damping or a non-positive threshold.
+  explicit ThrusterAllocator(const RobotModel& model, AllocationOptions options = {});
+
+  const AllocationOptions& options() const { return options_; }
+
+  /// A result sized for the model.
+  AllocationResult makeResult() const;
+
+  /// tau: dim nv. Requires computeActuationMatrix(model, ws) at the current configuration.
+  /// out is resized if needed (no allocation when it already has the model's sizes).
+  void allocate(const RobotModel& model, const DynamicsWorkspace& ws,
+                const Eigen::Ref<const VecX>& tau, AllocationResult& out);
+
+ private:
+  AllocationOptions options_;
+  int nv_ = 6, nt_ = 0, nj_ = 0;
+  MatX T_;     // 6 x k
+  Mat6 gram_;  // T T^T + q I
+  Vec6 y_;     // (T T^T + q I)^-1 tau_b
+  Eigen::LDLT<Mat6> ldlt_;
+  Eigen::SelfAdjointEigenSolver<Mat6> eig_;
+};
+
+}  // namespace aiauv

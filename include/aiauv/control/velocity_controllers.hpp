@@ -1,0 +1,156 @@
+#pragma once
+// The four velocity-control laws of the paper's dynamic layer (Section 4, eqs. 20, 27-29/35,
+// 36, 37), written on the sliding variable s = zeta - zeta_r (eq. 8). Each law is a small class
+// with explicit internal state, so a simulator integrates the controller states together with
+// the plant as continuous states:
+//
+//   int numStates();                         size of the controller state x_c
+//   void initialState(Ref<VecX> x_c);        x_c(0)
+//   void evaluate(s, <law inputs>, x_c, tau, x_c_dot);
+//
+// Every gain is a per-component vector of the dimension N given at construction (6 + n for the
+// AIAUV). Gain vectors of the wrong length, non-finite entries or non-positive entries where
+// the theory needs positive gains throw std::invalid_argument. evaluate checks the sizes of its
+// arguments (std::invalid_argument) and does not allocate.
+//
+// The laws know nothing of the robot: the model-based quantities (g_hat for SMC, M and
+// C zeta + D zeta + g for FL) are computed by the caller from the controller's own model and
+// workspace (which may differ from the plant, paper Section 5.2.2) and passed in.
+#include "aiauv/math/types.hpp"
+
+namespace aiauv {
+
+/// sgn with sgn(0) = +1 (eq. 20).
+inline double signPlus(double x) {
+  return x >= 0.0 ? 1.0 : -1.0;
+}
+/// Boundary-layer saturation: x for |x| <= 1, sign(x) otherwise.
+inline double saturate(double x) {
+  return x > 1.0 ? 1.0 : (x < -1.0 ? -1.0 : x);
+}
+
+// ---- first-order SMC (eq. 20) -----------------------------------------------------------------
+
+struct SmcGains {
+  VecX k;                   ///< switching gain K, > 0
+  VecX k_d;                 ///< linear gain K_d, >= 0
+  VecX phi;                 ///< boundary-layer width, > 0 (unused with ideal_sign)
+  bool ideal_sign = false;  ///< sat(s/phi) -> sgn(s) (sgn(0) = +1)
+};
+
+/// tau = g_hat - K_d s - K sat(s / phi)   (or - K sgn(s) with the ideal sign). No states.
+class FirstOrderSmc {
+ public:
+  FirstOrderSmc(int dim, SmcGains gains);
+
+  int dim() const { return dim_; }
+  int numStates() const { return 0; }
+  void initialState(Eigen::Ref<VecX> state) const;
+  /// g_hat: restoring force of the controller model, dim N.
+  void evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& g_hat,
+                const Eigen::Ref<const VecX>& state, Eigen::Ref<VecX> tau,
+                Eigen::Ref<VecX> state_dot) const;
+  const SmcGains& gains() const { return gains_; }
+
+ private:
+  int dim_;
+  SmcGains gains_;
+};
+
+// ---- GSTA with adaptive gains (eqs. 27-29, 35) ------------------------------------------------
+
+struct GstaGains {
+  VecX beta;     ///< > 0
+  VecX epsilon;  ///< > 0
+  VecX lambda;   ///< > 0
+  VecX gamma1;   ///< > 0
+  VecX omega1;   ///< > 0
+  VecX alpha_m;  ///< dead band of the adaptation, > 0
+  VecX k1_0;     ///< k_1(0), > 0 (not given in the paper)
+};
+
+/// tau = -k1 phi1(s) + z,  z_dot = -k2 phi2(s),
+/// k1_dot = omega1 sqrt(gamma1 / 2) if |s| > alpha_m else 0,
+/// k2 = 2 eps k1 + lambda + 4 eps^2 (algebraic: the dot in eq. 29b is a misprint).
+/// State x_c = [z (N); k1 (N)], x_c(0) = [0; k1_0].
+class AdaptiveGsta {
+ public:
+  AdaptiveGsta(int dim, GstaGains gains);
+
+  int dim() const { return dim_; }
+  int numStates() const { return 2 * dim_; }
+  void initialState(Eigen::Ref<VecX> state) const;
+  void evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& state,
+                Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const;
+  const GstaGains& gains() const { return gains_; }
+
+  /// Offsets of z and k1 in the state vector.
+  int zOffset() const { return 0; }
+  int k1Offset() const { return dim_; }
+
+  /// Scalar building blocks (elementwise laws).
+  static double phi1(double s, double beta);  ///< |s|^1/2 sgn(s) + beta s
+  static double phi2(double s, double beta);  ///< 1/2 sgn(s) + 3/2 beta |s|^1/2 sgn(s) + beta^2 s
+  static double k2(double k1, double epsilon, double lambda);  ///< 2 eps k1 + lambda + 4 eps^2
+  /// k2 for the current k1 vector (dim N); allocates (diagnostics and tests).
+  VecX k2(const Eigen::Ref<const VecX>& k1) const;
+
+ private:
+  int dim_;
+  GstaGains gains_;
+};
+
+// ---- PID (eq. 36) -----------------------------------------------------------------------------
+
+struct PidGains {
+  VecX k_p;  ///< > 0
+  VecX k_i;  ///< >= 0
+  VecX k_d;  ///< >= 0, multiplies zeta_r_dot (reference-acceleration feed-forward)
+};
+
+/// tau = -k_p s - k_i int(s) + k_d zeta_r_dot. State x_c = int(s) dt (N), x_c(0) = 0.
+class Pid {
+ public:
+  Pid(int dim, PidGains gains);
+
+  int dim() const { return dim_; }
+  int numStates() const { return dim_; }
+  void initialState(Eigen::Ref<VecX> state) const;
+  void evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& zeta_r_dot,
+                const Eigen::Ref<const VecX>& state, Eigen::Ref<VecX> tau,
+                Eigen::Ref<VecX> state_dot) const;
+  const PidGains& gains() const { return gains_; }
+
+ private:
+  int dim_;
+  PidGains gains_;
+};
+
+// ---- feedback linearisation (eq. 37) ----------------------------------------------------------
+
+struct FeedbackLinearisationGains {
+  VecX k_p;  ///< > 0
+};
+
+/// tau = M (-k_p s + zeta_r_dot) + n, n = C zeta + D zeta + g, with M and n of the controller
+/// model (e.g. ws.M and ws.nonlinear_force after forwardDynamics / computeNonlinearForce). With a
+/// perfect model the closed loop is s_dot = -k_p s. No states.
+class FeedbackLinearisation {
+ public:
+  FeedbackLinearisation(int dim, FeedbackLinearisationGains gains);
+
+  int dim() const { return dim_; }
+  int numStates() const { return 0; }
+  void initialState(Eigen::Ref<VecX> state) const;
+  void evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& zeta_r_dot,
+                const Eigen::Ref<const MatX>& mass_matrix,
+                const Eigen::Ref<const VecX>& nonlinear_force, const Eigen::Ref<const VecX>& state,
+                Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const;
+  const FeedbackLinearisationGains& gains() const { return gains_; }
+
+ private:
+  int dim_;
+  FeedbackLinearisationGains gains_;
+};
+
+}  // namespace aiauv

@@ -1,0 +1,78 @@
+#include "aiauv/actuation/allocation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace aiauv {
+
+ThrusterAllocator::ThrusterAllocator(const RobotModel& model, AllocationOptions options)
+    : options_(options),
+      nv_(model.numVelocities()),
+      nt_(model.numThrusters()),
+      nj_(model.numJoints()),
+      T_(MatX::Zero(6, model.numThrusters())),
+      gram_(Mat6::Zero()),
+      y_(Vec6::Zero()) {
+  if (!(options_.damping >= 0.0) || !std::isfinite(options_.damping))
+    throw std::invalid_argument("allocation: damping must be finite and >= 0");
+  if (options_.mode == AllocationDamping::kVariable &&
+      (!(options_.singular_threshold > 0.0) || !std::isfinite(options_.singular_threshold)))
+    throw std::invalid_argument("allocation: singular_threshold must be finite and > 0");
+}
+
+AllocationResult ThrusterAllocator::makeResult() const {
+  AllocationResult r;
+  r.resize(nv_, nt_ + nj_);
+  return r;
+}
+
+void ThrusterAllocator::allocate(const RobotModel& model, const DynamicsWorkspace& ws,
+                                 const Eigen::Ref<const VecX>& tau, AllocationResult& out) {
+  const int nu = nt_ + nj_;
+  if (tau.size() != nv_ || ws.actuation_matrix.rows() != nv_ || ws.actuation_matrix.cols() != nu)
+    throw std::invalid_argument("allocation: dimension mismatch");
+  if (out.u.size() != nu || out.u_command.size() != nu || out.tau_applied.size() != nv_ ||
+      out.tau_achievable.size() != nv_)
+    out.resize(nv_, nu);
+
+  const MatX& B = ws.actuation_matrix;
+  T_ = B.topLeftCorner(6, nt_);
+  gram_.noalias() = T_ * T_.transpose();
+
+  double q = options_.damping;
+  out.min_singular_value = std::numeric_limits<double>::quiet_NaN();
+  if (options_.mode == AllocationDamping::kVariable) {
+    eig_.compute(gram_, Eigen::EigenvaluesOnly);
+    const double sigma_min = std::sqrt(std::max(eig_.eigenvalues()[0], 0.0));
+    out.min_singular_value = sigma_min;
+    const double ratio = sigma_min / options_.singular_threshold;
+    q = ratio >= 1.0 ? 0.0 : options_.damping * (1.0 - ratio * ratio);
+  }
+  out.damping = q;
+  gram_.diagonal().array() += q;
+  ldlt_.compute(gram_);
+  y_ = ldlt_.solve(tau.head<6>());
+
+  auto f = out.u_command.head(nt_);
+  f.noalias() = T_.transpose() * y_;
+  // u_q = tau_q - T_q f (the lower-right block of B is the identity).
+  auto uq = out.u_command.tail(nj_);
+  uq = tau.tail(nj_);
+  uq.noalias() -= B.bottomLeftCorner(nj_, nt_) * f;
+
+  for (int k = 0; k < nt_; ++k) {
+    const double limit = model.thruster(k).max_thrust_n;
+    out.u[k] = std::clamp(out.u_command[k], -limit, limit);
+  }
+  for (int j = 0; j < nj_; ++j) {
+    const double limit = model.joint(j).torque_limit_nm;
+    const double value = out.u_command[nt_ + j];
+    out.u[nt_ + j] = limit > 0.0 ? std::clamp(value, -limit, limit) : value;
+  }
+  out.tau_achievable.noalias() = B * out.u_command;
+  out.tau_applied.noalias() = B * out.u;
+}
+
+}  // namespace aiauv

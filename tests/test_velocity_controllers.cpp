@@ -1,0 +1,440 @@
+// The four velocity-control laws (first-order SMC, adaptive GSTA, PID, feedback linearisation)
+// in isolation on a rigid body with known dynamics M zeta_dot + n(zeta) = tau + d(t), with the
+// controller states integrated together with the plant by the library's RK4.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "aiauv/control/velocity_controllers.hpp"
+#include "aiauv/sim/integrator.hpp"
+
+namespace aiauv::test {
+namespace {
+
+constexpr int kDim = 3;
+
+VecX vec(double a, double b, double c) {
+  VecX v(3);
+  v << a, b, c;
+  return v;
+}
+VecX filled(double x) {
+  return VecX::Constant(kDim, x);
+}
+
+/// Control law: tau from (t, s, controller state), writes the controller state derivative.
+using Law =
+    std::function<void(double t, const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& xc,
+                       Eigen::Ref<VecX> tau, Eigen::Ref<VecX> xc_dot)>;
+
+/// diag(m) s_dot = tau + d(t) (zeta_r = 0, so s = zeta), x = [s; xc]. Calls sample(t, x) after
+/// every step (and at t = 0).
+void simulate(const VecX& m, const std::function<VecX(double)>& d, const Law& law, int n_states,
+              VecX x, double t_end, double h,
+              const std::function<void(double, const VecX&)>& sample) {
+  const int n = static_cast<int>(m.size());
+  OdeRhs rhs = [&, n, n_states](double t, const Eigen::Ref<const VecX>& xx, Eigen::Ref<VecX> xd) {
+    VecX tau(n);
+    law(t, xx.head(n), xx.tail(n_states), tau, xd.tail(n_states));
+    xd.head(n) = (tau + d(t)).cwiseQuotient(m);
+  };
+  auto integrator = makeRk4Integrator(rhs, n + n_states, h);
+  integrator->reset(0.0, x);
+  sample(0.0, x);
+  const long steps = std::lround(t_end / h);
+  for (long k = 1; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * h;
+    integrator->advanceTo(t, x);
+    sample(t, x);
+  }
+}
+
+// ---- first-order SMC --------------------------------------------------------------------------
+
+SmcGains smcGains(bool ideal) {
+  SmcGains g;
+  g.k = vec(20.0, 25.0, 30.0);
+  g.k_d = vec(2.0, 3.0, 1.0);
+  g.phi = vec(0.05, 0.1, 0.07);
+  g.ideal_sign = ideal;
+  return g;
+}
+
+TEST(VelocityControllerSmc, EvaluatesTheLawWithSaturationAndIdealSign) {
+  const FirstOrderSmc smc(kDim, smcGains(false));
+  const VecX s = vec(0.01, -0.5, 0.0);
+  const VecX g_hat = vec(1.0, 2.0, 3.0);
+  VecX tau(kDim), none(0), none_dot(0);
+  smc.evaluate(s, g_hat, none, tau, none_dot);
+  EXPECT_DOUBLE_EQ(tau[0], 1.0 - 2.0 * 0.01 - 20.0 * (0.01 / 0.05));
+  EXPECT_DOUBLE_EQ(tau[1], 2.0 + 3.0 * 0.5 + 25.0);  // saturated at -1
+  EXPECT_DOUBLE_EQ(tau[2], 3.0);
+  const FirstOrderSmc ideal(kDim, smcGains(true));
+  ideal.evaluate(s, g_hat, none, tau, none_dot);
+  EXPECT_DOUBLE_EQ(tau[0], 1.0 - 2.0 * 0.01 - 20.0);
+  EXPECT_DOUBLE_EQ(tau[2], 3.0 - 30.0);  // sgn(0) = +1 (eq. 20)
+  EXPECT_EQ(signPlus(0.0), 1.0);
+  EXPECT_EQ(saturate(1.0), 1.0);
+  EXPECT_EQ(saturate(-3.0), -1.0);
+}
+
+// With the ideal sign and |d_i| <= D_i < K_i, for s_i != 0:
+//   d|s|/dt = (-K_d |s| - K + sgn(s) d) / m  in  [-(K_d|s| + K + D)/m, -(K_d|s| + K - D)/m].
+// Comparison with the linear ODEs gives
+//   reaching 0 no later than   T_up  = m/K_d ln(1 + K_d |s0| / (K - D)),
+//   reaching tol no earlier than T_low = m/K_d ln((K + D + K_d |s0|) / (K + D + K_d tol)).
+// After reaching, RK4 with step h chatters within one step's travel, |s| <= h (K + D + K_d tol)/m.
+TEST(VelocityControllerSmc, IdealSignReachesZeroInFiniteTimeUnderBoundedDisturbance) {
+  const SmcGains g = smcGains(true);
+  const FirstOrderSmc smc(kDim, g);
+  const VecX m = vec(1.0, 2.0, 0.5);
+  const VecX dist = vec(5.0, 10.0, 8.0);  // D < K
+  const VecX s0 = vec(1.0, -0.5, 0.8);
+  const auto d = [&](double t) -> VecX {
+    return dist.cwiseProduct(vec(std::sin(3.0 * t), std::cos(2.0 * t), std::sin(5.0 * t + 1.0)));
+  };
+  const Law law = [&](double, const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& xc,
+                      Eigen::Ref<VecX> tau, Eigen::Ref<VecX> xc_dot) {
+    smc.evaluate(s, VecX::Zero(kDim), xc, tau, xc_dot);
+  };
+  const double h = 1e-5;
+  VecX tol(kDim), t_up(kDim), t_low(kDim);
+  for (int i = 0; i < kDim; ++i) {
+    tol[i] = 2.0 * h * (g.k[i] + dist[i] + g.k_d[i]) / m[i];
+    t_up[i] = m[i] / g.k_d[i] * std::log(1.0 + g.k_d[i] * std::abs(s0[i]) / (g.k[i] - dist[i]));
+    t_low[i] = m[i] / g.k_d[i] *
+               std::log((g.k[i] + dist[i] + g.k_d[i] * std::abs(s0[i])) /
+                        (g.k[i] + dist[i] + g.k_d[i] * tol[i]));
+    ASSERT_LT(t_low[i], t_up[i]);
+  }
+  int failures_before = 0, failures_after = 0;
+  VecX reached = VecX::Constant(kDim, -1.0);
+  simulate(m, d, law, 0, s0, 0.3, h, [&](double t, const VecX& x) {
+    for (int i = 0; i < kDim; ++i) {
+      const double a = std::abs(x[i]);
+      if (t < t_low[i] && a <= tol[i]) ++failures_before;
+      if (t >= t_up[i] + h && a > tol[i]) ++failures_after;
+      if (reached[i] < 0.0 && a <= tol[i]) reached[i] = t;
+    }
+  });
+  EXPECT_EQ(failures_before, 0);
+  EXPECT_EQ(failures_after, 0);
+  for (int i = 0; i < kDim; ++i) {
+    EXPECT_GE(reached[i], t_low[i]) << i;
+    EXPECT_LE(reached[i], t_up[i] + h) << i;
+    EXPECT_LT(tol[i], 2e-3);
+  }
+}
+
+// With sat(s/phi) and a constant disturbance |d| < K, the equilibrium lies in the boundary layer:
+//   0 = -K_d s - K s/phi + d   =>   s* = d phi / (K + K_d phi)  (~ d phi / K when K_d phi << K).
+TEST(VelocityControllerSmc, BoundaryLayerLeavesTheExpectedResidual) {
+  const SmcGains g = smcGains(false);
+  const FirstOrderSmc smc(kDim, g);
+  const VecX m = vec(1.0, 2.0, 0.5);
+  const VecX dist = vec(5.0, -10.0, 8.0);
+  const Law law = [&](double, const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& xc,
+                      Eigen::Ref<VecX> tau, Eigen::Ref<VecX> xc_dot) {
+    smc.evaluate(s, VecX::Zero(kDim), xc, tau, xc_dot);
+  };
+  VecX final_x;
+  simulate(
+      m, [&](double) { return dist; }, law, 0, vec(1.0, -0.5, 0.8), 3.0, 1e-4,
+      [&](double, const VecX& x) { final_x = x; });
+  for (int i = 0; i < kDim; ++i) {
+    const double expected = dist[i] * g.phi[i] / (g.k[i] + g.k_d[i] * g.phi[i]);
+    EXPECT_NEAR(final_x[i], expected, 1e-9) << i;
+    // |s* - d phi/K| = |d| phi/K * K_d phi/(K + K_d phi) <= |d| phi/K * K_d phi/K.
+    const double approx = dist[i] * g.phi[i] / g.k[i];
+    EXPECT_NEAR(final_x[i], approx, std::abs(approx) * g.k_d[i] * g.phi[i] / g.k[i] + 1e-9) << i;
+    EXPECT_LT(std::abs(final_x[i]), g.phi[i]);                  // inside the layer
+    EXPECT_GT(std::abs(final_x[i]), 0.5 * std::abs(expected));  // not removed
+  }
+}
+
+// ---- adaptive GSTA ----------------------------------------------------------------------------
+
+GstaGains gstaGains() {
+  GstaGains g;
+  g.beta = filled(1.0);
+  g.epsilon = filled(1e-2);
+  g.lambda = filled(20.0);
+  g.gamma1 = filled(1.0);
+  g.omega1 = filled(1.0);
+  g.alpha_m = filled(1e-3);
+  g.k1_0 = filled(10.0);
+  return g;
+}
+
+TEST(VelocityControllerGsta, Phi2IsPhi1PrimeTimesPhi1) {
+  for (double beta : {0.5, 1.0, 80.0}) {
+    for (double s : {-2.0, -0.3, -1e-3, 1e-3, 0.04, 0.7, 3.0}) {
+      const double dh = 1e-7 * std::abs(s);
+      const double d1 =
+          (AdaptiveGsta::phi1(s + dh, beta) - AdaptiveGsta::phi1(s - dh, beta)) / (2.0 * dh);
+      const double expected = d1 * AdaptiveGsta::phi1(s, beta);
+      EXPECT_NEAR(AdaptiveGsta::phi2(s, beta), expected, 1e-6 * std::abs(expected))
+          << "beta " << beta << " s " << s;
+    }
+  }
+  EXPECT_DOUBLE_EQ(AdaptiveGsta::phi1(0.0, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(AdaptiveGsta::phi2(0.0, 2.0), 0.5);  // sgn(0) = +1
+  EXPECT_DOUBLE_EQ(AdaptiveGsta::phi1(-4.0, 2.0), -2.0 - 8.0);
+}
+
+TEST(VelocityControllerGsta, K1GrowsOnlyOutsideTheDeadBandAndK2IsAlgebraic) {
+  GstaGains g = gstaGains();
+  g.gamma1 = vec(1.0, 2.0, 8.0);
+  g.omega1 = vec(1.0, 3.0, 0.5);
+  g.alpha_m = vec(0.005, 0.005, 5e-5);
+  const AdaptiveGsta gsta(kDim, g);
+  ASSERT_EQ(gsta.numStates(), 2 * kDim);
+  VecX x(2 * kDim), xd(2 * kDim), tau(kDim);
+  gsta.initialState(x);
+  EXPECT_TRUE(x.head(kDim).isZero());
+  EXPECT_EQ(x.tail(kDim), g.k1_0);
+  x << 0.3, -0.2, 0.1, 4.0, 5.0, 6.0;
+  const VecX s = vec(0.006, -0.004, -6e-5);
+  gsta.evaluate(s, x, tau, xd);
+  EXPECT_DOUBLE_EQ(xd[kDim + 0], 1.0 * std::sqrt(0.5));
+  EXPECT_DOUBLE_EQ(xd[kDim + 1], 0.0);
+  EXPECT_DOUBLE_EQ(xd[kDim + 2], 0.5 * std::sqrt(4.0));
+  const VecX k2 = gsta.k2(x.tail(kDim));
+  for (int i = 0; i < kDim; ++i) {
+    const double k1 = x[kDim + i];
+    EXPECT_DOUBLE_EQ(k2[i],
+                     2.0 * g.epsilon[i] * k1 + g.lambda[i] + 4.0 * g.epsilon[i] * g.epsilon[i]);
+    EXPECT_DOUBLE_EQ(tau[i], -k1 * AdaptiveGsta::phi1(s[i], g.beta[i]) + x[i]);
+    EXPECT_DOUBLE_EQ(xd[i], -k2[i] * AdaptiveGsta::phi2(s[i], g.beta[i]));
+  }
+}
+
+// Bounded, Lipschitz disturbance (|d| <= 1, |d_dot| <= 3 per unit mass with the masses below)
+// against k2 ~ 20 (per unit mass >= 10). The GSTA reaches s = 0 in finite time: after a
+// deadline |s| stays below tol (RK4 discretisation level) for good. No closed-form reaching time
+// for the adaptive GSTA is used here: the deadline is a fixed 3 s (reaching is observed well
+// before it). The lower bound is rigorous: |s(t)| >= |s0| - t max|s_dot|.
+TEST(VelocityControllerGsta, ReachesZeroInFiniteTimeUnderBoundedDisturbance) {
+  const GstaGains g = gstaGains();
+  const AdaptiveGsta gsta(kDim, g);
+  const VecX m = vec(1.0, 1.5, 0.8);
+  const VecX s0 = vec(1.0, -0.5, 0.8);
+  const auto d = [](double t) -> VecX {
+    return vec(std::sin(2.0 * t), 0.8 * std::cos(3.0 * t), std::sin(1.5 * t + 0.5));
+  };
+  const Law law = [&](double, const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& xc,
+                      Eigen::Ref<VecX> tau,
+                      Eigen::Ref<VecX> xc_dot) { gsta.evaluate(s, xc, tau, xc_dot); };
+  VecX x0(3 * kDim);
+  x0.head(kDim) = s0;
+  gsta.initialState(x0.tail(2 * kDim));
+  const double h = 1e-4, t_end = 6.0, deadline = 3.0, tol = 1e-6;
+  std::vector<double> times;
+  std::vector<VecX> traj;
+  simulate(m, d, law, 2 * kDim, x0, t_end, h, [&](double t, const VecX& x) {
+    times.push_back(t);
+    traj.push_back(x);
+  });
+  for (int i = 0; i < kDim; ++i) {
+    double max_rate = 0.0, reached = -1.0, k1_at_reach = 0.0;
+    int late_failures = 0;
+    for (std::size_t k = 1; k < traj.size(); ++k) {
+      max_rate = std::max(max_rate, std::abs(traj[k][i] - traj[k - 1][i]) / h);
+      const double a = std::abs(traj[k][i]);
+      if (reached < 0.0 && a <= tol) {
+        reached = times[k];
+      }
+      if (times[k] >= deadline && a > tol) ++late_failures;
+    }
+    const double t_low = (std::abs(s0[i]) - tol) / max_rate;
+    int early_failures = 0;
+    for (std::size_t k = 0; k < traj.size() && times[k] < t_low; ++k) {
+      if (std::abs(traj[k][i]) <= tol) ++early_failures;
+    }
+    EXPECT_EQ(early_failures, 0) << i;
+    EXPECT_EQ(late_failures, 0) << i;
+    ASSERT_GT(reached, 0.0) << i;
+    EXPECT_LT(reached, deadline) << i;
+    // k1 grew while |s| > alpha_m and then froze: its value at the end equals its value at the
+    // first time |s| entered the band for good.
+    std::size_t last_out = 0;
+    for (std::size_t k = 0; k < traj.size(); ++k) {
+      if (std::abs(traj[k][i]) > g.alpha_m[i]) last_out = k;
+    }
+    k1_at_reach = traj[std::min(last_out + 1, traj.size() - 1)][2 * kDim + i];
+    EXPECT_NEAR(traj.back()[2 * kDim + i], k1_at_reach, 1e-12) << i;
+    EXPECT_GT(k1_at_reach, g.k1_0[i]) << i;
+    EXPECT_LE(k1_at_reach - g.k1_0[i],
+              std::sqrt(0.5) * (times[std::min(last_out + 1, traj.size() - 1)] + h) + 1e-9);
+    // The integral state z cancels the disturbance on the sliding surface: z -> -d, up to the
+    // discrete chattering of k1 phi1(s) ~ k1 sqrt(|s|), |s| <= tol (observed ~1e-3).
+    EXPECT_NEAR(traj.back()[kDim + i], -d(t_end)[i], 5e-3) << i;
+  }
+}
+
+// ---- PID --------------------------------------------------------------------------------------
+
+PidGains pidGains() {
+  PidGains g;
+  g.k_p = vec(250.0, 100.0, 40.0);
+  g.k_i = vec(10.0, 20.0, 5.0);
+  g.k_d = vec(80.0, 0.0, 3.0);
+  return g;
+}
+
+TEST(VelocityControllerPid, EvaluatesTheLawWithFeedForward) {
+  const Pid pid(kDim, pidGains());
+  const VecX s = vec(0.1, -0.2, 0.3), zr_dot = vec(1.0, 2.0, -1.0), integ = vec(0.5, 1.0, -2.0);
+  VecX tau(kDim), xd(kDim);
+  pid.evaluate(s, zr_dot, integ, tau, xd);
+  EXPECT_DOUBLE_EQ(tau[0], -25.0 - 5.0 + 80.0);
+  EXPECT_DOUBLE_EQ(tau[1], 20.0 - 20.0 + 0.0);
+  EXPECT_DOUBLE_EQ(tau[2], -12.0 + 10.0 - 3.0);
+  EXPECT_EQ(xd, s);
+}
+
+// m s_dot = -k_p s - k_i I + d, I_dot = s: the equilibrium is s = 0, I = d / k_i.
+TEST(VelocityControllerPid, RemovesAConstantDisturbance) {
+  const PidGains g = pidGains();
+  const Pid pid(kDim, g);
+  const VecX m = vec(1.0, 2.0, 0.5);
+  const VecX dist = vec(5.0, -10.0, 8.0);
+  const Law law = [&](double, const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& xc,
+                      Eigen::Ref<VecX> tau, Eigen::Ref<VecX> xc_dot) {
+    pid.evaluate(s, VecX::Zero(kDim), xc, tau, xc_dot);
+  };
+  VecX x0(2 * kDim);
+  x0.head(kDim) = vec(1.0, -0.5, 0.8);
+  pid.initialState(x0.tail(kDim));
+  VecX final_x;
+  // Slowest mode ~ k_i / k_p = 0.04 .. 0.2 1/s: run long enough.
+  simulate(
+      m, [&](double) { return dist; }, law, kDim, x0, 400.0, 1e-3,
+      [&](double, const VecX& x) { final_x = x; });
+  for (int i = 0; i < kDim; ++i) {
+    EXPECT_NEAR(final_x[i], 0.0, 1e-8) << i;
+    EXPECT_NEAR(final_x[kDim + i], dist[i] / g.k_i[i], 1e-6) << i;
+  }
+}
+
+// ---- feedback linearisation -------------------------------------------------------------------
+
+// Plant M zeta_dot + n(zeta) = tau with a full SPD M and n = C zeta + D zeta + g nonlinear;
+// zeta_r(t) moving. With the perfect model, s_dot = -k_p s exactly: s(t) = s0 exp(-k_p t).
+TEST(VelocityControllerFeedbackLinearisation, PerfectModelGivesExponentialDecay) {
+  const FeedbackLinearisationGains g{vec(10.0, 2.0, 5.0)};
+  const FeedbackLinearisation fl(kDim, g);
+  MatX mass(3, 3);
+  mass << 4.0, 0.5, 0.2, 0.5, 3.0, -0.4, 0.2, -0.4, 2.0;
+  const auto nonlinear = [](const VecX& z) -> VecX {
+    VecX n(3);
+    n << 2.0 * z[1] * z[2] + 3.0 * std::abs(z[0]) * z[0] + 1.0,
+        -z[0] * z[2] + 0.5 * z[1] * z[1] * z[1] - 2.0, z[0] * z[1] + 4.0 * z[2] + 0.3;
+    return n;
+  };
+  const auto zeta_r = [](double t) { return vec(std::sin(t), 0.5 * std::cos(2.0 * t), t); };
+  const auto zeta_r_dot = [](double t) { return vec(std::cos(t), -std::sin(2.0 * t), 1.0); };
+  // State x = zeta; s = zeta - zeta_r(t).
+  OdeRhs rhs = [&](double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> xd) {
+    const VecX zeta = x;
+    const VecX s = zeta - zeta_r(t);
+    const VecX n = nonlinear(zeta);
+    VecX tau(kDim), none(0), none_dot(0);
+    fl.evaluate(s, zeta_r_dot(t), mass, n, none, tau, none_dot);
+    xd = mass.llt().solve(tau - n);
+  };
+  const VecX s0 = vec(1.0, -0.5, 0.8);
+  VecX x = s0 + zeta_r(0.0);
+  auto integrator = makeRk4Integrator(rhs, kDim, 1e-3);
+  integrator->reset(0.0, x);
+  double worst = 0.0;
+  for (int k = 1; k <= 200; ++k) {
+    const double t = 0.01 * k;
+    integrator->advanceTo(t, x);
+    const VecX s = x - zeta_r(t);
+    for (int i = 0; i < kDim; ++i) {
+      const double exact = s0[i] * std::exp(-g.k_p[i] * t);
+      worst = std::max(worst, std::abs(s[i] - exact));
+    }
+  }
+  EXPECT_LT(worst, 1e-9);  // RK4 truncation only
+  // The law itself, once: tau = M (-k_p s + zeta_r_dot) + n.
+  VecX tau(kDim), none(0), none_dot(0);
+  const VecX s = vec(0.1, 0.2, -0.3), zr = vec(1.0, -1.0, 0.5), n = vec(3.0, 2.0, 1.0);
+  fl.evaluate(s, zr, mass, n, none, tau, none_dot);
+  const VecX expected = mass * (-g.k_p.cwiseProduct(s) + zr) + n;
+  EXPECT_LT((tau - expected).norm(), 1e-12);
+}
+
+// ---- validation -------------------------------------------------------------------------------
+
+template <typename F>
+std::string thrownMessage(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "<no exception>";
+}
+
+TEST(VelocityControllerValidation, RejectsWrongLengthsAndNonPositiveGains) {
+  SmcGains smc = smcGains(false);
+  smc.k = VecX::Constant(2, 1.0);
+  EXPECT_NE(thrownMessage([&] { FirstOrderSmc(kDim, smc); }).find("'k' must have 3 components"),
+            std::string::npos);
+  smc = smcGains(false);
+  smc.phi[1] = 0.0;
+  EXPECT_NE(thrownMessage([&] { FirstOrderSmc(kDim, smc); }).find("'phi' component 1 must be"),
+            std::string::npos);
+  smc = smcGains(false);
+  smc.k_d[0] = 0.0;  // K_d = 0 is allowed
+  EXPECT_NO_THROW(FirstOrderSmc(kDim, smc));
+  smc.k_d[0] = -1.0;
+  EXPECT_THROW(FirstOrderSmc(kDim, smc), std::invalid_argument);
+
+  for (int which = 0; which < 7; ++which) {
+    GstaGains g = gstaGains();
+    VecX* fields[] = {&g.beta, &g.epsilon, &g.lambda, &g.gamma1, &g.omega1, &g.alpha_m, &g.k1_0};
+    (*fields[which])[2] = 0.0;
+    EXPECT_THROW(AdaptiveGsta(kDim, g), std::invalid_argument) << which;
+    *fields[which] = filled(1.0).head(2);
+    EXPECT_THROW(AdaptiveGsta(kDim, g), std::invalid_argument) << which;
+  }
+  GstaGains gn = gstaGains();
+  gn.lambda[0] = std::nan("");
+  EXPECT_NE(thrownMessage([&] { AdaptiveGsta(kDim, gn); }).find("AdaptiveGsta gain 'lambda'"),
+            std::string::npos);
+
+  PidGains p = pidGains();
+  p.k_p[0] = -1.0;
+  EXPECT_THROW(Pid(kDim, p), std::invalid_argument);
+  p = pidGains();
+  p.k_i = VecX::Constant(4, 1.0);
+  EXPECT_THROW(Pid(kDim, p), std::invalid_argument);
+  p = pidGains();
+  p.k_i.setZero();
+  p.k_d.setZero();
+  EXPECT_NO_THROW(Pid(kDim, p));
+
+  EXPECT_THROW(FeedbackLinearisation(kDim, {filled(0.0)}), std::invalid_argument);
+  EXPECT_THROW(FeedbackLinearisation(kDim, {VecX::Ones(5)}), std::invalid_argument);
+  EXPECT_THROW(FeedbackLinearisation(0, {VecX()}), std::invalid_argument);
+
+  // Argument sizes are checked at evaluation.
+  const Pid pid(kDim, pidGains());
+  VecX tau(kDim), xd(kDim);
+  EXPECT_THROW(pid.evaluate(VecX::Zero(2), VecX::Zero(kDim), VecX::Zero(kDim), tau, xd),
+               std::invalid_argument);
+  const AdaptiveGsta gsta(kDim, gstaGains());
+  VecX xg(kDim);
+  EXPECT_THROW(gsta.initialState(xg), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace aiauv::test
