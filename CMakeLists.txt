@@ -81,6 +81,7 @@ add_library(aiauv STATIC
   src/kinematic_control/srmtp.cpp
   src/kinematic_control/kinematic_controller.cpp
   src/control/velocity_controllers.cpp
+  src/control/dynamic_control.cpp
   src/io/scenario_loader.cpp
   src/io/scenario_runner.cpp
 )

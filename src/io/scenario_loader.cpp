@@ -22,7 +22,8 @@ namespace {
 
 using io::YamlNode;
 
-const std::vector<std::string> kControllerTypes = {"open_loop", "kinematic_only"};
+const std::vector<std::string> kControllerTypes = {
+    "open_loop", "kinematic_only", "smc", "gsta", "pid", "feedback_linearisation"};
 const std::vector<std::string> kKinematicKeys = {
     "coordinate_link",    "null_space",          "feedforward", "damping_max",
     "singular_threshold", "projector_tolerance", "tasks"};
@@ -408,6 +409,76 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
   return kc;
 }
 
+/// A gain: one number for every component of zeta, or a list of 6 + n numbers.
+VecX readGain(const YamlNode& gains, const std::string& key, int nv, bool positive) {
+  const YamlNode node = gains.required(key);
+  const std::vector<double> values = scalarOrList(node, nv, [&](const YamlNode& e) {
+    return positive ? e.asPositiveDouble() : e.asNonNegativeDouble();
+  });
+  return Eigen::Map<const VecX>(values.data(), nv);
+}
+
+void readController(const YamlNode& node, const RobotModel& model, Scenario& sc) {
+  node.checkKeys({"type", "gains", "allocation"});
+  const YamlNode type = node.required("type");
+  const size_t kind = type.asChoice(kControllerTypes);
+  const int nv = model.numVelocities();
+  DynamicControlConfig& dc = sc.dynamic_control;
+  sc.controller = kind <= 1 ? static_cast<ControllerType>(kind) : ControllerType::kDynamic;
+  if (kind <= 1) {
+    if (node.has("gains")) node.required("gains").fail("this controller type has no gains");
+    if (node.has("allocation"))
+      node.required("allocation").fail("this controller type has no allocation");
+    return;
+  }
+  const YamlNode g = node.required("gains");
+  switch (kind) {
+    case 2:
+      dc.law = VelocityLaw::kSmc;
+      g.checkKeys({"k", "k_d", "phi", "ideal_sign"});
+      dc.smc.k = readGain(g, "k", nv, true);
+      dc.smc.k_d = readGain(g, "k_d", nv, false);
+      dc.smc.ideal_sign = g.has("ideal_sign") && g.required("ideal_sign").asBool();
+      dc.smc.phi =
+          dc.smc.ideal_sign && !g.has("phi") ? VecX::Ones(nv) : readGain(g, "phi", nv, true);
+      break;
+    case 3:
+      dc.law = VelocityLaw::kGsta;
+      g.checkKeys({"beta", "epsilon", "lambda", "gamma1", "omega1", "alpha_m", "k1_0"});
+      dc.gsta.beta = readGain(g, "beta", nv, true);
+      dc.gsta.epsilon = readGain(g, "epsilon", nv, true);
+      dc.gsta.lambda = readGain(g, "lambda", nv, true);
+      dc.gsta.gamma1 = readGain(g, "gamma1", nv, true);
+      dc.gsta.omega1 = readGain(g, "omega1", nv, true);
+      dc.gsta.alpha_m = readGain(g, "alpha_m", nv, true);
+      dc.gsta.k1_0 = readGain(g, "k1_0", nv, true);
+      break;
+    case 4:
+      dc.law = VelocityLaw::kPid;
+      g.checkKeys({"k_p", "k_i", "k_d"});
+      dc.pid.k_p = readGain(g, "k_p", nv, true);
+      dc.pid.k_i = readGain(g, "k_i", nv, false);
+      dc.pid.k_d = readGain(g, "k_d", nv, false);
+      break;
+    default:
+      dc.law = VelocityLaw::kFeedbackLinearisation;
+      g.checkKeys({"k_p"});
+      dc.feedback_linearisation.k_p = readGain(g, "k_p", nv, true);
+      break;
+  }
+  if (auto a = node.find("allocation")) {
+    a->checkKeys({"mode", "damping", "singular_threshold"});
+    if (auto m = a->find("mode")) {
+      const size_t mode = m->asChoice({"damped", "variable", "ideal"});
+      dc.ideal_actuation = mode == 2;
+      dc.allocation.mode = mode == 1 ? AllocationDamping::kVariable : AllocationDamping::kConstant;
+    }
+    if (auto d = a->find("damping")) dc.allocation.damping = d->asNonNegativeDouble();
+    if (auto d = a->find("singular_threshold"))
+      dc.allocation.singular_threshold = d->asPositiveDouble();
+  }
+}
+
 Scenario readScenario(const YamlNode& root, const std::string& path) {
   root.checkKeys(kScenarioKeys);
   Scenario sc;
@@ -469,11 +540,20 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
     }
   }
   if (auto v = root.find("controller")) {
-    v->checkKeys({"type"});
-    const YamlNode type = v->required("type");
-    sc.controller = static_cast<ControllerType>(type.asChoice(kControllerTypes));
-    if (sc.controller != ControllerType::kOpenLoop && !sc.kinematic_control)
-      type.fail("controller '" + type.asString() + "' needs a kinematic_control section");
+    if (v->isScalar()) {
+      const std::string ref = v->asNonEmptyString();
+      const std::string file = resolveConfigPath(ref, dir);
+      if (file.empty()) v->fail("controller file '" + ref + "' not found");
+      sc.controller_source = file;
+      readController(io::loadFile(file), controller_model, sc);
+    } else {
+      sc.controller_source = "inline";
+      readController(*v, controller_model, sc);
+    }
+    if (sc.controller != ControllerType::kOpenLoop && !sc.kinematic_control) {
+      if (v->isMap()) v->required("type").fail("this controller needs a kinematic_control section");
+      v->fail("this controller needs a kinematic_control section");
+    }
     if (sc.controller != ControllerType::kOpenLoop && root.has("open_loop"))
       root.required("open_loop")
           .fail("open_loop schedules only apply to controller type open_loop");

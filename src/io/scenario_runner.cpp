@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "aiauv/control/dynamic_control.hpp"
 #include "aiauv/io/hdf5_writer.hpp"
 #include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/model/robot_model.hpp"
@@ -28,6 +29,9 @@ std::unique_ptr<ControlSystem> makeControlSystem(const Scenario& sc, const Robot
                                                  const RobotModel& controller_model) {
   if (sc.controller == ControllerType::kKinematicOnly)
     return std::make_unique<KinematicOnlyControl>(controller_model, *sc.kinematic_control);
+  if (sc.controller == ControllerType::kDynamic)
+    return std::make_unique<DynamicControl>(controller_model, *sc.kinematic_control,
+                                            sc.dynamic_control);
   const OpenLoopScheduleConfig& ol = sc.open_loop;
   OpenLoopConfig config;
   config.thrust_n = Schedule(ol.thrust_n, ol.interpolation, plant.numThrusters());
@@ -79,8 +83,18 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
     w.writeStrings("/provenance/robot_file", {readText(sc.robot_source)});
   if (sc.controller_robot_source != "inline" && sc.controller_robot_source != sc.robot_source)
     w.writeStrings("/provenance/controller_robot_file", {readText(sc.controller_robot_source)});
-  const char* controllers[] = {"open_loop", "kinematic_only"};
-  w.setAttribute("/", "controller", controllers[static_cast<int>(sc.controller)]);
+  const char* laws[] = {"smc", "gsta", "pid", "feedback_linearisation"};
+  w.setAttribute("/", "controller",
+                 sc.controller == ControllerType::kOpenLoop ? "open_loop"
+                 : sc.controller == ControllerType::kKinematicOnly
+                     ? "kinematic_only"
+                     : laws[static_cast<int>(sc.dynamic_control.law)]);
+  if (sc.controller == ControllerType::kDynamic) {
+    w.setAttribute("/", "actuation", sc.dynamic_control.ideal_actuation ? "ideal" : "allocation");
+    w.setAttribute("/", "controller_source", sc.controller_source);
+    if (sc.controller_source != "inline")
+      w.writeStrings("/provenance/controller_file", {readText(sc.controller_source)});
+  }
   if (sc.kinematic_control) {
     w.setAttribute("/", "kinematic_control_source", sc.kinematic_control_source);
     if (sc.kinematic_control_source != "inline")

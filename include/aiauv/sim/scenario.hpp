@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "aiauv/control/dynamic_control.hpp"
 #include "aiauv/dynamics/plant_state.hpp"
 #include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/model/robot_description.hpp"
@@ -46,6 +47,7 @@ struct OpenLoopScheduleConfig {
 enum class ControllerType {
   kOpenLoop,       ///< scheduled thrusts / joint torques / generalized forces (open_loop)
   kKinematicOnly,  ///< zeta = zeta_r of the SRMTP, no dynamics (the kinematic baseline)
+  kDynamic,        ///< SRMTP + a velocity-control law + thruster allocation (paper eq. 13)
 };
 
 struct Scenario {
@@ -69,6 +71,9 @@ struct Scenario {
   /// controller's robot. Required by every controller but open_loop.
   std::optional<KinematicControlConfig> kinematic_control;
   std::string kinematic_control_source;  ///< "inline" or the resolved file
+  /// The velocity-control law, its gains and the allocation (controller type kDynamic).
+  DynamicControlConfig dynamic_control;
+  std::string controller_source;  ///< "inline" or the resolved file
   OutputConfig output;
 };
 

@@ -1,0 +1,132 @@
+#include "aiauv/control/dynamic_control.hpp"
+
+#include "aiauv/actuation/thruster_map.hpp"
+#include "aiauv/dynamics/generalized_forces.hpp"
+#include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/dynamics/mass_matrix.hpp"
+
+namespace aiauv {
+
+DynamicControl::DynamicControl(const RobotModel& controller_model,
+                               KinematicControlConfig kinematics, DynamicControlConfig config)
+    : model_(controller_model),
+      kinematics_(controller_model, std::move(kinematics)),
+      config_(std::move(config)),
+      ws_(controller_model),
+      allocator_(controller_model, config_.allocation),
+      allocation_(allocator_.makeResult()) {
+  const int nv = controller_model.numVelocities();
+  switch (config_.law) {
+    case VelocityLaw::kSmc:
+      smc_ = std::make_unique<FirstOrderSmc>(nv, config_.smc);
+      break;
+    case VelocityLaw::kGsta:
+      gsta_ = std::make_unique<AdaptiveGsta>(nv, config_.gsta);
+      n_law_ = gsta_->numStates();
+      break;
+    case VelocityLaw::kPid:
+      pid_ = std::make_unique<Pid>(nv, config_.pid);
+      n_law_ = pid_->numStates();
+      break;
+    case VelocityLaw::kFeedbackLinearisation:
+      fl_ = std::make_unique<FeedbackLinearisation>(nv, config_.feedback_linearisation);
+      break;
+  }
+  n_kin_ = kinematics_.numStates();
+  s_ = zeta_r_ = zeta_r_dot_ = zeta_r_plus_ = tau_ = VecX::Zero(nv);
+  xc_shift_ = kin_dot_scratch_ = VecX::Zero(n_kin_);
+  law_state_ = VecX::Zero(n_law_);
+}
+
+void DynamicControl::initialState(double /*t0*/, const PlantState& plant,
+                                  Eigen::Ref<VecX> xc) const {
+  kinematics_.initialState(plant, xc.head(n_kin_));
+  if (gsta_) gsta_->initialState(xc.tail(n_law_));
+  if (pid_) pid_->initialState(xc.tail(n_law_));
+}
+
+void DynamicControl::evaluate(double t, const PlantState& measured,
+                              const Eigen::Ref<const VecX>& xc, ActuatorCommand& cmd,
+                              Eigen::Ref<VecX> xc_dot) {
+  const auto xk = xc.head(n_kin_);
+  auto xk_dot = xc_dot.head(n_kin_);
+  // zeta_r_dot by a central difference along the motion (see the header); the centre point is
+  // evaluated last so that the recorded task signals belong to (t, state).
+  const bool need_rate = pid_ || fl_;
+  if (need_rate) {
+    kinematics_.evaluate(t, measured, xk, kin_dot_scratch_);
+    const double h = config_.zeta_r_dot_step_s;
+    PlantState shifted = measured;
+    shifted.config = integrateConfiguration(measured.config, measured.zeta, h);
+    xc_shift_ = xk + h * kin_dot_scratch_;
+    kinematics_.evaluate(t + h, shifted, xc_shift_, xk_dot);
+    zeta_r_plus_ = kinematics_.zetaRef();
+    shifted.config = integrateConfiguration(measured.config, measured.zeta, -h);
+    xc_shift_ = xk - h * kin_dot_scratch_;
+    kinematics_.evaluate(t - h, shifted, xc_shift_, xk_dot);
+    zeta_r_dot_ = (zeta_r_plus_ - kinematics_.zetaRef()) / (2.0 * h);
+  }
+  kinematics_.evaluate(t, measured, xk, xk_dot);
+  zeta_r_ = kinematics_.zetaRef();
+  s_ = measured.zeta - zeta_r_;
+
+  const auto law_state = xc.tail(n_law_);
+  auto law_dot = xc_dot.tail(n_law_);
+  law_state_ = law_state;
+  updateKinematics(model_, ws_, measured.config);
+  if (smc_) {
+    updateVelocities(model_, ws_, measured.zeta);
+    computeRestoringForce(model_, ws_);
+    smc_->evaluate(s_, ws_.restoring_force, law_state, tau_, law_dot);
+  } else if (gsta_) {
+    gsta_->evaluate(s_, law_state, tau_, law_dot);
+  } else if (pid_) {
+    pid_->evaluate(s_, zeta_r_dot_, law_state, tau_, law_dot);
+  } else {
+    updateVelocities(model_, ws_, measured.zeta);
+    computeMassMatrix(model_, ws_);
+    computeNonlinearForce(model_, ws_);
+    fl_->evaluate(s_, zeta_r_dot_, ws_.mass_matrix, ws_.nonlinear_force, law_state, tau_, law_dot);
+  }
+
+  cmd.kinematic = false;
+  cmd.has_tau = true;
+  cmd.tau = tau_;
+  if (config_.ideal_actuation) {
+    cmd.ideal = true;
+    cmd.u.setZero();
+    return;
+  }
+  // Allocation with the controller's own thruster map; the plant applies its own B(q).
+  cmd.ideal = false;
+  computeActuationMatrix(model_, ws_);
+  allocator_.allocate(model_, ws_, tau_, allocation_);
+  cmd.u = allocation_.u_command;
+}
+
+void DynamicControl::declareSignals(RecordSink& sink) {
+  kinematics_.declareSignals(sink);
+  const int nv = model_.numVelocities();
+  ch_s_ = sink.declare("/control/s", {nv}, "m/s, rad/s", "sliding variable s = zeta - zeta_r");
+  ch_zeta_r_dot_ = sink.declare("/control/zeta_ref_rate", {nv}, "m/s^2, rad/s^2",
+                                "d/dt zeta_r (directional central difference; zero for SMC/GSTA, "
+                                "which do not use it)");
+  if (gsta_) {
+    ch_law_state_ = sink.declare("/control/gsta_state", {n_law_}, "N, N m / 1",
+                                 "GSTA internal states [z (6+n); k1 (6+n)]");
+    ch_k2_ = sink.declare("/control/gsta_k2", {nv}, "1",
+                          "algebraic gain k2 = 2 eps k1 + lambda + 4 eps^2");
+  }
+  if (pid_)
+    ch_law_state_ = sink.declare("/control/pid_integral", {n_law_}, "m, rad", "PID integral of s");
+}
+
+void DynamicControl::recordSignals(RecordSink& sink) {
+  kinematics_.recordSignals(sink);
+  sink.put(ch_s_, s_);
+  sink.put(ch_zeta_r_dot_, zeta_r_dot_);
+  if (ch_law_state_ >= 0) sink.put(ch_law_state_, law_state_);
+  if (gsta_) sink.put(ch_k2_, gsta_->k2(law_state_.tail(model_.numVelocities())));
+}
+
+}  // namespace aiauv

@@ -1,0 +1,156 @@
+// The combined closed loop (plant, SRMTP, velocity-control law, thruster allocation) on the
+// Table 1 robot with the paper's gains (configs/controllers/): from a displaced centre-link
+// set-point every task converges and every thrust stays within the 100 N limit (first-order
+// SMC here; GSTA and PID follow once longer runs are affordable). Short runs (8 s) at RK4 h = 2e-4
+// s, inside RK4's stability limit for the SMC loop (control.md section 5), so the suite stays fast.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "aiauv/io/hdf5_reader.hpp"
+#include "aiauv/io/input_error.hpp"
+#include "aiauv/io/scenario_loader.hpp"
+#include "aiauv/io/scenario_runner.hpp"
+#include "support/sim_support.hpp"
+
+namespace aiauv::test {
+namespace {
+
+std::string scenarioText(const std::string& controller) {
+  return R"(name: combined
+robot: robots/eelume_table1.yaml
+controller: controllers/)" +
+         controller + R"(
+duration_s: 8
+integrator: {method: rk4, step_s: 2.0e-4}
+output: {rate_hz: 10, links: false}
+kinematic_control:
+  coordinate_link: link5
+  tasks:
+    - name: centre_pose
+      type: link_pose
+      link: link5
+      gain: [0.5, 0.5, 0.5, 0.1, 0.5, 0.5]
+      priority: 1
+      setpoints: [{time_s: 0, value: [1.61, 0.1, -0.05, 0, 0, 0]}]
+    - name: front_orientation
+      type: link_orientation
+      link: link9
+      components: [pitch, yaw]
+      gain: [0.5, 0.5]
+      priority: 2
+      setpoints: [{time_s: 0, value: [0.1, -0.1]}]
+    - name: back_orientation
+      type: link_orientation
+      link: link1
+      components: [pitch, yaw]
+      gain: [0.5, 0.5]
+      priority: 2
+      setpoints: [{time_s: 0, value: [-0.1, 0.1]}]
+)";
+}
+
+double maxAbs(const Hdf5Array& a, std::int64_t from_row) {
+  const std::int64_t cols = a.size() / a.shape[0];
+  double m = 0.0;
+  for (std::int64_t r = from_row; r < a.shape[0]; ++r)
+    for (std::int64_t c = 0; c < cols; ++c)
+      m = std::max(m, std::abs(a.data[static_cast<size_t>(r * cols + c)]));
+  return m;
+}
+
+class CombinedClosedLoop : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CombinedClosedLoop, TasksConvergeWithFeasibleThrusts) {
+  TempDir dir;
+  const std::string path = dir.write("s.yaml", scenarioText(GetParam()));
+  const Scenario sc = loadScenario(path);
+  RunOptions options;
+  options.output_path = dir.file("out.h5");
+  const ScenarioRunResult r = runScenario(sc, options);
+  ASSERT_EQ(r.run.status, RunStatus::kCompleted) << r.run.message;
+
+  const Hdf5Reader f(options.output_path);
+  const Hdf5Array centre = f.readDoubles("/tasks/centre_pose/error");
+  const std::int64_t last = centre.shape[0] - 1;
+  // Initial errors: 0.2 m, 0.1 m, 0.05 m and 0.1 rad; after 8 s (4 time constants of the
+  // task gains 0.5 1/s) they are below 2.5 % of that, i.e. the loop tracks zeta_r closely.
+  for (int c : {0, 1, 2})
+    EXPECT_LT(std::abs(centre.at({last, c})), 0.2 * 0.025 + 1e-3) << c;
+  const Hdf5Array front = f.readDoubles("/tasks/front_orientation/error");
+  const Hdf5Array back = f.readDoubles("/tasks/back_orientation/error");
+  for (int c : {0, 1}) {
+    EXPECT_LT(std::abs(front.at({last, c})), 0.01) << c;
+    EXPECT_LT(std::abs(back.at({last, c})), 0.01) << c;
+  }
+  // The initial errors were real (the test starts away from the set-points).
+  EXPECT_GT(std::abs(centre.at({0, 0})), 0.15);
+  // Feasible inputs: every thrust within the 100 N limit, before saturation too.
+  EXPECT_LE(maxAbs(f.readDoubles("/actuators/thrust_command"), 0), 100.0);
+  // The velocity loop follows zeta_r: s is small once the initial transient has passed.
+  EXPECT_LT(maxAbs(f.readDoubles("/control/s"), 20), 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperGains, CombinedClosedLoop,
+                         // GSTA and PID converge more slowly from k1(0) = 0.4 and with the
+                         // PID's transients: their 8 s errors (~1e-2) need longer runs, which
+                         // wait for a faster SRMTP (see the closing note of this session).
+                         ::testing::Values("smc.yaml"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           std::string n = p.param;
+                           return n.substr(0, n.find('.'));
+                         });
+
+}  // namespace
+}  // namespace aiauv::test
+
+namespace aiauv::test {
+namespace {
+
+// Bad controller definitions are located by file, key path and line.
+TEST(DynamicControlScenario, BadControllerDefinitions) {
+  TempDir dir;
+  const std::string head = R"(robot: robots/eelume_table1.yaml
+duration_s: 1
+kinematic_control: tasks/paper_three_tasks.yaml
+controller:
+)";
+  struct Case {
+    const char* body;
+    const char* key;
+    int line;
+    const char* part;
+  };
+  const Case cases[] = {
+      {"  type: smcc\n", "controller.type", 5, "did you mean 'smc'"},
+      {"  type: smc\n  gains: {k: [1, 2], k_d: 1, phi: 0.07}\n", "controller.gains.k", 6,
+       "expected 14 values"},
+      {"  type: pid\n  gains: {k_p: 0, k_i: 1, k_d: 1}\n", "controller.gains.k_p", 6, ""},
+      {"  type: gsta\n  gains: {beta: 80}\n", "controller.gains.epsilon", 6, ""},
+      {"  type: feedback_linearisation\n  gains: {k_p: 10, kp: 3}\n", "controller.gains.kp", 6,
+       "unknown key"},
+      {"  type: smc\n  gains: {k: 50, k_d: 30, phi: 0.07}\n  allocation: {mode: dampd}\n",
+       "controller.allocation.mode", 7, "damped"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = dir.write("s.yaml", head + c.body);
+    try {
+      loadScenario(path);
+      ADD_FAILURE() << "accepted:\n" << c.body;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.keyPath(), c.key) << e.what();
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.part), std::string::npos) << e.what();
+    }
+  }
+  // The paper's gain sets load.
+  for (const char* file : {"smc", "gsta", "pid", "fl", "fl_table3"}) {
+    const std::string path =
+        dir.write("ok.yaml",
+                  head.substr(0, head.size() - 12) + "controller: controllers/" + file + ".yaml\n");
+    EXPECT_NO_THROW(loadScenario(path)) << file;
+  }
+}
+
+}  // namespace
+}  // namespace aiauv::test
