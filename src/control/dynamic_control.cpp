@@ -75,8 +75,7 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   law_state_ = law_state;
   updateKinematics(model_, ws_, measured.config);
   if (smc_) {
-    updateVelocities(model_, ws_, measured.zeta);
-    computeRestoringForce(model_, ws_);
+    computeRestoringForce(model_, ws_);  // g depends on the configuration only
     smc_->evaluate(s_, ws_.restoring_force, law_state, tau_, law_dot);
   } else if (gsta_) {
     gsta_->evaluate(s_, law_state, tau_, law_dot);

@@ -42,7 +42,8 @@ void ClosedLoop::plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<Vec
     x_dot.tail(n_control_) = xc_dot_;
     return;
   }
-  unpackState(plant_, x.head(n_plant_), s);
+  // In continuous mode evaluateControl has just unpacked x into s.
+  if (sampled_) unpackState(plant_, x.head(n_plant_), s);
   updateKinematics(plant_, ws_, s.config);
   applyActuators(plant_, ws_, signals_.command, signals_.applied);
   configurationRate(plant_, x.head(n_plant_), x_dot.head(n_config));

@@ -12,7 +12,7 @@ void computeBiasForce(const RobotModel& model, DynamicsWorkspace& ws);
 /// D(q, zeta) zeta from the strip-theory drag of every link on relative velocities.
 /// -> ws.drag_force
 void computeDragForce(const RobotModel& model, DynamicsWorkspace& ws);
-/// g(q, R): gravity and buoyancy. -> ws.restoring_force
+/// g(q, R): gravity and buoyancy (needs updateKinematics only). -> ws.restoring_force
 void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws);
 /// C zeta + D zeta + g in a single backward pass. -> ws.nonlinear_force
 void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws);
