@@ -24,6 +24,7 @@
 #include "aiauv/kinematic_control/srmtp.hpp"
 #include "aiauv/kinematic_control/task.hpp"
 #include "aiauv/math/rotation.hpp"
+#include "support/allocation_counter.hpp"
 #include "support/test_robots.hpp"
 
 namespace aiauv::test {
@@ -402,6 +403,63 @@ TEST_F(SrmtpCaseStudy, FeedforwardTracksAMovingSetPoint) {
     }
     EXPECT_LT(worst, 1e-3);
   }
+}
+
+// The hot path (QR projections, Cholesky inverses) and the explicit path (SVD projectors and
+// pseudo-inverses, used for the diagnostics) are two algorithms for the same zeta_r: they agree
+// for every null-space mode and coordinate choice, with overlapping tasks, a joint task, and at
+// the straight (singular: rank-deficient end-task Jacobians stacked) configuration, where the
+// damping and the projectors' rank decisions are exercised.
+TEST_F(SrmtpCaseStudy, FastPathEqualsExplicitPath) {
+  TaskSpec joints;
+  joints.name = "joints";
+  joints.type = TaskType::kJointConfiguration;
+  joints.components = {0, 3, 7};
+  joints.gain = VecX::Constant(3, 0.2);
+  joints.priority = 4;
+  std::vector<TaskSpec> overlap = caseStudy(2, 3);
+  overlap[2].link = 6;
+  overlap.push_back(joints);
+  struct Variant {
+    std::vector<TaskSpec> specs;
+    NullSpaceMode mode;
+    int coordinate_link;
+  };
+  const Variant variants[] = {{caseStudy(2, 2), NullSpaceMode::kPerLevel, kCentre},
+                              {caseStudy(2, 2), NullSpaceMode::kPerLevel, -1},
+                              {caseStudy(2, 3), NullSpaceMode::kStacked, kCentre},
+                              {overlap, NullSpaceMode::kStacked, -1},
+                              {overlap, NullSpaceMode::kPerLevel, kCentre}};
+  int v_index = 0;
+  for (const Variant& v : variants) {
+    SCOPED_TRACE("variant " + std::to_string(v_index++));
+    Srmtp srmtp = make(v.specs, v.mode, v.coordinate_link);
+    for (int n = 0; n < 6; ++n) {
+      const Configuration c =
+          n == 0 ? Configuration::zero(model_) : randomConfiguration(model_, rng_, 1.0);
+      const std::vector<VecX> d = desiredNear(v.specs, c, 0.4);
+      SrmtpDiagnostics diag;
+      const VecX fast = solve(srmtp, c, d), slow = solve(srmtp, c, d, nullptr, &diag);
+      EXPECT_GT(fast.norm(), 1e-3);
+      EXPECT_MATRIX_NEAR(fast, slow, 1e-10 * std::max(1.0, slow.norm()));
+    }
+  }
+}
+
+// The hot path allocates nothing after construction (it runs at every right-hand side).
+TEST_F(SrmtpCaseStudy, FastPathDoesNotAllocate) {
+  std::vector<TaskSpec> specs = caseStudy(2, 3);
+  Srmtp srmtp = make(specs, NullSpaceMode::kStacked, kCentre);
+  const Configuration c = randomConfiguration(model_, rng_, 1.0);
+  const std::vector<VecX> d = desiredNear(specs, c, 0.4);
+  std::vector<VecX> errors;
+  VecX zeta_r;
+  updateKinematics(model_, ws_, c);
+  srmtp.compute(model_, ws_, c, d, {}, zeta_r, &errors);  // sizes zeta_r and errors
+  const AllocationCounts counts =
+      countAllocations([&] { srmtp.compute(model_, ws_, c, d, {}, zeta_r, &errors); });
+  EXPECT_EQ(counts.total(), 0);
+  EXPECT_GT(zeta_r.norm(), 1e-3);
 }
 
 // Set-points of the wrong size are rejected (not read out of bounds).

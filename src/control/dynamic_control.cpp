@@ -56,14 +56,14 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   if (need_rate) {
     kinematics_.evaluate(t, measured, xk, kin_dot_scratch_);
     const double h = config_.zeta_r_dot_step_s;
-    PlantState shifted = measured;
-    shifted.config = integrateConfiguration(measured.config, measured.zeta, h);
+    shifted_.zeta = measured.zeta;  // sized once: no allocation after the first call
+    integrateConfiguration(measured.config, measured.zeta, h, shifted_.config);
     xc_shift_ = xk + h * kin_dot_scratch_;
-    kinematics_.evaluate(t + h, shifted, xc_shift_, xk_dot);
+    kinematics_.evaluate(t + h, shifted_, xc_shift_, xk_dot);
     zeta_r_plus_ = kinematics_.zetaRef();
-    shifted.config = integrateConfiguration(measured.config, measured.zeta, -h);
+    integrateConfiguration(measured.config, measured.zeta, -h, shifted_.config);
     xc_shift_ = xk - h * kin_dot_scratch_;
-    kinematics_.evaluate(t - h, shifted, xc_shift_, xk_dot);
+    kinematics_.evaluate(t - h, shifted_, xc_shift_, xk_dot);
     zeta_r_dot_ = (zeta_r_plus_ - kinematics_.zetaRef()) / (2.0 * h);
   }
   kinematics_.evaluate(t, measured, xk, xk_dot);

@@ -59,7 +59,8 @@ void configurationRate(const RobotModel& model, const Eigen::Ref<const VecX>& x,
   x_dot_config.segment(7, n) = zeta.tail(n);
 }
 
-Configuration integrateConfiguration(const Configuration& config, const VecX& zeta, double dt) {
+void integrateConfiguration(const Configuration& config, const Eigen::Ref<const VecX>& zeta,
+                            double dt, Configuration& out) {
   // Exact SE(3) exponential of the constant body twist [v; w] dt.
   const Vec3 phi = zeta.segment<3>(3) * dt, rho = zeta.segment<3>(0) * dt;
   const double theta = phi.norm();
@@ -74,11 +75,17 @@ Configuration integrateConfiguration(const Configuration& config, const VecX& ze
     dR += S + 0.5 * S * S;
     V += 0.5 * S + S * S / 6.0;
   }
-  Configuration out = config;
   const Mat3 R = config.q_world_base.toRotationMatrix();
   out.p_world_base_m = config.p_world_base_m + R * (V * rho);
   out.q_world_base = Quat(R * dR).normalized();
-  out.joint_angles_rad = config.joint_angles_rad + zeta.tail(config.joint_angles_rad.size()) * dt;
+  out.joint_angles_rad.resize(config.joint_angles_rad.size());  // no-op when sized
+  out.joint_angles_rad.noalias() =
+      config.joint_angles_rad + zeta.tail(config.joint_angles_rad.size()) * dt;
+}
+
+Configuration integrateConfiguration(const Configuration& config, const VecX& zeta, double dt) {
+  Configuration out = config;
+  integrateConfiguration(config, zeta, dt, out);
   return out;
 }
 

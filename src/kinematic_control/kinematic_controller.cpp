@@ -85,11 +85,13 @@ void KinematicController::evaluate(double t, const PlantState& measured,
     f.velocity(state, desired_rate_[i]);
   }
   updateKinematics(model_, ws_, measured.config);
-  last_config_ = measured.config;
+  last_config_.p_world_base_m = measured.config.p_world_base_m;  // no reallocation once sized
+  last_config_.q_world_base = measured.config.q_world_base;
+  last_config_.joint_angles_rad = measured.config.joint_angles_rad;
   // Diagnostics (SVDs, P of eq. 16) cost more than zeta_r itself: computed when recording.
   srmtp_.compute(model_, ws_, measured.config, desired_, desired_rate_, zeta_r_, &error_);
   for (int i = 0; i < srmtp_.numTasks(); ++i)
-    srmtp_.tasks()[i].value(ws_, measured.config, value_[i]);
+    value_[i] = srmtp_.lastValues()[i];
 }
 
 void KinematicController::declareSignals(RecordSink& sink) {
@@ -128,6 +130,8 @@ void KinematicController::declareSignals(RecordSink& sink) {
 }
 
 void KinematicController::recordSignals(RecordSink& sink) {
+  // The explicit SRMTP path for the diagnostics; it also overwrites the SRMTP's scratch with
+  // the same last evaluation (ws_ still holds last_config_'s kinematics).
   VecX zeta_r;
   srmtp_.compute(model_, ws_, last_config_, desired_, desired_rate_, zeta_r, nullptr,
                  &diagnostics_);

@@ -73,32 +73,50 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     ++level;
   }
   num_levels_ = level;
-  const int nv = model.numVelocities();
+  nv_ = model.numVelocities();
+  const int nv = nv_;
   for (const Task& t : tasks_) {
-    J_.emplace_back(MatX::Zero(t.dimension(), nv));
-    sigma_.emplace_back(VecX::Zero(t.dimension()));
-    error_.emplace_back(VecX::Zero(t.dimension()));
+    const int m = t.dimension();
+    J_.emplace_back(MatX::Zero(m, nv));
+    J_model_.emplace_back(MatX::Zero(m, nv));
+    JJt_.emplace_back(MatX::Zero(m, m));
+    sigma_.emplace_back(VecX::Zero(m));
+    error_.emplace_back(VecX::Zero(m));
+    rhs_.emplace_back(VecX::Zero(m));
+    ff_.emplace_back(VecX::Zero(m));
+    y_.emplace_back(VecX::Zero(m));
+    gram_eigen_.emplace_back(m);
+    gram_llt_.emplace_back(m);
+  }
+  // Level L is projected by the stacked rows of levels 0..L-1.
+  int rows_above = 0;
+  for (int L = 0; L < num_levels_; ++L) {
+    stacked_T_.emplace_back(MatX::Zero(nv, rows_above));
+    stacked_qr_.emplace_back(nv, rows_above);
+    stacked_qr_.back().setThreshold(settings_.projector_tolerance);
+    for (int i = 0; i < numTasks(); ++i)
+      if (level_[i] == L) rows_above += tasks_[i].dimension();
   }
   scratch6_ = MatX::Zero(6, nv);
   T_ = MatX::Identity(nv, nv);
   T_inv_ = MatX::Identity(nv, nv);
+  zeta_c_ = VecX::Zero(nv);
+  v_ = VecX::Zero(nv);
 }
 
 void Srmtp::coordinateTransform(const RobotModel& model, const DynamicsWorkspace& ws,
                                 MatX& T) const {
   const int nv = model.numVelocities();
-  T = MatX::Identity(nv, nv);
+  T.resize(nv, nv);  // no-op when sized
+  T.setIdentity();
   if (settings_.coordinate_link < 0) return;
-  MatX Jc(6, nv);
-  linkJacobian(model, ws, settings_.coordinate_link, Jc);
-  T.topRows(6) = Jc;
+  linkJacobian(model, ws, settings_.coordinate_link, T.topRows(6));
 }
 
-void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws,
-                    const Configuration& config, const std::vector<VecX>& desired,
-                    const std::vector<VecX>& desired_rate, VecX& zeta_r,
-                    std::vector<VecX>* errors_out, SrmtpDiagnostics* diagnostics) {
-  const int nv = model.numVelocities();
+void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
+                          const Configuration& config, const std::vector<VecX>& desired,
+                          const std::vector<VecX>& desired_rate) {
+  const int nv = nv_;
   if (static_cast<int>(desired.size()) != numTasks())
     throw std::invalid_argument("SRMTP: one desired value per task");
   for (int i = 0; i < numTasks(); ++i) {
@@ -117,40 +135,143 @@ void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws,
 
   // zeta_c = T zeta with T = [[J_c]; [0 I]], J_c = [Ad, J_cq]; T^-1 = [[Ad^-1, -Ad^-1 J_cq]; [0
   // I]].
-  coordinateTransform(model, ws, T_);
-  T_inv_.setIdentity();
-  if (settings_.coordinate_link >= 0) {
+  const bool change = settings_.coordinate_link >= 0;
+  if (change) {
+    coordinateTransform(model, ws, T_);
     const Mat6 Ad_inv = T_.topLeftCorner<6, 6>().inverse();
     T_inv_.topLeftCorner<6, 6>() = Ad_inv;
-    T_inv_.topRightCorner(6, nv - 6) = -Ad_inv * T_.topRightCorner(6, nv - 6);
+    T_inv_.topRightCorner(6, nv - 6).noalias() = -Ad_inv * T_.topRightCorner(6, nv - 6);
   }
 
-  std::vector<VecX> rhs(tasks_.size());
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
     task.value(ws, config, sigma_[i]);
     task.error(ws, desired[i], sigma_[i], error_[i]);
-    task.jacobian(model, ws, J_[i], scratch6_);
-    J_[i] = J_[i] * T_inv_;
-    rhs[i] = task.spec().gain.cwiseProduct(error_[i]);
+    if (change) {
+      task.jacobian(model, ws, J_model_[i], scratch6_);
+      J_[i].noalias() = J_model_[i] * T_inv_;
+    } else {
+      task.jacobian(model, ws, J_[i], scratch6_);
+    }
+    rhs_[i] = task.spec().gain.cwiseProduct(error_[i]);
     if (settings_.feedforward && i < static_cast<int>(desired_rate.size()) &&
         desired_rate[i].size() == task.dimension()) {
       // In the rows of J_i (link-frame positions are body velocities, see Task::feedforward).
-      VecX ff(task.dimension());
-      task.feedforward(ws, desired_rate[i], ff);
-      rhs[i] += ff;
+      task.feedforward(ws, desired_rate[i], ff_[i]);
+      rhs_[i] += ff_[i];
     }
   }
+}
 
-  // Level by level: each task's own damped inverse, projected onto the null space of the
-  // stacked Jacobian of every higher level.
+void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws,
+                    const Configuration& config, const std::vector<VecX>& desired,
+                    const std::vector<VecX>& desired_rate, VecX& zeta_r,
+                    std::vector<VecX>* errors_out, SrmtpDiagnostics* diagnostics) {
+  evaluateTasks(model, ws, config, desired, desired_rate);
+  if (diagnostics)
+    computeExplicit(zeta_r, *diagnostics);
+  else
+    computeFast(zeta_r);
+  if (errors_out) {
+    errors_out->resize(error_.size());
+    for (size_t i = 0; i < error_.size(); ++i)
+      (*errors_out)[i] = error_[i];
+  }
+}
+
+namespace {
+
+// v <- (I - Q_r Q_r^T) v = Q (I - E_r) Q^T v for the QR of J_A^T, applying the Householder
+// reflectors H_k = I - tau_k u_k u_k^T (u_k = [0; 1; essential_k]) one by one. Written out
+// because Eigen's householder application to a vector block allocates a temporary.
+void projectOntoNullSpace(const Eigen::ColPivHouseholderQR<MatX>& qr, Eigen::Index rank,
+                          VecX& v) {
+  const MatX& packed = qr.matrixQR();
+  const VecX& tau = qr.hCoeffs();
+  const Eigen::Index n = v.size(), reflectors = tau.size();
+  const auto reflect = [&](Eigen::Index k) {
+    const Eigen::Index tail = n - k - 1;
+    const auto essential = packed.col(k).tail(tail);
+    const double w = tau[k] * (v[k] + essential.dot(v.tail(tail)));
+    v[k] -= w;
+    v.tail(tail) -= w * essential;
+  };
+  for (Eigen::Index k = 0; k < reflectors; ++k)  // Q^T v = H_{m-1} ... H_0 v
+    reflect(k);
+  v.head(rank).setZero();
+  for (Eigen::Index k = reflectors - 1; k >= 0; --k)  // Q w = H_0 ... H_{m-1} w
+    reflect(k);
+}
+
+}  // namespace
+
+void Srmtp::computeFast(VecX& zeta_r) {
+  // Level by level: each task's own damped inverse J^T (J J^T + lambda^2 I)^-1 rhs, projected
+  // onto the null space of the stacked Jacobian J_A of every higher level: N v = v - Q_r Q_r^T v
+  // with J_A^T = Q R P^T (column-pivoted QR, rank r by the relative tolerance); applied as
+  // Q (I - E_r) Q^T v so that Q is never formed.
+  zeta_c_.setZero();
+  for (int L = 0; L < num_levels_; ++L) {
+    MatX& AT = stacked_T_[static_cast<size_t>(L)];
+    Eigen::ColPivHouseholderQR<MatX>& qr = stacked_qr_[static_cast<size_t>(L)];
+    Eigen::Index rank = 0;
+    if (L > 0) {
+      int row = 0;
+      for (int i = 0; i < numTasks(); ++i) {
+        if (level_[i] >= L) continue;
+        AT.middleCols(row, tasks_[i].dimension()) = J_[i].transpose();
+        row += tasks_[i].dimension();
+      }
+      qr.compute(AT);
+      // Eigen's rank() counts |R_kk| > threshold * max |R_kk|; all zero rows give rank 0.
+      rank = qr.maxPivot() > 0.0 ? qr.rank() : 0;
+    }
+    for (int i = 0; i < numTasks(); ++i) {
+      if (level_[i] != L) continue;
+      const MatX& J = J_[i];
+      MatX& JJt = JJt_[i];
+      JJt.noalias() = J * J.transpose();
+      auto& eig = gram_eigen_[i];
+      eig.compute(JJt, Eigen::EigenvaluesOnly);
+      const double s_min = std::sqrt(std::max(0.0, eig.eigenvalues().minCoeff()));
+      double lambda2 = 0.0;
+      if (s_min < settings_.singular_threshold) {
+        const double ratio = s_min / settings_.singular_threshold;
+        lambda2 = (1.0 - ratio * ratio) * settings_.damping_max * settings_.damping_max;
+      }
+      JJt.diagonal().array() += lambda2;
+      auto& llt = gram_llt_[i];
+      llt.compute(JJt);
+      if (llt.info() == Eigen::Success) {
+        y_[i] = rhs_[i];
+        llt.solveInPlace(y_[i]);
+        v_.noalias() = J.transpose() * y_[i];
+      } else {
+        // Singular without damping (damping_max = 0): the minimum-norm solution (allocates;
+        // only for that configuration).
+        double unused_s = 0.0, unused_d = 0.0;
+        v_.noalias() = dampedPseudoInverse(J, settings_.damping_max, settings_.singular_threshold,
+                                           &unused_s, &unused_d) *
+                       rhs_[i];
+      }
+      if (rank > 0) projectOntoNullSpace(qr, rank, v_);
+      zeta_c_ += v_;
+    }
+  }
+  zeta_r.resize(nv_);
+  if (settings_.coordinate_link >= 0)
+    zeta_r.noalias() = T_inv_ * zeta_c_;
+  else
+    zeta_r = zeta_c_;
+}
+
+void Srmtp::computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const {
+  const int nv = nv_;
   VecX zeta_c = VecX::Zero(nv);
   std::vector<MatX> projector_of_level(static_cast<size_t>(num_levels_));
   std::vector<MatX> pinv(tasks_.size());
-  if (diagnostics) {
-    diagnostics->task_sigma_min.resize(numTasks());
-    diagnostics->task_damping.resize(numTasks());
-  }
+  diagnostics.task_sigma_min.resize(numTasks());
+  diagnostics.task_damping.resize(numTasks());
   MatX stacked(0, nv);
   for (int L = 0; L < num_levels_; ++L) {
     projector_of_level[L] = nullSpaceProjector(stacked, nv, settings_.projector_tolerance);
@@ -159,11 +280,9 @@ void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws,
       double s_min = 0.0, damping = 0.0;
       pinv[i] = dampedPseudoInverse(J_[i], settings_.damping_max, settings_.singular_threshold,
                                     &s_min, &damping);
-      zeta_c += projector_of_level[L] * (pinv[i] * rhs[i]);
-      if (diagnostics) {
-        diagnostics->task_sigma_min[i] = s_min;
-        diagnostics->task_damping[i] = damping;
-      }
+      zeta_c += projector_of_level[L] * (pinv[i] * rhs_[i]);
+      diagnostics.task_sigma_min[i] = s_min;
+      diagnostics.task_damping[i] = damping;
     }
     for (int i = 0; i < numTasks(); ++i) {
       if (level_[i] != L) continue;
@@ -173,30 +292,27 @@ void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws,
     }
   }
   zeta_r = T_inv_ * zeta_c;
-  if (errors_out) *errors_out = error_;
 
-  if (diagnostics) {
-    Eigen::JacobiSVD<MatX> svd(stacked);
-    diagnostics->stacked_sigma_min =
-        svd.singularValues().size() ? svd.singularValues().minCoeff() : 0.0;
-    // P of eq. (16) from its definition J zeta_r = P sigma_tilde (feed-forward aside): block
-    // (i, j) = J_i N_j J_j^+ Lambda_j with N_j the projector applied to task j. Blocks of a
-    // lower-priority j in a higher row i vanish (J_i N_j = 0), which gives eq. 16's triangle.
-    std::vector<int> offset(tasks_.size());
-    int m = 0;
-    for (int i = 0; i < numTasks(); ++i) {
-      offset[i] = m;
-      m += tasks_[i].dimension();
-    }
-    MatX P(m, m);
-    for (int i = 0; i < numTasks(); ++i)
-      for (int j = 0; j < numTasks(); ++j)
-        P.block(offset[i], offset[j], tasks_[i].dimension(), tasks_[j].dimension()) =
-            J_[i] * projector_of_level[level_[j]] * pinv[j] * tasks_[j].spec().gain.asDiagonal();
-    const MatX S = 0.5 * (P + P.transpose());
-    Eigen::SelfAdjointEigenSolver<MatX> eig(S, Eigen::EigenvaluesOnly);
-    diagnostics->p_min_eigenvalue = eig.eigenvalues().minCoeff();
+  Eigen::JacobiSVD<MatX> svd(stacked);
+  diagnostics.stacked_sigma_min =
+      svd.singularValues().size() ? svd.singularValues().minCoeff() : 0.0;
+  // P of eq. (16) from its definition J zeta_r = P sigma_tilde (feed-forward aside): block
+  // (i, j) = J_i N_j J_j^+ Lambda_j with N_j the projector applied to task j. Blocks of a
+  // lower-priority j in a higher row i vanish (J_i N_j = 0), which gives eq. 16's triangle.
+  std::vector<int> offset(tasks_.size());
+  int m = 0;
+  for (int i = 0; i < numTasks(); ++i) {
+    offset[i] = m;
+    m += tasks_[i].dimension();
   }
+  MatX P(m, m);
+  for (int i = 0; i < numTasks(); ++i)
+    for (int j = 0; j < numTasks(); ++j)
+      P.block(offset[i], offset[j], tasks_[i].dimension(), tasks_[j].dimension()) =
+          J_[i] * projector_of_level[level_[j]] * pinv[j] * tasks_[j].spec().gain.asDiagonal();
+  const MatX S = 0.5 * (P + P.transpose());
+  Eigen::SelfAdjointEigenSolver<MatX> eig(S, Eigen::EigenvaluesOnly);
+  diagnostics.p_min_eigenvalue = eig.eigenvalues().minCoeff();
 }
 
 }  // namespace aiauv

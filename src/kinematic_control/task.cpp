@@ -167,14 +167,18 @@ void Task::jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen:
     T_euler = eulerRateMatrix(eulerZYXFromRotation(R));
   for (int i = 0; i < dimension(); ++i) {
     const Component& c = components_[static_cast<size_t>(i)];
+    // Rows as explicit combinations: a 1x3 * 3xnv product into a strided row makes Eigen
+    // allocate a temporary, and this runs at every right-hand side.
     if (c.kind == kPosition) {
       // Link-frame error: body linear velocity rows; inertial error: rotate them.
       if (spec_.position_frame == PositionErrorFrame::kLink)
         J.row(i) = scratch.row(c.index);
       else
-        J.row(i) = R.row(c.index) * scratch.topRows<3>();
+        J.row(i) = R(c.index, 0) * scratch.row(0) + R(c.index, 1) * scratch.row(1) +
+                   R(c.index, 2) * scratch.row(2);
     } else {
-      J.row(i) = T_euler.row(c.index) * scratch.bottomRows<3>();
+      J.row(i) = T_euler(c.index, 0) * scratch.row(3) + T_euler(c.index, 1) * scratch.row(4) +
+                 T_euler(c.index, 2) * scratch.row(5);
     }
   }
 }

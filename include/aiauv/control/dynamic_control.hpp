@@ -58,6 +58,7 @@ class DynamicControl final : public ControlSystem {
   // scratch and last evaluation
   VecX s_, zeta_r_, zeta_r_dot_, zeta_r_plus_, tau_, xc_shift_, kin_dot_scratch_;
   VecX law_state_;
+  PlantState shifted_;  ///< the state moved by +-delta along zeta (zeta_r_dot)
   int ch_s_ = -1, ch_zeta_r_dot_ = -1, ch_law_state_ = -1, ch_k2_ = -1;
 };
 

@@ -38,6 +38,9 @@ void configurationRate(const RobotModel& model, const Eigen::Ref<const VecX>& x,
 
 /// Advance a configuration along zeta for dt seconds: the base by the exponential of the
 /// constant body twist, the joints linearly. Used by finite differences and by tests.
+/// In place into `out` (allocation-free once out is sized; out may not alias config).
+void integrateConfiguration(const Configuration& config, const Eigen::Ref<const VecX>& zeta,
+                            double dt, Configuration& out);
 Configuration integrateConfiguration(const Configuration& config, const VecX& zeta, double dt);
 
 }  // namespace aiauv

@@ -16,6 +16,15 @@
 // zeta_c = [nu_c; q_dot] = T(q) zeta, the twist of a chosen link and the joint rates, so that the
 // centre link's pose task has J = [I 0]; zeta_r is mapped back with T^-1. In "model" coordinates
 // it works on the model's zeta directly.
+//
+// Two implementations of the same map: compute() without diagnostics is the hot path (called at
+// every right-hand side; no heap allocation after construction): projections through a rank-
+// revealing QR of each level's stacked Jacobian and the task inverses through Cholesky. With
+// diagnostics it builds the explicit projectors and pseudo-inverses (SVDs, P of eq. 16), which
+// the recorder needs at output samples only; the tests check that both give the same zeta_r.
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <vector>
 
 #include "aiauv/kinematic_control/task.hpp"
@@ -52,7 +61,8 @@ class Srmtp {
 
   /// zeta_r (model coordinates, dim nv) for the desired values and rates of each task (errors
   /// and Jacobians evaluated at the workspace's kinematics, updateKinematics for config).
-  /// errors_out: per-task errors sigma_tilde (may be null).
+  /// errors_out: per-task errors sigma_tilde (may be null; no allocation when its vectors are
+  /// sized). Without diagnostics: the allocation-free path; with: the explicit one (above).
   void compute(const RobotModel& model, const DynamicsWorkspace& ws, const Configuration& config,
                const std::vector<VecX>& desired, const std::vector<VecX>& desired_rate,
                VecX& zeta_r, std::vector<VecX>* errors_out = nullptr,
@@ -63,16 +73,32 @@ class Srmtp {
 
   /// The task Jacobians in SRMTP coordinates from the last compute().
   const std::vector<MatX>& lastJacobians() const { return J_; }
+  /// The task values sigma_i from the last compute().
+  const std::vector<VecX>& lastValues() const { return sigma_; }
 
  private:
+  /// J_i (SRMTP coordinates), errors and right-hand sides Lambda_i sigma_tilde_i (+ ff).
+  void evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
+                     const Configuration& config, const std::vector<VecX>& desired,
+                     const std::vector<VecX>& desired_rate);
+  void computeFast(VecX& zeta_r);
+  void computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const;
+
   std::vector<Task> tasks_;
   SrmtpSettings settings_;
   std::vector<int> level_;  ///< priority level of each task, 0 = highest
   int num_levels_ = 0;
-  // scratch
-  std::vector<MatX> J_;
-  std::vector<VecX> sigma_, error_;
+  int nv_ = 0;
+  // Per-task scratch, sized at construction.
+  std::vector<MatX> J_, J_model_, JJt_;
+  std::vector<VecX> sigma_, error_, rhs_, ff_, y_;
+  std::vector<Eigen::SelfAdjointEigenSolver<MatX>> gram_eigen_;
+  std::vector<Eigen::LLT<MatX>> gram_llt_;
+  // Per-level scratch: the transposed stacked Jacobian of every higher level and its QR.
+  std::vector<MatX> stacked_T_;
+  std::vector<Eigen::ColPivHouseholderQR<MatX>> stacked_qr_;
   MatX scratch6_, T_, T_inv_;
+  VecX zeta_c_, v_;
 };
 
 /// Damped least-squares right inverse J^T (J J^T + lambda^2 I)^-1 with variable damping;
