@@ -68,10 +68,13 @@ add_library(aiauv STATIC
   src/io/state_loader.cpp
   src/io/hdf5_writer.cpp
   src/io/hdf5_reader.cpp
+  src/io/run_metrics.cpp
+  src/io/hdf5_compare.cpp
   src/sim/rk4_integrator.cpp
   src/sim/cvode_integrator.cpp
   src/sim/actuators.cpp
   src/sim/closed_loop.cpp
+  src/sim/measurement_noise.cpp
   src/sim/schedule.cpp
   src/sim/open_loop_control.cpp
   src/sim/recorder.cpp
@@ -99,6 +102,8 @@ add_executable(aiauv-sim
   src/cli/main.cpp
   src/cli/inspect_command.cpp
   src/cli/run_command.cpp
+  src/cli/summary_command.cpp
+  src/cli/compare_command.cpp
   src/cli/json_writer.cpp
 )
 target_include_directories(aiauv-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -14,3 +14,10 @@ target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_CLI_PATH="$<TARGET_FILE:aiauv-sim>")
 add_dependencies(aiauv_tests aiauv-sim)
 gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# The figure script (scripts/plot_run.py) on a short run: Debian's python3 with h5py, numpy and
+# matplotlib (scripts/setup.sh installs them); skipped (77) where they are missing.
+add_test(NAME plot_run_script
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_run.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(plot_run_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -9,8 +9,10 @@
 #
 # The paper's set-points were "manually controlled" and are not given. This schedule moves the
 # centre link's position (t = 10 s), then its pitch and yaw (t = 60 s), then the front and back
-# ends' pitch and yaw (t = 110 s), each through a third-order reference filter (omega = 0.3
-# rad/s, critically damped; the paper gives no frequency, control.md section 2). Values: metres
+# ends' pitch and yaw (t = 110 s; until then they hold 0, so the centre's turn at 60 s shows
+# the transient front/back deviations the paper describes), each through a third-order
+# reference filter (omega = 0.3 rad/s, critically damped; the paper gives no frequency,
+# control.md section 2). Values: metres
 # and radians, inertial frame (z up). The robot starts straight with link1 at the origin, so the
 # centre link's origin starts at x = 1.41 m.
 coordinate_link: link5
@@ -38,7 +40,6 @@ tasks:
     priority: 2
     setpoints:
       - {time_s: 0,   value: [0.0, 0.0]}
-      - {time_s: 60,  value: [0.2, 0.3]}
       - {time_s: 110, value: [-0.1, 0.6]}
     filter: {natural_frequency_rad_s: 0.3, damping: 1.0}
   - name: back_orientation
@@ -50,6 +51,5 @@ tasks:
     priority: 2
     setpoints:
       - {time_s: 0,   value: [0.0, 0.0]}
-      - {time_s: 60,  value: [0.2, 0.3]}
       - {time_s: 110, value: [0.5, 0.0]}
     filter: {natural_frequency_rad_s: 0.3, damping: 1.0}

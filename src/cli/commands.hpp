@@ -11,5 +11,9 @@ void registerInspect(CLI::App& app, int& exit_status);
 void registerRun(CLI::App& app, int& exit_status, int argc, char** argv);
 /// `aiauv-sim validate SCENARIO.yaml [--set k=v]...`
 void registerValidate(CLI::App& app, int& exit_status);
+/// `aiauv-sim summary RUN.h5... [--format markdown|csv] [--csv FILE] [--segments]`
+void registerSummary(CLI::App& app, int& exit_status);
+/// `aiauv-sim compare A.h5 B.h5 [--rtol R] [--atol A] [--datasets P...]`
+void registerCompare(CLI::App& app, int& exit_status);
 
 }  // namespace aiauv::cli

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   aiauv::cli::registerInspect(app, exit_status);
   aiauv::cli::registerRun(app, exit_status, argc, argv);
   aiauv::cli::registerValidate(app, exit_status);
+  aiauv::cli::registerSummary(app, exit_status);
+  aiauv::cli::registerCompare(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

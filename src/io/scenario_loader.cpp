@@ -49,7 +49,11 @@ const std::vector<std::string> kFilterKeys = {"natural_frequency_rad_s", "dampin
 const std::vector<std::string> kScenarioKeys = {
     "controller", "kinematic_control", "name",          "description",
     "robot",      "controller_robot",  "initial_state", "duration_s",
-    "integrator", "control_timing",    "open_loop",     "output"};
+    "integrator", "control_timing",    "open_loop",     "output",
+    "actuator_dynamics", "measurement_noise"};
+const std::vector<std::string> kNoiseKeys = {
+    "position_m",          "orientation_rad",        "joint_angle_rad", "linear_velocity_m_s",
+    "angular_velocity_rad_s", "joint_rate_rad_s", "seed"};
 const std::vector<std::string> kIntegratorKeys = {
     "method",        "step_s",     "rtol",
     "atol",          "max_step_s", "initial_step_s",
@@ -524,6 +528,32 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
     if (auto m = v->find("mode")) sc.control_timing.sampled = m->asChoice(kTimingModes) == 1;
     if (auto r = v->find("rate_hz")) sc.control_timing.rate_hz = r->asPositiveDouble();
   }
+  if (auto v = root.find("actuator_dynamics")) {
+    v->checkKeys({"thruster_time_constant_s"});
+    const YamlNode tc = v->required("thruster_time_constant_s");
+    const int k = plant.numThrusters();
+    VecX values = tc.isSequence() ? tc.asVecX(k) : VecX::Constant(k, tc.asNonNegativeDouble());
+    if (!(values.array() >= 0.0).all()) tc.fail("time constants must be >= 0");
+    sc.plant_options.thruster_time_constant_s = values;
+  }
+  if (auto v = root.find("measurement_noise")) {
+    v->checkKeys(kNoiseKeys);
+    MeasurementNoiseConfig& n = sc.plant_options.noise;
+    const auto non_negative = [&](const char* key, double& out) {
+      if (auto e = v->find(key)) out = e->asNonNegativeDouble();
+    };
+    non_negative("position_m", n.position_m);
+    non_negative("orientation_rad", n.orientation_rad);
+    non_negative("joint_angle_rad", n.joint_angle_rad);
+    non_negative("linear_velocity_m_s", n.linear_velocity_m_s);
+    non_negative("angular_velocity_rad_s", n.angular_velocity_rad_s);
+    non_negative("joint_rate_rad_s", n.joint_rate_rad_s);
+    if (auto e = v->find("seed")) n.seed = static_cast<std::uint64_t>(e->asIntAtLeast(0));
+    if (n.enabled() && !sc.control_timing.sampled)
+      v->fail("measurement noise needs control_timing.mode: sampled (one draw per control "
+              "sample; a continuous controller would see a new value at every RK4 stage)");
+  }
+  sc.plant_options.control_rate_hz = sc.control_timing.rate_hz;
   if (auto v = root.find("open_loop")) sc.open_loop = readOpenLoop(*v, plant);
   const RobotModel controller_model(sc.controller_robot);
   if (auto v = root.find("kinematic_control")) {

@@ -140,7 +140,7 @@ ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   const RobotModel plant(sc.robot);
   const RobotModel controller_model(sc.controller_robot);
   std::unique_ptr<ControlSystem> control = makeControlSystem(sc, plant, controller_model);
-  ClosedLoop loop(plant, *control);
+  ClosedLoop loop(plant, *control, sc.plant_options);
   std::unique_ptr<Integrator> integrator = makeIntegrator(sc.integrator, loop);
 
   ScenarioRunResult out;

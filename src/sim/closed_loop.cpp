@@ -1,35 +1,84 @@
 #include "aiauv/sim/closed_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 
 namespace aiauv {
 
-ClosedLoop::ClosedLoop(const RobotModel& plant, ControlSystem& control)
+ClosedLoop::ClosedLoop(const RobotModel& plant, ControlSystem& control,
+                       ClosedLoopOptions options)
     : plant_(plant),
       control_(control),
+      options_(std::move(options)),
       ws_(plant),
       n_plant_(packedStateSize(plant)),
       n_control_(control.numStates()),
       xc_dot_(VecX::Zero(control.numStates())) {
+  const VecX& tc = options_.thruster_time_constant_s;
+  if (tc.size() != 0 && tc.size() != plant.numThrusters())
+    throw std::invalid_argument("one thruster time constant per thruster");
+  for (int i = 0; i < tc.size(); ++i) {
+    if (!(tc[i] >= 0.0)) throw std::invalid_argument("thruster time constants must be >= 0");
+    if (tc[i] > 0.0) lagged_thruster_.push_back(i);
+  }
+  n_lag_ = static_cast<int>(lagged_thruster_.size());
   signals_.plant = PlantState::zero(plant);
+  measured_ = PlantState::zero(plant);
   signals_.command.resize(plant.numVelocities(), plant.numInputs());
   signals_.applied.resize(plant.numVelocities(), plant.numInputs());
 }
 
+void ClosedLoop::setSampled(bool sampled) {
+  if (!sampled && options_.noise.enabled())
+    throw std::invalid_argument(
+        "measurement noise needs sampled-data control (one draw per control sample)");
+  sampled_ = sampled;
+}
+
 VecX ClosedLoop::initialState(double t0, const PlantState& initial) const {
-  VecX x = VecX::Zero(stateSize());
+  VecX x = VecX::Zero(stateSize());  // thrust states start at zero thrust
   packState(initial, x.head(n_plant_));
-  control_.initialState(t0, initial, x.tail(n_control_));
+  control_.initialState(t0, initial, x.segment(n_plant_, n_control_));
   return x;
 }
 
 void ClosedLoop::evaluateControl(double t, const Eigen::Ref<const VecX>& x) {
   unpackState(plant_, x.head(n_plant_), signals_.plant);
-  control_.evaluate(t, signals_.plant, x.tail(n_control_), signals_.command, xc_dot_);
+  const auto xc = x.segment(n_plant_, n_control_);
+  if (!options_.noise.enabled()) {
+    control_.evaluate(t, signals_.plant, xc, signals_.command, xc_dot_);
+    return;
+  }
+  measured_.config.p_world_base_m = signals_.plant.config.p_world_base_m;
+  measured_.config.q_world_base = signals_.plant.config.q_world_base;
+  measured_.config.joint_angles_rad = signals_.plant.config.joint_angles_rad;
+  measured_.zeta = signals_.plant.zeta;
+  const double k = std::round(t * options_.control_rate_hz);
+  addMeasurementNoise(options_.noise, static_cast<std::uint64_t>(std::max(0.0, k)), measured_);
+  control_.evaluate(t, measured_, xc, signals_.command, xc_dot_);
+}
+
+void ClosedLoop::actuate(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX>* x_dot) {
+  applyActuators(plant_, ws_, signals_.command, signals_.applied);
+  if (n_lag_ == 0 || signals_.command.ideal) {
+    if (x_dot && n_lag_ > 0) x_dot->tail(n_lag_).setZero();
+    return;
+  }
+  // applyActuators left the saturated commands in u; the lagged thrusters apply their state.
+  const auto f = x.tail(n_lag_);
+  for (int s = 0; s < n_lag_; ++s) {
+    const int i = lagged_thruster_[static_cast<size_t>(s)];
+    if (x_dot)
+      (*x_dot)[x_dot->size() - n_lag_ + s] =
+          (signals_.applied.u[i] - f[s]) / options_.thruster_time_constant_s[i];
+    signals_.applied.u[i] = f[s];
+  }
+  signals_.applied.tau.noalias() = ws_.actuation_matrix * signals_.applied.u;
 }
 
 void ClosedLoop::plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {
@@ -39,17 +88,18 @@ void ClosedLoop::plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<Vec
     // Kinematic-only mode: the configuration moves with zeta_r; zeta is not a state.
     configurationRate(plant_, x.head(n_plant_), signals_.command.zeta, x_dot.head(n_config));
     x_dot.segment(n_config, plant_.numVelocities()).setZero();
-    x_dot.tail(n_control_) = xc_dot_;
+    x_dot.segment(n_plant_, n_control_) = xc_dot_;
+    x_dot.tail(n_lag_).setZero();
     return;
   }
   // In continuous mode evaluateControl has just unpacked x into s.
   if (sampled_) unpackState(plant_, x.head(n_plant_), s);
   updateKinematics(plant_, ws_, s.config);
-  applyActuators(plant_, ws_, signals_.command, signals_.applied);
+  actuate(x, &x_dot);
   configurationRate(plant_, x.head(n_plant_), x_dot.head(n_config));
   forwardDynamicsAfterKinematics(plant_, ws_, s.zeta, signals_.applied.tau,
                                  x_dot.segment(n_config, plant_.numVelocities()));
-  x_dot.tail(n_control_) = xc_dot_;
+  x_dot.segment(n_plant_, n_control_) = xc_dot_;
 }
 
 void ClosedLoop::rhs(double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {
@@ -70,7 +120,7 @@ const ClosedLoop::Signals& ClosedLoop::evaluateSignals(double t, const Eigen::Re
   unpackState(plant_, x.head(n_plant_), signals_.plant);
   if (signals_.command.kinematic) signals_.plant.zeta = signals_.command.zeta;
   updateKinematics(plant_, ws_, signals_.plant.config);
-  applyActuators(plant_, ws_, signals_.command, signals_.applied);
+  actuate(x, nullptr);
   return signals_;
 }
 

@@ -1,28 +1,49 @@
 #pragma once
-// The closed loop as one ODE: x = [plant state (13 + 2n, plant_state.hpp); control states].
-// In continuous mode the control law is evaluated at every right-hand-side call (every RK4
-// stage); in sampled-data mode it is evaluated at the sample instants only and its command and
-// state derivative are held in between (zero-order hold, forward-Euler control states).
+// The closed loop as one ODE: x = [plant state (13 + 2n, plant_state.hpp); control states;
+// thrust states]. In continuous mode the control law is evaluated at every right-hand-side call
+// (every RK4 stage); in sampled-data mode it is evaluated at the sample instants only and its
+// command and state derivative are held in between (zero-order hold, forward-Euler control
+// states).
+//
+// Optional, both off by default (and in the paper's scenarios):
+//  - first-order thruster dynamics: thruster i with a time constant T_i > 0 has a state f_i,
+//    f_i' = (sat(f_cmd,i) - f_i) / T_i, and applies f_i (so it never exceeds its limit);
+//  - measurement noise on the state the control system sees (sampled mode only: one draw per
+//    control sample, measurement_noise.hpp).
 #include <limits>
 
 #include "aiauv/dynamics/workspace.hpp"
 #include "aiauv/sim/actuators.hpp"
 #include "aiauv/sim/control_system.hpp"
+#include "aiauv/sim/measurement_noise.hpp"
 
 namespace aiauv {
 
+struct ClosedLoopOptions {
+  /// Per-thruster time constants [s]; empty or 0 = the thrust follows its command at once.
+  VecX thruster_time_constant_s;
+  MeasurementNoiseConfig noise;
+  /// Sampled mode's control rate, to number the noise draws (sample k at t = k / rate).
+  double control_rate_hz = 1000.0;
+};
+
 class ClosedLoop {
  public:
-  ClosedLoop(const RobotModel& plant, ControlSystem& control);
+  ClosedLoop(const RobotModel& plant, ControlSystem& control,
+             ClosedLoopOptions options = ClosedLoopOptions{});
 
   const RobotModel& plant() const { return plant_; }
   ControlSystem& control() { return control_; }
   int plantStateSize() const { return n_plant_; }
-  int stateSize() const { return n_plant_ + n_control_; }
+  int stateSize() const { return n_plant_ + n_control_ + n_lag_; }
+  /// Number of thrusters with first-order dynamics (their states follow the control states).
+  int numThrustStates() const { return n_lag_; }
 
   VecX initialState(double t0, const PlantState& initial) const;
 
-  void setSampled(bool sampled) { sampled_ = sampled; }
+  /// Sampled-data control. Measurement noise needs it (throws std::invalid_argument when
+  /// switched off with noise configured).
+  void setSampled(bool sampled);
   bool sampled() const { return sampled_; }
 
   /// The end of the integration segment in progress; the run loop sets it before every
@@ -52,11 +73,16 @@ class ClosedLoop {
  private:
   void evaluateControl(double t, const Eigen::Ref<const VecX>& x);
   void plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot);
+  /// Actuation with the lagged thrusts of x; writes their derivatives (if x_dot is given).
+  void actuate(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX>* x_dot);
 
   const RobotModel& plant_;
   ControlSystem& control_;
+  ClosedLoopOptions options_;
   DynamicsWorkspace ws_;
-  int n_plant_, n_control_;
+  int n_plant_, n_control_, n_lag_ = 0;
+  std::vector<int> lagged_thruster_;  ///< thruster index of each thrust state
+  PlantState measured_;               ///< what the control system sees (with noise)
   bool sampled_ = false;
   double segment_end_ = std::numeric_limits<double>::infinity();
   Signals signals_;

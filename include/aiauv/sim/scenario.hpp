@@ -8,6 +8,7 @@
 #include "aiauv/dynamics/plant_state.hpp"
 #include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/model/robot_description.hpp"
+#include "aiauv/sim/closed_loop.hpp"
 #include "aiauv/sim/integrator.hpp"
 #include "aiauv/sim/open_loop_control.hpp"
 
@@ -74,6 +75,8 @@ struct Scenario {
   /// The velocity-control law, its gains and the allocation (controller type kDynamic).
   DynamicControlConfig dynamic_control;
   std::string controller_source;  ///< "inline" or the resolved file
+  /// First-order thruster dynamics and measurement noise (both off by default).
+  ClosedLoopOptions plant_options;
   OutputConfig output;
 };
 

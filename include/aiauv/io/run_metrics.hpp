@@ -1,0 +1,101 @@
+#pragma once
+// Performance metrics of one run file (docs/output.md), for `aiauv-sim summary` and scripts that
+// compare controllers: per task set-point segments with IAE, settling time and steady-state
+// error, and run-level actuator metrics (peak thrust, saturation, effort, total variation,
+// allocation gap, final adaptive gains). Every definition is in docs/cli.md ("summary").
+//
+//   const Hdf5Reader file("run.h5");
+//   const RunMetrics m = computeRunMetrics(file, MetricsOptions{});
+//   std::cout << toMarkdown({m}, false);
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "aiauv/io/hdf5_reader.hpp"
+
+namespace aiauv {
+
+struct MetricsOptions {
+  double settle_band = 0.02;       ///< settling band relative to the set-point step size
+  double settle_floor_m = 1e-3;    ///< absolute floor of the band for position groups (m)
+  double settle_floor_rad = 1e-3;  ///< absolute floor of the band for angle groups (rad)
+  double steady_window_s = 5.0;    ///< steady-state window: the last min(this, 10 %) of a segment
+  double steady_window_fraction = 0.1;
+};
+
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
+/// One maximal interval over which a task's raw set-point is constant.
+struct SegmentMetrics {
+  double start_s = kNoValue;       ///< time of its first sample
+  double end_s = kNoValue;         ///< first sample of the next segment, or the last sample
+  double step = kNoValue;          ///< ||set-point step|| of the group (first: from the value)
+  double band = kNoValue;          ///< settling band
+  double iae = kNoValue;           ///< integral of ||tracking error||_2 over the segment
+  double settling_s = kNoValue;    ///< from start_s; NaN if never inside the band for good
+  double steady_error = kNoValue;  ///< mean ||set-point error||_2 over the end window
+};
+
+/// A task's components of one kind: positions (m) or angles (rad). A task of one kind is one
+/// group named like the task; a pose task gives "<task>.position" and "<task>.orientation".
+struct TaskGroupMetrics {
+  std::string name;
+  std::string unit;                    ///< "m", "rad" or "m, rad" (kind unknown)
+  std::vector<int> columns;            ///< columns of the task's datasets in this group
+  double iae = kNoValue;               ///< over the whole run
+  double peak_error = kNoValue;        ///< max_t ||tracking error||_2
+  double final_error = kNoValue;       ///< ||tracking error||_2 at the last sample
+  double max_steady_error = kNoValue;  ///< max over segments
+  double max_settling_s = kNoValue;    ///< max over segments (NaN if any never settled)
+  std::vector<SegmentMetrics> segments;
+};
+
+struct RunMetrics {
+  std::string file, run;  ///< path as given, its stem
+  std::string robot, controller, actuation, scenario, status, status_message;
+  double end_time_s = kNoValue, duration_s = kNoValue;
+  std::int64_t samples = 0;
+  std::vector<TaskGroupMetrics> groups;
+
+  bool has_forces = false;  ///< false for kinematic-only and open-loop-free files
+  double peak_thrust_n = kNoValue, thrust_limit_n = kNoValue;
+  std::string peak_thruster;
+  double peak_thrust_ratio = kNoValue;  ///< max_i max_t |f_i| / limit_i
+  double thrust_saturation_s = kNoValue, joint_saturation_s = kNoValue;
+  double saturation_fraction = kNoValue;  ///< thrust_saturation_s / recorded time span
+  double thrust_effort = kNoValue, joint_effort = kNoValue;    ///< integral of sum u_i^2
+  double thrust_tv = kNoValue, joint_tv = kNoValue;            ///< sum_k ||u_{k+1} - u_k||_1
+  double thrust_tv_rate = kNoValue, joint_tv_rate = kNoValue;  ///< per second
+  double peak_joint_torque_nm = kNoValue;
+  double alloc_gap_max = kNoValue, alloc_gap_time_s = kNoValue, alloc_gap_rms = kNoValue;
+  double k1_final_max = kNoValue, k1_final_mean = kNoValue;  ///< GSTA only
+};
+
+/// Metrics of one file. Throws Hdf5Error for a file that is not a run output (no /time).
+RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& options);
+
+// ---- building blocks (exposed for the tests) ---------------------------------------------------
+/// Trapezoidal integral of y over t.
+double trapezoid(const std::vector<double>& t, const std::vector<double>& y);
+/// First index of each maximal run of identical rows of a row-major N x m array.
+std::vector<std::int64_t> constantSegments(const std::vector<double>& rows, std::int64_t m);
+/// Time from t[first] after which y <= band up to t[last] (linear interpolation of the last
+/// crossing); NaN if y[last] > band.
+double settlingTime(const std::vector<double>& t, const std::vector<double>& y, std::size_t first,
+                    std::size_t last, double band);
+/// Total variation sum_k ||u_{k+1} - u_k||_1 of a row-major N x m array.
+double totalVariation(const std::vector<double>& rows, std::int64_t m);
+/// Time during which any of the columns [begin, end) of the N x m indicator array is set, each
+/// sample holding until the next (zero-order hold).
+double heldTime(const std::vector<double>& t, const std::vector<double>& flags, std::int64_t m,
+                std::int64_t begin, std::int64_t end);
+
+// ---- tables
+// --------------------------------------------------------------------------------------
+/// One markdown table, one row per run; with segments, a detail table per run follows.
+std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments);
+/// Header and one row per run with every metric; columns are the union over the runs.
+std::string toCsv(const std::vector<RunMetrics>& runs);
+
+}  // namespace aiauv

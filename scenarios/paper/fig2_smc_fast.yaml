@@ -1,0 +1,17 @@
+# Paper Fig. 2: first-order SMC (eq. 20) on the Table 1 robot.
+# Gains of Section 5.2.1 (configs/controllers/smc.yaml): K = 50/75, K_d = 30/45, boundary layer 0.07; allocation eq. 32.
+# The case study of Section 5: tasks centre_pose (priority 1), front_orientation and
+# back_orientation (priority 2, eq. 34) and their set-point schedule and reference filters
+# in configs/tasks/paper_three_tasks.yaml; the last set-point change is at 110 s, the run
+# ends 50 s later so that its final state shows whether the tasks are fulfilled.
+# Fast variant: CVODE BDF (variable order and step, Newton with a dense difference-quotient
+# Jacobian). The continuous velocity loop is stiff (fastest mode ~4200 1/s, control.md 5),
+# which BDF handles; rtol 1e-6 / atol 1e-8 keeps the task errors within ~1e-4 of the RK4
+# reference run (docs/paper-reproduction.md, 'Fast variants').
+name: fig2_smc_fast
+robot: robots/eelume_table1.yaml
+controller: controllers/smc.yaml
+kinematic_control: tasks/paper_three_tasks.yaml
+duration_s: 160
+integrator: {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+output: {path: results/paper/fig2_smc_fast.h5, rate_hz: 20}

@@ -1,0 +1,82 @@
+// `aiauv-sim summary RUN.h5...`: a metrics table of run files, one row per run.
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "aiauv/io/input_error.hpp"
+#include "aiauv/io/run_metrics.hpp"
+#include "cli/commands.hpp"
+
+namespace aiauv::cli {
+namespace {
+
+struct SummaryCliOptions {
+  std::vector<std::string> files;
+  std::string format = "markdown";
+  std::string csv_path;
+  bool segments = false;
+  MetricsOptions metrics;
+};
+
+/// Hdf5Reader messages start with "HDF5: FILE: "; the file is printed once, in front.
+std::string reasonWithoutFile(const std::string& what, const std::string& file) {
+  for (const std::string& prefix : {"HDF5: " + file + ": ", file + ": "})
+    if (what.rfind(prefix, 0) == 0) return what.substr(prefix.size());
+  return what;
+}
+
+}  // namespace
+
+void registerSummary(CLI::App& app, int& exit_status) {
+  auto opts = std::make_shared<SummaryCliOptions>();
+  CLI::App* cmd = app.add_subcommand("summary", "Tabulate performance metrics of run files");
+  cmd->add_option("runs", opts->files, "Run files (HDF5, docs/output.md)")->required();
+  cmd->add_option("--format", opts->format, "Table on stdout: markdown (default) or csv")
+      ->check(CLI::IsMember({"markdown", "csv"}));
+  cmd->add_option("--csv", opts->csv_path, "Also write every metric as CSV to this file");
+  cmd->add_flag("--segments", opts->segments, "Markdown: add the per-segment tables of each run");
+  cmd->add_option("--settle-band", opts->metrics.settle_band,
+                  "Settling band relative to the set-point step (default 0.02)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--settle-floor-m", opts->metrics.settle_floor_m,
+                  "Smallest settling band of position groups, m (default 1e-3)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--settle-floor-rad", opts->metrics.settle_floor_rad,
+                  "Smallest settling band of angle groups, rad (default 1e-3)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--ss-window", opts->metrics.steady_window_s,
+                  "Steady-state window, s; at most 10 % of a segment (default 5)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([opts, &exit_status]() {
+    // Read every file before printing, so a bad file gives no partial table to a script. An
+    // unreadable run file is a usage error (2), as for `compare`.
+    std::vector<RunMetrics> runs;
+    bool failed = false;
+    for (const std::string& f : opts->files) {
+      try {
+        runs.push_back(computeRunMetrics(Hdf5Reader(f), opts->metrics));
+      } catch (const std::exception& e) {
+        std::cerr << "error: " << f << ": " << reasonWithoutFile(e.what(), f) << "\n";
+        failed = true;
+      }
+    }
+    if (failed) {
+      exit_status = exit_code::kUsage;
+      return;
+    }
+    if (!opts->csv_path.empty()) {
+      std::ofstream out(opts->csv_path);
+      out << toCsv(runs);
+      out.close();
+      if (!out) {
+        std::cerr << "error: " << opts->csv_path << ": cannot write the CSV file\n";
+        exit_status = exit_code::kOutputError;
+        return;
+      }
+    }
+    std::cout << (opts->format == "csv" ? toCsv(runs) : toMarkdown(runs, opts->segments));
+    exit_status = exit_code::kOk;
+  });
+}
+
+}  // namespace aiauv::cli

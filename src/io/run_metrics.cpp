@@ -1,0 +1,659 @@
+#include "aiauv/io/run_metrics.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iterator>
+#include <map>
+#include <sstream>
+
+#include "aiauv/math/rotation.hpp"
+
+namespace aiauv {
+namespace {
+
+/// A dataset as N x m (a vector is N x 1), cut to the first `rows` samples.
+struct Matrix {
+  std::int64_t rows = 0, cols = 0;
+  std::vector<double> data;
+  double operator()(std::int64_t r, std::int64_t c) const {
+    return data[static_cast<std::size_t>(r * cols + c)];
+  }
+};
+
+Matrix readMatrix(const Hdf5Reader& file, const std::string& path, std::int64_t rows) {
+  Hdf5Array a = file.readDoubles(path);
+  Matrix m;
+  if (a.rank() == 0 || a.shape[0] == 0) return m;
+  m.cols = a.size() / a.shape[0];
+  m.rows = std::min(a.shape[0], rows);
+  a.data.resize(static_cast<std::size_t>(m.rows * m.cols));
+  m.data = std::move(a.data);
+  return m;
+}
+
+std::string stem(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+std::string stringAttribute(const Hdf5Reader& file, const std::string& name) {
+  if (!file.hasAttribute("/", name) || file.attributeKind("/", name) != Hdf5ValueKind::kString)
+    return "";
+  return file.readStringAttribute("/", name);
+}
+
+double doubleAttribute(const Hdf5Reader& file, const std::string& name) {
+  if (!file.hasAttribute("/", name)) return kNoValue;
+  const Hdf5ValueKind kind = file.attributeKind("/", name);
+  if (kind != Hdf5ValueKind::kFloat && kind != Hdf5ValueKind::kInteger) return kNoValue;
+  return file.readDoubleAttribute("/", name);
+}
+
+// The file records task components as indices only; their kind (pose, orientation, ...) comes
+// from the task's `type` in the kinematic-control YAML kept as provenance. Returns (name, type)
+// in the file's task order (priority order), or nothing when there is no such YAML.
+std::vector<std::pair<std::string, std::string>> taskTypes(const Hdf5Reader& file) {
+  std::vector<std::pair<std::string, std::string>> types;
+  try {
+    YAML::Node tasks;
+    if (file.isDataset("/provenance/kinematic_control_file")) {
+      const std::vector<std::string> text = file.readStrings("/provenance/kinematic_control_file");
+      if (!text.empty()) tasks = YAML::Load(text[0])["tasks"];
+    } else {
+      const YAML::Node kc = YAML::Load(stringAttribute(file, "scenario"))["kinematic_control"];
+      if (kc.IsMap()) tasks = kc["tasks"];
+    }
+    if (!tasks.IsSequence()) return types;
+    for (const YAML::Node& t : tasks)
+      if (t.IsMap() && t["name"].IsScalar() && t["type"].IsScalar())
+        types.emplace_back(t["name"].as<std::string>(), t["type"].as<std::string>());
+  } catch (const YAML::Exception&) {
+    types.clear();  // provenance is optional: fall back to one group per task
+  }
+  return types;
+}
+
+/// The tasks under /tasks: those of the YAML in its order, then any others sorted.
+std::vector<std::pair<std::string, std::string>> orderedTasks(const Hdf5Reader& file) {
+  const auto types = taskTypes(file);
+  const std::vector<std::string> members = file.groupMembers("/tasks");
+  std::vector<std::pair<std::string, std::string>> tasks;
+  for (const auto& nt : types)
+    if (std::find(members.begin(), members.end(), nt.first) != members.end()) tasks.push_back(nt);
+  for (const std::string& m : members)
+    if (std::none_of(types.begin(), types.end(), [&](const auto& nt) { return nt.first == m; }))
+      tasks.emplace_back(m, "");
+  return tasks;
+}
+
+enum class Kind { kPosition, kOrientation, kJoint, kUnknown };
+
+Kind componentKind(const std::string& type, int component) {
+  if (type == "link_pose") return component < 3 ? Kind::kPosition : Kind::kOrientation;
+  if (type == "link_position") return Kind::kPosition;
+  if (type == "link_orientation") return Kind::kOrientation;
+  if (type == "joint_configuration") return Kind::kJoint;
+  return Kind::kUnknown;
+}
+
+/// ||a_row - b_row|| over the group's columns, angles wrapped (set-point minus value).
+double differenceNorm(const Matrix& a, std::int64_t ra, const Matrix& b, std::int64_t rb,
+                      const std::vector<int>& cols, bool wrap) {
+  double s = 0.0;
+  for (int c : cols) {
+    double d = a(ra, c) - b(rb, c);
+    if (wrap) d = wrapToPi(d);
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+double rowNorm(const Matrix& m, std::int64_t r, const std::vector<int>& cols) {
+  double s = 0.0;
+  for (int c : cols)
+    s += m(r, c) * m(r, c);
+  return std::sqrt(s);
+}
+
+/// Mean of y over the samples [first, last] with t >= t[last] - window (trapezoid).
+double windowMean(const std::vector<double>& t, const std::vector<double>& y, std::size_t first,
+                  std::size_t last, double window) {
+  std::size_t a = last;
+  while (a > first && t[a - 1] >= t[last] - window)
+    --a;
+  if (a == last) return y[last];
+  double integral = 0.0;
+  for (std::size_t k = a; k < last; ++k)
+    integral += 0.5 * (y[k] + y[k + 1]) * (t[k + 1] - t[k]);
+  return integral / (t[last] - t[a]);
+}
+
+void computeTaskGroups(const Hdf5Reader& file, const MetricsOptions& opt,
+                       const std::vector<double>& t, RunMetrics& out) {
+  if (!file.isGroup("/tasks")) return;
+  const auto n = static_cast<std::int64_t>(t.size());
+  for (const auto& [task, type] : orderedTasks(file)) {
+    const std::string base = "/tasks/" + task;
+    if (!file.isDataset(base + "/error") || !file.isDataset(base + "/setpoint") ||
+        !file.isDataset(base + "/value"))
+      continue;
+    const Matrix err = readMatrix(file, base + "/error", n);
+    const Matrix sp = readMatrix(file, base + "/setpoint", n);
+    const Matrix val = readMatrix(file, base + "/value", n);
+    const std::int64_t rows = std::min({err.rows, sp.rows, val.rows});
+    const std::int64_t m = err.cols;
+    if (rows == 0 || sp.cols != m || val.cols != m) continue;
+    std::vector<int> components;
+    if (file.isDataset(base + "/components"))
+      for (double c : file.readDoubles(base + "/components").data)
+        components.push_back(static_cast<int>(c));
+    if (static_cast<std::int64_t>(components.size()) != m) {
+      components.clear();
+      for (int c = 0; c < m; ++c)
+        components.push_back(c);
+    }
+
+    // Group the columns by kind, in the order the kinds first appear.
+    std::vector<std::pair<Kind, std::vector<int>>> kinds;
+    for (int c = 0; c < m; ++c) {
+      const Kind k = componentKind(type, components[static_cast<std::size_t>(c)]);
+      auto it =
+          std::find_if(kinds.begin(), kinds.end(), [k](const auto& p) { return p.first == k; });
+      if (it == kinds.end())
+        kinds.push_back({k, {c}});
+      else
+        it->second.push_back(c);
+    }
+    std::vector<double> sp_rows(sp.data.begin(), sp.data.begin() + rows * m);
+    std::vector<std::int64_t> starts = constantSegments(sp_rows, m);
+    const std::vector<double> tt(t.begin(), t.begin() + rows);
+
+    for (const auto& [kind, cols] : kinds) {
+      TaskGroupMetrics g;
+      static const char* suffix[] = {"position", "orientation", "joints", "other"};
+      static const char* unit[] = {"m", "rad", "rad", "m, rad"};
+      const int ki = static_cast<int>(kind);
+      g.name = kinds.size() == 1 ? task : task + "." + suffix[ki];
+      g.unit = unit[ki];
+      g.columns = cols;
+      const bool wrap = kind == Kind::kOrientation;
+      const double floor = kind == Kind::kOrientation || kind == Kind::kJoint ? opt.settle_floor_rad
+                                                                              : opt.settle_floor_m;
+      std::vector<double> e_norm(static_cast<std::size_t>(rows)), sp_norm(e_norm.size());
+      for (std::int64_t r = 0; r < rows; ++r) {
+        e_norm[static_cast<std::size_t>(r)] = rowNorm(err, r, cols);
+        sp_norm[static_cast<std::size_t>(r)] = differenceNorm(sp, r, val, r, cols, wrap);
+      }
+      g.iae = trapezoid(tt, e_norm);
+      g.peak_error = *std::max_element(e_norm.begin(), e_norm.end());
+      g.final_error = e_norm.back();
+      bool all_settled = true;
+      for (std::size_t j = 0; j < starts.size(); ++j) {
+        const auto a = static_cast<std::size_t>(starts[j]);
+        const bool has_next = j + 1 < starts.size();
+        const std::size_t z =
+            has_next ? static_cast<std::size_t>(starts[j + 1]) - 1 : tt.size() - 1;
+        const std::size_t e = has_next ? z + 1 : z;  // the error is continuous at a step
+        SegmentMetrics s;
+        s.start_s = tt[a];
+        s.end_s = tt[e];
+        s.step = j == 0 ? sp_norm[a]
+                        : differenceNorm(sp, static_cast<std::int64_t>(a), sp,
+                                         static_cast<std::int64_t>(a) - 1, cols, wrap);
+        s.band = std::max(opt.settle_band * s.step, floor);
+        s.iae = trapezoid(std::vector<double>(tt.begin() + static_cast<std::ptrdiff_t>(a),
+                                              tt.begin() + static_cast<std::ptrdiff_t>(e) + 1),
+                          std::vector<double>(e_norm.begin() + static_cast<std::ptrdiff_t>(a),
+                                              e_norm.begin() + static_cast<std::ptrdiff_t>(e) + 1));
+        s.settling_s = settlingTime(tt, sp_norm, a, z, s.band);
+        const double window =
+            std::min(opt.steady_window_s, opt.steady_window_fraction * (s.end_s - s.start_s));
+        s.steady_error = windowMean(tt, sp_norm, a, z, window);
+        all_settled = all_settled && !std::isnan(s.settling_s);
+        g.max_steady_error = std::isnan(g.max_steady_error)
+                                 ? s.steady_error
+                                 : std::max(g.max_steady_error, s.steady_error);
+        g.max_settling_s =
+            std::isnan(g.max_settling_s) ? s.settling_s : std::max(g.max_settling_s, s.settling_s);
+        g.segments.push_back(s);
+      }
+      if (!all_settled) g.max_settling_s = kNoValue;
+      out.groups.push_back(std::move(g));
+    }
+  }
+}
+
+double columnPeak(const Matrix& m, std::int64_t c) {
+  double peak = 0.0;
+  for (std::int64_t r = 0; r < m.rows; ++r)
+    peak = std::max(peak, std::abs(m(r, c)));
+  return peak;
+}
+
+/// Integral of sum_i u_i^2 over t (trapezoid).
+double effort(const std::vector<double>& t, const Matrix& u) {
+  std::vector<double> sq(static_cast<std::size_t>(u.rows), 0.0);
+  for (std::int64_t r = 0; r < u.rows; ++r)
+    for (std::int64_t c = 0; c < u.cols; ++c)
+      sq[static_cast<std::size_t>(r)] += u(r, c) * u(r, c);
+  return trapezoid(std::vector<double>(t.begin(), t.begin() + u.rows), sq);
+}
+
+void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t, RunMetrics& out) {
+  const auto n = static_cast<std::int64_t>(t.size());
+  const double span = t.back() - t.front();
+  const bool ideal = out.actuation == "ideal";
+  std::int64_t k = 0;
+  if (file.isDataset("/actuators/thrust")) {
+    const Matrix f = readMatrix(file, "/actuators/thrust", n);
+    k = f.cols;
+    if (!ideal && f.rows > 0 && k > 0) {
+      std::vector<double> limits;
+      if (file.isDataset("/model/thrust_limits"))
+        limits = file.readDoubles("/model/thrust_limits").data;
+      std::vector<std::string> names;
+      if (file.isDataset("/model/thruster_names"))
+        names = file.readStrings("/model/thruster_names");
+      out.peak_thrust_n = -1.0;
+      for (std::int64_t c = 0; c < k; ++c) {
+        const double peak = columnPeak(f, c);
+        const auto i = static_cast<std::size_t>(c);
+        if (peak > out.peak_thrust_n) {
+          out.peak_thrust_n = peak;
+          out.thrust_limit_n = i < limits.size() ? limits[i] : kNoValue;
+          out.peak_thruster = i < names.size() ? names[i] : std::to_string(c);
+        }
+        if (i < limits.size() && limits[i] > 0.0)
+          out.peak_thrust_ratio = std::isnan(out.peak_thrust_ratio)
+                                      ? peak / limits[i]
+                                      : std::max(out.peak_thrust_ratio, peak / limits[i]);
+      }
+      out.thrust_effort = effort(t, f);
+      out.thrust_tv = totalVariation(f.data, k);
+      out.thrust_tv_rate = span > 0.0 ? out.thrust_tv / span : kNoValue;
+    }
+  }
+  if (file.isDataset("/actuators/joint_torque")) {
+    const Matrix q = readMatrix(file, "/actuators/joint_torque", n);
+    if (q.rows > 0 && q.cols > 0) {
+      out.peak_joint_torque_nm = 0.0;
+      for (std::int64_t c = 0; c < q.cols; ++c)
+        out.peak_joint_torque_nm = std::max(out.peak_joint_torque_nm, columnPeak(q, c));
+      out.joint_effort = effort(t, q);
+      out.joint_tv = totalVariation(q.data, q.cols);
+      out.joint_tv_rate = span > 0.0 ? out.joint_tv / span : kNoValue;
+    }
+  }
+  if (file.isDataset("/actuators/saturated")) {
+    const Matrix s = readMatrix(file, "/actuators/saturated", n);
+    const std::vector<double> ts(t.begin(), t.begin() + s.rows);
+    if (s.rows > 0 && k <= s.cols) {
+      if (!ideal && k > 0) {
+        out.thrust_saturation_s = heldTime(ts, s.data, s.cols, 0, k);
+        out.saturation_fraction = span > 0.0 ? out.thrust_saturation_s / span : kNoValue;
+      }
+      if (s.cols > k) out.joint_saturation_s = heldTime(ts, s.data, s.cols, k, s.cols);
+    }
+  }
+  if (file.isDataset("/control/tau_error")) {
+    const Matrix g = readMatrix(file, "/control/tau_error", n);
+    if (g.rows > 0) {
+      std::vector<int> all(static_cast<std::size_t>(g.cols));
+      for (std::size_t c = 0; c < all.size(); ++c)
+        all[c] = static_cast<int>(c);
+      std::vector<double> sq(static_cast<std::size_t>(g.rows));
+      out.alloc_gap_max = -1.0;
+      for (std::int64_t r = 0; r < g.rows; ++r) {
+        const double norm = rowNorm(g, r, all);
+        sq[static_cast<std::size_t>(r)] = norm * norm;
+        if (norm > out.alloc_gap_max) {
+          out.alloc_gap_max = norm;
+          out.alloc_gap_time_s = t[static_cast<std::size_t>(r)];
+        }
+      }
+      const std::vector<double> tg(t.begin(), t.begin() + g.rows);
+      out.alloc_gap_rms = span > 0.0 ? std::sqrt(trapezoid(tg, sq) / span) : std::sqrt(sq[0]);
+    }
+  }
+}
+
+void computeGstaGains(const Hdf5Reader& file, std::int64_t n, RunMetrics& out) {
+  if (!file.isDataset("/control/gsta_state")) return;
+  const Matrix x = readMatrix(file, "/control/gsta_state", n);
+  const std::int64_t nv = x.cols / 2;  // [z (6+n); k1 (6+n)]
+  if (x.rows == 0 || nv == 0) return;
+  double mx = -std::numeric_limits<double>::infinity(), sum = 0.0;
+  for (std::int64_t c = nv; c < 2 * nv; ++c) {
+    mx = std::max(mx, x(x.rows - 1, c));
+    sum += x(x.rows - 1, c);
+  }
+  out.k1_final_max = mx;
+  out.k1_final_mean = sum / static_cast<double>(nv);
+}
+
+}  // namespace
+
+double trapezoid(const std::vector<double>& t, const std::vector<double>& y) {
+  double s = 0.0;
+  for (std::size_t k = 0; k + 1 < std::min(t.size(), y.size()); ++k)
+    s += 0.5 * (y[k] + y[k + 1]) * (t[k + 1] - t[k]);
+  return s;
+}
+
+std::vector<std::int64_t> constantSegments(const std::vector<double>& rows, std::int64_t m) {
+  std::vector<std::int64_t> starts;
+  if (m <= 0) return starts;
+  const auto n = static_cast<std::int64_t>(rows.size()) / m;
+  for (std::int64_t r = 0; r < n; ++r) {
+    const bool same =
+        r > 0 && std::equal(rows.begin() + (r - 1) * m, rows.begin() + r * m, rows.begin() + r * m);
+    if (!same) starts.push_back(r);
+  }
+  return starts;
+}
+
+double settlingTime(const std::vector<double>& t, const std::vector<double>& y, std::size_t first,
+                    std::size_t last, double band) {
+  const auto inside = [&](std::size_t k) { return y[k] <= band; };  // NaN is outside
+  if (!inside(last)) return kNoValue;
+  std::size_t i = last;
+  while (i > first && inside(i - 1))
+    --i;
+  if (i == first) return 0.0;
+  // y[i-1] > band >= y[i]: the crossing, linearly interpolated.
+  const double crossing = t[i - 1] + (y[i - 1] - band) / (y[i - 1] - y[i]) * (t[i] - t[i - 1]);
+  return crossing - t[first];
+}
+
+double totalVariation(const std::vector<double>& rows, std::int64_t m) {
+  if (m <= 0) return 0.0;
+  double tv = 0.0;
+  const auto n = static_cast<std::int64_t>(rows.size()) / m;
+  for (std::int64_t r = 0; r + 1 < n; ++r)
+    for (std::int64_t c = 0; c < m; ++c)
+      tv += std::abs(rows[static_cast<std::size_t>((r + 1) * m + c)] -
+                     rows[static_cast<std::size_t>(r * m + c)]);
+  return tv;
+}
+
+double heldTime(const std::vector<double>& t, const std::vector<double>& flags, std::int64_t m,
+                std::int64_t begin, std::int64_t end) {
+  double held = 0.0;
+  const auto n = std::min(static_cast<std::int64_t>(t.size()),
+                          m > 0 ? static_cast<std::int64_t>(flags.size()) / m : 0);
+  for (std::int64_t r = 0; r + 1 < n; ++r) {
+    bool any = false;
+    for (std::int64_t c = begin; c < end; ++c)
+      any = any || flags[static_cast<std::size_t>(r * m + c)] > 0.5;
+    if (any) held += t[static_cast<std::size_t>(r + 1)] - t[static_cast<std::size_t>(r)];
+  }
+  return held;
+}
+
+RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& options) {
+  RunMetrics out;
+  out.file = file.path();
+  out.run = stem(file.path());
+  if (!file.isDataset("/time"))
+    throw Hdf5Error(file.path() + ": not a run output (no /time dataset)");
+  out.status = stringAttribute(file, "status");
+  if (out.status.empty()) out.status = "unknown";
+  out.status_message = stringAttribute(file, "status_message");
+  out.controller = stringAttribute(file, "controller");
+  out.actuation = stringAttribute(file, "actuation");
+  out.scenario = stringAttribute(file, "scenario_name");
+  const std::string robot_source = stringAttribute(file, "robot_source");
+  out.robot = robot_source == "inline" || robot_source.empty() ? robot_source : stem(robot_source);
+  out.duration_s = doubleAttribute(file, "duration_s");
+
+  const std::vector<double> t = file.readDoubles("/time").data;
+  out.samples = static_cast<std::int64_t>(t.size());
+  if (t.empty()) return out;
+  out.end_time_s = t.back();
+  computeTaskGroups(file, options, t, out);
+  // Kinematic-only runs record zero forces: there is nothing to measure.
+  out.has_forces = out.controller != "kinematic_only" && file.isDataset("/actuators/thrust");
+  if (out.has_forces) computeActuatorMetrics(file, t, out);
+  computeGstaGains(file, out.samples, out);
+  return out;
+}
+
+// ---- tables
+// --------------------------------------------------------------------------------------
+namespace {
+
+std::string number(double v, int digits = 3) {
+  if (std::isnan(v)) return "–";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string csvNumber(double v) {
+  if (std::isnan(v)) return "";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string csvText(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s)
+    q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string markdownText(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
+  return out.empty() ? "–" : out;
+}
+
+std::string controllerLabel(const RunMetrics& r) {
+  if (r.controller.empty()) return "–";
+  return r.actuation == "ideal" ? r.controller + " (ideal)" : r.controller;
+}
+
+/// Group names (with units) over all runs, in order of first appearance.
+std::vector<std::pair<std::string, std::string>> groupUnion(const std::vector<RunMetrics>& runs) {
+  std::vector<std::pair<std::string, std::string>> names;
+  for (const RunMetrics& r : runs)
+    for (const TaskGroupMetrics& g : r.groups)
+      if (std::none_of(names.begin(), names.end(),
+                       [&](const auto& p) { return p.first == g.name; }))
+        names.push_back({g.name, g.unit});
+  return names;
+}
+
+const TaskGroupMetrics* findGroup(const RunMetrics& r, const std::string& name) {
+  for (const TaskGroupMetrics& g : r.groups)
+    if (g.name == name) return &g;
+  return nullptr;
+}
+
+void markdownRow(std::ostringstream& os, const std::vector<std::string>& cells) {
+  os << "|";
+  for (const std::string& c : cells)
+    os << " " << c << " |";
+  os << "\n";
+}
+
+}  // namespace
+
+std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
+  const auto groups = groupUnion(runs);
+  std::vector<std::string> header = {"run", "robot", "controller", "status", "t_end [s]"};
+  for (const auto& [name, unit] : groups)
+    header.push_back("final ‖e‖ " + name + " [" + unit + "]");
+  for (const auto& [name, unit] : groups)
+    header.push_back("max e_ss " + name + " [" + unit + "]");
+  for (const char* h : {"peak \\|f\\| (limit) [N]", "sat. [s]", "TV f [N/s]", "TV τ_q [N m/s]",
+                        "max ‖τ_err‖ (at) [N, N m]", "k1 final max / mean"})
+    header.push_back(h);
+  std::ostringstream os;
+  markdownRow(os, header);
+  markdownRow(os, std::vector<std::string>(header.size(), "---"));
+  for (const RunMetrics& r : runs) {
+    std::vector<std::string> row = {markdownText(r.run), markdownText(r.robot),
+                                    markdownText(controllerLabel(r)), markdownText(r.status),
+                                    number(r.end_time_s, 4)};
+    for (const auto& g : groups) {
+      const TaskGroupMetrics* m = findGroup(r, g.first);
+      row.push_back(m ? number(m->final_error) : "–");
+    }
+    for (const auto& g : groups) {
+      const TaskGroupMetrics* m = findGroup(r, g.first);
+      row.push_back(m ? number(m->max_steady_error) : "–");
+    }
+    row.push_back(std::isnan(r.peak_thrust_n)
+                      ? "–"
+                      : number(r.peak_thrust_n) + " (" + number(r.thrust_limit_n) + ")");
+    row.push_back(std::isnan(r.thrust_saturation_s)
+                      ? "–"
+                      : number(r.thrust_saturation_s) + " (" +
+                            number(100.0 * r.saturation_fraction, 2) + " %)");
+    row.push_back(number(r.thrust_tv_rate));
+    row.push_back(number(r.joint_tv_rate));
+    row.push_back(std::isnan(r.alloc_gap_max)
+                      ? "–"
+                      : number(r.alloc_gap_max) + " (" + number(r.alloc_gap_time_s, 4) + " s)");
+    row.push_back(std::isnan(r.k1_final_max)
+                      ? "–"
+                      : number(r.k1_final_max) + " / " + number(r.k1_final_mean));
+    markdownRow(os, row);
+  }
+  if (!segments) return os.str();
+  for (const RunMetrics& r : runs) {
+    os << "\n### " << markdownText(r.run) << ": set-point segments\n\n";
+    markdownRow(os, {"task", "segment", "start [s]", "end [s]", "step", "band", "IAE",
+                     "settling [s]", "e_ss"});
+    markdownRow(os, std::vector<std::string>(9, "---"));
+    for (const TaskGroupMetrics& g : r.groups)
+      for (std::size_t j = 0; j < g.segments.size(); ++j) {
+        const SegmentMetrics& s = g.segments[j];
+        markdownRow(os, {markdownText(g.name) + " [" + g.unit + "]", std::to_string(j + 1),
+                         number(s.start_s, 4), number(s.end_s, 4), number(s.step), number(s.band),
+                         number(s.iae), number(s.settling_s), number(s.steady_error)});
+      }
+  }
+  return os.str();
+}
+
+std::string toCsv(const std::vector<RunMetrics>& runs) {
+  const auto groups = groupUnion(runs);
+  std::map<std::string, std::size_t> max_segments;
+  for (const RunMetrics& r : runs)
+    for (const TaskGroupMetrics& g : r.groups)
+      max_segments[g.name] = std::max(max_segments[g.name], g.segments.size());
+
+  std::vector<std::string> header = {"run",
+                                     "file",
+                                     "robot",
+                                     "controller",
+                                     "actuation",
+                                     "scenario",
+                                     "status",
+                                     "status_message",
+                                     "end_time_s",
+                                     "duration_s",
+                                     "samples",
+                                     "peak_thrust_n",
+                                     "peak_thruster",
+                                     "thrust_limit_n",
+                                     "peak_thrust_ratio",
+                                     "thrust_saturation_s",
+                                     "saturation_fraction",
+                                     "thrust_effort_n2s",
+                                     "thrust_tv_n",
+                                     "thrust_tv_rate_n_per_s",
+                                     "peak_joint_torque_nm",
+                                     "joint_saturation_s",
+                                     "joint_effort_n2m2s",
+                                     "joint_tv_nm",
+                                     "joint_tv_rate_nm_per_s",
+                                     "alloc_gap_max",
+                                     "alloc_gap_time_s",
+                                     "alloc_gap_rms",
+                                     "gsta_k1_final_max",
+                                     "gsta_k1_final_mean"};
+  static const char* group_fields[] = {
+      "iae", "peak_error", "final_error", "max_steady_error", "max_settling_s", "segments"};
+  static const char* segment_fields[] = {"start_s", "end_s",      "step",        "band",
+                                         "iae",     "settling_s", "steady_error"};
+  for (const auto& g : groups) {
+    for (const char* f : group_fields)
+      header.push_back(g.first + "." + f);
+    for (std::size_t j = 1; j <= max_segments[g.first]; ++j)
+      for (const char* f : segment_fields)
+        header.push_back(g.first + ".seg" + std::to_string(j) + "." + f);
+  }
+  std::ostringstream os;
+  for (std::size_t i = 0; i < header.size(); ++i)
+    os << (i ? "," : "") << csvText(header[i]);
+  os << "\n";
+  for (const RunMetrics& r : runs) {
+    std::vector<std::string> row = {r.run,
+                                    r.file,
+                                    r.robot,
+                                    r.controller,
+                                    r.actuation,
+                                    r.scenario,
+                                    r.status,
+                                    r.status_message,
+                                    csvNumber(r.end_time_s),
+                                    csvNumber(r.duration_s),
+                                    std::to_string(r.samples),
+                                    csvNumber(r.peak_thrust_n),
+                                    r.peak_thruster,
+                                    csvNumber(r.thrust_limit_n),
+                                    csvNumber(r.peak_thrust_ratio),
+                                    csvNumber(r.thrust_saturation_s),
+                                    csvNumber(r.saturation_fraction),
+                                    csvNumber(r.thrust_effort),
+                                    csvNumber(r.thrust_tv),
+                                    csvNumber(r.thrust_tv_rate),
+                                    csvNumber(r.peak_joint_torque_nm),
+                                    csvNumber(r.joint_saturation_s),
+                                    csvNumber(r.joint_effort),
+                                    csvNumber(r.joint_tv),
+                                    csvNumber(r.joint_tv_rate),
+                                    csvNumber(r.alloc_gap_max),
+                                    csvNumber(r.alloc_gap_time_s),
+                                    csvNumber(r.alloc_gap_rms),
+                                    csvNumber(r.k1_final_max),
+                                    csvNumber(r.k1_final_mean)};
+    for (const auto& gname : groups) {
+      const TaskGroupMetrics* g = findGroup(r, gname.first);
+      if (g) {
+        for (double v :
+             {g->iae, g->peak_error, g->final_error, g->max_steady_error, g->max_settling_s})
+          row.push_back(csvNumber(v));
+        row.push_back(std::to_string(g->segments.size()));
+      } else {
+        row.insert(row.end(), std::size(group_fields), "");
+      }
+      for (std::size_t j = 0; j < max_segments[gname.first]; ++j) {
+        if (g && j < g->segments.size()) {
+          const SegmentMetrics& s = g->segments[j];
+          for (double v : {s.start_s, s.end_s, s.step, s.band, s.iae, s.settling_s, s.steady_error})
+            row.push_back(csvNumber(v));
+        } else {
+          row.insert(row.end(), std::size(segment_fields), "");
+        }
+      }
+    }
+    for (std::size_t i = 0; i < row.size(); ++i)
+      os << (i ? "," : "") << csvText(row[i]);
+    os << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace aiauv

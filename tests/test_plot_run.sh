@@ -1,0 +1,76 @@
+#!/bin/sh
+# Test of scripts/plot_run.py: it plots a small run file (exit 0, a non-empty PNG), and exits 2
+# on a missing file and on a file that is not HDF5.
+#
+# Usage: tests/test_plot_run.sh [AIAUV_SIM [PYTHON]]
+#   AIAUV_SIM  the aiauv-sim binary that writes the run file (default: $AIAUV_SIM, else
+#              build/aiauv-sim of this source tree); for ctest: $<TARGET_FILE:aiauv-sim>
+#   PYTHON     interpreter with h5py, numpy and matplotlib (default: $PLOT_PYTHON, else
+#              /usr/bin/python3, which has them on the development machine)
+# Exit code 77 (ctest SKIP_RETURN_CODE) when the interpreter lacks one of the three packages.
+
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(dirname "$here")
+sim=${1:-${AIAUV_SIM:-$root/build/aiauv-sim}}
+python=${2:-${PLOT_PYTHON:-/usr/bin/python3}}
+script=$root/scripts/plot_run.py
+
+if ! "$python" -c 'import h5py, numpy, matplotlib' >/dev/null 2>&1; then
+    echo "SKIP: $python lacks h5py, numpy or matplotlib"
+    exit 77
+fi
+if [ ! -x "$sim" ]; then
+    echo "FAIL: no aiauv-sim binary at $sim"
+    exit 1
+fi
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/test_plot_run.XXXXXX") || exit 1
+trap 'rm -rf "$work"' EXIT INT TERM
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# A short kinematic-only run: it has the three tasks, the model names and the thrust limits.
+if ! "$sim" run "$root/scenarios/kinematic/paper_tasks_kinematic_only.yaml" \
+        --set duration_s=2 --set output.rate_hz=10 -o "$work/run.h5" -q; then
+    echo "FAIL: aiauv-sim could not write the run file"
+    exit 1
+fi
+
+# 1. A run file: exit 0, the default output RUN.png next to it, non-empty and a PNG.
+"$python" "$script" "$work/run.h5" >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || { fail "plot_run.py RUN.h5 exited $rc"; cat "$work/out.txt"; }
+if [ -s "$work/run.png" ]; then
+    magic=$(od -An -c -N4 "$work/run.png" | tr -d ' ')
+    [ "$magic" = '211PNG' ] || fail "run.png is not a PNG (starts with '$magic')"
+else
+    fail "run.png missing or empty"
+fi
+
+# 2. -o, --tmin/--tmax and --dpi.
+"$python" "$script" "$work/run.h5" -o "$work/window.png" --tmin 0.5 --tmax 1.5 --dpi 50 \
+    >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || { fail "plot_run.py -o --tmin --tmax --dpi exited $rc"; cat "$work/out.txt"; }
+[ -s "$work/window.png" ] || fail "window.png missing or empty"
+
+# 3. A missing file: exit 2 with a message, no figure.
+"$python" "$script" "$work/missing.h5" -o "$work/missing.png" >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || fail "missing file: exit code $rc, expected 2"
+grep -q "no such file" "$work/out.txt" || fail "missing file: no 'no such file' message"
+[ ! -e "$work/missing.png" ] || fail "missing file: a figure was written"
+
+# 4. A file that is not HDF5: exit 2.
+echo "not an HDF5 file" >"$work/text.h5"
+"$python" "$script" "$work/text.h5" -o "$work/text.png" >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || fail "non-HDF5 file: exit code $rc, expected 2"
+
+if [ "$failures" -ne 0 ]; then
+    echo "$failures check(s) failed"
+    exit 1
+fi
+echo "PASS"
+exit 0
