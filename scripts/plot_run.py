@@ -32,6 +32,7 @@ import argparse
 import os
 import re
 import sys
+import textwrap
 from pathlib import Path
 
 # Reading a file that aiauv-sim still has open for writing (its *.tmp-<pid> file) needs this.
@@ -381,6 +382,10 @@ def build_title(run_path, f):
                 except (TypeError, ValueError):
                     pass
             if message:
+                # Solver messages can be long (CVODE repeats its warnings): the first clause.
+                message = message.split(";")[0]
+                if len(message) > 90:
+                    message = message[:87] + "..."
                 text += f" ({message})"
         parts.append(text)
     return "  |  ".join(parts), (status not in (None, "completed"))
@@ -428,6 +433,7 @@ def make_figure(run_path, f, args):
         ax.set_xlabel("time [s]")
 
     title, abnormal = build_title(run_path, f)
+    title = textwrap.fill(title, width=140)  # a long status message must not run off the page
     fig.suptitle(title, fontsize=13, color="crimson" if abnormal else "black", y=0.995)
     with_limits = limits is not None and thrust is not None and bool(np.any(limits > 0))
     any_task = any(t.present for t in (centre, front, back))

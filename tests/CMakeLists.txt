@@ -21,3 +21,17 @@ add_test(NAME plot_run_script
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_run.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_run_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Regression of the paper study: the short version of every scenario of scenarios/paper/ (and of
+# its fast variant) against the references in tests/data/paper_short/ (tests/paper_regression.sh;
+# scripts/update_references.sh regenerates them).
+file(GLOB AIAUV_PAPER_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/paper/*.yaml)
+foreach(scenario ${AIAUV_PAPER_SCENARIOS})
+  get_filename_component(name ${scenario} NAME_WE)
+  if(NOT name MATCHES "_fast$")
+    add_test(NAME paper_regression_${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:aiauv-sim> ${name}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(paper_regression_${name} PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()

@@ -4,18 +4,20 @@
 # back_orientation (priority 2, eq. 34) and their set-point schedule and reference filters
 # in configs/tasks/paper_three_tasks.yaml; the last set-point change is at 110 s, the run
 # ends 50 s later so that its final state shows whether the tasks are fulfilled.
-# Fast variant: CVODE BDF (variable order and step, Newton with a dense difference-quotient
-# Jacobian). The continuous velocity loop is stiff (fastest mode ~4200 1/s, control.md 5),
-# which BDF handles; rtol 1e-6 / atol 1e-8 keeps the task errors within ~1e-4 of the RK4
-# reference run (docs/paper-reproduction.md, 'Fast variants').
+# Fast variant: fixed-step RK4 at h = 5e-4 s (5x fewer steps than the paper's 1e-4 s), not
+# CVODE. The GSTA's |s|^(1/2) sgn(s) and sgn(s) terms are not smooth at s = 0 and s sits there
+# once sliding, so CVODE's error test and Newton iteration fail (CV_TOO_MUCH_WORK within 1e-4 s);
+# a sampled GSTA (CVODE restarted at every 1-2 kHz sample) runs but is slower than RK4. At
+# 5e-4 s the task errors stay within 1e-4 of the 1e-4 s run; the thrusts' small chattering
+# (~0.05 N) differs (docs/paper-reproduction.md, "Fast variants").
 name: fig8_gsta_table3_fast
 robot: robots/eelume_table3.yaml
 controller_robot: robots/eelume_table1.yaml
 controller: controllers/gsta.yaml
 kinematic_control: tasks/paper_three_tasks.yaml
-# The Table 3 robot is shorter: its centre link starts at x = 1.13 m with link1 at the origin;
-# the base starts 0.28 m forward so that the centre link starts where it does on Table 1.
-initial_state: {position: [0.28, 0, 0]}
+# The controller measures the base pose and the joint angles and computes the task values with
+# its own (Table 1) kinematics, so it sees the centre link at x = 1.41 m (really 1.13 m on the
+# shorter Table 3 robot) and the recorded /tasks/* values are the controller's.
 duration_s: 160
-integrator: {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+integrator: {method: rk4, step_s: 5.0e-4}
 output: {path: results/paper/fig8_gsta_table3_fast.h5, rate_hz: 20}

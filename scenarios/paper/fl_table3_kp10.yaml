@@ -10,9 +10,9 @@ robot: robots/eelume_table3.yaml
 controller_robot: robots/eelume_table1.yaml
 controller: {type: feedback_linearisation, gains: {k_p: 10}, allocation: {mode: ideal}}
 kinematic_control: tasks/paper_three_tasks.yaml
-# The Table 3 robot is shorter: its centre link starts at x = 1.13 m with link1 at the origin;
-# the base starts 0.28 m forward so that the centre link starts where it does on Table 1.
-initial_state: {position: [0.28, 0, 0]}
+# The controller measures the base pose and the joint angles and computes the task values with
+# its own (Table 1) kinematics, so it sees the centre link at x = 1.41 m (really 1.13 m on the
+# shorter Table 3 robot) and the recorded /tasks/* values are the controller's.
 duration_s: 160
 integrator: {method: rk4, step_s: 1.0e-4}
 output: {path: results/paper/fl_table3_kp10.h5, rate_hz: 20}

@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# Reruns the simulation study of the paper's Section 5 (scenarios/paper/): every run, its
+# six-panel figure (scripts/plot_run.py) and one summary table of metrics for all runs
+# (aiauv-sim summary), into one folder.
+#
+#   scripts/reproduce_paper.sh               # the fast variants (*_fast.yaml), ~1 min
+#   scripts/reproduce_paper.sh --reference   # fixed-step RK4 at 1e-4 s as in the paper, ~15 min
+#   scripts/reproduce_paper.sh --only 'fig2*' --out /tmp/study
+#
+# Options:
+#   --reference     the RK4 1e-4 s scenarios instead of the fast ones
+#   --out DIR       output folder (default results/paper; the fast set goes to DIR/fast)
+#   --jobs N        runs in parallel (default: the number of cores)
+#   --only GLOB     only the scenarios whose name matches (e.g. 'fig[2-4]*')
+#   --bin PATH      the aiauv-sim binary (default build/aiauv-sim)
+#   --no-plots      skip the figures (no Python needed)
+#
+# A run that ends as `failed` (a controller that goes unstable, which the paper reports for
+# feedback linearisation at k_p = 10 on the Table 3 plant) is a result, not an error: its file,
+# figure and summary row are written like the others. The script exits 1 only when a run could
+# not produce a file at all (bad input, output error) or a figure or the summary failed.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+
+set_kind=fast
+out=""
+jobs=$(nproc 2>/dev/null || echo 2)
+only="*"
+bin="$root/build/aiauv-sim"
+plots=1
+python=/usr/bin/python3  # Debian's, with h5py, numpy and matplotlib (scripts/setup.sh)
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --reference) set_kind=reference ;;
+    --out) out=$2; shift ;;
+    --jobs) jobs=$2; shift ;;
+    --only) only=$2; shift ;;
+    --bin) bin=$2; shift ;;
+    --no-plots) plots=0 ;;
+    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "reproduce_paper.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+[ -x "$bin" ] || { echo "reproduce_paper.sh: no simulator at $bin (build it first: cmake --build build -j2)" >&2; exit 2; }
+if [ -z "$out" ]; then
+  out=results/paper
+  [ "$set_kind" = fast ] && out=results/paper/fast
+fi
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+
+scenarios=()
+for f in scenarios/paper/*.yaml; do
+  name=$(basename "$f" .yaml)
+  case "$name" in *_fast) is_fast=1 ;; *) is_fast=0 ;; esac
+  if { [ "$set_kind" = fast ] && [ $is_fast = 1 ]; } || { [ "$set_kind" = reference ] && [ $is_fast = 0 ]; }; then
+    # shellcheck disable=SC2053
+    [[ $name == $only ]] && scenarios+=("$f")
+  fi
+done
+[ ${#scenarios[@]} -gt 0 ] || { echo "reproduce_paper.sh: no scenario matches '$only'" >&2; exit 2; }
+
+echo "paper study ($set_kind set): ${#scenarios[@]} runs, $jobs at a time, into $out"
+start=$(date +%s)
+
+# One run: its output file, its log, its exit code in $out/logs.
+mkdir -p "$out/logs"
+run_one() {
+  local f=$1 bin=$2 out=$3 name
+  name=$(basename "$f" .yaml)
+  local t0 rc
+  t0=$(date +%s.%N)
+  set +e
+  "$bin" run "$f" -o "$out/$name.h5" -q > "$out/logs/$name.log" 2>&1
+  rc=$?
+  set -e
+  echo "$rc" > "$out/logs/$name.rc"
+  printf '  %-28s exit %d  %6.1f s wall\n' "$name" "$rc" "$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')"
+}
+export -f run_one
+printf '%s\n' "${scenarios[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one "$@"' _ {} "$bin" "$out"
+
+status=0
+files=()
+for f in "${scenarios[@]}"; do
+  name=$(basename "$f" .yaml)
+  rc=$(cat "$out/logs/$name.rc")
+  if [ -f "$out/$name.h5" ]; then
+    files+=("$out/$name.h5")
+    # 0 completed, 1 failed (the controller went unstable), 130 interrupted: all leave a file.
+    [ "$rc" = 0 ] || echo "  note: $name ended with exit code $rc (see $out/logs/$name.log)"
+  else
+    echo "  error: $name produced no output (exit $rc):" >&2
+    sed 's/^/    /' "$out/logs/$name.log" >&2
+    status=1
+  fi
+done
+
+if [ $plots = 1 ] && [ ${#files[@]} -gt 0 ]; then
+  if "$python" -c 'import h5py, numpy, matplotlib' 2>/dev/null; then
+    printf '%s\n' "${files[@]}" | xargs -P "$jobs" -I{} sh -c \
+      "'$python' scripts/plot_run.py '{}' -o \"\$(dirname '{}')/\$(basename '{}' .h5).png\" > /dev/null" || status=1
+  else
+    echo "  figures skipped: $python lacks h5py, numpy or matplotlib (bash scripts/setup.sh installs them)" >&2
+  fi
+fi
+
+if [ ${#files[@]} -gt 0 ]; then
+  "$bin" summary "${files[@]}" --csv "$out/summary.csv" > "$out/summary.md" || status=1
+fi
+
+echo
+echo "done in $(( $(date +%s) - start )) s:"
+echo "  runs     $out/*.h5"
+[ $plots = 1 ] && echo "  figures  $out/*.png"
+echo "  summary  $out/summary.md  (markdown)  and  $out/summary.csv"
+[ -f "$out/summary.md" ] && { echo; cat "$out/summary.md"; }
+exit $status
