@@ -59,12 +59,22 @@ double maxAbs(const Hdf5Array& a, std::int64_t from_row) {
   return m;
 }
 
-class CombinedClosedLoop : public ::testing::TestWithParam<const char*> {};
+struct LoopCase {
+  const char* controller;
+  const char* integrator;  ///< an integrator override for the run
+  double duration_s;
+  double task_tolerance;  ///< on every task component at the end (centre position: 2.5 % of 0.2 m)
+  double s_bound;         ///< |s| after the first 2 s
+};
+
+class CombinedClosedLoop : public ::testing::TestWithParam<LoopCase> {};
 
 TEST_P(CombinedClosedLoop, TasksConvergeWithFeasibleThrusts) {
+  const LoopCase& c = GetParam();
   TempDir dir;
-  const std::string path = dir.write("s.yaml", scenarioText(GetParam()));
-  const Scenario sc = loadScenario(path);
+  const std::string path = dir.write("s.yaml", scenarioText(c.controller));
+  const Scenario sc = loadScenario(
+      path, {{"duration_s", std::to_string(c.duration_s)}, {"integrator", c.integrator}});
   RunOptions options;
   options.output_path = dir.file("out.h5");
   const ScenarioRunResult r = runScenario(sc, options);
@@ -73,33 +83,36 @@ TEST_P(CombinedClosedLoop, TasksConvergeWithFeasibleThrusts) {
   const Hdf5Reader f(options.output_path);
   const Hdf5Array centre = f.readDoubles("/tasks/centre_pose/error");
   const std::int64_t last = centre.shape[0] - 1;
-  // Initial errors: 0.2 m, 0.1 m, 0.05 m and 0.1 rad; after 8 s (4 time constants of the
-  // task gains 0.5 1/s) they are below 2.5 % of that, i.e. the loop tracks zeta_r closely.
-  for (int c : {0, 1, 2})
-    EXPECT_LT(std::abs(centre.at({last, c})), 0.2 * 0.025 + 1e-3) << c;
+  for (int k = 0; k < 6; ++k)
+    EXPECT_LT(std::abs(centre.at({last, k})), k < 3 ? 0.2 * 0.025 + 1e-3 : c.task_tolerance)
+        << "component " << k;
   const Hdf5Array front = f.readDoubles("/tasks/front_orientation/error");
   const Hdf5Array back = f.readDoubles("/tasks/back_orientation/error");
-  for (int c : {0, 1}) {
-    EXPECT_LT(std::abs(front.at({last, c})), 0.01) << c;
-    EXPECT_LT(std::abs(back.at({last, c})), 0.01) << c;
+  for (int k : {0, 1}) {
+    EXPECT_LT(std::abs(front.at({last, k})), c.task_tolerance) << k;
+    EXPECT_LT(std::abs(back.at({last, k})), c.task_tolerance) << k;
   }
-  // The initial errors were real (the test starts away from the set-points).
+  // The initial errors were real (the test starts away from the set-points: 0.2 m, 0.1 rad).
   EXPECT_GT(std::abs(centre.at({0, 0})), 0.15);
+  EXPECT_GT(std::abs(front.at({0, 0})), 0.09);
   // Feasible inputs: every thrust within the 100 N limit, before saturation too.
   EXPECT_LE(maxAbs(f.readDoubles("/actuators/thrust_command"), 0), 100.0);
   // The velocity loop follows zeta_r: s is small once the initial transient has passed.
-  EXPECT_LT(maxAbs(f.readDoubles("/control/s"), 20), 0.05);
+  EXPECT_LT(maxAbs(f.readDoubles("/control/s"), 20), c.s_bound);
 }
 
-INSTANTIATE_TEST_SUITE_P(PaperGains, CombinedClosedLoop,
-                         // GSTA and PID converge more slowly from k1(0) = 0.4 and with the
-                         // PID's transients: their 8 s errors (~1e-2) need longer runs, which
-                         // wait for a faster SRMTP (see the closing note of this session).
-                         ::testing::Values("smc.yaml"),
-                         [](const ::testing::TestParamInfo<const char*>& p) {
-                           std::string n = p.param;
-                           return n.substr(0, n.find('.'));
-                         });
+// SMC converges in 8 s at RK4 h = 2e-4 s (inside RK4's stability limit of the SMC loop,
+// control.md section 5). GSTA (from k1(0) = 0.4) and PID (with its overshoot) are slower: 30 s,
+// GSTA at RK4 5e-4 s (the step of its fast paper variant), PID with CVODE BDF (smooth law).
+INSTANTIATE_TEST_SUITE_P(
+    PaperGains, CombinedClosedLoop,
+    ::testing::Values(LoopCase{"smc.yaml", "{method: rk4, step_s: 2.0e-4}", 8.0, 0.01, 0.05},
+                      LoopCase{"gsta.yaml", "{method: rk4, step_s: 5.0e-4}", 30.0, 1e-3, 0.1},
+                      LoopCase{"pid.yaml", "{method: cvode_bdf}", 30.0, 3e-3, 0.02}),
+    [](const ::testing::TestParamInfo<LoopCase>& p) {
+      std::string n = p.param.controller;
+      return n.substr(0, n.find('.'));
+    });
 
 }  // namespace
 }  // namespace aiauv::test
@@ -150,6 +163,54 @@ controller:
                   head.substr(0, head.size() - 12) + "controller: controllers/" + file + ".yaml\n");
     EXPECT_NO_THROW(loadScenario(path)) << file;
   }
+}
+
+}  // namespace
+}  // namespace aiauv::test
+
+namespace aiauv::test {
+namespace {
+
+// Feedback linearisation with a perfect model and ideal actuation makes the velocity error
+// obey s_dot = -k_p s exactly (eq. 37 cancels M, C, D, g and feeds zeta_r_dot forward): from an
+// initial velocity away from zeta_r, every component of s decays as s(0) e^{-k_p t}. With the
+// Table 3 plant under the Table 1 model (Section 5.2.2) the cancellation is wrong and s departs
+// from the exponential: the check can tell.
+TEST(FeedbackLinearisationClosedLoop, PerfectModelGivesExactExponentialDecayOfS) {
+  const auto run = [](const std::string& plant) {
+    TempDir dir;
+    const std::string text = R"(robot: robots/)" + plant + R"(
+controller_robot: robots/eelume_table1.yaml
+controller: controllers/fl_ideal.yaml
+duration_s: 0.5
+integrator: {method: rk4, step_s: 5.0e-4}
+initial_state:
+  joint_angles: [0.1, -0.1, 0.05, 0, 0.05, -0.05, 0.1, -0.1]
+  velocity: [0.2, -0.1, 0.05, 0.02, -0.03, 0.04, 0.05, -0.05, 0.02, 0.0, 0.03, -0.02, 0.04, -0.06]
+output: {rate_hz: 100, links: false}
+kinematic_control: tasks/paper_three_tasks.yaml
+)";
+    const Scenario sc = loadScenario(dir.write("s.yaml", text));
+    RunOptions options;
+    options.output_path = dir.file("out.h5");
+    EXPECT_EQ(runScenario(sc, options).run.status, RunStatus::kCompleted);
+    const Hdf5Reader f(options.output_path);
+    const Hdf5Array t = f.readDoubles("/time"), s = f.readDoubles("/control/s");
+    const std::int64_t nv = s.shape[1];
+    double s0_norm = 0.0, worst = 0.0;
+    for (std::int64_t k = 0; k < nv; ++k)
+      s0_norm = std::max(s0_norm, std::abs(s.at({0, k})));
+    for (std::int64_t r = 0; r < t.shape[0]; ++r)
+      for (std::int64_t k = 0; k < nv; ++k)
+        worst = std::max(worst, std::abs(s.at({r, k}) - s.at({0, k}) * std::exp(-10.0 * t.at({r}))));
+    return std::make_pair(s0_norm, worst / s0_norm);
+  };
+  const auto [s0, exact_deviation] = run("eelume_table1.yaml");
+  EXPECT_GT(s0, 0.05);                // a real initial velocity error
+  EXPECT_LT(exact_deviation, 1e-6);   // exact up to RK4 and the zeta_r_dot difference quotient
+  const auto [s0_mismatch, mismatch_deviation] = run("eelume_table3.yaml");
+  EXPECT_GT(s0_mismatch, 0.05);
+  EXPECT_GT(mismatch_deviation, 1e-3);  // the wrong model breaks the exact cancellation
 }
 
 }  // namespace
