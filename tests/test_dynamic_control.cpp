@@ -215,3 +215,32 @@ kinematic_control: tasks/paper_three_tasks.yaml
 
 }  // namespace
 }  // namespace aiauv::test
+
+namespace aiauv::test {
+namespace {
+
+// --set into a section given as a file reference inlines the file first: a gain sweep over the
+// paper's controller file without copying it; the other gains keep the file's values, and the
+// resolved scenario shows the section inline.
+TEST(DynamicControlScenario, SetIntoAReferencedControllerFile) {
+  const std::string path = sourcePath("scenarios/paper/fig2_smc.yaml");
+  const Scenario sc = loadScenario(path, {{"controller.gains.phi", "0.02"},
+                                          {"kinematic_control.tasks[1].gain", "[0.3, 0.4]"}});
+  EXPECT_EQ(sc.dynamic_control.smc.phi, VecX::Constant(14, 0.02));
+  EXPECT_DOUBLE_EQ(sc.dynamic_control.smc.k[0], 50.0);
+  EXPECT_DOUBLE_EQ(sc.dynamic_control.smc.k[6], 75.0);
+  EXPECT_EQ(sc.controller_source, "inline");
+  ASSERT_TRUE(sc.kinematic_control.has_value());
+  EXPECT_DOUBLE_EQ(sc.kinematic_control->tasks[1].gain[1], 0.4);
+  EXPECT_NE(sc.resolved_yaml.find("phi: 0.02"), std::string::npos) << sc.resolved_yaml;
+  // Unknown keys inside the inlined file are still rejected, naming the override.
+  try {
+    loadScenario(path, {{"controller.gains.phii", "0.02"}});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'phi'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace aiauv::test

@@ -139,6 +139,28 @@ void setAtPath(YAML::Node node, const std::vector<PathSegment>& segs, size_t i,
   setAtPath(node[s.key], segs, i + 1, value, full);
 }
 
+/// `--set controller.gains.phi=0.02` on a scenario whose controller is a file reference: the
+/// referenced file's content replaces the reference first (the section becomes inline, and the
+/// resolved scenario stored in the output shows the values used), so gain and parameter sweeps
+/// work without copying files. The same for kinematic_control, robot and controller_robot.
+void inlineReferencedSection(YAML::Node tree, const std::vector<PathSegment>& segs,
+                             const std::string& scenario_dir, const ScenarioOverride& o) {
+  static const std::vector<std::string> kFileSections = {"controller", "kinematic_control", "robot",
+                                                         "controller_robot"};
+  if (segs.size() < 2 || segs[0].key.empty()) return;
+  if (std::find(kFileSections.begin(), kFileSections.end(), segs[0].key) == kFileSections.end())
+    return;
+  const YAML::Node section = tree[segs[0].key];
+  if (!section.IsDefined() || !section.IsScalar()) return;
+  const std::string ref = section.as<std::string>();
+  const std::string file = resolveConfigPath(ref, scenario_dir);
+  if (file.empty())
+    throw InputError("--set", o.key_path, 0,
+                     segs[0].key + " file '" + ref + "' not found (needed to apply --set " +
+                         o.key_path + "=" + o.value + ")");
+  tree[segs[0].key] = YAML::LoadFile(file);
+}
+
 /// An error inside an overridden subtree points at the override, not at a line.
 std::string overrideFor(const std::string& key_path,
                         const std::vector<ScenarioOverride>& overrides) {
@@ -634,7 +656,9 @@ Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverrid
       } catch (const YAML::Exception& e) {
         throw InputError("--set", o.key_path, 0, "cannot parse value '" + o.value + "': " + e.msg);
       }
-      setAtPath(tree, splitKeyPath(o.key_path), 0, value, o.key_path);
+      const std::vector<PathSegment> segs = splitKeyPath(o.key_path);
+      inlineReferencedSection(tree, segs, fs::path(path).parent_path().string(), o);
+      setAtPath(tree, segs, 0, value, o.key_path);
     }
     Scenario sc;
     try {
