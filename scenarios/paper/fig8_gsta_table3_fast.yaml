@@ -8,7 +8,7 @@
 # CVODE. The GSTA's |s|^(1/2) sgn(s) and sgn(s) terms are not smooth at s = 0 and s sits there
 # once sliding, so CVODE's error test and Newton iteration fail (CV_TOO_MUCH_WORK within 1e-4 s);
 # a sampled GSTA (CVODE restarted at every 1-2 kHz sample) runs but is slower than RK4. At
-# 5e-4 s the task errors stay within 1e-4 of the 1e-4 s run; the thrusts' small chattering
+# 5e-4 s the task errors stay within about 1e-4 of the 1e-4 s run; the thrusts' small chattering
 # (~0.05 N) differs (docs/paper-reproduction.md, "Fast variants").
 name: fig8_gsta_table3_fast
 robot: robots/eelume_table3.yaml
