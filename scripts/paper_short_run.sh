@@ -11,9 +11,12 @@
 set -euo pipefail
 [ $# -eq 3 ] || { echo "usage: $0 BIN SCENARIO.yaml OUT.h5" >&2; exit 2; }
 bin=$1 scenario=$2 out=$3
-exec "$bin" run "$scenario" -o "$out" -q \
+"$bin" run "$scenario" -o "$out" -q \
   --set duration_s=2 \
   --set output.rate_hz=20 \
   --set output.links=false \
   --set output.chunk_samples=64 \
-  --set 'initial_state={joint_angles: [0.10, -0.08, 0.05, 0.0, 0.04, -0.06, 0.08, -0.05], velocity: [0.05, 0.02, -0.01, 0.0, 0.01, -0.02, 0.02, 0, 0, 0, 0, 0, 0, -0.02]}'
+  --set 'initial_state={joint_angles: [0.10, -0.08, 0.05, 0.0, 0.04, -0.06, 0.08, -0.05], velocity: [0.05, 0.02, -0.01, 0.0, 0.01, -0.02, 0.02, 0, 0, 0, 0, 0, 0, -0.02]}' || rc=$?
+# A run that ends "failed" (exit 1) is a result to compare like any other; other codes are errors.
+rc=${rc:-0}
+[ "$rc" = 0 ] || [ "$rc" = 1 ] || exit "$rc"

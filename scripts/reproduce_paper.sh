@@ -20,6 +20,7 @@
 # figure and summary row are written like the others. The script exits 1 only when a run could
 # not produce a file at all (bad input, output error) or a figure or the summary failed.
 set -euo pipefail
+export LC_ALL=C  # printf's %f and awk's numbers agree on the decimal point
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -53,6 +54,7 @@ if [ -z "$out" ]; then
 fi
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
+rm -f "$out/summary.md" "$out/summary.csv"  # never show an earlier study's table
 
 scenarios=()
 for f in scenarios/paper/*.yaml; do
@@ -75,6 +77,8 @@ run_one() {
   name=$(basename "$f" .yaml)
   local t0 rc
   t0=$(date +%s.%N)
+  # No file of an earlier study may stand in for this run's (a run that exits 3 or 4 writes none).
+  rm -f "$out/$name.h5" "$out/$name.png"
   set +e
   "$bin" run "$f" -o "$out/$name.h5" -q > "$out/logs/$name.log" 2>&1
   rc=$?
@@ -83,16 +87,16 @@ run_one() {
   printf '  %-28s exit %d  %6.1f s wall\n' "$name" "$rc" "$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')"
 }
 export -f run_one
-printf '%s\n' "${scenarios[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one "$@"' _ {} "$bin" "$out"
+printf '%s\n' "${scenarios[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one "$@"' _ {} "$bin" "$out" || true
 
 status=0
 files=()
 for f in "${scenarios[@]}"; do
   name=$(basename "$f" .yaml)
-  rc=$(cat "$out/logs/$name.rc")
-  if [ -f "$out/$name.h5" ]; then
+  rc=$(cat "$out/logs/$name.rc" 2>/dev/null || echo none)
+  # 0 completed, 1 failed (the controller went unstable), 130 interrupted: each leaves a file.
+  if { [ "$rc" = 0 ] || [ "$rc" = 1 ] || [ "$rc" = 130 ]; } && [ -f "$out/$name.h5" ]; then
     files+=("$out/$name.h5")
-    # 0 completed, 1 failed (the controller went unstable), 130 interrupted: all leave a file.
     [ "$rc" = 0 ] || echo "  note: $name ended with exit code $rc (see $out/logs/$name.log)"
   else
     echo "  error: $name produced no output (exit $rc):" >&2

@@ -40,14 +40,22 @@ for n in "${names[@]}"; do
   if [ ! -f "$data/$n.h5" ]; then
     echo "new       $n"
     added=$((added + 1))
-  elif "$bin" compare "$work/$n.h5" "$data/$n.h5" --rtol 1e-6 --atol 1e-9 -q > "$work/$n.txt"; then
-    echo "unchanged $n"
-    same=$((same + 1))
-    continue  # keep the old file: no churn in git for identical results
   else
-    echo "CHANGED   $n:"
-    sed 's/^/    /' "$work/$n.txt"
-    changed=$((changed + 1))
+    rc=0
+    "$bin" compare "$work/$n.h5" "$data/$n.h5" --rtol 1e-6 --atol 1e-9 -q > "$work/$n.txt" 2>&1 || rc=$?
+    if [ $rc = 0 ]; then
+      echo "unchanged $n"
+      same=$((same + 1))
+      continue  # keep the old file: no churn in git for identical results
+    elif [ $rc = 1 ]; then
+      echo "CHANGED   $n:"
+      sed 's/^/    /' "$work/$n.txt"
+      changed=$((changed + 1))
+    else
+      echo "update_references: cannot compare $n (exit $rc):" >&2
+      cat "$work/$n.txt" >&2
+      exit 1
+    fi
   fi
   [ $dry = 1 ] || cp "$work/$n.h5" "$data/$n.h5"
 done

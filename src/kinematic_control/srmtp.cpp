@@ -241,8 +241,12 @@ void Srmtp::computeFast(VecX& zeta_r) {
       }
       JJt.diagonal().array() += lambda2;
       auto& llt = gram_llt_[i];
-      llt.compute(JJt);
-      if (llt.info() == Eigen::Success) {
+      // Undamped below the threshold (damping_max = 0) J J^T may be numerically singular with
+      // tiny positive pivots: Cholesky would "succeed" with a meaningless inverse, so that case
+      // takes the minimum-norm fallback, as the explicit path does.
+      const bool regular = lambda2 > 0.0 || s_min >= settings_.singular_threshold;
+      if (regular) llt.compute(JJt);
+      if (regular && llt.info() == Eigen::Success) {
         y_[i] = rhs_[i];
         llt.solveInPlace(y_[i]);
         v_.noalias() = J.transpose() * y_[i];

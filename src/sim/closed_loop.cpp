@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
