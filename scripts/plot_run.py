@@ -62,6 +62,8 @@ ANGLE_NAMES = ("roll", "pitch", "yaw")
 ACTUAL_STYLE = dict(linestyle="-", linewidth=1.6)
 REFERENCE_STYLE = dict(linestyle="--", linewidth=1.4)
 SETPOINT_STYLE = dict(linestyle=":", linewidth=0.9, alpha=0.8)
+# The plant's true task value, recorded when the controller uses another model (value_plant).
+TRUE_STYLE = dict(linestyle="-.", linewidth=1.2, alpha=0.9)
 
 
 class RunFileError(Exception):
@@ -210,11 +212,11 @@ def load_task(f, name, default_type, texts, window):
     task.type = None
     task.components = []
     task.present = isinstance(f.get(f"/tasks/{name}"), h5py.Group)
-    task.value = task.reference = task.setpoint = None
+    task.value = task.reference = task.setpoint = task.value_plant = None
     task.guessed = False
     if not task.present:
         return task
-    for series in ("value", "reference", "setpoint"):
+    for series in ("value", "reference", "setpoint", "value_plant"):
         setattr(task, series, window.cut(read_array(f, f"/tasks/{name}/{series}")))
     width = next((s.shape[1] for s in (task.value, task.reference, task.setpoint)
                   if s is not None), 0)
@@ -252,10 +254,17 @@ def note(ax, text):
     ax.set_yticks([])
 
 
-def style_legend_handles(with_limits):
+def style_legend_handles(with_limits, with_truth=False):
     """The key to the line styles of panels (a)-(d) and the limit lines of (e)."""
     handles = [
         Line2D([], [], color="0.2", label="actual (task value)", **ACTUAL_STYLE),
+    ]
+    if with_truth:
+        handles[0] = Line2D([], [], color="0.2", label="actual, controller's model",
+                            **ACTUAL_STYLE)
+        handles.append(Line2D([], [], color="0.2", label="actual, true (plant model)",
+                              **TRUE_STYLE))
+    handles += [
         Line2D([], [], color="0.2", label="commanded: filtered reference", **REFERENCE_STYLE),
         Line2D([], [], color="0.2", label="commanded: raw set-point", **SETPOINT_STYLE),
     ]
@@ -287,7 +296,7 @@ def plot_task_panel(ax, task, kind, title, what, time):
     for _, axis, column in components:
         colour = AXIS_COLOURS[axis]
         for series, style in ((task.setpoint, SETPOINT_STYLE), (task.reference, REFERENCE_STYLE),
-                              (task.value, ACTUAL_STYLE)):
+                              (task.value, ACTUAL_STYLE), (task.value_plant, TRUE_STYLE)):
             if series is not None and column < series.shape[1]:
                 ax.plot(time, scale * series[:, column], color=colour, **style)
         colour_handles.append(Line2D([], [], color=colour, linewidth=2.5, label=names[axis]))
@@ -438,7 +447,8 @@ def make_figure(run_path, f, args):
     with_limits = limits is not None and thrust is not None and bool(np.any(limits > 0))
     any_task = any(t.present for t in (centre, front, back))
     if any_task or with_limits:
-        handles = style_legend_handles(with_limits)
+        with_truth = any(t.present and t.value_plant is not None for t in (centre, front, back))
+        handles = style_legend_handles(with_limits, with_truth)
         handles = handles if any_task else handles[-1:]
         fig.legend(handles=handles, loc="upper center", ncol=len(handles), fontsize=9.5,
                    frameon=False, bbox_to_anchor=(0.5, 0.965), handlelength=2.8)

@@ -244,3 +244,38 @@ TEST(DynamicControlScenario, SetIntoAReferencedControllerFile) {
 
 }  // namespace
 }  // namespace aiauv::test
+
+namespace aiauv::test {
+namespace {
+
+// With a separate controller model the output holds the tasks' true values too: on the Table 3
+// plant (links 0.8x) the Table 1 controller believes the straight robot's centre link to be at
+// x = 1.41 m; it is at 1.13 m (the lengths of the links behind it differ by 0.28 m). Orientations
+// depend on the joint angles and the base attitude only and agree. A run whose controller uses
+// the plant's model has no value_plant.
+TEST(DynamicControlScenario, SeparateControllerModelRecordsTheTrueTaskValues) {
+  TempDir dir;
+  RunOptions options;
+  options.output_path = dir.file("t3.h5");
+  const Scenario t3 = loadScenario(sourcePath("scenarios/paper/fig7_smc_table3_fast.yaml"),
+                                   {{"duration_s", "1"}, {"output.links", "false"}});
+  ASSERT_EQ(runScenario(t3, options).run.status, RunStatus::kCompleted);
+  const Hdf5Reader f(options.output_path);
+  const Hdf5Array believed = f.readDoubles("/tasks/centre_pose/value");
+  const Hdf5Array truth = f.readDoubles("/tasks/centre_pose/value_plant");
+  EXPECT_NEAR(believed.at({0, 0}), 1.41, 1e-12);
+  EXPECT_NEAR(truth.at({0, 0}), 1.13, 1e-12);
+  for (std::int64_t r = 0; r < truth.shape[0]; ++r)
+    for (int k = 3; k < 6; ++k)
+      EXPECT_NEAR(truth.at({r, k}), believed.at({r, k}), 1e-12);
+  EXPECT_TRUE(f.isDataset("/tasks/front_orientation/value_plant"));
+
+  options.output_path = dir.file("t1.h5");
+  const Scenario t1 = loadScenario(sourcePath("scenarios/paper/fig2_smc_fast.yaml"),
+                                   {{"duration_s", "1"}, {"output.links", "false"}});
+  ASSERT_EQ(runScenario(t1, options).run.status, RunStatus::kCompleted);
+  EXPECT_FALSE(Hdf5Reader(options.output_path).exists("/tasks/centre_pose/value_plant"));
+}
+
+}  // namespace
+}  // namespace aiauv::test

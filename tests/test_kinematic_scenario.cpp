@@ -149,7 +149,7 @@ class CaseStudyKinematicOnly : public ::testing::Test {
         [&](double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> xd) { loop.rhs(t, x, xd); },
         loop.stateSize(), 0.01);
     sink_ = new MemorySink();
-    Recorder recorder(plant, control, *sink_, RecorderOptions{false, 0.0});
+    Recorder recorder(plant, control, *sink_, RecorderOptions{false, 0.0, {}});
     recorder.declare();
     RunSettings rs;
     rs.duration_s = sc.duration_s;

@@ -323,7 +323,7 @@ Trajectory runTable1OpenLoop(IntegratorMethod method, double step_or_rtol) {
     rs.quaternion_tolerance = 1e-6;
   }
   MemorySink sink;
-  Recorder recorder(plant, control, sink, RecorderOptions{false});
+  Recorder recorder(plant, control, sink, RecorderOptions{false, 30.0, {}});
   recorder.declare();
   Trajectory out;
   out.result = runClosedLoop(loop, *integrator, recorder, sc.initial_state, rs);

@@ -155,7 +155,7 @@ void runOpenLoop(const RobotModel& model, ControlSystem& control, double duratio
     inner = makeRk4Integrator(rhs, loop.stateSize(), h);
   }
   SpyIntegrator spy(std::move(inner));
-  Recorder recorder(model, control, out.sink, RecorderOptions{false});
+  Recorder recorder(model, control, out.sink, RecorderOptions{false, 30.0, {}});
   recorder.declare();
   RunSettings rs;
   rs.duration_s = duration_s;

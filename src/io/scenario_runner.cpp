@@ -158,7 +158,13 @@ ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     Hdf5Writer writer(tmp_path, sc.output.chunk_samples, sc.output.compression);
     writeProvenance(writer, sc, opt);
     writer.setAttribute("/", "status", "running");
-    Recorder recorder(plant, *control, writer, RecorderOptions{sc.output.links});
+    RecorderOptions recorder_options;
+    recorder_options.links = sc.output.links;
+    // A separate controller model: record the tasks' true values too (what the plant does, not
+    // what the controller believes).
+    if (sc.kinematic_control && sc.controller_robot_source != sc.robot_source)
+      recorder_options.plant_tasks = sc.kinematic_control->tasks;
+    Recorder recorder(plant, *control, writer, recorder_options);
     recorder.declare();
 
     RunSettings rs;

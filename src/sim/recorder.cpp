@@ -13,6 +13,10 @@ Recorder::Recorder(const RobotModel& plant, ControlSystem& control, RecordSink& 
                    RecorderOptions options)
     : plant_(plant), control_(control), sink_(sink), options_(options), ws_(plant) {
   buffer_.resize(std::max(3 * plant.numLinks() + 4 * plant.numLinks(), plant.numVelocities() + 8));
+  for (const TaskSpec& spec : options_.plant_tasks) {
+    plant_tasks_.emplace_back(plant, spec);  // validated against the plant (link indices)
+    plant_task_value_.emplace_back(VecX::Zero(plant_tasks_.back().dimension()));
+  }
 }
 
 void Recorder::declare() {
@@ -62,6 +66,13 @@ void Recorder::declare() {
   s.writeStrings("/model/thruster_names", thrusters);
   if (k > 0) s.writeArray("/model/thrust_limits", limits, {k}, "N");
   control_.declareSignals(sink_);
+  for (size_t i = 0; i < plant_tasks_.size(); ++i) {
+    const Task& task = plant_tasks_[i];
+    ch_plant_task_.push_back(
+        s.declare("/tasks/" + task.name() + "/value_plant", {task.dimension()}, "m, rad",
+                  "task value of the true configuration, plant model (the controller's model "
+                  "gives /value)"));
+  }
 }
 
 void Recorder::record(double t, const ClosedLoop::Signals& sig) {
@@ -106,6 +117,13 @@ void Recorder::record(double t, const ClosedLoop::Signals& sig) {
     for (int i = 0; i < k + n; ++i)
       sat[i] = std::abs(u_cmd[i]) > std::abs(a.u[i]) ? 1.0 : 0.0;
   s.put(ch_.saturated, sat);
+  if (!plant_tasks_.empty()) {
+    if (!options_.links) updateKinematics(plant_, ws_, st.config);
+    for (size_t i = 0; i < plant_tasks_.size(); ++i) {
+      plant_tasks_[i].value(ws_, st.config, plant_task_value_[i]);
+      s.put(ch_plant_task_[i], plant_task_value_[i]);
+    }
+  }
   control_.recordSignals(sink_);
   ++samples_;
   if (options_.flush_interval_s > 0.0) {

@@ -2,7 +2,10 @@
 // Records the standard datasets of a run (docs/output.md) at each output time: time, base pose,
 // joints, zeta, every link's pose, commanded and applied generalized forces, thrusts and joint
 // torques, plus whatever the control system declares itself.
+#include <vector>
+
 #include "aiauv/dynamics/workspace.hpp"
+#include "aiauv/kinematic_control/task.hpp"
 #include "aiauv/sim/closed_loop.hpp"
 #include "aiauv/sim/record_sink.hpp"
 
@@ -13,6 +16,10 @@ struct RecorderOptions {
   /// Flush the sink at most this often (wall clock), so a long run's temporary file is readable
   /// while it runs and a crash loses little; 0 = never.
   double flush_interval_s = 30.0;
+  /// Tasks to evaluate on the plant's true configuration with the plant's model, recorded as
+  /// /tasks/<name>/value_plant: when the controller's model differs from the plant (Section
+  /// 5.2.2), /tasks/<name>/value is what the controller believes and this is the truth.
+  std::vector<TaskSpec> plant_tasks;
 };
 
 class Recorder {
@@ -34,6 +41,9 @@ class Recorder {
   long samples_ = 0;
   double last_flush_wall_s_ = 0.0;
   VecX buffer_;
+  std::vector<Task> plant_tasks_;
+  std::vector<int> ch_plant_task_;
+  std::vector<VecX> plant_task_value_;
   struct Channels {
     int time, position, quaternion, euler, joint_angle, joint_rate, velocity;
     int link_position = -1, link_euler = -1, link_quaternion = -1;
