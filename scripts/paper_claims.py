@@ -137,6 +137,17 @@ def main():
                for t in ("front_orientation", "back_orientation")]
         ang.append(np.abs(np.angle(np.exp(1j * (va[:, 3:] - vb[:, 3:])))).max())
         print(f"| {a} vs {b} | {fmt(float(np.abs(va[:, :3] - vb[:, :3]).max()))} | {fmt(max(ang) * DEG)} |")
+
+    print("\n### True centre-link position (value_plant, recorded when the controller has its own model)\n")
+    print("| run | true final position [m] | distance to the set-point [m] |")
+    print("|---|---|---|")
+    for n, f in runs.items():
+        if f is None or "/tasks/centre_pose/value_plant" not in f:
+            continue
+        p = f["/tasks/centre_pose/value_plant"][-1]
+        sp = f["/tasks/centre_pose/setpoint"][-1]
+        print(f"| {n} | {fmt(p[0], 4)}, {fmt(p[1], 4)}, {fmt(p[2], 4)} "
+              f"| {fmt(float(np.linalg.norm(p[:3] - sp[:3])))} |")
     return 0
 
 
