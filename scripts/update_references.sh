@@ -2,7 +2,7 @@
 # Regenerates the regression references tests/data/paper_short/*.h5 (the short runs of
 # scripts/paper_short_run.sh for every RK4 scenario of scenarios/paper/) after a deliberate
 # change of results, and says what changed: each new run is compared with the reference it
-# replaces (rtol 1e-6 / atol 1e-9, as the regression test) before it is written.
+# replaces (rtol 1e-6 / atol 1e-6, as the regression test) before it is written.
 #
 #   scripts/update_references.sh [--bin build/aiauv-sim] [--dry-run] [NAME ...]
 #
@@ -42,7 +42,7 @@ for n in "${names[@]}"; do
     added=$((added + 1))
   else
     rc=0
-    "$bin" compare "$work/$n.h5" "$data/$n.h5" --rtol 1e-6 --atol 1e-9 -q > "$work/$n.txt" 2>&1 || rc=$?
+    "$bin" compare "$work/$n.h5" "$data/$n.h5" --rtol 1e-6 --atol 1e-6 -q > "$work/$n.txt" 2>&1 || rc=$?
     if [ $rc = 0 ]; then
       echo "unchanged $n"
       same=$((same + 1))

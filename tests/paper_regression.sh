@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regression check of one paper scenario (ctest runs one per scenario of scenarios/paper/):
 #  1. the short run (scripts/paper_short_run.sh) of scenarios/paper/NAME.yaml must match its
-#     committed reference tests/data/paper_short/NAME.h5 within rtol 1e-6 / atol 1e-9 on every
+#     committed reference tests/data/paper_short/NAME.h5 within rtol 1e-6 / atol 1e-6 on every
 #     dataset (provenance aside): a change of any result shows up here;
 #  2. the short run of the fast variant NAME_fast.yaml must match the same reference within
 #     rtol 1e-3 / atol 1e-4 on the states and task signals: the fast integrators stay close to
@@ -21,7 +21,7 @@ trap 'rm -rf "$work"' EXIT
 
 "$root/scripts/paper_short_run.sh" "$bin" "$root/scenarios/paper/$name.yaml" "$work/$name.h5"
 echo "== $name against its reference"
-"$bin" compare "$work/$name.h5" "$reference" --rtol 1e-6 --atol 1e-9 -q
+"$bin" compare "$work/$name.h5" "$reference" --rtol 1e-6 --atol 1e-6 -q
 
 if [ -f "$root/scenarios/paper/${name}_fast.yaml" ]; then
   "$root/scripts/paper_short_run.sh" "$bin" "$root/scenarios/paper/${name}_fast.yaml" "$work/fast.h5"

@@ -138,9 +138,9 @@ void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
   const bool change = settings_.coordinate_link >= 0;
   if (change) {
     coordinateTransform(model, ws, T_);
-    const Mat6 Ad_inv = T_.topLeftCorner<6, 6>().inverse();
-    T_inv_.topLeftCorner<6, 6>() = Ad_inv;
-    T_inv_.topRightCorner(6, nv - 6).noalias() = -Ad_inv * T_.topRightCorner(6, nv - 6);
+    Ad_inv_ = T_.topLeftCorner<6, 6>().inverse();
+    T_inv_.topLeftCorner<6, 6>() = Ad_inv_;
+    T_inv_.topRightCorner(6, nv - 6).noalias() = -Ad_inv_ * T_.topRightCorner(6, nv - 6);
   }
 
   for (int i = 0; i < numTasks(); ++i) {
@@ -149,7 +149,13 @@ void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
     task.error(ws, desired[i], sigma_[i], error_[i]);
     if (change) {
       task.jacobian(model, ws, J_model_[i], scratch6_);
-      J_[i].noalias() = J_model_[i] * T_inv_;
+      // J T^-1 through the block structure of T^-1 (see above): [J_b Ad^-1, J_q - (J_b Ad^-1)
+      // J_cq]. Coefficient-wise (lazy) products: at these sizes Eigen's GEMM path costs more
+      // than the arithmetic.
+      const Eigen::Index n_joints = nv - 6;
+      J_[i].leftCols<6>() = J_model_[i].leftCols<6>().lazyProduct(Ad_inv_);
+      J_[i].rightCols(n_joints) = J_model_[i].rightCols(n_joints);
+      J_[i].rightCols(n_joints) -= J_[i].leftCols<6>().lazyProduct(T_.topRightCorner(6, n_joints));
     } else {
       task.jacobian(model, ws, J_[i], scratch6_);
     }
@@ -203,6 +209,18 @@ void projectOntoNullSpace(const Eigen::ColPivHouseholderQR<MatX>& qr, Eigen::Ind
     reflect(k);
 }
 
+// lambda_min of a symmetric positive semi-definite Gram matrix: closed forms for the 1x1 and 2x2
+// Grams of one- and two-component tasks (the case study's end tasks), the eigen-solver beyond.
+double smallestEigenvalue(const MatX& gram, Eigen::SelfAdjointEigenSolver<MatX>& eig) {
+  if (gram.rows() == 1) return gram(0, 0);
+  if (gram.rows() == 2) {
+    const double mean = 0.5 * (gram(0, 0) + gram(1, 1)), half_diff = 0.5 * (gram(0, 0) - gram(1, 1));
+    return mean - std::hypot(half_diff, gram(1, 0));
+  }
+  eig.compute(gram, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues().minCoeff();
+}
+
 }  // namespace
 
 void Srmtp::computeFast(VecX& zeta_r) {
@@ -231,9 +249,7 @@ void Srmtp::computeFast(VecX& zeta_r) {
       const MatX& J = J_[i];
       MatX& JJt = JJt_[i];
       JJt.noalias() = J * J.transpose();
-      auto& eig = gram_eigen_[i];
-      eig.compute(JJt, Eigen::EigenvaluesOnly);
-      const double s_min = std::sqrt(std::max(0.0, eig.eigenvalues().minCoeff()));
+      const double s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
       double lambda2 = 0.0;
       if (s_min < settings_.singular_threshold) {
         const double ratio = s_min / settings_.singular_threshold;

@@ -98,6 +98,7 @@ class Srmtp {
   std::vector<MatX> stacked_T_;
   std::vector<Eigen::ColPivHouseholderQR<MatX>> stacked_qr_;
   MatX scratch6_, T_, T_inv_;
+  Mat6 Ad_inv_ = Mat6::Identity();  ///< inverse of the coordinate link's base adjoint block
   VecX zeta_c_, v_;
 };
 
