@@ -35,3 +35,9 @@ foreach(scenario ${AIAUV_PAPER_SCENARIOS})
     set_tests_properties(paper_regression_${name} PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# The paper-study script itself (scripts/reproduce_paper.sh), on one fast run.
+add_test(NAME reproduce_paper_script
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_paper.sh $<TARGET_FILE:aiauv-sim>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(reproduce_paper_script PROPERTIES TIMEOUT 300)
