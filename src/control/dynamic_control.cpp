@@ -34,7 +34,8 @@ DynamicControl::DynamicControl(const RobotModel& controller_model,
   }
   n_kin_ = kinematics_.numStates();
   s_ = zeta_r_ = zeta_r_dot_ = zeta_r_plus_ = tau_ = VecX::Zero(nv);
-  xc_shift_ = kin_dot_scratch_ = VecX::Zero(n_kin_);
+  xc_shift_ = kin_dot_scratch_ = last_xk_ = VecX::Zero(n_kin_);
+  last_measured_ = PlantState::zero(controller_model);
   law_state_ = VecX::Zero(n_law_);
 }
 
@@ -50,24 +51,31 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
                               Eigen::Ref<VecX> xc_dot) {
   const auto xk = xc.head(n_kin_);
   auto xk_dot = xc_dot.head(n_kin_);
-  // zeta_r_dot by a central difference along the motion (see the header); the centre point is
-  // evaluated last so that the recorded task signals belong to (t, state).
-  const bool need_rate = pid_ || fl_;
-  if (need_rate) {
-    kinematics_.evaluate(t, measured, xk, kin_dot_scratch_);
+  // The centre point first: zeta_r and the filter derivatives of (t, state).
+  kinematics_.evaluate(t, measured, xk, xk_dot);
+  zeta_r_ = kinematics_.zetaRef();
+  // zeta_r_dot by a central difference along the motion (see the header). The shifted
+  // evaluations overwrite the kinematic layer's last-evaluation signals; recordSignals restores
+  // the centre's (only output samples pay for that, not every right-hand side).
+  centre_signals_current_ = !(pid_ || fl_);
+  if (!centre_signals_current_) {
     const double h = config_.zeta_r_dot_step_s;
     shifted_.zeta = measured.zeta;  // sized once: no allocation after the first call
     integrateConfiguration(measured.config, measured.zeta, h, shifted_.config);
-    xc_shift_ = xk + h * kin_dot_scratch_;
-    kinematics_.evaluate(t + h, shifted_, xc_shift_, xk_dot);
+    xc_shift_ = xk + h * xk_dot;
+    kinematics_.evaluate(t + h, shifted_, xc_shift_, kin_dot_scratch_);
     zeta_r_plus_ = kinematics_.zetaRef();
     integrateConfiguration(measured.config, measured.zeta, -h, shifted_.config);
-    xc_shift_ = xk - h * kin_dot_scratch_;
-    kinematics_.evaluate(t - h, shifted_, xc_shift_, xk_dot);
+    xc_shift_ = xk - h * xk_dot;
+    kinematics_.evaluate(t - h, shifted_, xc_shift_, kin_dot_scratch_);
     zeta_r_dot_ = (zeta_r_plus_ - kinematics_.zetaRef()) / (2.0 * h);
+    last_t_ = t;
+    last_measured_.config.p_world_base_m = measured.config.p_world_base_m;
+    last_measured_.config.q_world_base = measured.config.q_world_base;
+    last_measured_.config.joint_angles_rad = measured.config.joint_angles_rad;
+    last_measured_.zeta = measured.zeta;
+    last_xk_ = xk;
   }
-  kinematics_.evaluate(t, measured, xk, xk_dot);
-  zeta_r_ = kinematics_.zetaRef();
   s_ = measured.zeta - zeta_r_;
 
   const auto law_state = xc.tail(n_law_);
@@ -121,6 +129,11 @@ void DynamicControl::declareSignals(RecordSink& sink) {
 }
 
 void DynamicControl::recordSignals(RecordSink& sink) {
+  if (!centre_signals_current_) {
+    // Back to the centre point's task signals (the last evaluations were the shifted ones).
+    kinematics_.evaluate(last_t_, last_measured_, last_xk_, kin_dot_scratch_);
+    centre_signals_current_ = true;
+  }
   kinematics_.recordSignals(sink);
   sink.put(ch_s_, s_);
   sink.put(ch_zeta_r_dot_, zeta_r_dot_);

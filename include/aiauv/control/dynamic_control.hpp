@@ -59,6 +59,11 @@ class DynamicControl final : public ControlSystem {
   VecX s_, zeta_r_, zeta_r_dot_, zeta_r_plus_, tau_, xc_shift_, kin_dot_scratch_;
   VecX law_state_;
   PlantState shifted_;  ///< the state moved by +-delta along zeta (zeta_r_dot)
+  // The centre point of the last evaluation, to restore its task signals for recording.
+  bool centre_signals_current_ = true;
+  double last_t_ = 0.0;
+  PlantState last_measured_;
+  VecX last_xk_;
   int ch_s_ = -1, ch_zeta_r_dot_ = -1, ch_law_state_ = -1, ch_k2_ = -1;
 };
 
