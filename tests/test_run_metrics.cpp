@@ -49,6 +49,12 @@ struct Actuators {
     for (int i = 0; i < kNv; ++i)
       e[i] = 0.0;
   };
+  /// Thrusts the commanded wrench needs through the exact T+ (limits 100, 150, 200 N).
+  std::function<void(int k, double* f)> thrust_required = [](int, double* f) {
+    for (int i = 0; i < kThrusters; ++i)
+      f[i] = 1.0;
+  };
+  std::function<double(int k)> sigma_min = [](int) { return 0.5; };
 };
 
 /// Writes a run file like the recorder's, with the given tasks and actuator signals, a GSTA
@@ -75,6 +81,8 @@ void writeRun(const std::string& path, const std::vector<TaskSignal>& tasks,
   const int saturated = w.addSeries("/actuators/saturated", {kThrusters + kJoints}, "1", "");
   const int tau_error = w.addSeries("/control/tau_error", {kNv}, "N, N m", "");
   const int gsta = w.addSeries("/control/gsta_state", {2 * kNv}, "N, N m / 1", "");
+  const int required = w.addSeries("/actuators/thrust_required", {kThrusters}, "N", "");
+  const int sigma = w.addSeries("/actuators/allocation_sigma_min", {}, "1", "");
   for (int k = 0; k < kSamples; ++k) {
     const double t = timeAt(k);
     w.append(time, &t);
@@ -100,6 +108,11 @@ void writeRun(const std::string& path, const std::vector<TaskSignal>& tasks,
     w.append(saturated, s);
     w.append(tau_error, e);
     w.append(gsta, x);
+    double fr[kThrusters];
+    act.thrust_required(k, fr);
+    w.append(required, fr);
+    const double sm = act.sigma_min(k);
+    w.append(sigma, &sm);
   }
   w.writeArray("/model/thrust_limits", {100.0, 150.0, 200.0}, {kThrusters}, "N");
   w.writeStrings("/model/thruster_names", {"t0", "t1", "t2"});
@@ -347,6 +360,26 @@ TEST(RunMetrics, SquareWaveTotalVariationEffortSaturationAndAllocationGap) {
   EXPECT_DOUBLE_EQ(heldTime({0, 1, 3, 6}, {0, 1, 1, 0, 0, 0, 1, 1}, 2, 1, 2), 1.0);
 }
 
+// Feasibility: thruster 1 (limit 150 N) needs 180 N for 2 <= t < 5 s, the others stay within
+// their limits; sigma_min(T) dips to 0.2 at t = 7 s.
+TEST(RunMetrics, RequiredThrustPeakInfeasibleTimeAndSmallestSigma) {
+  TempDir dir;
+  const std::string path = dir.file("run.h5");
+  Actuators act;
+  act.thrust_required = [](int k, double* f) {
+    const double t = timeAt(k);
+    f[0] = -90.0;  // within its 100 N
+    f[1] = t >= 2.0 - 1e-9 && t < 5.0 - 1e-9 ? 180.0 : 20.0;
+    f[2] = 150.0;  // within its 200 N
+  };
+  act.sigma_min = [](int k) { return 0.2 + std::abs(timeAt(k) - 7.0); };
+  writeRun(path, {exponentialTask()}, act);
+  const RunMetrics m = computeRunMetrics(Hdf5Reader(path), MetricsOptions{});
+  EXPECT_DOUBLE_EQ(m.peak_thrust_required_n, 180.0);
+  EXPECT_NEAR(m.infeasible_s, 3.0, 1e-9);
+  EXPECT_NEAR(m.sigma_min_min, 0.2, 1e-12);
+}
+
 TEST(RunMetrics, CsvHasAStableHeaderAndOneRowPerRun) {
   TempDir dir;
   const std::string a = dir.file("a.h5"), b = dir.file("b.h5");
@@ -365,6 +398,7 @@ TEST(RunMetrics, CsvHasAStableHeaderAndOneRowPerRun) {
       "thrust_tv_n", "thrust_tv_rate_n_per_s", "peak_joint_torque_nm", "joint_saturation_s",
       "joint_effort_n2m2s", "joint_tv_nm", "joint_tv_rate_nm_per_s", "alloc_gap_max",
       "alloc_gap_time_s", "alloc_gap_rms", "gsta_k1_final_max", "gsta_k1_final_mean",
+      "peak_thrust_required_n", "infeasible_s", "sigma_min_min",
       // groups in the order of the task YAML (reach before pose), each then its segments
       "reach.iae", "reach.peak_error", "reach.final_error", "reach.max_steady_error",
       "reach.max_settling_s", "reach.segments", "reach.seg1.start_s", "reach.seg1.end_s",
@@ -372,8 +406,8 @@ TEST(RunMetrics, CsvHasAStableHeaderAndOneRowPerRun) {
       "reach.seg1.steady_error", "pose.position.iae"};
   ASSERT_GE(header.size(), fixed.size());
   EXPECT_EQ(std::vector<std::string>(header.begin(), header.begin() + fixed.size()), fixed);
-  // 30 run columns + 3 groups x (6 + 7 per segment) columns; reach has one segment, pose three.
-  EXPECT_EQ(header.size(), 30u + 2 * (6 + 3 * 7) + (6 + 7));
+  // 33 run columns + 3 groups x (6 + 7 per segment) columns; reach has one segment, pose three.
+  EXPECT_EQ(header.size(), 33u + 2 * (6 + 3 * 7) + (6 + 7));
   EXPECT_EQ(header.back(), "pose.orientation.seg3.steady_error");
   for (std::size_t r = 1; r < rows.size(); ++r)
     EXPECT_EQ(csvFields(rows[r]).size(), header.size()) << rows[r];
@@ -381,7 +415,7 @@ TEST(RunMetrics, CsvHasAStableHeaderAndOneRowPerRun) {
   EXPECT_EQ(second[0], "b");
   EXPECT_EQ(second[6], "failed");
   EXPECT_EQ(second[7], "boom, at t");  // quoted in the file
-  EXPECT_EQ(second[30], "");           // b has no reach task: empty cells
+  EXPECT_EQ(second[33], "");           // b has no reach task: empty cells
   EXPECT_NE(second.back(), "");
 
   const std::vector<std::string> md = lines(toMarkdown(runs, false));

@@ -1,5 +1,6 @@
 #include "aiauv/actuation/allocation.hpp"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,6 +21,18 @@ ThrusterAllocator::ThrusterAllocator(const RobotModel& model, AllocationOptions 
   if (options_.mode == AllocationDamping::kVariable &&
       (!(options_.singular_threshold > 0.0) || !std::isfinite(options_.singular_threshold)))
     throw std::invalid_argument("allocation: singular_threshold must be finite and > 0");
+}
+
+double requiredThrusts(const DynamicsWorkspace& ws, int num_thrusters,
+                       const Eigen::Ref<const Vec6>& tau_b, VecX& thrust_required) {
+  if (ws.actuation_matrix.rows() < 6 || ws.actuation_matrix.cols() < num_thrusters)
+    throw std::invalid_argument("requiredThrusts: dimension mismatch");
+  thrust_required.setZero(num_thrusters);
+  if (num_thrusters == 0) return 0.0;
+  const MatX T = ws.actuation_matrix.topLeftCorner(6, num_thrusters);
+  const Eigen::JacobiSVD<MatX> svd(T, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  thrust_required = svd.solve(tau_b);  // minimum-norm least squares (rank by Eigen's threshold)
+  return num_thrusters < 6 ? 0.0 : svd.singularValues()[5];
 }
 
 AllocationResult ThrusterAllocator::makeResult() const {

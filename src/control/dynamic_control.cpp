@@ -1,11 +1,18 @@
 #include "aiauv/control/dynamic_control.hpp"
 
 #include "aiauv/actuation/thruster_map.hpp"
+
+#include <cmath>
+#include <stdexcept>
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/dynamics/mass_matrix.hpp"
 
 namespace aiauv {
+
+double defaultRestoringScale(VelocityLaw law) {
+  return law == VelocityLaw::kSmc || law == VelocityLaw::kFeedbackLinearisation ? 1.0 : 0.0;
+}
 
 DynamicControl::DynamicControl(const RobotModel& controller_model,
                                KinematicControlConfig kinematics, DynamicControlConfig config)
@@ -32,8 +39,12 @@ DynamicControl::DynamicControl(const RobotModel& controller_model,
       fl_ = std::make_unique<FeedbackLinearisation>(nv, config_.feedback_linearisation);
       break;
   }
+  restoring_scale_ = config_.restoring_scale.value_or(defaultRestoringScale(config_.law));
+  if (!std::isfinite(restoring_scale_))
+    throw std::invalid_argument("dynamic control: restoring_scale must be finite");
   n_kin_ = kinematics_.numStates();
-  s_ = zeta_r_ = zeta_r_dot_ = zeta_r_plus_ = tau_ = VecX::Zero(nv);
+  s_ = zeta_r_ = zeta_r_dot_ = zeta_r_plus_ = tau_ = g_hat_ = VecX::Zero(nv);
+  thrust_required_ = VecX::Zero(controller_model.numThrusters());
   xc_shift_ = kin_dot_scratch_ = last_xk_ = VecX::Zero(n_kin_);
   last_measured_ = PlantState::zero(controller_model);
   law_state_ = VecX::Zero(n_law_);
@@ -82,17 +93,30 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   auto law_dot = xc_dot.tail(n_law_);
   law_state_ = law_state;
   updateKinematics(model_, ws_, measured.config);
-  if (smc_) {
+  // g_hat = restoring_scale * g of the controller's model; scale 1 passes the model's g
+  // itself (no rounding), scale 0 skips it.
+  const bool uses_g = restoring_scale_ != 0.0;
+  if (uses_g && !fl_) {
     computeRestoringForce(model_, ws_);  // g depends on the configuration only
-    smc_->evaluate(s_, ws_.restoring_force, law_state, tau_, law_dot);
+    g_hat_ = restoring_scale_ == 1.0 ? ws_.restoring_force : restoring_scale_ * ws_.restoring_force;
+  }
+  if (smc_) {
+    if (!uses_g) g_hat_.setZero();
+    smc_->evaluate(s_, g_hat_, law_state, tau_, law_dot);
   } else if (gsta_) {
     gsta_->evaluate(s_, law_state, tau_, law_dot);
+    if (uses_g) tau_ += g_hat_;
   } else if (pid_) {
     pid_->evaluate(s_, zeta_r_dot_, law_state, tau_, law_dot);
+    if (uses_g) tau_ += g_hat_;
   } else {
     updateVelocities(model_, ws_, measured.zeta);
     computeMassMatrix(model_, ws_);
-    computeNonlinearForce(model_, ws_);
+    computeNonlinearForce(model_, ws_);  // C zeta + D zeta + g
+    if (restoring_scale_ != 1.0) {
+      computeRestoringForce(model_, ws_);
+      ws_.nonlinear_force -= (1.0 - restoring_scale_) * ws_.restoring_force;
+    }
     fl_->evaluate(s_, zeta_r_dot_, ws_.mass_matrix, ws_.nonlinear_force, law_state, tau_, law_dot);
   }
 
@@ -126,6 +150,12 @@ void DynamicControl::declareSignals(RecordSink& sink) {
   }
   if (pid_)
     ch_law_state_ = sink.declare("/control/pid_integral", {n_law_}, "m, rad", "PID integral of s");
+  ch_thrust_required_ = sink.declare(
+      "/actuators/thrust_required", {model_.numThrusters()}, "N",
+      "thrusts the commanded body wrench needs through the exact (undamped) pseudo-inverse of T, "
+      "no limits: f = T+ tau_b (controller's model); |f| > max_thrust_n means infeasible");
+  ch_sigma_min_ = sink.declare("/actuators/allocation_sigma_min", {}, "N/N, N m/N",
+                               "smallest singular value of T (controller's model)");
 }
 
 void DynamicControl::recordSignals(RecordSink& sink) {
@@ -139,6 +169,11 @@ void DynamicControl::recordSignals(RecordSink& sink) {
   sink.put(ch_zeta_r_dot_, zeta_r_dot_);
   if (ch_law_state_ >= 0) sink.put(ch_law_state_, law_state_);
   if (gsta_) sink.put(ch_k2_, gsta_->k2(law_state_.tail(model_.numVelocities())));
+  // ws_ holds the kinematics of the last evaluation; B(q) is not formed in ideal mode.
+  if (config_.ideal_actuation) computeActuationMatrix(model_, ws_);
+  sigma_min_ = requiredThrusts(ws_, model_.numThrusters(), tau_.head<6>(), thrust_required_);
+  sink.put(ch_thrust_required_, thrust_required_);
+  sink.put(ch_sigma_min_, &sigma_min_);
 }
 
 }  // namespace aiauv

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -32,7 +33,8 @@ const HydroField kHydroFields[] = {
 };
 
 const std::vector<std::string> kRobotKeys = {"name",      "fluid", "hydrodynamics", "crossflow",
-                                             "base_link", "links", "thrusters"};
+                                             "restoring", "base_link", "links", "thrusters"};
+const std::vector<std::string> kRestoringKeys = {"cb_above_cg_m"};
 const std::vector<std::string> kFluidKeys = {"density_kg_m3", "gravity_m_s2", "current_m_s"};
 const std::vector<std::string> kCrossflowKeys = {"points", "lever_arm"};
 const std::vector<std::string> kLinkKeys = {"name",
@@ -42,6 +44,7 @@ const std::vector<std::string> kLinkKeys = {"name",
                                             "mass_kg",
                                             "cg_m",
                                             "cb_m",
+                                            "cb_above_cg_m",
                                             "displaced_volume_m3",
                                             "rigid_body_inertia",
                                             "added_mass",
@@ -64,6 +67,13 @@ HydroCoefficients readHydrodynamics(const YamlNode& node, HydroCoefficients coef
       coefficients.*field.member = value->asNonNegativeDouble();
   }
   return coefficients;
+}
+
+RestoringDescription readRestoring(const YamlNode& node) {
+  node.checkKeys(kRestoringKeys);
+  RestoringDescription r;
+  if (auto v = node.find("cb_above_cg_m")) r.cb_above_cg_m = v->asDouble();
+  return r;
 }
 
 FluidDescription readFluid(const YamlNode& node) {
@@ -189,6 +199,7 @@ RobotDescription readRobotDescription(const YamlNode& root) {
   d.name = root.required("name").asNonEmptyString();
   if (auto node = root.find("fluid")) d.fluid = readFluid(*node);
   if (auto node = root.find("hydrodynamics")) d.hydrodynamics = readHydrodynamics(*node, {});
+  if (auto node = root.find("restoring")) d.restoring = readRestoring(*node);
   if (auto node = root.find("crossflow")) {
     node->checkKeys(kCrossflowKeys);
     if (auto v = node->find("points")) d.crossflow_points = v->asIntAtLeast(2);
@@ -221,6 +232,20 @@ RobotDescription readRobotDescription(const YamlNode& root) {
     link.mass_kg = node.required("mass_kg").asPositiveDouble();
     if (auto v = node.find("cg_m")) link.cg_m = v->asVec3();
     if (auto v = node.find("cb_m")) link.cb_m = v->asVec3();
+    if (auto v = node.find("cb_above_cg_m")) {
+      if (link.cg_m) v->fail("give cg_m or cb_above_cg_m, not both");
+      link.cb_above_cg_m = v->asDouble();
+    }
+    // The CG must stay inside the cylinder's cross-section (its inertia is the cylinder's,
+    // moved with the CG: docs/robot-format.md).
+    const double separation_m = link.cb_above_cg_m.value_or(d.restoring.cb_above_cg_m);
+    if (!link.cg_m && !(std::abs(separation_m) < link.radius_m)) {
+      const std::optional<YamlNode> own = node.find("cb_above_cg_m");
+      const YamlNode where = own ? *own : root.required("restoring").required("cb_above_cg_m");
+      where.fail("the CB-CG separation " + std::to_string(separation_m) +
+                 " m must be smaller than the link's radius (" + std::to_string(link.radius_m) +
+                 " m) for link '" + link.name + "'");
+    }
     if (auto v = node.find("displaced_volume_m3")) {
       link.displaced_volume_m3 = v->asNonNegativeDouble();
     }
@@ -305,6 +330,12 @@ RobotDescription readRobotDescription(const YamlNode& root) {
   return d;
 }
 
+void applyRobotVariant(const YamlNode& node, RobotDescription& description) {
+  node.checkKeys({"file", "name", "restoring"});
+  if (auto v = node.find("name")) description.name = v->asNonEmptyString();
+  if (auto v = node.find("restoring")) description.restoring = readRestoring(*v);
+}
+
 }  // namespace io
 
 namespace {
@@ -313,7 +344,7 @@ RobotModel buildModel(RobotDescription description, const std::string& file) {
   try {
     return RobotModel(std::move(description));
   } catch (const ModelError& e) {
-    throw InputError(file, "", 0, std::string("invalid robot: ") + e.what());
+    throw InputError(file, e.keyPath(), 0, std::string("invalid robot: ") + e.what());
   }
 }
 

@@ -11,6 +11,10 @@ namespace aiauv::io {
 /// Reads a robot description from a map node (format: docs/robot-format.md).
 RobotDescription readRobotDescription(const YamlNode& node);
 
+/// A variant of a robot read from a file: the keys of `node` other than `file` (`name`,
+/// `restoring`) replace the description's (docs/scenario.md, `robot`).
+void applyRobotVariant(const YamlNode& node, RobotDescription& description);
+
 /// Reads a plant state for `model` from a map node (docs/robot-format.md, "State files").
 PlantState readPlantState(const YamlNode& node, const RobotModel& model);
 

@@ -300,6 +300,28 @@ void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t
       if (s.cols > k) out.joint_saturation_s = heldTime(ts, s.data, s.cols, k, s.cols);
     }
   }
+  if (file.isDataset("/actuators/thrust_required")) {
+    const Matrix f = readMatrix(file, "/actuators/thrust_required", n);
+    std::vector<double> limits;
+    if (file.isDataset("/model/thrust_limits"))
+      limits = file.readDoubles("/model/thrust_limits").data;
+    if (f.rows > 0 && f.cols > 0) {
+      std::vector<double> over(static_cast<std::size_t>(f.rows), 0.0);
+      out.peak_thrust_required_n = 0.0;
+      for (std::int64_t r = 0; r < f.rows; ++r)
+        for (std::int64_t c = 0; c < f.cols; ++c) {
+          const double v = std::abs(f(r, c));
+          out.peak_thrust_required_n = std::max(out.peak_thrust_required_n, v);
+          const auto i = static_cast<std::size_t>(c);
+          if (i < limits.size() && v > limits[i]) over[static_cast<std::size_t>(r)] = 1.0;
+        }
+      out.infeasible_s = heldTime(std::vector<double>(t.begin(), t.begin() + f.rows), over, 1, 0, 1);
+    }
+  }
+  if (file.isDataset("/actuators/allocation_sigma_min")) {
+    const std::vector<double> sigma = file.readDoubles("/actuators/allocation_sigma_min").data;
+    if (!sigma.empty()) out.sigma_min_min = *std::min_element(sigma.begin(), sigma.end());
+  }
   if (file.isDataset("/control/tau_error")) {
     const Matrix g = readMatrix(file, "/control/tau_error", n);
     if (g.rows > 0) {
@@ -408,7 +430,12 @@ RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& optio
   out.actuation = stringAttribute(file, "actuation");
   out.scenario = stringAttribute(file, "scenario_name");
   const std::string robot_source = stringAttribute(file, "robot_source");
-  out.robot = robot_source == "inline" || robot_source.empty() ? robot_source : stem(robot_source);
+  // The robot's own name (a variant such as {file: ..., name: ...} renames it); older files
+  // have only the source.
+  const std::string robot_name = stringAttribute(file, "robot_name");
+  out.robot = !robot_name.empty() ? robot_name
+              : robot_source == "inline" || robot_source.empty() ? robot_source
+                                                                 : stem(robot_source);
   out.duration_s = doubleAttribute(file, "duration_s");
 
   const std::vector<double> t = file.readDoubles("/time").data;
@@ -495,7 +522,8 @@ std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
   for (const auto& [name, unit] : groups)
     header.push_back("max e_ss " + name + " [" + unit + "]");
   for (const char* h : {"peak \\|f\\| (limit) [N]", "sat. [s]", "TV f [N/s]", "TV τ_q [N m/s]",
-                        "max ‖τ_err‖ (at) [N, N m]", "k1 final max / mean"})
+                        "max ‖τ_err‖ (at) [N, N m]", "k1 final max / mean",
+                        "peak \\|f_req\\| (infeasible) [N (s)]", "min σ(T)"})
     header.push_back(h);
   std::ostringstream os;
   markdownRow(os, header);
@@ -527,6 +555,10 @@ std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
     row.push_back(std::isnan(r.k1_final_max)
                       ? "–"
                       : number(r.k1_final_max) + " / " + number(r.k1_final_mean));
+    row.push_back(std::isnan(r.peak_thrust_required_n)
+                      ? "–"
+                      : number(r.peak_thrust_required_n) + " (" + number(r.infeasible_s) + " s)");
+    row.push_back(number(r.sigma_min_min));
     markdownRow(os, row);
   }
   if (!segments) return os.str();
@@ -582,7 +614,10 @@ std::string toCsv(const std::vector<RunMetrics>& runs) {
                                      "alloc_gap_time_s",
                                      "alloc_gap_rms",
                                      "gsta_k1_final_max",
-                                     "gsta_k1_final_mean"};
+                                     "gsta_k1_final_mean",
+                                     "peak_thrust_required_n",
+                                     "infeasible_s",
+                                     "sigma_min_min"};
   static const char* group_fields[] = {
       "iae", "peak_error", "final_error", "max_steady_error", "max_settling_s", "segments"};
   static const char* segment_fields[] = {"start_s", "end_s",      "step",        "band",
@@ -628,7 +663,10 @@ std::string toCsv(const std::vector<RunMetrics>& runs) {
                                     csvNumber(r.alloc_gap_time_s),
                                     csvNumber(r.alloc_gap_rms),
                                     csvNumber(r.k1_final_max),
-                                    csvNumber(r.k1_final_mean)};
+                                    csvNumber(r.k1_final_mean),
+                                    csvNumber(r.peak_thrust_required_n),
+                                    csvNumber(r.infeasible_s),
+                                    csvNumber(r.sigma_min_min)};
     for (const auto& gname : groups) {
       const TaskGroupMetrics* g = findGroup(r, gname.first);
       if (g) {

@@ -177,18 +177,23 @@ std::string overrideFor(const std::string& key_path,
 
 RobotDescription readRobotReference(const YamlNode& node, const std::string& scenario_dir,
                                     std::string& source) {
-  if (node.isMap()) {
+  if (node.isMap() && !node.has("file")) {
     source = "inline";
     return io::readRobotDescription(node);
   }
-  const std::string ref = node.asNonEmptyString();
+  // A file, or a variant of one: {file: robots/x.yaml, restoring: {...}}.
+  const YamlNode file_node = node.isMap() ? node.required("file") : node;
+  if (node.isMap()) node.checkKeys({"file", "name", "restoring"});
+  const std::string ref = file_node.asNonEmptyString();
   const std::string path = resolveConfigPath(ref, scenario_dir);
   if (path.empty())
-    node.fail("robot file '" + ref +
-              "' not found (searched the scenario's directory, "
-              "$AIAUV_CONFIG_PATH and the configs/ directory)");
+    file_node.fail("robot file '" + ref +
+                   "' not found (searched the scenario's directory, "
+                   "$AIAUV_CONFIG_PATH and the configs/ directory)");
   source = path;
-  return loadRobotDescription(path);
+  RobotDescription d = loadRobotDescription(path);
+  if (node.isMap()) io::applyRobotVariant(node, d);
+  return d;
 }
 
 IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
@@ -444,8 +449,21 @@ VecX readGain(const YamlNode& gains, const std::string& key, int nv, bool positi
   return Eigen::Map<const VecX>(values.data(), nv);
 }
 
+/// `restoring_compensation`: model (1), none (0), or a number k: the law uses k g_hat.
+double readRestoringScale(const YamlNode& node) {
+  if (node.isScalar() && (node.asString() == "model" || node.asString() == "none"))
+    return node.asString() == "model" ? 1.0 : 0.0;
+  if (node.isScalar() && node.isPlainScalar()) {
+    try {
+      return node.asDoubleInRange(-10.0, 10.0);
+    } catch (const InputError&) {
+    }
+  }
+  node.fail("expected 'model', 'none' or a scale factor in [-10, 10], got " + node.describe());
+}
+
 void readController(const YamlNode& node, const RobotModel& model, Scenario& sc) {
-  node.checkKeys({"type", "gains", "allocation"});
+  node.checkKeys({"type", "gains", "allocation", "restoring_compensation"});
   const YamlNode type = node.required("type");
   const size_t kind = type.asChoice(kControllerTypes);
   const int nv = model.numVelocities();
@@ -455,6 +473,8 @@ void readController(const YamlNode& node, const RobotModel& model, Scenario& sc)
     if (node.has("gains")) node.required("gains").fail("this controller type has no gains");
     if (node.has("allocation"))
       node.required("allocation").fail("this controller type has no allocation");
+    if (node.has("restoring_compensation"))
+      node.required("restoring_compensation").fail("this controller type has no restoring term");
     return;
   }
   const YamlNode g = node.required("gains");
@@ -503,6 +523,7 @@ void readController(const YamlNode& node, const RobotModel& model, Scenario& sc)
     if (auto d = a->find("singular_threshold"))
       dc.allocation.singular_threshold = d->asPositiveDouble();
   }
+  if (auto r = node.find("restoring_compensation")) dc.restoring_scale = readRestoringScale(*r);
 }
 
 Scenario readScenario(const YamlNode& root, const std::string& path) {

@@ -78,6 +78,8 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
                      std::to_string(EIGEN_MINOR_VERSION) + ", SUNDIALS " + sundialsVersion() +
                      ", HDF5 " + hdf5Version() + ", yaml-cpp " + AIAUV_YAML_CPP_VERSION);
   w.setAttribute("/", "robot_source", sc.robot_source);
+  w.setAttribute("/", "robot_name", sc.robot.name);
+  w.setAttribute("/", "controller_robot_name", sc.controller_robot.name);
   w.setAttribute("/", "controller_robot_source", sc.controller_robot_source);
   if (sc.robot_source != "inline")
     w.writeStrings("/provenance/robot_file", {readText(sc.robot_source)});

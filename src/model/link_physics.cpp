@@ -13,6 +13,18 @@ Mat6 solidCylinderInertia(double mass_kg, double length_m, double radius_m) {
   return rigidBodyInertia(mass_kg, Vec3(length_m / 2.0, 0.0, 0.0), I_o);
 }
 
+Mat6 solidCylinderInertia(double mass_kg, double length_m, double radius_m,
+                          const Vec3& centroid_m) {
+  // The centred cylinder keeps the closed form above (bit for bit).
+  if (centroid_m == Vec3(length_m / 2.0, 0.0, 0.0))
+    return solidCylinderInertia(mass_kg, length_m, radius_m);
+  const double r2 = radius_m * radius_m, l2 = length_m * length_m;
+  const Mat3 I_c = mass_kg * Vec3(r2 / 2.0, r2 / 4.0 + l2 / 12.0, r2 / 4.0 + l2 / 12.0).asDiagonal();
+  const Mat3 shift =
+      centroid_m.squaredNorm() * Mat3::Identity() - centroid_m * centroid_m.transpose();
+  return rigidBodyInertia(mass_kg, centroid_m, I_c + mass_kg * shift);
+}
+
 Mat6 cylinderAddedMass(double length_m, double radius_m, double density_kg_m3,
                        const HydroCoefficients& c) {
   const double l = length_m;

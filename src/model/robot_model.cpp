@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <string>
 #include <unordered_map>
 
 #include "aiauv/math/rotation.hpp"
@@ -14,6 +15,10 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw ModelError(message);
 }
 
+void require(bool ok, const std::string& key_path, const std::string& message) {
+  if (!ok) throw ModelError(key_path, message);
+}
+
 bool isFinite(const Vec3& v) {
   return v.allFinite();
 }
@@ -23,6 +28,7 @@ bool isFinite(const Vec3& v) {
 RobotModel::RobotModel(RobotDescription description) : description_(std::move(description)) {
   const RobotDescription& d = description_;
   const double rho = d.fluid.density_kg_m3;
+  const RestoringDescription& d_restoring = d.restoring;
   require(std::isfinite(rho) && rho > 0.0, "fluid density must be positive");
   require(std::isfinite(d.fluid.gravity_m_s2) && d.fluid.gravity_m_s2 >= 0.0,
           "gravity must be non-negative");
@@ -48,9 +54,22 @@ RobotModel::RobotModel(RobotDescription description) : description_(std::move(de
     lm.length_m = ld.length_m;
     lm.radius_m = ld.radius_m;
     lm.mass_kg = ld.mass_kg;
+    const std::string key = "links[" + std::to_string(i) + "]";
     const Vec3 centre(ld.length_m / 2.0, 0.0, 0.0);
-    lm.cg_m = ld.cg_m.value_or(centre);
     lm.cb_m = ld.cb_m.value_or(centre);
+    require(!(ld.cg_m && ld.cb_above_cg_m), key + ".cb_above_cg_m",
+            "link '" + ld.name + "': give cg_m or cb_above_cg_m, not both");
+    if (ld.cg_m) {
+      lm.cg_m = *ld.cg_m;
+    } else {
+      // The CG sits below the CB by the link's (or the robot's) separation, along link z.
+      const double separation_m = ld.cb_above_cg_m.value_or(d_restoring.cb_above_cg_m);
+      require(std::isfinite(separation_m) && std::abs(separation_m) < ld.radius_m,
+              ld.cb_above_cg_m ? key + ".cb_above_cg_m" : "restoring.cb_above_cg_m",
+              "link '" + ld.name + "': the CB-CG separation must lie inside the radius");
+      lm.cg_m = lm.cb_m - Vec3(0.0, 0.0, separation_m);
+    }
+    lm.cb_above_cg_m = lm.cb_m.z() - lm.cg_m.z();
     lm.displaced_volume_m3 = ld.displaced_volume_m3.value_or(ld.mass_kg / rho);
     require(lm.displaced_volume_m3 >= 0.0, "link '" + ld.name + "': negative displaced volume");
     lm.hydrodynamics = ld.hydrodynamics.value_or(d.hydrodynamics);
@@ -58,13 +77,15 @@ RobotModel::RobotModel(RobotDescription description) : description_(std::move(de
     if (ld.rigid_body_inertia) {
       lm.rigid_body_inertia = *ld.rigid_body_inertia;
     } else {
-      lm.rigid_body_inertia = solidCylinderInertia(ld.mass_kg, ld.length_m, ld.radius_m);
-      // A CG offset moves the first moment; the rotational block stays the cylinder's.
-      if (ld.cg_m) {
-        lm.rigid_body_inertia.topRightCorner<3, 3>() = -ld.mass_kg * skew(lm.cg_m);
-        lm.rigid_body_inertia.bottomLeftCorner<3, 3>() = ld.mass_kg * skew(lm.cg_m);
-      }
+      lm.rigid_body_inertia = solidCylinderInertia(ld.mass_kg, ld.length_m, ld.radius_m, lm.cg_m);
     }
+    const std::string rb_key = ld.rigid_body_inertia ? key + ".rigid_body_inertia"
+                               : ld.cg_m             ? key + ".cg_m"
+                                                     : key;
+    require(lm.rigid_body_inertia.isApprox(lm.rigid_body_inertia.transpose(), 1e-12), rb_key,
+            "link '" + ld.name + "': rigid-body inertia M_RB must be symmetric");
+    require(Eigen::LLT<Mat6>(lm.rigid_body_inertia).info() == Eigen::Success, rb_key,
+            "link '" + ld.name + "': rigid-body inertia M_RB must be positive definite");
     lm.added_mass =
         ld.added_mass.value_or(cylinderAddedMass(ld.length_m, ld.radius_m, rho, lm.hydrodynamics));
     lm.inertia = lm.rigid_body_inertia + lm.added_mass;

@@ -58,6 +58,14 @@ struct AllocationResult {
   }
 };
 
+/// Feasibility of a body wrench, independent of the allocation's damping: thrust_required =
+/// T+ tau_b with the exact (undamped, minimum-norm least-squares) pseudo-inverse of T, the
+/// top-left 6 x k block of ws.actuation_matrix (computeActuationMatrix first). Returns
+/// sigma_min(T), the smallest of its 6 singular values (0 if k < 6). Uses an SVD and
+/// allocates: for diagnostics at output samples, not the right-hand side.
+double requiredThrusts(const DynamicsWorkspace& ws, int num_thrusters,
+                       const Eigen::Ref<const Vec6>& tau_b, VecX& thrust_required);
+
 /// Holds preallocated scratch: allocate() does not touch the heap after construction (given an
 /// out of the right size, see makeResult()).
 class ThrusterAllocator {

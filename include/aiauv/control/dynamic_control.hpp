@@ -9,6 +9,7 @@
 // motion, i.e. the configuration advanced by +-delta along zeta, the filter states by +-delta
 // along their derivatives and the time by +-delta (a directional derivative; delta = 1e-6 s).
 #include <memory>
+#include <optional>
 
 #include "aiauv/actuation/allocation.hpp"
 #include "aiauv/control/velocity_controllers.hpp"
@@ -28,7 +29,16 @@ struct DynamicControlConfig {
   bool ideal_actuation = false;
   AllocationOptions allocation;
   double zeta_r_dot_step_s = 1e-6;
+  /// What the law assumes about gravity and buoyancy: the restoring term it uses is
+  /// restoring_scale * g_hat(q, R), g_hat of the controller's model. 1 = the model's g ("the
+  /// controller knows the restoring forces"), 0 = none ("it does not"). Unset: the paper's laws
+  /// as written, 1 for SMC (eq. 20) and FL (eq. 37), 0 for GSTA (eq. 27) and PID (eq. 36),
+  /// which have no g_hat term; a non-zero value adds restoring_scale * g_hat to them.
+  std::optional<double> restoring_scale;
 };
+
+/// The restoring_scale a law uses when the configuration leaves it unset (see above).
+double defaultRestoringScale(VelocityLaw law);
 
 class DynamicControl final : public ControlSystem {
  public:
@@ -56,7 +66,11 @@ class DynamicControl final : public ControlSystem {
   std::unique_ptr<FeedbackLinearisation> fl_;
   int n_kin_ = 0, n_law_ = 0;
   // scratch and last evaluation
-  VecX s_, zeta_r_, zeta_r_dot_, zeta_r_plus_, tau_, xc_shift_, kin_dot_scratch_;
+  double restoring_scale_ = 1.0;
+  VecX s_, zeta_r_, zeta_r_dot_, zeta_r_plus_, tau_, xc_shift_, kin_dot_scratch_, g_hat_;
+  // Feasibility diagnostics at output samples (thrusts that tau_b needs through the exact T+).
+  VecX thrust_required_;
+  double sigma_min_ = 0.0;
   VecX law_state_;
   PlantState shifted_;  ///< the state moved by +-delta along zeta (zeta_r_dot)
   // The centre point of the last evaluation, to restore its task signals for recording.
@@ -65,6 +79,7 @@ class DynamicControl final : public ControlSystem {
   PlantState last_measured_;
   VecX last_xk_;
   int ch_s_ = -1, ch_zeta_r_dot_ = -1, ch_law_state_ = -1, ch_k2_ = -1;
+  int ch_thrust_required_ = -1, ch_sigma_min_ = -1;
 };
 
 }  // namespace aiauv

@@ -70,6 +70,10 @@ struct RunMetrics {
   double peak_joint_torque_nm = kNoValue;
   double alloc_gap_max = kNoValue, alloc_gap_time_s = kNoValue, alloc_gap_rms = kNoValue;
   double k1_final_max = kNoValue, k1_final_mean = kNoValue;  ///< GSTA only
+  /// Feasibility (/actuators/thrust_required, /actuators/allocation_sigma_min): the largest
+  /// thrust the commanded body wrench needs through the exact T+, the time any of them exceeds
+  /// its limit, and the smallest sigma_min(T) of the run.
+  double peak_thrust_required_n = kNoValue, infeasible_s = kNoValue, sigma_min_min = kNoValue;
 };
 
 /// Metrics of one file. Throws Hdf5Error for a file that is not a run output (no /time).

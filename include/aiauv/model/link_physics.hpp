@@ -9,6 +9,13 @@ namespace aiauv {
 /// Rigid-body spatial inertia of a uniform solid cylinder along x in [0, l], about its end.
 Mat6 solidCylinderInertia(double mass_kg, double length_m, double radius_m);
 
+/// The same cylinder moved rigidly so that its centroid (its CG) is at centroid_m, link frame:
+/// the rotational block follows the parallel-axis theorem, I_o = I_c + m (|c|^2 I - c c^T), so
+/// the inertia stays positive definite for any offset. This is the default M_RB of a link with
+/// an offset CG (docs/robot-format.md).
+Mat6 solidCylinderInertia(double mass_kg, double length_m, double radius_m,
+                          const Vec3& centroid_m);
+
 /// Strip-theory added mass of a cylinder along x in [0, l], about its end (model.md section 3).
 Mat6 cylinderAddedMass(double length_m, double radius_m, double density_kg_m3,
                        const HydroCoefficients& coefficients);

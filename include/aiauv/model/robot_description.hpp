@@ -43,8 +43,13 @@ struct LinkDescription {
   double length_m = 0.0;
   double radius_m = 0.0;
   double mass_kg = 0.0;
-  std::optional<Vec3> cg_m;                   ///< centre of gravity, link frame; default (l/2,0,0)
-  std::optional<Vec3> cb_m;                   ///< centre of buoyancy, link frame; default (l/2,0,0)
+  std::optional<Vec3> cb_m;  ///< centre of buoyancy, link frame; default (l/2,0,0), the centroid
+  /// Centre of gravity, link frame; default cb_m - (0, 0, cb_above_cg_m). Exclusive with
+  /// cb_above_cg_m on the same link.
+  std::optional<Vec3> cg_m;
+  /// Height of the centre of buoyancy above the centre of gravity along the link's z axis [m]
+  /// (> 0: passively stable in roll and pitch); default the robot-wide value.
+  std::optional<double> cb_above_cg_m;
   std::optional<double> displaced_volume_m3;  ///< buoyancy = rho g V; default mass/rho (neutral)
   std::optional<Mat6> rigid_body_inertia;     ///< about link origin; default solid cylinder
   std::optional<Mat6> added_mass;             ///< about link origin; default strip theory
@@ -66,9 +71,17 @@ struct FluidDescription {
   Vec3 current_world_m_s = Vec3::Zero();  ///< constant irrotational current, inertial frame
 };
 
+/// Robot-wide restoring options (docs/robot-format.md, `restoring`).
+struct RestoringDescription {
+  /// CB above CG along each link's z axis [m], for every link that gives neither cg_m nor its
+  /// own cb_above_cg_m; 0 keeps CG = CB (the paper's literal reading, model.md section 2).
+  double cb_above_cg_m = 0.0;
+};
+
 struct RobotDescription {
   std::string name;
   FluidDescription fluid;
+  RestoringDescription restoring;
   HydroCoefficients hydrodynamics;
   int crossflow_points = 10;  ///< trapezoid-rule stations of the cross-flow drag integrals
   CrossflowLeverArm crossflow_lever_arm = CrossflowLeverArm::kPhysical;

@@ -5,6 +5,7 @@
 // mutable data in a DynamicsWorkspace (see dynamics/workspace.hpp).
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aiauv/math/spatial.hpp"
@@ -17,6 +18,13 @@ namespace aiauv {
 class ModelError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
+  /// key_path: where in a robot file the problem sits (e.g. "links[4].cg_m"), for the loader.
+  ModelError(std::string key_path, const std::string& message)
+      : std::invalid_argument(message), key_path_(std::move(key_path)) {}
+  const std::string& keyPath() const { return key_path_; }
+
+ private:
+  std::string key_path_;
 };
 
 /// Per-link constants of the strip-theory drag model (model.md section 3).
@@ -37,6 +45,8 @@ struct LinkModel {
   int parent = -1;  ///< parent in the description's tree (-1 for its root)
   double length_m = 0.0, radius_m = 0.0, mass_kg = 0.0;
   Vec3 cg_m = Vec3::Zero(), cb_m = Vec3::Zero();  ///< link frame
+  /// cb_m - cg_m along the link's z axis [m]: the restoring lever of a level link (m g d sin phi)
+  double cb_above_cg_m = 0.0;
   double displaced_volume_m3 = 0.0;
   Mat6 rigid_body_inertia = Mat6::Zero();  ///< M_RB about the link origin
   Mat6 added_mass = Mat6::Zero();          ///< M_A about the link origin
