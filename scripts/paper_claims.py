@@ -4,9 +4,12 @@
     /usr/bin/python3 scripts/paper_claims.py results/paper          # the RK4 reference set
     /usr/bin/python3 scripts/paper_claims.py results/paper/fast     # the fast set
 
-Reads the runs written by scripts/reproduce_paper.sh (names of scenarios/paper/, with or without
-the _fast suffix) and prints one markdown table per claim. Needs h5py and numpy (Debian's
-/usr/bin/python3 has them). Exit code 2 when the folder holds none of the runs.
+Reads the runs written by scripts/reproduce_paper.sh (names of scenarios/paper/ or
+scenarios/paper_restoring/, with or without the _fast suffix), prints one markdown table per
+claim and, first, the verdict on each of the paper's eight claims of Section 5 with the
+criterion it was judged by (CLAIMS below). Needs h5py and numpy (Debian's /usr/bin/python3 has
+them). Exit code 2 when the folder holds none of the runs; 0 otherwise, whatever the verdicts
+(`--check` exits 1 unless every claim is reproduced).
 
 Windows (set-point schedule of configs/tasks/paper_three_tasks.yaml): the centre link moves at
 10 s, turns (pitch, yaw) at 60 s, the ends turn at 110 s, the run ends at 160 s.
@@ -61,11 +64,130 @@ def fmt(x, digits=3):
     return f"{x:.{digits}g}"
 
 
+def final_errors(f):
+    """Final centre position error [m] and the largest final angle error of all tasks [deg]."""
+    c = err(f, "centre_pose")
+    ang = max(np.abs(c[-1, 3:]).max(), np.abs(err(f, "front_orientation")[-1]).max(),
+              np.abs(err(f, "back_orientation")[-1]).max())
+    return float(np.linalg.norm(c[-1, :3])), float(ang * DEG)
+
+
+# "Fulfils a task": the final error small against the set-point steps (2 m / 2.45 m of position,
+# 0.3-0.6 rad of angle): 5 cm and 3 deg. The SMC's steady offset of claim 2 (the boundary
+# layer against a restoring moment its g_hat does not know) has to fit in: the paper calls it
+# "a small deviation" of a task that is fulfilled.
+FULFIL_POS_M, FULFIL_ANG_DEG = 0.05, 3.0
+# sigma_min(T) above which the exact T+ is a meaningful feasibility test: a straight Eelume
+# (sigma_min = 0) cannot roll at all, so near it every controller's roll moment "needs"
+# unbounded thrust.
+WELL_CONDITIONED = 0.01
+
+
+def fulfils_all(f, pos_m=FULFIL_POS_M, ang_deg=FULFIL_ANG_DEG):
+    if f is None or attr(f, "status") != "completed":
+        return False
+    p, a = final_errors(f)
+    return p < pos_m and a < ang_deg
+
+
+def mean_abs_pitch_deg(f, t0, t1):
+    return float(np.abs(err(f, "centre_pose")[window(f, t0, t1), 4]).mean() * DEG)
+
+
+def front_back_dev_deg(f, t0, t1):
+    w = window(f, t0, t1)
+    return float(max(np.abs(err(f, "front_orientation")[w]).max(),
+                     np.abs(err(f, "back_orientation")[w]).max()) * DEG)
+
+
+def peak_required(f):
+    """Largest thrust the commanded body wrench needs through the exact T+ [N] where T is well
+    conditioned (sigma_min > WELL_CONDITIONED); nan if not recorded or never well conditioned."""
+    if "/actuators/thrust_required" not in f:
+        return float("nan")
+    ok = f["/actuators/allocation_sigma_min"][:] > WELL_CONDITIONED
+    if not ok.any():
+        return float("nan")
+    return float(np.abs(f["/actuators/thrust_required"][:][ok]).max())
+
+
+def final_front_back_deg(f):
+    return float(max(np.abs(err(f, t)[-1]).max() for t in ("front_orientation", "back_orientation")) * DEG)
+
+
+def claims(runs):
+    """(claim, criterion, verdict, numbers) for the eight claims of the paper's Section 5."""
+    r = runs.get
+    out = []
+
+    def add(text, criterion, ok, numbers):
+        out.append((text, criterion, ok, numbers))
+
+    smc, gsta, pid = r("fig2_smc"), r("fig3_gsta"), r("fig4_pid")
+    if smc and gsta:
+        ok = all(fulfils_all(f) and peak_thrust(f) < 100.0 for f in (smc, gsta))
+        add("SMC and GSTA fulfil all tasks with inputs below 100 N (Figs. 2, 3)",
+            "completed; final centre error < 5 cm, every final angle error < 3 deg; peak thrust < 100 N",
+            ok, "final %s / %s deg, peak %s / %s N" % (fmt(final_errors(smc)[1]), fmt(final_errors(gsta)[1]),
+                                                   fmt(peak_thrust(smc)), fmt(peak_thrust(gsta))))
+        a, b = mean_abs_pitch_deg(smc, 150.0, 160.0), mean_abs_pitch_deg(gsta, 150.0, 160.0)
+        add("SMC leaves a small steady centre pitch offset that GSTA removes",
+            "mean \\|pitch error\\| over 150-160 s: SMC > 0.05 deg (visible at plot scale), GSTA < SMC / 10",
+            a > 0.05 and b < a / 10.0, "SMC %s deg, GSTA %s deg" % (fmt(a), fmt(b)))
+        d = [front_back_dev_deg(f, 60.0, 110.0) for f in (smc, gsta)]
+        add("SMC and GSTA show transient front/back deviations when the centre turns at 60 s",
+            "largest front/back error 60-110 s > 1 deg for both, and both fulfil all tasks",
+            min(d) > 1.0 and fulfils_all(smc) and fulfils_all(gsta), "%s / %s deg" % (fmt(d[0]), fmt(d[1])))
+    if pid and smc:
+        p_pid, p_smc = mean_abs_pitch_deg(pid, 10.0, 60.0), mean_abs_pitch_deg(smc, 10.0, 60.0)
+        add("PID converges, with larger transients than the SMC (Fig. 4)",
+            "PID fulfils all tasks; its mean \\|centre pitch error\\| over 10-60 s exceeds the SMC's",
+            fulfils_all(pid) and p_pid > p_smc, "PID %s deg vs SMC %s deg" % (fmt(p_pid), fmt(p_smc)))
+    fl5 = r("fig5_fl_alloc")
+    if fl5:
+        c = err(fl5, "centre_pose")
+        pos = float(np.linalg.norm(c[-1, :3]))
+        ends = final_front_back_deg(fl5)
+        add("FL with allocation tracks the position but does not follow the ends' set-points (Fig. 5)",
+            "completed; final centre position error < 1 cm; a final front/back error > 1 deg",
+            attr(fl5, "status") == "completed" and pos < 0.01 and ends > 1.0,
+            "%s; position %s m, front/back %s deg" % (attr(fl5, "status"), fmt(pos), fmt(ends)))
+    fl6 = r("fig6_fl_ideal")
+    if fl6:
+        add("FL without allocation fulfils all tasks (Fig. 6)", "completed; final errors < 5 cm / 3 deg",
+            fulfils_all(fl6), "final %s m / %s deg" % tuple(fmt(x) for x in final_errors(fl6)))
+    t7, t8 = r("fig7_smc_table3"), r("fig8_gsta_table3")
+    if t7 and t8:
+        add("On the Table 3 plant SMC and GSTA still fulfil all tasks (Figs. 7, 8)",
+            "both fulfil all tasks (controller's view) with peak thrust < 100 N",
+            all(fulfils_all(f) and peak_thrust(f) < 100.0 for f in (t7, t8)),
+            "final %s / %s deg" % (fmt(final_errors(t7)[1]), fmt(final_errors(t8)[1])))
+    k10, k200, k500 = r("fl_table3_kp10"), r("fig9_fl_table3_kp200"), r("fl_table3_kp500")
+    if k10 and k200 and k500:
+        fails10 = attr(k10, "status") != "completed" or final_errors(k10)[1] > 10.0
+        ends200, req200, req500 = final_front_back_deg(k200), peak_required(k200), peak_required(k500)
+        miss200 = attr(k200, "status") == "completed" and ends200 > 0.5 and req200 > 100.0
+        ok500 = fulfils_all(k500) and final_front_back_deg(k500) < 0.5 and req500 <= 100.0
+        add("FL on Table 3: no stable result at k_p = 10, tasks 2-3 missed with infeasible inputs at "
+            "k_p = 200 (Fig. 9), all tasks at k_p = 500",
+            "k_p = 10 failed or a final error > 10 deg; k_p = 200 completed with a final front/back "
+            "error > 0.5 deg and a required thrust (exact T+, where sigma_min(T) > %g) > 100 N; "
+            "k_p = 500 fulfils all tasks, front/back < 0.5 deg, required thrust <= 100 N" % WELL_CONDITIONED,
+            fails10 and miss200 and ok500,
+            "k_p = 10: %s (end %s s); k_p = 200: front/back %s deg, required thrust %s N; "
+            "k_p = 500: front/back %s deg, required thrust %s N"
+            % (attr(k10, "status"), fmt(float(attr(k10, "end_time_s")), 4), fmt(ends200), fmt(req200),
+               fmt(final_front_back_deg(k500)), fmt(req500)))
+    return out
+
+
 def main():
-    if len(sys.argv) != 2:
+    args = [a for a in sys.argv[1:] if a != "--check"]
+    check = "--check" in sys.argv[1:]
+    if len(args) != 1:
         print(__doc__)
         return 2
-    folder = sys.argv[1]
+    folder = args[0]
     names = ["fig2_smc", "fig3_gsta", "fig4_pid", "fig5_fl_alloc", "fig6_fl_ideal",
              "fig7_smc_table3", "fig8_gsta_table3", "fig9_fl_table3_kp200",
              "fl_table3_kp10", "fl_table3_kp500"]
@@ -73,6 +195,14 @@ def main():
     if not any(runs.values()):
         print(f"paper_claims.py: no study runs in {folder}", file=sys.stderr)
         return 2
+
+    verdicts = claims(runs)
+    print("### The paper's claims\n")
+    print("| claim | criterion | reproduced? | numbers |")
+    print("|---|---|---|---|")
+    for text, criterion, ok, numbers in verdicts:
+        print(f"| {text} | {criterion} | {'**yes**' if ok else '**no**'} | {numbers} |")
+    print()
 
     print("### Per run\n")
     print("| run | status | end [s] | peak thrust [N] | peak joint torque [N m] | final centre pos. err [m] "

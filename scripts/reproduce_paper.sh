@@ -5,11 +5,14 @@
 #
 #   scripts/reproduce_paper.sh               # the fast variants (*_fast.yaml), ~1 min
 #   scripts/reproduce_paper.sh --reference   # fixed-step RK4 at 1e-4 s as in the paper, ~15 min
+#   scripts/reproduce_paper.sh --set paper_restoring   # the same study, CB above CG
 #   scripts/reproduce_paper.sh --only 'fig2*' --out /tmp/study
 #
 # Options:
 #   --reference     the RK4 1e-4 s scenarios instead of the fast ones
-#   --out DIR       output folder (default results/paper; the fast set goes to DIR/fast)
+#   --set NAME      the scenario set: paper (default, scenarios/paper/: CG = CB, the literal
+#                   reading) or paper_restoring (scenarios/paper_restoring/: CB above CG)
+#   --out DIR       output folder (default results/NAME; the fast set goes to DIR/fast)
 #   --jobs N        runs in parallel (default: the number of cores)
 #   --only GLOB     only the scenarios whose name matches (e.g. 'fig[2-4]*')
 #   --bin PATH      the aiauv-sim binary (default build/aiauv-sim)
@@ -26,6 +29,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
 set_kind=fast
+set_name=paper
 out=""
 jobs=$(nproc 2>/dev/null || echo 2)
 only="*"
@@ -36,28 +40,33 @@ python=/usr/bin/python3  # Debian's, with h5py, numpy and matplotlib (scripts/se
 while [ $# -gt 0 ]; do
   case "$1" in
     --reference) set_kind=reference ;;
+    --set) set_name=$2; shift ;;
     --out) out=$2; shift ;;
     --jobs) jobs=$2; shift ;;
     --only) only=$2; shift ;;
     --bin) bin=$2; shift ;;
     --no-plots) plots=0 ;;
-    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "reproduce_paper.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
 done
 
+case "$set_name" in
+  paper|paper_restoring) ;;
+  *) echo "reproduce_paper.sh: unknown set '$set_name' (paper or paper_restoring)" >&2; exit 2 ;;
+esac
 [ -x "$bin" ] || { echo "reproduce_paper.sh: no simulator at $bin (build it first: cmake --build build -j2)" >&2; exit 2; }
 if [ -z "$out" ]; then
-  out=results/paper
-  [ "$set_kind" = fast ] && out=results/paper/fast
+  out=results/$set_name
+  [ "$set_kind" = fast ] && out=results/$set_name/fast
 fi
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 rm -f "$out/summary.md" "$out/summary.csv"  # never show an earlier study's table
 
 scenarios=()
-for f in scenarios/paper/*.yaml; do
+for f in scenarios/"$set_name"/*.yaml; do
   name=$(basename "$f" .yaml)
   case "$name" in *_fast) is_fast=1 ;; *) is_fast=0 ;; esac
   if { [ "$set_kind" = fast ] && [ $is_fast = 1 ]; } || { [ "$set_kind" = reference ] && [ $is_fast = 0 ]; }; then
@@ -67,7 +76,7 @@ for f in scenarios/paper/*.yaml; do
 done
 [ ${#scenarios[@]} -gt 0 ] || { echo "reproduce_paper.sh: no scenario matches '$only'" >&2; exit 2; }
 
-echo "paper study ($set_kind set): ${#scenarios[@]} runs, $jobs at a time, into $out"
+echo "$set_name study ($set_kind set): ${#scenarios[@]} runs, $jobs at a time, into $out"
 start=$(date +%s)
 
 # One run: its output file, its log, its exit code in $out/logs.

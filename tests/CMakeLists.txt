@@ -22,18 +22,21 @@ add_test(NAME plot_run_script
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_run_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-# Regression of the paper study: the short version of every scenario of scenarios/paper/ (and of
-# its fast variant) against the references in tests/data/paper_short/ (tests/paper_regression.sh;
-# scripts/update_references.sh regenerates them).
-file(GLOB AIAUV_PAPER_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/paper/*.yaml)
-foreach(scenario ${AIAUV_PAPER_SCENARIOS})
-  get_filename_component(name ${scenario} NAME_WE)
-  if(NOT name MATCHES "_fast$")
-    add_test(NAME paper_regression_${name}
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:aiauv-sim> ${name}
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(paper_regression_${name} PROPERTIES TIMEOUT 600)
-  endif()
+# Regression of the paper study: the short version of every scenario of scenarios/paper/ and
+# scenarios/paper_restoring/ (and of its fast variant) against the references in
+# tests/data/SET_short/ (tests/paper_regression.sh; scripts/update_references.sh regenerates
+# them). Tests are named paper_regression_NAME and paper_restoring_regression_NAME.
+foreach(set paper paper_restoring)
+  file(GLOB AIAUV_PAPER_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/${set}/*.yaml)
+  foreach(scenario ${AIAUV_PAPER_SCENARIOS})
+    get_filename_component(name ${scenario} NAME_WE)
+    if(NOT name MATCHES "_fast$")
+      add_test(NAME ${set}_regression_${name}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:aiauv-sim> ${name} ${set}
+               WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      set_tests_properties(${set}_regression_${name} PROPERTIES TIMEOUT 600)
+    endif()
+  endforeach()
 endforeach()
 
 # The paper-study script itself (scripts/reproduce_paper.sh), on one fast run.

@@ -1,0 +1,19 @@
+# Restoring set (scenarios/paper_restoring/, docs/paper-reproduction.md): fig4_pid.yaml of
+# scenarios/paper/ with the centre of buoyancy 6 cm above the centre of gravity in every
+# link of the plant (the robot variant's restoring.cb_above_cg_m: the CG lowered, the inertia
+# moved with it; docs/robot-format.md). Same gains, tasks and schedule as the nominal set.
+# Plant and controller model alike carry the offset (the controller knows it).
+# Paper Fig. 4: PID (eq. 36) on the Table 1 robot.
+# k_p = 250, k_i = 10, k_d = 80 (configs/controllers/pid.yaml); allocation eq. 32.
+# The case study of Section 5: tasks centre_pose (priority 1), front_orientation and
+# back_orientation (priority 2, eq. 34) and their set-point schedule and reference filters
+# in configs/tasks/paper_three_tasks.yaml; the last set-point change is at 110 s, the run
+# ends 50 s later so that its final state shows whether the tasks are fulfilled.
+# Fixed-step RK4 at 1e-4 s, the paper's Simulink step; controller and filters at every stage.
+name: fig4_pid
+robot: {file: robots/eelume_table1.yaml, name: eelume_table1_cb6cm, restoring: {cb_above_cg_m: 0.06}}
+controller: controllers/pid.yaml
+kinematic_control: tasks/paper_three_tasks.yaml
+duration_s: 160
+integrator: {method: rk4, step_s: 1.0e-4}
+output: {path: results/paper_restoring/fig4_pid.h5, rate_hz: 20}
