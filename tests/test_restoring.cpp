@@ -19,6 +19,7 @@
 #include "aiauv/io/scenario_loader.hpp"
 #include "aiauv/math/rotation.hpp"
 #include "aiauv/model/link_physics.hpp"
+#include "support/mini_json.hpp"
 #include "support/sim_support.hpp"
 #include "support/test_robots.hpp"
 
@@ -262,6 +263,39 @@ TEST(Feasibility, RequiredThrustsAreTheExactPseudoInverseAndSigmaMinTheSvds) {
   EXPECT_NEAR(produced[3], 0.0, 1e-9);
   for (int i : {0, 1, 2, 4, 5})
     EXPECT_NEAR(produced[i], tau_b[i], 1e-9) << i;
+}
+
+}  // namespace
+}  // namespace aiauv::test
+
+namespace aiauv::test {
+namespace {
+
+// `inspect` on a robot with CB above CG: the rolled straight robot's restoring force is the
+// closed form, the bent rolled one reaches the joints.
+TEST(RestoringInspect, RolledStatesShowTheRestoringForce) {
+  TempDir dir;
+  const std::string robot =
+      dir.write("robot.yaml", readTextFile(sourcePath("configs/robots/eelume_table1.yaml")) +
+                                  "\nrestoring: {cb_above_cg_m: 0.06}\n");
+  const CliResult straight = runCli(
+      {"inspect", robot, "--state", sourcePath("configs/states/straight_rolled.yaml"), "--json"},
+      dir.path());
+  ASSERT_EQ(straight.exit_code, 0) << straight.output;
+  const VecX g = parseJson(straight.output)["restoring"].asVector();
+  ASSERT_EQ(g.size(), 14);
+  EXPECT_NEAR(g[3], 85.6 * 9.81 * 0.06 * std::sin(0.2), 1e-9);
+  EXPECT_LT(g.head<3>().norm() + g.segment<2>(4).norm() + g.tail(8).norm(), 1e-9) << g.transpose();
+
+  const CliResult bent = runCli(
+      {"inspect", robot, "--state", sourcePath("configs/states/bent_rolled.yaml")}, dir.path());
+  ASSERT_EQ(bent.exit_code, 0) << bent.output;
+  EXPECT_NE(bent.output.find("restoring g(q,R)"), std::string::npos) << bent.output;
+  const CliResult bent_json = runCli(
+      {"inspect", robot, "--state", sourcePath("configs/states/bent_rolled.yaml"), "--json"},
+      dir.path());
+  const VecX gb = parseJson(bent_json.output)["restoring"].asVector();
+  EXPECT_GT(gb.tail(8).cwiseAbs().maxCoeff(), 1.0) << gb.transpose();  // joints feel it too
 }
 
 }  // namespace
