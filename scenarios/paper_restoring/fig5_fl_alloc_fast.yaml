@@ -11,12 +11,14 @@
 # ends 50 s later so that its final state shows whether the tasks are fulfilled.
 # Fast variant: CVODE BDF (variable order and step, Newton with a dense difference-quotient
 # Jacobian). The continuous velocity loop is stiff (fastest mode ~4200 1/s, control.md 5),
-# which BDF handles; rtol 1e-6 / atol 1e-8 keeps the task errors within ~1e-4 of the RK4
-# reference run (docs/paper-reproduction.md, 'Fast variants').
+# which BDF handles.
 name: fig5_fl_alloc_fast
 robot: {file: robots/eelume_table1.yaml, name: eelume_table1_cb6cm, restoring: {cb_above_cg_m: 0.06}}
 controller: controllers/fl.yaml
 kinematic_control: tasks/paper_three_tasks.yaml
 duration_s: 160
-integrator: {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+# rtol 1e-7 / atol 1e-9 here, not the set's 1e-6 / 1e-8: at 1e-6 the roll transient after the
+# 110 s step (the allocation cannot produce the roll moment) departs from the RK4 1e-4 reference
+# by 1.3e-3 rad at 120.6 s; at 1e-7 by 2.3e-4 (docs/paper-reproduction.md, Fast variants).
+integrator: {method: cvode_bdf, rtol: 1.0e-7, atol: 1.0e-9}
 output: {path: results/paper_restoring/fig5_fl_alloc_fast.h5, rate_hz: 20}

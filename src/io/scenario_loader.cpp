@@ -183,7 +183,6 @@ RobotDescription readRobotReference(const YamlNode& node, const std::string& sce
   }
   // A file, or a variant of one: {file: robots/x.yaml, restoring: {...}}.
   const YamlNode file_node = node.isMap() ? node.required("file") : node;
-  if (node.isMap()) node.checkKeys({"file", "name", "restoring"});
   const std::string ref = file_node.asNonEmptyString();
   const std::string path = resolveConfigPath(ref, scenario_dir);
   if (path.empty())

@@ -66,7 +66,8 @@ RobotModel::RobotModel(RobotDescription description) : description_(std::move(de
       const double separation_m = ld.cb_above_cg_m.value_or(d_restoring.cb_above_cg_m);
       require(std::isfinite(separation_m) && std::abs(separation_m) < ld.radius_m,
               ld.cb_above_cg_m ? key + ".cb_above_cg_m" : "restoring.cb_above_cg_m",
-              "link '" + ld.name + "': the CB-CG separation must lie inside the radius");
+              "link '" + ld.name + "': the CB-CG separation " + std::to_string(separation_m) +
+                  " m must be smaller than the radius (" + std::to_string(ld.radius_m) + " m)");
       lm.cg_m = lm.cb_m - Vec3(0.0, 0.0, separation_m);
     }
     lm.cb_above_cg_m = lm.cb_m.z() - lm.cg_m.z();
