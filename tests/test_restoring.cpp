@@ -123,6 +123,28 @@ links:
   }
 }
 
+TEST(RestoringInertia, IndefiniteRigidBodyInertiaIsRejectedWithItsKey) {
+  RobotDescription d = eelumeTable1();
+  // The old default for a 4 cm CG offset on link 5: first moment moved, rotational block not.
+  LinkDescription& l = d.links[4];
+  const Vec3 c(l.length_m / 2.0, 0.0, -0.04);
+  Mat6 M = solidCylinderInertia(l.mass_kg, l.length_m, l.radius_m);
+  M.topRightCorner<3, 3>() = -l.mass_kg * skew(c);
+  M.bottomLeftCorner<3, 3>() = l.mass_kg * skew(c);
+  l.rigid_body_inertia = M;
+  try {
+    RobotModel model(d);
+    FAIL() << "an indefinite M_RB was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.keyPath(), "links[4].rigid_body_inertia");
+    EXPECT_NE(std::string(e.what()).find("M_RB must be positive definite"), std::string::npos);
+  }
+  // The same offset as cg_m gets the consistent default and is accepted.
+  d.links[4].rigid_body_inertia.reset();
+  d.links[4].cg_m = c;
+  EXPECT_NO_THROW(RobotModel{d});
+}
+
 TEST(RestoringForce, RolledStraightRobotFeelsSumOfMgdSinPhi) {
   for (const double sep : {0.0, 0.02, 0.06}) {
     RobotDescription d = eelumeTable1();
