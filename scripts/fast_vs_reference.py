@@ -7,7 +7,10 @@
 For every NAME.h5 in REF_DIR with a NAME_fast.h5 in FAST_DIR: the largest difference of the task
 errors (/tasks/*/error, m and rad) over the samples both runs have (same output
 times), where it occurs, and the integrator of each. Exit code 1 when a pair differs by more than
---tol (default 1e-3) or ends at a different time (one failed earlier), 2 when no pair is found.
+--tol (default 1e-3), or when one run completed and the other did not; 2 when no pair is found.
+Two runs that both fail (an unstable controller) are compared over the samples both have: their
+failure times may differ (an unstable state reaches a singularity or overflows at a time that
+depends on the integrator), which the table shows.
 Needs h5py and numpy (Debian's /usr/bin/python3).
 """
 import argparse
@@ -63,7 +66,8 @@ def main():
             worst, where, at, n = deviation(ref, fast)
             ends = (float(attr(ref, "end_time_s")), float(attr(fast, "end_time_s")))
             same_end = math.isclose(ends[0], ends[1], abs_tol=0.1)
-            ok = worst <= a.tol and same_end
+            both_failed = attr(ref, "status") != "completed" and attr(fast, "status") != "completed"
+            ok = worst <= a.tol and (same_end or both_failed)
             bad |= not ok
             rows.append(f"| {name} | {integrator(ref)} | {integrator(fast)} | {attr(ref, 'status')} {ends[0]:g} s "
                         f"| {attr(fast, 'status')} {ends[1]:g} s | {worst:.3g} | {where} at {at:g} s "
