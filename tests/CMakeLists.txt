@@ -39,6 +39,12 @@ foreach(set paper paper_restoring)
   endforeach()
 endforeach()
 
+# The restoring set reproduces all eight claims (fast variants, ~1 min on 2 cores).
+add_test(NAME paper_restoring_claims
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restoring_claims.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(paper_restoring_claims PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
 # The paper-study script itself (scripts/reproduce_paper.sh), on one fast run.
 add_test(NAME reproduce_paper_script
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_paper.sh $<TARGET_FILE:aiauv-sim>
