@@ -63,6 +63,7 @@ add_library(aiauv STATIC
   src/actuation/thruster_map.cpp
   src/actuation/allocation.cpp
   src/io/input_error.cpp
+  src/io/input_file.cpp
   src/io/yaml_reader.cpp
   src/io/robot_loader.cpp
   src/io/state_loader.cpp
@@ -105,6 +106,7 @@ add_executable(aiauv-sim
   src/cli/summary_command.cpp
   src/cli/compare_command.cpp
   src/cli/json_writer.cpp
+  src/cli/output_guard.cpp
 )
 target_include_directories(aiauv-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aiauv-sim PRIVATE aiauv CLI11::CLI11 aiauv_warnings)

@@ -8,7 +8,7 @@ file(GLOB AIAUV_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suppo
 
 add_executable(aiauv_tests ${AIAUV_TEST_SOURCES} ${AIAUV_TEST_SUPPORT})
 target_include_directories(aiauv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(aiauv_tests PRIVATE aiauv yaml-cpp GTest::gtest GTest::gtest_main aiauv_warnings)
+target_link_libraries(aiauv_tests PRIVATE aiauv yaml-cpp HDF5::HDF5 GTest::gtest GTest::gtest_main aiauv_warnings)
 target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AIAUV_CLI_PATH="$<TARGET_FILE:aiauv-sim>")

@@ -12,6 +12,7 @@
 #include "aiauv/io/input_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/json_writer.hpp"
+#include "cli/output_guard.hpp"
 
 namespace aiauv::cli {
 namespace {
@@ -157,6 +158,11 @@ void registerCompare(CLI::App& app, int& exit_status) {
           std::pair<const char*, double>{"--atol", opts->compare.atol}}) {
       if (value >= 0.0 && std::isfinite(value)) continue;
       std::cerr << "error: " << name << ": must be a finite non-negative number\n";
+      exit_status = exit_code::kUsage;
+      return;
+    }
+    if (const std::string clash = outputClash("", {opts->file_a, opts->file_b}); !clash.empty()) {
+      std::cerr << "error: " << clash << "\n";
       exit_status = exit_code::kUsage;
       return;
     }

@@ -10,6 +10,7 @@
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/dynamics/mass_matrix.hpp"
+#include "aiauv/io/input_error.hpp"
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/io/state_loader.hpp"
 #include "aiauv/math/rotation.hpp"
@@ -42,6 +43,18 @@ InspectResult evaluate(const RobotModel& model, const PlantState& state) {
   computeActuationMatrix(model, ws);
   return {ws.mass_matrix,     ws.actuation_matrix,           ws.bias_force,  ws.drag_force,
           ws.restoring_force, thrusterMatrixRank(model, ws), ws.T_world_link};
+}
+
+/// Names the first term with a non-finite entry, or "" when every term is finite.
+std::string nonFiniteTerm(const InspectResult& r) {
+  if (!r.M.allFinite()) return "the mass matrix M";
+  if (!r.bias.allFinite()) return "the bias C(q,zeta) zeta";
+  if (!r.drag.allFinite()) return "the drag D(q,zeta) zeta";
+  if (!r.restoring.allFinite()) return "the restoring forces g(q,R)";
+  if (!r.B.allFinite()) return "the actuation matrix B";
+  for (const Transform& pose : r.link_poses)
+    if (!pose.p.allFinite() || !pose.R.allFinite()) return "a link pose";
+  return "";
 }
 
 void writeJson(const RobotModel& model, const InspectResult& r) {
@@ -139,6 +152,11 @@ void registerInspect(CLI::App& app, int& exit_status) {
     const RobotModel model = loadRobotModel(opts->robot_path);
     const PlantState state = loadPlantState(opts->state_path, model);
     const InspectResult r = evaluate(model, state);
+    // Plausibility ranges keep inputs finite, but their combination may still overflow:
+    // printing inf or NaN as a successful result would hide it.
+    if (const std::string term = nonFiniteTerm(r); !term.empty())
+      throw InputError(opts->state_path, "", 0,
+                       term + " is not finite for this robot and state (values too large?)");
     if (opts->json)
       writeJson(model, r);
     else

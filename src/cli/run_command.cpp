@@ -74,6 +74,15 @@ std::vector<ScenarioOverride> parseOverrides(const std::vector<std::string>& set
   return out;
 }
 
+/// Files found only in the build's own configs/ are announced: a copy of the repository (or
+/// a scenario elsewhere) would otherwise read them silently (docs/scenario.md, "Config files").
+void announceFallbacks(const Scenario& sc) {
+  for (const ConfigResolution& r : sc.resolved_files)
+    if (r.fallback)
+      std::fprintf(stderr, "note: %s: '%s' found in the build's configs/: %s\n", r.key.c_str(),
+                   r.reference.c_str(), r.path.c_str());
+}
+
 std::string joinCommandLine(int argc, char** argv) {
   std::string s;
   for (int i = 0; i < argc; ++i)
@@ -98,6 +107,7 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
   const std::string command_line = joinCommandLine(argc, argv);
   cmd->callback([opts, &exit_status, command_line]() {
     const Scenario scenario = loadScenario(opts->scenario, parseOverrides(opts->sets));
+    if (!opts->quiet) announceFallbacks(scenario);
     RunOptions ro;
     ro.output_path = opts->output;
     ro.command_line = command_line;
@@ -146,6 +156,10 @@ void registerValidate(CLI::App& app, int& exit_status) {
     std::fprintf(stdout, "%s: valid (robot %s: %d links, %d joints, %d thrusters; %.3f s)\n",
                  opts->scenario.c_str(), plant.name().c_str(), plant.numLinks(), plant.numJoints(),
                  plant.numThrusters(), sc.duration_s);
+    for (const ConfigResolution& r : sc.resolved_files)
+      std::fprintf(stdout, "  %s: %s -> %s (%s)\n", r.key.c_str(), r.reference.c_str(),
+                   r.path.c_str(), r.origin.c_str());
+    announceFallbacks(sc);
     if (opts->quiet) std::fputs(sc.resolved_yaml.c_str(), stdout);
     exit_status = exit_code::kOk;
   });

@@ -6,6 +6,7 @@
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/run_metrics.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_guard.hpp"
 
 namespace aiauv::cli {
 namespace {
@@ -47,7 +48,17 @@ void registerSummary(CLI::App& app, int& exit_status) {
   cmd->add_option("--ss-window", opts->metrics.steady_window_s,
                   "Steady-state window, s; at most 10 % of a segment (default 5)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--min-segment-s", opts->metrics.min_segment_s,
+                  "Segments shorter than this (s) are left out of max e_ss and settling "
+                  "(default 1)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([opts, &exit_status]() {
+    // Writing the CSV (or stdout) over a run file would destroy the input.
+    if (const std::string clash = outputClash(opts->csv_path, opts->files); !clash.empty()) {
+      std::cerr << "error: " << clash << "\n";
+      exit_status = exit_code::kUsage;
+      return;
+    }
     // Read every file before printing, so a bad file gives no partial table to a script. An
     // unreadable run file is a usage error (2), as for `compare`.
     std::vector<RunMetrics> runs;
@@ -64,6 +75,8 @@ void registerSummary(CLI::App& app, int& exit_status) {
       exit_status = exit_code::kUsage;
       return;
     }
+    for (const RunMetrics& r : runs)
+      if (!r.note.empty()) std::cerr << "warning: " << r.file << ": " << r.note << "\n";
     if (!opts->csv_path.empty()) {
       std::ofstream out(opts->csv_path);
       out << toCsv(runs);

@@ -9,11 +9,22 @@
 #include <utility>
 
 #include "io/hdf5_handle.hpp"
+#include "io/input_file.hpp"
 
 namespace aiauv {
 namespace {
 
 using Id = io::Hdf5Handle;
+
+// Before a read allocates, its size is checked against a documented maximum and against what
+// the file actually stores (docs/reliability.md): a corrupt or mutated dataspace can declare
+// billions of elements that the file does not hold. Deflate compresses at most ~1032:1, so a
+// dataset declaring more than kMaxCompression times its stored bytes (plus slack for small
+// datasets with fill values) is corrupt or sparse.
+constexpr double kMaxReadBytes = 2.0 * (1 << 30);  // 2 GiB per dataset or attribute
+constexpr double kMaxCompression = 1100.0;
+constexpr double kStorageSlackBytes = 1 << 20;
+constexpr int kMaxRank = 32;  // H5S_MAX_RANK
 
 /// "/a/b" -> {"a", "b"}; "/" and "" -> {}.
 std::vector<std::string> splitPath(const std::string& path) {
@@ -77,6 +88,11 @@ class ValueSource {
   Id space() const {
     return Id(attribute_ ? H5Aget_space(id_.get()) : H5Dget_space(id_.get()), H5Sclose);
   }
+  /// Bytes the file stores for the values (allocated chunks, compressed).
+  double storedBytes() const {
+    return static_cast<double>(attribute_ ? H5Aget_storage_size(id_.get())
+                                          : H5Dget_storage_size(id_.get()));
+  }
   herr_t read(hid_t mem_type, void* buffer) const {
     return attribute_ ? H5Aread(id_.get(), mem_type, buffer)
                       : H5Dread(id_.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
@@ -95,6 +111,20 @@ herr_t reclaimVariableLength(hid_t type, hid_t space, void* buffer) {
   return H5Dvlen_reclaim(type, space, H5P_DEFAULT, buffer);
 #endif
 }
+
+/// Frees the strings of a variable-length read on every path.
+class VariableLengthBuffer {
+ public:
+  VariableLengthBuffer(hid_t mem_type, hid_t space, std::vector<char*>& ptrs)
+      : mem_type_(mem_type), space_(space), ptrs_(ptrs) {}
+  ~VariableLengthBuffer() { reclaimVariableLength(mem_type_, space_, ptrs_.data()); }
+  VariableLengthBuffer(const VariableLengthBuffer&) = delete;
+  VariableLengthBuffer& operator=(const VariableLengthBuffer&) = delete;
+
+ private:
+  hid_t mem_type_, space_;
+  std::vector<char*>& ptrs_;
+};
 
 struct VisitState {
   std::vector<std::string>* out;
@@ -215,11 +245,31 @@ struct Hdf5Reader::Impl {
     if (cls == H5S_NULL) return {0};
     if (cls == H5S_SCALAR) return {};
     const int rank = H5Sget_simple_extent_ndims(space.get());
-    if (rank < 0) fail(src.what(), "cannot get the rank");
+    if (rank < 0 || rank > kMaxRank) fail(src.what(), "cannot get the rank");
     std::vector<hsize_t> d(static_cast<size_t>(rank));
     if (H5Sget_simple_extent_dims(space.get(), d.data(), nullptr) < 0)
       fail(src.what(), "cannot get the dimensions");
+    // The element count as a double cannot overflow; 2^62 keeps Hdf5Array::size() exact.
+    double elements = 1.0;
+    for (hsize_t n : d)
+      elements *= static_cast<double>(n);
+    if (elements > 4.6e18) fail(src.what(), "declares an impossible number of elements");
     return std::vector<std::int64_t>(d.begin(), d.end());
+  }
+
+  /// Throws unless reading `elements` values of mem_bytes each is within the limits above.
+  void checkReadSize(const ValueSource& src, hid_t file_type, std::int64_t elements,
+                     size_t mem_bytes) const {
+    const double n = static_cast<double>(elements);
+    if (n * static_cast<double>(mem_bytes) > kMaxReadBytes)
+      fail(src.what(), "holds " + std::to_string(elements) +
+                           " elements, more than the reader's limit of 2 GiB per dataset");
+    const double declared = n * static_cast<double>(H5Tget_size(file_type));
+    const double stored = src.storedBytes();
+    if (declared > kMaxCompression * stored + kStorageSlackBytes)
+      fail(src.what(), "declares " + std::to_string(elements) + " elements but the file stores " +
+                           std::to_string(static_cast<long long>(stored)) +
+                           " bytes of them: a corrupt or truncated dataset");
   }
 
   Hdf5ValueKind kind(const ValueSource& src) const {
@@ -234,6 +284,7 @@ struct Hdf5Reader::Impl {
       fail(src.what(), std::string("holds ") + kindName(k) + " values, not numbers");
     Hdf5Array out;
     out.shape = dims(src);
+    checkReadSize(src, src.type().get(), out.size(), sizeof(double));
     out.data.resize(static_cast<size_t>(out.size()));
     if (!out.data.empty() && src.read(H5T_NATIVE_DOUBLE, out.data.data()) < 0)
       fail(src.what(), "cannot read as double");
@@ -246,6 +297,7 @@ struct Hdf5Reader::Impl {
       fail(src.what(), std::string("holds ") + kindName(k) + " values, not integers");
     Hdf5Array shape_only;
     shape_only.shape = dims(src);
+    checkReadSize(src, src.type().get(), shape_only.size(), sizeof(std::int64_t));
     std::vector<std::int64_t> out(static_cast<size_t>(shape_only.size()));
     if (!out.empty() && src.read(H5T_NATIVE_INT64, out.data()) < 0)
       fail(src.what(), "cannot read as a 64-bit integer");
@@ -260,6 +312,9 @@ struct Hdf5Reader::Impl {
       fail(src.what(), std::string("holds ") + kindName(k) + " values, not strings");
     Hdf5Array shape_only;
     shape_only.shape = dims(src);
+    const bool variable = H5Tis_variable_str(file_type.get()) > 0;
+    checkReadSize(src, file_type.get(), shape_only.size(),
+                  variable ? sizeof(char*) : H5Tget_size(file_type.get()));
     const size_t n = static_cast<size_t>(shape_only.size());
     std::vector<std::string> out;
     out.reserve(n);
@@ -268,14 +323,15 @@ struct Hdf5Reader::Impl {
     Id mem_type(H5Tcopy(H5T_C_S1), H5Tclose);
     if (!mem_type.valid()) fail(src.what(), "cannot copy the string type");
     H5Tset_cset(mem_type.get(), H5Tget_cset(file_type.get()));
-    if (H5Tis_variable_str(file_type.get()) > 0) {
+    if (variable) {
       H5Tset_size(mem_type.get(), H5T_VARIABLE);
       std::vector<char*> ptrs(n, nullptr);
+      const Id space = src.space();
+      // Guarded before the read: a read that fails half-way may have allocated some strings.
+      const VariableLengthBuffer strings(mem_type.get(), space.get(), ptrs);
       if (src.read(mem_type.get(), ptrs.data()) < 0) fail(src.what(), "cannot read the strings");
       for (char* p : ptrs)
         out.emplace_back(p ? p : "");
-      const Id space = src.space();
-      reclaimVariableLength(mem_type.get(), space.get(), ptrs.data());
       return out;
     }
     // Fixed length: read the padded cells as they are and drop the padding.
@@ -311,8 +367,9 @@ Hdf5Reader::Hdf5Reader(const std::string& path) : impl_(std::make_unique<Impl>()
   // Errors are reported through exceptions with context; HDF5's own stack dump is noise.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   impl_->path = path;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) impl_->fail("", "no such file");
+  const std::string reason = io::nonRegularFileReason(path, "an HDF5 file");
+  if (reason == "file not found") impl_->fail("", "no such file");
+  if (!reason.empty()) impl_->fail("", reason);
   if (H5Fis_hdf5(path.c_str()) <= 0) impl_->fail("", "not an HDF5 file");
   impl_->file = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!impl_->file.valid()) impl_->fail("", "cannot open for reading");

@@ -51,6 +51,22 @@ const std::vector<std::string> kJointKeys = {"name", "axis", "origin_m", "rpy_ra
                                              "torque_limit_nm"};
 const std::vector<std::string> kThrusterKeys = {"name", "link", "position_m", "direction",
                                                 "max_thrust_n"};
+// Plausibility ranges (docs/robot-format.md, "Plausibility ranges"): generous bounds for any
+// vehicle, so that a typo such as 1e308 is an error at its key rather than a non-finite run.
+constexpr double kMaxGravity_m_s2 = 100.0;
+constexpr double kMaxDensity_kg_m3 = 2e4;
+constexpr double kMaxCurrent_m_s = 100.0;
+constexpr double kMaxHydroCoefficient = 1e3;
+constexpr double kMinLength_m = 1e-4, kMaxLength_m = 1e3;
+constexpr double kMinMass_kg = 1e-6, kMaxMass_kg = 1e7;
+constexpr double kMaxVolume_m3 = 1e5;
+constexpr double kMaxOffset_m = 1e3;  // centres, joint origins, thruster positions
+constexpr double kMaxAngle_rad = 1e3;
+constexpr double kMaxDirection = 1e6;  // axes and directions are normalised on load
+constexpr double kMaxInertiaEntry = 1e15;
+constexpr double kMaxForce_n = 1e9;  // thrust and torque limits
+constexpr int kMaxCrossflowPoints = 10000;
+
 // Order matches CrossflowLeverArm.
 const std::vector<std::string> kLeverArms = {"physical", "normalised"};
 
@@ -61,7 +77,7 @@ HydroCoefficients readHydrodynamics(const YamlNode& node, HydroCoefficients coef
   node.checkKeys(keys);
   for (const HydroField& field : kHydroFields) {
     if (auto value = node.find(field.key))
-      coefficients.*field.member = value->asNonNegativeDouble();
+      coefficients.*field.member = value->asNonNegativeDoubleAtMost(kMaxHydroCoefficient);
   }
   return coefficients;
 }
@@ -69,16 +85,19 @@ HydroCoefficients readHydrodynamics(const YamlNode& node, HydroCoefficients coef
 FluidDescription readFluid(const YamlNode& node) {
   node.checkKeys(kFluidKeys);
   FluidDescription fluid;
-  if (auto v = node.find("density_kg_m3")) fluid.density_kg_m3 = v->asPositiveDouble();
-  if (auto v = node.find("gravity_m_s2")) fluid.gravity_m_s2 = v->asNonNegativeDouble();
-  if (auto v = node.find("current_m_s")) fluid.current_world_m_s = v->asVec3();
+  if (auto v = node.find("density_kg_m3"))
+    fluid.density_kg_m3 = v->asPositiveDoubleAtMost(kMaxDensity_kg_m3);
+  if (auto v = node.find("gravity_m_s2"))
+    fluid.gravity_m_s2 = v->asNonNegativeDoubleAtMost(kMaxGravity_m_s2);
+  if (auto v = node.find("current_m_s"))
+    fluid.current_world_m_s = v->asVec3Bounded(kMaxCurrent_m_s);
   return fluid;
 }
 
 /// A user-supplied 6x6 inertia. The model needs M_RB + M_A symmetric positive definite;
 /// checking each part here gives the error a line.
 Mat6 readSpatialInertia(const YamlNode& node, bool rigid_body) {
-  const Mat6 m = node.asMat6();
+  const Mat6 m = node.asMat6Bounded(kMaxInertiaEntry);
   const double scale = m.cwiseAbs().maxCoeff();
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) node.fail("must be symmetric");
   if (rigid_body) {
@@ -93,6 +112,12 @@ Mat6 readSpatialInertia(const YamlNode& node, bool rigid_body) {
   return m;
 }
 
+/// An axis or a thrust direction: bounded, then non-zero (it is normalised on load).
+Vec3 readDirection(const YamlNode& node) {
+  node.asVec3Bounded(kMaxDirection);
+  return node.asNonZeroVec3();
+}
+
 JointDescription readJoint(const YamlNode& node, int joint_number) {
   node.checkKeys(kJointKeys);
   JointDescription joint;
@@ -101,10 +126,11 @@ JointDescription readJoint(const YamlNode& node, int joint_number) {
   } else {
     joint.name = "joint" + std::to_string(joint_number);  // same default as RobotModel
   }
-  joint.axis = node.required("axis").asNonZeroVec3();
-  if (auto v = node.find("origin_m")) joint.origin_m = v->asVec3();
-  if (auto v = node.find("rpy_rad")) joint.rpy_rad = v->asVec3();
-  if (auto v = node.find("torque_limit_nm")) joint.torque_limit_nm = v->asPositiveDouble();
+  joint.axis = readDirection(node.required("axis"));
+  if (auto v = node.find("origin_m")) joint.origin_m = v->asVec3Bounded(kMaxOffset_m);
+  if (auto v = node.find("rpy_rad")) joint.rpy_rad = v->asVec3Bounded(kMaxAngle_rad);
+  if (auto v = node.find("torque_limit_nm"))
+    joint.torque_limit_nm = v->asPositiveDoubleAtMost(kMaxForce_n);
   return joint;
 }
 
@@ -191,7 +217,7 @@ RobotDescription readRobotDescription(const YamlNode& root) {
   if (auto node = root.find("hydrodynamics")) d.hydrodynamics = readHydrodynamics(*node, {});
   if (auto node = root.find("crossflow")) {
     node->checkKeys(kCrossflowKeys);
-    if (auto v = node->find("points")) d.crossflow_points = v->asIntAtLeast(2);
+    if (auto v = node->find("points")) d.crossflow_points = v->asIntWithin(2, kMaxCrossflowPoints);
     if (auto v = node->find("lever_arm")) {
       d.crossflow_lever_arm = static_cast<CrossflowLeverArm>(v->asChoice(kLeverArms));
     }
@@ -216,13 +242,13 @@ RobotDescription readRobotDescription(const YamlNode& root) {
     link_index.emplace(link.name, static_cast<int>(names.size()));
     names.push_back(link.name);
 
-    link.length_m = node.required("length_m").asPositiveDouble();
-    link.radius_m = node.required("radius_m").asPositiveDouble();
-    link.mass_kg = node.required("mass_kg").asPositiveDouble();
-    if (auto v = node.find("cg_m")) link.cg_m = v->asVec3();
-    if (auto v = node.find("cb_m")) link.cb_m = v->asVec3();
+    link.length_m = node.required("length_m").asPositiveDoubleWithin(kMinLength_m, kMaxLength_m);
+    link.radius_m = node.required("radius_m").asPositiveDoubleWithin(kMinLength_m, kMaxLength_m);
+    link.mass_kg = node.required("mass_kg").asPositiveDoubleWithin(kMinMass_kg, kMaxMass_kg);
+    if (auto v = node.find("cg_m")) link.cg_m = v->asVec3Bounded(kMaxOffset_m);
+    if (auto v = node.find("cb_m")) link.cb_m = v->asVec3Bounded(kMaxOffset_m);
     if (auto v = node.find("displaced_volume_m3")) {
-      link.displaced_volume_m3 = v->asNonNegativeDouble();
+      link.displaced_volume_m3 = v->asNonNegativeDoubleAtMost(kMaxVolume_m3);
     }
     if (auto v = node.find("rigid_body_inertia"))
       link.rigid_body_inertia = readSpatialInertia(*v, true);
@@ -296,9 +322,10 @@ RobotDescription readRobotDescription(const YamlNode& root) {
       thruster.name = name ? name->asNonEmptyString() : "thruster" + std::to_string(number);
       claimName(thruster_name_line, thruster.name, name ? *name : node, "thruster");
       thruster.link = names[resolveLink(node.required("link"), names, link_index)];
-      thruster.position_m = node.required("position_m").asVec3();
-      thruster.direction = node.required("direction").asNonZeroVec3();
-      if (auto v = node.find("max_thrust_n")) thruster.max_thrust_n = v->asPositiveDouble();
+      thruster.position_m = node.required("position_m").asVec3Bounded(kMaxOffset_m);
+      thruster.direction = readDirection(node.required("direction"));
+      if (auto v = node.find("max_thrust_n"))
+        thruster.max_thrust_n = v->asPositiveDoubleAtMost(kMaxForce_n);
       d.thrusters.push_back(std::move(thruster));
     }
   }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "aiauv/math/rotation.hpp"
+#include "io/yaml_reader.hpp"
 
 namespace aiauv {
 namespace {
@@ -54,6 +55,18 @@ double doubleAttribute(const Hdf5Reader& file, const std::string& name) {
   return file.readDoubleAttribute("/", name);
 }
 
+/// Stored provenance YAML, through the limits of every YAML read (an alias bomb in a run file
+/// is refused, naming the file and the object, instead of hanging `summary`).
+YAML::Node provenanceYaml(const Hdf5Reader& file, const std::string& text,
+                          const std::string& object) {
+  try {
+    const std::vector<YAML::Node> docs = io::loadAllBounded(text, object);
+    return docs.empty() ? YAML::Node() : docs.front();
+  } catch (const InputError& e) {
+    throw Hdf5Error(file.path() + ": " + e.what());
+  }
+}
+
 // The file records task components as indices only; their kind (pose, orientation, ...) comes
 // from the task's `type` in the kinematic-control YAML kept as provenance. Returns (name, type)
 // in the file's task order (priority order), or nothing when there is no such YAML.
@@ -61,11 +74,13 @@ std::vector<std::pair<std::string, std::string>> taskTypes(const Hdf5Reader& fil
   std::vector<std::pair<std::string, std::string>> types;
   try {
     YAML::Node tasks;
-    if (file.isDataset("/provenance/kinematic_control_file")) {
-      const std::vector<std::string> text = file.readStrings("/provenance/kinematic_control_file");
-      if (!text.empty()) tasks = YAML::Load(text[0])["tasks"];
+    const std::string kc_file = "/provenance/kinematic_control_file";
+    if (file.isDataset(kc_file)) {
+      const std::vector<std::string> text = file.readStrings(kc_file);
+      if (!text.empty()) tasks = provenanceYaml(file, text[0], kc_file)["tasks"];
     } else {
-      const YAML::Node kc = YAML::Load(stringAttribute(file, "scenario"))["kinematic_control"];
+      const YAML::Node kc = provenanceYaml(file, stringAttribute(file, "scenario"),
+                                           "attribute 'scenario'")["kinematic_control"];
       if (kc.IsMap()) tasks = kc["tasks"];
     }
     if (!tasks.IsSequence()) return types;
@@ -214,6 +229,13 @@ void computeTaskGroups(const Hdf5Reader& file, const MetricsOptions& opt,
         const double window =
             std::min(opt.steady_window_s, opt.steady_window_fraction * (s.end_s - s.start_s));
         s.steady_error = windowMean(tt, sp_norm, a, z, window);
+        // A run that ends just after a set-point step (or a step just before the next) has a
+        // segment too short to settle: listed, but left out of the run's maxima.
+        s.short_segment = s.end_s - s.start_s < opt.min_segment_s;
+        if (s.short_segment) {
+          g.segments.push_back(s);
+          continue;
+        }
         all_settled = all_settled && !std::isnan(s.settling_s);
         g.max_steady_error = std::isnan(g.max_steady_error)
                                  ? s.steady_error
@@ -336,6 +358,20 @@ void computeGstaGains(const Hdf5Reader& file, std::int64_t n, RunMetrics& out) {
   out.k1_final_mean = sum / static_cast<double>(nv);
 }
 
+/// Metrics need strictly increasing, finite sample times; anything else is a corrupt file.
+void checkSampleTimes(const Hdf5Reader& file, const std::vector<double>& t) {
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (!std::isfinite(t[k]))
+      throw Hdf5Error(file.path() + ": /time[" + std::to_string(k) + "] is not finite");
+    if (k > 0 && !(t[k] > t[k - 1])) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "/time is not strictly increasing: [%zu] = %.17g after %.17g",
+                    k, t[k], t[k - 1]);
+      throw Hdf5Error(file.path() + ": " + buf + " (a corrupt run file)");
+    }
+  }
+}
+
 }  // namespace
 
 double trapezoid(const std::vector<double>& t, const std::vector<double>& y) {
@@ -411,10 +447,19 @@ RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& optio
   out.robot = robot_source == "inline" || robot_source.empty() ? robot_source : stem(robot_source);
   out.duration_s = doubleAttribute(file, "duration_s");
 
-  const std::vector<double> t = file.readDoubles("/time").data;
+  const Hdf5Array time = file.readDoubles("/time");
+  if (time.rank() != 1)
+    throw Hdf5Error(file.path() + ": /time has rank " + std::to_string(time.rank()) +
+                    ", expected a list of sample times");
+  const std::vector<double>& t = time.data;
   out.samples = static_cast<std::int64_t>(t.size());
   if (t.empty()) return out;
+  checkSampleTimes(file, t);
   out.end_time_s = t.back();
+  if (t.size() == 1) {
+    out.note = "one sample only: no metrics";
+    return out;
+  }
   computeTaskGroups(file, options, t, out);
   // Kinematic-only runs record zero forces: there is nothing to measure.
   out.has_forces = out.controller != "kinematic_only" && file.isDataset("/actuators/thrust");
@@ -540,7 +585,8 @@ std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
         const SegmentMetrics& s = g.segments[j];
         markdownRow(os, {markdownText(g.name) + " [" + g.unit + "]", std::to_string(j + 1),
                          number(s.start_s, 4), number(s.end_s, 4), number(s.step), number(s.band),
-                         number(s.iae), number(s.settling_s), number(s.steady_error)});
+                         number(s.iae), number(s.settling_s),
+                         number(s.steady_error) + (s.short_segment ? " (short)" : "")});
       }
   }
   return os.str();

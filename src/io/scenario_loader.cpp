@@ -4,10 +4,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/model/robot_model.hpp"
+#include "io/input_file.hpp"
 #include "io/robot_yaml.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -67,6 +69,21 @@ const std::vector<std::string> kInterpolations = {"step", "linear"};
 const std::vector<std::string> kOutputKeys = {"path", "rate_hz", "links", "chunk_samples",
                                               "compression"};
 
+// Plausibility ranges (docs/scenario.md, "Plausibility ranges"): generous bounds, so that a
+// typo such as 1e308 is an error at its key rather than a run with non-finite results.
+constexpr double kMaxDuration_s = 1e7;
+constexpr double kMinStep_s = 1e-9;
+constexpr double kMaxRate_hz = 1e7;
+constexpr double kMaxTolerance = 1.0;
+constexpr double kMaxInput = 1e15;  // scheduled thrusts, torques and forces (N, N m)
+constexpr double kMaxGain = 1e9;
+constexpr double kMaxSetpoint = 1e6;  // m and rad
+constexpr double kMaxOffset_m = 1e3;
+constexpr double kMaxFilterFrequency_rad_s = 1e4;
+constexpr double kMaxDamping = 1e3;
+constexpr double kMaxTimeConstant_s = 1e4;
+constexpr double kMaxNoise = 1e3;
+
 // ---- --set overrides ---------------------------------------------------------------------
 
 struct PathSegment {
@@ -74,9 +91,18 @@ struct PathSegment {
   long index = -1;
 };
 
+// Scenario keys nest a few levels; the bound keeps setAtPath's recursion and the error
+// messages small whatever the command line holds.
+constexpr size_t kMaxKeyPathSegments = 32;
+constexpr size_t kMaxKeyPathChars = 1024;
+
 std::vector<PathSegment> splitKeyPath(const std::string& path) {
   std::vector<PathSegment> out;
   size_t i = 0;
+  if (path.size() > kMaxKeyPathChars)
+    throw InputError("--set", path.substr(0, 40) + "...", 0,
+                     "key path too long: " + std::to_string(path.size()) + " characters, at most " +
+                         std::to_string(kMaxKeyPathChars));
   const auto bad = [&](const std::string& why) {
     return InputError("--set", path, 0, "malformed key path: " + why);
   };
@@ -104,6 +130,10 @@ std::vector<PathSegment> splitKeyPath(const std::string& path) {
     if (i == path.size()) throw bad("empty key");
   }
   if (out.empty()) throw bad("empty");
+  if (out.size() > kMaxKeyPathSegments)
+    throw InputError("--set", path.substr(0, 40) + "...", 0,
+                     "key path too deep: " + std::to_string(out.size()) + " segments, at most " +
+                         std::to_string(kMaxKeyPathSegments));
   return out;
 }
 
@@ -139,26 +169,61 @@ void setAtPath(YAML::Node node, const std::vector<PathSegment>& segs, size_t i,
   setAtPath(node[s.key], segs, i + 1, value, full);
 }
 
+/// Sections that may be a file reference, and what the file holds (for messages).
+const std::vector<std::pair<std::string, std::string>> kFileSections = {
+    {"robot", "robot"},
+    {"controller_robot", "robot"},
+    {"controller", "controller"},
+    {"kinematic_control", "kinematic-control"}};
+
+std::string joinPaths(const std::vector<std::string>& paths) {
+  std::string out;
+  for (const std::string& p : paths)
+    out += (out.empty() ? "" : ", ") + p;
+  return out.empty() ? "nothing (an absolute path that does not exist)" : out;
+}
+
+/// The file a reference names, recorded in `resolved`; a reference that matches nothing is an
+/// error at node listing every candidate tried.
+std::string resolveReference(const YamlNode& node, const std::string& what, const std::string& dir,
+                             std::vector<ConfigResolution>& resolved) {
+  const std::string ref = node.asNonEmptyString();
+  const ConfigSearch found = searchConfigPath(ref, dir);
+  if (found.path.empty())
+    node.fail(what + " file '" + ref + "' not found (searched: " + joinPaths(found.searched) +
+              ")");
+  resolved.push_back({node.path(), ref, found.path, found.origin, found.fallback});
+  return found.path;
+}
+
 /// `--set controller.gains.phi=0.02` on a scenario whose controller is a file reference: the
 /// referenced file's content replaces the reference first (the section becomes inline, and the
 /// resolved scenario stored in the output shows the values used), so gain and parameter sweeps
-/// work without copying files. The same for kinematic_control, robot and controller_robot.
-void inlineReferencedSection(YAML::Node tree, const std::vector<PathSegment>& segs,
-                             const std::string& scenario_dir, const ScenarioOverride& o) {
-  static const std::vector<std::string> kFileSections = {"controller", "kinematic_control", "robot",
-                                                         "controller_robot"};
+/// work without copying files. The same for kinematic_control, robot and controller_robot. The
+/// file is read by the strict reader, and its name is kept so that errors in it name it.
+void inlineReferencedSection(const YamlNode& root, const std::vector<PathSegment>& segs,
+                             const std::string& scenario_dir,
+                             std::map<std::string, std::string>& inlined,
+                             std::vector<ConfigResolution>& resolved) {
   if (segs.size() < 2 || segs[0].key.empty()) return;
-  if (std::find(kFileSections.begin(), kFileSections.end(), segs[0].key) == kFileSections.end())
-    return;
-  const YAML::Node section = tree[segs[0].key];
-  if (!section.IsDefined() || !section.IsScalar()) return;
-  const std::string ref = section.as<std::string>();
-  const std::string file = resolveConfigPath(ref, scenario_dir);
-  if (file.empty())
-    throw InputError("--set", o.key_path, 0,
-                     segs[0].key + " file '" + ref + "' not found (needed to apply --set " +
-                         o.key_path + "=" + o.value + ")");
-  tree[segs[0].key] = YAML::LoadFile(file);
+  const auto section = std::find_if(kFileSections.begin(), kFileSections.end(),
+                                    [&](const auto& f) { return f.first == segs[0].key; });
+  if (section == kFileSections.end()) return;
+  const std::optional<YamlNode> node = root.find(section->first);
+  if (!node || !node->isScalar()) return;
+  const std::string file = resolveReference(*node, section->second, scenario_dir, resolved);
+  YAML::Node tree = root.raw();
+  tree[section->first] = io::loadFile(file).raw();
+  inlined[section->first] = file;
+}
+
+/// A section as read: inline sections that came from a file (by --set) name that file.
+std::optional<YamlNode> section(const YamlNode& root, const std::string& key,
+                                const std::map<std::string, std::string>& inlined) {
+  std::optional<YamlNode> node = root.find(key);
+  const auto it = inlined.find(key);
+  if (!node || it == inlined.end()) return node;
+  return YamlNode(node->raw(), std::make_shared<const std::string>(it->second), "", 1);
 }
 
 /// An error inside an overridden subtree points at the override, not at a line.
@@ -176,17 +241,12 @@ std::string overrideFor(const std::string& key_path,
 // ---- sections ----------------------------------------------------------------------------
 
 RobotDescription readRobotReference(const YamlNode& node, const std::string& scenario_dir,
-                                    std::string& source) {
+                                    std::string& source, std::vector<ConfigResolution>& resolved) {
   if (node.isMap()) {
     source = "inline";
     return io::readRobotDescription(node);
   }
-  const std::string ref = node.asNonEmptyString();
-  const std::string path = resolveConfigPath(ref, scenario_dir);
-  if (path.empty())
-    node.fail("robot file '" + ref +
-              "' not found (searched the scenario's directory, "
-              "$AIAUV_CONFIG_PATH and the configs/ directory)");
+  const std::string path = resolveReference(node, "robot", scenario_dir, resolved);
   source = path;
   return loadRobotDescription(path);
 }
@@ -198,14 +258,18 @@ IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
   if (auto v = node.find("step_s")) {
     c.step_s = v->asPositiveDouble();
     if (c.step_s > duration_s) v->fail("the step must not exceed duration_s");
+    if (c.step_s < kMinStep_s) v->asPositiveDoubleWithin(kMinStep_s, duration_s);
   }
-  if (auto v = node.find("rtol")) c.cvode.rtol = v->asPositiveDouble();
-  if (auto v = node.find("atol")) c.cvode.atol = v->asPositiveDouble();
-  if (auto v = node.find("max_step_s")) c.cvode.max_step_s = v->asNonNegativeDouble();
-  if (auto v = node.find("initial_step_s")) c.cvode.initial_step_s = v->asNonNegativeDouble();
+  if (auto v = node.find("rtol")) c.cvode.rtol = v->asPositiveDoubleAtMost(kMaxTolerance);
+  if (auto v = node.find("atol")) c.cvode.atol = v->asPositiveDoubleAtMost(kMaxTolerance);
+  if (auto v = node.find("max_step_s"))
+    c.cvode.max_step_s = v->asNonNegativeDoubleAtMost(kMaxDuration_s);
+  if (auto v = node.find("initial_step_s"))
+    c.cvode.initial_step_s = v->asNonNegativeDoubleAtMost(kMaxDuration_s);
   if (auto v = node.find("max_num_steps")) c.cvode.max_num_steps = v->asIntAtLeast(1);
   if (auto v = node.find("max_order")) c.cvode.max_order = v->asIntInRange(1, 12);
-  if (auto v = node.find("quaternion_tolerance")) c.quaternion_tolerance = v->asPositiveDouble();
+  if (auto v = node.find("quaternion_tolerance"))
+    c.quaternion_tolerance = v->asPositiveDoubleAtMost(kMaxTolerance);
   c.cvode.method =
       c.method == IntegratorMethod::kCvodeAdams ? CvodeMethod::kAdams : CvodeMethod::kBdf;
   if (c.method == IntegratorMethod::kCvodeBdf && c.cvode.max_order > 5)
@@ -214,13 +278,13 @@ IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
 }
 
 std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension,
-                                       const std::string& what) {
+                                       const std::string& what, double bound) {
   std::vector<ScheduleKnot> knots;
   for (const YamlNode& knot : node.elements()) {
     knot.checkKeys({"time_s", "value"});
     ScheduleKnot k;
     const YamlNode time = knot.required("time_s");
-    k.time_s = time.asNonNegativeDouble();
+    k.time_s = time.asNonNegativeDoubleAtMost(kMaxDuration_s);
     if (!knots.empty() && !(k.time_s > knots.back().time_s))
       time.fail("times must increase strictly (previous entry: " +
                 std::to_string(knots.back().time_s) + " s)");
@@ -228,7 +292,7 @@ std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension,
     if (!value.isSequence() || static_cast<int>(value.size()) != dimension)
       value.fail("expected " + std::to_string(dimension) + " values (" + what + "), got " +
                  value.describe());
-    k.value = value.asVecX(dimension);
+    k.value = value.asVecXBounded(dimension, bound);
     knots.push_back(std::move(k));
   }
   return knots;
@@ -240,13 +304,13 @@ OpenLoopScheduleConfig readOpenLoop(const YamlNode& node, const RobotModel& mode
   if (auto v = node.find("interpolation"))
     c.interpolation = static_cast<Interpolation>(v->asChoice(kInterpolations));
   if (auto v = node.find("thrust_n"))
-    c.thrust_n = readSchedule(*v, model.numThrusters(), "one per thruster");
+    c.thrust_n = readSchedule(*v, model.numThrusters(), "one per thruster", kMaxInput);
   if (auto v = node.find("joint_torque_nm"))
-    c.joint_torque_nm = readSchedule(*v, model.numJoints(), "one per joint");
+    c.joint_torque_nm = readSchedule(*v, model.numJoints(), "one per joint", kMaxInput);
   if (auto v = node.find("generalized_force")) {
     if (!c.thrust_n.empty() || !c.joint_torque_nm.empty())
       v->fail("give either generalized_force (applied directly) or thrust_n/joint_torque_nm");
-    c.generalized_force = readSchedule(*v, model.numVelocities(), "one per entry of zeta");
+    c.generalized_force = readSchedule(*v, model.numVelocities(), "one per entry of zeta", kMaxInput);
   }
   return c;
 }
@@ -258,7 +322,7 @@ OutputConfig readOutput(const std::optional<YamlNode>& section, const std::strin
   const YamlNode& node = *section;
   node.checkKeys(kOutputKeys);
   if (auto v = node.find("path")) c.path = v->asNonEmptyString();
-  if (auto v = node.find("rate_hz")) c.rate_hz = v->asPositiveDouble();
+  if (auto v = node.find("rate_hz")) c.rate_hz = v->asPositiveDoubleAtMost(kMaxRate_hz);
   if (auto v = node.find("links")) c.links = v->asBool();
   if (auto v = node.find("chunk_samples")) c.chunk_samples = v->asIntInRange(1, 1 << 20);
   if (auto v = node.find("compression")) c.compression = v->asIntInRange(0, 9);
@@ -338,8 +402,9 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     kc.srmtp.null_space =
         v->asChoice(kNullSpaceModes) == 0 ? NullSpaceMode::kStacked : NullSpaceMode::kPerLevel;
   if (auto v = node.find("feedforward")) kc.srmtp.feedforward = v->asBool();
-  if (auto v = node.find("damping_max")) kc.srmtp.damping_max = v->asNonNegativeDouble();
-  if (auto v = node.find("singular_threshold")) kc.srmtp.singular_threshold = v->asPositiveDouble();
+  if (auto v = node.find("damping_max")) kc.srmtp.damping_max = v->asNonNegativeDoubleAtMost(kMaxDamping);
+  if (auto v = node.find("singular_threshold"))
+    kc.srmtp.singular_threshold = v->asPositiveDoubleAtMost(kMaxDamping);
   if (auto v = node.find("projector_tolerance"))
     kc.srmtp.projector_tolerance = v->asDoubleInRange(0.0, 1.0);
   const YamlNode tasks = node.required("tasks");
@@ -363,7 +428,7 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     } else if (auto v = t.find("link")) {
       v->fail("a joint_configuration task has no link");
     }
-    if (auto v = t.find("point_m")) spec.point_m = v->asVec3();
+    if (auto v = t.find("point_m")) spec.point_m = v->asVec3Bounded(kMaxOffset_m);
     if (auto v = t.find("components")) spec.components = readComponents(*v, spec.type, model);
     if (auto v = t.find("position_frame"))
       spec.position_frame = v->asChoice({"link", "inertial"}) == 0 ? PositionErrorFrame::kLink
@@ -383,7 +448,7 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
                 gain.describe());
     spec.gain = VecX(m);
     for (int i = 0; i < m; ++i)
-      spec.gain[i] = gain.at(static_cast<size_t>(i)).asPositiveDouble();
+      spec.gain[i] = gain.at(static_cast<size_t>(i)).asPositiveDoubleAtMost(kMaxGain);
     const YamlNode priority = t.required("priority");
     spec.priority = priority.asIntAtLeast(1);
     if (kc.srmtp.null_space == NullSpaceMode::kStacked)
@@ -400,7 +465,8 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     if (auto v = t.find("interpolation"))
       interpolation = static_cast<Interpolation>(v->asChoice(kInterpolations));
     const YamlNode setpoints = t.required("setpoints");
-    std::vector<ScheduleKnot> knots = readSchedule(setpoints, m, "one per task component");
+    std::vector<ScheduleKnot> knots =
+        readSchedule(setpoints, m, "one per task component", kMaxSetpoint);
     if (knots.empty()) setpoints.fail("expected at least one set-point");
     sp.setpoint = Schedule(std::move(knots), interpolation, m);
     if (auto f = t.find("filter")) {
@@ -408,13 +474,17 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
         f->checkKeys(kFilterKeys);
         const std::vector<double> w =
             scalarOrList(f->required("natural_frequency_rad_s"), m,
-                         [](const YamlNode& e) { return e.asPositiveDouble(); });
+                         [](const YamlNode& e) {
+                           return e.asPositiveDoubleAtMost(kMaxFilterFrequency_rad_s);
+                         });
         std::vector<double> zeta(static_cast<size_t>(m), 1.0);
         if (auto d = f->find("damping"))
-          zeta = scalarOrList(*d, m, [](const YamlNode& e) { return e.asPositiveDouble(); });
+          zeta = scalarOrList(*d, m,
+                              [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxDamping); });
         std::vector<double> vmax(static_cast<size_t>(m), std::numeric_limits<double>::infinity());
         if (auto d = f->find("max_velocity"))
-          vmax = scalarOrList(*d, m, [](const YamlNode& e) { return e.asPositiveDouble(); });
+          vmax = scalarOrList(*d, m,
+                              [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxSetpoint); });
         for (int i = 0; i < m; ++i) {
           ReferenceFilterComponent c;
           c.natural_frequency_rad_s = w[static_cast<size_t>(i)];
@@ -439,7 +509,7 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
 VecX readGain(const YamlNode& gains, const std::string& key, int nv, bool positive) {
   const YamlNode node = gains.required(key);
   const std::vector<double> values = scalarOrList(node, nv, [&](const YamlNode& e) {
-    return positive ? e.asPositiveDouble() : e.asNonNegativeDouble();
+    return positive ? e.asPositiveDoubleAtMost(kMaxGain) : e.asNonNegativeDoubleAtMost(kMaxGain);
   });
   return Eigen::Map<const VecX>(values.data(), nv);
 }
@@ -499,13 +569,14 @@ void readController(const YamlNode& node, const RobotModel& model, Scenario& sc)
       dc.ideal_actuation = mode == 2;
       dc.allocation.mode = mode == 1 ? AllocationDamping::kVariable : AllocationDamping::kConstant;
     }
-    if (auto d = a->find("damping")) dc.allocation.damping = d->asNonNegativeDouble();
+    if (auto d = a->find("damping")) dc.allocation.damping = d->asNonNegativeDoubleAtMost(kMaxDamping);
     if (auto d = a->find("singular_threshold"))
-      dc.allocation.singular_threshold = d->asPositiveDouble();
+      dc.allocation.singular_threshold = d->asPositiveDoubleAtMost(kMaxDamping);
   }
 }
 
-Scenario readScenario(const YamlNode& root, const std::string& path) {
+Scenario readScenario(const YamlNode& root, const std::string& path,
+                      const std::map<std::string, std::string>& inlined) {
   root.checkKeys(kScenarioKeys);
   Scenario sc;
   sc.source_file = path;
@@ -514,16 +585,19 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
   sc.name = root.has("name") ? root.required("name").asNonEmptyString() : stem;
   if (auto v = root.find("description")) sc.description = v->asString();
 
-  sc.robot = readRobotReference(root.required("robot"), dir, sc.robot_source);
+  root.required("robot");  // a missing robot is reported at the root
+  const YamlNode robot = *section(root, "robot", inlined);
+  sc.robot = readRobotReference(robot, dir, sc.robot_source, sc.resolved_files);
   const RobotModel plant = [&] {
     try {
       return RobotModel(sc.robot);
     } catch (const ModelError& e) {
-      throw root.required("robot").error(e.what());
+      throw robot.error(e.what());
     }
   }();
-  if (auto v = root.find("controller_robot")) {
-    sc.controller_robot = readRobotReference(*v, dir, sc.controller_robot_source);
+  if (auto v = section(root, "controller_robot", inlined)) {
+    sc.controller_robot =
+        readRobotReference(*v, dir, sc.controller_robot_source, sc.resolved_files);
     try {
       const RobotModel controller(sc.controller_robot);
       if (controller.numJoints() != plant.numJoints() ||
@@ -539,7 +613,7 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
 
   sc.initial_state = PlantState::zero(plant);
   if (auto v = root.find("initial_state")) sc.initial_state = io::readPlantState(*v, plant);
-  sc.duration_s = root.required("duration_s").asPositiveDouble();
+  sc.duration_s = root.required("duration_s").asPositiveDoubleAtMost(kMaxDuration_s);
 
   if (auto v = root.find("integrator")) sc.integrator = readIntegrator(*v, sc.duration_s);
   if (sc.integrator.quaternion_tolerance == 0.0)
@@ -548,13 +622,16 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
   if (auto v = root.find("control_timing")) {
     v->checkKeys(kTimingKeys);
     if (auto m = v->find("mode")) sc.control_timing.sampled = m->asChoice(kTimingModes) == 1;
-    if (auto r = v->find("rate_hz")) sc.control_timing.rate_hz = r->asPositiveDouble();
+    if (auto r = v->find("rate_hz"))
+      sc.control_timing.rate_hz = r->asPositiveDoubleAtMost(kMaxRate_hz);
   }
   if (auto v = root.find("actuator_dynamics")) {
     v->checkKeys({"thruster_time_constant_s"});
     const YamlNode tc = v->required("thruster_time_constant_s");
     const int k = plant.numThrusters();
-    VecX values = tc.isSequence() ? tc.asVecX(k) : VecX::Constant(k, tc.asNonNegativeDouble());
+    VecX values = tc.isSequence()
+                      ? tc.asVecXBounded(k, kMaxTimeConstant_s)
+                      : VecX::Constant(k, tc.asNonNegativeDoubleAtMost(kMaxTimeConstant_s));
     if (!(values.array() >= 0.0).all()) tc.fail("time constants must be >= 0");
     sc.plant_options.thruster_time_constant_s = values;
   }
@@ -562,7 +639,7 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
     v->checkKeys(kNoiseKeys);
     MeasurementNoiseConfig& n = sc.plant_options.noise;
     const auto non_negative = [&](const char* key, double& out) {
-      if (auto e = v->find(key)) out = e->asNonNegativeDouble();
+      if (auto e = v->find(key)) out = e->asNonNegativeDoubleAtMost(kMaxNoise);
     };
     non_negative("position_m", n.position_m);
     non_negative("orientation_rad", n.orientation_rad);
@@ -578,12 +655,10 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
   sc.plant_options.control_rate_hz = sc.control_timing.rate_hz;
   if (auto v = root.find("open_loop")) sc.open_loop = readOpenLoop(*v, plant);
   const RobotModel controller_model(sc.controller_robot);
-  if (auto v = root.find("kinematic_control")) {
+  if (auto v = section(root, "kinematic_control", inlined)) {
     if (v->isScalar()) {
       // A file holding the section (a ready task stack, e.g. configs/tasks/...).
-      const std::string ref = v->asNonEmptyString();
-      const std::string file = resolveConfigPath(ref, dir);
-      if (file.empty()) v->fail("kinematic-control file '" + ref + "' not found");
+      const std::string file = resolveReference(*v, "kinematic-control", dir, sc.resolved_files);
       sc.kinematic_control_source = file;
       sc.kinematic_control = readKinematicControl(io::loadFile(file), controller_model);
     } else {
@@ -591,11 +666,9 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
       sc.kinematic_control = readKinematicControl(*v, controller_model);
     }
   }
-  if (auto v = root.find("controller")) {
+  if (auto v = section(root, "controller", inlined)) {
     if (v->isScalar()) {
-      const std::string ref = v->asNonEmptyString();
-      const std::string file = resolveConfigPath(ref, dir);
-      if (file.empty()) v->fail("controller file '" + ref + "' not found");
+      const std::string file = resolveReference(*v, "controller", dir, sc.resolved_files);
       sc.controller_source = file;
       readController(io::loadFile(file), controller_model, sc);
     } else {
@@ -625,49 +698,113 @@ ScenarioOverride parseOverride(const std::string& argument) {
   return o;
 }
 
-std::string resolveConfigPath(const std::string& reference, const std::string& scenario_dir) {
+namespace {
+
+/// The configs/ directory of the nearest directory enclosing dir that has one, or "".
+fs::path enclosingConfigs(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::path d = fs::absolute(dir, ec).lexically_normal(); !d.empty(); d = d.parent_path()) {
+    if (fs::is_directory(d / "configs", ec)) return d / "configs";
+    if (d == d.parent_path()) break;
+  }
+  return {};
+}
+
+bool sameDirectory(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return !a.empty() && !b.empty() && fs::equivalent(a, b, ec);
+}
+
+}  // namespace
+
+ConfigSearch searchConfigPath(const std::string& reference, const std::string& scenario_dir) {
+  ConfigSearch out;
   const fs::path ref(reference);
   std::error_code ec;
-  if (ref.is_absolute()) return fs::is_regular_file(ref, ec) ? ref.string() : "";
-  std::vector<fs::path> dirs{scenario_dir.empty() ? fs::path(".") : fs::path(scenario_dir)};
+  const auto found = [&](const fs::path& candidate, const std::string& origin) {
+    const std::string abs = fs::absolute(candidate, ec).lexically_normal().string();
+    out.searched.push_back(abs);
+    if (!io::entryExists(abs)) return false;
+    out.path = abs;
+    out.origin = origin;
+    return true;
+  };
+  if (ref.is_absolute()) {
+    found(ref, "absolute path");
+    return out;
+  }
+  const fs::path here = scenario_dir.empty() ? fs::path(".") : fs::path(scenario_dir);
+  if (found(here / ref, "the scenario's directory")) return out;
   if (const char* env = std::getenv("AIAUV_CONFIG_PATH")) {
     std::stringstream ss(env);
     std::string d;
     while (std::getline(ss, d, ':'))
-      if (!d.empty()) dirs.emplace_back(d);
+      if (!d.empty() && found(fs::path(d) / ref, "$AIAUV_CONFIG_PATH")) return out;
   }
-  if (std::string(AIAUV_CONFIG_DIR).size() > 0) dirs.emplace_back(AIAUV_CONFIG_DIR);
-  for (const fs::path& d : dirs) {
-    const fs::path candidate = d / ref;
-    if (fs::is_regular_file(candidate, ec)) return candidate.lexically_normal().string();
-  }
-  return "";
+  const fs::path project = enclosingConfigs(here);
+  if (!project.empty() && found(project / ref, "the enclosing configs/ directory")) return out;
+  const fs::path builtin(AIAUV_CONFIG_DIR);
+  if (!builtin.empty() && !sameDirectory(builtin, project) &&
+      found(builtin / ref, "the configs/ directory of the build's source tree"))
+    out.fallback = true;
+  return out;
 }
+
+std::string resolveConfigPath(const std::string& reference, const std::string& scenario_dir) {
+  return searchConfigPath(reference, scenario_dir).path;
+}
+
+namespace {
+
+/// A --set value, through the same limits as a file (an empty value is a YAML null).
+YAML::Node parseOverrideValue(const ScenarioOverride& o) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = io::loadAllBounded(o.value, "--set");
+  } catch (const InputError& e) {
+    const std::string shown = o.value.size() > 60 ? o.value.substr(0, 57) + "..." : o.value;
+    throw InputError("--set", o.key_path, 0, "cannot parse value '" + shown + "': " + e.message());
+  }
+  if (docs.size() > 1)
+    throw InputError("--set", o.key_path, 0, "cannot parse value '" + o.value + "': more than one YAML document");
+  return docs.empty() ? YAML::Node(YAML::NodeType::Null) : docs.front();
+}
+
+/// The key path of an error from the scenario's view: errors inside a section inlined from a
+/// file have paths relative to that file.
+std::string scenarioKeyPath(const InputError& e, const std::map<std::string, std::string>& inlined) {
+  for (const auto& [key, file] : inlined)
+    if (e.file() == file)
+      return e.keyPath().empty() ? key : e.keyPath()[0] == '[' ? key + e.keyPath() : key + "." + e.keyPath();
+  return e.keyPath();
+}
+
+}  // namespace
 
 Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
   return io::rethrowYamlErrors(path, [&] {
     const YamlNode root = io::loadFile(path);
     if (!root.isMap()) root.fail("a scenario must be a map of keys");
     YAML::Node tree = root.raw();
+    const std::string dir = fs::path(path).parent_path().string();
+    std::map<std::string, std::string> inlined;
+    std::vector<ConfigResolution> resolved;
     for (const ScenarioOverride& o : overrides) {
-      YAML::Node value;
-      try {
-        value = YAML::Load(o.value);
-      } catch (const YAML::Exception& e) {
-        throw InputError("--set", o.key_path, 0, "cannot parse value '" + o.value + "': " + e.msg);
-      }
+      const YAML::Node value = parseOverrideValue(o);
       const std::vector<PathSegment> segs = splitKeyPath(o.key_path);
-      inlineReferencedSection(tree, segs, fs::path(path).parent_path().string(), o);
+      inlineReferencedSection(root, segs, dir, inlined, resolved);
       setAtPath(tree, segs, 0, value, o.key_path);
     }
     Scenario sc;
     try {
-      sc = readScenario(root, path);
+      sc = readScenario(root, path, inlined);
     } catch (const InputError& e) {
-      const std::string via = overrideFor(e.keyPath(), overrides);
+      const std::string key = scenarioKeyPath(e, inlined);
+      const std::string via = overrideFor(key, overrides);
       if (via.empty()) throw;
-      throw InputError(path, e.keyPath(), 0, e.message() + " (value from " + via + ")");
+      throw InputError(path, key, 0, e.message() + " (value from " + via + ")");
     }
+    sc.resolved_files.insert(sc.resolved_files.begin(), resolved.begin(), resolved.end());
     YAML::Emitter out;
     out << tree;
     sc.resolved_yaml = std::string(out.c_str()) + "\n";

@@ -10,11 +10,16 @@
 namespace aiauv {
 namespace io {
 
+// Plausibility ranges of state components (docs/robot-format.md, "Plausibility ranges").
+constexpr double kMaxPosition_m = 1e6;
+constexpr double kMaxAngle_rad = 1e3;
+constexpr double kMaxVelocity = 1e3;  // m/s and rad/s
+
 PlantState readPlantState(const YamlNode& node, const RobotModel& model) {
   node.checkKeys({"position", "quaternion", "euler", "joint_angles", "velocity"});
   PlantState state = PlantState::zero(model);
 
-  if (auto v = node.find("position")) state.config.p_world_base_m = v->asVec3();
+  if (auto v = node.find("position")) state.config.p_world_base_m = v->asVec3Bounded(kMaxPosition_m);
 
   const std::optional<YamlNode> quaternion = node.find("quaternion");
   const std::optional<YamlNode> euler = node.find("euler");
@@ -35,13 +40,15 @@ PlantState readPlantState(const YamlNode& node, const RobotModel& model) {
     state.config.q_world_base = Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized();
   }
   if (euler) {
-    state.config.q_world_base = Quat(rotationFromEulerZYX(euler->asVec3())).normalized();
+    state.config.q_world_base =
+        Quat(rotationFromEulerZYX(euler->asVec3Bounded(kMaxAngle_rad))).normalized();
   }
 
   if (auto v = node.find("joint_angles")) {
-    state.config.joint_angles_rad = v->asVecX(model.numJoints());
+    state.config.joint_angles_rad = v->asVecXBounded(model.numJoints(), kMaxAngle_rad);
   }
-  if (auto v = node.find("velocity")) state.zeta = v->asVecX(model.numVelocities());
+  if (auto v = node.find("velocity"))
+    state.zeta = v->asVecXBounded(model.numVelocities(), kMaxVelocity);
   return state;
 }
 

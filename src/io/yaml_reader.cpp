@@ -1,15 +1,19 @@
 #include "io/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <utility>
+
+#include "io/input_file.hpp"
 
 namespace aiauv::io {
 namespace {
@@ -63,6 +67,81 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   }
   return d[n][m];
 }
+
+/// Counts the nodes of the event stream as they would be after alias expansion (an alias adds
+/// the size of the node it names) and the nesting depth, and stops at the first excess.
+class BudgetCounter final : public YAML::EventHandler {
+ public:
+  explicit BudgetCounter(std::string source) : source_(std::move(source)) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    // An alias inside the node it names makes the tree a cycle: every walk would loop.
+    for (const Open& o : stack_)
+      if (o.anchor == anchor) fail(mark, "a YAML alias refers to a node that contains it");
+    const auto it = sizes_.find(anchor);
+    add(mark, it == sizes_.end() ? 1 : it->second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string&) override {
+    leaf(mark, anchor);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Open {
+    YAML::anchor_t anchor;
+    std::size_t nodes;
+  };
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& what) const {
+    throw InputError(source_, "", mark.is_null() ? 0 : mark.line + 1, what);
+  }
+  void count(const YAML::Mark& mark, std::size_t n) {
+    total_ += n;
+    if (total_ > kMaxYamlNodes)
+      fail(mark, "more than " + std::to_string(kMaxYamlNodes) +
+                     " YAML nodes after alias expansion (nested aliases: an alias bomb?)");
+  }
+  /// A leaf or an alias: n nodes of the innermost open collection.
+  void add(const YAML::Mark& mark, std::size_t n) {
+    count(mark, n);
+    if (!stack_.empty()) stack_.back().nodes += n;
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    add(mark, 1);
+    if (anchor != YAML::NullAnchor) sizes_[anchor] = 1;
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    if (static_cast<int>(stack_.size()) >= kMaxYamlDepth)
+      fail(mark, "YAML nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+    count(mark, 1);
+    stack_.push_back({anchor, 1});
+  }
+  /// A finished collection counts, with everything in it, into its parent.
+  void close() {
+    const Open done = stack_.back();
+    stack_.pop_back();
+    if (!stack_.empty()) stack_.back().nodes += done.nodes;
+    if (done.anchor != YAML::NullAnchor) sizes_[done.anchor] = done.nodes;
+  }
+
+  std::string source_;
+  std::vector<Open> stack_;
+  std::map<YAML::anchor_t, std::size_t> sizes_;
+  std::size_t total_ = 0;
+};
 
 void checkDuplicateKeys(const YamlNode& node) {
   if (node.isMap()) {
@@ -262,6 +341,38 @@ double YamlNode::asDoubleInRange(double min, double max) const {
   return value;
 }
 
+namespace {
+
+std::string plausibleRange(double min, double max, const std::string& got) {
+  std::ostringstream range;
+  range << "outside the plausible range [" << min << ", " << max << "], got " << got;
+  return range.str();
+}
+
+}  // namespace
+
+double YamlNode::asPositiveDoubleAtMost(double max) const {
+  return asPositiveDoubleWithin(0.0, max);
+}
+
+double YamlNode::asPositiveDoubleWithin(double min, double max) const {
+  const double value = asPositiveDouble();
+  if (value < min || value > max) fail(plausibleRange(min, max, node_.Scalar()));
+  return value;
+}
+
+double YamlNode::asNonNegativeDoubleAtMost(double max) const {
+  const double value = asNonNegativeDouble();
+  if (value > max) fail(plausibleRange(0.0, max, node_.Scalar()));
+  return value;
+}
+
+double YamlNode::asPlausibleDouble(double bound) const {
+  const double value = asDouble();
+  if (std::abs(value) > bound) fail(plausibleRange(-bound, bound, node_.Scalar()));
+  return value;
+}
+
 int YamlNode::asInt() const {
   int value = 0;
   if (!isPlainScalar() || !YAML::convert<int>::decode(node_, value)) {
@@ -275,6 +386,13 @@ int YamlNode::asIntAtLeast(int min) const {
   if (value < min) {
     fail("must be at least " + std::to_string(min) + ", got " + std::to_string(value));
   }
+  return value;
+}
+
+int YamlNode::asIntWithin(int min, int max) const {
+  const int value = asIntAtLeast(min);
+  if (value > max)
+    fail(plausibleRange(min, max, std::to_string(value)));
   return value;
 }
 
@@ -319,7 +437,7 @@ std::size_t YamlNode::asChoice(const std::vector<std::string>& choices) const {
 
 // ---- numeric lists ---------------------------------------------------------------------
 
-VecX YamlNode::numberList(Eigen::Index length) const {
+VecX YamlNode::numberList(Eigen::Index length, double bound) const {
   const std::size_t expected = static_cast<std::size_t>(length);
   if (!isSequence()) {
     fail("expected a list of " + plural(expected, "number", "numbers") + ", got " + describe());
@@ -330,8 +448,10 @@ VecX YamlNode::numberList(Eigen::Index length) const {
          std::to_string(items.size()));
   }
   VecX out(length);
-  for (Eigen::Index i = 0; i < length; ++i)
-    out[i] = items[static_cast<std::size_t>(i)].asDouble();
+  for (Eigen::Index i = 0; i < length; ++i) {
+    const YamlNode& item = items[static_cast<std::size_t>(i)];
+    out[i] = std::isinf(bound) ? item.asDouble() : item.asPlausibleDouble(bound);
+  }
   return out;
 }
 
@@ -361,6 +481,24 @@ Mat6 YamlNode::asMat6() const {
   for (Eigen::Index r = 0; r < 6; ++r) {
     out.row(r) = rows[static_cast<std::size_t>(r)].numberList(6).transpose();
   }
+  return out;
+}
+
+Vec3 YamlNode::asVec3Bounded(double bound) const {
+  return numberList(3, bound);
+}
+
+VecX YamlNode::asVecXBounded(Eigen::Index length, double bound) const {
+  return numberList(length, bound);
+}
+
+Mat6 YamlNode::asMat6Bounded(double bound) const {
+  if (!isSequence()) fail("expected a 6x6 matrix as a list of 6 rows, got " + describe());
+  const std::vector<YamlNode> rows = elements();
+  if (rows.size() != 6) fail("expected 6 rows, got " + std::to_string(rows.size()));
+  Mat6 out;
+  for (Eigen::Index r = 0; r < 6; ++r)
+    out.row(r) = rows[static_cast<std::size_t>(r)].numberList(6, bound).transpose();
   return out;
 }
 
@@ -395,13 +533,22 @@ Mat6 YamlNode::as<Mat6>() const {
 
 // ---- documents -------------------------------------------------------------------------
 
-YamlNode parseString(const std::string& text, const std::string& source_name) {
-  std::vector<YAML::Node> documents;
+std::vector<YAML::Node> loadAllBounded(const std::string& text, const std::string& source_name) {
+  checkUtf8Text(text, source_name);
   try {
-    documents = YAML::LoadAll(text);
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    BudgetCounter budget(source_name);
+    while (parser.HandleNextDocument(budget)) {
+    }
+    return YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(source_name, "", exceptionLine(e), "YAML syntax error: " + e.msg);
   }
+}
+
+YamlNode parseString(const std::string& text, const std::string& source_name) {
+  const std::vector<YAML::Node> documents = loadAllBounded(text, source_name);
   if (documents.empty()) throw InputError(source_name, "", 0, "no YAML document (empty input)");
   if (documents.size() > 1) {
     throw InputError(source_name, "", std::max(markLine(documents[1]), 0),
@@ -413,20 +560,7 @@ YamlNode parseString(const std::string& text, const std::string& source_name) {
 }
 
 YamlNode loadFile(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) throw InputError(path, "", 0, "file not found");
-  if (std::filesystem::is_directory(status)) {
-    throw InputError(path, "", 0, "is a directory, not a YAML file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path, "", 0, std::string("cannot open file: ") + std::strerror(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", 0, "cannot read file");
-  return parseString(text.str(), path);
+  return parseString(readRegularFile(path, kMaxYamlFileBytes, "a YAML file"), path);
 }
 
 std::optional<std::string> closestMatch(const std::string& word,

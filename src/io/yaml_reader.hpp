@@ -15,6 +15,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -90,6 +91,13 @@ class YamlNode {
   double asPositiveDouble() const;                       ///< > 0
   double asNonNegativeDouble() const;                    ///< >= 0
   double asDoubleInRange(double min, double max) const;  ///< min <= x <= max
+  // Plausibility ranges (docs/robot-format.md): the sign rule first, with its usual message,
+  // then "outside the plausible range [min, max]".
+  double asPositiveDoubleAtMost(double max) const;              ///< 0 < x <= max
+  double asPositiveDoubleWithin(double min, double max) const;  ///< x > 0, min <= x <= max
+  double asNonNegativeDoubleAtMost(double max) const;           ///< 0 <= x <= max
+  double asPlausibleDouble(double bound) const;                 ///< |x| <= bound
+  int asIntWithin(int min, int max) const;  ///< asIntAtLeast(min), then <= max
   int asInt() const;                                     ///< an integer (3, not 3.0)
   int asIntAtLeast(int min) const;
   int asIntInRange(int min, int max) const;
@@ -107,6 +115,11 @@ class YamlNode {
   VecX asVecX(Eigen::Index length) const;
   /// A list of 6 rows of 6 numbers, row by row.
   Mat6 asMat6() const;
+  /// The same, with every element in [-bound, bound] (plausibility ranges: an element out of
+  /// range is reported at its own path, "cg_m[1]").
+  Vec3 asVec3Bounded(double bound) const;
+  VecX asVecXBounded(Eigen::Index length, double bound) const;
+  Mat6 asMat6Bounded(double bound) const;
 
   // ---- typed shortcuts on maps -----------------------------------------------------------
   template <typename T>
@@ -128,7 +141,8 @@ class YamlNode {
 
  private:
   YamlNode element(std::size_t i, const YAML::Node& value) const;
-  VecX numberList(Eigen::Index length) const;
+  VecX numberList(Eigen::Index length,
+                  double bound = std::numeric_limits<double>::infinity()) const;
 
   YAML::Node node_{YAML::NodeType::Undefined};
   std::shared_ptr<const std::string> file_;
@@ -158,7 +172,20 @@ Vec4 YamlNode::as<Vec4>() const;
 template <>
 Mat6 YamlNode::as<Mat6>() const;
 
-/// Reads and parses a YAML file. A missing or unreadable file is an InputError with line 0;
+/// Limits of every YAML read (docs/reliability.md): nodes after alias expansion, and nesting.
+/// yaml-cpp shares the node an alias names, so a few hundred bytes of nested aliases describe
+/// billions of nodes; every walk over the tree (the readers, the duplicate-key check, the
+/// emitter) would visit them all. The limits are checked on the parser's event stream, before
+/// any tree is built or walked.
+constexpr std::size_t kMaxYamlNodes = 1000000;
+constexpr int kMaxYamlDepth = 100;
+
+/// Every document of text, after checking the encoding (UTF-8, no NUL) and the limits above.
+/// Throws InputError(source_name, "", line, ...) for a syntax error or a limit.
+std::vector<YAML::Node> loadAllBounded(const std::string& text, const std::string& source_name);
+
+/// Reads and parses a YAML file. A missing or unreadable file is an InputError with line 0, and
+/// so is anything but a regular file of at most kMaxYamlFileBytes (io/input_file.hpp);
 /// a syntax error carries its line. The file must hold exactly one document; duplicate keys
 /// anywhere in it are errors.
 YamlNode loadFile(const std::string& path);

@@ -22,6 +22,9 @@ struct MetricsOptions {
   double settle_floor_rad = 1e-3;  ///< absolute floor of the band for angle groups (rad)
   double steady_window_s = 5.0;    ///< steady-state window: the last min(this, 10 %) of a segment
   double steady_window_fraction = 0.1;
+  /// Segments shorter than this (s) are listed but left out of max_steady_error and
+  /// max_settling_s: e.g. the one-sample segment of a run ending on a set-point time.
+  double min_segment_s = 1.0;
 };
 
 constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
@@ -35,6 +38,7 @@ struct SegmentMetrics {
   double iae = kNoValue;           ///< integral of ||tracking error||_2 over the segment
   double settling_s = kNoValue;    ///< from start_s; NaN if never inside the band for good
   double steady_error = kNoValue;  ///< mean ||set-point error||_2 over the end window
+  bool short_segment = false;      ///< shorter than MetricsOptions::min_segment_s: not in maxima
 };
 
 /// A task's components of one kind: positions (m) or angles (rad). A task of one kind is one
@@ -56,6 +60,7 @@ struct RunMetrics {
   std::string robot, controller, actuation, scenario, status, status_message;
   double end_time_s = kNoValue, duration_s = kNoValue;
   std::int64_t samples = 0;
+  std::string note;  ///< why metrics are missing (e.g. a single sample); empty otherwise
   std::vector<TaskGroupMetrics> groups;
 
   bool has_forces = false;  ///< false for kinematic-only and open-loop-free files

@@ -22,9 +22,23 @@ ScenarioOverride parseOverride(const std::string& argument);
 /// Loads and validates a scenario file, with overrides applied in order.
 Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
 
-/// Resolves a robot (or other config) reference: an absolute path as is; a relative one
-/// against the scenario's directory, then each directory of $AIAUV_CONFIG_PATH (colon-
-/// separated), then the repository's configs/ directory. Returns "" when nothing exists.
+/// The outcome of looking up a config reference (docs/scenario.md, "Config files").
+struct ConfigSearch {
+  std::string path;                   ///< absolute; empty when nothing was found
+  std::string origin;                 ///< which step of the search order found it
+  bool fallback = false;              ///< only the build's own configs/ directory had it
+  std::vector<std::string> searched;  ///< every candidate tried, in order
+};
+
+/// Looks a reference up: an absolute path as is; a relative one in the scenario's directory,
+/// then each directory of $AIAUV_CONFIG_PATH (colon-separated), then the configs/ directory of
+/// the nearest enclosing directory of the scenario that has one (a checkout or copy of the
+/// repository), then the configs/ directory of the source tree the binary was built from. The
+/// first candidate that exists as a directory entry of any kind wins (so that the reader can
+/// say what it is when it is not a regular file).
+ConfigSearch searchConfigPath(const std::string& reference, const std::string& scenario_dir);
+
+/// searchConfigPath(...).path.
 std::string resolveConfigPath(const std::string& reference, const std::string& scenario_dir);
 
 }  // namespace aiauv

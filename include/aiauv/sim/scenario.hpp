@@ -51,6 +51,15 @@ enum class ControllerType {
   kDynamic,        ///< SRMTP + a velocity-control law + thruster allocation (paper eq. 13)
 };
 
+/// How one file reference of a scenario was found (docs/scenario.md, "Config files").
+struct ConfigResolution {
+  std::string key;        ///< the scenario key: "robot", "controller", ...
+  std::string reference;  ///< as written in the scenario
+  std::string path;       ///< the absolute path read
+  std::string origin;     ///< where in the search order it was found
+  bool fallback = false;  ///< found only in the build's own configs/ (announced by the CLI)
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -78,6 +87,8 @@ struct Scenario {
   /// First-order thruster dynamics and measurement noise (both off by default).
   ClosedLoopOptions plant_options;
   OutputConfig output;
+  /// Every file reference, in the order it was resolved.
+  std::vector<ConfigResolution> resolved_files;
 };
 
 }  // namespace aiauv
