@@ -7,11 +7,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <future>
 #include <string>
 #include <vector>
@@ -84,7 +84,8 @@ constexpr double kQuick_s = 5.0;
 
 TEST(HostileInputs, AliasBombInAScenarioIsRefusedQuickly) {
   TempDir dir;
-  const std::string path = dir.write("bomb.yaml", std::string(kScenario) + aliasBomb("description"));
+  const std::string path =
+      dir.write("bomb.yaml", std::string(kScenario) + aliasBomb("description"));
   InputError e("", "", 0, "");
   EXPECT_LT(secondsFor([&] { e = inputError([&] { loadScenario(path); }); }), kQuick_s);
   EXPECT_EQ(e.file(), path);
@@ -123,8 +124,8 @@ TEST(HostileInputs, AliasBombInASetValueIsRefusedQuickly) {
 
 TEST(HostileInputs, DeepNestingAndSelfReferencingAliasesAreRefused) {
   const std::string deep = "a: " + std::string(500, '[') + std::string(500, ']') + "\n";
-  EXPECT_TRUE(contains(inputError([&] { io::parseString(deep, "deep.yaml"); }).message(),
-                       "nested deeper"));
+  EXPECT_TRUE(
+      contains(inputError([&] { io::parseString(deep, "deep.yaml"); }).message(), "nested deeper"));
   // Each must be refused; which check catches the cycle is yaml-cpp's business.
   inputError([&] { io::parseString("a: &a [1, *a]\n", "cycle.yaml"); });
 }
@@ -135,7 +136,8 @@ TEST(HostileInputs, FifoScenarioIsRefusedWithoutBlocking) {
   TempDir dir;
   const std::string fifo = dir.file("s.yaml");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  auto load = std::async(std::launch::async, [&] { return inputError([&] { loadScenario(fifo); }); });
+  auto load =
+      std::async(std::launch::async, [&] { return inputError([&] { loadScenario(fifo); }); });
   if (load.wait_for(std::chrono::seconds(60)) != std::future_status::ready) {
     // Unblock the reader so that the test ends, then fail.
     const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
@@ -218,8 +220,8 @@ TEST(HostileInputs, DuplicateKeyInAFileInlinedBySetNamesThatFileAndLine) {
 
 TEST(HostileInputs, ErrorInAFileInlinedBySetNamesThatFileAndLine) {
   TempDir dir;
-  const std::string controller = dir.write(
-      "smc_local.yaml", "type: smc\ngains:\n  k: 1.0\n  k_d: -3\n  phi: 0.1\n");
+  const std::string controller =
+      dir.write("smc_local.yaml", "type: smc\ngains:\n  k: 1.0\n  k_d: -3\n  phi: 0.1\n");
   const std::string path = dir.write("s.yaml", kControlledScenario);
   const InputError e =
       inputError([&] { loadScenario(path, {parseOverride("controller.gains.phi=0.02")}); });
@@ -247,7 +249,8 @@ TEST(HostileInputs, SetKeyPathOfTenThousandSegmentsIsRefused) {
   EXPECT_TRUE(contains(inputError([&] { parseOverride(deep + "=1"); }).message(), "too deep"));
 }
 
-// ---- config search order -------------------------------------------------------------------------
+// ---- config search order
+// -------------------------------------------------------------------------
 
 TEST(HostileInputs, NotFoundListsTheSearchedPaths) {
   TempDir dir;
@@ -277,8 +280,10 @@ TEST(HostileInputs, BuildTreeFallbackIsAnnouncedAndValidatePrintsResolvedPaths) 
   const std::string robot = sourcePath("configs/robots/eelume_table1.yaml");
   const CliResult run = runCli({"run", "s.yaml", "-o", "x.h5"}, dir.path());
   ASSERT_EQ(run.exit_code, exit_code::kOk) << run.output;
-  EXPECT_TRUE(contains(run.output, "note: robot: 'robots/eelume_table1.yaml' found in the "
-                                   "build's configs/: " + robot))
+  EXPECT_TRUE(contains(run.output,
+                       "note: robot: 'robots/eelume_table1.yaml' found in the "
+                       "build's configs/: " +
+                           robot))
       << run.output;
   const CliResult quiet = runCli({"run", "s.yaml", "-q", "-o", "y.h5"}, dir.path());
   EXPECT_EQ(quiet.output, "");
@@ -288,7 +293,8 @@ TEST(HostileInputs, BuildTreeFallbackIsAnnouncedAndValidatePrintsResolvedPaths) 
       << validate.output;
 }
 
-// ---- plausibility ranges ---------------------------------------------------------------------------
+// ---- plausibility ranges
+// ---------------------------------------------------------------------------
 
 TEST(HostileInputs, ImplausibleRobotValuesAreRefusedAtTheirKey) {
   std::string robot = readTextFile(table1RobotPath());
@@ -300,8 +306,8 @@ TEST(HostileInputs, ImplausibleRobotValuesAreRefusedAtTheirKey) {
   EXPECT_GT(e.line(), 0);
   EXPECT_TRUE(contains(e.message(), "outside the plausible range [0, 100]")) << e.what();
   const InputError m = inputError([] {
-    parseRobotDescription("name: r\nlinks:\n  - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 1e9}\n",
-                          "r.yaml");
+    parseRobotDescription(
+        "name: r\nlinks:\n  - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 1e9}\n", "r.yaml");
   });
   EXPECT_EQ(m.keyPath(), "links[0].mass_kg") << m.what();
   EXPECT_EQ(m.line(), 3);
@@ -309,14 +315,18 @@ TEST(HostileInputs, ImplausibleRobotValuesAreRefusedAtTheirKey) {
 
 TEST(HostileInputs, ImplausibleStateAndScenarioValuesAreRefusedAtTheirKey) {
   const RobotModel model = loadRobotModel(table1RobotPath());
-  const InputError s = inputError([&] { parsePlantState("position: [0, 1e308, 0]\n", "st.yaml", model); });
+  const InputError s =
+      inputError([&] { parsePlantState("position: [0, 1e308, 0]\n", "st.yaml", model); });
   EXPECT_EQ(s.keyPath(), "position[1]") << s.what();
   TempDir dir;
   const std::string path = dir.write("s.yaml", kScenario);
   const InputError d = inputError([&] { loadScenario(path, {parseOverride("duration_s=1e308")}); });
   EXPECT_EQ(d.keyPath(), "duration_s") << d.what();
-  const InputError v = inputError(
-      [&] { loadScenario(path, {parseOverride("initial_state.velocity=[1e308, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]")}); });
+  const InputError v = inputError([&] {
+    loadScenario(
+        path,
+        {parseOverride("initial_state.velocity=[1e308, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]")});
+  });
   EXPECT_EQ(v.keyPath(), "initial_state.velocity[0]") << v.what();
 }
 
@@ -335,7 +345,8 @@ TEST(HostileInputs, EveryConfigAndScenarioOfTheRepositoryIsWithinTheRanges) {
     EXPECT_NO_THROW(loadPlantState(entry.path().string(), model)) << entry.path();
 }
 
-// ---- corrupt HDF5 run files --------------------------------------------------------------------------
+// ---- corrupt HDF5 run files
+// --------------------------------------------------------------------------
 
 /// A file whose /time is chunked and extended to `rows` rows of which none is written.
 void writeUnwrittenTime(const std::string& path, hsize_t rows) {
@@ -344,7 +355,8 @@ void writeUnwrittenTime(const std::string& path, hsize_t rows) {
   const hid_t space = H5Screate_simple(1, dims, maxdims);
   const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_chunk(plist, 1, chunk);
-  const hid_t set = H5Dcreate2(file, "/time", H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+  const hid_t set =
+      H5Dcreate2(file, "/time", H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
   H5Dclose(set);
   H5Pclose(plist);
   H5Sclose(space);
@@ -372,8 +384,7 @@ TEST(HostileInputs, DatasetDeclaringUnwrittenRowsIsRefusedBeforeAllocating) {
 
 /// A small run file: /time as given and one task, with optional kinematic-control provenance.
 void writeSmallRun(const std::string& path, const std::vector<double>& t,
-                   const std::string& task_yaml = "",
-                   const std::vector<double>& setpoint = {}) {
+                   const std::string& task_yaml = "", const std::vector<double>& setpoint = {}) {
   Hdf5Writer w(path, 64, 1);
   const int time = w.addSeries("/time", {}, "s", "");
   const int sp = w.addSeries("/tasks/reach/setpoint", {1}, "m", "");
@@ -444,7 +455,8 @@ TEST(HostileInputs, SummaryOutputThatIsAnInputIsRefused) {
   EXPECT_EQ(runCli({"summary", "x.h5", "--csv", "x.csv"}, dir.path()).exit_code, exit_code::kOk);
 }
 
-// ---- summary segments --------------------------------------------------------------------------------
+// ---- summary segments
+// --------------------------------------------------------------------------------
 
 TEST(HostileInputs, RunEndingOnASetPointTimeGivesSaneSteadyStateErrors) {
   TempDir dir;
@@ -466,6 +478,25 @@ TEST(HostileInputs, RunEndingOnASetPointTimeGivesSaneSteadyStateErrors) {
   EXPECT_FALSE(std::isnan(g.max_settling_s));
   const CliResult r = runCli({"summary", "step.h5", "--segments"}, dir.path());
   EXPECT_TRUE(contains(r.output, "(short)")) << r.output;
+}
+
+TEST(HostileInputs, FastSmcRunEndingOnItsSetPointTimeGivesSaneSummary) {
+  // The front and back set-points step at t = 110 s: the last sample opens a new segment.
+  TempDir dir;
+  const CliResult run = runCli({"run", sourcePath("scenarios/paper/fig2_smc_fast.yaml"), "--set",
+                                "duration_s=110", "-q", "-o", "x.h5"},
+                               dir.path());
+  ASSERT_EQ(run.exit_code, exit_code::kOk) << run.output;
+  const RunMetrics m = computeRunMetrics(Hdf5Reader(dir.file("x.h5")), MetricsOptions{});
+  for (const char* name : {"front_orientation", "back_orientation"}) {
+    const auto g = std::find_if(m.groups.begin(), m.groups.end(),
+                                [&](const TaskGroupMetrics& x) { return x.name == name; });
+    ASSERT_NE(g, m.groups.end()) << name;
+    ASSERT_EQ(g->segments.size(), 2u) << name;
+    EXPECT_TRUE(g->segments.back().short_segment) << name;
+    EXPECT_GT(g->segments.back().steady_error, 0.4) << name;  // the step itself, listed
+    EXPECT_LT(g->max_steady_error, 0.01) << name;             // 0.61 / 0.5 rad before
+  }
 }
 
 }  // namespace

@@ -13,10 +13,12 @@ bool sameInode(const struct stat& a, const struct stat& b) {
 }  // namespace
 
 std::string outputClash(const std::string& output_path, const std::vector<std::string>& inputs) {
-  struct stat out {}, stdout_stat {};
+  struct stat out {
+  }, stdout_stat{};
   const bool has_output = !output_path.empty() && ::stat(output_path.c_str(), &out) == 0;
   // Only a regular file on stdout can be an input (a terminal or a pipe cannot).
-  const bool stdout_file = ::fstat(STDOUT_FILENO, &stdout_stat) == 0 && S_ISREG(stdout_stat.st_mode);
+  const bool stdout_file =
+      ::fstat(STDOUT_FILENO, &stdout_stat) == 0 && S_ISREG(stdout_stat.st_mode);
   for (const std::string& input : inputs) {
     struct stat in {};
     if (::stat(input.c_str(), &in) != 0) continue;  // reported by the reader

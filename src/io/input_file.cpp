@@ -56,9 +56,9 @@ bool validSequence(const std::string& text, std::size_t i, int n) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
   for (int k = 1; k < n; ++k)
     if ((byte(static_cast<std::size_t>(k)) & 0xC0) != 0x80) return false;
-  if (n == 3 && byte(0) == 0xE0 && byte(1) < 0xA0) return false;  // overlong
+  if (n == 3 && byte(0) == 0xE0 && byte(1) < 0xA0) return false;   // overlong
   if (n == 3 && byte(0) == 0xED && byte(1) >= 0xA0) return false;  // surrogate
-  if (n == 4 && byte(0) == 0xF0 && byte(1) < 0x90) return false;  // overlong
+  if (n == 4 && byte(0) == 0xF0 && byte(1) < 0x90) return false;   // overlong
   if (n == 4 && byte(0) == 0xF4 && byte(1) >= 0x90) return false;  // > U+10FFFF
   return true;
 }
@@ -127,16 +127,17 @@ void checkUtf8Text(const std::string& text, const std::string& source) {
                            "): not a UTF-8 text file (UTF-16 or binary?)");
     const int n = sequenceLength(c);
     if (n == 0 || !validSequence(text, i, n))
-      throw InputError(source, "", line,
-                       "invalid UTF-8 (byte offset " + std::to_string(i) +
-                           "); YAML inputs must be UTF-8 text");
+      throw InputError(
+          source, "", line,
+          "invalid UTF-8 (byte offset " + std::to_string(i) + "); YAML inputs must be UTF-8 text");
     if (c == '\n') ++line;
     i += static_cast<std::size_t>(n);
   }
 }
 
 bool sameFile(const std::string& a, const std::string& b) {
-  struct stat sa {}, sb {};
+  struct stat sa {
+  }, sb{};
   if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
   return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }

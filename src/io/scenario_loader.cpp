@@ -190,8 +190,7 @@ std::string resolveReference(const YamlNode& node, const std::string& what, cons
   const std::string ref = node.asNonEmptyString();
   const ConfigSearch found = searchConfigPath(ref, dir);
   if (found.path.empty())
-    node.fail(what + " file '" + ref + "' not found (searched: " + joinPaths(found.searched) +
-              ")");
+    node.fail(what + " file '" + ref + "' not found (searched: " + joinPaths(found.searched) + ")");
   resolved.push_back({node.path(), ref, found.path, found.origin, found.fallback});
   return found.path;
 }
@@ -277,8 +276,8 @@ IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
   return c;
 }
 
-std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension,
-                                       const std::string& what, double bound) {
+std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension, const std::string& what,
+                                       double bound) {
   std::vector<ScheduleKnot> knots;
   for (const YamlNode& knot : node.elements()) {
     knot.checkKeys({"time_s", "value"});
@@ -310,7 +309,8 @@ OpenLoopScheduleConfig readOpenLoop(const YamlNode& node, const RobotModel& mode
   if (auto v = node.find("generalized_force")) {
     if (!c.thrust_n.empty() || !c.joint_torque_nm.empty())
       v->fail("give either generalized_force (applied directly) or thrust_n/joint_torque_nm");
-    c.generalized_force = readSchedule(*v, model.numVelocities(), "one per entry of zeta", kMaxInput);
+    c.generalized_force =
+        readSchedule(*v, model.numVelocities(), "one per entry of zeta", kMaxInput);
   }
   return c;
 }
@@ -402,7 +402,8 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     kc.srmtp.null_space =
         v->asChoice(kNullSpaceModes) == 0 ? NullSpaceMode::kStacked : NullSpaceMode::kPerLevel;
   if (auto v = node.find("feedforward")) kc.srmtp.feedforward = v->asBool();
-  if (auto v = node.find("damping_max")) kc.srmtp.damping_max = v->asNonNegativeDoubleAtMost(kMaxDamping);
+  if (auto v = node.find("damping_max"))
+    kc.srmtp.damping_max = v->asNonNegativeDoubleAtMost(kMaxDamping);
   if (auto v = node.find("singular_threshold"))
     kc.srmtp.singular_threshold = v->asPositiveDoubleAtMost(kMaxDamping);
   if (auto v = node.find("projector_tolerance"))
@@ -472,19 +473,17 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     if (auto f = t.find("filter")) {
       if (!(f->isScalar() && f->asString() == "none")) {
         f->checkKeys(kFilterKeys);
-        const std::vector<double> w =
-            scalarOrList(f->required("natural_frequency_rad_s"), m,
-                         [](const YamlNode& e) {
-                           return e.asPositiveDoubleAtMost(kMaxFilterFrequency_rad_s);
-                         });
+        const std::vector<double> w = scalarOrList(
+            f->required("natural_frequency_rad_s"), m,
+            [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxFilterFrequency_rad_s); });
         std::vector<double> zeta(static_cast<size_t>(m), 1.0);
         if (auto d = f->find("damping"))
-          zeta = scalarOrList(*d, m,
-                              [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxDamping); });
+          zeta = scalarOrList(
+              *d, m, [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxDamping); });
         std::vector<double> vmax(static_cast<size_t>(m), std::numeric_limits<double>::infinity());
         if (auto d = f->find("max_velocity"))
-          vmax = scalarOrList(*d, m,
-                              [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxSetpoint); });
+          vmax = scalarOrList(
+              *d, m, [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxSetpoint); });
         for (int i = 0; i < m; ++i) {
           ReferenceFilterComponent c;
           c.natural_frequency_rad_s = w[static_cast<size_t>(i)];
@@ -569,7 +568,8 @@ void readController(const YamlNode& node, const RobotModel& model, Scenario& sc)
       dc.ideal_actuation = mode == 2;
       dc.allocation.mode = mode == 1 ? AllocationDamping::kVariable : AllocationDamping::kConstant;
     }
-    if (auto d = a->find("damping")) dc.allocation.damping = d->asNonNegativeDoubleAtMost(kMaxDamping);
+    if (auto d = a->find("damping"))
+      dc.allocation.damping = d->asNonNegativeDoubleAtMost(kMaxDamping);
     if (auto d = a->find("singular_threshold"))
       dc.allocation.singular_threshold = d->asPositiveDoubleAtMost(kMaxDamping);
   }
@@ -766,16 +766,20 @@ YAML::Node parseOverrideValue(const ScenarioOverride& o) {
     throw InputError("--set", o.key_path, 0, "cannot parse value '" + shown + "': " + e.message());
   }
   if (docs.size() > 1)
-    throw InputError("--set", o.key_path, 0, "cannot parse value '" + o.value + "': more than one YAML document");
+    throw InputError("--set", o.key_path, 0,
+                     "cannot parse value '" + o.value + "': more than one YAML document");
   return docs.empty() ? YAML::Node(YAML::NodeType::Null) : docs.front();
 }
 
 /// The key path of an error from the scenario's view: errors inside a section inlined from a
 /// file have paths relative to that file.
-std::string scenarioKeyPath(const InputError& e, const std::map<std::string, std::string>& inlined) {
+std::string scenarioKeyPath(const InputError& e,
+                            const std::map<std::string, std::string>& inlined) {
   for (const auto& [key, file] : inlined)
     if (e.file() == file)
-      return e.keyPath().empty() ? key : e.keyPath()[0] == '[' ? key + e.keyPath() : key + "." + e.keyPath();
+      return e.keyPath().empty()     ? key
+             : e.keyPath()[0] == '[' ? key + e.keyPath()
+                                     : key + "." + e.keyPath();
   return e.keyPath();
 }
 

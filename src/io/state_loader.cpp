@@ -19,7 +19,8 @@ PlantState readPlantState(const YamlNode& node, const RobotModel& model) {
   node.checkKeys({"position", "quaternion", "euler", "joint_angles", "velocity"});
   PlantState state = PlantState::zero(model);
 
-  if (auto v = node.find("position")) state.config.p_world_base_m = v->asVec3Bounded(kMaxPosition_m);
+  if (auto v = node.find("position"))
+    state.config.p_world_base_m = v->asVec3Bounded(kMaxPosition_m);
 
   const std::optional<YamlNode> quaternion = node.find("quaternion");
   const std::optional<YamlNode> euler = node.find("euler");

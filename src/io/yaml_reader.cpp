@@ -391,8 +391,7 @@ int YamlNode::asIntAtLeast(int min) const {
 
 int YamlNode::asIntWithin(int min, int max) const {
   const int value = asIntAtLeast(min);
-  if (value > max)
-    fail(plausibleRange(min, max, std::to_string(value)));
+  if (value > max) fail(plausibleRange(min, max, std::to_string(value)));
   return value;
 }
 

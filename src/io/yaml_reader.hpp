@@ -97,7 +97,7 @@ class YamlNode {
   double asPositiveDoubleWithin(double min, double max) const;  ///< x > 0, min <= x <= max
   double asNonNegativeDoubleAtMost(double max) const;           ///< 0 <= x <= max
   double asPlausibleDouble(double bound) const;                 ///< |x| <= bound
-  int asIntWithin(int min, int max) const;  ///< asIntAtLeast(min), then <= max
+  int asIntWithin(int min, int max) const;                      ///< asIntAtLeast(min), then <= max
   int asInt() const;                                     ///< an integer (3, not 3.0)
   int asIntAtLeast(int min) const;
   int asIntInRange(int min, int max) const;
