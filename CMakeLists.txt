@@ -12,6 +12,7 @@ endif()
 option(AIAUV_WERROR "Treat compiler warnings as errors" ON)
 option(AIAUV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AIAUV_BUILD_BENCHMARKS "Build the Google Benchmark suite when Google Benchmark is found" ON)
+option(AIAUV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments everything with ASan and UBSan)" OFF)
 option(AIAUV_NATIVE "Optimise for the build machine (-march=native); off keeps binaries portable across cluster nodes" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -20,6 +21,15 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
              sunnonlinsolfixedpoint)
 find_package(HDF5 REQUIRED COMPONENTS C)
+
+if(AIAUV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AIAUV_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14), see docs/fuzzing.md")
+  endif()
+  # Coverage for libFuzzer and sanitizers in every target; the fuzz targets add the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings apply to our own targets only; third-party headers come in as SYSTEM includes.
 add_library(aiauv_warnings INTERFACE)
@@ -115,6 +125,10 @@ set_target_properties(aiauv-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 if(AIAUV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(AIAUV_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(AIAUV_BUILD_BENCHMARKS)
