@@ -382,6 +382,33 @@ TEST(HostileInputs, DatasetDeclaringUnwrittenRowsIsRefusedBeforeAllocating) {
   EXPECT_EQ(compare.exit_code, exit_code::kUsage) << compare.output;
 }
 
+/// Open HDF5 identifiers of this process (files, datasets, attributes, types, spaces, groups).
+long openHdf5Objects() {
+  return static_cast<long>(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL));
+}
+
+TEST(HostileInputs, ReaderErrorPathsCloseEveryHdf5Handle) {
+  // A fuzzer-found file (tests/fuzz, fuzz_hdf5) on which listing the datasets fails, and the
+  // corrupt /time above: every failure must leave no identifier open.
+  TempDir dir;
+  writeUnwrittenTime(dir.file("corrupt.h5"), 100000000);
+  const long before = openHdf5Objects();
+  for (const std::string& path :
+       {sourcePath("tests/data/fuzz/hdf5_lvisit_error.h5"), dir.file("corrupt.h5")}) {
+    try {
+      const Hdf5Reader file(path);
+      for (const std::string& d : file.datasetPaths())
+        file.readDoubles(d);
+      computeRunMetrics(file, MetricsOptions{});
+      ADD_FAILURE() << path << ": no error";
+    } catch (const Hdf5Error& e) {
+      EXPECT_TRUE(contains(e.what(), "cannot list the datasets") || contains(e.what(), "corrupt"))
+          << e.what();
+    }
+    EXPECT_EQ(openHdf5Objects(), before) << path;
+  }
+}
+
 /// A small run file: /time as given and one task, with optional kinematic-control provenance.
 void writeSmallRun(const std::string& path, const std::vector<double>& t,
                    const std::string& task_yaml = "", const std::vector<double>& setpoint = {}) {
