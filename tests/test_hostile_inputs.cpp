@@ -150,6 +150,28 @@ TEST(HostileInputs, FifoScenarioIsRefusedWithoutBlocking) {
   EXPECT_TRUE(contains(e.message(), "FIFO")) << e.what();
 }
 
+TEST(HostileInputs, FifoRunFileIsRefusedWithoutBlocking) {
+  TempDir dir;
+  const std::string fifo = dir.file("run.h5");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto open = std::async(std::launch::async, [&]() -> std::string {
+    try {
+      const Hdf5Reader file(fifo);
+    } catch (const Hdf5Error& e) {
+      return e.what();
+    }
+    return "no error";
+  });
+  if (open.wait_for(std::chrono::seconds(60)) != std::future_status::ready) {
+    const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd >= 0) ::close(fd);
+    open.wait();
+    FAIL() << "opening a FIFO as a run file blocked";
+  }
+  const std::string message = open.get();
+  EXPECT_TRUE(contains(message, "is a FIFO (named pipe), not an HDF5 file")) << message;
+}
+
 TEST(HostileInputs, RobotThatIsADirectoryFifoOrLinkLoopSaysWhatItIs) {
   TempDir dir;
   fs::create_directories(dir.file("robots/dir.yaml"));
