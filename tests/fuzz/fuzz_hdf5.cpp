@@ -10,8 +10,8 @@
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = aiauv::fuzz::writeScratch(
-      "run.h5", std::string(reinterpret_cast<const char*>(data), size));
+  const std::string path =
+      aiauv::fuzz::writeScratch("run.h5", std::string(reinterpret_cast<const char*>(data), size));
   try {
     const aiauv::Hdf5Reader file(path);
     for (const std::string& dataset : file.datasetPaths()) {

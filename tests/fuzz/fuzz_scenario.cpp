@@ -17,8 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string scenario;
   for (int i = 0; i < 3; ++i) {
     const std::size_t sep = i < 2 ? input.find("\n#%%\n", start) : std::string::npos;
-    const std::string part = input.substr(start, sep == std::string::npos ? std::string::npos
-                                                                          : sep - start);
+    const std::string part =
+        input.substr(start, sep == std::string::npos ? std::string::npos : sep - start);
     const std::string path = aiauv::fuzz::writeScratch(names[i], part);
     if (i == 0) scenario = path;
     if (sep == std::string::npos) {
