@@ -13,6 +13,15 @@ option(AIAUV_WERROR "Treat compiler warnings as errors" ON)
 option(AIAUV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AIAUV_BUILD_BENCHMARKS "Build the Google Benchmark suite when Google Benchmark is found" ON)
 option(AIAUV_NATIVE "Optimise for the build machine (-march=native); off keeps binaries portable across cluster nodes" OFF)
+option(AIAUV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+
+if(AIAUV_SANITIZE)
+  # Every target, the tests included: a sanitizer runtime needs the whole binary instrumented.
+  # UB aborts at the first report so that a test fails instead of printing and passing.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)

@@ -274,6 +274,7 @@ TEST_F(Allocation, ZeroCommandGivesZero) {
 }
 
 TEST_F(Allocation, DoesNotAllocateAfterConstruction) {
+  AIAUV_SKIP_IF_ASAN();
   std::mt19937 rng(37u);
   setAngles(bentAngles());
   const VecX tau = randomVector(rng, model_.numVelocities(), 500.0);

@@ -39,6 +39,7 @@ class DynamicsNoAlloc : public ::testing::TestWithParam<RobotCase> {
 };
 
 TEST_P(DynamicsNoAlloc, CountingWorks) {
+  AIAUV_SKIP_IF_ASAN();
   const Counts c = countAllocations([] {
     int* volatile p = new int(3);
     delete p;
@@ -54,6 +55,7 @@ TEST_P(DynamicsNoAlloc, CountingWorks) {
 }
 
 TEST_P(DynamicsNoAlloc, ForwardDynamicsAndActuationMatrix) {
+  AIAUV_SKIP_IF_ASAN();
   std::mt19937 rng(41u);
   const PlantState state = randomState(model_, rng);
   const VecX tau = randomVector(rng, model_.numVelocities(), 10.0);
@@ -69,6 +71,7 @@ TEST_P(DynamicsNoAlloc, ForwardDynamicsAndActuationMatrix) {
 }
 
 TEST_P(DynamicsNoAlloc, OtherStagesOfTheHotPath) {
+  AIAUV_SKIP_IF_ASAN();
   std::mt19937 rng(42u);
   const PlantState state = randomState(model_, rng);
   const int nv = model_.numVelocities();

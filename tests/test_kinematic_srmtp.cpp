@@ -448,6 +448,7 @@ TEST_F(SrmtpCaseStudy, FastPathEqualsExplicitPath) {
 
 // The hot path allocates nothing after construction (it runs at every right-hand side).
 TEST_F(SrmtpCaseStudy, FastPathDoesNotAllocate) {
+  AIAUV_SKIP_IF_ASAN();
   std::vector<TaskSpec> specs = caseStudy(2, 3);
   Srmtp srmtp = make(specs, NullSpaceMode::kStacked, kCentre);
   const Configuration c = randomConfiguration(model_, rng_, 1.0);

@@ -424,6 +424,7 @@ TEST(ReferenceFilter, RejectsBadParametersAndSizes) {
 // Counted by tests/support/allocation_counter.hpp (operator new and, on glibc, malloc).
 
 TEST(ReferenceFilter, DerivativeAndOutputsDoNotAllocate) {
+  AIAUV_SKIP_IF_ASAN();
   // Every kind of component, with the clamp both active and inactive.
   const ReferenceFilterBank bank({component(0.5), component(0.7, 0.4, 0.2),
                                   component(0.3, 1.0, kInf, true), component(1.1, 2.0, 0.1, true),

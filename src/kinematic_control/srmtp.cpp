@@ -85,8 +85,11 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     rhs_.emplace_back(VecX::Zero(m));
     ff_.emplace_back(VecX::Zero(m));
     y_.emplace_back(VecX::Zero(m));
-    gram_eigen_.emplace_back(m);
-    gram_llt_.emplace_back(m);
+    // Computed once so that every member is initialised: a vector's reallocation (and a copy
+    // of the Srmtp) copies the solvers, and a never-computed one has an indeterminate `info`.
+    const MatX identity = MatX::Identity(m, m);
+    gram_eigen_.emplace_back(identity, Eigen::EigenvaluesOnly);
+    gram_llt_.emplace_back(identity);
   }
   // Level L is projected by the stacked rows of levels 0..L-1.
   int rows_above = 0;
