@@ -60,6 +60,7 @@ add_library(aiauv STATIC
   src/math/rotation.cpp
   src/math/spatial.cpp
   src/math/dense_cholesky.cpp
+  src/model/robot_description.cpp
   src/model/robot_model.cpp
   src/model/link_physics.cpp
   src/dynamics/workspace.cpp
@@ -87,6 +88,7 @@ add_library(aiauv STATIC
   src/sim/schedule.cpp
   src/sim/open_loop_control.cpp
   src/sim/recorder.cpp
+  src/sim/divergence_guard.cpp
   src/sim/run_loop.cpp
   src/kinematic_control/reference_filter.cpp
   src/kinematic_control/task.cpp

@@ -1,15 +1,18 @@
 // aiauv-sim: command-line entry point. Maps every error class to a documented exit code
-// (docs/cli.md): usage 2, invalid input 3, output 4, failed run 1, SIGINT 130.
+// (docs/cli.md): usage 2, invalid input 3, output 4, failed run 1, internal error 70,
+// interrupted 128 + signal (SIGHUP 129, SIGINT 130, SIGTERM 143).
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "aiauv/io/hdf5_writer.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/scenario_runner.hpp"
 #include "aiauv/version.hpp"
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
+  aiauv::disableHdf5ExitHandler();
   CLI::App app{
       "aiauv-sim: simulator and control testbed for underwater vehicle-manipulator systems"};
   app.require_subcommand(1);
@@ -33,8 +36,12 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return aiauv::exit_code::kOutputError;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return aiauv::exit_code::kRunFailed;
+    // Every expected failure has its own class above: this is a bug.
+    std::cerr << "error: internal error, please report: " << e.what() << "\n";
+    return aiauv::exit_code::kInternalError;
+  } catch (...) {
+    std::cerr << "error: internal error, please report: unknown exception\n";
+    return aiauv::exit_code::kInternalError;
   }
   return exit_status;
 }

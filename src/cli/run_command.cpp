@@ -16,12 +16,36 @@
 namespace aiauv::cli {
 namespace {
 
+// Lock-free atomics: the only things a signal handler may touch.
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
 
-extern "C" void onSigint(int) {
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+extern "C" void onStopSignal(int signo) {
+  int none = 0;
+  g_signal.compare_exchange_strong(none, signo);
   g_interrupted.store(true);
-  // A second Ctrl-C kills the process the usual way.
-  std::signal(SIGINT, SIG_DFL);
+  // The run stops at its next step; a second signal (any of them) ends the process at once,
+  // the default way, leaving the temporary file as of its last flush.
+  for (int s : kStopSignals)
+    std::signal(s, SIG_DFL);
+}
+
+void setStopHandlers(void (*handler)(int)) {
+  for (int s : kStopSignals) {
+    struct sigaction action {};
+    action.sa_handler = handler;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(s, &action, nullptr);
+  }
+}
+
+/// 128 + the signal number, as a shell reports a process killed by it.
+int interruptedExitCode() {
+  const int signo = g_signal.load();
+  return signo > 0 ? 128 + signo : exit_code::kInterrupted;
 }
 
 struct RunCliOptions {
@@ -102,12 +126,13 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
     ro.output_path = opts->output;
     ro.command_line = command_line;
     ro.interrupt = &g_interrupted;
+    ro.interrupt_signal = &g_signal;
     auto printer =
         std::make_shared<ProgressPrinter>(::isatty(STDERR_FILENO) == 1, opts->progress_interval_s);
     if (!opts->quiet) ro.progress = [printer](double t, double t_end) { (*printer)(t, t_end); };
-    std::signal(SIGINT, onSigint);
+    setStopHandlers(onStopSignal);
     const ScenarioRunResult r = runScenario(scenario, ro);
-    std::signal(SIGINT, SIG_DFL);
+    setStopHandlers(SIG_DFL);
     const RunResult& run = r.run;
     if (!opts->quiet || run.status != RunStatus::kCompleted) {
       std::fprintf(stderr,
@@ -124,10 +149,10 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
         exit_status = exit_code::kOk;
         break;
       case RunStatus::kFailed:
-        exit_status = exit_code::kRunFailed;
+        exit_status = run.internal_error ? exit_code::kInternalError : exit_code::kRunFailed;
         break;
       case RunStatus::kInterrupted:
-        exit_status = exit_code::kInterrupted;
+        exit_status = interruptedExitCode();
         break;
     }
   });

@@ -35,9 +35,14 @@ class Hdf5Handle {
 
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
-  void reset() {
-    if (id_ >= 0 && closer_) closer_(id_);
+  void reset() { close(); }
+  /// Closes now and returns the close function's status (negative: it failed, e.g. the data it
+  /// flushed could not be written). The handle is released either way.
+  herr_t close() {
+    herr_t status = 0;
+    if (id_ >= 0 && closer_) status = closer_(id_);
     id_ = -1;
+    return status;
   }
 
  private:

@@ -80,18 +80,46 @@ struct Hdf5Writer::Impl {
   void writeAttribute(const std::string& object, const std::string& name, hid_t type,
                       const void* value) {
     Handle obj = openObject(object);
-    if (H5Aexists(obj.get(), name.c_str()) > 0) check(H5Adelete(obj.get(), name.c_str()), "");
+    const htri_t exists = H5Aexists(obj.get(), name.c_str());
+    check(exists, "look up attribute " + name + " on " + object);
+    if (exists > 0) check(H5Adelete(obj.get(), name.c_str()), "replace attribute " + name);
     Handle space(H5Screate(H5S_SCALAR), H5Sclose, "create scalar space");
     Handle attr(H5Acreate2(obj.get(), name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
                 H5Aclose, "create attribute " + name + " on " + object);
     check(H5Awrite(attr.get(), type, value), "write attribute " + name);
+    check(attr.close(), "write attribute " + name);
+  }
+
+  /// Writes what is buffered and closes every dataset and the file, all of them even after a
+  /// failure (so that the library holds nothing at exit); the first failure, or "".
+  std::string closeAll() {
+    std::string error;
+    const auto note = [&](const std::string& what) {
+      if (error.empty()) error = "HDF5: cannot " + what;
+    };
+    for (Series& s : series) {
+      try {
+        if (error.empty()) writeBuffer(s);  // after a failure, the file is abandoned anyway
+      } catch (const Hdf5Error& e) {
+        error = e.what();
+      }
+      if (s.dataset.close() < 0) note("write " + s.path + " (closing it)");
+    }
+    series.clear();
+    if (file.valid() && file.close() < 0) note("close " + path);
+    return error;
   }
 };
 
 std::string hdf5Version() {
   unsigned major = 0, minor = 0, release = 0;
-  H5get_libversion(&major, &minor, &release);
+  if (H5get_libversion(&major, &minor, &release) < 0) return "unknown";
   return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(release);
+}
+
+void disableHdf5ExitHandler() {
+  // Fails only if the library is already initialised; then the handler stays, as before.
+  if (H5dont_atexit() < 0) return;
 }
 
 Hdf5Writer::Hdf5Writer(const std::string& path, int chunk_samples, int deflate_level)
@@ -101,8 +129,13 @@ Hdf5Writer::Hdf5Writer(const std::string& path, int chunk_samples, int deflate_l
   impl_->path = path;
   impl_->chunk_samples = chunk_samples;
   impl_->deflate_level = deflate_level;
-  impl_->file = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                       "create " + path);
+  // Strong close: H5Fclose closes whatever is still open in the file, so a failed run leaves
+  // nothing for the library's exit handler to flush.
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create a property list");
+  check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG), "set the close degree");
+  impl_->file =
+      Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
+             "create " + path);
 }
 
 Hdf5Writer::~Hdf5Writer() {
@@ -165,6 +198,7 @@ void Hdf5Writer::writeArray(const std::string& path, const std::vector<double>& 
       H5Dclose, "create dataset " + path);
   check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
         "write " + path);
+  check(ds.close(), "write " + path);
   if (!units.empty()) setAttribute(path, "units", units);
 }
 
@@ -184,6 +218,7 @@ void Hdf5Writer::writeStrings(const std::string& path, const std::vector<std::st
   if (n > 0)
     check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()),
           "write " + path);
+  check(ds.close(), "write " + path);
 }
 
 void Hdf5Writer::setAttribute(const std::string& object, const std::string& name,
@@ -212,11 +247,9 @@ void Hdf5Writer::flush() {
 }
 
 void Hdf5Writer::close() {
-  if (!impl_ || impl_->file.get() < 0) return;
-  for (Series& s : impl_->series)
-    impl_->writeBuffer(s);
-  impl_->series.clear();
-  impl_->file.reset();
+  if (!impl_ || !impl_->file.valid()) return;
+  const std::string error = impl_->closeAll();
+  if (!error.empty()) throw Hdf5Error(error);
 }
 
 }  // namespace aiauv

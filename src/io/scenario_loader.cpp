@@ -50,7 +50,10 @@ const std::vector<std::string> kScenarioKeys = {
     "controller", "kinematic_control", "name",          "description",
     "robot",      "controller_robot",  "initial_state", "duration_s",
     "integrator", "control_timing",    "open_loop",     "output",
-    "actuator_dynamics", "measurement_noise"};
+    "actuator_dynamics", "measurement_noise", "divergence_guard"};
+const std::vector<std::string> kGuardKeys = {
+    "enabled",          "max_linear_speed_m_s",  "max_angular_speed_rad_s", "max_joint_rate_rad_s",
+    "max_distance_m",   "max_generalized_force", "max_thrust_command_n",    "max_sliding_variable"};
 const std::vector<std::string> kNoiseKeys = {
     "position_m",          "orientation_rad",        "joint_angle_rad", "linear_velocity_m_s",
     "angular_velocity_rad_s", "joint_rate_rad_s", "seed"};
@@ -191,6 +194,12 @@ RobotDescription readRobotReference(const YamlNode& node, const std::string& sce
   return loadRobotDescription(path);
 }
 
+std::string formatNumber(double v) {
+  std::ostringstream ss;
+  ss << v;
+  return ss.str();
+}
+
 IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
   IntegratorConfig c;
   node.checkKeys(kIntegratorKeys);
@@ -198,6 +207,9 @@ IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
   if (auto v = node.find("step_s")) {
     c.step_s = v->asPositiveDouble();
     if (c.step_s > duration_s) v->fail("the step must not exceed duration_s");
+    if (c.step_s < scenario_limits::kMinPeriodS)
+      v->fail("the step is below the limit of " + formatNumber(scenario_limits::kMinPeriodS) +
+              " s");
   }
   if (auto v = node.find("rtol")) c.cvode.rtol = v->asPositiveDouble();
   if (auto v = node.find("atol")) c.cvode.atol = v->asPositiveDouble();
@@ -251,14 +263,54 @@ OpenLoopScheduleConfig readOpenLoop(const YamlNode& node, const RobotModel& mode
   return c;
 }
 
-OutputConfig readOutput(const std::optional<YamlNode>& section, const std::string& default_path) {
+/// A rate whose period is at least kMinPeriodS and that gives at most max_samples samples over
+/// duration_s (what: "output samples").
+double readRate(const YamlNode& node, double duration_s, double max_samples, const char* what) {
+  const double rate_hz = node.asPositiveDouble();
+  if (1.0 / rate_hz < scenario_limits::kMinPeriodS)
+    node.fail("the sample period 1/rate_hz = " + formatNumber(1.0 / rate_hz) +
+              " s is below the limit of " + formatNumber(scenario_limits::kMinPeriodS) + " s");
+  if (duration_s * rate_hz > max_samples)
+    node.fail(formatNumber(rate_hz) + " Hz over duration_s = " + formatNumber(duration_s) +
+              " s gives " + formatNumber(duration_s * rate_hz) + " " + what +
+              ", more than the limit of " + formatNumber(max_samples));
+  return rate_hz;
+}
+
+/// One limit of the divergence guard: a positive number, or `none` for no limit.
+double readLimit(const YamlNode& node) {
+  if (node.isPlainScalar() && node.asString() == "none")
+    return std::numeric_limits<double>::infinity();
+  return node.asPositiveDouble();
+}
+
+DivergenceLimits readDivergenceGuard(const YamlNode& node) {
+  node.checkKeys(kGuardKeys);
+  DivergenceLimits g;
+  if (auto v = node.find("enabled")) g.enabled = v->asBool();
+  const std::pair<const char*, double*> limits[] = {
+      {"max_linear_speed_m_s", &g.max_linear_speed_m_s},
+      {"max_angular_speed_rad_s", &g.max_angular_speed_rad_s},
+      {"max_joint_rate_rad_s", &g.max_joint_rate_rad_s},
+      {"max_distance_m", &g.max_distance_m},
+      {"max_generalized_force", &g.max_generalized_force},
+      {"max_thrust_command_n", &g.max_thrust_command_n},
+      {"max_sliding_variable", &g.max_sliding_variable}};
+  for (const auto& [key, value] : limits)
+    if (auto v = node.find(key)) *value = readLimit(*v);
+  return g;
+}
+
+OutputConfig readOutput(const std::optional<YamlNode>& section, const std::string& default_path,
+                        double duration_s) {
   OutputConfig c;
   c.path = default_path;
   if (!section) return c;
   const YamlNode& node = *section;
   node.checkKeys(kOutputKeys);
   if (auto v = node.find("path")) c.path = v->asNonEmptyString();
-  if (auto v = node.find("rate_hz")) c.rate_hz = v->asPositiveDouble();
+  if (auto v = node.find("rate_hz"))
+    c.rate_hz = readRate(*v, duration_s, scenario_limits::kMaxOutputSamples, "output samples");
   if (auto v = node.find("links")) c.links = v->asBool();
   if (auto v = node.find("chunk_samples")) c.chunk_samples = v->asIntInRange(1, 1 << 20);
   if (auto v = node.find("compression")) c.compression = v->asIntInRange(0, 9);
@@ -542,13 +594,27 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
   sc.duration_s = root.required("duration_s").asPositiveDouble();
 
   if (auto v = root.find("integrator")) sc.integrator = readIntegrator(*v, sc.duration_s);
+  if (sc.integrator.method == IntegratorMethod::kRk4 &&
+      sc.duration_s / sc.integrator.step_s > scenario_limits::kMaxRk4Steps) {
+    const auto step = root.find("integrator") ? root.required("integrator").find("step_s")
+                                              : std::nullopt;
+    (step ? *step : root.required("duration_s"))
+        .fail("duration_s / integrator.step_s = " +
+              formatNumber(sc.duration_s / sc.integrator.step_s) +
+              " RK4 steps, more than the limit of " + formatNumber(scenario_limits::kMaxRk4Steps));
+  }
   if (sc.integrator.quaternion_tolerance == 0.0)
     sc.integrator.quaternion_tolerance =
         sc.integrator.method == IntegratorMethod::kRk4 ? 1e-9 : 1e-6;
   if (auto v = root.find("control_timing")) {
     v->checkKeys(kTimingKeys);
     if (auto m = v->find("mode")) sc.control_timing.sampled = m->asChoice(kTimingModes) == 1;
-    if (auto r = v->find("rate_hz")) sc.control_timing.rate_hz = r->asPositiveDouble();
+    if (auto r = v->find("rate_hz"))
+      sc.control_timing.rate_hz =
+          readRate(*r, sc.duration_s,
+                   sc.control_timing.sampled ? scenario_limits::kMaxControlSamples
+                                             : std::numeric_limits<double>::infinity(),
+                   "control samples");
   }
   if (auto v = root.find("actuator_dynamics")) {
     v->checkKeys({"thruster_time_constant_s"});
@@ -610,7 +676,14 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
       root.required("open_loop")
           .fail("open_loop schedules only apply to controller type open_loop");
   }
-  sc.output = readOutput(root.find("output"), sc.name + ".h5");
+  sc.output = readOutput(root.find("output"), sc.name + ".h5", sc.duration_s);
+  if (sc.duration_s * sc.output.rate_hz > scenario_limits::kMaxOutputSamples)
+    root.required("duration_s")
+        .fail("the default output.rate_hz of " + formatNumber(sc.output.rate_hz) + " Hz gives " +
+              formatNumber(sc.duration_s * sc.output.rate_hz) +
+              " output samples, more than the limit of " +
+              formatNumber(scenario_limits::kMaxOutputSamples) + " (lower output.rate_hz)");
+  if (auto v = root.find("divergence_guard")) sc.divergence = readDivergenceGuard(*v);
   return sc;
 }
 

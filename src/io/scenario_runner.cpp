@@ -1,8 +1,12 @@
 #include "aiauv/io/scenario_runner.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -115,8 +119,23 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
   w.setAttribute("/", "output_rate_hz", sc.output.rate_hz);
 }
 
-void writeOutcome(Hdf5Writer& w, const RunResult& r, const IntegratorStats& st, double duration_s) {
+std::string signalName(int signo) {
+  switch (signo) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+  }
+  return "signal " + std::to_string(signo);
+}
+
+void writeOutcome(Hdf5Writer& w, const RunResult& r, const IntegratorStats& st, double duration_s,
+                  const RunOptions& opt) {
   w.setAttribute("/", "status", toString(r.status));
+  if (r.status == RunStatus::kInterrupted && opt.interrupt_signal && opt.interrupt_signal->load())
+    w.setAttribute("/", "interrupt_signal", signalName(opt.interrupt_signal->load()));
   w.setAttribute("/", "status_message", r.message);
   w.setAttribute("/", "end_time_s", r.end_time_s);
   w.setAttribute("/", "samples", static_cast<std::int64_t>(r.samples));
@@ -134,23 +153,77 @@ void writeOutcome(Hdf5Writer& w, const RunResult& r, const IntegratorStats& st, 
   w.setAttribute("/", "integrator_resets", static_cast<std::int64_t>(st.reinitialisations));
 }
 
+std::string errnoText(int error) {
+  return std::strerror(error);
+}
+
+/// Every file the run reads, with what it is, for the same-file check.
+std::vector<std::pair<std::string, std::string>> inputFiles(const Scenario& sc) {
+  std::vector<std::pair<std::string, std::string>> files{{sc.source_file, "the scenario"}};
+  const auto add = [&](const std::string& source, const char* what) {
+    if (!source.empty() && source != "inline") files.emplace_back(source, what);
+  };
+  add(sc.robot_source, "the robot file");
+  add(sc.controller_robot_source, "the controller's robot file");
+  add(sc.controller_source, "the controller file");
+  add(sc.kinematic_control_source, "the kinematic-control file");
+  return files;
+}
+
 }  // namespace
 
+void prepareOutputPath(const Scenario& sc, const std::string& path) {
+  if (path.empty()) throw OutputError("the output path is empty");
+  struct stat out {};
+  if (::stat(path.c_str(), &out) == 0) {
+    if (S_ISDIR(out.st_mode)) throw OutputError("the output " + path + " is a directory");
+    if (!S_ISREG(out.st_mode))
+      throw OutputError("the output " + path +
+                        " exists and is not a regular file (a device, FIFO or socket); "
+                        "refusing to replace it");
+    for (const auto& [file, what] : inputFiles(sc)) {
+      struct stat in {};
+      if (::stat(file.c_str(), &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+        throw OutputError("the output " + path + " is " + what + " (" + file +
+                          "); refusing to overwrite an input of the run");
+    }
+  } else if (const int error = errno; error != ENOENT) {
+    throw OutputError("cannot use the output path " + path + ": " + errnoText(error));
+  }
+  // The directory is created if needed (before the run, so a failure costs nothing).
+  const fs::path parent = fs::path(path).parent_path();
+  const std::string dir = parent.empty() ? "." : parent.string();
+  std::error_code ec;
+  if (!parent.empty() && !fs::exists(parent, ec)) {
+    fs::create_directories(parent, ec);
+    if (ec) throw OutputError("cannot create the output directory " + dir + ": " + ec.message());
+  }
+  struct stat d {};
+  if (::stat(dir.c_str(), &d) != 0) {
+    const int error = errno;  // the message's allocations may change errno
+    throw OutputError("cannot use the output directory " + dir + ": " + errnoText(error));
+  }
+  if (!S_ISDIR(d.st_mode)) throw OutputError("the output's parent " + dir + " is not a directory");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    const int error = errno;
+    throw OutputError("cannot write to the output directory " + dir + ": " + errnoText(error));
+  }
+}
+
 ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
+  ScenarioRunResult out;
+  out.output_path = opt.output_path.empty() ? sc.output.path : opt.output_path;
+  prepareOutputPath(sc, out.output_path);  // before any work: refused outputs cost nothing
+
   const RobotModel plant(sc.robot);
   const RobotModel controller_model(sc.controller_robot);
   std::unique_ptr<ControlSystem> control = makeControlSystem(sc, plant, controller_model);
   ClosedLoop loop(plant, *control, sc.plant_options);
   std::unique_ptr<Integrator> integrator = makeIntegrator(sc.integrator, loop);
-
-  ScenarioRunResult out;
-  out.output_path = opt.output_path.empty() ? sc.output.path : opt.output_path;
   out.integrator = integrator->name();
   const fs::path final_path(out.output_path);
-  std::error_code ec;
-  if (final_path.has_parent_path()) fs::create_directories(final_path.parent_path(), ec);
   // Same directory as the final file, so the closing rename is atomic; a file with this name
-  // is never mistaken for a finished run.
+  // is never mistaken for a finished run, and the PID keeps concurrent runs apart.
   const std::string tmp_path =
       out.output_path + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
 
@@ -160,12 +233,13 @@ ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     writer.setAttribute("/", "status", "running");
     RecorderOptions recorder_options;
     recorder_options.links = sc.output.links;
-    // A separate controller model: record the tasks' true values too (what the plant does, not
-    // what the controller believes).
-    if (sc.kinematic_control && sc.controller_robot_source != sc.robot_source)
+    // A different controller model (by content, not by file name): record the tasks' true
+    // values too (what the plant does, not what the controller believes).
+    if (sc.kinematic_control && !sameModelContent(sc.controller_robot, sc.robot))
       recorder_options.plant_tasks = sc.kinematic_control->tasks;
     Recorder recorder(plant, *control, writer, recorder_options);
     recorder.declare();
+    writer.flush();  // a readable temporary file from the start (a killed run leaves one)
 
     RunSettings rs;
     rs.duration_s = sc.duration_s;
@@ -173,19 +247,30 @@ ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     rs.sampled_control = sc.control_timing.sampled;
     rs.control_rate_hz = sc.control_timing.rate_hz;
     rs.quaternion_tolerance = sc.integrator.quaternion_tolerance;
+    rs.divergence = sc.divergence;
+    rs.divergence.check_commands = sc.controller != ControllerType::kOpenLoop;
     out.run = runClosedLoop(loop, *integrator, recorder, sc.initial_state, rs, opt.interrupt,
                             opt.progress);
     out.stats = integrator->stats();
-    writeOutcome(writer, out.run, out.stats, sc.duration_s);
+    writeOutcome(writer, out.run, out.stats, sc.duration_s, opt);
     writer.close();
-  } catch (const Hdf5Error& e) {
-    fs::remove(tmp_path, ec);
+  } catch (const RecordSinkError& e) {
+    // Nothing under the final name: a file that could not be written completely is no result.
+    std::error_code ignored;
+    fs::remove(tmp_path, ignored);
     throw OutputError(std::string(e.what()) + " (output " + out.output_path + ")");
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(tmp_path, ignored);
+    throw;
   }
-  fs::rename(tmp_path, final_path, ec);
+  std::error_code ec;
+  fs::rename(tmp_path, final_path, ec);  // rename(2): atomic, replaces an existing file
   if (ec) {
-    fs::remove(tmp_path, ec);
-    throw OutputError("cannot move the output to " + out.output_path + ": " + ec.message());
+    const std::string reason = ec.message();  // before remove() reuses ec
+    std::error_code ignored;
+    fs::remove(tmp_path, ignored);
+    throw OutputError("cannot move the output to " + out.output_path + ": " + reason);
   }
   return out;
 }

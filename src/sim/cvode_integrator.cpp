@@ -9,13 +9,87 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
 #include <string>
+#include <vector>
+
+#include "aiauv/dynamics/forward_dynamics.hpp"
 
 #include "aiauv/sim/integrator.hpp"
 
 namespace aiauv {
 namespace {
+
+/// CVodeGetReturnFlagName allocates its answer; the caller frees it.
+std::string flagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string out = name ? name : "unknown flag " + std::to_string(flag);
+  std::free(name);
+  return out;
+}
+
+/// CVODE's messages of one advanceTo call: the same warning can repeat hundreds of times
+/// before the error that ends the integration, so identical texts are counted once.
+class MessageLog {
+ public:
+  void clear() {
+    entries_.clear();
+    last_ = -1;
+  }
+  bool empty() const { return entries_.empty(); }
+  void add(const std::string& text) {
+    const std::string key = withoutNumbers(text);
+    for (size_t i = 0; i < entries_.size(); ++i)
+      if (entries_[i].key == key) {
+        ++entries_[i].count;
+        last_ = static_cast<int>(i);
+        return;
+      }
+    entries_.push_back({text, key, 1});
+    last_ = static_cast<int>(entries_.size()) - 1;
+  }
+  /// The last message (the cause) first, then the others with their counts.
+  std::string summary() const {
+    if (last_ < 0) return "";
+    std::string out = describe(entries_[static_cast<size_t>(last_)]);
+    std::string before;
+    for (size_t i = 0; i < entries_.size(); ++i)
+      if (static_cast<int>(i) != last_) before += (before.empty() ? "" : "; ") + describe(entries_[i]);
+    if (!before.empty()) out += " (earlier: " + before + ")";
+    return out;
+  }
+
+ private:
+  struct Entry {
+    std::string text;  ///< the first occurrence
+    std::string key;   ///< the text with its numbers replaced: "t = 96.3, h = 5e-15" repeats
+    long count;
+  };
+  static std::string describe(const Entry& e) {
+    return e.count > 1 ? e.text + " [" + std::to_string(e.count) + " times]" : e.text;
+  }
+  /// Every number (a digit and the digits, points, signs and exponents after it) becomes '#'.
+  static std::string withoutNumbers(const std::string& text) {
+    std::string out;
+    for (size_t i = 0; i < text.size();) {
+      if (std::isdigit(static_cast<unsigned char>(text[i]))) {
+        while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) ||
+                                   std::strchr(".eE+-", text[i]) != nullptr))
+          ++i;
+        out += '#';
+      } else {
+        out += text[i++];
+      }
+    }
+    return out;
+  }
+  std::vector<Entry> entries_;
+  int last_ = -1;
+};
 
 class CvodeIntegrator final : public Integrator {
  public:
@@ -62,13 +136,24 @@ class CvodeIntegrator final : public Integrator {
     }
     check(CVodeSetStopTime(mem_, t_end), "CVodeSetStopTime", t_);
     sunrealtype t_reached = t_;
-    error_.clear();
+    messages_.clear();
+    rhs_exception_ = nullptr;
+    rhs_cause_.clear();
+    interrupted_ = false;
     const int flag = CVode(mem_, t_end, y_, &t_reached, CV_NORMAL);
     advanced_since_init_ = true;
     collectStats();
     if (flag < 0) {
-      std::string msg = std::string("CVODE failed (") + CVodeGetReturnFlagName(flag) + ")";
-      if (!error_.empty()) msg += ": " + error_;
+      if (rhs_exception_) std::rethrow_exception(rhs_exception_);  // a programming error
+      if (interrupted_) throw IntegrationInterrupted();
+      std::string msg = "CVODE failed (" + flagName(flag) + ")";
+      // The cause first: the model's own error if the RHS failed, else CVODE's last message.
+      if (!rhs_cause_.empty()) {
+        msg += ": " + rhs_cause_;
+        if (!messages_.empty()) msg += " (CVODE: " + messages_.summary() + ")";
+      } else if (!messages_.empty()) {
+        msg += ": " + messages_.summary();
+      }
       throw IntegrationError(msg, t_reached);
     }
     t_ = t_end;
@@ -85,15 +170,20 @@ class CvodeIntegrator final : public Integrator {
  private:
   static int rhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<CvodeIntegrator*>(user);
+    if (self->interruptRequested()) {
+      self->interrupted_ = true;
+      return -1;  // unrecoverable: CVode returns at once
+    }
     const Eigen::Map<const VecX> x(N_VGetArrayPointer(y), self->size_);
     Eigen::Map<VecX> xd(N_VGetArrayPointer(ydot), self->size_);
     try {
       self->rhs_(t, x, xd);
-    } catch (const std::exception& e) {
-      self->error_ = e.what();
+    } catch (const NumericalError& e) {
+      self->rhs_cause_ = std::string("right-hand side: ") + e.what();
       return -1;
     } catch (...) {
-      self->error_ = "unknown exception in the right-hand side";
+      // Not a numerical failure: rethrown by advanceTo once CVODE has returned.
+      self->rhs_exception_ = std::current_exception();
       return -1;
     }
     // A non-finite derivative usually means the trial step went too far: let CVODE retry.
@@ -130,9 +220,7 @@ class CvodeIntegrator final : public Integrator {
 
   static void errorHandler(int, const char* module, const char* function, char* msg, void* user) {
     auto* self = static_cast<CvodeIntegrator*>(user);
-    std::string text = std::string(module) + "/" + function + ": " + msg;
-    if (!self->error_.empty()) text = self->error_ + "; " + text;
-    self->error_ = text;
+    self->messages_.add(std::string(module) + "/" + function + ": " + msg);
   }
 
   /// stats_ = totals of the segments before the last CVodeReInit + CVODE's current counters.
@@ -159,8 +247,7 @@ class CvodeIntegrator final : public Integrator {
 
   void check(int flag, const char* what, double t) const {
     if (flag < 0)
-      throw IntegrationError(std::string(what) + " failed (" + CVodeGetReturnFlagName(flag) + ")",
-                             t);
+      throw IntegrationError(std::string(what) + " failed (" + flagName(flag) + ")", t);
   }
 
   OdeRhs rhs_;
@@ -176,7 +263,10 @@ class CvodeIntegrator final : public Integrator {
   IntegratorStats stats_;
   IntegratorStats totals_;  ///< counters of the segments before the last CVodeReInit
   bool advanced_since_init_ = false;
-  std::string error_;
+  MessageLog messages_;                   ///< CVODE's messages of the current advanceTo
+  std::exception_ptr rhs_exception_;      ///< a non-numerical exception of the RHS
+  std::string rhs_cause_;                 ///< the RHS's numerical failure, if it failed
+  bool interrupted_ = false;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/sim/integrator.hpp"
 
 namespace aiauv {
@@ -33,8 +34,11 @@ class Rk4Integrator final : public Integrator {
     const double t0 = t_;
     const double span = t_end - t0;
     const long n_full = static_cast<long>(std::floor(span / h_ * (1.0 + 1e-12)));
-    for (long k = 0; k < n_full; ++k)
+    for (long k = 0; k < n_full; ++k) {
+      // Every 256 steps: cheap, and a long segment still reacts to Ctrl-C within milliseconds.
+      if ((k & 255) == 255 && interruptRequested()) throw IntegrationInterrupted();
       step(t0 + static_cast<double>(k) * h_, h_);
+    }
     const double t_grid = t0 + static_cast<double>(n_full) * h_;
     const double rest = t_end - t_grid;
     if (rest > 1e-12 * std::max(1.0, std::abs(t_end))) step(t_grid, rest);
@@ -56,9 +60,9 @@ class Rk4Integrator final : public Integrator {
       rhs_(t + 0.5 * h, tmp_, k3_);
       tmp_ = x_ + h * k3_;
       rhs_(t + h, tmp_, k4_);
-    } catch (const IntegrationError&) {
-      throw;
-    } catch (const std::exception& e) {
+    } catch (const NumericalError& e) {
+      // A numerical breakdown of the model; anything else is a programming error and
+      // propagates as it is (the run loop reports it as an internal error).
       throw IntegrationError(e.what(), t);
     }
     x_ += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);

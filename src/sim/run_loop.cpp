@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+
+#include "aiauv/dynamics/forward_dynamics.hpp"
 
 namespace aiauv {
 
@@ -24,6 +27,25 @@ namespace {
 /// The k-th instant of a uniform grid, computed from k (no accumulated rounding).
 double gridTime(double t0, double rate_hz, long k) {
   return t0 + static_cast<double>(k) / rate_hz;
+}
+
+/// The smallest k' >= k with gridTime(k') > t_limit. Jumps close to it first, so that no rate
+/// makes this a long loop (gridTime is monotonic in k, so the answer is the same).
+long firstIndexAfter(double t0, double rate_hz, long k, double t_limit) {
+  const double estimate = std::floor((t_limit - t0) * rate_hz) - 1.0;
+  if (estimate > static_cast<double>(k) && estimate < 9.0e18) {
+    const long k_estimate = static_cast<long>(estimate);
+    if (gridTime(t0, rate_hz, k_estimate) <= t_limit) k = k_estimate;
+  }
+  while (gridTime(t0, rate_hz, k) <= t_limit)
+    ++k;
+  return k;
+}
+
+std::string internalErrorMessage(const std::exception& e, const char* phase, double t) {
+  char where[96];
+  std::snprintf(where, sizeof where, " (in the run loop, %s at t = %.9g s)", phase, t);
+  return std::string("internal error, please report: ") + e.what() + where;
 }
 
 }  // namespace
@@ -47,6 +69,10 @@ RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& reco
   loop.setSampled(settings.sampled_control);
   VecX x = loop.initialState(t0, initial);
   double t = t0;
+  DivergenceGuard guard(loop.plant(), settings.divergence);
+  guard.start(x);
+  integrator.setInterrupt(interrupt);
+  const char* phase = "starting";  // for internal-error reports
   auto finish = [&](RunStatus status, std::string message) {
     loop.setSegmentEnd(std::numeric_limits<double>::infinity());  // back to plain rhs calls
     result.status = status;
@@ -58,13 +84,21 @@ RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& reco
     return result;
   };
 
+  // Records the output sample at t and checks its signals; the message of a violation.
+  auto recordSample = [&]() -> std::optional<std::string> {
+    phase = "recording a sample";
+    const ClosedLoop::Signals& signals = loop.evaluateSignals(t, x);
+    recorder.record(t, signals);
+    return guard.checkSignals(signals, loop.control().slidingVariable());
+  };
+
   try {
     if (settings.sampled_control) {
       loop.sampleControl(t, x);
       ++k_ctrl;
     }
     integrator.reset(t, x);
-    recorder.record(t, loop.evaluateSignals(t, x));
+    if (auto violation = recordSample()) return finish(RunStatus::kFailed, *violation);
     ++k_out;
     while (t < t_end - eps) {
       if (interrupt && interrupt->load())
@@ -77,8 +111,11 @@ RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& reco
           next_event < events.size() ? events[next_event] : std::numeric_limits<double>::infinity();
       const double t_next = std::min({t_out, t_ctrl, t_evt});
       loop.setSegmentEnd(t_next);
+      phase = "integrating";
       integrator.advanceTo(t_next, x);
       t = t_next;
+      if (auto violation = guard.checkState(x)) return finish(RunStatus::kFailed, *violation);
+      phase = "stepping the schedule";
 
       bool reset = ClosedLoop::normaliseQuaternion(x, settings.quaternion_tolerance);
       if (t_evt <= t + eps) {
@@ -87,26 +124,31 @@ RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& reco
         reset = reset || settings.reset_at_events;
       }
       if (t_ctrl <= t + eps) {
-        while (gridTime(t0, settings.control_rate_hz, k_ctrl) <= t + eps)
-          ++k_ctrl;
+        k_ctrl = firstIndexAfter(t0, settings.control_rate_hz, k_ctrl, t + eps);
+        phase = "sampling the control law";
         loop.sampleControl(t, x);
         reset = true;  // the held command jumps: a new smooth segment starts
       }
       if (reset) integrator.reset(t, x);
       if (t_out <= t + eps) {
-        while (gridTime(t0, settings.output_rate_hz, k_out) <= t + eps)
-          ++k_out;
-        recorder.record(t, loop.evaluateSignals(t, x));
+        k_out = firstIndexAfter(t0, settings.output_rate_hz, k_out, t + eps);
+        if (auto violation = recordSample()) return finish(RunStatus::kFailed, *violation);
         if (progress) progress(t, t_end);
       }
     }
   } catch (const RecordSinkError&) {
     throw;  // an output problem, not a simulation failure (exit code 4)
+  } catch (const IntegrationInterrupted&) {
+    return finish(RunStatus::kInterrupted, "interrupted by signal");
   } catch (const IntegrationError& e) {
     t = e.time();
     return finish(RunStatus::kFailed, e.what());
-  } catch (const std::exception& e) {
+  } catch (const NumericalError& e) {
     return finish(RunStatus::kFailed, e.what());
+  } catch (const std::exception& e) {
+    // Anything else is a bug, not a property of the scenario: say so.
+    result.internal_error = true;
+    return finish(RunStatus::kFailed, internalErrorMessage(e, phase, t));
   }
   return finish(RunStatus::kCompleted, "");
 }

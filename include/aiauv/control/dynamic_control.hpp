@@ -42,6 +42,7 @@ class DynamicControl final : public ControlSystem {
                 ActuatorCommand& cmd, Eigen::Ref<VecX> xc_dot) override;
   void declareSignals(RecordSink& sink) override;
   void recordSignals(RecordSink& sink) override;
+  const VecX* slidingVariable() const override { return &s_; }
 
  private:
   const RobotModel& model_;

@@ -22,6 +22,12 @@ class Hdf5Error : public RecordSinkError {
 /// "1.10.8": the HDF5 library in use.
 std::string hdf5Version();
 
+/// Keeps the HDF5 library from installing its exit handler; call first thing in main(), before
+/// any other HDF5 use. After a write error (disk full) the file cannot be closed cleanly, and
+/// HDF5 1.10's handler then crashes at exit on the half-closed file; every file of ours is
+/// closed explicitly, so the handler has nothing to do anyway.
+void disableHdf5ExitHandler();
+
 class Hdf5Writer final : public RecordSink {
  public:
   /// Creates (truncates) the file. chunk_samples: samples per chunk of every time series.

@@ -20,6 +20,8 @@ struct RunOptions {
   std::string output_path;   ///< overrides scenario.output.path when non-empty
   std::string command_line;  ///< stored as provenance
   const std::atomic<bool>* interrupt = nullptr;
+  /// The signal that raised `interrupt` (0 = none), stored as `interrupt_signal`.
+  const std::atomic<int>* interrupt_signal = nullptr;
   ProgressCallback progress;
 };
 
@@ -30,6 +32,12 @@ struct ScenarioRunResult {
   std::string integrator;
 };
 
+/// Checks, before any work, that the run can write `path`: not a directory, not a device or
+/// FIFO, not any input file of the scenario (same device and inode), its directory writable
+/// (created if missing). Throws OutputError (exit code 4) otherwise.
+void prepareOutputPath(const Scenario& scenario, const std::string& path);
+
+/// Runs the scenario; the output path is checked first (prepareOutputPath).
 ScenarioRunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace aiauv

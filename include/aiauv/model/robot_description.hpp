@@ -77,4 +77,8 @@ struct RobotDescription {
   std::vector<ThrusterDescription> thrusters;
 };
 
+/// Whether two descriptions give the same model: every field but the robot's `name` is equal
+/// (whatever file, if any, they came from).
+bool sameModelContent(const RobotDescription& a, const RobotDescription& b);
+
 }  // namespace aiauv

@@ -54,6 +54,9 @@ class ControlSystem {
   virtual void declareSignals(RecordSink& /*sink*/) {}
   /// Records the signals of the most recent evaluate() call.
   virtual void recordSignals(RecordSink& /*sink*/) {}
+  /// The sliding variable s = zeta - zeta_r of the most recent evaluate() call, for laws that
+  /// have one (the divergence guard limits it); nullptr otherwise.
+  virtual const VecX* slidingVariable() const { return nullptr; }
 };
 
 }  // namespace aiauv

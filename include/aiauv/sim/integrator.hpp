@@ -1,6 +1,7 @@
 #pragma once
 // Time integrators for a first-order system x_dot = f(t, x). Both advance to an exact target
 // time (no step straddles it), so scheduled events and output samples are hit exactly.
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -26,6 +27,13 @@ class IntegrationError : public std::runtime_error {
   double time_s_;
 };
 
+/// The interrupt flag (RunOptions::interrupt) was raised inside a long advanceTo: the state is
+/// left at some step before the target. Not a failure; the run loop ends `interrupted`.
+class IntegrationInterrupted : public std::runtime_error {
+ public:
+  IntegrationInterrupted() : std::runtime_error("interrupted by signal") {}
+};
+
 struct IntegratorStats {
   long steps = 0;
   long rhs_evaluations = 0;
@@ -47,6 +55,17 @@ class Integrator {
   virtual double time() const = 0;
   virtual const IntegratorStats& stats() const = 0;
   virtual std::string name() const = 0;
+  /// advanceTo polls this flag (a segment can hold millions of steps) and throws
+  /// IntegrationInterrupted when it is set; nullptr = never interrupted.
+  void setInterrupt(const std::atomic<bool>* flag) { interrupt_ = flag; }
+
+ protected:
+  bool interruptRequested() const {
+    return interrupt_ != nullptr && interrupt_->load(std::memory_order_relaxed);
+  }
+
+ private:
+  const std::atomic<bool>* interrupt_ = nullptr;
 };
 
 /// Classical fixed-step fourth-order Runge-Kutta. The last step before t_end is shortened to

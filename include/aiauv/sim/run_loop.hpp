@@ -7,6 +7,7 @@
 #include <string>
 
 #include "aiauv/sim/closed_loop.hpp"
+#include "aiauv/sim/divergence_guard.hpp"
 #include "aiauv/sim/integrator.hpp"
 #include "aiauv/sim/recorder.hpp"
 
@@ -23,6 +24,8 @@ struct RunSettings {
   bool reset_at_events = true;
   /// Renormalise the base quaternion when its norm drifts by more than this.
   double quaternion_tolerance = 1e-9;
+  /// Limits checked at every stop; the first violation ends the run `failed`.
+  DivergenceLimits divergence;
 };
 
 enum class RunStatus { kCompleted, kFailed, kInterrupted };
@@ -31,6 +34,9 @@ const char* toString(RunStatus status);
 struct RunResult {
   RunStatus status = RunStatus::kCompleted;
   std::string message;  ///< why it failed or stopped
+  /// Failed by a programming error (an unexpected exception), not a numerical failure: the
+  /// message says "internal error, please report" and where (exit code 70).
+  bool internal_error = false;
   double end_time_s = 0.0;
   long samples = 0;
   double wall_time_s = 0.0;

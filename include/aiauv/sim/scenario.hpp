@@ -9,6 +9,7 @@
 #include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/model/robot_description.hpp"
 #include "aiauv/sim/closed_loop.hpp"
+#include "aiauv/sim/divergence_guard.hpp"
 #include "aiauv/sim/integrator.hpp"
 #include "aiauv/sim/open_loop_control.hpp"
 
@@ -78,6 +79,16 @@ struct Scenario {
   /// First-order thruster dynamics and measurement noise (both off by default).
   ClosedLoopOptions plant_options;
   OutputConfig output;
+  DivergenceLimits divergence;  ///< the `divergence_guard` section (defaults: on)
 };
+
+/// Load-time limits on the amount of work a scenario asks for (docs/scenario.md), so that a
+/// typo such as rate_hz: 1e300 is an input error, not a run that never ends.
+namespace scenario_limits {
+constexpr double kMinPeriodS = 1e-9;           ///< output and control sample periods, RK4 step
+constexpr double kMaxOutputSamples = 1e8;      ///< duration_s * output.rate_hz
+constexpr double kMaxControlSamples = 1e11;    ///< duration_s * control_timing.rate_hz (sampled)
+constexpr double kMaxRk4Steps = 1e12;          ///< duration_s / integrator.step_s
+}  // namespace scenario_limits
 
 }  // namespace aiauv
