@@ -150,6 +150,7 @@ TEST(SimCli, UnwritableOutputExitsWith4) {
 TEST(SimCli, FailingRunExitsWith1AndKeepsTheSamplesUpToTheFailure) {
   // An absurd generalized force from t = 0.5 s: RK4 at h = 0.05 s blows up (quadratic drag
   // makes the system violently stiff) and the state becomes non-finite within a few steps.
+  // The divergence guard, which would stop it one step earlier, is off to reach that check.
   TempDir dir;
   dir.write("fail.yaml",
             "name: blowup\n"
@@ -161,7 +162,8 @@ TEST(SimCli, FailingRunExitsWith1AndKeepsTheSamplesUpToTheFailure) {
             "    - {time_s: 0, value: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}\n"
             "    - {time_s: 0.5, value: [1.0e+12, 1.0e+12, 0, 0, 0, 1.0e+12, 0, 0, 0, 0, 0, 0, 0, "
             "0]}\n"
-            "output: {rate_hz: 20}\n");
+            "output: {rate_hz: 20}\n"
+            "divergence_guard: {enabled: false}\n");
   const CliResult r = runCli({"run", "fail.yaml", "-q", "-o", "fail.h5"}, dir.path());
   ASSERT_EQ(r.exit_code, exit_code::kRunFailed) << r.output;
   EXPECT_NE(r.output.find("blowup: failed at t = "), std::string::npos) << r.output;

@@ -1,7 +1,11 @@
 #pragma once
 // Helpers for the simulator tests (tests/test_sim_*.cpp): temporary directories, files,
 // running the aiauv-sim binary, and an in-memory RecordSink for in-process runs.
+#include <sys/types.h>
+
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -49,6 +53,16 @@ struct CliResult {
 };
 /// Runs AIAUV_CLI_PATH with args in directory cwd (through /bin/sh, output captured).
 CliResult runCli(const std::vector<std::string>& args, const std::string& cwd);
+
+/// Starts AIAUV_CLI_PATH with args in directory dir, stdout and stderr to dir/child.log;
+/// in_child (if any) runs in the child before exec (resource limits, signal dispositions).
+pid_t spawnAiauvSim(const std::string& dir, const std::vector<std::string>& args,
+                    const std::function<void()>& in_child = {});
+/// Waits up to timeout for the child and returns its wait status; kills it (SIGKILL) and
+/// returns -1 if it does not end in time.
+int waitForExit(pid_t pid, std::chrono::seconds timeout);
+/// Waits up to timeout until path exists.
+bool waitForFile(const std::string& path, std::chrono::seconds timeout);
 
 /// Keeps every declared series in memory (row-major samples) plus the attributes written.
 class MemorySink final : public RecordSink {
