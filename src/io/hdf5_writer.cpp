@@ -133,9 +133,8 @@ Hdf5Writer::Hdf5Writer(const std::string& path, int chunk_samples, int deflate_l
   // nothing for the library's exit handler to flush.
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create a property list");
   check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG), "set the close degree");
-  impl_->file =
-      Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
-             "create " + path);
+  impl_->file = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
+                       "create " + path);
 }
 
 Hdf5Writer::~Hdf5Writer() {

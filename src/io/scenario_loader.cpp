@@ -52,8 +52,8 @@ const std::vector<std::string> kScenarioKeys = {
     "integrator", "control_timing",    "open_loop",     "output",
     "actuator_dynamics", "measurement_noise", "divergence_guard"};
 const std::vector<std::string> kGuardKeys = {
-    "enabled",          "max_linear_speed_m_s",  "max_angular_speed_rad_s", "max_joint_rate_rad_s",
-    "max_distance_m",   "max_generalized_force", "max_thrust_command_n",    "max_sliding_variable"};
+    "enabled",        "max_linear_speed_m_s",  "max_angular_speed_rad_s", "max_joint_rate_rad_s",
+    "max_distance_m", "max_generalized_force", "max_thrust_command_n",    "max_sliding_variable"};
 const std::vector<std::string> kNoiseKeys = {
     "position_m",          "orientation_rad",        "joint_angle_rad", "linear_velocity_m_s",
     "angular_velocity_rad_s", "joint_rate_rad_s", "seed"};
@@ -596,8 +596,8 @@ Scenario readScenario(const YamlNode& root, const std::string& path) {
   if (auto v = root.find("integrator")) sc.integrator = readIntegrator(*v, sc.duration_s);
   if (sc.integrator.method == IntegratorMethod::kRk4 &&
       sc.duration_s / sc.integrator.step_s > scenario_limits::kMaxRk4Steps) {
-    const auto step = root.find("integrator") ? root.required("integrator").find("step_s")
-                                              : std::nullopt;
+    const auto step =
+        root.find("integrator") ? root.required("integrator").find("step_s") : std::nullopt;
     (step ? *step : root.required("duration_s"))
         .fail("duration_s / integrator.step_s = " +
               formatNumber(sc.duration_s / sc.integrator.step_s) +

@@ -26,7 +26,8 @@ bool sameLink(const LinkDescription& a, const LinkDescription& b) {
                           (!a.hydrodynamics || sameHydro(*a.hydrodynamics, *b.hydrodynamics));
   return a.name == b.name && a.parent == b.parent && a.length_m == b.length_m &&
          a.radius_m == b.radius_m && a.mass_kg == b.mass_kg && sameOptional(a.cg_m, b.cg_m) &&
-         sameOptional(a.cb_m, b.cb_m) && sameOptional(a.displaced_volume_m3, b.displaced_volume_m3) &&
+         sameOptional(a.cb_m, b.cb_m) &&
+         sameOptional(a.displaced_volume_m3, b.displaced_volume_m3) &&
          sameOptional(a.rigid_body_inertia, b.rigid_body_inertia) &&
          sameOptional(a.added_mass, b.added_mass) && same_hydro && sameJoint(a.joint, b.joint);
 }

@@ -58,7 +58,8 @@ class MessageLog {
     std::string out = describe(entries_[static_cast<size_t>(last_)]);
     std::string before;
     for (size_t i = 0; i < entries_.size(); ++i)
-      if (static_cast<int>(i) != last_) before += (before.empty() ? "" : "; ") + describe(entries_[i]);
+      if (static_cast<int>(i) != last_)
+        before += (before.empty() ? "" : "; ") + describe(entries_[i]);
     if (!before.empty()) out += " (earlier: " + before + ")";
     return out;
   }
@@ -246,8 +247,7 @@ class CvodeIntegrator final : public Integrator {
   }
 
   void check(int flag, const char* what, double t) const {
-    if (flag < 0)
-      throw IntegrationError(std::string(what) + " failed (" + flagName(flag) + ")", t);
+    if (flag < 0) throw IntegrationError(std::string(what) + " failed (" + flagName(flag) + ")", t);
   }
 
   OdeRhs rhs_;
@@ -263,9 +263,9 @@ class CvodeIntegrator final : public Integrator {
   IntegratorStats stats_;
   IntegratorStats totals_;  ///< counters of the segments before the last CVodeReInit
   bool advanced_since_init_ = false;
-  MessageLog messages_;                   ///< CVODE's messages of the current advanceTo
-  std::exception_ptr rhs_exception_;      ///< a non-numerical exception of the RHS
-  std::string rhs_cause_;                 ///< the RHS's numerical failure, if it failed
+  MessageLog messages_;               ///< CVODE's messages of the current advanceTo
+  std::exception_ptr rhs_exception_;  ///< a non-numerical exception of the RHS
+  std::string rhs_cause_;             ///< the RHS's numerical failure, if it failed
   bool interrupted_ = false;
 };
 

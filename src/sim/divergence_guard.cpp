@@ -19,8 +19,8 @@ std::string violation(const std::string& quantity, double value, const std::stri
          unit + " exceeds " + key + " = " + number(limit);
 }
 
-/// Index of the largest |v_i| in [begin, end), or -1 when all are within limit (NaN counts as
-/// a violation: it is never within a limit).
+/// Index of the first |v_i| over limit in [begin, end), or -1 (NaN counts as over: it is
+/// never within a limit).
 int firstOver(const Eigen::Ref<const VecX>& v, int begin, int end, double limit) {
   for (int i = begin; i < end; ++i)
     if (!(std::abs(v[i]) <= limit)) return i;
@@ -28,6 +28,28 @@ int firstOver(const Eigen::Ref<const VecX>& v, int begin, int end, double limit)
 }
 
 const char* const kZetaNames[] = {"u", "v", "w", "p", "q", "r"};
+
+const char* forceUnit(int i) {
+  return i < 3 ? "N" : "N m";
+}
+const char* velocityUnit(int i) {
+  return i < 3 ? "m/s" : "rad/s";
+}
+const char* thrustUnit(int) {
+  return "N";
+}
+const char* torqueUnit(int) {
+  return "N m";
+}
+
+/// The first |v_i| over limit as "|name[i]| = ... exceeds key = limit".
+std::optional<std::string> checkEach(const Eigen::Ref<const VecX>& v, const char* name,
+                                     const char* (*unit)(int), const char* key, double limit) {
+  const int i = firstOver(v, 0, static_cast<int>(v.size()), limit);
+  if (i < 0) return std::nullopt;
+  return violation("|" + std::string(name) + "[" + std::to_string(i) + "]|", std::abs(v[i]),
+                   unit(i), key, limit);
+}
 
 }  // namespace
 
@@ -71,27 +93,24 @@ std::optional<std::string> DivergenceGuard::checkSignals(const ClosedLoop::Signa
   if (!limits_.enabled) return std::nullopt;
   // The recorded velocity: zeta_r itself in the kinematic-only mode.
   if (auto v = checkZeta(sig.plant.zeta)) return v;
-  if (!limits_.check_commands) return std::nullopt;
-  const double f_max = limits_.max_generalized_force;
-  if (int i = firstOver(sig.applied.tau_command, 0, static_cast<int>(sig.applied.tau_command.size()),
-                        f_max);
-      i >= 0)
-    return violation("|tau_command[" + std::to_string(i) + "]|", std::abs(sig.applied.tau_command[i]),
-                     i < 3 ? "N" : "N m", "max_generalized_force", f_max);
-  if (int i = firstOver(sig.applied.tau, 0, static_cast<int>(sig.applied.tau.size()), f_max); i >= 0)
-    return violation("|tau_applied[" + std::to_string(i) + "]|", std::abs(sig.applied.tau[i]),
-                     i < 3 ? "N" : "N m", "max_generalized_force", f_max);
-  const VecX& u = sig.command.u;
-  if (int i = firstOver(u, 0, static_cast<int>(u.size()), limits_.max_thrust_command_n); i >= 0)
-    return violation("|actuator command u[" + std::to_string(i) + "]|", std::abs(u[i]),
-                     i < plant_.numThrusters() ? "N" : "N m", "max_thrust_command_n",
-                     limits_.max_thrust_command_n);
-  if (s) {
-    if (int i = firstOver(*s, 0, static_cast<int>(s->size()), limits_.max_sliding_variable); i >= 0)
-      return violation("|s[" + std::to_string(i) + "]| (sliding variable)", std::abs((*s)[i]),
-                       i < 3 ? "m/s" : "rad/s", "max_sliding_variable",
-                       limits_.max_sliding_variable);
+  if (limits_.check_commands) {
+    const double f_max = limits_.max_generalized_force;
+    if (auto v = checkEach(sig.applied.tau_command, "tau_command", forceUnit,
+                           "max_generalized_force", f_max))
+      return v;
+    if (auto v =
+            checkEach(sig.applied.tau, "tau_applied", forceUnit, "max_generalized_force", f_max))
+      return v;
+    const int k = plant_.numThrusters();
+    if (auto v = checkEach(sig.command.u.head(k), "thrust command", thrustUnit,
+                           "max_thrust_command_n", limits_.max_thrust_command_n))
+      return v;
+    if (auto v = checkEach(sig.command.u.tail(plant_.numJoints()), "joint torque command",
+                           torqueUnit, "max_thrust_command_n", limits_.max_thrust_command_n))
+      return v;
   }
+  if (s)
+    return checkEach(*s, "s", velocityUnit, "max_sliding_variable", limits_.max_sliding_variable);
   return std::nullopt;
 }
 

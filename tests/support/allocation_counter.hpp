@@ -38,8 +38,8 @@ AllocationCounts countAllocations(const std::function<void()>& f);
 }  // namespace aiauv::test
 
 /// First statement of a test that counts allocations.
-#define AIAUV_SKIP_IF_ASAN()                                                                  \
-  do {                                                                                        \
-    if (::aiauv::test::underAddressSanitizer())                                               \
-      GTEST_SKIP() << "allocation counts are not meaningful under AddressSanitizer";          \
+#define AIAUV_SKIP_IF_ASAN()                                                         \
+  do {                                                                               \
+    if (::aiauv::test::underAddressSanitizer())                                      \
+      GTEST_SKIP() << "allocation counts are not meaningful under AddressSanitizer"; \
   } while (false)

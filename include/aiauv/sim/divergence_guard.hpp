@@ -16,13 +16,13 @@ namespace aiauv {
 /// 0.3 rad/s and 6e3 N), yet far below where a diverging run ends.
 struct DivergenceLimits {
   bool enabled = true;
-  double max_linear_speed_m_s = 50.0;       ///< |u|, |v|, |w| of zeta
-  double max_angular_speed_rad_s = 50.0;    ///< |p|, |q|, |r| of zeta
-  double max_joint_rate_rad_s = 50.0;       ///< |q_dot_i|
-  double max_distance_m = 1.0e5;            ///< base origin from its initial position
-  double max_generalized_force = 1.0e8;     ///< |tau_command_i| and |tau_applied_i|, N or N m
-  double max_thrust_command_n = 1.0e8;      ///< |u_i| before saturation (thrusts, joint torques)
-  double max_sliding_variable = 1.0e3;      ///< |s_i| of the dynamic controllers, m/s or rad/s
+  double max_linear_speed_m_s = 50.0;     ///< |u|, |v|, |w| of zeta
+  double max_angular_speed_rad_s = 50.0;  ///< |p|, |q|, |r| of zeta
+  double max_joint_rate_rad_s = 50.0;     ///< |q_dot_i|
+  double max_distance_m = 1.0e5;          ///< base origin from its initial position
+  double max_generalized_force = 1.0e8;   ///< |tau_command_i| and |tau_applied_i|, N or N m
+  double max_thrust_command_n = 1.0e8;    ///< |u_i| before saturation (thrusts, joint torques)
+  double max_sliding_variable = 1.0e3;    ///< |s_i| of the dynamic controllers, m/s or rad/s
   /// Check tau and u: off for open-loop schedules, whose commands are the user's input rather
   /// than a controller's output (set by the scenario runner, not a scenario key).
   bool check_commands = true;

@@ -85,10 +85,10 @@ struct Scenario {
 /// Load-time limits on the amount of work a scenario asks for (docs/scenario.md), so that a
 /// typo such as rate_hz: 1e300 is an input error, not a run that never ends.
 namespace scenario_limits {
-constexpr double kMinPeriodS = 1e-9;           ///< output and control sample periods, RK4 step
-constexpr double kMaxOutputSamples = 1e8;      ///< duration_s * output.rate_hz
-constexpr double kMaxControlSamples = 1e11;    ///< duration_s * control_timing.rate_hz (sampled)
-constexpr double kMaxRk4Steps = 1e12;          ///< duration_s / integrator.step_s
+constexpr double kMinPeriodS = 1e-9;         ///< output and control sample periods, RK4 step
+constexpr double kMaxOutputSamples = 1e8;    ///< duration_s * output.rate_hz
+constexpr double kMaxControlSamples = 1e11;  ///< duration_s * control_timing.rate_hz (sampled)
+constexpr double kMaxRk4Steps = 1e12;        ///< duration_s / integrator.step_s
 }  // namespace scenario_limits
 
 }  // namespace aiauv
