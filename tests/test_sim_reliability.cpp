@@ -343,14 +343,22 @@ TEST(Reliability, OutputAtAFifoOrDeviceIsRefused) {
 }
 
 TEST(Reliability, OutputInAnUnwritableDirectoryIsRefused) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root may write anywhere: needs an unprivileged user";
+  // Root may write anywhere: as root, the child drops to nobody (uid and gid 65534) first.
+  const bool root = ::geteuid() == 0;
   TempDir dir;
   dir.write("s.yaml", kShort);
   ASSERT_EQ(::mkdir(dir.file("ro").c_str(), 0555), 0);
-  const CliResult r = runCli({"run", "s.yaml", "-q", "-o", "ro/x.h5"}, dir.path());
+  ASSERT_EQ(::chmod(dir.path().c_str(), 0777), 0);  // nobody's child log and chdir
+  const pid_t pid = spawnAiauvSim(dir.path(), {"run", "s.yaml", "-q", "-o", "ro/x.h5"}, [root] {
+    if (root && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(125);
+  });
+  const int status = waitForExit(pid, std::chrono::seconds(60));
+  const std::string log = readTextFile(dir.file("child.log"));
   ::chmod(dir.file("ro").c_str(), 0755);
-  EXPECT_EQ(r.exit_code, exit_code::kOutputError) << r.output;
-  EXPECT_TRUE(contains(r.output, "cannot write to the output directory ro")) << r.output;
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  if (WEXITSTATUS(status) == 125) GTEST_SKIP() << "cannot switch to an unprivileged user";
+  EXPECT_EQ(WEXITSTATUS(status), exit_code::kOutputError) << log;
+  EXPECT_TRUE(contains(log, "cannot write to the output directory ro: Permission denied")) << log;
   EXPECT_TRUE(dir.entries("ro").empty());
 }
 
