@@ -378,6 +378,24 @@ TEST(Reliability, TwoRunsToTheSameOutputDoNotCorruptEachOther) {
   EXPECT_EQ(file.readDoubles("/time").size(), 11);
 }
 
+TEST(Reliability, FailedRenameReportsItsReasonAndLeavesNoTemporary) {
+  // The path was fine when the run started; a directory appears there before the end.
+  TempDir dir;
+  dir.write("long.yaml", kLong);
+  const pid_t pid = spawnAiauvSim(dir.path(), {"run", "long.yaml", "-q", "-o", "long.h5"});
+  ASSERT_TRUE(
+      waitForFile(dir.file("long.h5.tmp-" + std::to_string(pid)), std::chrono::seconds(60)));
+  ASSERT_EQ(::mkdir(dir.file("long.h5").c_str(), 0755), 0);
+  ::kill(pid, SIGINT);
+  const int status = waitForExit(pid, std::chrono::seconds(60));
+  const std::string log = readTextFile(dir.file("child.log"));
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), exit_code::kOutputError) << log;
+  EXPECT_TRUE(contains(log, "error: cannot move the output to long.h5: Is a directory")) << log;
+  EXPECT_EQ(nonYamlEntries(dir), (std::vector<std::string>{"long.h5"}));  // the directory only
+  EXPECT_TRUE(dir.entries("long.h5").empty());
+}
+
 // ---- 4. write failures ---------------------------------------------------------------------
 
 TEST(Reliability, WriteFailureLeavesNothingAndExitsWith4) {
