@@ -261,6 +261,27 @@ TEST(Reliability, SigintInsideOneLongIntegratorSegmentStopsPromptly) {
   EXPECT_EQ(file.readDoubles("/time").size(), 1);  // only t = 0 was reached
 }
 
+TEST(Reliability, ASecondSignalEndsTheProcessAtOnce) {
+  TempDir dir;
+  dir.write("long.yaml", kLong);
+  const pid_t pid = spawnAiauvSim(dir.path(), {"run", "long.yaml", "-o", "long.h5"});
+  const std::string tmp = "long.h5.tmp-" + std::to_string(pid);
+  ASSERT_TRUE(waitForFile(dir.file(tmp), std::chrono::seconds(60)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(pid, SIGTERM);
+  ::kill(pid, SIGTERM);  // normally before the first one's clean stop has finished
+  const int status = waitForExit(pid, std::chrono::seconds(60));
+  ASSERT_NE(status, -1);
+  if (WIFSIGNALED(status)) {
+    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    EXPECT_EQ(nonYamlEntries(dir), (std::vector<std::string>{tmp}));  // never the final name
+  } else {
+    // The first signal's stop won the race: a normal interrupted run.
+    EXPECT_EQ(WEXITSTATUS(status), exit_code::kTerminated);
+    expectInterruptedFile(dir, "SIGTERM");
+  }
+}
+
 TEST(Reliability, SigkillLeavesOnlyTheTemporaryFile) {
   TempDir dir;
   pid_t pid = 0;

@@ -125,7 +125,7 @@ void disableHdf5ExitHandler() {
 Hdf5Writer::Hdf5Writer(const std::string& path, int chunk_samples, int deflate_level)
     : impl_(std::make_unique<Impl>()) {
   // Errors are reported through exceptions with context; HDF5's own stack dump is noise.
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  check(H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), "silence the HDF5 error stack");
   impl_->path = path;
   impl_->chunk_samples = chunk_samples;
   impl_->deflate_level = deflate_level;
