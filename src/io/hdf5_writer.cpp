@@ -118,8 +118,10 @@ std::string hdf5Version() {
 }
 
 void disableHdf5ExitHandler() {
-  // Fails only if the library is already initialised; then the handler stays, as before.
-  if (H5dont_atexit() < 0) return;
+  // Negative only when the library is already initialised: the handler then stays, which
+  // matters only after a write error.
+  const herr_t status = H5dont_atexit();
+  static_cast<void>(status);
 }
 
 Hdf5Writer::Hdf5Writer(const std::string& path, int chunk_samples, int deflate_level)
@@ -129,8 +131,7 @@ Hdf5Writer::Hdf5Writer(const std::string& path, int chunk_samples, int deflate_l
   impl_->path = path;
   impl_->chunk_samples = chunk_samples;
   impl_->deflate_level = deflate_level;
-  // Strong close: H5Fclose closes whatever is still open in the file, so a failed run leaves
-  // nothing for the library's exit handler to flush.
+  // Strong close: H5Fclose also closes whatever is still open in the file (after a failure).
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create a property list");
   check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG), "set the close degree");
   impl_->file = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
