@@ -14,6 +14,15 @@ option(AIAUV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AIAUV_BUILD_BENCHMARKS "Build the Google Benchmark suite when Google Benchmark is found" ON)
 option(AIAUV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments everything with ASan and UBSan)" OFF)
 option(AIAUV_NATIVE "Optimise for the build machine (-march=native); off keeps binaries portable across cluster nodes" OFF)
+option(AIAUV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+
+if(AIAUV_SANITIZE)
+  # Every target, the tests included: a sanitizer runtime needs the whole binary instrumented.
+  # UB aborts at the first report so that a test fails instead of printing and passing.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -61,6 +70,7 @@ add_library(aiauv STATIC
   src/math/rotation.cpp
   src/math/spatial.cpp
   src/math/dense_cholesky.cpp
+  src/model/robot_description.cpp
   src/model/robot_model.cpp
   src/model/link_physics.cpp
   src/dynamics/workspace.cpp
@@ -89,6 +99,7 @@ add_library(aiauv STATIC
   src/sim/schedule.cpp
   src/sim/open_loop_control.cpp
   src/sim/recorder.cpp
+  src/sim/divergence_guard.cpp
   src/sim/run_loop.cpp
   src/kinematic_control/reference_filter.cpp
   src/kinematic_control/task.cpp
