@@ -188,45 +188,6 @@ TEST(SimCli, FailingRunExitsWith1AndKeepsTheSamplesUpToTheFailure) {
     EXPECT_TRUE(std::isfinite(v));
 }
 
-/// Starts the CLI in dir with args; stdout and stderr go to dir/child.log.
-pid_t spawnCli(const std::string& dir, const std::vector<std::string>& args) {
-  std::vector<std::string> argv_storage{AIAUV_CLI_PATH};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_storage)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const std::string log = dir + "/child.log";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, STDOUT_FILENO);
-      ::dup2(fd, STDERR_FILENO);
-      ::close(fd);
-    }
-    ::signal(SIGINT, SIG_DFL);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-/// Waits up to timeout for the child; kills it and returns -1 if it does not end in time.
-int waitWithTimeout(pid_t pid, std::chrono::seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  int status = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    const pid_t done = ::waitpid(pid, &status, WNOHANG);
-    if (done == pid) return status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
-  return -1;
-}
-
 TEST(SimCli, SigintEndsTheRunWith130AndAnInterruptedFile) {
   TempDir dir;
   // Far longer than the test: about 10^4 s of simulated time at ~100x real time.
@@ -239,7 +200,7 @@ TEST(SimCli, SigintEndsTheRunWith130AndAnInterruptedFile) {
             "  thrust_n:\n"
             "    - {time_s: 0, value: [0, 5, 0, 20, 20, -5, 0]}\n"
             "output: {rate_hz: 10, chunk_samples: 16}\n");
-  const pid_t pid = spawnCli(dir.path(), {"run", "long.yaml", "-o", "long.h5"});
+  const pid_t pid = spawnAiauvSim(dir.path(), {"run", "long.yaml", "-o", "long.h5"});
   ASSERT_GT(pid, 0);
   // The temporary file appears once the run has started (the SIGINT handler is installed
   // before it is created); then let it run for about half a second.
@@ -250,7 +211,7 @@ TEST(SimCli, SigintEndsTheRunWith130AndAnInterruptedFile) {
   ASSERT_TRUE(fileExists(tmp)) << readTextFile(dir.file("child.log"));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
-  const int status = waitWithTimeout(pid, std::chrono::seconds(30));
+  const int status = waitForExit(pid, std::chrono::seconds(30));
   ASSERT_NE(status, -1) << "the run did not stop after SIGINT";
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), exit_code::kInterrupted) << readTextFile(dir.file("child.log"));
