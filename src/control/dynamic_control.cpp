@@ -98,7 +98,11 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   const bool uses_g = restoring_scale_ != 0.0;
   if (uses_g && !fl_) {
     computeRestoringForce(model_, ws_);  // g depends on the configuration only
-    g_hat_ = restoring_scale_ == 1.0 ? ws_.restoring_force : restoring_scale_ * ws_.restoring_force;
+    if (restoring_scale_ == 1.0) {
+      g_hat_ = ws_.restoring_force;
+    } else {
+      g_hat_.noalias() = restoring_scale_ * ws_.restoring_force;  // no temporary
+    }
   }
   if (smc_) {
     if (!uses_g) g_hat_.setZero();
