@@ -26,6 +26,7 @@
 #include "aiauv/io/scenario_loader.hpp"
 #include "aiauv/io/state_loader.hpp"
 #include "io/yaml_reader.hpp"
+#include "support/input_error_capture.hpp"
 #include "support/sim_support.hpp"
 
 namespace aiauv::test {
@@ -53,17 +54,6 @@ std::string aliasBomb(const std::string& key) {
   return text + key + ": *a9\n";
 }
 
-/// Runs f, which must throw an InputError, and returns it.
-template <typename F>
-InputError inputError(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("", "", -1, "");
-}
 
 bool contains(const std::string& text, const std::string& fragment) {
   return text.find(fragment) != std::string::npos;
@@ -87,7 +77,7 @@ TEST(HostileInputs, AliasBombInAScenarioIsRefusedQuickly) {
   const std::string path =
       dir.write("bomb.yaml", std::string(kScenario) + aliasBomb("description"));
   InputError e("", "", 0, "");
-  EXPECT_LT(secondsFor([&] { e = inputError([&] { loadScenario(path); }); }), kQuick_s);
+  EXPECT_LT(secondsFor([&] { e = catchInputError([&] { loadScenario(path); }); }), kQuick_s);
   EXPECT_EQ(e.file(), path);
   EXPECT_TRUE(contains(e.message(), "alias expansion")) << e.what();
 }
@@ -97,7 +87,7 @@ TEST(HostileInputs, AliasBombInAReferencedRobotFileNamesThatFile) {
   const std::string robot = dir.write("robots/bomb.yaml", "name: bomb\n" + aliasBomb("links"));
   const std::string path = dir.write("s.yaml", "robot: robots/bomb.yaml\nduration_s: 1\n");
   InputError e("", "", 0, "");
-  EXPECT_LT(secondsFor([&] { e = inputError([&] { loadScenario(path); }); }), kQuick_s);
+  EXPECT_LT(secondsFor([&] { e = catchInputError([&] { loadScenario(path); }); }), kQuick_s);
   EXPECT_EQ(e.file(), robot) << e.what();
   EXPECT_TRUE(contains(e.message(), "alias expansion")) << e.what();
 }
@@ -114,7 +104,7 @@ TEST(HostileInputs, AliasBombInASetValueIsRefusedQuickly) {
   value += "}";
   InputError e("", "", 0, "");
   EXPECT_LT(secondsFor([&] {
-              e = inputError([&] { loadScenario(path, {parseOverride("description=" + value)}); });
+              e = catchInputError([&] { loadScenario(path, {parseOverride("description=" + value)}); });
             }),
             kQuick_s);
   EXPECT_TRUE(contains(e.what(), "alias expansion")) << e.what();
@@ -125,9 +115,9 @@ TEST(HostileInputs, AliasBombInASetValueIsRefusedQuickly) {
 TEST(HostileInputs, DeepNestingAndSelfReferencingAliasesAreRefused) {
   const std::string deep = "a: " + std::string(500, '[') + std::string(500, ']') + "\n";
   EXPECT_TRUE(
-      contains(inputError([&] { io::parseString(deep, "deep.yaml"); }).message(), "nested deeper"));
+      contains(catchInputError([&] { io::parseString(deep, "deep.yaml"); }).message(), "nested deeper"));
   // Each must be refused; which check catches the cycle is yaml-cpp's business.
-  inputError([&] { io::parseString("a: &a [1, *a]\n", "cycle.yaml"); });
+  catchInputError([&] { io::parseString("a: &a [1, *a]\n", "cycle.yaml"); });
 }
 
 // ---- files that are not regular, too large or not UTF-8 ---------------------------------------
@@ -137,7 +127,7 @@ TEST(HostileInputs, FifoScenarioIsRefusedWithoutBlocking) {
   const std::string fifo = dir.file("s.yaml");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   auto load =
-      std::async(std::launch::async, [&] { return inputError([&] { loadScenario(fifo); }); });
+      std::async(std::launch::async, [&] { return catchInputError([&] { loadScenario(fifo); }); });
   if (load.wait_for(std::chrono::seconds(60)) != std::future_status::ready) {
     // Unblock the reader so that the test ends, then fail.
     const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
@@ -182,14 +172,14 @@ TEST(HostileInputs, RobotThatIsADirectoryFifoOrLinkLoopSaysWhatItIs) {
            {"dir", "is a directory"}, {"fifo", "FIFO"}, {"loop_a", "symbolic link loop"}}) {
     const std::string path =
         dir.write("s.yaml", "robot: robots/" + name + ".yaml\nduration_s: 1\n");
-    const InputError e = inputError([&] { loadScenario(path); });
+    const InputError e = catchInputError([&] { loadScenario(path); });
     EXPECT_EQ(e.file(), dir.file("robots/" + name + ".yaml")) << e.what();
     EXPECT_TRUE(contains(e.message(), what)) << e.what();
   }
 }
 
 TEST(HostileInputs, DeviceAsRobotIsRefused) {
-  const InputError e = inputError([] { loadRobotModel("/dev/zero"); });
+  const InputError e = catchInputError([] { loadRobotModel("/dev/zero"); });
   EXPECT_TRUE(contains(e.message(), "character device")) << e.what();
 }
 
@@ -202,20 +192,20 @@ TEST(HostileInputs, FileAboveTheSizeLimitIsRefused) {
     for (int i = 0; i < 17 * 1024; ++i)
       out << line;
   }
-  const InputError e = inputError([&] { loadRobotModel(path); });
+  const InputError e = catchInputError([&] { loadRobotModel(path); });
   EXPECT_TRUE(contains(e.message(), "too large")) << e.what();
 }
 
 TEST(HostileInputs, Utf16NulAndInvalidUtf8AreEncodingErrors) {
   TempDir dir;
   const std::string utf16 = dir.write("u16.yaml", std::string("\xFF\xFEn\0a\0", 6));
-  EXPECT_TRUE(contains(inputError([&] { loadRobotModel(utf16); }).message(), "UTF-16"));
+  EXPECT_TRUE(contains(catchInputError([&] { loadRobotModel(utf16); }).message(), "UTF-16"));
   const std::string nul = dir.write("nul.yaml", std::string("name: a\n\0b: 1\n", 14));
-  const InputError e = inputError([&] { loadRobotModel(nul); });
+  const InputError e = catchInputError([&] { loadRobotModel(nul); });
   EXPECT_TRUE(contains(e.message(), "NUL byte")) << e.what();
   EXPECT_EQ(e.line(), 2);
   const std::string latin1 = dir.write("l1.yaml", "name: caf\xE9\n");
-  EXPECT_TRUE(contains(inputError([&] { loadRobotModel(latin1); }).message(), "invalid UTF-8"));
+  EXPECT_TRUE(contains(catchInputError([&] { loadRobotModel(latin1); }).message(), "invalid UTF-8"));
 }
 
 // ---- one strict path for --set -----------------------------------------------------------------
@@ -234,7 +224,7 @@ TEST(HostileInputs, DuplicateKeyInAFileInlinedBySetNamesThatFileAndLine) {
   const int last_line = static_cast<int>(std::count(smc.begin(), smc.end(), '\n'));
   const std::string path = dir.write("s.yaml", kControlledScenario);
   const InputError e =
-      inputError([&] { loadScenario(path, {parseOverride("controller.gains.phi=0.02")}); });
+      catchInputError([&] { loadScenario(path, {parseOverride("controller.gains.phi=0.02")}); });
   EXPECT_EQ(e.file(), controller) << e.what();
   EXPECT_EQ(e.line(), last_line) << e.what();
   EXPECT_TRUE(contains(e.message(), "duplicate key 'type'")) << e.what();
@@ -246,14 +236,14 @@ TEST(HostileInputs, ErrorInAFileInlinedBySetNamesThatFileAndLine) {
       dir.write("smc_local.yaml", "type: smc\ngains:\n  k: 1.0\n  k_d: -3\n  phi: 0.1\n");
   const std::string path = dir.write("s.yaml", kControlledScenario);
   const InputError e =
-      inputError([&] { loadScenario(path, {parseOverride("controller.gains.phi=0.02")}); });
+      catchInputError([&] { loadScenario(path, {parseOverride("controller.gains.phi=0.02")}); });
   EXPECT_EQ(e.file(), controller) << e.what();
   EXPECT_EQ(e.line(), 4) << e.what();
   EXPECT_EQ(e.keyPath(), "gains.k_d") << e.what();
   // The overridden value itself is still reported as the override's.
   dir.write("smc_local.yaml", "type: smc\ngains:\n  k: 1.0\n  k_d: 3\n  phi: 0.1\n");
   const InputError o =
-      inputError([&] { loadScenario(path, {parseOverride("controller.gains.phi=-1")}); });
+      catchInputError([&] { loadScenario(path, {parseOverride("controller.gains.phi=-1")}); });
   EXPECT_EQ(o.file(), path) << o.what();
   EXPECT_EQ(o.keyPath(), "controller.gains.phi") << o.what();
   EXPECT_TRUE(contains(o.what(), "value from --set controller.gains.phi=-1")) << o.what();
@@ -263,12 +253,12 @@ TEST(HostileInputs, SetKeyPathOfTenThousandSegmentsIsRefused) {
   std::string key = "a";
   for (int i = 0; i < 9999; ++i)
     key += ".a";
-  const InputError e = inputError([&] { parseOverride(key + "=1"); });
+  const InputError e = catchInputError([&] { parseOverride(key + "=1"); });
   EXPECT_TRUE(contains(e.message(), "key path too")) << e.what();
   std::string deep = "a";
   for (int i = 0; i < 40; ++i)
     deep += ".a";
-  EXPECT_TRUE(contains(inputError([&] { parseOverride(deep + "=1"); }).message(), "too deep"));
+  EXPECT_TRUE(contains(catchInputError([&] { parseOverride(deep + "=1"); }).message(), "too deep"));
 }
 
 // ---- config search order
@@ -277,7 +267,7 @@ TEST(HostileInputs, SetKeyPathOfTenThousandSegmentsIsRefused) {
 TEST(HostileInputs, NotFoundListsTheSearchedPaths) {
   TempDir dir;
   const std::string path = dir.write("s.yaml", "robot: robots/none.yaml\nduration_s: 1\n");
-  const InputError e = inputError([&] { loadScenario(path); });
+  const InputError e = catchInputError([&] { loadScenario(path); });
   EXPECT_EQ(e.keyPath(), "robot");
   EXPECT_TRUE(contains(e.message(), dir.file("robots/none.yaml"))) << e.what();
   EXPECT_TRUE(contains(e.message(), sourcePath("configs/robots/none.yaml"))) << e.what();
@@ -323,11 +313,11 @@ TEST(HostileInputs, ImplausibleRobotValuesAreRefusedAtTheirKey) {
   const std::string gravity = "gravity_m_s2: 9.81";
   ASSERT_NE(robot.find(gravity), std::string::npos);
   robot.replace(robot.find(gravity), gravity.size(), "gravity_m_s2: 1e308");
-  const InputError e = inputError([&] { parseRobotDescription(robot, "r.yaml"); });
+  const InputError e = catchInputError([&] { parseRobotDescription(robot, "r.yaml"); });
   EXPECT_EQ(e.keyPath(), "fluid.gravity_m_s2") << e.what();
   EXPECT_GT(e.line(), 0);
   EXPECT_TRUE(contains(e.message(), "outside the plausible range [0, 100]")) << e.what();
-  const InputError m = inputError([] {
+  const InputError m = catchInputError([] {
     parseRobotDescription(
         "name: r\nlinks:\n  - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 1e9}\n", "r.yaml");
   });
@@ -338,13 +328,13 @@ TEST(HostileInputs, ImplausibleRobotValuesAreRefusedAtTheirKey) {
 TEST(HostileInputs, ImplausibleStateAndScenarioValuesAreRefusedAtTheirKey) {
   const RobotModel model = loadRobotModel(table1RobotPath());
   const InputError s =
-      inputError([&] { parsePlantState("position: [0, 1e308, 0]\n", "st.yaml", model); });
+      catchInputError([&] { parsePlantState("position: [0, 1e308, 0]\n", "st.yaml", model); });
   EXPECT_EQ(s.keyPath(), "position[1]") << s.what();
   TempDir dir;
   const std::string path = dir.write("s.yaml", kScenario);
-  const InputError d = inputError([&] { loadScenario(path, {parseOverride("duration_s=1e308")}); });
+  const InputError d = catchInputError([&] { loadScenario(path, {parseOverride("duration_s=1e308")}); });
   EXPECT_EQ(d.keyPath(), "duration_s") << d.what();
-  const InputError v = inputError([&] {
+  const InputError v = catchInputError([&] {
     loadScenario(
         path,
         {parseOverride("initial_state.velocity=[1e308, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]")});

@@ -7,21 +7,12 @@
 #include <gtest/gtest.h>
 
 #include "io/yaml_reader.hpp"
+#include "support/input_error_capture.hpp"
 
 namespace aiauv::io {
 namespace {
 
-/// Runs f, which must throw an InputError, and returns it.
-template <typename F>
-InputError catchInputError(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("", "", -1, "");
-}
+using aiauv::test::catchInputError;
 
 TEST(YamlLoader, NodesKnowTheirPathAndOneBasedLine) {
   const YamlNode root = parseString(R"(a: 1
