@@ -174,5 +174,57 @@ TEST(CliInspect, BadStateAndUsageErrors) {
   EXPECT_EQ(r.exit_code, exit_code::kUsage) << r.output;
 }
 
+// The plausibility ranges (docs/robot-format.md) exist so that a typo is an error at its key
+// rather than a non-finite result; inspect's own non-finite check is the last line of defence.
+// With every parameter and state component at its limit the terms must still be finite: if a
+// range were widened past what double arithmetic carries, this test fails (inspect then exits 3
+// naming the non-finite term).
+TEST(CliInspect, EveryValueAtItsPlausibilityLimitStillGivesFiniteTerms) {
+  TempDir dir;
+  dir.write("robot.yaml", R"(name: extreme
+fluid: {density_kg_m3: 2e4, gravity_m_s2: 100, current_m_s: [100, -100, 100]}
+hydrodynamics:
+  added_mass_coefficient: 1e3
+  added_mass_ratio_surge: 1e3
+  drag_surge: 1e3
+  drag_roll: 1e3
+  drag_crossflow: 1e3
+  drag_linear_crossflow: 1e3
+  linear_drag_surge: 1e3
+  linear_drag_roll: 1e3
+crossflow: {points: 10000}
+links:
+  - {name: a, length_m: 1e3, radius_m: 100, mass_kg: 1e7, cg_m: [1e3, 1e3, 1e3]}
+  - {name: b, parent: a, length_m: 1e3, radius_m: 100, mass_kg: 1e7, joint: {axis: [0, 0, 1e6]}}
+thrusters:
+  - {name: t, link: a, position_m: [1e3, 1e3, 1e3], direction: [1e6, 0, 0], max_thrust_n: 1e9}
+)");
+  dir.write("state.yaml", R"(position: [1e6, -1e6, 1e6]
+euler: [1e3, -1e3, 1e3]
+joint_angles: [1e3]
+velocity: [1e3, -1e3, 1e3, -1e3, 1e3, -1e3, 1e3]
+)");
+  const CliResult r = runCli({"inspect", "robot.yaml", "--state", "state.yaml", "--json"},
+                             dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const JsonValue j = parseJson(r.output);
+  for (const char* key : {"M", "bias", "drag", "restoring", "B"}) EXPECT_TRUE(j.has(key)) << key;
+  EXPECT_EQ(r.output.find("nan"), std::string::npos) << r.output.substr(0, 400);
+  EXPECT_EQ(r.output.find("inf"), std::string::npos) << r.output.substr(0, 400);
+  EXPECT_EQ(r.output.find("null"), std::string::npos) << r.output.substr(0, 400);
+
+  // ... and these are the limits: one step beyond is refused at its key.
+  dir.write("fast.yaml", "velocity: [1001, 0, 0, 0, 0, 0, 0]\n");
+  const CliResult fast = runCli({"inspect", "robot.yaml", "--state", "fast.yaml"}, dir.path());
+  EXPECT_EQ(fast.exit_code, exit_code::kInvalidInput) << fast.output;
+  EXPECT_NE(fast.output.find("fast.yaml:1: velocity"), std::string::npos) << fast.output;
+  std::string heavy = readTextFile(dir.file("robot.yaml"));
+  heavy.replace(heavy.find("gravity_m_s2: 100"), 17, "gravity_m_s2: 101");
+  dir.write("heavy.yaml", heavy);
+  const CliResult g = runCli({"inspect", "heavy.yaml", "--state", "state.yaml"}, dir.path());
+  EXPECT_EQ(g.exit_code, exit_code::kInvalidInput) << g.output;
+  EXPECT_NE(g.output.find("heavy.yaml:2: fluid.gravity_m_s2"), std::string::npos) << g.output;
+}
+
 }  // namespace
 }  // namespace aiauv::test

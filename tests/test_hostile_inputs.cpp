@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <hdf5.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -492,6 +493,48 @@ TEST(HostileInputs, SummaryOutputThatIsAnInputIsRefused) {
   }
   EXPECT_EQ(Hdf5Reader(dir.file("x.h5")).shape("/time"), (std::vector<std::int64_t>{11}));
   EXPECT_EQ(runCli({"summary", "x.h5", "--csv", "x.csv"}, dir.path()).exit_code, exit_code::kOk);
+}
+
+// `compare A B >> A` and `summary A --format csv >> A`: stdout is the input (a shell's `>`
+// truncates before the program starts; `>>` and a descriptor opened elsewhere do not).
+TEST(HostileInputs, StdoutThatIsAnInputIsRefusedAndTheInputKept) {
+  TempDir dir;
+  writeSmallRun(dir.file("x.h5"), uniformTimes(11, 0.1));
+  writeSmallRun(dir.file("y.h5"), uniformTimes(11, 0.1));
+  const auto size = fs::file_size(dir.file("x.h5"));
+  const std::string cli = "cd " + shellQuote(dir.path()) + " && " + shellQuote(AIAUV_CLI_PATH);
+  for (const std::string args : {" compare x.h5 y.h5", " summary x.h5 --format csv"}) {
+    SCOPED_TRACE(args);
+    const int status = std::system((cli + args + " >> x.h5 2> err.txt").c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), exit_code::kUsage);
+    EXPECT_TRUE(contains(readTextFile(dir.file("err.txt")), "standard output is the input file"))
+        << readTextFile(dir.file("err.txt"));
+    EXPECT_EQ(fs::file_size(dir.file("x.h5")), size);
+  }
+  EXPECT_EQ(Hdf5Reader(dir.file("x.h5")).shape("/time"), (std::vector<std::int64_t>{11}));
+}
+
+// libhdf5 1.10.8 loops forever reading an attribute of this mutated file (found by fuzz_hdf5,
+// tests/fuzz/known/README.md); no check of ours can run inside that loop, so summary and compare
+// read under a deadline and give up with exit 2 naming the file.
+TEST(HostileInputs, AFileThatHangsLibhdf5IsGivenUpAfterTheReadTimeout) {
+  TempDir dir;
+  const std::string hang = sourcePath("tests/fuzz/known/libhdf5_global_heap_hang.h5");
+  writeSmallRun(dir.file("y.h5"), uniformTimes(11, 0.1));
+  CliResult r;
+  double seconds =
+      secondsFor([&] { r = runCli({"summary", hang, "--read-timeout-s", "0.5"}, dir.path()); });
+  EXPECT_EQ(r.exit_code, exit_code::kUsage) << r.output;
+  EXPECT_TRUE(contains(r.output, "error: " + hang + ": reading did not finish within 0.5 s"))
+      << r.output;
+  EXPECT_LT(seconds, 10.0);
+  // compare reads no variable-length attribute of this file: it finishes on its own (the files
+  // differ); the deadline is armed all the same.
+  seconds = secondsFor(
+      [&] { r = runCli({"compare", hang, "y.h5", "--read-timeout-s", "0.5"}, dir.path()); });
+  EXPECT_TRUE(r.exit_code == 1 || r.exit_code == exit_code::kUsage) << r.output;
+  EXPECT_LT(seconds, 10.0);
 }
 
 // ---- summary segments

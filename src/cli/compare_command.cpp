@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/output_guard.hpp"
+#include "cli/read_watchdog.hpp"
 
 namespace aiauv::cli {
 namespace {
@@ -26,6 +27,7 @@ struct CompareCliOptions {
   std::vector<std::string> extra_excludes;
   bool quiet = false;
   bool json = false;
+  double read_timeout_s = kDefaultReadTimeoutS;
 };
 
 std::string format(const char* fmt, double v) {
@@ -151,6 +153,10 @@ void registerCompare(CLI::App& app, int& exit_status) {
       ->type_name("PATH");
   cmd->add_flag("-q,--quiet", opts->quiet, "Print only the failures and the summary");
   cmd->add_flag("--json", opts->json, "Print the report as one JSON object");
+  cmd->add_option("--read-timeout-s", opts->read_timeout_s,
+                  "Give up when reading the two files takes longer than this, s (0 = never; "
+                  "default 60 per file)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([opts, &exit_status]() {
     // Checked here rather than with a CLI11 validator so that NaN is rejected as well.
     for (const auto& [name, value] :
@@ -171,6 +177,8 @@ void registerCompare(CLI::App& app, int& exit_status) {
                            opts->extra_excludes.end());
     CompareResult result;
     try {
+      const ReadWatchdog deadline(opts->file_a + " or " + opts->file_b,
+                                  2.0 * opts->read_timeout_s);
       result = compareFiles(opts->file_a, opts->file_b, options);
     } catch (const CompareInputError& e) {
       std::cerr << "error: " << e.file() << ": " << e.reason() << "\n";

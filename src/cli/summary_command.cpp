@@ -7,6 +7,7 @@
 #include "aiauv/io/run_metrics.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_guard.hpp"
+#include "cli/read_watchdog.hpp"
 
 namespace aiauv::cli {
 namespace {
@@ -17,6 +18,7 @@ struct SummaryCliOptions {
   std::string csv_path;
   bool segments = false;
   MetricsOptions metrics;
+  double read_timeout_s = kDefaultReadTimeoutS;
 };
 
 /// Hdf5Reader messages start with "HDF5: FILE: "; the file is printed once, in front.
@@ -52,6 +54,10 @@ void registerSummary(CLI::App& app, int& exit_status) {
                   "Segments shorter than this (s) are left out of max e_ss and settling "
                   "(default 1)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--read-timeout-s", opts->read_timeout_s,
+                  "Give up on a file whose reading takes longer than this, s (0 = never; "
+                  "default 60)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([opts, &exit_status]() {
     // Writing the CSV (or stdout) over a run file would destroy the input.
     if (const std::string clash = outputClash(opts->csv_path, opts->files); !clash.empty()) {
@@ -65,6 +71,7 @@ void registerSummary(CLI::App& app, int& exit_status) {
     bool failed = false;
     for (const std::string& f : opts->files) {
       try {
+        const ReadWatchdog deadline(f, opts->read_timeout_s);
         runs.push_back(computeRunMetrics(Hdf5Reader(f), opts->metrics));
       } catch (const std::exception& e) {
         std::cerr << "error: " << f << ": " << reasonWithoutFile(e.what(), f) << "\n";

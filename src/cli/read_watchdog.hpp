@@ -1,0 +1,25 @@
+#pragma once
+// A deadline for reading run files. libhdf5 itself can loop forever on some corrupt files (a
+// mutated global heap makes H5Aread spin: tests/fuzz/known/README.md), where no check of ours
+// can run. `summary` and `compare` therefore arm a watchdog around each read: when the deadline
+// passes, the process prints which file did not finish and exits 2 (unreadable input) from the
+// signal handler, so a script or a sweep gets an answer instead of a job that never ends.
+#include <string>
+
+namespace aiauv::cli {
+
+/// Default deadline of one file read (s): generous for any real output (hundreds of MB read in
+/// seconds), short against a cluster job's time limit.
+constexpr double kDefaultReadTimeoutS = 60.0;
+
+/// Arms SIGALRM for `seconds` (0 = no deadline) on construction, disarms on destruction.
+/// One at a time per process.
+class ReadWatchdog {
+ public:
+  ReadWatchdog(const std::string& file, double seconds);
+  ~ReadWatchdog();
+  ReadWatchdog(const ReadWatchdog&) = delete;
+  ReadWatchdog& operator=(const ReadWatchdog&) = delete;
+};
+
+}  // namespace aiauv::cli
