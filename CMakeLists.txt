@@ -65,60 +65,62 @@ if(GIT_FOUND)
 endif()
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
 
-add_library(aiauv STATIC
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
-  src/math/rotation.cpp
-  src/math/spatial.cpp
-  src/math/dense_cholesky.cpp
-  src/model/robot_description.cpp
-  src/model/robot_model.cpp
-  src/model/link_physics.cpp
-  src/dynamics/workspace.cpp
-  src/dynamics/kinematics.cpp
-  src/dynamics/jacobians.cpp
-  src/dynamics/mass_matrix.cpp
-  src/dynamics/generalized_forces.cpp
-  src/dynamics/forward_dynamics.cpp
-  src/dynamics/plant_state.cpp
-  src/actuation/thruster_map.cpp
-  src/actuation/allocation.cpp
-  src/io/input_error.cpp
-  src/io/input_file.cpp
-  src/io/yaml_reader.cpp
-  src/io/robot_loader.cpp
-  src/io/state_loader.cpp
-  src/io/hdf5_writer.cpp
-  src/io/hdf5_reader.cpp
-  src/io/run_metrics.cpp
-  src/io/hdf5_compare.cpp
-  src/sim/rk4_integrator.cpp
-  src/sim/cvode_integrator.cpp
-  src/sim/actuators.cpp
-  src/sim/closed_loop.cpp
-  src/sim/measurement_noise.cpp
-  src/sim/schedule.cpp
-  src/sim/open_loop_control.cpp
-  src/sim/recorder.cpp
-  src/sim/divergence_guard.cpp
-  src/sim/run_loop.cpp
-  src/kinematic_control/reference_filter.cpp
-  src/kinematic_control/task.cpp
-  src/kinematic_control/srmtp.cpp
-  src/kinematic_control/kinematic_controller.cpp
-  src/control/velocity_controllers.cpp
-  src/control/dynamic_control.cpp
-  src/io/scenario_loader.cpp
-  src/io/scenario_runner.cpp
-)
-target_include_directories(aiauv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_definitions(aiauv PRIVATE
+# One static library per layer (docs/architecture.md), lowest first; each links only the layers
+# below it, so a symbol of a higher layer cannot be used, and cmake/check_layers.cmake (run on
+# every build and by ctest) refuses an #include of a higher layer. A module's sources are every
+# src/<module>/*.cpp: a new file in a module needs no CMake change.
+add_library(aiauv_version STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+target_include_directories(aiauv_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(aiauv_version PRIVATE aiauv_warnings)
+
+# aiauv_add_module(NAME [DEPENDS module...] [PRIVATE_LIBS target...])
+function(aiauv_add_module name)
+  cmake_parse_arguments(ARG "" "" "DEPENDS;PRIVATE_LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(aiauv_${name} STATIC ${sources})
+  add_library(aiauv::${name} ALIAS aiauv_${name})
+  target_include_directories(aiauv_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  list(TRANSFORM ARG_DEPENDS PREPEND aiauv_)
+  target_link_libraries(aiauv_${name} PUBLIC Eigen3::Eigen ${ARG_DEPENDS}
+                                      PRIVATE ${ARG_PRIVATE_LIBS} aiauv_warnings)
+  add_dependencies(aiauv_${name} aiauv_check_layers)
+endfunction()
+
+# The layering check, before any module compiles; re-run when a source or header changes.
+file(GLOB_RECURSE AIAUV_LAYERED_FILES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/include/aiauv/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/check_layers.stamp
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/check_layers.stamp
+  DEPENDS ${AIAUV_LAYERED_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMENT "Checking the layering of include/ and src/ (cmake/check_layers.cmake)"
+  VERBATIM)
+add_custom_target(aiauv_check_layers DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/check_layers.stamp)
+
+aiauv_add_module(math)
+aiauv_add_module(model DEPENDS math)
+aiauv_add_module(dynamics DEPENDS model)
+aiauv_add_module(actuation DEPENDS dynamics)
+aiauv_add_module(system DEPENDS dynamics)
+aiauv_add_module(kinematic_control DEPENDS system)
+aiauv_add_module(control DEPENDS kinematic_control actuation)
+aiauv_add_module(sim DEPENDS kinematic_control actuation system
+                 PRIVATE_LIBS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+                              SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
+aiauv_add_module(io DEPENDS system PRIVATE_LIBS yaml-cpp HDF5::HDF5)
+aiauv_add_module(analysis DEPENDS io PRIVATE_LIBS yaml-cpp)
+aiauv_add_module(app DEPENDS control sim io analysis version PRIVATE_LIBS yaml-cpp)
+target_compile_definitions(aiauv_app PRIVATE
   AIAUV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   AIAUV_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
-target_link_libraries(aiauv PUBLIC Eigen3::Eigen
-                            PRIVATE yaml-cpp HDF5::HDF5 SUNDIALS::cvode SUNDIALS::nvecserial
-                                    SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
-                                    SUNDIALS::sunnonlinsolfixedpoint aiauv_warnings)
+
+# Everything below the command line, for the tests, benchmarks and fuzz targets.
+add_library(aiauv INTERFACE)
+target_link_libraries(aiauv INTERFACE aiauv_app)
 
 add_executable(aiauv-sim
   src/cli/main.cpp

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "aiauv/io/scenario_loader.hpp"
-#include "aiauv/io/scenario_runner.hpp"
+#include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/version.hpp"
 
 namespace {

@@ -50,3 +50,15 @@ add_test(NAME reproduce_paper_script
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_paper.sh $<TARGET_FILE:aiauv-sim>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(reproduce_paper_script PROPERTIES TIMEOUT 300)
+
+# The layering rule (cmake/check_layers.cmake, also run on every build): on the real tree it must
+# pass; on tests/layering/fixture, with one planted upward include among allowed ones, it must
+# report exactly that include (proof that the check can fail).
+add_test(NAME layering_check
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME layering_check_detects_upward_include
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layering/fixture -DEXPECT_FAILURE=ON
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layering_check_detects_upward_include PROPERTIES
+  PASS_REGULAR_EXPRESSION "include/aiauv/math/planted_upward.hpp:4: math includes app, a higher layer"
+  FAIL_REGULAR_EXPRESSION "allowed.cpp")

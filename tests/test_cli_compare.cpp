@@ -1,4 +1,4 @@
-// `aiauv-sim compare` and compareFiles (include/aiauv/io/hdf5_compare.hpp): the pass rule
+// `aiauv-sim compare` and compareFiles (include/aiauv/analysis/hdf5_compare.hpp): the pass rule
 // |a - b| <= atol + rtol |b| at its edge, each tolerance on its own, NaN and Inf, missing,
 // extra and reshaped datasets, --datasets and --exclude, the worst element's index, time and
 // values in the report, and exit codes 0 / 1 / 2.
@@ -11,8 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "aiauv/io/hdf5_compare.hpp"
+#include "aiauv/analysis/hdf5_compare.hpp"
 #include "aiauv/io/hdf5_writer.hpp"
+#include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "support/mini_json.hpp"
 #include "support/sim_support.hpp"

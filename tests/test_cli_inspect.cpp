@@ -6,6 +6,7 @@
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/dynamics/mass_matrix.hpp"
+#include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/io/state_loader.hpp"

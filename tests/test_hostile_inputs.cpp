@@ -21,10 +21,11 @@
 
 #include "aiauv/io/hdf5_reader.hpp"
 #include "aiauv/io/hdf5_writer.hpp"
+#include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/robot_loader.hpp"
-#include "aiauv/io/run_metrics.hpp"
-#include "aiauv/io/scenario_loader.hpp"
+#include "aiauv/analysis/run_metrics.hpp"
+#include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/io/state_loader.hpp"
 #include "io/yaml_reader.hpp"
 #include "support/input_error_capture.hpp"

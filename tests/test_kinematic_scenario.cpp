@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "aiauv/io/input_error.hpp"
-#include "aiauv/io/scenario_loader.hpp"
-#include "aiauv/io/scenario_runner.hpp"
+#include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/sim/closed_loop.hpp"
 #include "aiauv/sim/run_loop.hpp"

@@ -16,7 +16,7 @@
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/robot_loader.hpp"
-#include "aiauv/io/scenario_loader.hpp"
+#include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/math/rotation.hpp"
 #include "aiauv/model/link_physics.hpp"
 #include "support/mini_json.hpp"

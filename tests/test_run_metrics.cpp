@@ -1,4 +1,4 @@
-// Run metrics (include/aiauv/io/run_metrics.hpp) on synthetic run files with closed-form signals,
+// Run metrics (include/aiauv/analysis/run_metrics.hpp) on synthetic run files with closed-form signals,
 // and `aiauv-sim summary` end to end on real runs and unreadable files.
 #include <cmath>
 #include <cstdint>
@@ -11,8 +11,9 @@
 
 #include "aiauv/io/hdf5_reader.hpp"
 #include "aiauv/io/hdf5_writer.hpp"
+#include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
-#include "aiauv/io/run_metrics.hpp"
+#include "aiauv/analysis/run_metrics.hpp"
 #include "support/sim_support.hpp"
 
 namespace aiauv::test {

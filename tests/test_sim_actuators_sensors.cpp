@@ -10,8 +10,8 @@
 #include "aiauv/io/hdf5_reader.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/robot_loader.hpp"
-#include "aiauv/io/scenario_loader.hpp"
-#include "aiauv/io/scenario_runner.hpp"
+#include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/sim/measurement_noise.hpp"
 #include "support/sim_support.hpp"
 

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "aiauv/io/hdf5_reader.hpp"
+#include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "support/sim_support.hpp"
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "aiauv/io/scenario_loader.hpp"
+#include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/math/rotation.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "aiauv/sim/closed_loop.hpp"

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "aiauv/io/hdf5_reader.hpp"
-#include "aiauv/io/scenario_loader.hpp"
-#include "aiauv/io/scenario_runner.hpp"
+#include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/version.hpp"
 #include "support/sim_support.hpp"
 

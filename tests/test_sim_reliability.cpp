@@ -20,8 +20,9 @@
 
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/io/hdf5_reader.hpp"
+#include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
-#include "aiauv/io/scenario_loader.hpp"
+#include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/sim/open_loop_control.hpp"
 #include "aiauv/sim/run_loop.hpp"
 #include "support/allocation_counter.hpp"

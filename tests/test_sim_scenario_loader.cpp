@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "aiauv/io/scenario_loader.hpp"
+#include "aiauv/app/scenario_loader.hpp"
 #include "support/sim_support.hpp"
 
 namespace aiauv::test {

@@ -15,7 +15,7 @@
 #include "aiauv/sim/open_loop_control.hpp"
 #include "aiauv/sim/recorder.hpp"
 #include "aiauv/sim/run_loop.hpp"
-#include "aiauv/sim/schedule.hpp"
+#include "aiauv/system/schedule.hpp"
 #include "support/sim_support.hpp"
 #include "support/test_robots.hpp"
 

@@ -8,7 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "aiauv/io/hdf5_compare.hpp"
+#include "aiauv/analysis/hdf5_compare.hpp"
+#include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "cli/commands.hpp"
 #include "cli/json_writer.hpp"

@@ -6,8 +6,9 @@
 #include <CLI/CLI.hpp>
 
 #include "aiauv/io/hdf5_writer.hpp"
+#include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
-#include "aiauv/io/scenario_runner.hpp"
+#include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/version.hpp"
 #include "cli/commands.hpp"
 

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "aiauv/io/input_error.hpp"
+#include "aiauv/app/exit_codes.hpp"
 
 namespace aiauv::cli {
 namespace {

@@ -8,8 +8,9 @@
 #include <iostream>
 #include <memory>
 
-#include "aiauv/io/scenario_loader.hpp"
-#include "aiauv/io/scenario_runner.hpp"
+#include "aiauv/app/exit_codes.hpp"
+#include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "cli/commands.hpp"
 

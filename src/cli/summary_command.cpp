@@ -3,8 +3,9 @@
 #include <iostream>
 #include <memory>
 
+#include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
-#include "aiauv/io/run_metrics.hpp"
+#include "aiauv/analysis/run_metrics.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_guard.hpp"
 #include "cli/read_watchdog.hpp"

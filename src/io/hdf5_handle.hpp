@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "aiauv/io/hdf5_writer.hpp"
+#include "aiauv/io/hdf5_error.hpp"
 
 namespace aiauv::io {
 

@@ -6,7 +6,7 @@
 
 #include "aiauv/io/hdf5_reader.hpp"
 #include "aiauv/io/input_error.hpp"
-#include "aiauv/io/run_metrics.hpp"
+#include "aiauv/analysis/run_metrics.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

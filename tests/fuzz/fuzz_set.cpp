@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "aiauv/io/input_error.hpp"
-#include "aiauv/io/scenario_loader.hpp"
+#include "aiauv/app/scenario_loader.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

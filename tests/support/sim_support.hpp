@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "aiauv/math/types.hpp"
-#include "aiauv/sim/record_sink.hpp"
+#include "aiauv/system/record_sink.hpp"
 
 namespace aiauv::test {
 

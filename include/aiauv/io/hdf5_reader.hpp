@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "aiauv/io/hdf5_writer.hpp"
+#include "aiauv/io/hdf5_error.hpp"
 
 namespace aiauv {
 

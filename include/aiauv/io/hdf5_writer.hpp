@@ -8,16 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "aiauv/io/hdf5_error.hpp"
 #include "aiauv/math/types.hpp"
-#include "aiauv/sim/record_sink.hpp"
+#include "aiauv/system/record_sink.hpp"
 
 namespace aiauv {
-
-/// Failure to create, write or read an HDF5 file (maps to exit code 4 for outputs).
-class Hdf5Error : public RecordSinkError {
- public:
-  using RecordSinkError::RecordSinkError;
-};
 
 /// "1.10.8": the HDF5 library in use.
 std::string hdf5Version();

@@ -9,8 +9,8 @@
 
 #include "aiauv/kinematic_control/reference_filter.hpp"
 #include "aiauv/kinematic_control/srmtp.hpp"
-#include "aiauv/sim/control_system.hpp"
-#include "aiauv/sim/schedule.hpp"
+#include "aiauv/system/control_system.hpp"
+#include "aiauv/system/schedule.hpp"
 
 namespace aiauv {
 

@@ -2,7 +2,7 @@
 // The plant side of actuation: thrust and joint-torque saturation at the limits of the robot
 // description, then tau_applied = B(q) u_saturated (or the ideal generalized force).
 #include "aiauv/dynamics/workspace.hpp"
-#include "aiauv/sim/control_system.hpp"
+#include "aiauv/system/control_system.hpp"
 
 namespace aiauv {
 

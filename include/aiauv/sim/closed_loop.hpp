@@ -14,7 +14,7 @@
 
 #include "aiauv/dynamics/workspace.hpp"
 #include "aiauv/sim/actuators.hpp"
-#include "aiauv/sim/control_system.hpp"
+#include "aiauv/system/control_system.hpp"
 #include "aiauv/sim/measurement_noise.hpp"
 
 namespace aiauv {

@@ -3,8 +3,8 @@
 // scheduled generalized force applied directly. Useful on its own (actuator and model tests,
 // identification manoeuvres) and the baseline before any controller exists.
 #include "aiauv/model/robot_model.hpp"
-#include "aiauv/sim/control_system.hpp"
-#include "aiauv/sim/schedule.hpp"
+#include "aiauv/system/control_system.hpp"
+#include "aiauv/system/schedule.hpp"
 
 namespace aiauv {
 

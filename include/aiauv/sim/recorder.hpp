@@ -7,7 +7,7 @@
 #include "aiauv/dynamics/workspace.hpp"
 #include "aiauv/kinematic_control/task.hpp"
 #include "aiauv/sim/closed_loop.hpp"
-#include "aiauv/sim/record_sink.hpp"
+#include "aiauv/system/record_sink.hpp"
 
 namespace aiauv {
 

@@ -1,4 +1,4 @@
-#include "aiauv/sim/schedule.hpp"
+#include "aiauv/system/schedule.hpp"
 
 #include <algorithm>
 #include <stdexcept>

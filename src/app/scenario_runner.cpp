@@ -1,4 +1,4 @@
-#include "aiauv/io/scenario_runner.hpp"
+#include "aiauv/app/scenario_runner.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -256,11 +256,14 @@ ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     out.stats = integrator->stats();
     writeOutcome(writer, out.run, out.stats, sc.duration_s, opt);
     writer.close();
-  } catch (const RecordSinkError& e) {
-    // Nothing under the final name: a file that could not be written completely is no result.
+  } catch (const std::runtime_error& e) {
+    // A sink's write error or the writer's own (create, close): nothing under the final name, a
+    // file that could not be written completely is no result. Anything else goes on unchanged.
     std::error_code ignored;
     fs::remove(tmp_path, ignored);
-    throw OutputError(std::string(e.what()) + " (output " + out.output_path + ")");
+    if (dynamic_cast<const RecordSinkError*>(&e) || dynamic_cast<const Hdf5Error*>(&e))
+      throw OutputError(std::string(e.what()) + " (output " + out.output_path + ")");
+    throw;
   } catch (...) {
     std::error_code ignored;
     fs::remove(tmp_path, ignored);

@@ -1,4 +1,4 @@
-#include "aiauv/io/scenario_loader.hpp"
+#include "aiauv/app/scenario_loader.hpp"
 
 #include <algorithm>
 #include <cstdlib>

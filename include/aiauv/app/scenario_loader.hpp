@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "aiauv/io/input_error.hpp"
-#include "aiauv/sim/scenario.hpp"
+#include "aiauv/app/scenario.hpp"
 
 namespace aiauv {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "aiauv/dynamics/plant_state.hpp"
-#include "aiauv/sim/record_sink.hpp"
+#include "aiauv/system/record_sink.hpp"
 
 namespace aiauv {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "aiauv/sim/run_loop.hpp"
-#include "aiauv/sim/scenario.hpp"
+#include "aiauv/app/scenario.hpp"
 
 namespace aiauv {
 

@@ -1,4 +1,4 @@
-#include "aiauv/io/hdf5_compare.hpp"
+#include "aiauv/analysis/hdf5_compare.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "aiauv/io/run_metrics.hpp"
+#include "aiauv/analysis/run_metrics.hpp"
 
 #include <yaml-cpp/yaml.h>
 
