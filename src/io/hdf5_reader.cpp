@@ -461,6 +461,11 @@ std::string Hdf5Reader::readStringAttribute(const std::string& object,
   return impl_->single(impl_->readText(src), src);
 }
 
+std::vector<std::string> Hdf5Reader::readStringsAttribute(const std::string& object,
+                                                          const std::string& name) const {
+  return impl_->readText(impl_->attributeSource(object, name));
+}
+
 double Hdf5Reader::readDoubleAttribute(const std::string& object, const std::string& name) const {
   const ValueSource src = impl_->attributeSource(object, name);
   return impl_->single(impl_->readNumeric(src).data, src);

@@ -77,16 +77,18 @@ struct Hdf5Writer::Impl {
     return Handle(H5Oopen(file.get(), object.c_str(), H5P_DEFAULT), H5Oclose, "open " + object);
   }
 
+  /// A scalar attribute, or with `count` a 1-D one of that many elements.
   void writeAttribute(const std::string& object, const std::string& name, hid_t type,
-                      const void* value) {
+                      const void* value, const hsize_t* count = nullptr) {
     Handle obj = openObject(object);
     const htri_t exists = H5Aexists(obj.get(), name.c_str());
     check(exists, "look up attribute " + name + " on " + object);
     if (exists > 0) check(H5Adelete(obj.get(), name.c_str()), "replace attribute " + name);
-    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "create scalar space");
+    Handle space(count ? H5Screate_simple(1, count, nullptr) : H5Screate(H5S_SCALAR), H5Sclose,
+                 "create attribute space");
     Handle attr(H5Acreate2(obj.get(), name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
                 H5Aclose, "create attribute " + name + " on " + object);
-    check(H5Awrite(attr.get(), type, value), "write attribute " + name);
+    if (!count || *count > 0) check(H5Awrite(attr.get(), type, value), "write attribute " + name);
     check(attr.close(), "write attribute " + name);
   }
 
@@ -237,6 +239,18 @@ void Hdf5Writer::setAttribute(const std::string& object, const std::string& name
 void Hdf5Writer::setAttribute(const std::string& object, const std::string& name,
                               std::int64_t value) {
   impl_->writeAttribute(object, name, H5T_NATIVE_INT64, &value);
+}
+
+void Hdf5Writer::setAttributeStrings(const std::string& object, const std::string& name,
+                                     const std::vector<std::string>& values) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "copy string type");
+  check(H5Tset_size(type.get(), H5T_VARIABLE), "set string size");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "set UTF-8");
+  std::vector<const char*> ptrs;
+  for (const std::string& v : values)
+    ptrs.push_back(v.c_str());
+  const hsize_t n = values.size();
+  impl_->writeAttribute(object, name, type.get(), ptrs.data(), &n);
 }
 
 void Hdf5Writer::flush() {

@@ -174,6 +174,10 @@ void MemorySink::setAttribute(const std::string& object, const std::string& name
 }
 void MemorySink::setAttribute(const std::string&, const std::string&, double) {}
 void MemorySink::setAttribute(const std::string&, const std::string&, std::int64_t) {}
+void MemorySink::setAttributeStrings(const std::string& object, const std::string& name,
+                                     const std::vector<std::string>& values) {
+  string_array_attributes_[object + "@" + name] = values;
+}
 void MemorySink::writeStrings(const std::string&, const std::vector<std::string>&) {}
 void MemorySink::writeArray(const std::string&, const std::vector<double>&, const std::vector<int>&,
                             const std::string&) {}
@@ -182,6 +186,16 @@ const MemorySink::Series& MemorySink::series(const std::string& path) const {
   for (const Series& s : series_)
     if (s.path == path) return s;
   throw std::out_of_range("no series " + path);
+}
+
+const std::string& MemorySink::stringAttribute(const std::string& object,
+                                               const std::string& name) const {
+  return string_attributes_.at(object + "@" + name);
+}
+
+const std::vector<std::string>& MemorySink::stringsAttribute(const std::string& object,
+                                                             const std::string& name) const {
+  return string_array_attributes_.at(object + "@" + name);
 }
 
 bool MemorySink::has(const std::string& path) const {

@@ -86,10 +86,17 @@ class MemorySink final : public RecordSink {
   void setAttribute(const std::string& object, const std::string& name, double value) override;
   void setAttribute(const std::string& object, const std::string& name,
                     std::int64_t value) override;
+  void setAttributeStrings(const std::string& object, const std::string& name,
+                           const std::vector<std::string>& values) override;
   void writeStrings(const std::string& path, const std::vector<std::string>& values) override;
   void writeArray(const std::string& path, const std::vector<double>& data,
                   const std::vector<int>& dims, const std::string& units) override;
   void flush() override {}
+
+  /// A string or string-array attribute written so far; throws std::out_of_range if none.
+  const std::string& stringAttribute(const std::string& object, const std::string& name) const;
+  const std::vector<std::string>& stringsAttribute(const std::string& object,
+                                                   const std::string& name) const;
 
   /// The series declared at path; fails the test (throws) if there is none.
   const Series& series(const std::string& path) const;
@@ -98,6 +105,7 @@ class MemorySink final : public RecordSink {
  private:
   std::vector<Series> series_;
   std::map<std::string, std::string> string_attributes_;
+  std::map<std::string, std::vector<std::string>> string_array_attributes_;
 };
 
 }  // namespace aiauv::test

@@ -80,6 +80,9 @@ class Hdf5Reader {
   Hdf5ValueKind attributeKind(const std::string& object, const std::string& name) const;
   /// A string attribute holding one string (scalar or a single element).
   std::string readStringAttribute(const std::string& object, const std::string& name) const;
+  /// A string attribute of any rank (a scalar gives one string), flattened row-major.
+  std::vector<std::string> readStringsAttribute(const std::string& object,
+                                                const std::string& name) const;
   /// A numeric attribute holding one value (float or integer, converted).
   double readDoubleAttribute(const std::string& object, const std::string& name) const;
   /// An integer attribute holding one value. A float attribute is an error (no rounding).

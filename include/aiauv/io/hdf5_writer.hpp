@@ -65,6 +65,9 @@ class Hdf5Writer final : public RecordSink {
   void setAttribute(const std::string& object, const std::string& name, double value) override;
   void setAttribute(const std::string& object, const std::string& name,
                     std::int64_t value) override;
+  /// A 1-D array of variable-length UTF-8 strings.
+  void setAttributeStrings(const std::string& object, const std::string& name,
+                           const std::vector<std::string>& values) override;
 
   /// Writes buffered samples and flushes the file to disk (readable by others after this).
   void flush() override;

@@ -1,6 +1,6 @@
 #pragma once
 // Where recorded signals go. The simulator and control components declare named time series
-// once and put one sample per output time; io/hdf5_record_sink.hpp writes them to HDF5.
+// once and put one sample per output time; io/hdf5_writer.hpp writes them to HDF5.
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -31,6 +31,11 @@ class RecordSink {
   virtual void setAttribute(const std::string& object, const std::string& name, double value) = 0;
   virtual void setAttribute(const std::string& object, const std::string& name,
                             std::int64_t value) = 0;
+  /// A one-dimensional string-array attribute (component names, per-component units). Like
+  /// every attribute, on a group or series that exists: "/tasks/a" once a series below it is
+  /// declared.
+  virtual void setAttributeStrings(const std::string& object, const std::string& name,
+                                   const std::vector<std::string>& values) = 0;
   virtual void writeStrings(const std::string& path, const std::vector<std::string>& values) = 0;
   virtual void writeArray(const std::string& path, const std::vector<double>& data,
                           const std::vector<int>& dims, const std::string& units) = 0;
