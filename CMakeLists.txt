@@ -103,6 +103,7 @@ add_library(aiauv STATIC
   src/sim/run_loop.cpp
   src/kinematic_control/reference_filter.cpp
   src/kinematic_control/task.cpp
+  src/kinematic_control/task_recording.cpp
   src/kinematic_control/srmtp.cpp
   src/kinematic_control/kinematic_controller.cpp
   src/control/velocity_controllers.cpp

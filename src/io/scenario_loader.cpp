@@ -42,11 +42,6 @@ const std::vector<std::string> kTaskKeys = {"name",
                                             "setpoints",
                                             "interpolation",
                                             "filter"};
-const std::vector<std::string> kTaskTypes = {"link_pose", "link_position", "link_orientation",
-                                             "joint_configuration"};
-const std::vector<std::string> kPoseComponents = {"x", "y", "z", "roll", "pitch", "yaw"};
-const std::vector<std::string> kPositionComponents = {"x", "y", "z"};
-const std::vector<std::string> kOrientationComponents = {"roll", "pitch", "yaw"};
 const std::vector<std::string> kFilterKeys = {"natural_frequency_rad_s", "damping", "max_velocity"};
 const std::vector<std::string> kScenarioKeys = {
     "controller", "kinematic_control", "name",          "description",
@@ -422,26 +417,9 @@ std::vector<double> scalarOrList(const YamlNode& node, int size, Check check) {
 
 std::vector<int> readComponents(const YamlNode& node, TaskType type, const RobotModel& model) {
   std::vector<int> out;
-  const std::vector<std::string>* names = nullptr;
-  std::vector<std::string> joint_names;
-  switch (type) {
-    case TaskType::kLinkPose:
-      names = &kPoseComponents;
-      break;
-    case TaskType::kLinkPosition:
-      names = &kPositionComponents;
-      break;
-    case TaskType::kLinkOrientation:
-      names = &kOrientationComponents;
-      break;
-    case TaskType::kJointConfiguration:
-      for (const JointModel& j : model.joints())
-        joint_names.push_back(j.name);
-      names = &joint_names;
-      break;
-  }
+  const std::vector<std::string> names = taskComponentNames(type, model);
   for (const YamlNode& e : node.elements()) {
-    const int c = static_cast<int>(e.asChoice(*names));
+    const int c = static_cast<int>(e.asChoice(names));
     if (std::find(out.begin(), out.end(), c) != out.end()) e.fail("component given twice");
     out.push_back(c);
   }
@@ -477,7 +455,7 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     if (std::find(names.begin(), names.end(), spec.name) != names.end())
       name.fail("duplicate task name '" + spec.name + "'");
     names.push_back(spec.name);
-    spec.type = static_cast<TaskType>(t.required("type").asChoice(kTaskTypes));
+    spec.type = static_cast<TaskType>(t.required("type").asChoice(taskTypeNames()));
     const bool link_task = spec.type != TaskType::kJointConfiguration;
     if (link_task) {
       spec.link = linkIndex(t.required("link"), model);

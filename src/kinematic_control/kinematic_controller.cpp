@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/kinematic_control/task_recording.hpp"
 
 namespace aiauv {
 namespace {
@@ -101,15 +102,17 @@ void KinematicController::declareSignals(RecordSink& sink) {
     const std::string base = "/tasks/" + task.name();
     const int m = task.dimension();
     TaskChannels c{};
-    c.value = sink.declare(base + "/value", {m}, "m, rad", "task value sigma");
-    c.setpoint = sink.declare(base + "/setpoint", {m}, "m, rad", "raw set-point");
-    c.reference = sink.declare(base + "/reference", {m}, "m, rad",
+    const std::string units = taskUnitsText(task), rate_units = taskUnitsText(task, true);
+    c.value = sink.declare(base + "/value", {m}, units, "task value sigma");
+    c.setpoint = sink.declare(base + "/setpoint", {m}, units, "raw set-point");
+    c.reference = sink.declare(base + "/reference", {m}, units,
                                "filtered set-point sigma_d (reference filter output)");
     c.reference_rate =
-        sink.declare(base + "/reference_rate", {m}, "m/s, rad/s", "rate of the filtered set-point");
-    c.error = sink.declare(base + "/error", {m}, "m, rad",
+        sink.declare(base + "/reference_rate", {m}, rate_units, "rate of the filtered set-point");
+    c.error = sink.declare(base + "/error", {m}, units,
                            "sigma_d - sigma (angles wrapped; link-frame positions rotated)");
     channels_.push_back(c);
+    writeTaskAttributes(sink, model_, task, i);
     std::vector<double> comps(task.spec().components.begin(), task.spec().components.end());
     sink.writeArray(base + "/components", comps, {m}, "");
     sink.writeArray(base + "/gain",

@@ -11,6 +11,33 @@ namespace {
 constexpr int kPosition = 0, kOrientation = 1, kJoint = 2;
 }
 
+const std::vector<std::string>& taskTypeNames() {
+  static const std::vector<std::string> names = {"link_pose", "link_position",
+                                                 "link_orientation", "joint_configuration"};
+  return names;
+}
+
+const std::string& toString(TaskType type) {
+  return taskTypeNames().at(static_cast<size_t>(type));
+}
+
+std::vector<std::string> taskComponentNames(TaskType type, const RobotModel& model) {
+  switch (type) {
+    case TaskType::kLinkPose:
+      return {"x", "y", "z", "roll", "pitch", "yaw"};
+    case TaskType::kLinkPosition:
+      return {"x", "y", "z"};
+    case TaskType::kLinkOrientation:
+      return {"roll", "pitch", "yaw"};
+    case TaskType::kJointConfiguration:
+      break;
+  }
+  std::vector<std::string> joints;
+  for (const JointModel& j : model.joints())
+    joints.push_back(j.name);
+  return joints;
+}
+
 Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
   const auto bad = [&](const std::string& why) {
     throw std::invalid_argument("task '" + spec_.name + "': " + why);
@@ -56,6 +83,9 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
   }
   spec_.components = selection;
   if (dimension() == 0) bad("selects no components");
+  const std::vector<std::string> available_names = taskComponentNames(spec_.type, model);
+  for (int c : selection)
+    component_names_.push_back(available_names.at(static_cast<size_t>(c)));
   // R^T (p_d - p) needs all of p_d: with part of the position selected, filling the rest with
   // zero error gives an error that can vanish away from the set-point and disagrees with the
   // body-velocity Jacobian rows.
@@ -76,6 +106,14 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
 bool Task::isAngular(int i) const {
   // Joint angles are not wrapped: a joint with limits cannot take the short way through +-pi.
   return components_.at(static_cast<size_t>(i)).kind == kOrientation;
+}
+
+const char* Task::componentUnit(int i) const {
+  return components_.at(static_cast<size_t>(i)).kind == kPosition ? "m" : "rad";
+}
+
+const char* Task::componentRateUnit(int i) const {
+  return components_.at(static_cast<size_t>(i)).kind == kPosition ? "m/s" : "rad/s";
 }
 
 void Task::value(const DynamicsWorkspace& ws, const Configuration& config,

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/kinematic_control/task_recording.hpp"
 #include "aiauv/math/rotation.hpp"
 
 namespace aiauv {
@@ -69,7 +70,7 @@ void Recorder::declare() {
   for (size_t i = 0; i < plant_tasks_.size(); ++i) {
     const Task& task = plant_tasks_[i];
     ch_plant_task_.push_back(
-        s.declare("/tasks/" + task.name() + "/value_plant", {task.dimension()}, "m, rad",
+        s.declare("/tasks/" + task.name() + "/value_plant", {task.dimension()}, taskUnitsText(task),
                   "task value of the true configuration, plant model (the controller's model "
                   "gives /value)"));
   }

@@ -26,6 +26,15 @@ enum class TaskType { kLinkPose, kLinkPosition, kLinkOrientation, kJointConfigur
 enum class PositionErrorFrame { kInertial, kLink };
 enum class OrientationJacobian { kBodyRates, kAnalytic };
 
+/// The scenario YAML's names of the task types, in the order of TaskType: "link_pose",
+/// "link_position", "link_orientation", "joint_configuration".
+const std::vector<std::string>& taskTypeNames();
+const std::string& toString(TaskType type);
+/// The components a task of `type` can select, by component index: x y z roll pitch yaw
+/// (link_pose), x y z (link_position), roll pitch yaw (link_orientation), the model's joint
+/// names (joint_configuration).
+std::vector<std::string> taskComponentNames(TaskType type, const RobotModel& model);
+
 struct TaskSpec {
   std::string name;
   TaskType type = TaskType::kLinkPose;
@@ -50,6 +59,13 @@ class Task {
   int dimension() const { return static_cast<int>(components_.size()); }
   /// Whether component i is an angle (errors wrapped, reference filters take the short way).
   bool isAngular(int i) const;
+  /// Selected component i by name ("x", "pitch", a joint's name) and unit of its value and
+  /// error ("m" for positions, "rad" for angles and joint angles) and of its rate.
+  const std::string& componentName(int i) const {
+    return component_names_.at(static_cast<size_t>(i));
+  }
+  const char* componentUnit(int i) const;
+  const char* componentRateUnit(int i) const;
 
   /// sigma: inertial position [m], Euler angles [rad] or joint angles [rad] of the selection.
   /// Requires updateKinematics on ws for the same configuration.
@@ -75,6 +91,7 @@ class Task {
   };
   TaskSpec spec_;
   std::vector<Component> components_;
+  std::vector<std::string> component_names_;
 };
 
 }  // namespace aiauv
