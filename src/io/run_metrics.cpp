@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iterator>
-#include <map>
-#include <sstream>
+#include <limits>
 
 #include "aiauv/math/rotation.hpp"
 #include "io/yaml_reader.hpp"
@@ -67,10 +65,71 @@ YAML::Node provenanceYaml(const Hdf5Reader& file, const std::string& text,
   }
 }
 
-// The file records task components as indices only; their kind (pose, orientation, ...) comes
-// from the task's `type` in the kinematic-control YAML kept as provenance. Returns (name, type)
-// in the file's task order (priority order), or nothing when there is no such YAML.
-std::vector<std::pair<std::string, std::string>> taskTypes(const Hdf5Reader& file) {
+enum class Kind { kPosition, kOrientation, kJoint, kUnknown };
+
+/// A task of the file: its name and the kind of each column of its datasets.
+struct TaskColumns {
+  std::string name;
+  std::vector<Kind> kinds;  ///< one per column; empty when unknown (all columns one group)
+};
+
+/// The kind of a column from the task's type and the column's unit (the attributes of
+/// /tasks/<name>): positions are in m; angles in rad are joint angles for a joint task.
+Kind kindOfUnit(const std::string& type, const std::string& unit) {
+  if (unit == "m") return Kind::kPosition;
+  if (unit == "rad") return type == "joint_configuration" ? Kind::kJoint : Kind::kOrientation;
+  return Kind::kUnknown;
+}
+
+/// Files written before the task attributes: the kind from the task's type and component index.
+Kind legacyKind(const std::string& type, int component) {
+  if (type == "link_pose") return component < 3 ? Kind::kPosition : Kind::kOrientation;
+  if (type == "link_position") return Kind::kPosition;
+  if (type == "link_orientation") return Kind::kOrientation;
+  if (type == "joint_configuration") return Kind::kJoint;
+  return Kind::kUnknown;
+}
+
+bool isStringAttribute(const Hdf5Reader& file, const std::string& object,
+                       const std::string& name) {
+  return file.hasAttribute(object, name) &&
+         file.attributeKind(object, name) == Hdf5ValueKind::kString;
+}
+
+/// Tasks that describe themselves (docs/output.md): type and units on each /tasks/<name>, in
+/// the order of stack_index. Nothing when any task lacks them (a file from before them).
+std::vector<TaskColumns> describedTasks(const Hdf5Reader& file,
+                                        const std::vector<std::string>& members) {
+  std::vector<std::pair<std::int64_t, TaskColumns>> tasks;
+  for (const std::string& m : members) {
+    const std::string base = "/tasks/" + m;
+    if (!isStringAttribute(file, base, "type") || !isStringAttribute(file, base, "units"))
+      return {};
+    TaskColumns t;
+    t.name = m;
+    const std::string type = file.readStringAttribute(base, "type");
+    for (const std::string& unit : file.readStringsAttribute(base, "units"))
+      t.kinds.push_back(kindOfUnit(type, unit));
+    std::int64_t index = std::numeric_limits<std::int64_t>::max();
+    if (file.hasAttribute(base, "stack_index") &&
+        file.attributeKind(base, "stack_index") == Hdf5ValueKind::kInteger)
+      index = file.readIntAttribute(base, "stack_index");
+    tasks.emplace_back(index, std::move(t));
+  }
+  // Members are sorted by name: a stable sort keeps that order among equal indices.
+  std::stable_sort(tasks.begin(), tasks.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<TaskColumns> out;
+  for (auto& it : tasks)
+    out.push_back(std::move(it.second));
+  return out;
+}
+
+// Files written before the task attributes record components as indices only; their kind
+// (pose, orientation, ...) comes from the task's `type` in the kinematic-control YAML kept as
+// provenance. Returns (name, type) in the file's task order (priority order), or nothing when
+// there is no such YAML.
+std::vector<std::pair<std::string, std::string>> provenanceTaskTypes(const Hdf5Reader& file) {
   std::vector<std::pair<std::string, std::string>> types;
   try {
     YAML::Node tasks;
@@ -93,27 +152,42 @@ std::vector<std::pair<std::string, std::string>> taskTypes(const Hdf5Reader& fil
   return types;
 }
 
-/// The tasks under /tasks: those of the YAML in its order, then any others sorted.
-std::vector<std::pair<std::string, std::string>> orderedTasks(const Hdf5Reader& file) {
-  const auto types = taskTypes(file);
-  const std::vector<std::string> members = file.groupMembers("/tasks");
-  std::vector<std::pair<std::string, std::string>> tasks;
-  for (const auto& nt : types)
-    if (std::find(members.begin(), members.end(), nt.first) != members.end()) tasks.push_back(nt);
-  for (const std::string& m : members)
-    if (std::none_of(types.begin(), types.end(), [&](const auto& nt) { return nt.first == m; }))
-      tasks.emplace_back(m, "");
-  return tasks;
+/// The kinds of a legacy task's columns from its type and /tasks/<name>/components.
+std::vector<Kind> legacyKinds(const Hdf5Reader& file, const std::string& task,
+                              const std::string& type) {
+  const std::string base = "/tasks/" + task;
+  if (!file.isDataset(base + "/error")) return {};
+  const std::vector<std::int64_t> shape = file.shape(base + "/error");
+  const std::int64_t m = shape.size() == 2 ? shape[1] : 1;
+  std::vector<int> components;
+  if (file.isDataset(base + "/components"))
+    for (double c : file.readDoubles(base + "/components").data)
+      components.push_back(static_cast<int>(c));
+  if (static_cast<std::int64_t>(components.size()) != m) {
+    components.clear();
+    for (int c = 0; c < m; ++c)
+      components.push_back(c);
+  }
+  std::vector<Kind> kinds;
+  for (int c : components)
+    kinds.push_back(legacyKind(type, c));
+  return kinds;
 }
 
-enum class Kind { kPosition, kOrientation, kJoint, kUnknown };
-
-Kind componentKind(const std::string& type, int component) {
-  if (type == "link_pose") return component < 3 ? Kind::kPosition : Kind::kOrientation;
-  if (type == "link_position") return Kind::kPosition;
-  if (type == "link_orientation") return Kind::kOrientation;
-  if (type == "joint_configuration") return Kind::kJoint;
-  return Kind::kUnknown;
+/// The tasks under /tasks with the kinds of their columns: from the tasks' attributes, or for
+/// older files those of the provenance YAML in its order, then any others sorted.
+std::vector<TaskColumns> orderedTasks(const Hdf5Reader& file) {
+  const std::vector<std::string> members = file.groupMembers("/tasks");
+  std::vector<TaskColumns> tasks = describedTasks(file, members);
+  if (!tasks.empty() || members.empty()) return tasks;
+  const auto types = provenanceTaskTypes(file);
+  for (const auto& [name, type] : types)
+    if (std::find(members.begin(), members.end(), name) != members.end())
+      tasks.push_back({name, legacyKinds(file, name, type)});
+  for (const std::string& m : members)
+    if (std::none_of(types.begin(), types.end(), [&](const auto& nt) { return nt.first == m; }))
+      tasks.push_back({m, legacyKinds(file, m, "")});
+  return tasks;
 }
 
 /// ||a_row - b_row|| over the group's columns, angles wrapped (set-point minus value).
@@ -152,7 +226,8 @@ void computeTaskGroups(const Hdf5Reader& file, const MetricsOptions& opt,
                        const std::vector<double>& t, RunMetrics& out) {
   if (!file.isGroup("/tasks")) return;
   const auto n = static_cast<std::int64_t>(t.size());
-  for (const auto& [task, type] : orderedTasks(file)) {
+  for (const TaskColumns& task_columns : orderedTasks(file)) {
+    const std::string& task = task_columns.name;
     const std::string base = "/tasks/" + task;
     if (!file.isDataset(base + "/error") || !file.isDataset(base + "/setpoint") ||
         !file.isDataset(base + "/value"))
@@ -163,20 +238,12 @@ void computeTaskGroups(const Hdf5Reader& file, const MetricsOptions& opt,
     const std::int64_t rows = std::min({err.rows, sp.rows, val.rows});
     const std::int64_t m = err.cols;
     if (rows == 0 || sp.cols != m || val.cols != m) continue;
-    std::vector<int> components;
-    if (file.isDataset(base + "/components"))
-      for (double c : file.readDoubles(base + "/components").data)
-        components.push_back(static_cast<int>(c));
-    if (static_cast<std::int64_t>(components.size()) != m) {
-      components.clear();
-      for (int c = 0; c < m; ++c)
-        components.push_back(c);
-    }
+    const bool known = static_cast<std::int64_t>(task_columns.kinds.size()) == m;
 
     // Group the columns by kind, in the order the kinds first appear.
     std::vector<std::pair<Kind, std::vector<int>>> kinds;
     for (int c = 0; c < m; ++c) {
-      const Kind k = componentKind(type, components[static_cast<std::size_t>(c)]);
+      const Kind k = known ? task_columns.kinds[static_cast<std::size_t>(c)] : Kind::kUnknown;
       auto it =
           std::find_if(kinds.begin(), kinds.end(), [k](const auto& p) { return p.first == k; });
       if (it == kinds.end())
@@ -493,251 +560,6 @@ RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& optio
   if (out.has_forces) computeActuatorMetrics(file, t, out);
   computeGstaGains(file, out.samples, out);
   return out;
-}
-
-// ---- tables
-// --------------------------------------------------------------------------------------
-namespace {
-
-std::string number(double v, int digits = 3) {
-  if (std::isnan(v)) return "–";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
-
-std::string csvNumber(double v) {
-  if (std::isnan(v)) return "";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-std::string csvText(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s)
-    q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::string markdownText(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    out += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
-  return out.empty() ? "–" : out;
-}
-
-std::string controllerLabel(const RunMetrics& r) {
-  if (r.controller.empty()) return "–";
-  return r.actuation == "ideal" ? r.controller + " (ideal)" : r.controller;
-}
-
-/// Group names (with units) over all runs, in order of first appearance.
-std::vector<std::pair<std::string, std::string>> groupUnion(const std::vector<RunMetrics>& runs) {
-  std::vector<std::pair<std::string, std::string>> names;
-  for (const RunMetrics& r : runs)
-    for (const TaskGroupMetrics& g : r.groups)
-      if (std::none_of(names.begin(), names.end(),
-                       [&](const auto& p) { return p.first == g.name; }))
-        names.push_back({g.name, g.unit});
-  return names;
-}
-
-const TaskGroupMetrics* findGroup(const RunMetrics& r, const std::string& name) {
-  for (const TaskGroupMetrics& g : r.groups)
-    if (g.name == name) return &g;
-  return nullptr;
-}
-
-void markdownRow(std::ostringstream& os, const std::vector<std::string>& cells) {
-  os << "|";
-  for (const std::string& c : cells)
-    os << " " << c << " |";
-  os << "\n";
-}
-
-}  // namespace
-
-std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
-  const auto groups = groupUnion(runs);
-  std::vector<std::string> header = {"run", "robot", "controller", "status", "t_end [s]"};
-  for (const auto& [name, unit] : groups)
-    header.push_back("final ‖e‖ " + name + " [" + unit + "]");
-  for (const auto& [name, unit] : groups)
-    header.push_back("max e_ss " + name + " [" + unit + "]");
-  for (const char* h : {"peak \\|f\\| (limit) [N]", "sat. [s]", "TV f [N/s]", "TV τ_q [N m/s]",
-                        "max ‖τ_err‖ (at) [N, N m]", "k1 final max / mean",
-                        "peak \\|f_req\\| (infeasible) [N (s)]", "min σ(T)"})
-    header.push_back(h);
-  std::ostringstream os;
-  markdownRow(os, header);
-  markdownRow(os, std::vector<std::string>(header.size(), "---"));
-  for (const RunMetrics& r : runs) {
-    std::vector<std::string> row = {markdownText(r.run), markdownText(r.robot),
-                                    markdownText(controllerLabel(r)), markdownText(r.status),
-                                    number(r.end_time_s, 4)};
-    for (const auto& g : groups) {
-      const TaskGroupMetrics* m = findGroup(r, g.first);
-      row.push_back(m ? number(m->final_error) : "–");
-    }
-    for (const auto& g : groups) {
-      const TaskGroupMetrics* m = findGroup(r, g.first);
-      row.push_back(m ? number(m->max_steady_error) : "–");
-    }
-    row.push_back(std::isnan(r.peak_thrust_n)
-                      ? "–"
-                      : number(r.peak_thrust_n) + " (" + number(r.thrust_limit_n) + ")");
-    row.push_back(std::isnan(r.thrust_saturation_s)
-                      ? "–"
-                      : number(r.thrust_saturation_s) + " (" +
-                            number(100.0 * r.saturation_fraction, 2) + " %)");
-    row.push_back(number(r.thrust_tv_rate));
-    row.push_back(number(r.joint_tv_rate));
-    row.push_back(std::isnan(r.alloc_gap_max)
-                      ? "–"
-                      : number(r.alloc_gap_max) + " (" + number(r.alloc_gap_time_s, 4) + " s)");
-    row.push_back(std::isnan(r.k1_final_max)
-                      ? "–"
-                      : number(r.k1_final_max) + " / " + number(r.k1_final_mean));
-    row.push_back(std::isnan(r.peak_thrust_required_n)
-                      ? "–"
-                      : number(r.peak_thrust_required_n) + " (" + number(r.infeasible_s) + " s)");
-    row.push_back(number(r.sigma_min_min));
-    markdownRow(os, row);
-  }
-  if (!segments) return os.str();
-  for (const RunMetrics& r : runs) {
-    os << "\n### " << markdownText(r.run) << ": set-point segments\n\n";
-    markdownRow(os, {"task", "segment", "start [s]", "end [s]", "step", "band", "IAE",
-                     "settling [s]", "e_ss"});
-    markdownRow(os, std::vector<std::string>(9, "---"));
-    for (const TaskGroupMetrics& g : r.groups)
-      for (std::size_t j = 0; j < g.segments.size(); ++j) {
-        const SegmentMetrics& s = g.segments[j];
-        markdownRow(os, {markdownText(g.name) + " [" + g.unit + "]", std::to_string(j + 1),
-                         number(s.start_s, 4), number(s.end_s, 4), number(s.step), number(s.band),
-                         number(s.iae), number(s.settling_s),
-                         number(s.steady_error) + (s.short_segment ? " (short)" : "")});
-      }
-  }
-  return os.str();
-}
-
-std::string toCsv(const std::vector<RunMetrics>& runs) {
-  const auto groups = groupUnion(runs);
-  std::map<std::string, std::size_t> max_segments;
-  for (const RunMetrics& r : runs)
-    for (const TaskGroupMetrics& g : r.groups)
-      max_segments[g.name] = std::max(max_segments[g.name], g.segments.size());
-
-  std::vector<std::string> header = {"run",
-                                     "file",
-                                     "robot",
-                                     "controller",
-                                     "actuation",
-                                     "scenario",
-                                     "status",
-                                     "status_message",
-                                     "end_time_s",
-                                     "duration_s",
-                                     "samples",
-                                     "peak_thrust_n",
-                                     "peak_thruster",
-                                     "thrust_limit_n",
-                                     "peak_thrust_ratio",
-                                     "thrust_saturation_s",
-                                     "saturation_fraction",
-                                     "thrust_effort_n2s",
-                                     "thrust_tv_n",
-                                     "thrust_tv_rate_n_per_s",
-                                     "peak_joint_torque_nm",
-                                     "joint_saturation_s",
-                                     "joint_effort_n2m2s",
-                                     "joint_tv_nm",
-                                     "joint_tv_rate_nm_per_s",
-                                     "alloc_gap_max",
-                                     "alloc_gap_time_s",
-                                     "alloc_gap_rms",
-                                     "gsta_k1_final_max",
-                                     "gsta_k1_final_mean",
-                                     "peak_thrust_required_n",
-                                     "infeasible_s",
-                                     "sigma_min_min"};
-  static const char* group_fields[] = {
-      "iae", "peak_error", "final_error", "max_steady_error", "max_settling_s", "segments"};
-  static const char* segment_fields[] = {"start_s", "end_s",      "step",        "band",
-                                         "iae",     "settling_s", "steady_error"};
-  for (const auto& g : groups) {
-    for (const char* f : group_fields)
-      header.push_back(g.first + "." + f);
-    for (std::size_t j = 1; j <= max_segments[g.first]; ++j)
-      for (const char* f : segment_fields)
-        header.push_back(g.first + ".seg" + std::to_string(j) + "." + f);
-  }
-  std::ostringstream os;
-  for (std::size_t i = 0; i < header.size(); ++i)
-    os << (i ? "," : "") << csvText(header[i]);
-  os << "\n";
-  for (const RunMetrics& r : runs) {
-    std::vector<std::string> row = {r.run,
-                                    r.file,
-                                    r.robot,
-                                    r.controller,
-                                    r.actuation,
-                                    r.scenario,
-                                    r.status,
-                                    r.status_message,
-                                    csvNumber(r.end_time_s),
-                                    csvNumber(r.duration_s),
-                                    std::to_string(r.samples),
-                                    csvNumber(r.peak_thrust_n),
-                                    r.peak_thruster,
-                                    csvNumber(r.thrust_limit_n),
-                                    csvNumber(r.peak_thrust_ratio),
-                                    csvNumber(r.thrust_saturation_s),
-                                    csvNumber(r.saturation_fraction),
-                                    csvNumber(r.thrust_effort),
-                                    csvNumber(r.thrust_tv),
-                                    csvNumber(r.thrust_tv_rate),
-                                    csvNumber(r.peak_joint_torque_nm),
-                                    csvNumber(r.joint_saturation_s),
-                                    csvNumber(r.joint_effort),
-                                    csvNumber(r.joint_tv),
-                                    csvNumber(r.joint_tv_rate),
-                                    csvNumber(r.alloc_gap_max),
-                                    csvNumber(r.alloc_gap_time_s),
-                                    csvNumber(r.alloc_gap_rms),
-                                    csvNumber(r.k1_final_max),
-                                    csvNumber(r.k1_final_mean),
-                                    csvNumber(r.peak_thrust_required_n),
-                                    csvNumber(r.infeasible_s),
-                                    csvNumber(r.sigma_min_min)};
-    for (const auto& gname : groups) {
-      const TaskGroupMetrics* g = findGroup(r, gname.first);
-      if (g) {
-        for (double v :
-             {g->iae, g->peak_error, g->final_error, g->max_steady_error, g->max_settling_s})
-          row.push_back(csvNumber(v));
-        row.push_back(std::to_string(g->segments.size()));
-      } else {
-        row.insert(row.end(), std::size(group_fields), "");
-      }
-      for (std::size_t j = 0; j < max_segments[gname.first]; ++j) {
-        if (g && j < g->segments.size()) {
-          const SegmentMetrics& s = g->segments[j];
-          for (double v : {s.start_s, s.end_s, s.step, s.band, s.iae, s.settling_s, s.steady_error})
-            row.push_back(csvNumber(v));
-        } else {
-          row.insert(row.end(), std::size(segment_fields), "");
-        }
-      }
-    }
-    for (std::size_t i = 0; i < row.size(); ++i)
-      os << (i ? "," : "") << csvText(row[i]);
-    os << "\n";
-  }
-  return os.str();
 }
 
 }  // namespace aiauv
