@@ -56,6 +56,7 @@ std::string details(const DatasetComparison& c) {
   if (c.status == CompareStatus::kOk) return out + format("%.3g", c.max_rel_diff);
   out += format("%-9.3g", c.max_rel_diff) + "  " + count + " outside, worst " +
          indexText(c.worst_index);
+  if (!c.worst_component.empty()) out += " " + c.worst_component;
   if (c.has_worst_time) out += " (t = " + format("%.9g", c.worst_time) + ")";
   return out + ": A " + format("%.17g", c.worst_a) + ", B " + format("%.17g", c.worst_b);
 }
@@ -119,6 +120,7 @@ void printJson(const CompareResult& r, const CompareCliOptions& opts) {
         w.key("a").value(c.worst_a);
         w.key("b").value(c.worst_b);
       }
+      if (!c.worst_component.empty()) w.key("component").value(c.worst_component);
       if (c.has_worst_time) w.key("time").value(c.worst_time);
       w.endObject();
     }

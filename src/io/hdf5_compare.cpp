@@ -223,12 +223,31 @@ class FileComparer {
     else
       compareNumbers(c);
     c.status = c.failing > 0 ? CompareStatus::kDiff : CompareStatus::kOk;
+    if (c.has_worst) c.worst_component = componentName(c);
     if (c.has_worst && has_time_ && !c.shape_b.empty() &&
         c.shape_b[0] == static_cast<std::int64_t>(time_.size())) {
       c.has_worst_time = true;
       c.worst_time = time_[static_cast<size_t>(c.worst_index[0])];
     }
     return c;
+  }
+
+  /// The name of the worst element's column from the task group's component_names, or "".
+  std::string componentName(const DatasetComparison& c) const {
+    if (c.path.rfind("/tasks/", 0) != 0 || c.worst_index.size() != 2) return "";
+    const std::string group = c.path.substr(0, c.path.find_last_of('/'));
+    if (group == "/tasks") return "";
+    for (const Hdf5Reader* r : {&b_, &a_}) {
+      const std::vector<std::string> names = guarded(r->path(), [&] {
+        if (!r->hasAttribute(group, "component_names") ||
+            r->attributeKind(group, "component_names") != Hdf5ValueKind::kString)
+          return std::vector<std::string>{};
+        return r->readStringsAttribute(group, "component_names");
+      });
+      const auto column = static_cast<size_t>(c.worst_index[1]);
+      if (static_cast<std::int64_t>(names.size()) == c.shape_b[1]) return names[column];
+    }
+    return "";
   }
 
   void compareNumbers(DatasetComparison& c) const {

@@ -63,6 +63,9 @@ struct DatasetComparison {
   std::vector<std::int64_t> worst_index;  ///< one index per dimension, row-major
   double worst_a = 0.0, worst_b = 0.0;
   std::string worst_string_a, worst_string_b;
+  /// The worst element's column by name, for a task dataset (N x m_i under /tasks/<name>) whose
+  /// group names its components (attribute component_names, the reference's or else A's).
+  std::string worst_component;
   /// /time at the worst row, when the first dimension has /time's length (reference's /time).
   bool has_worst_time = false;
   double worst_time = 0.0;
