@@ -90,6 +90,7 @@ add_library(aiauv STATIC
   src/io/hdf5_writer.cpp
   src/io/hdf5_reader.cpp
   src/io/run_metrics.cpp
+  src/analysis/summary_table.cpp
   src/io/hdf5_compare.cpp
   src/sim/rk4_integrator.cpp
   src/sim/cvode_integrator.cpp

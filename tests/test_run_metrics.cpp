@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "aiauv/analysis/summary_table.hpp"
 #include "aiauv/io/hdf5_reader.hpp"
 #include "aiauv/io/hdf5_writer.hpp"
 #include "aiauv/io/input_error.hpp"

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "aiauv/analysis/summary_table.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/run_metrics.hpp"
 #include "cli/commands.hpp"

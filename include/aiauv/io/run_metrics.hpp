@@ -6,7 +6,7 @@
 //
 //   const Hdf5Reader file("run.h5");
 //   const RunMetrics m = computeRunMetrics(file, MetricsOptions{});
-//   std::cout << toMarkdown({m}, false);
+//   std::cout << toMarkdown({m}, false);  // analysis/summary_table.hpp
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -99,12 +99,5 @@ double totalVariation(const std::vector<double>& rows, std::int64_t m);
 /// sample holding until the next (zero-order hold).
 double heldTime(const std::vector<double>& t, const std::vector<double>& flags, std::int64_t m,
                 std::int64_t begin, std::int64_t end);
-
-// ---- tables
-// --------------------------------------------------------------------------------------
-/// One markdown table, one row per run; with segments, a detail table per run follows.
-std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments);
-/// Header and one row per run with every metric; columns are the union over the runs.
-std::string toCsv(const std::vector<RunMetrics>& runs);
 
 }  // namespace aiauv
