@@ -1,34 +1,44 @@
 #!/usr/bin/env python3
-"""Plot one aiauv-sim run the way the paper's Figures 2-9 do: six panels in a 3 x 2 grid.
+"""Plot aiauv-sim runs: one panel per task and unit, then the thrusts and the joint torques.
 
-    (a) centre link position x, y, z      (b) centre link roll, pitch, yaw
-    (c) front end pitch and yaw           (d) back end pitch and yaw
+Each task of the run's stack gets one panel per unit of its components (a link_pose task: its
+positions in m, its angles in deg), titled with the task's name, link and component names, in
+the order of the controller's stack. For the paper's stack this is the layout of its Figures
+2-9, six panels in a 3 x 2 grid:
+
+    (a) centre_pose x, y, z               (b) centre_pose roll, pitch, yaw
+    (c) front_orientation pitch, yaw      (d) back_orientation pitch, yaw
     (e) thruster forces, with +-limits    (f) joint torques
 
-Panels (a)-(d) show the task values /tasks/<name>/value (solid) against the filtered
-reference /tasks/<name>/reference (dashed) and the raw set-point /tasks/<name>/setpoint (thin
-dotted), one colour per component (x/roll blue, y/pitch orange, z/yaw green in every panel).
-The tasks are centre_pose (a, b), front_orientation (c) and back_orientation (d); the
-components come from /tasks/<name>/components (link_pose: 0-2 position, 3-5 roll/pitch/yaw;
-link_orientation and link_position: 0-2). Angles are stored in rad and drawn in degrees.
-Panels (e) and (f) are /actuators/thrust and /actuators/joint_torque, named from /model/. A task
-or dataset that is missing from the run leaves its panel with a "not in this run" note.
-The file layout is docs/output.md.
+A task panel shows the task value /tasks/<name>/value (solid) against the filtered reference
+/tasks/<name>/reference (dashed) and the raw set-point /tasks/<name>/setpoint (thin dotted),
+one colour per component (x/roll blue, y/pitch orange, z/yaw green). What a task is comes from
+the attributes of /tasks/<name> (type, component_names, units, stack_index, link;
+docs/output.md); files written before those attributes existed fall back to the task YAML kept
+as provenance. A run without tasks (open loop) shows the base position and orientation and the
+base's linear and angular velocity instead. The thrust panel of an ideal-actuation run (nothing
+allocated, /actuators/thrust is zero) draws /actuators/thrust_required, the thrusts the
+commanded force would need. Angles are stored in rad and drawn in degrees.
+
+Several runs are overlaid in one figure: each run one colour, each component one line style;
+the value of every run and the set-point of the first. The legend names the runs by their file
+names, or by --label (one per run, in order).
 
 Usage:
-    /usr/bin/python3 scripts/plot_run.py RUN.h5 [-o FIG.png] [--tmin S] [--tmax S] [--dpi N]
-                                         [--fit-thrust]
+    /usr/bin/python3 scripts/plot_run.py RUN.h5 [RUN2.h5 ...] [-o FIG.png] [--label NAME ...]
+                                         [--tmin S] [--tmax S] [--dpi N] [--fit-thrust]
 
 Needs only h5py, numpy and matplotlib (Agg backend, no display). On the development machine
 the Debian interpreter /usr/bin/python3 has them (python3-h5py, python3-numpy,
 python3-matplotlib); the pyenv `python3` first in PATH does not, so run the script with
 /usr/bin/python3 explicitly there.
 
-Exit codes: 0 figure written; 1 the figure could not be written; 2 bad arguments, or the run
+Exit codes: 0 figure written; 1 the figure could not be written; 2 bad arguments, or a run
 file is missing, unreadable, not HDF5 or has no usable /time.
 """
 
 import argparse
+import math
 import os
 import re
 import sys
@@ -54,20 +64,27 @@ except ImportError as exc:  # pragma: no cover - depends on the interpreter
     sys.exit(2)
 
 
-# One colour per component axis, shared by all task panels: x / roll, y / pitch, z / yaw.
+# One colour per component axis, shared by all panels: x / roll / u / p blue, and so on.
 AXIS_COLOURS = ("tab:blue", "tab:orange", "tab:green")
-POSITION_NAMES = ("x", "y", "z")
-ANGLE_NAMES = ("roll", "pitch", "yaw")
+AXIS_NAMES = (("x", "y", "z"), ("roll", "pitch", "yaw"), ("u", "v", "w"), ("p", "q", "r"))
+# Overlays: one line style per component (the colour is the run's).
+COMPONENT_DASHES = ("-", "--", ":", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (1, 3)),
+                    (0, (8, 2)), (0, (3, 1, 1, 1)))
 
 ACTUAL_STYLE = dict(linestyle="-", linewidth=1.6)
 REFERENCE_STYLE = dict(linestyle="--", linewidth=1.4)
 SETPOINT_STYLE = dict(linestyle=":", linewidth=0.9, alpha=0.8)
 # The plant's true task value, recorded when the controller uses another model (value_plant).
 TRUE_STYLE = dict(linestyle="-.", linewidth=1.2, alpha=0.9)
+# Overlays: every run's value, the first run's set-point.
+OVERLAY_VALUE_WIDTH = 1.4
+OVERLAY_SETPOINT_STYLE = dict(color="0.35", linewidth=0.9, alpha=0.8)
+# The y-axis label of a panel by the unit of its components, as stored.
+QUANTITIES = {"m": "position", "rad": "angle", "m/s": "velocity", "rad/s": "angular rate"}
 
 
 class RunFileError(Exception):
-    """The run file cannot be used at all (exit code 2)."""
+    """A run file cannot be used at all (exit code 2)."""
 
 
 # --------------------------------------------------------------------------- reading helpers
@@ -84,14 +101,24 @@ def as_str(value):
     return str(value)
 
 
-def root_attr(f, name):
-    """A root attribute as str, or None when absent or unreadable."""
+def as_str_list(value):
+    """A string-array attribute as a list of str."""
+    return [as_str(v) for v in np.asarray(value).reshape(-1)]
+
+
+def attr(obj, name, convert=as_str):
+    """An attribute of a group or dataset through `convert`, or None when absent or unusable."""
     try:
-        if name not in f.attrs:
+        if name not in obj.attrs:
             return None
-        return as_str(f.attrs[name])
-    except Exception:  # an attribute of an unexpected type: leave it out of the title
+        return convert(obj.attrs[name])
+    except Exception:  # an attribute of an unexpected type: as if absent
         return None
+
+
+def root_attr(f, name):
+    """A root attribute as str, or None."""
+    return attr(f, name)
 
 
 def read_array(f, path):
@@ -120,65 +147,6 @@ def read_names(f, path, count, fallback):
     return names
 
 
-def text_sources(f):
-    """Texts that may hold the task definitions: the kinematic-control file and the scenario."""
-    texts = []
-    for path in ("/provenance/kinematic_control_file",):
-        obj = f.get(path)
-        if isinstance(obj, h5py.Dataset):
-            try:
-                texts += [as_str(v) for v in np.asarray(obj[()]).reshape(-1)]
-            except Exception:
-                pass
-    scenario = root_attr(f, "scenario")
-    if scenario:
-        texts.append(scenario)
-    return texts
-
-
-TASK_TYPES = ("link_pose", "link_position", "link_orientation", "joint_configuration")
-COMPONENT_NAMES = {
-    "link_pose": ("x", "y", "z", "roll", "pitch", "yaw"),
-    "link_position": ("x", "y", "z"),
-    "link_orientation": ("roll", "pitch", "yaw"),
-}
-
-
-def task_from_text(texts, task):
-    """(type, component indices) of the task named `task` as written in a YAML text, found by
-    pattern (no YAML parser needed); None for what is not found."""
-    name_re = re.compile(r"name:\s*['\"]?" + re.escape(task) + r"['\"]?\s*(?:[,}\n#]|$)")
-    type_re = re.compile(r"\btype:\s*['\"]?(" + "|".join(TASK_TYPES) + r")\b")
-    comp_re = re.compile(r"\bcomponents:\s*\[([^\]]*)\]")
-    for text in texts:
-        for match in name_re.finditer(text):
-            # The task's entry: from the list dash before `name` to the next `name:` (the next
-            # task), so that `type` and `components` may come before or after `name`.
-            start = text.rfind("- ", 0, match.start())
-            start = max(start, text.rfind("name:", 0, match.start()) + 1, 0)
-            following = re.search(r"\bname:", text[match.end():])
-            end = match.end() + following.start() if following else len(text)
-            entry = text[start:end]
-            found = type_re.search(entry)
-            task_type = found.group(1) if found else None
-            indices = None
-            comps = comp_re.search(entry)
-            if comps:
-                names = COMPONENT_NAMES.get(task_type or "", ())
-                indices = []
-                for item in comps.group(1).split(","):
-                    item = item.strip().strip("'\"")
-                    if re.fullmatch(r"\d+", item):
-                        indices.append(int(item))
-                    elif item in names:
-                        indices.append(names.index(item))
-                    elif item:
-                        indices = None
-                        break
-            return task_type, indices
-    return None, None
-
-
 class Window:
     """The selected samples: a boolean mask over /time."""
 
@@ -198,50 +166,230 @@ class Window:
         return data.reshape(data.shape[0], -1)
 
 
-class Task:
-    """The recorded series of one task; components are (kind, axis, column) with kind
-    "position", "angle" or "joint" and column the column in value / reference / set-point."""
+# ------------------------------------------------- task descriptions of files without attributes
+# Files written before /tasks/<name> carried type, component_names and units: the task YAML kept
+# as provenance, found by pattern (no YAML parser needed).
 
-    def of_kind(self, kind):
-        return [c for c in self.components if c[0] == kind and 0 <= c[1] < 3]
+LEGACY_COMPONENTS = {
+    "link_pose": (("x", "m"), ("y", "m"), ("z", "m"),
+                  ("roll", "rad"), ("pitch", "rad"), ("yaw", "rad")),
+    "link_position": (("x", "m"), ("y", "m"), ("z", "m")),
+    "link_orientation": (("roll", "rad"), ("pitch", "rad"), ("yaw", "rad")),
+}
+LEGACY_DEFAULT_TYPES = {"centre_pose": "link_pose", "front_orientation": "link_orientation",
+                        "back_orientation": "link_orientation"}
 
 
-def load_task(f, name, default_type, texts, window):
-    task = Task()
-    task.name = name
-    task.type = None
-    task.components = []
-    task.present = isinstance(f.get(f"/tasks/{name}"), h5py.Group)
-    task.value = task.reference = task.setpoint = task.value_plant = None
-    task.guessed = False
-    if not task.present:
-        return task
-    for series in ("value", "reference", "setpoint", "value_plant"):
-        setattr(task, series, window.cut(read_array(f, f"/tasks/{name}/{series}")))
-    width = next((s.shape[1] for s in (task.value, task.reference, task.setpoint)
-                  if s is not None), 0)
+def text_sources(f):
+    """Texts that may hold the task definitions: the kinematic-control file and the scenario."""
+    texts = []
+    obj = f.get("/provenance/kinematic_control_file")
+    if isinstance(obj, h5py.Dataset):
+        try:
+            texts += [as_str(v) for v in np.asarray(obj[()]).reshape(-1)]
+        except Exception:
+            pass
+    scenario = root_attr(f, "scenario")
+    if scenario:
+        texts.append(scenario)
+    return texts
+
+
+def task_from_text(texts, task):
+    """(type, component indices, position in the text) of the task named `task` as written in
+    a YAML text; None for what is not found."""
+    types = tuple(LEGACY_COMPONENTS) + ("joint_configuration",)
+    name_re = re.compile(r"name:\s*['\"]?" + re.escape(task) + r"['\"]?\s*(?:[,}\n#]|$)")
+    type_re = re.compile(r"\btype:\s*['\"]?(" + "|".join(types) + r")\b")
+    comp_re = re.compile(r"\bcomponents:\s*\[([^\]]*)\]")
+    for text in texts:
+        for match in name_re.finditer(text):
+            # The task's entry: from the list dash before `name` to the next `name:` (the next
+            # task), so that `type` and `components` may come before or after `name`.
+            start = text.rfind("- ", 0, match.start())
+            start = max(start, text.rfind("name:", 0, match.start()) + 1, 0)
+            following = re.search(r"\bname:", text[match.end():])
+            end = match.end() + following.start() if following else len(text)
+            entry = text[start:end]
+            found = type_re.search(entry)
+            task_type = found.group(1) if found else None
+            indices = None
+            comps = comp_re.search(entry)
+            if comps:
+                names = [n for n, _ in LEGACY_COMPONENTS.get(task_type or "", ())]
+                indices = []
+                for item in comps.group(1).split(","):
+                    item = item.strip().strip("'\"")
+                    if re.fullmatch(r"\d+", item):
+                        indices.append(int(item))
+                    elif item in names:
+                        indices.append(names.index(item))
+                    elif item:
+                        indices = None
+                        break
+            return task_type, indices, match.start()
+    return None, None, None
+
+
+def legacy_description(f, name, width, texts):
+    """(type, component names, units, order, guessed) of a task from an old file."""
     raw = read_array(f, f"/tasks/{name}/components")
     indices = [int(round(c)) for c in raw.reshape(-1)] if raw is not None else None
-    task_type, text_indices = task_from_text(texts, name)
+    task_type, text_indices, position = task_from_text(texts, name)
     if indices is None or len(indices) != width:
         indices = text_indices
+    guessed = False
     if indices is None or len(indices) != width:
-        indices = list(range(width))   # all components, in order: the default selection
-        task.guessed = raw is None and text_indices is None and width < 6
+        indices = list(range(width))  # all components, in order: the default selection
+        guessed = raw is None and text_indices is None and width < 6
     if task_type is None:
-        task_type = "link_pose" if any(i > 2 for i in indices) else default_type
-    task.type = task_type
-    for column, index in enumerate(indices):
-        if task_type == "link_pose":
-            kind, axis = ("position" if index < 3 else "angle"), index % 3
-        elif task_type == "link_position":
-            kind, axis = "position", index
-        elif task_type == "link_orientation":
-            kind, axis = "angle", index
-        else:
-            kind, axis = "joint", index
-        task.components.append((kind, axis, column))
-    return task
+        task_type = LEGACY_DEFAULT_TYPES.get(name, "link_pose" if width == 6 else None)
+    if task_type == "joint_configuration":
+        joints = read_names(f, "/model/joint_names", max(indices, default=-1) + 1, "joint")
+        components = [(joints[i], "rad") for i in indices]
+    elif task_type in LEGACY_COMPONENTS and all(0 <= i < len(LEGACY_COMPONENTS[task_type])
+                                                for i in indices):
+        components = [LEGACY_COMPONENTS[task_type][i] for i in indices]
+    else:
+        components = [(f"component {i}", "") for i in indices]
+    names = [c[0] for c in components]
+    units = [c[1] for c in components]
+    order = position if position is not None else math.inf
+    return task_type, names, units, order, guessed
+
+
+# --------------------------------------------------------------------------- the run's data
+
+
+class Series:
+    """Columns of a run to draw in one panel: the value and, for tasks, the commanded series."""
+
+    def __init__(self, value, reference=None, setpoint=None, value_plant=None):
+        self.value = value
+        self.reference = reference
+        self.setpoint = setpoint
+        self.value_plant = value_plant
+
+
+class PanelSpec:
+    """One panel: a key shared by the runs that draw into it, a title, the component names and
+    the unit (as stored) of its columns."""
+
+    def __init__(self, key, title, names, unit):
+        self.key = key
+        self.title = title
+        self.names = names
+        self.unit = unit
+
+
+def display_unit(unit):
+    """Angles are drawn in degrees: (unit shown, scale from the stored unit)."""
+    if unit == "rad":
+        return "deg", math.degrees(1.0)
+    if unit == "rad/s":
+        return "deg/s", math.degrees(1.0)
+    return unit, 1.0
+
+
+class Run:
+    """One run file read for plotting: its task panels (or the base's), its actuators."""
+
+    def __init__(self, path, label, f, tmin, tmax):
+        self.path = path
+        self.label = label
+        time_raw = read_array(f, "/time")
+        if time_raw is None or time_raw.ndim != 1 or time_raw.size == 0:
+            raise RunFileError("no usable /time dataset (is this an aiauv-sim run file?)")
+        window = Window(time_raw, tmin, tmax)
+        if window.time.size == 0:
+            raise RunFileError(
+                f"no samples in the time window (the run spans {np.nanmin(time_raw):g} to "
+                f"{np.nanmax(time_raw):g} s)")
+        self.time = window.time
+        self.title, self.abnormal = build_title(path, f)
+        self.controller = root_attr(f, "controller")
+        self.status = root_attr(f, "status")
+        self.ideal = root_attr(f, "actuation") == "ideal"
+        self.panels = []  # (PanelSpec, Series, guessed) in drawing order
+        self.has_tasks = self.read_tasks(f, window)
+        if not self.has_tasks:
+            self.read_base(f, window)
+        self.read_actuators(f, window)
+
+    def read_tasks(self, f, window):
+        group = f.get("/tasks")
+        if not isinstance(group, h5py.Group):
+            return False
+        texts = None
+        tasks = []
+        for name in group:
+            g = group[name]
+            if not isinstance(g, h5py.Group):
+                continue
+            data = {s: window.cut(read_array(f, f"/tasks/{name}/{s}"))
+                    for s in ("value", "reference", "setpoint", "value_plant")}
+            width = next((d.shape[1] for d in data.values() if d is not None), 0)
+            if width == 0:
+                continue
+            names = attr(g, "component_names", as_str_list)
+            units = attr(g, "units", as_str_list)
+            task_type = attr(g, "type")
+            order = attr(g, "stack_index", lambda v: float(np.asarray(v).reshape(-1)[0]))
+            guessed = False
+            if names is None or units is None or len(names) != width or len(units) != width:
+                if texts is None:
+                    texts = text_sources(f)
+                task_type, names, units, legacy_order, guessed = legacy_description(
+                    f, name, width, texts)
+                order = legacy_order if order is None else order
+            tasks.append((math.inf if order is None else order, name, task_type,
+                          attr(g, "link"), names, units, data, guessed))
+        tasks.sort(key=lambda t: (t[0], t[1]))
+        for _, name, task_type, link, names, units, data, guessed in tasks:
+            # One panel per unit of the task's components, in the order the units first appear.
+            for unit in dict.fromkeys(units):
+                cols = [c for c, u in enumerate(units) if u == unit]
+                shown = ", ".join(names[c] for c in cols)
+                where = f" ({link})" if link else ""
+                title = f"{name}{where}: {shown}"
+                take = lambda d: None if d is None else d[:, cols]  # noqa: E731
+                series = Series(take(data["value"]), take(data["reference"]),
+                                take(data["setpoint"]), take(data["value_plant"]))
+                spec = PanelSpec(("task", name, unit), title, [names[c] for c in cols], unit)
+                self.panels.append((spec, series, guessed))
+        return bool(tasks)
+
+    def read_base(self, f, window):
+        """Open-loop runs: the base's trajectory and velocities."""
+        position = window.cut(read_array(f, "/base/position"))
+        euler = window.cut(read_array(f, "/base/euler"))
+        velocity = window.cut(read_array(f, "/velocity"))
+        for key, title, names, unit, data in (
+                ("base_position", "base position", AXIS_NAMES[0], "m", position),
+                ("base_orientation", "base orientation", AXIS_NAMES[1], "rad", euler),
+                ("base_linear_velocity", "base linear velocity (body frame)", AXIS_NAMES[2],
+                 "m/s", None if velocity is None else velocity[:, 0:3]),
+                ("base_angular_velocity", "base angular velocity (body frame)", AXIS_NAMES[3],
+                 "rad/s", None if velocity is None else velocity[:, 3:6])):
+            if data is not None and data.shape[1] != len(names):
+                data = None
+            self.panels.append((PanelSpec((key,), title, list(names), unit), Series(data),
+                                False))
+
+    def read_actuators(self, f, window):
+        required = window.cut(read_array(f, "/actuators/thrust_required"))
+        thrust = window.cut(read_array(f, "/actuators/thrust"))
+        # Ideal actuation allocates nothing: the thrusts the commanded force would need instead.
+        self.thrust_is_required = self.ideal and required is not None
+        self.thrust = required if self.thrust_is_required else thrust
+        self.thrust_source = ("/actuators/thrust_required" if self.thrust_is_required
+                              else "/actuators/thrust")
+        k = self.thrust.shape[1] if self.thrust is not None else 0
+        self.thruster_names = read_names(f, "/model/thruster_names", k, "thruster")
+        self.limits = read_array(f, "/model/thrust_limits")
+        self.torque = window.cut(read_array(f, "/actuators/joint_torque"))
+        n = self.torque.shape[1] if self.torque is not None else 0
+        self.joint_names = read_names(f, "/model/joint_names", n, "joint")
 
 
 # --------------------------------------------------------------------------- drawing helpers
@@ -254,66 +402,38 @@ def note(ax, text):
     ax.set_yticks([])
 
 
-def style_legend_handles(with_limits, with_truth=False):
-    """The key to the line styles of panels (a)-(d) and the limit lines of (e)."""
-    handles = [
-        Line2D([], [], color="0.2", label="actual (task value)", **ACTUAL_STYLE),
-    ]
-    if with_truth:
-        handles[0] = Line2D([], [], color="0.2", label="actual, controller's model",
-                            **ACTUAL_STYLE)
-        handles.append(Line2D([], [], color="0.2", label="actual, true (plant model)",
-                              **TRUE_STYLE))
-    handles += [
-        Line2D([], [], color="0.2", label="commanded: filtered reference", **REFERENCE_STYLE),
-        Line2D([], [], color="0.2", label="commanded: raw set-point", **SETPOINT_STYLE),
-    ]
+def component_colour(name, index):
+    """x / roll / u / p blue, y / pitch / v / q orange, z / yaw / w / r green; others cycle."""
+    for axes in AXIS_NAMES:
+        if name in axes:
+            return AXIS_COLOURS[axes.index(name)]
+    return plt.get_cmap("tab10")(index % 10)
+
+
+def run_colours(count):
+    cmap = plt.get_cmap("tab10" if count <= 10 else "tab20")
+    return [cmap(i % cmap.N) for i in range(count)]
+
+
+def style_legend_handles(with_limits, with_truth=False, with_reference=True):
+    """The key to the line styles of the task panels and the limit lines of the thrusts."""
+    handles = []
+    if with_reference:
+        handles.append(Line2D([], [], color="0.2", label="actual (task value)", **ACTUAL_STYLE))
+        if with_truth:
+            handles[0] = Line2D([], [], color="0.2", label="actual, controller's model",
+                                **ACTUAL_STYLE)
+            handles.append(Line2D([], [], color="0.2", label="actual, true (plant model)",
+                                  **TRUE_STYLE))
+        handles += [
+            Line2D([], [], color="0.2", label="commanded: filtered reference",
+                   **REFERENCE_STYLE),
+            Line2D([], [], color="0.2", label="commanded: raw set-point", **SETPOINT_STYLE),
+        ]
     if with_limits:
         handles.append(Line2D([], [], color="crimson", linestyle="--", linewidth=1.1,
                               label="thrust limits"))
     return handles
-
-
-def plot_task_panel(ax, task, kind, title, what, time):
-    """Commanded and actual components of one kind ("position" or "angle") of a task."""
-    unit = "m" if kind == "position" else "deg"
-    ax.set_title(f"{title} [{unit}]")
-    ax.set_ylabel(f"{what} [{unit}]")
-    if not task.present:
-        note(ax, f"task '{task.name}' not in this run")
-        return
-    components = task.of_kind(kind)
-    if not components:
-        names = ", ".join(ANGLE_NAMES if kind == "angle" else POSITION_NAMES)
-        note(ax, f"task '{task.name}' selects no {kind} components ({names})")
-        return
-    if task.value is None and task.reference is None and task.setpoint is None:
-        note(ax, f"task '{task.name}': value / reference / set-point not in this run")
-        return
-    scale = np.degrees(1.0) if kind == "angle" else 1.0
-    names = ANGLE_NAMES if kind == "angle" else POSITION_NAMES
-    colour_handles = []
-    for _, axis, column in components:
-        colour = AXIS_COLOURS[axis]
-        for series, style in ((task.setpoint, SETPOINT_STYLE), (task.reference, REFERENCE_STYLE),
-                              (task.value, ACTUAL_STYLE), (task.value_plant, TRUE_STYLE)):
-            if series is not None and column < series.shape[1]:
-                ax.plot(time, scale * series[:, column], color=colour, **style)
-        colour_handles.append(Line2D([], [], color=colour, linewidth=2.5, label=names[axis]))
-    missing = [n for n, s in (("value", task.value), ("reference", task.reference),
-                              ("set-point", task.setpoint)) if s is None]
-    remarks = []
-    if missing:
-        remarks.append("not in this run: " + ", ".join(missing))
-    if task.guessed:
-        remarks.append("components not recorded: labels assume the first ones")
-    if remarks:
-        ax.text(0.01, 0.02, "; ".join(remarks), transform=ax.transAxes,
-                fontsize=8, color="0.4", style="italic")
-    # The line styles (actual / reference / set-point) are explained once, under the title.
-    ax.legend(handles=colour_handles, loc="best", fontsize=8.5, ncol=len(colour_handles),
-              framealpha=0.85, handlelength=1.6, columnspacing=1.2)
-    widen_flat_axis(ax, 1.0 if kind == "angle" else 0.1)
 
 
 def widen_flat_axis(ax, half_span):
@@ -324,25 +444,87 @@ def widen_flat_axis(ax, half_span):
         ax.set_ylim(centre - half_span, centre + half_span)
 
 
-def actuator_colours(count):
-    cmap = plt.get_cmap("tab10" if count <= 10 else "tab20")
-    return [cmap(i % cmap.N) for i in range(count)]
+def plot_panel(ax, spec, entries, overlay):
+    """One task or base panel. entries: (run, Series or None, guessed, colour) per run."""
+    unit, scale = display_unit(spec.unit)
+    ax.set_title(f"{spec.title} [{unit}]" if unit else spec.title)
+    what = QUANTITIES.get(spec.unit, "")
+    ax.set_ylabel(f"{what} [{unit}]".strip() if unit else what)
+    drawn = [(run, s, guessed, colour) for run, s, guessed, colour in entries
+             if s is not None and any(x is not None for x in
+                                      (s.value, s.reference, s.setpoint))]
+    if not drawn:
+        what = "task" if spec.key[0] == "task" else "dataset"
+        note(ax, f"{what} '{spec.key[1] if spec.key[0] == 'task' else spec.title}' "
+                 "not in this run")
+        return
+    component_handles = []
+    remarks = []
+    for index, name in enumerate(spec.names):
+        if overlay:
+            dash = COMPONENT_DASHES[index % len(COMPONENT_DASHES)]
+            component_handles.append(Line2D([], [], color="0.2", linestyle=dash,
+                                            linewidth=1.6, label=name))
+        else:
+            colour = component_colour(name, index)
+            component_handles.append(Line2D([], [], color=colour, linewidth=2.5, label=name))
+    for number, (run, s, guessed, colour) in enumerate(drawn):
+        for index, name in enumerate(spec.names):
+            if overlay:
+                dash = COMPONENT_DASHES[index % len(COMPONENT_DASHES)]
+                if number == 0 and s.setpoint is not None and index < s.setpoint.shape[1]:
+                    ax.plot(run.time, scale * s.setpoint[:, index], linestyle=dash,
+                            **OVERLAY_SETPOINT_STYLE)
+                if s.value is not None and index < s.value.shape[1]:
+                    ax.plot(run.time, scale * s.value[:, index], color=colour, linestyle=dash,
+                            linewidth=OVERLAY_VALUE_WIDTH)
+                continue
+            c = component_colour(name, index)
+            for series, style in ((s.setpoint, SETPOINT_STYLE), (s.reference, REFERENCE_STYLE),
+                                  (s.value, ACTUAL_STYLE), (s.value_plant, TRUE_STYLE)):
+                if series is not None and index < series.shape[1]:
+                    ax.plot(run.time, scale * series[:, index], color=c, **style)
+        if spec.key[0] == "task" and not overlay:
+            missing = [n for n, x in (("value", s.value), ("reference", s.reference),
+                                      ("set-point", s.setpoint)) if x is None]
+            if missing:
+                remarks.append("not in this run: " + ", ".join(missing))
+        if guessed:
+            remarks.append("components not recorded: labels assume the first ones")
+    if remarks:
+        ax.text(0.01, 0.02, "; ".join(dict.fromkeys(remarks)), transform=ax.transAxes,
+                fontsize=8, color="0.4", style="italic")
+    # The line styles (actual / reference / set-point) are explained once, under the title.
+    ax.legend(handles=component_handles, loc="best", fontsize=8.5,
+              ncol=min(len(component_handles), 6), framealpha=0.85,
+              handlelength=2.4 if overlay else 1.6, columnspacing=1.2)
+    widen_flat_axis(ax, 1.0 if unit in ("deg", "deg/s") else 0.1)
 
 
-def plot_actuator_panel(ax, time, data, names, title, what, unit, limits=None,
-                        fit_to_data=False, missing_what=""):
+def plot_actuator_panel(ax, entries, title, what, unit, limits=None, fit_to_data=False,
+                        missing_what="", overlay=False):
+    """entries: (run, data N x k or None, channel names, colour) per run."""
     ax.set_title(f"{title} [{unit}]")
     ax.set_ylabel(f"{what} [{unit}]")
-    if data is None:
+    present = [(run, data, names, colour) for run, data, names, colour in entries
+               if data is not None]
+    if not present:
         note(ax, f"{missing_what} not in this run")
         return
-    if data.shape[1] == 0:
+    if all(data.shape[1] == 0 for _, data, _, _ in present):
         note(ax, f"no {missing_what.split('/')[-1].replace('_', ' ')} channels in this robot")
         return
-    for column, (name, colour) in enumerate(zip(names, actuator_colours(data.shape[1]))):
-        ax.plot(time, data[:, column], color=colour, linewidth=1.2, label=name)
-    finite = data[np.isfinite(data)]
-    peak = float(np.max(np.abs(finite))) if finite.size else 0.0
+    peak = 0.0
+    for run, data, names, colour in present:
+        if overlay:
+            for column in range(data.shape[1]):
+                ax.plot(run.time, data[:, column], color=colour, linewidth=0.9, alpha=0.8)
+        else:
+            for column, (name, c) in enumerate(zip(names, run_colours(data.shape[1]))):
+                ax.plot(run.time, data[:, column], color=c, linewidth=1.2, label=name)
+        finite = data[np.isfinite(data)]
+        if finite.size:
+            peak = max(peak, float(np.max(np.abs(finite))))
     if limits is not None and limits.size:
         levels = np.unique(np.abs(limits[np.isfinite(limits) & (limits > 0)]))
         off_scale = bool(fit_to_data and levels.size and peak < float(levels.max()))
@@ -364,8 +546,9 @@ def plot_actuator_panel(ax, time, data, names, title, what, unit, limits=None,
     if peak == 0.0:
         ax.text(0.5, 0.3, "all zero in this run", transform=ax.transAxes, ha="center",
                 fontsize=10, color="0.35", style="italic")
-    ax.legend(loc="best", fontsize=7.5, ncol=4, framealpha=0.85, handlelength=1.5,
-              columnspacing=1.0)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="best", fontsize=7.5, ncol=4, framealpha=0.85, handlelength=1.5,
+                  columnspacing=1.0)
 
 
 # --------------------------------------------------------------------------- the figure
@@ -400,112 +583,168 @@ def build_title(run_path, f):
     return "  |  ".join(parts), (status not in (None, "completed"))
 
 
-def make_figure(run_path, f, args):
-    time_raw = read_array(f, "/time")
-    if time_raw is None or time_raw.ndim != 1 or time_raw.size == 0:
-        raise RunFileError("no usable /time dataset (is this an aiauv-sim run file?)")
-    window = Window(time_raw, args.tmin, args.tmax)
-    if window.time.size == 0:
-        raise RunFileError(
-            f"no samples in the time window (the run spans {np.nanmin(time_raw):g} to "
-            f"{np.nanmax(time_raw):g} s)")
-    time = window.time
-    texts = text_sources(f)
+def panel_layout(runs):
+    """The panels of the figure: the union of the runs' panels in order of first appearance.
+    Runs with tasks decide; the base panels only when no run has tasks."""
+    with_tasks = [r for r in runs if r.has_tasks]
+    specs = {}
+    for run in (with_tasks or runs):
+        for spec, _, _ in run.panels:
+            specs.setdefault(spec.key, spec)
+    return list(specs.values())
 
-    centre = load_task(f, "centre_pose", "link_pose", texts, window)
-    front = load_task(f, "front_orientation", "link_orientation", texts, window)
-    back = load_task(f, "back_orientation", "link_orientation", texts, window)
 
-    fig, axes = plt.subplots(3, 2, figsize=(14, 10), sharex=True)
-    (ax_a, ax_b), (ax_c, ax_d), (ax_e, ax_f) = axes
+def make_figure(runs, args):
+    overlay = len(runs) > 1
+    colours = run_colours(len(runs))
+    specs = panel_layout(runs)
+    count = len(specs) + 2
+    ncols = 2
+    nrows = max(1, math.ceil(count / ncols))
+    fig, axes = plt.subplots(nrows, ncols, figsize=(14, 10 * nrows / 3), sharex=True,
+                             squeeze=False)
+    flat = list(axes.flat)
+    letters = "abcdefghijklmnopqrstuvwxyz"
 
-    plot_task_panel(ax_a, centre, "position", "(a) Centre link position", "position", time)
-    plot_task_panel(ax_b, centre, "angle", "(b) Centre link orientation", "angle", time)
-    plot_task_panel(ax_c, front, "angle", "(c) Front-end orientation", "angle", time)
-    plot_task_panel(ax_d, back, "angle", "(d) Back-end orientation", "angle", time)
+    def lettered(i, text):
+        return f"({letters[i]}) {text}" if i < len(letters) else text
 
-    thrust = window.cut(read_array(f, "/actuators/thrust"))
-    limits = read_array(f, "/model/thrust_limits")
-    k = thrust.shape[1] if thrust is not None else 0
-    plot_actuator_panel(ax_e, time, thrust, read_names(f, "/model/thruster_names", k, "thruster"),
-                        "(e) Thruster forces", "force", "N", limits=limits,
-                        fit_to_data=args.fit_thrust, missing_what="/actuators/thrust")
-    torque = window.cut(read_array(f, "/actuators/joint_torque"))
-    n = torque.shape[1] if torque is not None else 0
-    plot_actuator_panel(ax_f, time, torque, read_names(f, "/model/joint_names", n, "joint"),
-                        "(f) Joint torques", "torque", "N m", missing_what="/actuators/joint_torque")
+    for i, spec in enumerate(specs):
+        entries = []
+        for run, colour in zip(runs, colours):
+            found = next(((s, g) for p, s, g in run.panels if p.key == spec.key), (None, False))
+            entries.append((run, found[0], found[1], colour))
+        shown = PanelSpec(spec.key, lettered(i, spec.title), spec.names, spec.unit)
+        plot_panel(flat[i], shown, entries, overlay)
 
-    for ax in axes.flat:
+    any_required = any(r.thrust_is_required for r in runs)
+    all_required = all(r.thrust_is_required for r in runs)
+    thrust_title = ("Thrusts required (ideal actuation: f = T⁺ τ_b)" if all_required
+                    else "Thruster forces (ideal runs: required)" if any_required
+                    else "Thruster forces")
+    limits = next((r.limits for r in runs if r.limits is not None), None)
+    plot_actuator_panel(flat[len(specs)],
+                        [(r, r.thrust, r.thruster_names, c) for r, c in zip(runs, colours)],
+                        lettered(len(specs), thrust_title), "force", "N", limits=limits,
+                        fit_to_data=args.fit_thrust, missing_what=runs[0].thrust_source,
+                        overlay=overlay)
+    plot_actuator_panel(flat[len(specs) + 1],
+                        [(r, r.torque, r.joint_names, c) for r, c in zip(runs, colours)],
+                        lettered(len(specs) + 1, "Joint torques"), "torque", "N m",
+                        missing_what="/actuators/joint_torque", overlay=overlay)
+    for ax in flat[count:]:
+        ax.set_visible(False)
+
+    t0 = min(r.time[0] for r in runs)
+    t1 = max(r.time[-1] for r in runs)
+    for ax in flat[:count]:
         ax.grid(True, linewidth=0.5, alpha=0.5)
-        ax.set_xlim(time[0], time[-1] if time[-1] > time[0] else time[0] + 1.0)
+        ax.set_xlim(t0, t1 if t1 > t0 else t0 + 1.0)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
+    if count % ncols:  # the last row is not full: the panel above the empty slot gets a label
+        flat[count - ncols].set_xlabel("time [s]")
+        flat[count - ncols].xaxis.set_tick_params(labelbottom=True)
 
-    title, abnormal = build_title(run_path, f)
+    if overlay:
+        title = "overlay:  " + "  |  ".join(
+            f"{r.label} ({', '.join(x for x in (r.controller, r.status) if x)})" for r in runs)
+        abnormal = any(r.abnormal for r in runs)
+    else:
+        title, abnormal = runs[0].title, runs[0].abnormal
     title = textwrap.fill(title, width=140)  # a long status message must not run off the page
-    fig.suptitle(title, fontsize=13, color="crimson" if abnormal else "black", y=0.995)
-    with_limits = limits is not None and thrust is not None and bool(np.any(limits > 0))
-    any_task = any(t.present for t in (centre, front, back))
-    if any_task or with_limits:
-        with_truth = any(t.present and t.value_plant is not None for t in (centre, front, back))
-        handles = style_legend_handles(with_limits, with_truth)
-        handles = handles if any_task else handles[-1:]
-        fig.legend(handles=handles, loc="upper center", ncol=len(handles), fontsize=9.5,
-                   frameon=False, bbox_to_anchor=(0.5, 0.965), handlelength=2.8)
-    fig.tight_layout(rect=(0, 0, 1, 0.952))
+    fig.suptitle(title, fontsize=13 if not overlay else 11,
+                 color="crimson" if abnormal else "black", y=0.995)
+    with_limits = limits is not None and any(r.thrust is not None for r in runs) and \
+        bool(np.any(limits > 0))
+    any_task = any(r.has_tasks for r in runs)
+    if overlay:
+        handles = [Line2D([], [], color=c, linewidth=2.5, label=r.label)
+                   for r, c in zip(runs, colours)]
+        if any_task:
+            handles.append(Line2D([], [], label=f"set-point ({runs[0].label})",
+                                  **OVERLAY_SETPOINT_STYLE))
+        handles += style_legend_handles(with_limits, with_reference=False)
+    else:
+        with_truth = any(s.value_plant is not None for _, s, _ in runs[0].panels)
+        handles = style_legend_handles(with_limits, with_truth, with_reference=any_task)
+    if handles:
+        fig.legend(handles=handles, loc="upper center", ncol=min(len(handles), 8),
+                   fontsize=9.5, frameon=False, bbox_to_anchor=(0.5, 1 - 0.035 * 3 / nrows),
+                   handlelength=2.8)
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.048 * 3 / nrows))
     return fig
 
 
 def parse_args(argv):
     parser = argparse.ArgumentParser(
         prog="plot_run.py",
-        description="Plot an aiauv-sim run file (HDF5, docs/output.md) as the paper's six "
-                    "panels: centre link position and orientation, front- and back-end "
-                    "orientation, thruster forces and joint torques. Needs h5py, numpy and "
-                    "matplotlib: on this machine run it with /usr/bin/python3.",
+        description="Plot aiauv-sim run files (HDF5, docs/output.md): one panel per task and "
+                    "unit (the paper's six panels for its stack; the base's trajectory and "
+                    "velocities for open-loop runs), the thrusts and the joint torques. Several "
+                    "runs are overlaid. Needs h5py, numpy and matplotlib: on this machine run "
+                    "it with /usr/bin/python3.",
         epilog="Exit codes: 0 written, 1 could not write the figure, 2 bad arguments or an "
                "unusable run file.")
-    parser.add_argument("run", metavar="RUN.h5", help="run file written by aiauv-sim run")
+    parser.add_argument("runs", metavar="RUN.h5", nargs="+",
+                        help="run files written by aiauv-sim run; several are overlaid")
     parser.add_argument("-o", "--output", metavar="FIG.png",
-                        help="figure to write (default: RUN.png next to the run file); the "
-                             "extension picks the format (png, pdf, svg, ...)")
+                        help="figure to write (default for one run: RUN.png next to the run "
+                             "file; required for several); the extension picks the format "
+                             "(png, pdf, svg, ...)")
+    parser.add_argument("--label", action="append", metavar="NAME",
+                        help="legend name of a run, once per run in order (default: the file "
+                             "names)")
     parser.add_argument("--tmin", type=float, metavar="S", help="start of the time window [s]")
     parser.add_argument("--tmax", type=float, metavar="S", help="end of the time window [s]")
     parser.add_argument("--dpi", type=float, default=120.0, help="resolution (default 120)")
     parser.add_argument("--fit-thrust", action="store_true",
-                        help="scale panel (e) to the thrusts rather than to the ±limits")
+                        help="scale the thrust panel to the thrusts rather than to the ±limits")
     args = parser.parse_args(argv)
     if args.tmin is not None and args.tmax is not None and args.tmin >= args.tmax:
         parser.error("--tmin must be smaller than --tmax")
     if args.dpi <= 0:
         parser.error("--dpi must be positive")
+    if args.label is not None and len(args.label) != len(args.runs):
+        parser.error(f"--label given {len(args.label)} times for {len(args.runs)} runs "
+                     "(one per run, in order)")
+    if len(args.runs) > 1 and not args.output:
+        parser.error("several runs are overlaid into one figure: name it with -o")
     return args
+
+
+def read_run(path, label, args):
+    """A Run, or (exit code, message) when the file is unusable."""
+    if not path.exists():
+        return 2, f"{path}: no such file"
+    if not path.is_file():
+        return 2, f"{path}: not a regular file"
+    try:
+        f = h5py.File(path, "r")
+    except OSError as exc:
+        return 2, f"{path}: cannot read as HDF5: {exc}"
+    try:
+        with f:
+            return Run(path, label, f, args.tmin, args.tmax)
+    except RunFileError as exc:
+        return 2, f"{path}: {exc}"
+    except OSError as exc:  # a truncated or corrupt file surfaces while reading datasets
+        return 2, f"{path}: cannot read: {exc}"
 
 
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
-    run = Path(args.run)
-    output = Path(args.output) if args.output else run.with_suffix(".png")
-    if not run.exists():
-        sys.stderr.write(f"plot_run.py: {run}: no such file\n")
-        return 2
-    if not run.is_file():
-        sys.stderr.write(f"plot_run.py: {run}: not a regular file\n")
-        return 2
-    try:
-        f = h5py.File(run, "r")
-    except OSError as exc:
-        sys.stderr.write(f"plot_run.py: {run}: cannot read as HDF5: {exc}\n")
-        return 2
-    try:
-        with f:
-            fig = make_figure(run, f, args)
-    except RunFileError as exc:
-        sys.stderr.write(f"plot_run.py: {run}: {exc}\n")
-        return 2
-    except OSError as exc:  # a truncated or corrupt file surfaces while reading datasets
-        sys.stderr.write(f"plot_run.py: {run}: cannot read: {exc}\n")
-        return 2
+    paths = [Path(r) for r in args.runs]
+    labels = args.label or [p.stem for p in paths]
+    output = Path(args.output) if args.output else paths[0].with_suffix(".png")
+    runs = []
+    for path, label in zip(paths, labels):
+        run = read_run(path, label, args)
+        if isinstance(run, tuple):
+            sys.stderr.write(f"plot_run.py: {run[1]}\n")
+            return run[0]
+        runs.append(run)
+    fig = make_figure(runs, args)
     try:
         fig.savefig(output, dpi=args.dpi)
     except (OSError, ValueError) as exc:

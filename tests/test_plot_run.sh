@@ -1,6 +1,7 @@
 #!/bin/sh
-# Test of scripts/plot_run.py: it plots a small run file (exit 0, a non-empty PNG), and exits 2
-# on a missing file and on a file that is not HDF5.
+# Test of scripts/plot_run.py: it plots a small run file (exit 0, a non-empty PNG), an open-loop
+# run (no tasks), an overlay of two runs with --label, and exits 2 on a missing file, on a file
+# that is not HDF5 and on bad overlay arguments.
 #
 # Usage: tests/test_plot_run.sh [AIAUV_SIM [PYTHON]]
 #   AIAUV_SIM  the aiauv-sim binary that writes the run file (default: $AIAUV_SIM, else
@@ -67,6 +68,68 @@ echo "not an HDF5 file" >"$work/text.h5"
 "$python" "$script" "$work/text.h5" -o "$work/text.png" >"$work/out.txt" 2>&1
 rc=$?
 [ "$rc" -eq 2 ] || fail "non-HDF5 file: exit code $rc, expected 2"
+
+is_png() { [ -s "$1" ] && [ "$(od -An -c -N4 "$1" | tr -d ' ')" = '211PNG' ]; }
+
+# 5. An open-loop run (no tasks): the base's trajectory and velocities.
+if "$sim" run "$root/scenarios/examples/open_loop_surge.yaml" --set duration_s=1 \
+        --set output.rate_hz=10 -o "$work/open.h5" -q; then
+    "$python" "$script" "$work/open.h5" -o "$work/open.png" >"$work/out.txt" 2>&1
+    rc=$?
+    [ "$rc" -eq 0 ] || { fail "open-loop run: exit $rc"; cat "$work/out.txt"; }
+    is_png "$work/open.png" || fail "open-loop run: no PNG"
+else
+    fail "aiauv-sim could not write the open-loop run"
+fi
+
+# 6. Another task stack: a joint task and a position task, one panel each.
+cat >"$work/joints.yaml" <<EOF
+name: joint_and_position
+robot: $root/configs/robots/eelume_table1.yaml
+controller: {type: kinematic_only}
+duration_s: 1
+integrator: {method: rk4, step_s: 0.01}
+output: {rate_hz: 10, links: false}
+kinematic_control:
+  coordinate_link: link5
+  tasks:
+    - {name: head_height, type: link_position, link: link9, position_frame: inertial,
+       components: [z], gain: [0.5], priority: 1, setpoints: [{time_s: 0, value: [0.1]}]}
+    - {name: bend, type: joint_configuration, components: [joint4, joint2], gain: [0.5, 0.5],
+       priority: 2, setpoints: [{time_s: 0, value: [0.2, -0.1]}]}
+EOF
+if "$sim" run "$work/joints.yaml" -o "$work/joints.h5" -q; then
+    "$python" "$script" "$work/joints.h5" -o "$work/joints.png" >"$work/out.txt" 2>&1
+    rc=$?
+    [ "$rc" -eq 0 ] || { fail "joint-task run: exit $rc"; cat "$work/out.txt"; }
+    is_png "$work/joints.png" || fail "joint-task run: no PNG"
+else
+    fail "aiauv-sim could not write the joint-task run"
+fi
+
+# 7. An overlay of two runs (one of them open loop) with a label per run.
+"$python" "$script" "$work/run.h5" "$work/open.h5" --label kinematic --label "open loop" \
+    -o "$work/overlay.png" >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || { fail "overlay: exit $rc"; cat "$work/out.txt"; }
+is_png "$work/overlay.png" || fail "overlay: no PNG"
+
+# 8. Bad overlay arguments: a --label count that does not match, several runs without -o.
+"$python" "$script" "$work/run.h5" "$work/open.h5" --label one -o "$work/bad.png" \
+    >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || fail "one --label for two runs: exit code $rc, expected 2"
+"$python" "$script" "$work/run.h5" "$work/open.h5" >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || fail "two runs without -o: exit code $rc, expected 2"
+[ ! -e "$work/bad.png" ] || fail "bad arguments: a figure was written"
+
+# 9. An overlay naming a missing file: exit 2, no figure.
+"$python" "$script" "$work/run.h5" "$work/missing.h5" -o "$work/partial.png" \
+    >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || fail "overlay with a missing file: exit code $rc, expected 2"
+[ ! -e "$work/partial.png" ] || fail "overlay with a missing file: a figure was written"
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures check(s) failed"
