@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "aiauv/analysis/summary_table.hpp"
 #include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/analysis/run_metrics.hpp"
