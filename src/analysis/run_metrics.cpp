@@ -540,6 +540,11 @@ RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& optio
               : robot_source == "inline" || robot_source.empty() ? robot_source
                                                                  : stem(robot_source);
   out.duration_s = doubleAttribute(file, "duration_s");
+  if (file.isDataset("/provenance/overrides"))
+    for (const std::string& o : file.readStrings("/provenance/overrides")) {
+      const std::size_t eq = o.find('=');
+      out.overrides.emplace_back(o.substr(0, eq), eq == std::string::npos ? "" : o.substr(eq + 1));
+    }
 
   const Hdf5Array time = file.readDoubles("/time");
   if (time.rank() != 1)

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
+#include <stdexcept>
 #include <sstream>
 
 namespace aiauv {
@@ -255,9 +257,17 @@ std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
   for (const GroupColumn& c : groupColumns())
     if (!c.markdown_header.empty()) group_columns.push_back(&c);
 
+  std::vector<std::string> override_keys;
+  for (const RunMetrics& r : runs)
+    for (const auto& o : r.overrides)
+      if (std::find(override_keys.begin(), override_keys.end(), o.first) == override_keys.end())
+        override_keys.push_back(o.first);
+
   std::vector<std::string> header;
   for (const RunColumn* c : before)
     header.push_back(c->markdown_header);
+  for (const std::string& k : override_keys)
+    header.push_back(markdownText(k));
   for (const GroupColumn* c : group_columns)
     for (const auto& [name, unit] : groups)
       header.push_back(c->markdown_header + " " + name + " [" + unit + "]");
@@ -270,6 +280,12 @@ std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
     std::vector<std::string> row;
     for (const RunColumn* c : before)
       row.push_back(c->markdown(r));
+    for (const std::string& k : override_keys) {
+      std::string v;
+      for (const auto& o : r.overrides)
+        if (o.first == k) v = o.second;
+      row.push_back(markdownText(v));
+    }
     for (const GroupColumn* c : group_columns)
       for (const auto& g : groups) {
         const TaskGroupMetrics* m = findGroup(r, g.first);
@@ -299,40 +315,206 @@ std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
   return os.str();
 }
 
-std::string toCsv(const std::vector<RunMetrics>& runs) {
+std::string overrideColumnName(const std::string& key_path) { return "set:" + key_path; }
+
+SummaryTable summaryTable(const std::vector<RunMetrics>& runs) {
   const auto groups = groupUnion(runs);
   std::map<std::string, std::size_t> max_segments;
   for (const RunMetrics& r : runs)
     for (const TaskGroupMetrics& g : r.groups)
       max_segments[g.name] = std::max(max_segments[g.name], g.segments.size());
+  std::vector<std::string> override_keys;
+  for (const RunMetrics& r : runs)
+    for (const auto& o : r.overrides)
+      if (std::find(override_keys.begin(), override_keys.end(), o.first) == override_keys.end())
+        override_keys.push_back(o.first);
 
-  std::vector<std::string> header;
+  SummaryTable t;
   for (const RunColumn& c : runColumns())
-    header.push_back(csvText(c.name));
+    t.names.push_back(c.name);
   for (const auto& g : groups) {
     for (const GroupColumn& c : groupColumns())
-      header.push_back(csvText(g.first + "." + c.name));
+      t.names.push_back(g.first + "." + c.name);
     for (std::size_t j = 1; j <= max_segments[g.first]; ++j)
       for (const SegmentColumn& c : segmentColumns())
-        header.push_back(csvText(g.first + ".seg" + std::to_string(j) + "." + c.name));
+        t.names.push_back(g.first + ".seg" + std::to_string(j) + "." + c.name);
   }
-  std::ostringstream os;
-  csvRow(os, header);
+  for (const std::string& k : override_keys)
+    t.names.push_back(overrideColumnName(k));
+
+  const double none = std::numeric_limits<double>::quiet_NaN();
   for (const RunMetrics& r : runs) {
-    std::vector<std::string> row;
+    std::vector<SummaryValue> row;
     for (const RunColumn& c : runColumns())
-      row.push_back(csvCell(c.value(r)));
+      row.push_back(c.value(r));
     for (const auto& g : groups) {
       const TaskGroupMetrics* m = findGroup(r, g.first);
       for (const GroupColumn& c : groupColumns())
-        row.push_back(m ? csvCell(c.value(*m)) : "");
+        row.push_back(m ? c.value(*m) : SummaryValue(none));
       for (std::size_t j = 0; j < max_segments[g.first]; ++j)
         for (const SegmentColumn& c : segmentColumns())
-          row.push_back(m && j < m->segments.size() ? csvCell(c.value(m->segments[j])) : "");
+          row.push_back(m && j < m->segments.size() ? c.value(m->segments[j]) : SummaryValue(none));
     }
-    csvRow(os, row);
+    for (const std::string& k : override_keys) {
+      // A later override of the same key wins, as in the scenario.
+      SummaryValue v = std::string();
+      for (const auto& o : r.overrides)
+        if (o.first == k) v = o.second;
+      row.push_back(v);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+std::vector<std::size_t> selectColumns(const SummaryTable& table,
+                                       const std::vector<std::string>& names) {
+  std::vector<std::size_t> out;
+  for (const std::string& n : names) {
+    const auto it = std::find(table.names.begin(), table.names.end(), n);
+    if (it == table.names.end()) {
+      std::string all;
+      for (const std::string& a : table.names)
+        all += (all.empty() ? "" : ", ") + a;
+      throw std::invalid_argument("unknown column '" + n + "'; the columns are: " + all);
+    }
+    out.push_back(static_cast<std::size_t>(it - table.names.begin()));
+  }
+  return out;
+}
+
+namespace {
+
+/// A cell for a terminal or markdown: 4 significant digits, "–" for no value.
+std::string textCell(const SummaryValue& value) {
+  if (const auto* s = std::get_if<std::string>(&value)) return s->empty() ? "–" : *s;
+  if (const auto* d = std::get_if<double>(&value)) return number(*d, 4);
+  return std::to_string(std::get<std::int64_t>(value));
+}
+
+/// Characters on a terminal: UTF-8 continuation bytes take no column.
+std::size_t displayWidth(const std::string& s) {
+  return static_cast<std::size_t>(
+      std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+std::size_t columnWidth(const SummaryTable& t, std::size_t c) {
+  std::size_t w = displayWidth(t.names[c]);
+  for (const auto& row : t.rows)
+    w = std::max(w, displayWidth(textCell(row[c])));
+  return w;
+}
+
+bool startsWith(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+std::vector<std::size_t> defaultTextColumns(const SummaryTable& table, std::size_t width) {
+  // Candidates in order of importance; each is taken if it still fits.
+  std::vector<std::size_t> wanted;
+  const auto add = [&](const std::string& name) {
+    for (std::size_t c = 0; c < table.names.size(); ++c)
+      if (table.names[c] == name) wanted.push_back(c);
+  };
+  add("run");
+  for (std::size_t c = 0; c < table.names.size(); ++c)
+    if (startsWith(table.names[c], "set:")) wanted.push_back(c);
+  add("controller");
+  add("status");
+  add("end_time_s");
+  for (std::size_t c = 0; c < table.names.size(); ++c)
+    if (endsWith(table.names[c], ".final_error") && table.names[c].find(".seg") == std::string::npos)
+      wanted.push_back(c);
+  add("peak_thrust_n");
+  add("thrust_saturation_s");
+  add("thrust_tv_rate_n_per_s");
+  for (std::size_t c = 0; c < table.names.size(); ++c)
+    if (endsWith(table.names[c], ".max_steady_error")) wanted.push_back(c);
+
+  std::vector<std::size_t> out;
+  std::size_t used = 0;
+  for (std::size_t c : wanted) {
+    const std::size_t w = columnWidth(table, c) + (out.empty() ? 0 : 2);
+    if (used + w > width) continue;
+    used += w;
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string toCsv(const SummaryTable& table, const std::vector<std::size_t>& columns) {
+  std::ostringstream os;
+  std::vector<std::string> cells;
+  for (std::size_t c : columns)
+    cells.push_back(csvText(table.names[c]));
+  csvRow(os, cells);
+  for (const auto& row : table.rows) {
+    cells.clear();
+    for (std::size_t c : columns)
+      cells.push_back(csvCell(row[c]));
+    csvRow(os, cells);
   }
   return os.str();
+}
+
+std::string toMarkdown(const SummaryTable& table, const std::vector<std::size_t>& columns) {
+  std::ostringstream os;
+  std::vector<std::string> cells;
+  for (std::size_t c : columns)
+    cells.push_back(markdownText(table.names[c]));
+  markdownRow(os, cells);
+  markdownRow(os, std::vector<std::string>(cells.size(), "---"));
+  for (const auto& row : table.rows) {
+    cells.clear();
+    for (std::size_t c : columns)
+      cells.push_back(markdownText(textCell(row[c])));
+    markdownRow(os, cells);
+  }
+  return os.str();
+}
+
+std::string toText(const SummaryTable& table, const std::vector<std::size_t>& columns) {
+  std::vector<std::size_t> widths;
+  for (std::size_t c : columns)
+    widths.push_back(columnWidth(table, c));
+  std::ostringstream os;
+  const auto line = [&](const std::vector<std::string>& cells) {
+    std::string l;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i) l += "  ";
+      const std::string pad(widths[i] - displayWidth(cells[i]), ' ');
+      // Text left, numbers right, as a reader scans them.
+      const bool numeric = !table.rows.empty() && !std::holds_alternative<std::string>(
+                                                      table.rows.front()[columns[i]]);
+      l += numeric ? pad + cells[i] : cells[i] + pad;
+    }
+    while (!l.empty() && l.back() == ' ') l.pop_back();
+    os << l << "\n";
+  };
+  std::vector<std::string> cells;
+  for (std::size_t c : columns)
+    cells.push_back(table.names[c]);
+  line(cells);
+  for (const auto& row : table.rows) {
+    cells.clear();
+    for (std::size_t c : columns)
+      cells.push_back(textCell(row[c]));
+    line(cells);
+  }
+  return os.str();
+}
+
+std::string toCsv(const std::vector<RunMetrics>& runs) {
+  const SummaryTable t = summaryTable(runs);
+  std::vector<std::size_t> all(t.names.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return toCsv(t, all);
 }
 
 }  // namespace aiauv

@@ -75,6 +75,8 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
   w.setAttribute("/", "scenario_name", sc.name);
   w.setAttribute("/", "scenario_file", sc.source_file);
   w.setAttribute("/", "command_line", opt.command_line);
+  // Only when there are any: a run without --set keeps exactly the datasets it had.
+  if (!opt.overrides.empty()) w.writeStrings("/provenance/overrides", opt.overrides);
   w.setAttribute("/", "created_utc", utcNow());
   w.setAttribute("/", "libraries",
                  "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <memory>
 
@@ -53,6 +54,7 @@ struct RunCliOptions {
   std::string scenario;
   std::vector<std::string> sets;
   std::string output;
+  std::string label;
   bool quiet = false;
   double progress_interval_s = 10.0;
 };
@@ -60,7 +62,8 @@ struct RunCliOptions {
 /// Progress on stderr: a redrawn bar on a terminal, plain periodic lines otherwise (logs).
 class ProgressPrinter {
  public:
-  ProgressPrinter(bool tty, double interval_s) : tty_(tty), interval_s_(interval_s) {}
+  ProgressPrinter(bool tty, double interval_s, std::string label)
+      : tty_(tty), interval_s_(interval_s), label_(std::move(label)) {}
 
   void operator()(double t, double t_end) {
     const auto now = std::chrono::steady_clock::now();
@@ -79,15 +82,28 @@ class ProgressPrinter {
                    t_end, rtf, eta);
       if (done) std::fprintf(stderr, "\n");
     } else {
-      std::fprintf(stderr, "progress: t = %.3f / %.3f s (%.1f%%), %.2fx real time, ETA %.0f s\n", t,
-                   t_end, 100.0 * frac, rtf, eta);
+      // Logs of parallel runs are told apart by the label and ordered by the time stamp.
+      std::fprintf(stderr,
+                   "%s %s progress: t = %.3f / %.3f s (%.1f%%), %.2fx real time, ETA %.0f s\n",
+                   label_.c_str(), utcTimestamp().c_str(), t, t_end, 100.0 * frac, rtf, eta);
     }
     std::fflush(stderr);
   }
 
  private:
+  /// ISO 8601 UTC with seconds: 2026-12-15T04:05:06Z.
+  static std::string utcTimestamp() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    ::gmtime_r(&now, &utc);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    return buf;
+  }
+
   bool tty_;
   double interval_s_;
+  std::string label_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_ = start_;
 };
@@ -126,6 +142,8 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
       ->type_name("KEY=VALUE");
   cmd->add_option("-o,--output", opts->output, "Output file (overrides output.path)");
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress output");
+  cmd->add_option("--label", opts->label,
+                  "Name at the start of progress lines in logs (default: the scenario's name)");
   cmd->add_option("--progress-interval", opts->progress_interval_s,
                   "Seconds between progress lines when stderr is not a terminal")
       ->check(CLI::PositiveNumber);
@@ -136,10 +154,12 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
     RunOptions ro;
     ro.output_path = opts->output;
     ro.command_line = command_line;
+    ro.overrides = opts->sets;
     ro.interrupt = &g_interrupted;
     ro.interrupt_signal = &g_signal;
-    auto printer =
-        std::make_shared<ProgressPrinter>(::isatty(STDERR_FILENO) == 1, opts->progress_interval_s);
+    auto printer = std::make_shared<ProgressPrinter>(
+        ::isatty(STDERR_FILENO) == 1, opts->progress_interval_s,
+        opts->label.empty() ? scenario.name : opts->label);
     if (!opts->quiet) ro.progress = [printer](double t, double t_end) { (*printer)(t, t_end); };
     setStopHandlers(onStopSignal);
     const ScenarioRunResult r = runScenario(scenario, ro);
@@ -149,7 +169,8 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
       std::fprintf(stderr,
                    "%s: %s at t = %.4f s, %ld samples, %.2f s wall (%.2fx real time), "
                    "%s: %ld steps, %ld RHS evaluations -> %s\n",
-                   scenario.name.c_str(), toString(run.status), run.end_time_s, run.samples,
+                   (opts->label.empty() ? scenario.name : opts->label).c_str(), toString(run.status),
+                   run.end_time_s, run.samples,
                    run.wall_time_s, run.wall_time_s > 0 ? run.end_time_s / run.wall_time_s : 0.0,
                    r.integrator.c_str(), r.stats.steps, r.stats.rhs_evaluations,
                    r.output_path.c_str());

@@ -1,4 +1,6 @@
 // `aiauv-sim summary RUN.h5...`: a metrics table of run files, one row per run.
+#include <unistd.h>
+
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -16,7 +18,8 @@ namespace {
 
 struct SummaryCliOptions {
   std::vector<std::string> files;
-  std::string format = "markdown";
+  std::string format = "auto";
+  std::vector<std::string> columns;
   std::string csv_path;
   bool segments = false;
   MetricsOptions metrics;
@@ -36,8 +39,14 @@ void registerSummary(CLI::App& app, int& exit_status) {
   auto opts = std::make_shared<SummaryCliOptions>();
   CLI::App* cmd = app.add_subcommand("summary", "Tabulate performance metrics of run files");
   cmd->add_option("runs", opts->files, "Run files (HDF5, docs/output.md)")->required();
-  cmd->add_option("--format", opts->format, "Table on stdout: markdown (default) or csv")
-      ->check(CLI::IsMember({"markdown", "csv"}));
+  cmd->add_option("--format", opts->format,
+                  "Table on stdout: markdown, csv or table (aligned text); default: table on a "
+                  "terminal, markdown otherwise")
+      ->check(CLI::IsMember({"auto", "markdown", "csv", "table"}));
+  cmd->add_option("--columns", opts->columns,
+                  "Columns on stdout, comma-separated CSV names (e.g. run,set:controller.gains.K,"
+                  "status); an unknown name lists them all")
+      ->delimiter(',');
   cmd->add_option("--csv", opts->csv_path, "Also write every metric as CSV to this file");
   cmd->add_flag("--segments", opts->segments, "Markdown: add the per-segment tables of each run");
   cmd->add_option("--settle-band", opts->metrics.settle_band,
@@ -96,7 +105,25 @@ void registerSummary(CLI::App& app, int& exit_status) {
         return;
       }
     }
-    std::cout << (opts->format == "csv" ? toCsv(runs) : toMarkdown(runs, opts->segments));
+    std::string format = opts->format;
+    if (format == "auto") format = ::isatty(STDOUT_FILENO) == 1 ? "table" : "markdown";
+    if (opts->columns.empty() && format != "table") {
+      std::cout << (format == "csv" ? toCsv(runs) : toMarkdown(runs, opts->segments));
+      exit_status = exit_code::kOk;
+      return;
+    }
+    const SummaryTable table = summaryTable(runs);
+    std::vector<std::size_t> columns;
+    try {
+      columns = opts->columns.empty() ? defaultTextColumns(table) : selectColumns(table, opts->columns);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "error: --columns: " << e.what() << "\n";
+      exit_status = exit_code::kUsage;
+      return;
+    }
+    std::cout << (format == "csv"        ? toCsv(table, columns)
+                  : format == "markdown" ? toMarkdown(table, columns)
+                                         : toText(table, columns));
     exit_status = exit_code::kOk;
   });
 }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aiauv/io/hdf5_reader.hpp"
@@ -60,6 +61,8 @@ struct RunMetrics {
   std::string robot, controller, actuation, scenario, status, status_message;
   double end_time_s = kNoValue, duration_s = kNoValue;
   std::int64_t samples = 0;
+  /// The run's `--set` overrides (/provenance/overrides), key path and value, in order.
+  std::vector<std::pair<std::string, std::string>> overrides;
   std::string note;  ///< why metrics are missing (e.g. a single sample); empty otherwise
   std::vector<TaskGroupMetrics> groups;
 

@@ -6,6 +6,7 @@
 //
 //   for (const RunColumn& c : runColumns()) std::cout << c.name << " [" << c.unit << "]\n";
 //   std::cout << toCsv(runs);
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -62,11 +63,38 @@ const std::vector<SegmentColumn>& segmentColumns();
 /// The CSV text of a value: text quoted where needed, numbers as %.10g, NaN empty.
 std::string csvCell(const SummaryValue& value);
 
+/// The name of the column of a `--set` override: "set:" + its key path ("set:duration_s"), so
+/// that it never clashes with a metric of the same name.
+std::string overrideColumnName(const std::string& key_path);
+
+/// Every column of the CSV as one table of values: names (the CSV header) and one row per run.
+/// The override columns ("set:<key path>", the union over the runs in order of first
+/// appearance) come last, so the other columns keep their places.
+struct SummaryTable {
+  std::vector<std::string> names;
+  std::vector<std::vector<SummaryValue>> rows;
+};
+SummaryTable summaryTable(const std::vector<RunMetrics>& runs);
+
+/// Indices of the named columns, in the order given. Throws std::invalid_argument for a name
+/// that is not a column, listing every name there is.
+std::vector<std::size_t> selectColumns(const SummaryTable& table,
+                                       const std::vector<std::string>& names);
+/// The columns a terminal shows by default: the run, its overrides, controller, status, then
+/// the final task errors and actuator peaks, as many as fit in `width` characters.
+std::vector<std::size_t> defaultTextColumns(const SummaryTable& table, std::size_t width = 120);
+
+/// The selected columns as CSV (header and rows), as a markdown table, or as plain text
+/// aligned in columns (numbers with 4 significant digits, "–" for no value).
+std::string toCsv(const SummaryTable& table, const std::vector<std::size_t>& columns);
+std::string toMarkdown(const SummaryTable& table, const std::vector<std::size_t>& columns);
+std::string toText(const SummaryTable& table, const std::vector<std::size_t>& columns);
+
 /// One markdown table, one row per run; with segments, a detail table per run follows.
 std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments);
 /// Header and one row per run: the run columns, then per task group (the union over the runs,
 /// in order of first appearance) its group columns and its segment columns for as many
-/// segments as the run with the most has.
+/// segments as the run with the most has, then the override columns (summaryTable).
 std::string toCsv(const std::vector<RunMetrics>& runs);
 
 }  // namespace aiauv

@@ -4,6 +4,7 @@
 // final path. A failed or interrupted run still produces its file (status says so).
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include "aiauv/sim/run_loop.hpp"
 #include "aiauv/app/scenario.hpp"
@@ -19,6 +20,9 @@ class OutputError : public std::runtime_error {
 struct RunOptions {
   std::string output_path;   ///< overrides scenario.output.path when non-empty
   std::string command_line;  ///< stored as provenance
+  /// The `--set` overrides as given ("key.path=value"), stored as /provenance/overrides so that
+  /// `summary` can show the swept values (docs/output.md).
+  std::vector<std::string> overrides;
   const std::atomic<bool>* interrupt = nullptr;
   /// The signal that raised `interrupt` (0 = none), stored as `interrupt_signal`.
   const std::atomic<int>* interrupt_signal = nullptr;

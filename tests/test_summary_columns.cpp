@@ -1,0 +1,134 @@
+// summary's override columns (from /provenance/overrides), --columns, the aligned text table,
+// and run's labelled progress lines (docs/cli.md, "Swept values").
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+
+#include "aiauv/analysis/summary_table.hpp"
+#include "support/sim_support.hpp"
+
+namespace aiauv::test {
+namespace {
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    out.push_back(l);
+  return out;
+}
+
+/// Two short open-loop runs that differ in one override, and one without any.
+class SummaryColumns : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (const char* rate : {"10", "20"}) {
+      const CliResult r = runCli({"run", exampleScenarioPath(), "--set", "duration_s=0.5",
+                                  "--set", std::string("output.rate_hz=") + rate, "-q", "-o",
+                                  std::string("r") + rate + ".h5"},
+                                 dir.path());
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    const CliResult r = runCli({"run", exampleScenarioPath(), "-q", "-o", "plain.h5",
+                                "--set", "duration_s=0.2"},
+                               dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  TempDir dir;
+};
+
+TEST_F(SummaryColumns, CsvHasOneColumnPerOverriddenKeyLast) {
+  const CliResult r =
+      runCli({"summary", "r10.h5", "r20.h5", "plain.h5", "--format", "csv"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = lines(r.output);
+  ASSERT_EQ(rows.size(), 4u);
+  const std::string& header = rows[0];
+  EXPECT_NE(header.find(",set:duration_s,set:output.rate_hz"), std::string::npos) << header;
+  EXPECT_EQ(header.substr(header.size() - std::string("set:output.rate_hz").size()),
+            "set:output.rate_hz");
+  EXPECT_EQ(rows[1].substr(rows[1].size() - 7), ",0.5,10");
+  EXPECT_EQ(rows[2].substr(rows[2].size() - 7), ",0.5,20");
+  EXPECT_EQ(rows[3].substr(rows[3].size() - 5), ",0.2,");  // no rate override: empty
+  // Every row has as many cells as the header (the CSV a data frame reads as is).
+  const auto cells = [](const std::string& l) { return std::count(l.begin(), l.end(), ','); };
+  for (const std::string& l : rows)
+    EXPECT_EQ(cells(l), cells(header));
+}
+
+TEST_F(SummaryColumns, ColumnsSelectsInOrderForEveryFormat) {
+  const CliResult csv = runCli({"summary", "r10.h5", "r20.h5", "--format", "csv", "--columns",
+                                "set:output.rate_hz,run,status"},
+                               dir.path());
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+  EXPECT_EQ(csv.output, "set:output.rate_hz,run,status\n10,r10,completed\n20,r20,completed\n");
+  const CliResult md = runCli({"summary", "r10.h5", "--format", "markdown", "--columns",
+                               "run,samples"},
+                              dir.path());
+  ASSERT_EQ(md.exit_code, 0) << md.output;
+  EXPECT_EQ(md.output, "| run | samples |\n| --- | --- |\n| r10 | 6 |\n");
+  const CliResult text = runCli({"summary", "r10.h5", "r20.h5", "--format", "table",
+                                 "--columns", "run,samples"},
+                                dir.path());
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_EQ(text.output, "run  samples\nr10        6\nr20       11\n");
+}
+
+TEST_F(SummaryColumns, UnknownColumnIsAnErrorListingTheNames) {
+  const CliResult r = runCli({"summary", "r10.h5", "--columns", "run,peak_trust"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown column 'peak_trust'; the columns are: run, file,"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("set:output.rate_hz"), std::string::npos);
+}
+
+TEST_F(SummaryColumns, DefaultTableFitsInAWideTerminal) {
+  const CliResult r =
+      runCli({"summary", "r10.h5", "r20.h5", "plain.h5", "--format", "table"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = lines(r.output);
+  ASSERT_EQ(rows.size(), 4u);
+  std::istringstream header(rows[0]);
+  std::vector<std::string> names;
+  for (std::string n; header >> n;)
+    names.push_back(n);
+  ASSERT_GE(names.size(), 5u) << rows[0];
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 5),
+            (std::vector<std::string>{"run", "set:duration_s", "set:output.rate_hz", "controller",
+                                      "status"}));
+  for (const std::string& l : rows) {
+    const auto columns = std::count_if(l.begin(), l.end(), [](char c) { return (c & 0xC0) != 0x80; });
+    EXPECT_LE(columns, 120) << l;
+  }
+}
+
+TEST(SummaryTableUnit, DefaultColumnsDropWhatDoesNotFit) {
+  SummaryTable t;
+  t.names = {"run", "controller", "status", "peak_thrust_n"};
+  t.rows = {{std::string(50, 'r'), std::string("smc"), std::string("completed"), 1.0}};
+  // 50 + 2 + 10 (controller) + 2 + 9 (status) = 73; peak_thrust_n (13) still fits in 90.
+  EXPECT_EQ(defaultTextColumns(t, 90), (std::vector<std::size_t>{0, 1, 2, 3}));
+  EXPECT_EQ(defaultTextColumns(t, 80), (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_EQ(defaultTextColumns(t, 60), (std::vector<std::size_t>{0}));
+}
+
+TEST(RunProgress, PlainLinesStartWithTheLabelAndAnIsoTime) {
+  TempDir dir;
+  const CliResult r = runCli({"run", exampleScenarioPath(), "--set", "duration_s=0.5", "-o",
+                              "a.h5", "--label", "case_0007", "--progress-interval", "0.001"},
+                             dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::regex line(R"(^case_0007 \d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ progress: t = )");
+  int progress = 0;
+  for (const std::string& l : lines(r.output))
+    if (l.find("progress:") != std::string::npos) {
+      EXPECT_TRUE(std::regex_search(l, line)) << l;
+      ++progress;
+    }
+  EXPECT_GE(progress, 1) << r.output;
+}
+
+}  // namespace
+}  // namespace aiauv::test
