@@ -128,6 +128,7 @@ add_executable(aiauv-sim
   src/cli/run_command.cpp
   src/cli/summary_command.cpp
   src/cli/compare_command.cpp
+  src/cli/sweep_command.cpp
   src/cli/json_writer.cpp
   src/cli/output_guard.cpp
   src/cli/read_watchdog.cpp

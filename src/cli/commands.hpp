@@ -16,4 +16,7 @@ void registerSummary(CLI::App& app, int& exit_status);
 /// `aiauv-sim compare A.h5 B.h5 [--rtol R] [--atol A] [--datasets P...]`
 void registerCompare(CLI::App& app, int& exit_status);
 
+/// `aiauv-sim sweep STUDY.yaml [-o DIR] [--jobs N] [--plan DIR]`, `sweep --collect DIR`
+void registerSweep(CLI::App& app, int& exit_status);
+
 }  // namespace aiauv::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   aiauv::cli::registerValidate(app, exit_status);
   aiauv::cli::registerSummary(app, exit_status);
   aiauv::cli::registerCompare(app, exit_status);
+  aiauv::cli::registerSweep(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,102 @@
+#pragma once
+// Studies (docs/sweeps.md): a base scenario and axes of values, expanded into numbered cases,
+// each a self-contained, validated scenario. Grid axes (lists, linear and log ranges, zipped
+// groups) form a Cartesian product; random axes draw from uniform, normal or log-normal
+// distributions, `samples` draws per grid point. A draw is a pure function of (seed, the case's
+// sample number, the key path), by a counter-based generator (splitmix64), so that a case gets
+// the same value whatever the number of workers and whether it runs alone.
+//
+//   const Study study = loadStudy("scenarios/studies/smc_gain_grid.yaml");
+//   const StudyPlan plan = planStudy(study, "results/smc_gain_grid");  // writes the case files
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "aiauv/app/scenario_loader.hpp"
+
+namespace aiauv {
+
+/// Where an axis on a model parameter goes: the plant's robot, the controller's model or both.
+enum class StudyTarget { kScenario, kPlant, kController, kBoth };
+enum class Distribution { kNone, kUniform, kNormal, kLognormal };
+
+/// One key of an axis (a zip group has several keys sharing one index).
+struct StudyAxisKey {
+  std::string key;  ///< as written; robot-relative when target is a model; may hold "[*]"
+  StudyTarget target = StudyTarget::kScenario;
+  bool relative = false;  ///< value = nominal * (1 + x)
+  std::vector<std::string> values;  ///< grid values, YAML text (empty for a random axis)
+  Distribution distribution = Distribution::kNone;
+  double p1 = 0.0, p2 = 0.0;  ///< uniform: low, high; normal: mean, std; lognormal: mu, sigma
+  int line = 0;               ///< in the study file
+};
+
+/// A grid dimension (one key, or a zip group) or a random axis (one key).
+struct StudyAxis {
+  std::vector<StudyAxisKey> keys;
+  bool random() const { return keys.front().distribution != Distribution::kNone; }
+  std::size_t size() const { return keys.front().values.size(); }
+};
+
+struct Study {
+  std::string name;
+  std::string file;           ///< the study file as given
+  std::string scenario_path;  ///< the base scenario (relative paths: from the study's directory)
+  std::vector<ScenarioOverride> fixed;  ///< `set:`, applied to every case first
+  std::vector<StudyAxis> axes;
+  int samples = 1;  ///< random draws per grid point
+  std::uint64_t seed = 0;
+};
+
+/// Reads and checks a study file (strict YAML; errors name the file, key path and line).
+Study loadStudy(const std::string& path);
+
+/// A draw of U[0, 1) for (seed, sample, key, stream): splitmix64 of a counter, no state.
+double studyUniform(std::uint64_t seed, std::uint64_t sample, const std::string& key,
+                    std::uint64_t stream = 0);
+/// x of the axis key's distribution for one sample (Box-Muller on two uniforms for normals).
+double studyDraw(const StudyAxisKey& axis, std::uint64_t seed, std::uint64_t sample,
+                 const std::string& concrete_key);
+
+/// One value of a case in the manifest: the scenario key it sets and the value shown.
+struct StudyValue {
+  std::string key;    ///< full scenario key path ("robot.links[2].length_m")
+  std::string shown;  ///< as in the study (a file reference stays a name)
+};
+
+struct StudyCase {
+  int number = 0;       ///< 1-based
+  std::string name;     ///< "case_0001"
+  int sample = 0;       ///< Monte Carlo sample number (0 without random axes)
+  std::vector<ScenarioOverride> overrides;  ///< applied to the inlined base scenario
+  std::vector<StudyValue> values;
+};
+
+/// Number of cases: the product of the grid sizes, times samples.
+std::size_t studyCaseCount(const Study& study);
+
+/// The planned study on disk: DIR/base.yaml (the base scenario with every file reference
+/// inlined, and the controller's model pinned to the nominal robot when an axis changes only
+/// one of them), DIR/cases/case_NNNN.yaml (resolved and validated), DIR/jobs.txt and the
+/// manifest's columns. Output files are DIR/runs/case_NNNN.h5, logs DIR/logs/case_NNNN.log.
+struct PlannedCase {
+  StudyCase spec;
+  std::string scenario_file, output_file, log_file;  ///< absolute
+};
+struct StudyPlan {
+  std::string dir;  ///< absolute
+  std::string name;
+  std::vector<std::string> value_columns;  ///< the union of the cases' value keys, in order
+  std::vector<PlannedCase> cases;
+};
+
+/// Expands and writes the plan. A case whose file changed since an earlier plan of DIR loses
+/// its stale output and log (resume never mixes studies). Throws InputError for a bad study or
+/// a case that is not a valid scenario (naming the case and the override), OutputError when
+/// DIR cannot be written. `executable` is written into jobs.txt.
+StudyPlan planStudy(const Study& study, const std::string& dir, const std::string& executable);
+
+/// The job list line of a case: `EXE run CASE.yaml -o OUT.h5 -q --label case_NNNN`.
+std::vector<std::string> caseCommand(const PlannedCase& c, const std::string& executable);
+
+}  // namespace aiauv

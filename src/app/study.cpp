@@ -1,0 +1,519 @@
+#include "aiauv/app/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "aiauv/app/scenario_runner.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace aiauv {
+namespace fs = std::filesystem;
+using io::YamlNode;
+
+namespace {
+
+/// The sections of a scenario that may be a file reference (docs/scenario.md).
+const std::vector<std::string> kFileSections = {"robot", "controller_robot", "controller",
+                                                "kinematic_control"};
+
+/// The shortest text that reads back as the same double.
+std::string numberText(double v) {
+  char buf[40];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string flowText(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+std::vector<double> rangeTriple(const YamlNode& n, const std::string& what) {
+  n.expectSequence("a list [start, stop, count]");
+  if (n.size() != 3) n.fail(what + " takes [start, stop, count], got " + std::to_string(n.size()) + " values");
+  const double a = n.at(0).asPlausibleDouble(1e12), b = n.at(1).asPlausibleDouble(1e12);
+  const int count = n.at(2).asIntInRange(1, 100000);
+  if (what == "logspace" && (a <= 0.0 || b <= 0.0))
+    n.fail("logspace needs positive start and stop, got " + numberText(a) + " and " + numberText(b));
+  std::vector<double> out;
+  for (int i = 0; i < count; ++i) {
+    const double f = count == 1 ? 0.0 : static_cast<double>(i) / (count - 1);
+    // The end points exactly, whatever the rounding in between.
+    const double v = i == count - 1 && count > 1 ? b
+                     : what == "logspace"         ? a * std::pow(b / a, f)
+                                                  : a + (b - a) * f;
+    out.push_back(v);
+  }
+  return out;
+}
+
+StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
+  n.expectMap("an axis: a map with key and values, linspace, logspace, uniform, normal or lognormal");
+  n.checkKeys({"key", "target", "relative", "values", "linspace", "logspace", "uniform", "normal",
+               "lognormal"});
+  StudyAxisKey a;
+  a.line = n.line();
+  a.key = n.required("key").asNonEmptyString();
+  if (auto t = n.find("target"))
+    a.target = static_cast<StudyTarget>(
+        1 + t->asChoice({"plant", "controller", "both"}));
+  if (auto r = n.find("relative")) a.relative = r->asBool();
+  int sources = 0;
+  for (const char* k : {"values", "linspace", "logspace", "uniform", "normal", "lognormal"})
+    sources += n.has(k) ? 1 : 0;
+  if (sources != 1)
+    n.fail("an axis needs exactly one of values, linspace, logspace, uniform, normal, lognormal");
+  if (auto v = n.find("values")) {
+    v->expectSequence();
+    if (v->size() == 0) v->fail("expected at least one value");
+    for (const YamlNode& e : v->elements())
+      a.values.push_back(flowText(e.raw()));
+  }
+  for (const char* k : {"linspace", "logspace"})
+    if (auto v = n.find(k))
+      for (double x : rangeTriple(*v, k))
+        a.values.push_back(numberText(x));
+  const std::vector<std::pair<std::string, Distribution>> dists = {
+      {"uniform", Distribution::kUniform},
+      {"normal", Distribution::kNormal},
+      {"lognormal", Distribution::kLognormal}};
+  for (const auto& [k, d] : dists)
+    if (auto v = n.find(k)) {
+      if (in_zip) v->fail("a random axis cannot be zipped (draws are independent)");
+      v->expectSequence();
+      if (v->size() != 2)
+        v->fail(k + (d == Distribution::kUniform ? " takes [low, high]"
+                     : d == Distribution::kNormal ? " takes [mean, std]"
+                                                  : " takes [mu, sigma] (of the logarithm)"));
+      a.distribution = d;
+      a.p1 = v->at(0).asPlausibleDouble(1e12);
+      a.p2 = v->at(1).asPlausibleDouble(1e12);
+      if (d == Distribution::kUniform && !(a.p1 < a.p2))
+        v->fail("uniform needs low < high, got [" + numberText(a.p1) + ", " + numberText(a.p2) + "]");
+      if (d != Distribution::kUniform && a.p2 < 0.0)
+        v->fail(k + " needs a non-negative deviation, got " + numberText(a.p2));
+    }
+  if (a.relative && !a.values.empty())
+    for (std::size_t i = 0; i < a.values.size(); ++i) {
+      char* end = nullptr;
+      std::strtod(a.values[i].c_str(), &end);
+      if (end == a.values[i].c_str() || *end != '\0')
+        n.fail("relative values must be numbers (the fraction x of nominal * (1 + x)), got '" +
+               a.values[i] + "'");
+    }
+  return a;
+}
+
+// ---- key paths with [*] on the base scenario ------------------------------------------------
+
+struct Segment {
+  std::string key;  // empty: list index
+  long index = -1;  // -1 with empty key: [*]
+};
+
+std::vector<Segment> splitKey(const std::string& path) {
+  std::vector<Segment> out;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '.') {
+      ++i;
+      continue;
+    }
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos) return {};
+      const std::string inner = path.substr(i + 1, close - i - 1);
+      out.push_back({"", inner == "*" ? -1 : std::atol(inner.c_str())});
+      i = close + 1;
+      continue;
+    }
+    const std::size_t end = path.find_first_of(".[", i);
+    out.push_back({path.substr(i, end == std::string::npos ? std::string::npos : end - i), 0});
+    i = end == std::string::npos ? path.size() : end;
+  }
+  return out;
+}
+
+/// Every concrete path of pattern under node, [*] expanded over the list found there.
+void expandPaths(const YAML::Node& node, const std::vector<Segment>& segs, std::size_t i,
+                 const std::string& prefix, std::vector<std::string>& out) {
+  if (i == segs.size()) {
+    out.push_back(prefix);
+    return;
+  }
+  const Segment& s = segs[i];
+  if (!s.key.empty()) {
+    // A key that is not there yet (an override may create it): a null node, never yaml-cpp's
+    // invalid one, which throws on any use.
+    const YAML::Node child = node.IsMap() && node[s.key] ? node[s.key] : YAML::Node();
+    expandPaths(child, segs, i + 1, prefix.empty() ? s.key : prefix + "." + s.key, out);
+    return;
+  }
+  if (s.index >= 0) {
+    const YAML::Node child =
+        node.IsSequence() && static_cast<std::size_t>(s.index) < node.size()
+            ? node[static_cast<std::size_t>(s.index)]
+            : YAML::Node();
+    expandPaths(child, segs, i + 1, prefix + "[" + std::to_string(s.index) + "]", out);
+    return;
+  }
+  if (!node.IsSequence()) return;  // nothing to expand: reported by the caller
+  for (std::size_t k = 0; k < node.size(); ++k)
+    expandPaths(node[k], segs, i + 1, prefix + "[" + std::to_string(k) + "]", out);
+}
+
+YAML::Node nodeAt(const YAML::Node& root, const std::string& path) {
+  YAML::Node cur = YAML::Clone(root);
+  for (const Segment& s : splitKey(path)) {
+    if (!s.key.empty()) {
+      if (!cur.IsMap() || !cur[s.key]) return YAML::Node();
+      cur = YAML::Clone(cur[s.key]);
+    } else {
+      if (!cur.IsSequence() || static_cast<std::size_t>(s.index) >= cur.size()) return YAML::Node();
+      cur = YAML::Clone(cur[static_cast<std::size_t>(s.index)]);
+    }
+  }
+  return cur;
+}
+
+std::string modelSection(StudyTarget t) {
+  return t == StudyTarget::kController ? "controller_robot" : "robot";
+}
+
+/// The base scenario with every file reference inlined, so that cases are self-contained.
+YAML::Node inlinedBase(const Study& study, const std::string& base_dir) {
+  const YamlNode root = io::loadFile(study.scenario_path);
+  if (!root.isMap()) root.fail("a scenario must be a map of keys");
+  YAML::Node tree = YAML::Clone(root.raw());
+  for (const std::string& key : kFileSections) {
+    const std::optional<YamlNode> node = root.find(key);
+    if (!node) continue;
+    const std::optional<YamlNode> file_node =
+        node->isScalar() ? node : node->isMap() ? node->find("file") : std::nullopt;
+    if (!file_node || !file_node->isScalar()) continue;
+    const ConfigSearch found = searchConfigPath(file_node->asNonEmptyString(), base_dir);
+    if (found.path.empty())
+      file_node->fail("file '" + file_node->asString() + "' not found");
+    if (node->isScalar())
+      tree[key] = YAML::Clone(io::loadFile(found.path).raw());
+    else
+      tree[key]["file"] = found.path;  // a robot variant: kept, by absolute path
+  }
+  const bool one_model =
+      std::any_of(study.axes.begin(), study.axes.end(), [](const StudyAxis& a) {
+        return std::any_of(a.keys.begin(), a.keys.end(), [](const StudyAxisKey& k) {
+          return k.target == StudyTarget::kPlant || k.target == StudyTarget::kController;
+        });
+      });
+  // A plant draw the controller must not see: its model stays the nominal robot (otherwise
+  // controller_robot defaults to a copy of the drawn robot).
+  if (one_model && !tree["controller_robot"]) tree["controller_robot"] = YAML::Clone(tree["robot"]);
+  return tree;
+}
+
+InputError axisError(const Study& study, const StudyAxisKey& a, const std::string& message) {
+  return InputError(study.file, "axes: " + a.key, a.line, message);
+}
+
+/// The value text of axis key a at grid value x (or random draw x) for the concrete path.
+std::string valueText(const Study& study, const StudyAxisKey& a, const YAML::Node& tree,
+                      const std::string& full_key, const std::string& x_text) {
+  if (!a.relative) return x_text;
+  const double x = std::strtod(x_text.c_str(), nullptr);
+  const YAML::Node nominal = nodeAt(tree, full_key);
+  const auto scaled = [&](const YAML::Node& n) {
+    try {
+      return numberText(n.as<double>() * (1.0 + x));
+    } catch (const YAML::Exception&) {
+      throw axisError(study, a, "relative: " + full_key + " is not a number in the base scenario");
+    }
+  };
+  if (nominal.IsScalar()) return scaled(nominal);
+  if (nominal.IsSequence()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < nominal.size(); ++i)
+      out += (i ? ", " : "") + scaled(nominal[i]);
+    return out + "]";
+  }
+  throw axisError(study, a, "relative: " + full_key + " has no nominal value in the base scenario");
+}
+
+/// A file reference given as an axis value of a file section is inlined too.
+std::string inlineReference(const Study& study, const StudyAxisKey& a, const std::string& key,
+                            const std::string& value) {
+  if (std::find(kFileSections.begin(), kFileSections.end(), key) == kFileSections.end())
+    return value;
+  const YAML::Node v = YAML::Load(value);
+  if (!v.IsScalar()) return value;
+  const std::string dir = fs::path(study.file).parent_path().string();
+  const ConfigSearch found = searchConfigPath(v.as<std::string>(), dir);
+  if (found.path.empty())
+    throw axisError(study, a, "file '" + value + "' not found");
+  return flowText(io::loadFile(found.path).raw());
+}
+
+/// An argument as /bin/sh reads it: quoted unless it is plain.
+std::string shellWord(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                        "0123456789_./-+=:,") == std::string::npos)
+    return s;
+  std::string q = "'";
+  for (char c : s)
+    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string caseName(int number) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "case_%04d", number);
+  return buf;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw OutputError(path + ": cannot write");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw OutputError(path + ": cannot write: " + ec.message());
+}
+
+}  // namespace
+
+Study loadStudy(const std::string& path) {
+  return io::rethrowYamlErrors(path, [&] {
+    const YamlNode root = io::loadFile(path);
+    root.expectMap("a study: a map with scenario and axes");
+    root.checkKeys({"name", "description", "scenario", "set", "samples", "seed", "axes"});
+    Study s;
+    s.file = path;
+    s.name = root.getOr<std::string>("name", fs::path(path).stem().string());
+    const YamlNode scenario = root.required("scenario");
+    const fs::path ref(scenario.asNonEmptyString());
+    s.scenario_path = ref.is_absolute() ? ref.string()
+                                        : (fs::path(path).parent_path() / ref).lexically_normal().string();
+    if (!fs::exists(s.scenario_path))
+      scenario.fail("scenario file '" + s.scenario_path + "' not found (relative to the study file)");
+    if (auto set = root.find("set")) {
+      set->expectMap("a map of key paths to values");
+      for (const io::YamlEntry& e : set->entries()) {
+        const ScenarioOverride o = parseOverride(e.key + "=" + flowText(e.value.raw()));
+        s.fixed.push_back(o);
+      }
+    }
+    if (auto v = root.find("samples")) s.samples = v->asIntInRange(1, 10000000);
+    if (auto v = root.find("seed")) s.seed = static_cast<std::uint64_t>(v->asIntAtLeast(0));
+    const YamlNode axes = root.required("axes");
+    axes.expectSequence("a list of axes");
+    for (const YamlNode& n : axes.elements()) {
+      StudyAxis axis;
+      if (n.isMap() && n.has("zip")) {
+        n.checkKeys({"zip"});
+        const YamlNode zip = n.required("zip");
+        zip.expectSequence("a list of axes zipped together");
+        for (const YamlNode& k : zip.elements())
+          axis.keys.push_back(readAxisKey(k, true));
+        if (axis.keys.empty()) zip.fail("expected at least one axis");
+        for (const StudyAxisKey& k : axis.keys)
+          if (k.values.size() != axis.keys.front().values.size())
+            zip.fail("zipped axes need the same number of values: " + axis.keys.front().key +
+                     " has " + std::to_string(axis.keys.front().values.size()) + ", " + k.key +
+                     " has " + std::to_string(k.values.size()));
+      } else {
+        axis.keys.push_back(readAxisKey(n, false));
+      }
+      s.axes.push_back(std::move(axis));
+    }
+    const bool any_random = std::any_of(s.axes.begin(), s.axes.end(),
+                                        [](const StudyAxis& a) { return a.random(); });
+    if (s.samples > 1 && !any_random)
+      root.required("samples").fail("samples > 1 needs a random axis (uniform, normal, lognormal)");
+    return s;
+  });
+}
+
+// ---- draws ------------------------------------------------------------------------------------
+
+namespace {
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : s)
+    h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+}  // namespace
+
+double studyUniform(std::uint64_t seed, std::uint64_t sample, const std::string& key,
+                    std::uint64_t stream) {
+  const std::uint64_t x = splitmix64(splitmix64(splitmix64(seed ^ fnv1a(key)) + sample) + stream);
+  return static_cast<double>(x >> 11) * 0x1.0p-53;
+}
+
+double studyDraw(const StudyAxisKey& a, std::uint64_t seed, std::uint64_t sample,
+                 const std::string& key) {
+  constexpr double kTwoPi = 6.283185307179586;
+  const double u = studyUniform(seed, sample, key, 0);
+  if (a.distribution == Distribution::kUniform) return a.p1 + (a.p2 - a.p1) * u;
+  const double z = std::sqrt(-2.0 * std::log(1.0 - u)) *
+                   std::cos(kTwoPi * studyUniform(seed, sample, key, 1));
+  const double n = a.p1 + a.p2 * z;
+  return a.distribution == Distribution::kLognormal ? std::exp(n) : n;
+}
+
+std::size_t studyCaseCount(const Study& study) {
+  std::size_t n = static_cast<std::size_t>(study.samples);
+  for (const StudyAxis& a : study.axes)
+    if (!a.random()) n *= a.size();
+  return n;
+}
+
+std::vector<std::string> caseCommand(const PlannedCase& c, const std::string& executable) {
+  return {executable, "run", c.scenario_file, "-o", c.output_file, "-q", "--label", c.spec.name};
+}
+
+StudyPlan planStudy(const Study& study, const std::string& dir, const std::string& executable) {
+  const std::size_t count = studyCaseCount(study);
+  if (count > 1000000)
+    throw InputError(study.file, "axes", 0,
+                     "the study expands to " + std::to_string(count) + " cases, more than 1000000");
+  StudyPlan plan;
+  plan.name = study.name;
+  std::error_code ec;
+  plan.dir = fs::absolute(dir, ec).lexically_normal().string();
+  for (const char* sub : {"cases", "runs", "logs"}) {
+    fs::create_directories(fs::path(plan.dir) / sub, ec);
+    if (ec) throw OutputError(plan.dir + "/" + sub + ": cannot create the directory: " + ec.message());
+  }
+  const std::string base_dir = fs::path(study.scenario_path).parent_path().string();
+  const YAML::Node tree = io::rethrowYamlErrors(study.scenario_path, [&] { return inlinedBase(study, base_dir); });
+  const std::string base_file = plan.dir + "/base.yaml";
+  YAML::Emitter emitted;
+  emitted << tree;
+  writeText(base_file, "# " + study.name + ": the base scenario of the study " + study.file +
+                           ", file references inlined\n" + emitted.c_str() + "\n");
+
+  // Each axis key, expanded over [*] on the base scenario once.
+  struct Concrete {
+    const StudyAxisKey* axis;
+    std::string model_key;  // robot-relative (targets) or scenario key
+    std::vector<std::string> scenario_keys;
+  };
+  std::vector<std::vector<Concrete>> concrete(study.axes.size());
+  for (std::size_t i = 0; i < study.axes.size(); ++i)
+    for (const StudyAxisKey& a : study.axes[i].keys) {
+      const std::vector<Segment> segs = splitKey(a.key);
+      if (segs.empty()) throw axisError(study, a, "malformed key path '" + a.key + "'");
+      const YAML::Node scope = a.target == StudyTarget::kScenario ? tree : tree[modelSection(a.target)];
+      std::vector<std::string> paths;
+      expandPaths(scope, segs, 0, "", paths);
+      if (paths.empty()) throw axisError(study, a, "'" + a.key + "': [*] matches no list in the base scenario");
+      for (const std::string& p : paths) {
+        Concrete c{&a, p, {}};
+        if (a.target == StudyTarget::kScenario) c.scenario_keys = {p};
+        if (a.target == StudyTarget::kPlant || a.target == StudyTarget::kBoth)
+          c.scenario_keys.push_back("robot." + p);
+        if (a.target == StudyTarget::kController || a.target == StudyTarget::kBoth)
+          c.scenario_keys.push_back("controller_robot." + p);
+        concrete[i].push_back(std::move(c));
+      }
+    }
+
+  const std::size_t samples = static_cast<std::size_t>(study.samples);
+  for (std::size_t c = 0; c < count; ++c) {
+    PlannedCase pc;
+    pc.spec.number = static_cast<int>(c + 1);
+    pc.spec.name = caseName(pc.spec.number);
+    pc.spec.sample = static_cast<int>(c % samples);
+    pc.spec.overrides = study.fixed;
+    // Grid indices: the last grid axis varies fastest, samples fastest of all.
+    std::vector<std::size_t> index(study.axes.size(), 0);
+    std::size_t g = c / samples;
+    for (std::size_t i = study.axes.size(); i-- > 0;)
+      if (!study.axes[i].random()) {
+        index[i] = g % study.axes[i].size();
+        g /= study.axes[i].size();
+      }
+    for (std::size_t i = 0; i < study.axes.size(); ++i)
+      for (const Concrete& k : concrete[i]) {
+        const StudyAxisKey& a = *k.axis;
+        const std::string x = a.distribution == Distribution::kNone
+                                  ? a.values[index[i]]
+                                  : numberText(studyDraw(a, study.seed,
+                                                         static_cast<std::uint64_t>(pc.spec.sample),
+                                                         k.model_key));
+        std::string shown;
+        for (const std::string& key : k.scenario_keys) {
+          std::string v = valueText(study, a, tree, key, x);
+          if (shown.empty()) shown = v;
+          v = inlineReference(study, a, key, v);
+          pc.spec.overrides.push_back({key, v});
+        }
+        pc.spec.values.push_back({k.scenario_keys.front(), shown});
+      }
+    pc.scenario_file = plan.dir + "/cases/" + pc.spec.name + ".yaml";
+    pc.output_file = plan.dir + "/runs/" + pc.spec.name + ".h5";
+    pc.log_file = plan.dir + "/logs/" + pc.spec.name + ".log";
+    pc.spec.overrides.push_back({"output.path", pc.output_file});
+    Scenario sc;
+    try {
+      sc = loadScenario(base_file, pc.spec.overrides);
+    } catch (const InputError& e) {
+      throw InputError(study.file, pc.spec.name, 0,
+                       "the case is not a valid scenario: " + std::string(e.what()));
+    }
+    std::string text = "# " + pc.spec.name + " of the study " + study.name + " (" + study.file + ")";
+    for (const StudyValue& v : pc.spec.values)
+      text += "\n#   " + v.key + " = " + v.shown;
+    text += "\n" + sc.resolved_yaml;
+    if (fs::exists(pc.scenario_file) && readAll(pc.scenario_file) != text) {
+      // Another study (or an edited one) planned this case before: its output is stale.
+      fs::remove(pc.output_file, ec);
+      fs::remove(pc.log_file, ec);
+    }
+    if (!fs::exists(pc.scenario_file) || readAll(pc.scenario_file) != text)
+      writeText(pc.scenario_file, text);
+    for (const StudyValue& v : pc.spec.values)
+      if (std::find(plan.value_columns.begin(), plan.value_columns.end(), v.key) ==
+          plan.value_columns.end())
+        plan.value_columns.push_back(v.key);
+    plan.cases.push_back(std::move(pc));
+  }
+
+  std::string jobs;
+  for (const PlannedCase& pc : plan.cases) {
+    std::string line;
+    for (const std::string& arg : caseCommand(pc, executable))
+      line += (line.empty() ? "" : " ") + shellWord(arg);
+    jobs += line + "\n";
+  }
+  writeText(plan.dir + "/jobs.txt", jobs);
+  return plan;
+}
+
+}  // namespace aiauv

@@ -1,0 +1,157 @@
+// `aiauv-sim sweep STUDY.yaml [-o DIR] [--jobs N]`, `--plan DIR` and `--collect DIR`
+// (docs/sweeps.md).
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "aiauv/app/exit_codes.hpp"
+#include "aiauv/app/study.hpp"
+#include "aiauv/app/study_runner.hpp"
+#include "cli/commands.hpp"
+
+namespace aiauv::cli {
+namespace {
+
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void onSweepSignal(int signo) { g_stop_signal.store(signo); }
+
+/// No SA_RESTART: the wait for a worker returns, and the study forwards the signal at once.
+void setSweepHandlers(void (*handler)(int)) {
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction action {};
+    action.sa_handler = handler;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(s, &action, nullptr);
+  }
+}
+
+struct SweepCliOptions {
+  std::string study;
+  std::string output;
+  std::string plan_dir;
+  std::string collect_dir;
+  int jobs = 0;
+  double progress_interval_s = 10.0;
+};
+
+std::string selfExecutable() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("/proc/self/exe") : p.string();
+}
+
+std::string utcTimestamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  ::gmtime_r(&now, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buf;
+}
+
+/// One line for the whole study: redrawn on a terminal, a line per finished case in logs.
+void printProgress(const std::string& name, bool tty, const StudyProgress& p) {
+  const double rate = p.elapsed_s > 0.0 ? static_cast<double>(p.done - p.resumed) / p.elapsed_s : 0.0;
+  const double eta = rate > 0.0 ? static_cast<double>(p.total - p.done) / rate : 0.0;
+  if (tty) {
+    std::fprintf(stderr, "\r%s: %zu/%zu cases, %zu completed, %zu failed, %zu running, %.0f s, ETA %.0f s ",
+                 name.c_str(), p.done, p.total, p.completed, p.failed, p.running, p.elapsed_s, eta);
+    if (p.done == p.total) std::fprintf(stderr, "\n");
+  } else if (p.last) {
+    std::fprintf(stderr, "%s %s [%zu/%zu] %s %s (%.1f s), %zu failed, ETA %.0f s\n", name.c_str(),
+                 utcTimestamp().c_str(), p.done, p.total, p.last->spec.name.c_str(),
+                 p.last_status->status.c_str(), p.last_status->wall_time_s, p.failed, eta);
+  } else if (p.resumed > 0) {
+    std::fprintf(stderr, "%s %s resuming: %zu of %zu cases already done\n", name.c_str(),
+                 utcTimestamp().c_str(), p.resumed, p.total);
+  }
+  std::fflush(stderr);
+}
+
+int collect(const std::string& dir) {
+  const std::string path = collectStudy(dir);
+  std::fprintf(stderr, "collected: %s\n", path.c_str());
+  return exit_code::kOk;
+}
+
+}  // namespace
+
+void registerSweep(CLI::App& app, int& exit_status) {
+  auto opts = std::make_shared<SweepCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Run a study (a base scenario and axes of values) as numbered cases");
+  cmd->add_option("study", opts->study, "Study file (YAML, docs/sweeps.md)");
+  cmd->add_option("-o,--output", opts->output,
+                  "Study directory: cases/, runs/, logs/, manifest.csv, summary.csv "
+                  "(default results/<study name>)");
+  cmd->add_option("-j,--jobs", opts->jobs, "Worker processes (default: the number of cores)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--plan", opts->plan_dir,
+                  "Only write the cases and the job list (DIR/jobs.txt) into DIR, for GNU "
+                  "parallel or a Slurm array");
+  cmd->add_option("--collect", opts->collect_dir,
+                  "Gather the cases' metrics and statuses of study directory DIR into "
+                  "DIR/summary.csv");
+  cmd->callback([opts, &exit_status]() {
+    if (!opts->collect_dir.empty()) {
+      if (!opts->study.empty() || !opts->plan_dir.empty()) {
+        std::cerr << "error: --collect takes a study directory only, not a study file or --plan\n";
+        exit_status = exit_code::kUsage;
+        return;
+      }
+      exit_status = collect(opts->collect_dir);
+      return;
+    }
+    if (opts->study.empty()) {
+      std::cerr << "error: sweep needs a study file (or --collect DIR)\n";
+      exit_status = exit_code::kUsage;
+      return;
+    }
+    const Study study = loadStudy(opts->study);
+    const std::string exe = selfExecutable();
+    if (!opts->plan_dir.empty()) {
+      const StudyPlan plan = planStudy(study, opts->plan_dir, exe);
+      writeManifest(plan, std::vector<CaseStatus>(plan.cases.size()));
+      std::fprintf(stderr, "%s: %zu cases planned in %s (job list: %s/jobs.txt)\n",
+                   study.name.c_str(), plan.cases.size(), plan.dir.c_str(), plan.dir.c_str());
+      exit_status = exit_code::kOk;
+      return;
+    }
+    const std::string dir = opts->output.empty() ? "results/" + study.name : opts->output;
+    const StudyPlan plan = planStudy(study, dir, exe);
+    StudyRunOptions ro;
+    ro.jobs = opts->jobs > 0 ? opts->jobs
+                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    ro.executable = exe;
+    ro.stop_signal = &g_stop_signal;
+    const bool tty = ::isatty(STDERR_FILENO) == 1;
+    ro.progress = [name = study.name, tty](const StudyProgress& p) { printProgress(name, tty, p); };
+    g_stop_signal.store(0);
+    setSweepHandlers(onSweepSignal);
+    const StudyRunResult r = runStudy(plan, ro);
+    setSweepHandlers(SIG_DFL);
+    const std::string summary = collectStudy(plan.dir);
+    std::fprintf(stderr, "%s: %zu completed, %zu failed, %zu not run (%zu from an earlier run) -> %s\n",
+                 study.name.c_str(), r.completed, r.failed, r.interrupted, r.resumed,
+                 summary.c_str());
+    for (std::size_t i = 0; i < r.cases.size(); ++i)
+      if (r.cases[i].status == "failed")
+        std::fprintf(stderr, "  failed: %s: %s (log: %s)\n", plan.cases[i].spec.name.c_str(),
+                     r.cases[i].message.c_str(), plan.cases[i].log_file.c_str());
+    if (r.signal != 0)
+      exit_status = 128 + r.signal;
+    else
+      exit_status = r.failed > 0 ? exit_code::kRunFailed : exit_code::kOk;
+  });
+}
+
+}  // namespace aiauv::cli

@@ -1,0 +1,290 @@
+// Studies and sweeps (docs/sweeps.md): expansion (counts, ranges, zip, draws), the controller's
+// model pinned under plant draws, --jobs 1 and 2 bit-identical, resume after a kill, failing
+// cases, --plan run by GNU parallel and --collect, the Slurm array script.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "aiauv/app/study.hpp"
+#include "aiauv/io/input_error.hpp"
+#include "support/sim_support.hpp"
+
+namespace aiauv::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A study on the open-loop example, short enough for a test (0.5 s of RK4 at 1 ms).
+std::string study(const std::string& axes, const std::string& extra = "") {
+  return "name: t\nscenario: " + exampleScenarioPath() +
+         "\nset: {duration_s: 0.5, output.rate_hz: 10}\n" + extra + "axes:\n" + axes;
+}
+
+std::vector<std::string> csvLines(const std::string& path) {
+  std::vector<std::string> out;
+  std::istringstream in(readTextFile(path));
+  for (std::string l; std::getline(in, l);)
+    out.push_back(l);
+  return out;
+}
+
+std::string valueOf(const StudyCase& c, const std::string& key) {
+  for (const StudyValue& v : c.values)
+    if (v.key == key) return v.shown;
+  return "<none>";
+}
+
+TEST(StudyExpansion, GridCountsValuesAndOrder) {
+  TempDir dir;
+  const Study s = loadStudy(dir.write("s.yaml", study(
+      "  - {key: integrator.step_s, values: [1.0e-3, 2.0e-3]}\n"
+      "  - {key: output.rate_hz, linspace: [10, 20, 3]}\n")));
+  ASSERT_EQ(studyCaseCount(s), 6u);
+  const StudyPlan p = planStudy(s, dir.file("plan"), "aiauv-sim");
+  ASSERT_EQ(p.cases.size(), 6u);
+  EXPECT_EQ(p.cases[0].spec.name, "case_0001");
+  EXPECT_EQ(p.cases[5].spec.name, "case_0006");
+  // The last axis varies fastest.
+  const std::vector<std::string> rates = {"10", "15", "20", "10", "15", "20"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(valueOf(p.cases[i].spec, "output.rate_hz"), rates[i]);
+    EXPECT_EQ(valueOf(p.cases[i].spec, "integrator.step_s"), i < 3 ? "1.0e-3" : "2.0e-3");
+  }
+  EXPECT_EQ(dir.entries("plan/cases").size(), 6u);
+  EXPECT_EQ(csvLines(dir.file("plan/jobs.txt")).size(), 6u);
+  EXPECT_NE(readTextFile(p.cases[4].scenario_file).find("rate_hz: 15"), std::string::npos);
+}
+
+TEST(StudyExpansion, LogRangeAndZippedAxes) {
+  TempDir dir;
+  const Study s = loadStudy(dir.write("s.yaml", study(
+      "  - {key: integrator.step_s, logspace: [1.0e-4, 1.0e-2, 3]}\n"
+      "  - zip:\n"
+      "      - {key: duration_s, values: [0.2, 0.4]}\n"
+      "      - {key: output.rate_hz, values: [5, 50]}\n")));
+  ASSERT_EQ(studyCaseCount(s), 6u);
+  ASSERT_EQ(s.axes[0].keys[0].values.size(), 3u);
+  EXPECT_EQ(s.axes[0].keys[0].values.front(), "0.0001");
+  EXPECT_NEAR(std::stod(s.axes[0].keys[0].values[1]), 1e-3, 1e-18);
+  EXPECT_EQ(s.axes[0].keys[0].values.back(), "0.01");
+  const StudyPlan p = planStudy(s, dir.file("plan"), "aiauv-sim");
+  for (const PlannedCase& c : p.cases) {
+    const std::string d = valueOf(c.spec, "duration_s"), r = valueOf(c.spec, "output.rate_hz");
+    EXPECT_TRUE((d == "0.2" && r == "5") || (d == "0.4" && r == "50")) << d << " " << r;
+  }
+}
+
+TEST(StudyExpansion, DrawsDependOnSeedSampleAndKeyOnly) {
+  StudyAxisKey a;
+  a.distribution = Distribution::kNormal;
+  a.p1 = 1.0;
+  a.p2 = 0.5;
+  const double x = studyDraw(a, 42, 3, "links[2].length_m");
+  EXPECT_EQ(studyDraw(a, 42, 3, "links[2].length_m"), x);  // pure: no stream state
+  EXPECT_NE(studyDraw(a, 43, 3, "links[2].length_m"), x);
+  EXPECT_NE(studyDraw(a, 42, 4, "links[2].length_m"), x);
+  EXPECT_NE(studyDraw(a, 42, 3, "links[3].length_m"), x);
+  // Moments of 20000 uniform draws.
+  double sum = 0.0, sum2 = 0.0;
+  for (std::uint64_t k = 0; k < 20000; ++k) {
+    const double u = studyUniform(1, k, "x");
+    ASSERT_TRUE(u >= 0.0 && u < 1.0);
+    sum += u;
+    sum2 += u * u;
+  }
+  EXPECT_NEAR(sum / 20000, 0.5, 0.01);
+  EXPECT_NEAR(sum2 / 20000 - 0.25, 1.0 / 12.0, 0.01);  // variance
+}
+
+TEST(StudyExpansion, ACaseGetsTheSameDrawInAnyStudySize) {
+  TempDir dir;
+  const std::string axes =
+      "  - {key: integrator.step_s, values: [1.0e-3, 2.0e-3]}\n"
+      "  - {key: 'links[*].length_m', target: plant, relative: true, uniform: [-0.2, 0.2]}\n";
+  const Study small = loadStudy(dir.write("a.yaml", study(axes, "seed: 5\nsamples: 2\n")));
+  const Study large = loadStudy(dir.write("b.yaml", study(axes, "seed: 5\nsamples: 5\n")));
+  const StudyPlan a = planStudy(small, dir.file("a"), "x");
+  const StudyPlan b = planStudy(large, dir.file("b"), "x");
+  ASSERT_EQ(a.cases.size(), 4u);
+  ASSERT_EQ(b.cases.size(), 10u);
+  // Sample k of grid point g: the same robot whatever the number of samples.
+  for (int g = 0; g < 2; ++g)
+    for (int k = 0; k < 2; ++k) {
+      const StudyCase& ca = a.cases[static_cast<std::size_t>(g * 2 + k)].spec;
+      const StudyCase& cb = b.cases[static_cast<std::size_t>(g * 5 + k)].spec;
+      EXPECT_EQ(valueOf(ca, "robot.links[4].length_m"), valueOf(cb, "robot.links[4].length_m"));
+    }
+  // The same sample on both grid points: common random robots.
+  EXPECT_EQ(valueOf(a.cases[0].spec, "robot.links[0].length_m"),
+            valueOf(a.cases[2].spec, "robot.links[0].length_m"));
+  EXPECT_NE(valueOf(a.cases[0].spec, "robot.links[0].length_m"),
+            valueOf(a.cases[1].spec, "robot.links[0].length_m"));
+  // Within ±20 % of the nominal 0.62 m.
+  const double l = std::stod(valueOf(a.cases[1].spec, "robot.links[0].length_m"));
+  EXPECT_GE(l, 0.62 * 0.8);
+  EXPECT_LE(l, 0.62 * 1.2);
+}
+
+TEST(StudyExpansion, APlantDrawKeepsTheControllersModelNominal) {
+  TempDir dir;
+  const Study s = loadStudy(dir.write("s.yaml", study(
+      "  - {key: 'links[0].length_m', target: plant, relative: true, uniform: [0.1, 0.2]}\n")));
+  const StudyPlan p = planStudy(s, dir.file("plan"), "x");
+  const std::string text = readTextFile(p.cases[0].scenario_file);
+  const auto controller = text.find("controller_robot:");
+  ASSERT_NE(controller, std::string::npos) << text;
+  // The plant's first link is longer; the controller's model keeps 0.62 m.
+  EXPECT_EQ(text.find("length_m: 0.62"), text.find("length_m: 0.62", controller));
+  EXPECT_NE(text.find("length_m: 0.62", controller), std::string::npos);
+}
+
+TEST(StudyExpansion, BadStudiesNameTheFileKeyAndLine) {
+  TempDir dir;
+  const auto error = [&](const std::string& text) {
+    try {
+      loadStudy(dir.write("bad.yaml", text));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error(study("  - {key: duration_s, valuez: [1]}\n")).find("bad.yaml:5"),
+            std::string::npos);
+  EXPECT_NE(error(study("  - {key: duration_s, uniform: [2, 1]}\n")).find("low < high"),
+            std::string::npos);
+  EXPECT_NE(error(study("  - zip:\n      - {key: a, values: [1, 2]}\n      - {key: b, values: [1]}\n"))
+                .find("the same number of values"),
+            std::string::npos);
+  EXPECT_NE(error("scenario: nothere.yaml\naxes: []\n").find("not found"), std::string::npos);
+  // A case that is not a valid scenario is reported with its name and the override.
+  const Study s = loadStudy(dir.write("s.yaml", study("  - {key: integrator.step_s, values: [1.0e-3, -1]}\n")));
+  try {
+    planStudy(s, dir.file("plan"), "x");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("case_0002"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("integrator.step_s"), std::string::npos) << e.what();
+  }
+}
+
+const char* kSixCases =
+    "  - {key: integrator.step_s, values: [1.0e-3, 2.0e-3]}\n"
+    "  - {key: 'links[*].length_m', target: plant, relative: true, uniform: [-0.2, 0.2]}\n";
+
+TEST(Sweep, JobsOneAndTwoGiveBitIdenticalCases) {
+  TempDir dir;
+  dir.write("s.yaml", study(kSixCases, "seed: 3\nsamples: 3\n"));
+  const CliResult one = runCli({"sweep", "s.yaml", "-o", "j1", "--jobs", "1"}, dir.path());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const CliResult two = runCli({"sweep", "s.yaml", "-o", "j2", "--jobs", "2"}, dir.path());
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  ASSERT_EQ(dir.entries("j1/runs").size(), 6u);
+  for (const std::string& f : dir.entries("j1/runs")) {
+    const CliResult c = runCli({"compare", "j1/runs/" + f, "j2/runs/" + f, "--rtol", "0", "--atol",
+                                "0", "-q"},
+                               dir.path());
+    EXPECT_EQ(c.exit_code, 0) << f << ": " << c.output;
+  }
+  EXPECT_EQ(readTextFile(dir.file("j1/summary.csv")), readTextFile(dir.file("j2/summary.csv")));
+  const auto manifest = csvLines(dir.file("j2/manifest.csv"));
+  ASSERT_EQ(manifest.size(), 7u);
+  EXPECT_EQ(manifest[0].rfind("case,set:integrator.step_s,set:robot.links[0].length_m,", 0), 0u);
+  EXPECT_NE(manifest[0].find(",output,status,wall_time_s,message"), std::string::npos);
+  for (std::size_t i = 1; i < manifest.size(); ++i)
+    EXPECT_NE(manifest[i].find(",completed,"), std::string::npos) << manifest[i];
+}
+
+TEST(Sweep, AFailingCaseIsMarkedAndTheOthersComplete) {
+  TempDir dir;
+  // 1e-6 m/s: the divergence guard stops the second case at its first output sample.
+  dir.write("s.yaml", study("  - {key: divergence_guard.max_linear_speed_m_s, values: [50, 1.0e-6, 50]}\n"));
+  const CliResult r = runCli({"sweep", "s.yaml", "-o", "out", "--jobs", "2"}, dir.path());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("failed: case_0002: divergence guard"), std::string::npos) << r.output;
+  const auto manifest = csvLines(dir.file("out/manifest.csv"));
+  ASSERT_EQ(manifest.size(), 4u);
+  EXPECT_NE(manifest[1].find(",completed,"), std::string::npos);
+  EXPECT_NE(manifest[2].find(",failed,"), std::string::npos);
+  EXPECT_NE(manifest[3].find(",completed,"), std::string::npos);
+}
+
+TEST(Sweep, AKilledSweepResumesWithTheMissingCasesOnly) {
+  TempDir dir;
+  // 8 cases of ~0.3 s each on one worker; SIGTERM once the first is written.
+  dir.write("s.yaml",
+            "name: t\nscenario: " + exampleScenarioPath() +
+                "\nset: {duration_s: 1.5, output.rate_hz: 10}\naxes:\n"
+                "  - {key: integrator.step_s, linspace: [1.0e-3, 1.7e-3, 8]}\n");
+  const pid_t pid = spawnAiauvSim(dir.path(), {"sweep", "s.yaml", "-o", "out", "--jobs", "1"});
+  ASSERT_TRUE(waitForFile(dir.file("out/runs/case_0001.h5"), std::chrono::seconds(60)));
+  ::kill(pid, SIGTERM);
+  const int status = waitForExit(pid, std::chrono::seconds(60));
+  ASSERT_TRUE(WIFEXITED(status)) << readTextFile(dir.file("child.log"));
+  EXPECT_EQ(WEXITSTATUS(status), 143) << readTextFile(dir.file("child.log"));
+  // The manifest is consistent: every case that ended is there, the rest is not completed.
+  std::size_t done = 0;
+  for (const std::string& l : csvLines(dir.file("out/manifest.csv")))
+    done += l.find(",completed,") != std::string::npos ? 1 : 0;
+  ASSERT_GE(done, 1u);
+  ASSERT_LT(done, 8u) << "the sweep ended before the signal; nothing to resume";
+  struct stat first {};
+  ASSERT_EQ(::stat(dir.file("out/runs/case_0001.h5").c_str(), &first), 0);
+
+  const CliResult r = runCli({"sweep", "s.yaml", "-o", "out", "--jobs", "2"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming: " + std::to_string(done) + " of 8 cases already done"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("8 completed, 0 failed, 0 not run (" + std::to_string(done) +
+                          " from an earlier run)"),
+            std::string::npos)
+      << r.output;
+  struct stat again {};
+  ASSERT_EQ(::stat(dir.file("out/runs/case_0001.h5").c_str(), &again), 0);
+  EXPECT_EQ(first.st_ino, again.st_ino);  // not run again
+  EXPECT_EQ(first.st_mtime, again.st_mtime);
+}
+
+TEST(Sweep, PlanRunByGnuParallelCollectsTheSameTable) {
+  if (std::system("command -v parallel >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "GNU parallel is not installed (apt-get install parallel)";
+  TempDir dir;
+  dir.write("s.yaml", study(kSixCases, "seed: 9\nsamples: 3\n"));
+  ASSERT_EQ(runCli({"sweep", "s.yaml", "-o", "local", "--jobs", "2"}, dir.path()).exit_code, 0);
+  const CliResult plan = runCli({"sweep", "s.yaml", "--plan", "planned"}, dir.path());
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  EXPECT_FALSE(fileExists(dir.file("planned/runs/case_0001.h5")));
+  const int rc = std::system(("cd " + shellQuote(dir.path()) +
+                              " && parallel --will-cite --jobs 2 < planned/jobs.txt")
+                                 .c_str());
+  ASSERT_EQ(rc, 0);
+  const CliResult collect = runCli({"sweep", "--collect", "planned"}, dir.path());
+  ASSERT_EQ(collect.exit_code, 0) << collect.output;
+  EXPECT_EQ(readTextFile(dir.file("planned/summary.csv")), readTextFile(dir.file("local/summary.csv")));
+}
+
+TEST(Sweep, SlurmScriptRunsExactlyTheCaseOfItsArrayIndex) {
+  const std::string script = sourcePath("scripts/slurm_sweep.sbatch");
+  EXPECT_EQ(std::system(("bash -n " + shellQuote(script)).c_str()), 0);
+  TempDir dir;
+  dir.write("s.yaml", study("  - {key: output.rate_hz, values: [5, 10, 20]}\n"));
+  ASSERT_EQ(runCli({"sweep", "s.yaml", "--plan", "p"}, dir.path()).exit_code, 0);
+  const int rc = std::system(("cd " + shellQuote(dir.path()) + " && SLURM_ARRAY_TASK_ID=2 bash " +
+                              shellQuote(script) + " p > slurm.log 2>&1")
+                                 .c_str());
+  EXPECT_EQ(rc, 0) << readTextFile(dir.file("slurm.log"));
+  EXPECT_EQ(dir.entries("p/runs"), std::vector<std::string>{"case_0002.h5"});
+  const CliResult s =
+      runCli({"summary", "p/runs/case_0002.h5", "--format", "csv", "--columns", "samples,status"},
+             dir.path());
+  EXPECT_EQ(s.output, "samples,status\n6,completed\n");  // 10 Hz over 0.5 s
+}
+
+}  // namespace
+}  // namespace aiauv::test
