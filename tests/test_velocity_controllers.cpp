@@ -436,5 +436,110 @@ TEST(VelocityControllerValidation, RejectsWrongLengthsAndNonPositiveGains) {
   EXPECT_THROW(gsta.initialState(xg), std::invalid_argument);
 }
 
+// ---- the VelocityLaw interface ---------------------------------------------------------------
+
+// Through the interface each law computes what its typed evaluate gives (the arithmetic
+// DynamicControl used before the interface): SMC with g_hat, GSTA and PID plus g_hat only when
+// the restoring term is on, FL with M and n.
+TEST(VelocityLawInterface, GivesTheTypedLawsTau) {
+  const VecX s = vec(0.3, -0.02, 0.0), zeta_r_dot = vec(-1.0, 0.5, 2.0), g = vec(4.0, -7.0, 1.5);
+  MatX M(kDim, kDim);
+  M << 3.0, 0.2, 0.1, 0.2, 4.0, -0.3, 0.1, -0.3, 5.0;
+  const VecX n = vec(0.7, -0.1, 2.5);
+  VelocityLawInputs in;
+  in.s = &s;
+  in.zeta_r_dot = &zeta_r_dot;
+  in.g_hat = &g;
+  in.mass_matrix = &M;
+  in.nonlinear_force = &n;
+  VecX tau(kDim), expected(kDim);
+
+  const FirstOrderSmc smc(kDim, smcGains(false));
+  VecX none(0), none_dot(0);
+  smc.evaluate(s, g, none, expected, none_dot);
+  for (bool on : {false, true}) {  // SMC always uses g_hat (zero when off, see DynamicControl)
+    in.restoring_on = on;
+    smc.evaluate(in, none, tau, none_dot);
+    EXPECT_EQ(tau, expected);
+  }
+
+  const AdaptiveGsta gsta(kDim, gstaGains());
+  VecX xg(2 * kDim), xg_dot(2 * kDim), xg_dot_typed(2 * kDim);
+  gsta.initialState(xg);
+  xg.head(kDim) = vec(0.5, -0.5, 0.1);
+  gsta.evaluate(s, xg, expected, xg_dot_typed);
+  in.restoring_on = false;
+  gsta.evaluate(in, xg, tau, xg_dot);
+  EXPECT_EQ(tau, expected);
+  EXPECT_EQ(xg_dot, xg_dot_typed);
+  in.restoring_on = true;
+  gsta.evaluate(in, xg, tau, xg_dot);
+  EXPECT_EQ(tau, VecX(expected + g));
+
+  const Pid pid(kDim, pidGains());
+  VecX xp = vec(0.1, 0.2, -0.3), xp_dot(kDim), xp_dot_typed(kDim);
+  pid.evaluate(s, zeta_r_dot, xp, expected, xp_dot_typed);
+  in.restoring_on = false;
+  pid.evaluate(in, xp, tau, xp_dot);
+  EXPECT_EQ(tau, expected);
+  EXPECT_EQ(xp_dot, xp_dot_typed);
+  in.restoring_on = true;
+  pid.evaluate(in, xp, tau, xp_dot);
+  EXPECT_EQ(tau, VecX(expected + g));
+
+  const FeedbackLinearisation fl(kDim, {vec(10.0, 20.0, 5.0)});
+  fl.evaluate(s, zeta_r_dot, M, n, none, expected, none_dot);
+  fl.evaluate(in, none, tau, none_dot);
+  EXPECT_EQ(tau, expected);
+}
+
+TEST(VelocityLawInterface, NamesNeedsAndRestoringDefaults) {
+  const FirstOrderSmc smc(kDim, smcGains(false));
+  const AdaptiveGsta gsta(kDim, gstaGains());
+  const Pid pid(kDim, pidGains());
+  const FeedbackLinearisation fl(kDim, {filled(10.0)});
+  const std::vector<const VelocityLaw*> laws = {&smc, &gsta, &pid, &fl};
+  const std::vector<std::string> names = {"smc", "gsta", "pid", "feedback_linearisation"};
+  // The paper's laws as written: g_hat in SMC (eq. 20) and FL (eq. 37), none in GSTA and PID.
+  const std::vector<double> restoring = {1.0, 0.0, 0.0, 1.0};
+  const std::vector<bool> zeta_r_dot = {false, false, true, true};
+  for (size_t i = 0; i < laws.size(); ++i) {
+    EXPECT_EQ(laws[i]->name(), names[i]);
+    EXPECT_EQ(laws[i]->defaultRestoringScale(), restoring[i]) << names[i];
+    EXPECT_EQ(laws[i]->needs().zeta_r_dot, zeta_r_dot[i]) << names[i];
+    EXPECT_EQ(laws[i]->needs().model_dynamics, i == 3) << names[i];
+    EXPECT_EQ(laws[i]->dim(), kDim);
+  }
+  // A needed input that is not given is an error, not a null dereference.
+  VelocityLawInputs in;
+  const VecX s = filled(0.1);
+  in.s = &s;
+  VecX tau(kDim), xp(kDim), xd(kDim), none(0);
+  EXPECT_THROW(pid.evaluate(in, xp, tau, xd), std::invalid_argument);
+  EXPECT_THROW(fl.evaluate(in, none, tau, none), std::invalid_argument);
+}
+
+TEST(VelocityLawInterface, GstaAndPidRecordTheirStatesAndK2) {
+  const AdaptiveGsta gsta(kDim, gstaGains());
+  const std::vector<VelocityLawSignal> signals = gsta.signals();
+  ASSERT_EQ(signals.size(), 2u);
+  EXPECT_EQ(signals[0].path, "/control/gsta_state");
+  EXPECT_EQ(signals[0].size, 2 * kDim);
+  EXPECT_EQ(signals[1].path, "/control/gsta_k2");
+  VecX x(2 * kDim), out;
+  x << 0.1, 0.2, 0.3, 1.0, 2.0, 3.0;
+  gsta.signalValue(0, x, out);
+  EXPECT_EQ(out, x);
+  gsta.signalValue(1, x, out);
+  EXPECT_EQ(out, gsta.k2(x.tail(kDim)));
+
+  const Pid pid(kDim, pidGains());
+  ASSERT_EQ(pid.signals().size(), 1u);
+  EXPECT_EQ(pid.signals()[0].path, "/control/pid_integral");
+  pid.signalValue(0, x.head(kDim), out);
+  EXPECT_EQ(out, VecX(x.head(kDim)));
+  EXPECT_TRUE(FirstOrderSmc(kDim, smcGains(false)).signals().empty());
+}
+
 }  // namespace
 }  // namespace aiauv::test

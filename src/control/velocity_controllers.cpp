@@ -41,6 +41,11 @@ void checkArg(Eigen::Index size, Eigen::Index expected, const char* law, const c
   }
 }
 
+void checkInput(const void* input, const char* law, const char* name) {
+  if (input == nullptr)
+    throw std::invalid_argument(std::string(law) + ": input '" + name + "' not given");
+}
+
 }  // namespace
 
 // ---- FirstOrderSmc ----------------------------------------------------------------------------
@@ -68,6 +73,13 @@ void FirstOrderSmc::evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<c
     const double sw = gains_.ideal_sign ? signPlus(s[i]) : saturate(s[i] / gains_.phi[i]);
     tau[i] = g_hat[i] - gains_.k_d[i] * s[i] - gains_.k[i] * sw;
   }
+}
+
+void FirstOrderSmc::evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
+                             Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const {
+  checkInput(in.s, "FirstOrderSmc", "s");
+  checkInput(in.g_hat, "FirstOrderSmc", "g_hat");
+  evaluate(*in.s, *in.g_hat, state, tau, state_dot);
 }
 
 // ---- AdaptiveGsta -----------------------------------------------------------------------------
@@ -128,6 +140,34 @@ void AdaptiveGsta::evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<co
   }
 }
 
+void AdaptiveGsta::evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
+                            Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const {
+  checkInput(in.s, "AdaptiveGsta", "s");
+  evaluate(*in.s, state, tau, state_dot);
+  if (in.restoring_on) {
+    checkInput(in.g_hat, "AdaptiveGsta", "g_hat");
+    tau += *in.g_hat;
+  }
+}
+
+std::vector<VelocityLawSignal> AdaptiveGsta::signals() const {
+  return {{"/control/gsta_state", 2 * dim_, "N, N m / 1",
+           "GSTA internal states [z (6+n); k1 (6+n)]"},
+          {"/control/gsta_k2", dim_, "1", "algebraic gain k2 = 2 eps k1 + lambda + 4 eps^2"}};
+}
+
+void AdaptiveGsta::signalValue(int signal, const Eigen::Ref<const VecX>& state,
+                               VecX& out) const {
+  checkArg(state.size(), 2 * dim_, "AdaptiveGsta", "state");
+  if (signal == 0) {
+    out = state;
+    return;
+  }
+  out.resize(dim_);
+  for (Eigen::Index i = 0; i < dim_; ++i)
+    out[i] = k2(state[dim_ + i], gains_.epsilon[i], gains_.lambda[i]);
+}
+
 // ---- Pid --------------------------------------------------------------------------------------
 
 Pid::Pid(int dim, PidGains gains) : dim_(dim), gains_(std::move(gains)) {
@@ -153,6 +193,26 @@ void Pid::evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>
   tau = -gains_.k_p.cwiseProduct(s) - gains_.k_i.cwiseProduct(state) +
         gains_.k_d.cwiseProduct(zeta_r_dot);
   state_dot = s;
+}
+
+void Pid::evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
+                   Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const {
+  checkInput(in.s, "Pid", "s");
+  checkInput(in.zeta_r_dot, "Pid", "zeta_r_dot");
+  evaluate(*in.s, *in.zeta_r_dot, state, tau, state_dot);
+  if (in.restoring_on) {
+    checkInput(in.g_hat, "Pid", "g_hat");
+    tau += *in.g_hat;
+  }
+}
+
+std::vector<VelocityLawSignal> Pid::signals() const {
+  return {{"/control/pid_integral", dim_, "m, rad", "PID integral of s"}};
+}
+
+void Pid::signalValue(int /*signal*/, const Eigen::Ref<const VecX>& state, VecX& out) const {
+  checkArg(state.size(), dim_, "Pid", "state");
+  out = state;
 }
 
 // ---- FeedbackLinearisation --------------------------------------------------------------------
@@ -187,6 +247,17 @@ void FeedbackLinearisation::evaluate(const Eigen::Ref<const VecX>& s,
   for (Eigen::Index j = 0; j < dim_; ++j) {
     tau += mass_matrix.col(j) * (-gains_.k_p[j] * s[j] + zeta_r_dot[j]);
   }
+}
+
+void FeedbackLinearisation::evaluate(const VelocityLawInputs& in,
+                                     const Eigen::Ref<const VecX>& state, Eigen::Ref<VecX> tau,
+                                     Eigen::Ref<VecX> state_dot) const {
+  const char* law = "FeedbackLinearisation";
+  checkInput(in.s, law, "s");
+  checkInput(in.zeta_r_dot, law, "zeta_r_dot");
+  checkInput(in.mass_matrix, law, "mass_matrix");
+  checkInput(in.nonlinear_force, law, "nonlinear_force");
+  evaluate(*in.s, *in.zeta_r_dot, *in.mass_matrix, *in.nonlinear_force, state, tau, state_dot);
 }
 
 }  // namespace aiauv

@@ -15,8 +15,10 @@
 //
 // The laws know nothing of the robot: the model-based quantities (g_hat for SMC, M and
 // C zeta + D zeta + g for FL) are computed by the caller from the controller's own model and
-// workspace (which may differ from the plant, paper Section 5.2.2) and passed in.
-#include "aiauv/math/types.hpp"
+// workspace (which may differ from the plant, paper Section 5.2.2) and passed in. Each law is
+// also a VelocityLaw (velocity_law.hpp), the interface DynamicControl runs them through; the
+// typed evaluate() is the same arithmetic with the law's own arguments.
+#include "aiauv/control/velocity_law.hpp"
 
 namespace aiauv {
 
@@ -39,13 +41,20 @@ struct SmcGains {
 };
 
 /// tau = g_hat - K_d s - K sat(s / phi)   (or - K sgn(s) with the ideal sign). No states.
-class FirstOrderSmc {
+class FirstOrderSmc final : public VelocityLaw {
  public:
+  static constexpr const char* kName = "smc";
   FirstOrderSmc(int dim, SmcGains gains);
 
-  int dim() const { return dim_; }
-  int numStates() const { return 0; }
-  void initialState(Eigen::Ref<VecX> state) const;
+  const char* name() const override { return kName; }
+  int dim() const override { return dim_; }
+  int numStates() const override { return 0; }
+  void initialState(Eigen::Ref<VecX> state) const override;
+  VelocityLawNeeds needs() const override { return {false, true, false}; }
+  double defaultRestoringScale() const override { return 1.0; }  // eq. 20 has g_hat
+  /// The typed law with in.g_hat (zero when the restoring term is off).
+  void evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
+                Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const override;
   /// g_hat: restoring force of the controller model, dim N.
   void evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& g_hat,
                 const Eigen::Ref<const VecX>& state, Eigen::Ref<VecX> tau,
@@ -73,20 +82,26 @@ struct GstaGains {
 /// k1_dot = omega1 sqrt(gamma1 / 2) if |s| > alpha_m else 0,
 /// k2 = 2 eps k1 + lambda + 4 eps^2 (algebraic: the dot in eq. 29b is a misprint).
 /// State x_c = [z (N); k1 (N)], x_c(0) = [0; k1_0].
-class AdaptiveGsta {
+class AdaptiveGsta final : public VelocityLaw {
  public:
+  static constexpr const char* kName = "gsta";
   AdaptiveGsta(int dim, GstaGains gains);
 
-  int dim() const { return dim_; }
-  int numStates() const { return 2 * dim_; }
-  void initialState(Eigen::Ref<VecX> state) const;
+  const char* name() const override { return kName; }
+  int dim() const override { return dim_; }
+  int numStates() const override { return 2 * dim_; }
+  void initialState(Eigen::Ref<VecX> state) const override;
+  VelocityLawNeeds needs() const override { return {false, true, false}; }
+  double defaultRestoringScale() const override { return 0.0; }  // eq. 27 has no g_hat
+  /// The typed law, plus in.g_hat when the restoring term is on.
+  void evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
+                Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const override;
   void evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& state,
                 Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const;
   const GstaGains& gains() const { return gains_; }
-
-  /// Offsets of z and k1 in the state vector.
-  int zOffset() const { return 0; }
-  int k1Offset() const { return dim_; }
+  /// /control/gsta_state (the states [z; k1]) and /control/gsta_k2.
+  std::vector<VelocityLawSignal> signals() const override;
+  void signalValue(int signal, const Eigen::Ref<const VecX>& state, VecX& out) const override;
 
   /// Scalar building blocks (elementwise laws).
   static double phi1(double s, double beta);  ///< |s|^1/2 sgn(s) + beta s
@@ -109,13 +124,23 @@ struct PidGains {
 };
 
 /// tau = -k_p s - k_i int(s) + k_d zeta_r_dot. State x_c = int(s) dt (N), x_c(0) = 0.
-class Pid {
+class Pid final : public VelocityLaw {
  public:
+  static constexpr const char* kName = "pid";
   Pid(int dim, PidGains gains);
 
-  int dim() const { return dim_; }
-  int numStates() const { return dim_; }
-  void initialState(Eigen::Ref<VecX> state) const;
+  const char* name() const override { return kName; }
+  int dim() const override { return dim_; }
+  int numStates() const override { return dim_; }
+  void initialState(Eigen::Ref<VecX> state) const override;
+  VelocityLawNeeds needs() const override { return {true, true, false}; }
+  double defaultRestoringScale() const override { return 0.0; }  // eq. 36 has no g_hat
+  /// The typed law, plus in.g_hat when the restoring term is on.
+  void evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
+                Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const override;
+  /// /control/pid_integral (the state).
+  std::vector<VelocityLawSignal> signals() const override;
+  void signalValue(int signal, const Eigen::Ref<const VecX>& state, VecX& out) const override;
   void evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& zeta_r_dot,
                 const Eigen::Ref<const VecX>& state, Eigen::Ref<VecX> tau,
                 Eigen::Ref<VecX> state_dot) const;
@@ -135,13 +160,21 @@ struct FeedbackLinearisationGains {
 /// tau = M (-k_p s + zeta_r_dot) + n, n = C zeta + D zeta + g, with M and n of the controller
 /// model (e.g. ws.M and ws.nonlinear_force after forwardDynamics / computeNonlinearForce). With a
 /// perfect model the closed loop is s_dot = -k_p s. No states.
-class FeedbackLinearisation {
+class FeedbackLinearisation final : public VelocityLaw {
  public:
+  static constexpr const char* kName = "feedback_linearisation";
   FeedbackLinearisation(int dim, FeedbackLinearisationGains gains);
 
-  int dim() const { return dim_; }
-  int numStates() const { return 0; }
-  void initialState(Eigen::Ref<VecX> state) const;
+  const char* name() const override { return kName; }
+  int dim() const override { return dim_; }
+  int numStates() const override { return 0; }
+  void initialState(Eigen::Ref<VecX> state) const override;
+  /// n_hat carries the restoring term (scaled by the caller); g_hat itself is not used.
+  VelocityLawNeeds needs() const override { return {true, false, true}; }
+  double defaultRestoringScale() const override { return 1.0; }  // eq. 37's n has g
+  /// The typed law with in.mass_matrix and in.nonlinear_force.
+  void evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
+                Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const override;
   void evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& zeta_r_dot,
                 const Eigen::Ref<const MatX>& mass_matrix,
                 const Eigen::Ref<const VecX>& nonlinear_force, const Eigen::Ref<const VecX>& state,

@@ -1,0 +1,66 @@
+#pragma once
+// The interface of the dynamic layer's velocity-control laws (paper Section 4): a law maps the
+// sliding variable s = zeta - zeta_r and the model-based terms it asks for to a generalized
+// force tau and the derivative of its own states. DynamicControl computes only what needs()
+// asks for, on the controller's model (which may differ from the plant, Section 5.2.2).
+//
+// A law is immutable once built (gains checked at construction): one instance may serve any
+// number of controllers. Its states are continuous states of the closed loop.
+#include <string>
+#include <vector>
+
+#include "aiauv/math/types.hpp"
+
+namespace aiauv {
+
+/// The model-based terms a law reads; DynamicControl skips the others.
+struct VelocityLawNeeds {
+  bool zeta_r_dot = false;      ///< d/dt zeta_r (two extra kinematic-layer evaluations)
+  bool restoring_term = false;  ///< g_hat = restoring_scale * g of the controller's model
+  bool model_dynamics = false;  ///< M_hat and n_hat = C zeta + D zeta + restoring_scale * g
+};
+
+/// One evaluation's inputs, all of dimension N = 6 + n (M_hat N x N). Pointers the law's
+/// needs() does not ask for are null.
+struct VelocityLawInputs {
+  const VecX* s = nullptr;           ///< sliding variable zeta - zeta_r [m/s, rad/s]
+  const VecX* zeta_r_dot = nullptr;  ///< reference acceleration [m/s^2, rad/s^2]
+  /// restoring_scale * g_hat [N, N m]; the zero vector when the restoring term is off.
+  const VecX* g_hat = nullptr;
+  bool restoring_on = false;  ///< restoring_scale != 0 (g_hat holds the scaled model force)
+  const MatX* mass_matrix = nullptr;      ///< M_hat [kg, kg m, kg m^2]
+  const VecX* nonlinear_force = nullptr;  ///< n_hat, with the restoring term scaled [N, N m]
+};
+
+/// A dataset a law records from its states (e.g. GSTA's z, k1 and k2).
+struct VelocityLawSignal {
+  std::string path;  ///< e.g. "/control/gsta_state"
+  int size = 0;
+  std::string units;
+  std::string description;
+};
+
+class VelocityLaw {
+ public:
+  virtual ~VelocityLaw() = default;
+
+  /// The name it is registered under (scenario `controller.type`, the "controller" attribute).
+  virtual const char* name() const = 0;
+  virtual int dim() const = 0;
+  virtual int numStates() const = 0;
+  virtual void initialState(Eigen::Ref<VecX> state) const = 0;
+  virtual VelocityLawNeeds needs() const = 0;
+  /// The restoring_scale used when the scenario leaves restoring_compensation unset: the
+  /// paper's law as written (1 when the law has a g_hat term, 0 otherwise).
+  virtual double defaultRestoringScale() const = 0;
+  /// tau (dim N) and the law's state derivative; no allocation.
+  virtual void evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
+                        Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const = 0;
+
+  /// Datasets of the law's own (none by default) and their values for a state.
+  virtual std::vector<VelocityLawSignal> signals() const { return {}; }
+  virtual void signalValue(int /*signal*/, const Eigen::Ref<const VecX>& /*state*/,
+                           VecX& /*out*/) const {}
+};
+
+}  // namespace aiauv
