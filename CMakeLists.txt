@@ -109,6 +109,11 @@ add_library(aiauv STATIC
   src/control/dynamic_control.cpp
   src/io/scenario_loader.cpp
   src/io/scenario_runner.cpp
+  src/app/yaml_values.cpp
+  src/app/velocity_law_registry.cpp
+  src/app/controller_registry.cpp
+  src/app/integrator_registry.cpp
+  src/app/task_type_registry.cpp
 )
 target_include_directories(aiauv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

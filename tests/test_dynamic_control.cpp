@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "aiauv/control/dynamic_control.hpp"
+#include "aiauv/control/velocity_controllers.hpp"
 #include "aiauv/io/hdf5_reader.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/scenario_loader.hpp"
@@ -226,9 +228,11 @@ TEST(DynamicControlScenario, SetIntoAReferencedControllerFile) {
   const std::string path = sourcePath("scenarios/paper/fig2_smc.yaml");
   const Scenario sc = loadScenario(path, {{"controller.gains.phi", "0.02"},
                                           {"kinematic_control.tasks[1].gain", "[0.3, 0.4]"}});
-  EXPECT_EQ(sc.dynamic_control.smc.phi, VecX::Constant(14, 0.02));
-  EXPECT_DOUBLE_EQ(sc.dynamic_control.smc.k[0], 50.0);
-  EXPECT_DOUBLE_EQ(sc.dynamic_control.smc.k[6], 75.0);
+  const auto* smc = dynamic_cast<const FirstOrderSmc*>(sc.dynamic_control.law.get());
+  ASSERT_NE(smc, nullptr);
+  EXPECT_EQ(smc->gains().phi, VecX::Constant(14, 0.02));
+  EXPECT_DOUBLE_EQ(smc->gains().k[0], 50.0);
+  EXPECT_DOUBLE_EQ(smc->gains().k[6], 75.0);
   EXPECT_EQ(sc.controller_source, "inline");
   ASSERT_TRUE(sc.kinematic_control.has_value());
   EXPECT_DOUBLE_EQ(sc.kinematic_control->tasks[1].gain[1], 0.4);
@@ -275,6 +279,59 @@ TEST(DynamicControlScenario, SeparateControllerModelRecordsTheTrueTaskValues) {
                                    {{"duration_s", "1"}, {"output.links", "false"}});
   ASSERT_EQ(runScenario(t1, options).run.status, RunStatus::kCompleted);
   EXPECT_FALSE(Hdf5Reader(options.output_path).exists("/tasks/centre_pose/value_plant"));
+}
+
+// PID needs zeta_r_dot: every evaluation also runs the kinematic layer at +-delta along the
+// motion. What is recorded after it is the centre point's, exactly as the kinematic layer gives
+// it there on its own (and not the shifted points', which differ: the robot moves).
+TEST(DynamicControlRecording, RecordsTheCentreEvaluationNotTheShiftedOnes) {
+  TempDir dir;
+  const Scenario sc = loadScenario(dir.write("s.yaml", scenarioText("pid.yaml")));
+  const RobotModel model(sc.controller_robot);
+  DynamicControl control(model, *sc.kinematic_control, sc.dynamic_control);
+  ASSERT_TRUE(control.law().needs().zeta_r_dot);
+  PlantState state = sc.initial_state;
+  for (int i = 0; i < model.numVelocities(); ++i)
+    state.zeta[i] = 0.02 * (i + 1) * (i % 2 == 0 ? 1.0 : -1.0);
+  VecX xc = VecX::Zero(control.numStates()), xc_dot = xc;
+  control.initialState(0.0, state, xc);
+  ActuatorCommand cmd;
+  cmd.u = VecX::Zero(model.numThrusters() + model.numJoints());
+  cmd.tau = VecX::Zero(model.numVelocities());
+  MemorySink sink;
+  control.declareSignals(sink);
+  const double t = 0.3;
+  control.evaluate(t, state, xc, cmd, xc_dot);
+  control.recordSignals(sink);
+
+  const KinematicController kinematics(model, *sc.kinematic_control);
+  KinematicData data = kinematics.makeData();
+  KinematicOutputs centre = kinematics.makeOutputs(), shifted = centre;
+  const int nk = kinematics.numStates();
+  VecX kin_dot = VecX::Zero(nk);
+  kinematics.evaluate(t, state, xc.head(nk), data, centre, kin_dot);
+  PlantState moved = state;
+  integrateConfiguration(state.config, state.zeta, -1e-6, moved.config);
+  kinematics.evaluate(t - 1e-6, moved, xc.head(nk), data, shifted, kin_dot);
+
+  const auto recorded = [&](const std::string& path) {
+    const MemorySink::Series& s = sink.series(path);
+    EXPECT_EQ(s.samples(), 1) << path;
+    return Eigen::Map<const VecX>(s.data.data(), s.sample_size);
+  };
+  for (size_t i = 0; i < kinematics.tasks().size(); ++i) {
+    const std::string base = "/tasks/" + kinematics.tasks()[i].name();
+    ASSERT_NE(shifted.value[i], centre.value[i]) << "the shifted point must differ: " << base;
+    EXPECT_EQ(recorded(base + "/value"), centre.value[i]) << base;
+    EXPECT_EQ(recorded(base + "/error"), centre.error[i]) << base;
+    EXPECT_EQ(recorded(base + "/reference"), centre.reference[i]) << base;
+  }
+  ASSERT_NE(shifted.zeta_r, centre.zeta_r);
+  EXPECT_EQ(recorded("/control/zeta_ref"), centre.zeta_r);
+  EXPECT_EQ(recorded("/control/s"), VecX(state.zeta - centre.zeta_r));
+  EXPECT_EQ(control.kinematicOutputs().zeta_r, centre.zeta_r);
+  // zeta_r_dot is not zero: the shifted evaluations did run.
+  EXPECT_GT(recorded("/control/zeta_ref_rate").norm(), 0.0);
 }
 
 }  // namespace

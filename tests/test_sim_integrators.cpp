@@ -294,7 +294,7 @@ struct Trajectory {
 
 /// The example scenario, shortened to 3 s with the turn at 1 s and the coast at 2 s, run with
 /// the given integrator through the run loop (in memory).
-Trajectory runTable1OpenLoop(IntegratorMethod method, double step_or_rtol) {
+Trajectory runTable1OpenLoop(const std::string& method, double step_or_rtol) {
   const Scenario sc = loadScenario(exampleScenarioPath(), {{"duration_s", "3"},
                                                            {"open_loop.thrust_n[1].time_s", "1"},
                                                            {"open_loop.thrust_n[2].time_s", "2"}});
@@ -311,12 +311,12 @@ Trajectory runTable1OpenLoop(IntegratorMethod method, double step_or_rtol) {
   RunSettings rs;
   rs.duration_s = sc.duration_s;
   rs.output_rate_hz = 20.0;
-  if (method == IntegratorMethod::kRk4) {
+  if (method == "rk4") {
     integrator = makeRk4Integrator(rhs, loop.stateSize(), step_or_rtol);
     rs.quaternion_tolerance = 1e-9;
   } else {
     CvodeSettings cs;
-    cs.method = method == IntegratorMethod::kCvodeBdf ? CvodeMethod::kBdf : CvodeMethod::kAdams;
+    cs.method = method == "cvode_bdf" ? CvodeMethod::kBdf : CvodeMethod::kAdams;
     cs.rtol = step_or_rtol;
     cs.atol = step_or_rtol * 1e-2;
     integrator = makeCvodeIntegrator(rhs, loop.stateSize(), cs);
@@ -360,10 +360,10 @@ double maxDifference(const Trajectory& a, const Trajectory& b) {
 }
 
 TEST(SimIntegrators, Rk4AndCvodeAgreeOnTheTable1OpenLoop) {
-  const Trajectory rk4 = runTable1OpenLoop(IntegratorMethod::kRk4, 1e-3);
-  const Trajectory rk4_half = runTable1OpenLoop(IntegratorMethod::kRk4, 5e-4);
-  const Trajectory bdf = runTable1OpenLoop(IntegratorMethod::kCvodeBdf, 1e-8);
-  const Trajectory adams = runTable1OpenLoop(IntegratorMethod::kCvodeAdams, 1e-8);
+  const Trajectory rk4 = runTable1OpenLoop("rk4", 1e-3);
+  const Trajectory rk4_half = runTable1OpenLoop("rk4", 5e-4);
+  const Trajectory bdf = runTable1OpenLoop("cvode_bdf", 1e-8);
+  const Trajectory adams = runTable1OpenLoop("cvode_adams", 1e-8);
   for (const Trajectory* t : {&rk4, &rk4_half, &bdf, &adams}) {
     ASSERT_EQ(t->result.status, RunStatus::kCompleted) << t->result.message;
     ASSERT_EQ(t->time.size(), 61u);

@@ -85,7 +85,7 @@ TEST_F(SimScenarioLoader, LoadsTheExampleScenario) {
   const Scenario sc = loadScenario(exampleScenarioPath());
   EXPECT_EQ(sc.name, "open_loop_surge");
   EXPECT_EQ(sc.duration_s, 30.0);
-  EXPECT_EQ(sc.integrator.method, IntegratorMethod::kRk4);
+  EXPECT_EQ(sc.integrator.method, "rk4");
   EXPECT_EQ(sc.integrator.step_s, 1e-3);
   ASSERT_EQ(sc.open_loop.thrust_n.size(), 3u);
   EXPECT_EQ(sc.open_loop.thrust_n[1].time_s, 10.0);
@@ -108,7 +108,7 @@ TEST_F(SimScenarioLoader, MinimalScenarioGetsTheDocumentedDefaults) {
   EXPECT_EQ(sc.initial_state.config.p_world_base_m, Vec3::Zero());
   EXPECT_EQ(sc.initial_state.config.joint_angles_rad, VecX::Zero(8));
   EXPECT_EQ(sc.initial_state.zeta, VecX::Zero(14));
-  EXPECT_EQ(sc.integrator.method, IntegratorMethod::kRk4);
+  EXPECT_EQ(sc.integrator.method, "rk4");
   EXPECT_EQ(sc.integrator.step_s, 1e-4);
   EXPECT_EQ(sc.integrator.cvode.rtol, 1e-6);
   EXPECT_EQ(sc.integrator.cvode.atol, 1e-8);
@@ -137,7 +137,7 @@ TEST_F(SimScenarioLoader, CvodeDefaultsAndSettings) {
       "             initial_step_s: 1.0e-5, max_num_steps: 5000, max_order: 7}\n"
       "control_timing: {mode: sampled, rate_hz: 200}\n"
       "output: {path: out/x.h5, rate_hz: 25, links: false, chunk_samples: 64, compression: 0}\n"));
-  EXPECT_EQ(sc.integrator.method, IntegratorMethod::kCvodeAdams);
+  EXPECT_EQ(sc.integrator.method, "cvode_adams");
   EXPECT_EQ(sc.integrator.cvode.method, CvodeMethod::kAdams);
   EXPECT_EQ(sc.integrator.cvode.rtol, 1e-7);
   EXPECT_EQ(sc.integrator.cvode.atol, 1e-9);
@@ -355,7 +355,7 @@ TEST_F(SimScenarioLoader, SetCreatesAbsentOptionalKeys) {
       path, {parseOverride("output.rate_hz=7"), parseOverride("integrator.method=cvode_bdf"),
              parseOverride("name=swept")});
   EXPECT_EQ(sc.output.rate_hz, 7.0);
-  EXPECT_EQ(sc.integrator.method, IntegratorMethod::kCvodeBdf);
+  EXPECT_EQ(sc.integrator.method, "cvode_bdf");
   EXPECT_EQ(sc.name, "swept");
   EXPECT_EQ(sc.output.path, "swept.h5");
   EXPECT_NE(sc.resolved_yaml.find("rate_hz: 7"), std::string::npos) << sc.resolved_yaml;

@@ -9,6 +9,11 @@
 
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/model/robot_model.hpp"
+#include "app/controller_registry.hpp"
+#include "app/integrator_registry.hpp"
+#include "app/registry_yaml.hpp"
+#include "app/task_type_registry.hpp"
+#include "app/yaml_values.hpp"
 #include "io/input_file.hpp"
 #include "io/robot_yaml.hpp"
 #include "io/yaml_reader.hpp"
@@ -22,10 +27,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using app::kMaxDamping;
+using app::kMaxGain;
+using app::kMaxOffset_m;
+using app::linkIndex;
+using app::scalarOrList;
 using io::YamlNode;
 
-const std::vector<std::string> kControllerTypes = {
-    "open_loop", "kinematic_only", "smc", "gsta", "pid", "feedback_linearisation"};
 const std::vector<std::string> kKinematicKeys = {
     "coordinate_link",    "null_space",          "feedforward", "damping_max",
     "singular_threshold", "projector_tolerance", "tasks"};
@@ -42,11 +50,6 @@ const std::vector<std::string> kTaskKeys = {"name",
                                             "setpoints",
                                             "interpolation",
                                             "filter"};
-const std::vector<std::string> kTaskTypes = {"link_pose", "link_position", "link_orientation",
-                                             "joint_configuration"};
-const std::vector<std::string> kPoseComponents = {"x", "y", "z", "roll", "pitch", "yaw"};
-const std::vector<std::string> kPositionComponents = {"x", "y", "z"};
-const std::vector<std::string> kOrientationComponents = {"roll", "pitch", "yaw"};
 const std::vector<std::string> kFilterKeys = {"natural_frequency_rad_s", "damping", "max_velocity"};
 const std::vector<std::string> kScenarioKeys = {
     "controller", "kinematic_control", "name",          "description",
@@ -63,7 +66,6 @@ const std::vector<std::string> kIntegratorKeys = {
     "method",        "step_s",     "rtol",
     "atol",          "max_step_s", "initial_step_s",
     "max_num_steps", "max_order",  "quaternion_tolerance"};
-const std::vector<std::string> kMethods = {"rk4", "cvode_bdf", "cvode_adams"};
 const std::vector<std::string> kTimingKeys = {"mode", "rate_hz"};
 const std::vector<std::string> kTimingModes = {"continuous", "sampled"};
 const std::vector<std::string> kOpenLoopKeys = {"interpolation", "thrust_n", "joint_torque_nm",
@@ -79,11 +81,8 @@ constexpr double kMinStep_s = 1e-9;
 constexpr double kMaxRate_hz = 1e7;
 constexpr double kMaxTolerance = 1.0;
 constexpr double kMaxInput = 1e15;  // scheduled thrusts, torques and forces (N, N m)
-constexpr double kMaxGain = 1e9;
 constexpr double kMaxSetpoint = 1e6;  // m and rad
-constexpr double kMaxOffset_m = 1e3;
 constexpr double kMaxFilterFrequency_rad_s = 1e4;
-constexpr double kMaxDamping = 1e3;
 constexpr double kMaxTimeConstant_s = 1e4;
 constexpr double kMaxNoise = 1e3;
 
@@ -266,7 +265,7 @@ std::string formatNumber(double v) {
 IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
   IntegratorConfig c;
   node.checkKeys(kIntegratorKeys);
-  if (auto v = node.find("method")) c.method = static_cast<IntegratorMethod>(v->asChoice(kMethods));
+  if (auto v = node.find("method")) c.method = app::lookup(app::integratorRegistry(), *v).name;
   if (auto v = node.find("step_s")) {
     c.step_s = v->asPositiveDouble();
     if (c.step_s > duration_s) v->fail("the step must not exceed duration_s");
@@ -284,10 +283,7 @@ IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
   if (auto v = node.find("max_order")) c.cvode.max_order = v->asIntInRange(1, 12);
   if (auto v = node.find("quaternion_tolerance"))
     c.quaternion_tolerance = v->asPositiveDoubleAtMost(kMaxTolerance);
-  c.cvode.method =
-      c.method == IntegratorMethod::kCvodeAdams ? CvodeMethod::kAdams : CvodeMethod::kBdf;
-  if (c.method == IntegratorMethod::kCvodeBdf && c.cvode.max_order > 5)
-    node.required("max_order").fail("BDF supports orders 1 to 5");
+  app::integratorRegistry().at(c.method).configure(node, c);
   return c;
 }
 
@@ -384,71 +380,6 @@ OutputConfig readOutput(const std::optional<YamlNode>& section, const std::strin
   return c;
 }
 
-int linkIndex(const YamlNode& node, const RobotModel& model) {
-  if (node.isPlainScalar()) {
-    const std::string text = node.asString();
-    if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) {
-      const int k = node.asIntInRange(1, model.numLinks());
-      return k - 1;  // 1-based position, as in robot files
-    }
-  }
-  const std::string name = node.asNonEmptyString();
-  const int i = model.findLink(name);
-  if (i < 0) {
-    std::vector<std::string> names;
-    for (const LinkModel& l : model.links())
-      names.push_back(l.name);
-    const auto close = io::closestMatch(name, names);
-    node.fail("unknown link '" + name + "'" + (close ? "; did you mean '" + *close + "'?" : ""));
-  }
-  return i;
-}
-
-/// A scalar (applied to every component) or a list of `size` numbers, each checked by `check`.
-template <typename Check>
-std::vector<double> scalarOrList(const YamlNode& node, int size, Check check) {
-  std::vector<double> out;
-  if (node.isSequence()) {
-    if (static_cast<int>(node.size()) != size)
-      node.fail("expected " + std::to_string(size) + " values (one per task component), got " +
-                node.describe());
-    for (const YamlNode& e : node.elements())
-      out.push_back(check(e));
-  } else {
-    out.assign(static_cast<size_t>(size), check(node));
-  }
-  return out;
-}
-
-std::vector<int> readComponents(const YamlNode& node, TaskType type, const RobotModel& model) {
-  std::vector<int> out;
-  const std::vector<std::string>* names = nullptr;
-  std::vector<std::string> joint_names;
-  switch (type) {
-    case TaskType::kLinkPose:
-      names = &kPoseComponents;
-      break;
-    case TaskType::kLinkPosition:
-      names = &kPositionComponents;
-      break;
-    case TaskType::kLinkOrientation:
-      names = &kOrientationComponents;
-      break;
-    case TaskType::kJointConfiguration:
-      for (const JointModel& j : model.joints())
-        joint_names.push_back(j.name);
-      names = &joint_names;
-      break;
-  }
-  for (const YamlNode& e : node.elements()) {
-    const int c = static_cast<int>(e.asChoice(*names));
-    if (std::find(out.begin(), out.end(), c) != out.end()) e.fail("component given twice");
-    out.push_back(c);
-  }
-  if (out.empty()) node.fail("expected at least one component");
-  return out;
-}
-
 KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotModel& model) {
   node.checkKeys(kKinematicKeys);
   KinematicControlConfig kc;
@@ -477,27 +408,11 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     if (std::find(names.begin(), names.end(), spec.name) != names.end())
       name.fail("duplicate task name '" + spec.name + "'");
     names.push_back(spec.name);
-    spec.type = static_cast<TaskType>(t.required("type").asChoice(kTaskTypes));
-    const bool link_task = spec.type != TaskType::kJointConfiguration;
-    if (link_task) {
-      spec.link = linkIndex(t.required("link"), model);
-    } else if (auto v = t.find("link")) {
-      v->fail("a joint_configuration task has no link");
-    }
-    if (auto v = t.find("point_m")) spec.point_m = v->asVec3Bounded(kMaxOffset_m);
-    if (auto v = t.find("components")) spec.components = readComponents(*v, spec.type, model);
-    if (auto v = t.find("position_frame"))
-      spec.position_frame = v->asChoice({"link", "inertial"}) == 0 ? PositionErrorFrame::kLink
-                                                                   : PositionErrorFrame::kInertial;
-    if (auto v = t.find("orientation_jacobian"))
-      spec.orientation_jacobian = v->asChoice({"body_rates", "analytic"}) == 0
-                                      ? OrientationJacobian::kBodyRates
-                                      : OrientationJacobian::kAnalytic;
+    const app::TaskTypeEntry& type = app::lookup(app::taskTypeRegistry(), t.required("type"));
+    spec.type = type.type;
+    type.read(t, model, spec);
     int m = static_cast<int>(spec.components.size());
-    if (m == 0)
-      m = spec.type == TaskType::kLinkPose             ? 6
-          : spec.type == TaskType::kJointConfiguration ? model.numJoints()
-                                                       : 3;
+    if (m == 0) m = static_cast<int>(type.component_names(model).size());
     const YamlNode gain = t.required("gain");
     if (!gain.isSequence() || static_cast<int>(gain.size()) != m)
       gain.fail("expected " + std::to_string(m) + " gains (one per task component), got " +
@@ -559,91 +474,13 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
   return kc;
 }
 
-/// A gain: one number for every component of zeta, or a list of 6 + n numbers.
-VecX readGain(const YamlNode& gains, const std::string& key, int nv, bool positive) {
-  const YamlNode node = gains.required(key);
-  const std::vector<double> values = scalarOrList(node, nv, [&](const YamlNode& e) {
-    return positive ? e.asPositiveDoubleAtMost(kMaxGain) : e.asNonNegativeDoubleAtMost(kMaxGain);
-  });
-  return Eigen::Map<const VecX>(values.data(), nv);
-}
-
-/// `restoring_compensation`: model (1), none (0), or a number k: the law uses k g_hat.
-double readRestoringScale(const YamlNode& node) {
-  if (node.isScalar() && (node.asString() == "model" || node.asString() == "none"))
-    return node.asString() == "model" ? 1.0 : 0.0;
-  if (node.isScalar() && node.isPlainScalar()) {
-    try {
-      return node.asDoubleInRange(-10.0, 10.0);
-    } catch (const InputError&) {
-    }
-  }
-  node.fail("expected 'model', 'none' or a scale factor in [-10, 10], got " + node.describe());
-}
-
+/// The controller section: its type's registry entry reads the rest (gains, allocation, ...).
 void readController(const YamlNode& node, const RobotModel& model, Scenario& sc) {
   node.checkKeys({"type", "gains", "allocation", "restoring_compensation"});
-  const YamlNode type = node.required("type");
-  const size_t kind = type.asChoice(kControllerTypes);
-  const int nv = model.numVelocities();
-  DynamicControlConfig& dc = sc.dynamic_control;
-  sc.controller = kind <= 1 ? static_cast<ControllerType>(kind) : ControllerType::kDynamic;
-  if (kind <= 1) {
-    if (node.has("gains")) node.required("gains").fail("this controller type has no gains");
-    if (node.has("allocation"))
-      node.required("allocation").fail("this controller type has no allocation");
-    if (node.has("restoring_compensation"))
-      node.required("restoring_compensation").fail("this controller type has no restoring term");
-    return;
-  }
-  const YamlNode g = node.required("gains");
-  switch (kind) {
-    case 2:
-      dc.law = VelocityLaw::kSmc;
-      g.checkKeys({"k", "k_d", "phi", "ideal_sign"});
-      dc.smc.k = readGain(g, "k", nv, true);
-      dc.smc.k_d = readGain(g, "k_d", nv, false);
-      dc.smc.ideal_sign = g.has("ideal_sign") && g.required("ideal_sign").asBool();
-      dc.smc.phi =
-          dc.smc.ideal_sign && !g.has("phi") ? VecX::Ones(nv) : readGain(g, "phi", nv, true);
-      break;
-    case 3:
-      dc.law = VelocityLaw::kGsta;
-      g.checkKeys({"beta", "epsilon", "lambda", "gamma1", "omega1", "alpha_m", "k1_0"});
-      dc.gsta.beta = readGain(g, "beta", nv, true);
-      dc.gsta.epsilon = readGain(g, "epsilon", nv, true);
-      dc.gsta.lambda = readGain(g, "lambda", nv, true);
-      dc.gsta.gamma1 = readGain(g, "gamma1", nv, true);
-      dc.gsta.omega1 = readGain(g, "omega1", nv, true);
-      dc.gsta.alpha_m = readGain(g, "alpha_m", nv, true);
-      dc.gsta.k1_0 = readGain(g, "k1_0", nv, true);
-      break;
-    case 4:
-      dc.law = VelocityLaw::kPid;
-      g.checkKeys({"k_p", "k_i", "k_d"});
-      dc.pid.k_p = readGain(g, "k_p", nv, true);
-      dc.pid.k_i = readGain(g, "k_i", nv, false);
-      dc.pid.k_d = readGain(g, "k_d", nv, false);
-      break;
-    default:
-      dc.law = VelocityLaw::kFeedbackLinearisation;
-      g.checkKeys({"k_p"});
-      dc.feedback_linearisation.k_p = readGain(g, "k_p", nv, true);
-      break;
-  }
-  if (auto a = node.find("allocation")) {
-    a->checkKeys({"mode", "damping", "singular_threshold"});
-    if (auto m = a->find("mode")) {
-      const size_t mode = m->asChoice({"damped", "variable", "ideal"});
-      dc.ideal_actuation = mode == 2;
-      dc.allocation.mode = mode == 1 ? AllocationDamping::kVariable : AllocationDamping::kConstant;
-    }
-    if (auto d = a->find("damping"))
-      dc.allocation.damping = d->asNonNegativeDoubleAtMost(kMaxDamping);
-    if (auto d = a->find("singular_threshold"))
-      dc.allocation.singular_threshold = d->asPositiveDoubleAtMost(kMaxDamping);
-  }
-  if (auto r = node.find("restoring_compensation")) dc.restoring_scale = readRestoringScale(*r);
+  const app::ControllerEntry& entry = app::lookup(app::controllerRegistry(), node.required("type"));
+  sc.controller = entry.type;
+  sc.controller_name = entry.name;
+  entry.read(node, model, sc);
 }
 
 Scenario readScenario(const YamlNode& root, const std::string& path,
@@ -687,7 +524,8 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
   sc.duration_s = root.required("duration_s").asPositiveDoubleAtMost(kMaxDuration_s);
 
   if (auto v = root.find("integrator")) sc.integrator = readIntegrator(*v, sc.duration_s);
-  if (sc.integrator.method == IntegratorMethod::kRk4 &&
+  const app::IntegratorEntry& integrator = app::integratorRegistry().at(sc.integrator.method);
+  if (integrator.fixed_step &&
       sc.duration_s / sc.integrator.step_s > scenario_limits::kMaxRk4Steps) {
     const auto step =
         root.find("integrator") ? root.required("integrator").find("step_s") : std::nullopt;
@@ -697,8 +535,7 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
               " RK4 steps, more than the limit of " + formatNumber(scenario_limits::kMaxRk4Steps));
   }
   if (sc.integrator.quaternion_tolerance == 0.0)
-    sc.integrator.quaternion_tolerance =
-        sc.integrator.method == IntegratorMethod::kRk4 ? 1e-9 : 1e-6;
+    sc.integrator.quaternion_tolerance = integrator.default_quaternion_tolerance;
   if (auto v = root.find("control_timing")) {
     v->checkKeys(kTimingKeys);
     if (auto m = v->find("mode")) sc.control_timing.sampled = m->asChoice(kTimingModes) == 1;

@@ -19,6 +19,7 @@
 #include "aiauv/sim/closed_loop.hpp"
 #include "aiauv/sim/open_loop_control.hpp"
 #include "aiauv/version.hpp"
+#include "app/integrator_registry.hpp"
 
 #ifndef AIAUV_YAML_CPP_VERSION
 #define AIAUV_YAML_CPP_VERSION "unknown"
@@ -49,8 +50,7 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, ClosedLoop
   OdeRhs rhs = [&loop](double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {
     loop.rhs(t, x, x_dot);
   };
-  if (c.method == IntegratorMethod::kRk4) return makeRk4Integrator(rhs, loop.stateSize(), c.step_s);
-  return makeCvodeIntegrator(rhs, loop.stateSize(), c.cvode);
+  return app::integratorRegistry().at(c.method).make(c, std::move(rhs), loop.stateSize());
 }
 
 std::string readText(const std::string& path) {
@@ -89,12 +89,7 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
     w.writeStrings("/provenance/robot_file", {readText(sc.robot_source)});
   if (sc.controller_robot_source != "inline" && sc.controller_robot_source != sc.robot_source)
     w.writeStrings("/provenance/controller_robot_file", {readText(sc.controller_robot_source)});
-  const char* laws[] = {"smc", "gsta", "pid", "feedback_linearisation"};
-  w.setAttribute("/", "controller",
-                 sc.controller == ControllerType::kOpenLoop ? "open_loop"
-                 : sc.controller == ControllerType::kKinematicOnly
-                     ? "kinematic_only"
-                     : laws[static_cast<int>(sc.dynamic_control.law)]);
+  w.setAttribute("/", "controller", sc.controller_name);
   if (sc.controller == ControllerType::kDynamic) {
     w.setAttribute("/", "actuation", sc.dynamic_control.ideal_actuation ? "ideal" : "allocation");
     w.setAttribute("/", "controller_source", sc.controller_source);
@@ -107,15 +102,9 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
       w.writeStrings("/provenance/kinematic_control_file", {readText(sc.kinematic_control_source)});
   }
   const IntegratorConfig& ic = sc.integrator;
-  const char* methods[] = {"rk4", "cvode_bdf", "cvode_adams"};
-  w.setAttribute("/", "integrator", methods[static_cast<int>(ic.method)]);
-  if (ic.method == IntegratorMethod::kRk4) {
-    w.setAttribute("/", "integrator_step_s", ic.step_s);
-  } else {
-    w.setAttribute("/", "integrator_rtol", ic.cvode.rtol);
-    w.setAttribute("/", "integrator_atol", ic.cvode.atol);
-    w.setAttribute("/", "integrator_max_step_s", ic.cvode.max_step_s);
-  }
+  w.setAttribute("/", "integrator", ic.method);
+  for (const auto& [name, value] : app::integratorRegistry().at(ic.method).attributes(ic))
+    w.setAttribute("/", name, value);
   w.setAttribute("/", "control_timing", sc.control_timing.sampled ? "sampled" : "continuous");
   if (sc.control_timing.sampled) w.setAttribute("/", "control_rate_hz", sc.control_timing.rate_hz);
   w.setAttribute("/", "output_rate_hz", sc.output.rate_hz);

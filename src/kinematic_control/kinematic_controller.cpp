@@ -21,8 +21,7 @@ KinematicController::KinematicController(const RobotModel& controller_model,
                                          KinematicControlConfig config)
     : model_(controller_model),
       config_(std::move(config)),
-      srmtp_(controller_model, makeTasks(controller_model, config_.tasks), config_.srmtp),
-      ws_(controller_model) {
+      srmtp_(controller_model, makeTasks(controller_model, config_.tasks), config_.srmtp) {
   if (config_.setpoints.size() != config_.tasks.size())
     throw std::invalid_argument("one set-point schedule per task");
   for (int i = 0; i < srmtp_.numTasks(); ++i) {
@@ -40,22 +39,37 @@ KinematicController::KinematicController(const RobotModel& controller_model,
     filters_.emplace_back(components);
     state_offset_.push_back(n_states_);
     n_states_ += filters_.back().stateSize();
-    const int m = task.dimension();
-    raw_.emplace_back(VecX::Zero(m));
-    desired_.emplace_back(VecX::Zero(m));
-    desired_rate_.emplace_back(VecX::Zero(m));
-    value_.emplace_back(VecX::Zero(m));
-    error_.emplace_back(VecX::Zero(m));
   }
-  zeta_r_ = VecX::Zero(controller_model.numVelocities());
 }
 
-void KinematicController::initialState(const PlantState& initial, Eigen::Ref<VecX> xc) {
-  updateKinematics(model_, ws_, initial.config);
+KinematicData KinematicController::makeData() const {
+  return KinematicData{DynamicsWorkspace(model_), srmtp_, SrmtpDiagnostics{},
+                       VecX::Zero(model_.numVelocities())};
+}
+
+KinematicOutputs KinematicController::makeOutputs() const {
+  KinematicOutputs out;
+  out.zeta_r = VecX::Zero(model_.numVelocities());
+  for (const Task& task : srmtp_.tasks()) {
+    const int m = task.dimension();
+    for (std::vector<VecX>* v :
+         {&out.setpoint, &out.reference, &out.reference_rate, &out.value, &out.error})
+      v->emplace_back(VecX::Zero(m));
+  }
+  out.config = PlantState::zero(model_).config;
+  return out;
+}
+
+void KinematicController::initialState(const PlantState& initial, Eigen::Ref<VecX> xc) const {
+  // Once per run: a workspace of its own keeps this const (and the caller's data untouched).
+  DynamicsWorkspace ws(model_);
+  updateKinematics(model_, ws, initial.config);
+  VecX value;
   for (int i = 0; i < srmtp_.numTasks(); ++i) {
     if (filters_[i].size() == 0) continue;
-    srmtp_.tasks()[i].value(ws_, initial.config, value_[i]);
-    filters_[i].initialState(value_[i], xc.segment(state_offset_[i], filters_[i].stateSize()));
+    value.resize(srmtp_.tasks()[i].dimension());
+    srmtp_.tasks()[i].value(ws, initial.config, value);
+    filters_[i].initialState(value, xc.segment(state_offset_[i], filters_[i].stateSize()));
   }
 }
 
@@ -70,37 +84,36 @@ std::vector<double> KinematicController::eventTimes() const {
 }
 
 void KinematicController::evaluate(double t, const PlantState& measured,
-                                   const Eigen::Ref<const VecX>& xc, Eigen::Ref<VecX> xc_dot) {
+                                   const Eigen::Ref<const VecX>& xc, KinematicData& data,
+                                   KinematicOutputs& out, Eigen::Ref<VecX> xc_dot) const {
   for (int i = 0; i < srmtp_.numTasks(); ++i) {
-    config_.setpoints[i].setpoint.evaluate(t, raw_[i]);
+    config_.setpoints[i].setpoint.evaluate(t, out.setpoint[i]);
     const ReferenceFilterBank& f = filters_[i];
     if (f.size() == 0) {
-      desired_[i] = raw_[i];
-      desired_rate_[i].setZero();
+      out.reference[i] = out.setpoint[i];
+      out.reference_rate[i].setZero();
       continue;
     }
     const auto state = xc.segment(state_offset_[i], f.stateSize());
-    f.derivative(state, raw_[i], xc_dot.segment(state_offset_[i], f.stateSize()));
-    f.position(state, desired_[i]);
-    f.velocity(state, desired_rate_[i]);
+    f.derivative(state, out.setpoint[i], xc_dot.segment(state_offset_[i], f.stateSize()));
+    f.position(state, out.reference[i]);
+    f.velocity(state, out.reference_rate[i]);
   }
-  updateKinematics(model_, ws_, measured.config);
-  last_config_.p_world_base_m = measured.config.p_world_base_m;  // no reallocation once sized
-  last_config_.q_world_base = measured.config.q_world_base;
-  last_config_.joint_angles_rad = measured.config.joint_angles_rad;
-  // Diagnostics (SVDs, P of eq. 16) cost more than zeta_r itself: computed when recording.
-  srmtp_.compute(model_, ws_, measured.config, desired_, desired_rate_, zeta_r_, &error_);
+  updateKinematics(model_, data.ws, measured.config);
+  out.config = measured.config;  // sized alike: no reallocation
+  data.srmtp.compute(model_, data.ws, measured.config, out.reference, out.reference_rate,
+                     out.zeta_r, &out.error);
   for (int i = 0; i < srmtp_.numTasks(); ++i)
-    value_[i] = srmtp_.lastValues()[i];
+    out.value[i] = data.srmtp.lastValues()[i];
 }
 
-void KinematicController::declareSignals(RecordSink& sink) {
+KinematicChannels KinematicController::declareSignals(RecordSink& sink) const {
+  KinematicChannels ch;
   const int nv = model_.numVelocities();
-  for (int i = 0; i < srmtp_.numTasks(); ++i) {
-    const Task& task = srmtp_.tasks()[i];
+  for (const Task& task : srmtp_.tasks()) {
     const std::string base = "/tasks/" + task.name();
     const int m = task.dimension();
-    TaskChannels c{};
+    KinematicChannels::Task c{};
     c.value = sink.declare(base + "/value", {m}, "m, rad", "task value sigma");
     c.setpoint = sink.declare(base + "/setpoint", {m}, "m, rad", "raw set-point");
     c.reference = sink.declare(base + "/reference", {m}, "m, rad",
@@ -109,7 +122,7 @@ void KinematicController::declareSignals(RecordSink& sink) {
         sink.declare(base + "/reference_rate", {m}, "m/s, rad/s", "rate of the filtered set-point");
     c.error = sink.declare(base + "/error", {m}, "m, rad",
                            "sigma_d - sigma (angles wrapped; link-frame positions rotated)");
-    channels_.push_back(c);
+    ch.tasks.push_back(c);
     std::vector<double> comps(task.spec().components.begin(), task.spec().components.end());
     sink.writeArray(base + "/components", comps, {m}, "");
     sink.writeArray(base + "/gain",
@@ -117,42 +130,46 @@ void KinematicController::declareSignals(RecordSink& sink) {
                     "1/s");
   }
   const int k = srmtp_.numTasks();
-  ch_zeta_ref_ = sink.declare("/control/zeta_ref", {nv}, "m/s, rad/s",
-                              "reference velocity zeta_r of the SRMTP (model coordinates)");
-  ch_sigma_min_ = sink.declare("/kinematics/task_sigma_min", {k}, "1",
-                               "smallest singular value of each task Jacobian");
-  ch_damping_ = sink.declare("/kinematics/task_damping", {k}, "1",
-                             "damping lambda^2 of each task's damped least-squares inverse");
-  ch_stacked_ = sink.declare("/kinematics/stacked_sigma_min", {}, "1",
-                             "smallest singular value of the stacked task Jacobian");
-  ch_p_min_ = sink.declare("/kinematics/p_min_eigenvalue", {}, "1/s",
-                           "smallest eigenvalue of sym(P), paper eq. 16");
+  ch.zeta_ref = sink.declare("/control/zeta_ref", {nv}, "m/s, rad/s",
+                             "reference velocity zeta_r of the SRMTP (model coordinates)");
+  ch.sigma_min = sink.declare("/kinematics/task_sigma_min", {k}, "1",
+                              "smallest singular value of each task Jacobian");
+  ch.damping = sink.declare("/kinematics/task_damping", {k}, "1",
+                            "damping lambda^2 of each task's damped least-squares inverse");
+  ch.stacked = sink.declare("/kinematics/stacked_sigma_min", {}, "1",
+                            "smallest singular value of the stacked task Jacobian");
+  ch.p_min = sink.declare("/kinematics/p_min_eigenvalue", {}, "1/s",
+                          "smallest eigenvalue of sym(P), paper eq. 16");
+  return ch;
 }
 
-void KinematicController::recordSignals(RecordSink& sink) {
-  // The explicit SRMTP path for the diagnostics; it also overwrites the SRMTP's scratch with
-  // the same last evaluation (ws_ still holds last_config_'s kinematics).
-  VecX zeta_r;
-  srmtp_.compute(model_, ws_, last_config_, desired_, desired_rate_, zeta_r, nullptr,
-                 &diagnostics_);
+void KinematicController::recordSignals(RecordSink& sink, const KinematicChannels& ch,
+                                        const KinematicOutputs& out, KinematicData& data) const {
+  // The explicit SRMTP path at out's configuration, for the diagnostics (its zeta_r equals
+  // out.zeta_r to rounding; the recorded one is the hot path's).
+  updateKinematics(model_, data.ws, out.config);
+  data.srmtp.compute(model_, data.ws, out.config, out.reference, out.reference_rate,
+                     data.zeta_r_explicit, nullptr, &data.diagnostics);
   for (int i = 0; i < srmtp_.numTasks(); ++i) {
-    const TaskChannels& c = channels_[i];
-    sink.put(c.value, value_[i]);
-    sink.put(c.setpoint, raw_[i]);
-    sink.put(c.reference, desired_[i]);
-    sink.put(c.reference_rate, desired_rate_[i]);
-    sink.put(c.error, error_[i]);
+    const KinematicChannels::Task& c = ch.tasks[static_cast<size_t>(i)];
+    sink.put(c.value, out.value[i]);
+    sink.put(c.setpoint, out.setpoint[i]);
+    sink.put(c.reference, out.reference[i]);
+    sink.put(c.reference_rate, out.reference_rate[i]);
+    sink.put(c.error, out.error[i]);
   }
-  sink.put(ch_zeta_ref_, zeta_r_);
-  sink.put(ch_sigma_min_, diagnostics_.task_sigma_min);
-  sink.put(ch_damping_, diagnostics_.task_damping);
-  sink.put(ch_stacked_, &diagnostics_.stacked_sigma_min);
-  sink.put(ch_p_min_, &diagnostics_.p_min_eigenvalue);
+  sink.put(ch.zeta_ref, out.zeta_r);
+  sink.put(ch.sigma_min, data.diagnostics.task_sigma_min);
+  sink.put(ch.damping, data.diagnostics.task_damping);
+  sink.put(ch.stacked, &data.diagnostics.stacked_sigma_min);
+  sink.put(ch.p_min, &data.diagnostics.p_min_eigenvalue);
 }
 
 KinematicOnlyControl::KinematicOnlyControl(const RobotModel& controller_model,
                                            KinematicControlConfig config)
-    : kinematics_(controller_model, std::move(config)) {}
+    : kinematics_(controller_model, std::move(config)),
+      data_(kinematics_.makeData()),
+      outputs_(kinematics_.makeOutputs()) {}
 
 void KinematicOnlyControl::initialState(double /*t0*/, const PlantState& plant,
                                         Eigen::Ref<VecX> xc) const {
@@ -162,13 +179,21 @@ void KinematicOnlyControl::initialState(double /*t0*/, const PlantState& plant,
 void KinematicOnlyControl::evaluate(double t, const PlantState& measured,
                                     const Eigen::Ref<const VecX>& xc, ActuatorCommand& cmd,
                                     Eigen::Ref<VecX> xc_dot) {
-  kinematics_.evaluate(t, measured, xc, xc_dot);
+  kinematics_.evaluate(t, measured, xc, data_, outputs_, xc_dot);
   cmd.kinematic = true;
-  cmd.zeta = kinematics_.zetaRef();
+  cmd.zeta = outputs_.zeta_r;
   cmd.ideal = true;
   cmd.has_tau = true;
   cmd.tau.setZero();
   cmd.u.setZero();
+}
+
+void KinematicOnlyControl::declareSignals(RecordSink& sink) {
+  channels_ = kinematics_.declareSignals(sink);
+}
+
+void KinematicOnlyControl::recordSignals(RecordSink& sink) {
+  kinematics_.recordSignals(sink, channels_, outputs_, data_);
 }
 
 }  // namespace aiauv

@@ -4,6 +4,12 @@
 // (zeta = zeta_r, the assumption of the kinematic literature) and by the dynamic controllers,
 // which make zeta follow zeta_r. Works on the controller's model, which may differ from the
 // plant (paper Section 5.2.2).
+//
+// Model + data, as in the dynamics core: KinematicController is immutable once built (tasks,
+// schedules, filters); KinematicData is the scratch one user needs (workspace, SRMTP scratch);
+// evaluate() writes everything one evaluation produces into a KinematicOutputs, and recording
+// reads such an outputs struct, so a caller that evaluates at several points (DynamicControl's
+// zeta_r_dot) records the point it chooses.
 #include <string>
 #include <vector>
 
@@ -27,44 +33,67 @@ struct KinematicControlConfig {
   SrmtpSettings srmtp;
 };
 
+/// What one evaluation produces; per-task vectors in task order, each of the task's dimension.
+struct KinematicOutputs {
+  VecX zeta_r;  ///< reference velocity, model coordinates of the controller model
+  std::vector<VecX> setpoint;        ///< raw set-points sigma_d(t) [m, rad]
+  std::vector<VecX> reference;       ///< filtered set-points [m, rad]
+  std::vector<VecX> reference_rate;  ///< their rates [m/s, rad/s]
+  std::vector<VecX> value;           ///< task values sigma [m, rad]
+  std::vector<VecX> error;           ///< sigma_d - sigma [m, rad]
+  Configuration config;              ///< the configuration evaluated at
+};
+
+/// Scratch of one user of a KinematicController (not shared between threads or controllers).
+struct KinematicData {
+  DynamicsWorkspace ws;
+  Srmtp srmtp;  ///< the SRMTP with its scratch (tasks as the controller's)
+  SrmtpDiagnostics diagnostics;
+  VecX zeta_r_explicit;  ///< zeta_r of the explicit SRMTP path (diagnostics; not recorded)
+};
+
+/// Sink channels of the kinematic layer's datasets.
+struct KinematicChannels {
+  struct Task {
+    int value, setpoint, reference, reference_rate, error;
+  };
+  std::vector<Task> tasks;
+  int zeta_ref = -1, sigma_min = -1, damping = -1, stacked = -1, p_min = -1;
+};
+
 class KinematicController {
  public:
   KinematicController(const RobotModel& controller_model, KinematicControlConfig config);
 
   int numStates() const { return n_states_; }
+  const std::vector<Task>& tasks() const { return srmtp_.tasks(); }
+  KinematicData makeData() const;
+  KinematicOutputs makeOutputs() const;  ///< sized for this controller
+
   /// Filters start at rest at the task values of the initial configuration.
-  void initialState(const PlantState& initial, Eigen::Ref<VecX> xc);
+  void initialState(const PlantState& initial, Eigen::Ref<VecX> xc) const;
   std::vector<double> eventTimes() const;
 
-  /// zeta_r (model coordinates of the controller model) at time t for the measured state and
-  /// the filter states xc; writes the filter derivatives into xc_dot.
+  /// zeta_r and the task signals at time t for the measured state and the filter states xc
+  /// into out; the filter derivatives into xc_dot. No allocation once out and data are sized.
   void evaluate(double t, const PlantState& measured, const Eigen::Ref<const VecX>& xc,
-                Eigen::Ref<VecX> xc_dot);
-  const VecX& zetaRef() const { return zeta_r_; }
-  const Srmtp& srmtp() const { return srmtp_; }
+                KinematicData& data, KinematicOutputs& out, Eigen::Ref<VecX> xc_dot) const;
 
-  /// /tasks/<name>/{value,setpoint,reference,error}, /kinematics/* diagnostics, /control/zeta_ref.
-  void declareSignals(RecordSink& sink);
-  void recordSignals(RecordSink& sink);
+  /// /tasks/<name>/{value,setpoint,reference,reference_rate,error}, /kinematics/* diagnostics,
+  /// /control/zeta_ref.
+  KinematicChannels declareSignals(RecordSink& sink) const;
+  /// Records out, with the SRMTP diagnostics at out's configuration (the explicit path, run
+  /// on data: SVDs and P of eq. 16 cost more than zeta_r, so only output samples pay).
+  void recordSignals(RecordSink& sink, const KinematicChannels& channels,
+                     const KinematicOutputs& out, KinematicData& data) const;
 
  private:
   const RobotModel& model_;
   KinematicControlConfig config_;
-  Srmtp srmtp_;
-  DynamicsWorkspace ws_;
+  Srmtp srmtp_;  ///< the tasks and settings; copied into each KinematicData for its scratch
   std::vector<ReferenceFilterBank> filters_;
   std::vector<int> state_offset_;
   int n_states_ = 0;
-  // Last evaluation, for recording.
-  std::vector<VecX> raw_, desired_, desired_rate_, value_, error_;
-  VecX zeta_r_;
-  Configuration last_config_;
-  SrmtpDiagnostics diagnostics_;
-  struct TaskChannels {
-    int value, setpoint, reference, reference_rate, error;
-  };
-  std::vector<TaskChannels> channels_;
-  int ch_zeta_ref_ = -1, ch_sigma_min_ = -1, ch_damping_ = -1, ch_stacked_ = -1, ch_p_min_ = -1;
 };
 
 /// ControlSystem of the kinematic-only mode: the plant's velocity is set to zeta_r (no dynamics).
@@ -77,11 +106,14 @@ class KinematicOnlyControl final : public ControlSystem {
   std::vector<double> eventTimes() const override { return kinematics_.eventTimes(); }
   void evaluate(double t, const PlantState& measured, const Eigen::Ref<const VecX>& xc,
                 ActuatorCommand& cmd, Eigen::Ref<VecX> xc_dot) override;
-  void declareSignals(RecordSink& sink) override { kinematics_.declareSignals(sink); }
-  void recordSignals(RecordSink& sink) override { kinematics_.recordSignals(sink); }
+  void declareSignals(RecordSink& sink) override;
+  void recordSignals(RecordSink& sink) override;
 
  private:
-  mutable KinematicController kinematics_;
+  const KinematicController kinematics_;
+  KinematicData data_;
+  KinematicOutputs outputs_;  ///< of the last evaluation
+  KinematicChannels channels_;
 };
 
 }  // namespace aiauv

@@ -15,10 +15,9 @@
 
 namespace aiauv {
 
-enum class IntegratorMethod { kRk4, kCvodeBdf, kCvodeAdams };
-
 struct IntegratorConfig {
-  IntegratorMethod method = IntegratorMethod::kRk4;
+  /// A registered integrator (src/app/integrator_registry.cpp): rk4, cvode_bdf, cvode_adams.
+  std::string method = "rk4";
   double step_s = 1e-4;  ///< RK4 step (the paper's fixed step)
   CvodeSettings cvode;   ///< CVODE tolerances and limits (method set from `method`)
   /// Base-quaternion renormalisation threshold; 0 = method default (1e-9 RK4, 1e-6 CVODE).
@@ -78,6 +77,9 @@ struct Scenario {
   ControlTimingConfig control_timing;
   OpenLoopScheduleConfig open_loop;
   ControllerType controller = ControllerType::kOpenLoop;
+  /// The registered controller type (src/app/controller_registry.cpp): open_loop,
+  /// kinematic_only or a velocity law's name; the output's "controller" attribute.
+  std::string controller_name = "open_loop";
   /// Tasks, set-points, filters and SRMTP settings, with link and joint indices of the
   /// controller's robot. Required by every controller but open_loop.
   std::optional<KinematicControlConfig> kinematic_control;

@@ -1,0 +1,71 @@
+#include "app/controller_registry.hpp"
+
+#include "app/velocity_law_registry.hpp"
+#include "app/yaml_values.hpp"
+
+namespace aiauv::app {
+namespace {
+
+/// `restoring_compensation`: model (1), none (0), or a number k: the law uses k g_hat.
+double readRestoringScale(const io::YamlNode& node) {
+  if (node.isScalar() && (node.asString() == "model" || node.asString() == "none"))
+    return node.asString() == "model" ? 1.0 : 0.0;
+  if (node.isScalar() && node.isPlainScalar()) {
+    try {
+      return node.asDoubleInRange(-10.0, 10.0);
+    } catch (const InputError&) {
+    }
+  }
+  node.fail("expected 'model', 'none' or a scale factor in [-10, 10], got " + node.describe());
+}
+
+/// open_loop and kinematic_only: nothing but the type.
+void readWithoutLaw(const io::YamlNode& node, const RobotModel& /*model*/, Scenario& /*sc*/) {
+  if (node.has("gains")) node.required("gains").fail("this controller type has no gains");
+  if (node.has("allocation"))
+    node.required("allocation").fail("this controller type has no allocation");
+  if (node.has("restoring_compensation"))
+    node.required("restoring_compensation").fail("this controller type has no restoring term");
+}
+
+/// A dynamic controller: the law's gains, the allocation and the restoring assumption.
+void readDynamic(const VelocityLawEntry& law, const io::YamlNode& node, const RobotModel& model,
+                 Scenario& sc) {
+  DynamicControlConfig& dc = sc.dynamic_control;
+  dc.law = law.build(node.required("gains"), model.numVelocities());
+  if (auto a = node.find("allocation")) {
+    a->checkKeys({"mode", "damping", "singular_threshold"});
+    if (auto m = a->find("mode")) {
+      const size_t mode = m->asChoice({"damped", "variable", "ideal"});
+      dc.ideal_actuation = mode == 2;
+      dc.allocation.mode = mode == 1 ? AllocationDamping::kVariable : AllocationDamping::kConstant;
+    }
+    if (auto d = a->find("damping"))
+      dc.allocation.damping = d->asNonNegativeDoubleAtMost(kMaxDamping);
+    if (auto d = a->find("singular_threshold"))
+      dc.allocation.singular_threshold = d->asPositiveDoubleAtMost(kMaxDamping);
+  }
+  if (auto r = node.find("restoring_compensation")) dc.restoring_scale = readRestoringScale(*r);
+}
+
+std::vector<ControllerEntry> entries() {
+  std::vector<ControllerEntry> out = {
+      {"open_loop", ControllerType::kOpenLoop, &readWithoutLaw},
+      {"kinematic_only", ControllerType::kKinematicOnly, &readWithoutLaw},
+  };
+  for (const VelocityLawEntry& law : velocityLawRegistry().entries())
+    out.push_back({law.name, ControllerType::kDynamic,
+                   [&law](const io::YamlNode& node, const RobotModel& model, Scenario& sc) {
+                     readDynamic(law, node, model, sc);
+                   }});
+  return out;
+}
+
+}  // namespace
+
+const Registry<ControllerEntry>& controllerRegistry() {
+  static const Registry<ControllerEntry> registry("controller type", entries());
+  return registry;
+}
+
+}  // namespace aiauv::app

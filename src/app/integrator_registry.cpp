@@ -1,0 +1,52 @@
+#include "app/integrator_registry.hpp"
+
+namespace aiauv::app {
+namespace {
+
+// ---- rk4 ------------------------------------------------------------------------------------
+
+void configureRk4(const io::YamlNode& /*section*/, IntegratorConfig& /*config*/) {}
+
+std::unique_ptr<Integrator> makeRk4(const IntegratorConfig& c, OdeRhs rhs, int size) {
+  return makeRk4Integrator(std::move(rhs), size, c.step_s);
+}
+
+std::vector<std::pair<std::string, double>> rk4Attributes(const IntegratorConfig& c) {
+  return {{"integrator_step_s", c.step_s}};
+}
+
+// ---- CVODE (BDF, Adams) ---------------------------------------------------------------------
+
+void configureBdf(const io::YamlNode& section, IntegratorConfig& c) {
+  c.cvode.method = CvodeMethod::kBdf;
+  if (c.cvode.max_order > 5) section.required("max_order").fail("BDF supports orders 1 to 5");
+}
+
+void configureAdams(const io::YamlNode& /*section*/, IntegratorConfig& c) {
+  c.cvode.method = CvodeMethod::kAdams;
+}
+
+std::unique_ptr<Integrator> makeCvode(const IntegratorConfig& c, OdeRhs rhs, int size) {
+  return makeCvodeIntegrator(std::move(rhs), size, c.cvode);
+}
+
+std::vector<std::pair<std::string, double>> cvodeAttributes(const IntegratorConfig& c) {
+  return {{"integrator_rtol", c.cvode.rtol},
+          {"integrator_atol", c.cvode.atol},
+          {"integrator_max_step_s", c.cvode.max_step_s}};
+}
+
+}  // namespace
+
+const Registry<IntegratorEntry>& integratorRegistry() {
+  static const Registry<IntegratorEntry> registry(
+      "integrator", {
+                        {"rk4", true, 1e-9, &configureRk4, &makeRk4, &rk4Attributes},
+                        {"cvode_bdf", false, 1e-6, &configureBdf, &makeCvode, &cvodeAttributes},
+                        {"cvode_adams", false, 1e-6, &configureAdams, &makeCvode,
+                         &cvodeAttributes},
+                    });
+  return registry;
+}
+
+}  // namespace aiauv::app

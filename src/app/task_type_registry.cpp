@@ -1,0 +1,80 @@
+#include "app/task_type_registry.hpp"
+
+#include <algorithm>
+
+#include "app/yaml_values.hpp"
+
+namespace aiauv::app {
+namespace {
+
+std::vector<std::string> poseComponents(const RobotModel& /*model*/) {
+  return {"x", "y", "z", "roll", "pitch", "yaw"};
+}
+std::vector<std::string> positionComponents(const RobotModel& /*model*/) {
+  return {"x", "y", "z"};
+}
+std::vector<std::string> orientationComponents(const RobotModel& /*model*/) {
+  return {"roll", "pitch", "yaw"};
+}
+std::vector<std::string> jointComponents(const RobotModel& model) {
+  std::vector<std::string> names;
+  for (const JointModel& j : model.joints())
+    names.push_back(j.name);
+  return names;
+}
+
+/// `components`: distinct names of the type's components, at least one.
+std::vector<int> readComponents(const io::YamlNode& node, const std::vector<std::string>& names) {
+  std::vector<int> out;
+  for (const io::YamlNode& e : node.elements()) {
+    const int c = static_cast<int>(e.asChoice(names));
+    if (std::find(out.begin(), out.end(), c) != out.end()) e.fail("component given twice");
+    out.push_back(c);
+  }
+  if (out.empty()) node.fail("expected at least one component");
+  return out;
+}
+
+/// The keys every type may have after `link`; the task library checks what does not apply.
+void readCommonKeys(const io::YamlNode& t, const std::vector<std::string>& component_names,
+                    TaskSpec& spec) {
+  if (auto v = t.find("point_m")) spec.point_m = v->asVec3Bounded(kMaxOffset_m);
+  if (auto v = t.find("components")) spec.components = readComponents(*v, component_names);
+  if (auto v = t.find("position_frame"))
+    spec.position_frame = v->asChoice({"link", "inertial"}) == 0 ? PositionErrorFrame::kLink
+                                                                 : PositionErrorFrame::kInertial;
+  if (auto v = t.find("orientation_jacobian"))
+    spec.orientation_jacobian = v->asChoice({"body_rates", "analytic"}) == 0
+                                    ? OrientationJacobian::kBodyRates
+                                    : OrientationJacobian::kAnalytic;
+}
+
+template <std::vector<std::string> (*Components)(const RobotModel&)>
+void readLinkTask(const io::YamlNode& t, const RobotModel& model, TaskSpec& spec) {
+  spec.link = linkIndex(t.required("link"), model);
+  readCommonKeys(t, Components(model), spec);
+}
+
+void readJointTask(const io::YamlNode& t, const RobotModel& model, TaskSpec& spec) {
+  if (auto v = t.find("link")) v->fail("a joint_configuration task has no link");
+  readCommonKeys(t, jointComponents(model), spec);
+}
+
+}  // namespace
+
+const Registry<TaskTypeEntry>& taskTypeRegistry() {
+  static const Registry<TaskTypeEntry> registry(
+      "task type",
+      {
+          {"link_pose", TaskType::kLinkPose, &poseComponents, &readLinkTask<&poseComponents>},
+          {"link_position", TaskType::kLinkPosition, &positionComponents,
+           &readLinkTask<&positionComponents>},
+          {"link_orientation", TaskType::kLinkOrientation, &orientationComponents,
+           &readLinkTask<&orientationComponents>},
+          {"joint_configuration", TaskType::kJointConfiguration, &jointComponents,
+           &readJointTask},
+      });
+  return registry;
+}
+
+}  // namespace aiauv::app

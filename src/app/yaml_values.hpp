@@ -1,0 +1,39 @@
+#pragma once
+// YAML readers shared by the scenario loader and the registries' entries (private: yaml-cpp
+// stays out of the public headers). The plausibility bounds are those of docs/scenario.md.
+#include <string>
+#include <vector>
+
+#include "aiauv/model/robot_model.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace aiauv::app {
+
+constexpr double kMaxGain = 1e9;
+constexpr double kMaxDamping = 1e3;
+constexpr double kMaxOffset_m = 1e3;
+
+/// A scalar (applied to every component) or a list of `size` numbers, each checked by `check`.
+template <typename Check>
+std::vector<double> scalarOrList(const io::YamlNode& node, int size, Check check) {
+  std::vector<double> out;
+  if (node.isSequence()) {
+    if (static_cast<int>(node.size()) != size)
+      node.fail("expected " + std::to_string(size) + " values (one per task component), got " +
+                node.describe());
+    for (const io::YamlNode& e : node.elements())
+      out.push_back(check(e));
+  } else {
+    out.assign(static_cast<size_t>(size), check(node));
+  }
+  return out;
+}
+
+/// A gain of the controller's `gains` map: one number for every component of zeta, or a list
+/// of 6 + n numbers; positive or non-negative.
+VecX readGain(const io::YamlNode& gains, const std::string& key, int nv, bool positive);
+
+/// A link by name or 1-based position; an unknown name suggests the closest one.
+int linkIndex(const io::YamlNode& node, const RobotModel& model);
+
+}  // namespace aiauv::app
