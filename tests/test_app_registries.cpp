@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "aiauv/control/dynamic_control.hpp"
 #include "aiauv/io/scenario_loader.hpp"
 #include "app/controller_registry.hpp"
 #include "app/integrator_registry.hpp"
@@ -126,6 +127,18 @@ TEST_F(AppRegistries, EveryControllerTypeBuildsFromYaml) {
     EXPECT_EQ(sc.controller, entry.type) << entry.name;
     EXPECT_EQ(sc.controller_name, entry.name);
     types.insert(entry.type);
+    // What the runner builds from it.
+    const RobotModel plant(sc.robot), controller_model(sc.controller_robot);
+    const std::unique_ptr<ControlSystem> control = entry.make(sc, plant, controller_model);
+    ASSERT_TRUE(control) << entry.name;
+    const auto* dynamic = dynamic_cast<const DynamicControl*>(control.get());
+    EXPECT_EQ(dynamic != nullptr, entry.type == ControllerType::kDynamic) << entry.name;
+    if (dynamic) {
+      EXPECT_EQ(std::string(dynamic->law().name()), entry.name);
+    }
+    EXPECT_EQ(dynamic_cast<const KinematicOnlyControl*>(control.get()) != nullptr,
+              entry.type == ControllerType::kKinematicOnly)
+        << entry.name;
   }
   EXPECT_EQ(types.size(), 3u);  // open loop, kinematic only, dynamic
   // The controller types are the two without a law, then the laws in their registry's order.

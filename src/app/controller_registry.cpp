@@ -1,5 +1,8 @@
 #include "app/controller_registry.hpp"
 
+#include "aiauv/control/dynamic_control.hpp"
+#include "aiauv/kinematic_control/kinematic_controller.hpp"
+#include "aiauv/sim/open_loop_control.hpp"
 #include "app/velocity_law_registry.hpp"
 #include "app/yaml_values.hpp"
 
@@ -48,16 +51,40 @@ void readDynamic(const VelocityLawEntry& law, const io::YamlNode& node, const Ro
   if (auto r = node.find("restoring_compensation")) dc.restoring_scale = readRestoringScale(*r);
 }
 
+/// Scheduled actuation on the plant's own dimensions.
+std::unique_ptr<ControlSystem> makeOpenLoop(const Scenario& sc, const RobotModel& plant,
+                                            const RobotModel& /*controller_model*/) {
+  const OpenLoopScheduleConfig& ol = sc.open_loop;
+  OpenLoopConfig config;
+  config.thrust_n = Schedule(ol.thrust_n, ol.interpolation, plant.numThrusters());
+  config.joint_torque_nm = Schedule(ol.joint_torque_nm, ol.interpolation, plant.numJoints());
+  config.generalized_force =
+      Schedule(ol.generalized_force, ol.interpolation, plant.numVelocities());
+  return std::make_unique<OpenLoopControl>(plant, std::move(config));
+}
+
+std::unique_ptr<ControlSystem> makeKinematicOnly(const Scenario& sc, const RobotModel& /*plant*/,
+                                                 const RobotModel& controller_model) {
+  return std::make_unique<KinematicOnlyControl>(controller_model, *sc.kinematic_control);
+}
+
+std::unique_ptr<ControlSystem> makeDynamic(const Scenario& sc, const RobotModel& /*plant*/,
+                                           const RobotModel& controller_model) {
+  return std::make_unique<DynamicControl>(controller_model, *sc.kinematic_control,
+                                          sc.dynamic_control);
+}
+
 std::vector<ControllerEntry> entries() {
   std::vector<ControllerEntry> out = {
-      {"open_loop", ControllerType::kOpenLoop, &readWithoutLaw},
-      {"kinematic_only", ControllerType::kKinematicOnly, &readWithoutLaw},
+      {"open_loop", ControllerType::kOpenLoop, &readWithoutLaw, &makeOpenLoop},
+      {"kinematic_only", ControllerType::kKinematicOnly, &readWithoutLaw, &makeKinematicOnly},
   };
   for (const VelocityLawEntry& law : velocityLawRegistry().entries())
     out.push_back({law.name, ControllerType::kDynamic,
                    [&law](const io::YamlNode& node, const RobotModel& model, Scenario& sc) {
                      readDynamic(law, node, model, sc);
-                   }});
+                   },
+                   &makeDynamic});
   return out;
 }
 

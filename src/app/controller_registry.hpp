@@ -3,10 +3,12 @@
 // open_loop, kinematic_only, and one dynamic controller per registered velocity law
 // (velocity_law_registry.hpp), in that order.
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "aiauv/app/registry.hpp"
 #include "aiauv/model/robot_model.hpp"
+#include "aiauv/sim/control_system.hpp"
 #include "aiauv/sim/scenario.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -19,6 +21,9 @@ struct ControllerEntry {
   std::function<void(const io::YamlNode& section, const RobotModel& controller_model,
                      Scenario& sc)>
       read;
+  /// The control system of a loaded scenario (plant and controller models built from it).
+  std::unique_ptr<ControlSystem> (*make)(const Scenario& sc, const RobotModel& plant,
+                                         const RobotModel& controller_model) = nullptr;
 };
 
 const Registry<ControllerEntry>& controllerRegistry();

@@ -12,13 +12,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "aiauv/control/dynamic_control.hpp"
 #include "aiauv/io/hdf5_writer.hpp"
-#include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "aiauv/sim/closed_loop.hpp"
-#include "aiauv/sim/open_loop_control.hpp"
 #include "aiauv/version.hpp"
+#include "app/controller_registry.hpp"
 #include "app/integrator_registry.hpp"
 
 #ifndef AIAUV_YAML_CPP_VERSION
@@ -29,22 +27,6 @@ namespace aiauv {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::unique_ptr<ControlSystem> makeControlSystem(const Scenario& sc, const RobotModel& plant,
-                                                 const RobotModel& controller_model) {
-  if (sc.controller == ControllerType::kKinematicOnly)
-    return std::make_unique<KinematicOnlyControl>(controller_model, *sc.kinematic_control);
-  if (sc.controller == ControllerType::kDynamic)
-    return std::make_unique<DynamicControl>(controller_model, *sc.kinematic_control,
-                                            sc.dynamic_control);
-  const OpenLoopScheduleConfig& ol = sc.open_loop;
-  OpenLoopConfig config;
-  config.thrust_n = Schedule(ol.thrust_n, ol.interpolation, plant.numThrusters());
-  config.joint_torque_nm = Schedule(ol.joint_torque_nm, ol.interpolation, plant.numJoints());
-  config.generalized_force =
-      Schedule(ol.generalized_force, ol.interpolation, plant.numVelocities());
-  return std::make_unique<OpenLoopControl>(plant, std::move(config));
-}
 
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, ClosedLoop& loop) {
   OdeRhs rhs = [&loop](double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {
@@ -208,7 +190,8 @@ ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
 
   const RobotModel plant(sc.robot);
   const RobotModel controller_model(sc.controller_robot);
-  std::unique_ptr<ControlSystem> control = makeControlSystem(sc, plant, controller_model);
+  std::unique_ptr<ControlSystem> control =
+      app::controllerRegistry().at(sc.controller_name).make(sc, plant, controller_model);
   ClosedLoop loop(plant, *control, sc.plant_options);
   std::unique_ptr<Integrator> integrator = makeIntegrator(sc.integrator, loop);
   out.integrator = integrator->name();
