@@ -23,6 +23,7 @@
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/kinematic_control/srmtp.hpp"
 #include "aiauv/kinematic_control/task.hpp"
+#include "aiauv/math/damping.hpp"
 #include "aiauv/math/rotation.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/test_robots.hpp"
@@ -544,6 +545,7 @@ TEST(SrmtpDampedInverse, StaysBoundedThroughASingularity) {
       EXPECT_NEAR(sigma_min, a, 1e-7);
       const double l2 = a < st.eps ? (1.0 - a * a / (st.eps * st.eps)) * st.l_max * st.l_max : 0.0;
       EXPECT_NEAR(damping, l2, 1e-9);
+      EXPECT_EQ(damping, dampingSquared(sigma_min, st.eps, st.l_max));  // the one law, bitwise
       // Exactly V diag(2/(4+l^2), s/(s^2+l^2)) U^T.
       const MatX expected = V.topRows(2).transpose() *
                             Eigen::Vector2d(2.0 / (4.0 + l2), s / (s * s + l2)).asDiagonal() *

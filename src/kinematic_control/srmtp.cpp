@@ -10,22 +10,19 @@
 #include <string>
 
 #include "aiauv/dynamics/jacobians.hpp"
+#include "aiauv/math/damping.hpp"
 
 namespace aiauv {
 
-MatX dampedPseudoInverse(const MatX& J, double damping_max, double threshold, double* sigma_min,
-                         double* damping) {
+MatX dampedPseudoInverse(const MatX& J, double lambda_max, double threshold, double* sigma_min,
+                         double* damping_squared) {
   // sigma_min from the eigenvalues of J J^T (m x m, m <= 6): cheaper than an SVD of J.
   const MatX JJt = J * J.transpose();
   Eigen::SelfAdjointEigenSolver<MatX> eig(JJt, Eigen::EigenvaluesOnly);
   const double s_min = std::sqrt(std::max(0.0, eig.eigenvalues().minCoeff()));
-  double lambda2 = 0.0;
-  if (s_min < threshold) {
-    const double ratio = s_min / threshold;
-    lambda2 = (1.0 - ratio * ratio) * damping_max * damping_max;
-  }
+  const double lambda2 = dampingSquared(s_min, threshold, lambda_max);
   if (sigma_min) *sigma_min = s_min;
-  if (damping) *damping = lambda2;
+  if (damping_squared) *damping_squared = lambda2;
   const MatX A = JJt + lambda2 * MatX::Identity(J.rows(), J.rows());
   // A is symmetric positive definite unless J loses rank with no damping configured; the
   // complete orthogonal decomposition then still gives the minimum-norm solution.
@@ -54,6 +51,8 @@ MatX nullSpaceProjector(const MatX& J, int n, double rel_tol) {
 Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings settings)
     : tasks_(std::move(tasks)), settings_(settings) {
   if (tasks_.empty()) throw std::invalid_argument("the SRMTP needs at least one task");
+  if (!(settings_.damping_max >= 0.0) || !std::isfinite(settings_.damping_max))
+    throw std::invalid_argument("SRMTP: damping_max must be finite and >= 0");
   if (settings_.coordinate_link < -1 || settings_.coordinate_link >= model.numLinks())
     throw std::invalid_argument("SRMTP coordinate link out of range");
   // Priority levels: distinct priorities in increasing order.
@@ -253,11 +252,8 @@ void Srmtp::computeFast(VecX& zeta_r) {
       MatX& JJt = JJt_[i];
       JJt.noalias() = J * J.transpose();
       const double s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
-      double lambda2 = 0.0;
-      if (s_min < settings_.singular_threshold) {
-        const double ratio = s_min / settings_.singular_threshold;
-        lambda2 = (1.0 - ratio * ratio) * settings_.damping_max * settings_.damping_max;
-      }
+      const double lambda2 =
+          dampingSquared(s_min, settings_.singular_threshold, settings_.damping_max);
       JJt.diagonal().array() += lambda2;
       auto& llt = gram_llt_[i];
       // Undamped below the threshold (damping_max = 0) J J^T may be numerically singular with
@@ -272,9 +268,8 @@ void Srmtp::computeFast(VecX& zeta_r) {
       } else {
         // Singular without damping (damping_max = 0): the minimum-norm solution (allocates;
         // only for that configuration).
-        double unused_s = 0.0, unused_d = 0.0;
         v_.noalias() = dampedPseudoInverse(J, settings_.damping_max, settings_.singular_threshold,
-                                           &unused_s, &unused_d) *
+                                           nullptr, nullptr) *
                        rhs_[i];
       }
       if (rank > 0) projectOntoNullSpace(qr, rank, v_);
@@ -300,12 +295,12 @@ void Srmtp::computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const {
     projector_of_level[L] = nullSpaceProjector(stacked, nv, settings_.projector_tolerance);
     for (int i = 0; i < numTasks(); ++i) {
       if (level_[i] != L) continue;
-      double s_min = 0.0, damping = 0.0;
+      double s_min = 0.0, lambda2 = 0.0;
       pinv[i] = dampedPseudoInverse(J_[i], settings_.damping_max, settings_.singular_threshold,
-                                    &s_min, &damping);
+                                    &s_min, &lambda2);
       zeta_c += projector_of_level[L] * (pinv[i] * rhs_[i]);
       diagnostics.task_sigma_min[i] = s_min;
-      diagnostics.task_damping[i] = damping;
+      diagnostics.task_damping[i] = lambda2;
     }
     for (int i = 0; i < numTasks(); ++i) {
       if (level_[i] != L) continue;

@@ -4,8 +4,9 @@
 //
 //   zeta_r = sum_i N_{A,i-1} J_i^+ (sigma_dot_{i,d} + Lambda_i sigma_tilde_i)
 //
-// Each J_i is inverted on its own with damped least squares (Chiaverini's variable damping:
-// lambda^2 = 0 if sigma_min >= eps, else (1 - (sigma_min/eps)^2) lambda_max^2) and then projected;
+// Each J_i is inverted on its own with damped least squares (Chiaverini's variable damping,
+// math/damping.hpp: lambda^2 = 0 if sigma_min >= eps, else (1 - (sigma_min/eps)^2) lambda_max^2)
+// and then projected;
 // N_{A,i-1} = I - J_A^+ J_A projects onto the null space of the stacked Jacobian of the higher
 // tasks, with an undamped pseudo-inverse and an explicit relative rank threshold so that it is
 // an exact projector. In the "stacked" mode (eq. 7) every task has its own priority and is
@@ -39,20 +40,24 @@ struct SrmtpSettings {
   /// own coordinates.
   int coordinate_link = -1;
   bool feedforward = false;           ///< add sigma_dot_{i,d} (eq. 7); off in eq. 34
-  double damping_max = 0.1;           ///< lambda_max of the damped least squares
+  double damping_max = 0.1;           ///< lambda_max (not squared) of the damped least squares
   double singular_threshold = 0.05;   ///< eps: damping starts below this smallest singular value
   double projector_tolerance = 1e-9;  ///< relative singular-value threshold of the projectors
 };
 
 struct SrmtpDiagnostics {
-  VecX task_sigma_min;             ///< smallest singular value of each J_i
-  VecX task_damping;               ///< lambda^2 in use for each J_i
+  VecX task_sigma_min;  ///< smallest singular value of each J_i
+  /// lambda^2 (the damping squared, not lambda) in use for each J_i; recorded as
+  /// /kinematics/task_damping.
+  VecX task_damping;
   double stacked_sigma_min = 0.0;  ///< of the stacked Jacobian of all tasks
   double p_min_eigenvalue = 0.0;   ///< lambda_min(sym(P)) of eq. 16 (Theorem 1: must be > 0)
 };
 
 class Srmtp {
  public:
+  /// Throws std::invalid_argument for no tasks, a coordinate link out of range, a damping_max
+  /// that is negative or not finite, or shared priorities in the stacked mode.
   Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings settings);
 
   const std::vector<Task>& tasks() const { return tasks_; }
@@ -102,10 +107,11 @@ class Srmtp {
   VecX zeta_c_, v_;
 };
 
-/// Damped least-squares right inverse J^T (J J^T + lambda^2 I)^-1 with variable damping;
-/// returns sigma_min through *sigma_min and lambda^2 through *damping.
-MatX dampedPseudoInverse(const MatX& J, double damping_max, double threshold, double* sigma_min,
-                         double* damping);
+/// Damped least-squares right inverse J^T (J J^T + lambda^2 I)^-1 with the variable damping
+/// lambda^2 = dampingSquared(sigma_min, threshold, lambda_max) (math/damping.hpp); returns
+/// sigma_min(J) through *sigma_min and lambda^2 through *damping_squared (either may be null).
+MatX dampedPseudoInverse(const MatX& J, double lambda_max, double threshold, double* sigma_min,
+                         double* damping_squared);
 /// I - J^+ J with an undamped pseudo-inverse, singular values below rel_tol * sigma_max dropped.
 MatX nullSpaceProjector(const MatX& J, int n, double rel_tol);
 
