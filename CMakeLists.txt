@@ -82,6 +82,7 @@ add_library(aiauv STATIC
   src/dynamics/plant_state.cpp
   src/actuation/thruster_map.cpp
   src/actuation/allocation.cpp
+  src/actuation/saturation.cpp
   src/io/input_error.cpp
   src/io/input_file.cpp
   src/io/yaml_reader.cpp

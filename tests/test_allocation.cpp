@@ -14,6 +14,7 @@
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/dynamics/plant_state.hpp"
 #include "aiauv/io/robot_loader.hpp"
+#include "aiauv/math/damping.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/test_robots.hpp"
 
@@ -87,7 +88,7 @@ TEST_F(Allocation, VariableDampingMeetsFeasibleCommandExactlyWhenFullRank) {
       const VecX u = feasibleInputs(rng);
       const VecX tau = ws_.actuation_matrix * u;
       alloc.allocate(model_, ws_, tau, r);
-      EXPECT_EQ(r.damping, 0.0);
+      EXPECT_EQ(r.damping_squared, 0.0);
       EXPECT_NEAR(r.min_singular_value, sigmaMin(), 1e-8);
       EXPECT_MATRIX_NEAR(r.u, r.u_command, 0.0);  // nothing saturated
       EXPECT_MATRIX_NEAR(r.tau_achievable, tau, 1e-9);
@@ -109,13 +110,15 @@ TEST_F(Allocation, VariableDampingFactor) {
   const double s = sigmaMin();
   ASSERT_LT(s, threshold);
   alloc.allocate(model_, ws_, tau, r);
-  EXPECT_NEAR(r.damping, q_max * (1.0 - (s / threshold) * (s / threshold)), 1e-10);
-  EXPECT_GT(r.damping, 0.0);
-  EXPECT_LT(r.damping, q_max);
+  EXPECT_NEAR(r.damping_squared, q_max * (1.0 - (s / threshold) * (s / threshold)), 1e-10);
+  // The law of math/damping.hpp with lambda_max^2 = q_max, to the bit.
+  EXPECT_EQ(r.damping_squared, q_max * dampingFraction(r.min_singular_value, threshold));
+  EXPECT_GT(r.damping_squared, 0.0);
+  EXPECT_LT(r.damping_squared, q_max);
   setAngles(VecX::Zero(8));
   alloc.allocate(model_, ws_, tau, r);
   EXPECT_NEAR(r.min_singular_value, 0.0, 1e-7);
-  EXPECT_NEAR(r.damping, q_max, 1e-12);
+  EXPECT_NEAR(r.damping_squared, q_max, 1e-12);
 }
 
 // Straight robot: T has rank 5 and its roll row is zero, so roll cannot be produced; the gap is
@@ -161,7 +164,7 @@ TEST_F(Allocation, ConstantDampingGapShrinksWithQ) {
       ThrusterAllocator alloc(model_, constant(q));
       AllocationResult r = alloc.makeResult();
       alloc.allocate(model_, ws_, tau, r);
-      EXPECT_EQ(r.damping, q);
+      EXPECT_EQ(r.damping_squared, q);
       const VecX gap = r.tau_applied - tau;
       EXPECT_LE(gap.tail(nj()).cwiseAbs().maxCoeff(), 1e-9);  // joints are always met
       const double g = gap.norm();
@@ -249,7 +252,7 @@ TEST_F(Allocation, JointTorquesAreTheRemainingGeneralizedForce) {
       alloc.allocate(model_, ws_, tau, r);
       const MatX Tm = T();
       const MatX Tq = ws_.actuation_matrix.bottomLeftCorner(nj(), nt());
-      const MatX gram = Tm * Tm.transpose() + r.damping * MatX::Identity(6, 6);
+      const MatX gram = Tm * Tm.transpose() + r.damping_squared * MatX::Identity(6, 6);
       const VecX f = Tm.transpose() * gram.partialPivLu().solve(VecX(tau.head(6)));
       EXPECT_MATRIX_NEAR(r.u_command.head(nt()), f, 1e-9);
       const VecX uq = tau.tail(nj()) - Tq * r.u_command.head(nt());

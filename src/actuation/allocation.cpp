@@ -6,6 +6,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "aiauv/actuation/saturation.hpp"
+#include "aiauv/math/damping.hpp"
+
 namespace aiauv {
 
 ThrusterAllocator::ThrusterAllocator(const RobotModel& model, AllocationOptions options)
@@ -54,17 +57,17 @@ void ThrusterAllocator::allocate(const RobotModel& model, const DynamicsWorkspac
   T_ = B.topLeftCorner(6, nt_);
   gram_.noalias() = T_ * T_.transpose();
 
-  double q = options_.damping;
+  // lambda^2 (the q of Q = q I_6): options_.damping itself, or its fraction by the variable law.
+  double lambda2 = options_.damping;
   out.min_singular_value = std::numeric_limits<double>::quiet_NaN();
   if (options_.mode == AllocationDamping::kVariable) {
     eig_.compute(gram_, Eigen::EigenvaluesOnly);
     const double sigma_min = std::sqrt(std::max(eig_.eigenvalues()[0], 0.0));
     out.min_singular_value = sigma_min;
-    const double ratio = sigma_min / options_.singular_threshold;
-    q = ratio >= 1.0 ? 0.0 : options_.damping * (1.0 - ratio * ratio);
+    lambda2 = options_.damping * dampingFraction(sigma_min, options_.singular_threshold);
   }
-  out.damping = q;
-  gram_.diagonal().array() += q;
+  out.damping_squared = lambda2;
+  gram_.diagonal().array() += lambda2;
   ldlt_.compute(gram_);
   y_ = ldlt_.solve(tau.head<6>());
 
@@ -75,15 +78,7 @@ void ThrusterAllocator::allocate(const RobotModel& model, const DynamicsWorkspac
   uq = tau.tail(nj_);
   uq.noalias() -= B.bottomLeftCorner(nj_, nt_) * f;
 
-  for (int k = 0; k < nt_; ++k) {
-    const double limit = model.thruster(k).max_thrust_n;
-    out.u[k] = std::clamp(out.u_command[k], -limit, limit);
-  }
-  for (int j = 0; j < nj_; ++j) {
-    const double limit = model.joint(j).torque_limit_nm;
-    const double value = out.u_command[nt_ + j];
-    out.u[nt_ + j] = limit > 0.0 ? std::clamp(value, -limit, limit) : value;
-  }
+  saturateInputs(model, out.u_command, out.u);
   out.tau_achievable.noalias() = B * out.u_command;
   out.tau_applied.noalias() = B * out.u;
 }

@@ -1,7 +1,6 @@
 #include "aiauv/sim/actuators.hpp"
 
-#include <algorithm>
-
+#include "aiauv/actuation/saturation.hpp"
 #include "aiauv/actuation/thruster_map.hpp"
 
 namespace aiauv {
@@ -14,16 +13,7 @@ void applyActuators(const RobotModel& model, DynamicsWorkspace& ws, const Actuat
     out.tau_command = cmd.tau;
     return;
   }
-  const int k = model.numThrusters();
-  for (int i = 0; i < k; ++i) {
-    const double limit = model.thruster(i).max_thrust_n;
-    out.u[i] = std::clamp(cmd.u[i], -limit, limit);
-  }
-  for (int j = 0; j < model.numJoints(); ++j) {
-    const double limit = model.joint(j).torque_limit_nm;
-    const double value = cmd.u[k + j];
-    out.u[k + j] = limit > 0.0 ? std::clamp(value, -limit, limit) : value;
-  }
+  saturateInputs(model, cmd.u, out.u);
   computeActuationMatrix(model, ws);
   out.tau.noalias() = ws.actuation_matrix * out.u;
   if (cmd.has_tau)

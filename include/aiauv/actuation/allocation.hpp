@@ -2,12 +2,14 @@
 // Thruster allocation of eq. (32) (control.md section 4): the commanded generalized force
 // tau = [tau_b (6); tau_q (n)] becomes actuator inputs u = [f (k thrusts); u_q (n torques)] with
 //
-//   f   = T+ tau_b,   T+ = T^T (T T^T + q I_6)^-1   (damped inverse, LDLT of the 6x6 matrix)
+//   f   = T+ tau_b,   T+ = T^T (T T^T + lambda^2 I_6)^-1   (damped inverse, LDLT of the 6x6)
 //   u_q = tau_q - T_q f
 //
 // for B(q) = [T 0; T_q I] (ws.actuation_matrix, see thruster_map.hpp), then |f_k| is saturated
-// at each thruster's max_thrust_n and |u_q,j| at each joint's torque_limit_nm where it is > 0.
-// u_q uses the unsaturated f (eq. 32 as written); the gap this leaves is in tau_applied.
+// at each thruster's max_thrust_n and |u_q,j| at each joint's torque_limit_nm where it is > 0
+// (saturateInputs, saturation.hpp). u_q uses the unsaturated f (eq. 32 as written); the gap this
+// leaves is in tau_applied. lambda^2 is the paper's q of Q = q I_6 (control.md section 4): the
+// option `damping` is that damping *squared*, unlike the SRMTP's damping_max (lambda itself).
 //
 // "Ideal" actuation (the paper's Fig. 6: tau applied directly, no allocation, no saturation) is
 // not handled here: the caller skips the allocator and sets ActuatorCommand::ideal with the
@@ -22,31 +24,32 @@
 namespace aiauv {
 
 enum class AllocationDamping {
-  /// q fixed at AllocationOptions::damping (the paper group's code: 0.02). Note that q = 0 is
-  /// allowed but then T must have full rank.
+  /// lambda^2 fixed at AllocationOptions::damping (the paper group's code: 0.02). Note that
+  /// lambda^2 = 0 is allowed but then T must have full rank.
   kConstant,
-  /// Damped least squares with a variable factor (Chiaverini 1997 / Nakamura-Hanafusa):
-  /// q = damping * (1 - (sigma_min / singular_threshold)^2) while sigma_min < singular_threshold
-  /// and q = 0 above it, sigma_min the smallest singular value of T. A feasible command with a
-  /// well-conditioned T is then met exactly; q grows smoothly (C^1 in sigma_min^2) to
-  /// `damping` as T loses rank.
+  /// The variable damping of math/damping.hpp (Nakamura-Hanafusa / Chiaverini 1997) with
+  /// lambda_max^2 = damping: lambda^2 = damping * (1 - (sigma_min / singular_threshold)^2)
+  /// while sigma_min < singular_threshold and 0 above it, sigma_min the smallest singular value
+  /// of T. A feasible command with a well-conditioned T is then met exactly; lambda^2 grows
+  /// continuously to `damping` as T loses rank.
   kVariable,
 };
 
 struct AllocationOptions {
   AllocationDamping mode = AllocationDamping::kConstant;
-  /// q of the constant mode; the maximum q of the variable mode. >= 0.
+  /// lambda^2 (the damping squared, q of Q = q I_6) of the constant mode; lambda_max^2 of the
+  /// variable mode. >= 0.
   double damping = 0.02;
   /// sigma_min below which the variable mode starts damping (units of T: N/N and Nm/N). > 0.
   double singular_threshold = 0.05;
 };
 
 struct AllocationResult {
-  VecX u_command;        ///< [f; u_q] before saturation (dim k + n)
-  VecX u;                ///< [f; u_q] after saturation
-  VecX tau_achievable;   ///< B u_command (dim nv): what allocation can produce without limits
-  VecX tau_applied;      ///< B u: what the actuators produce
-  double damping = 0.0;  ///< q used for this call
+  VecX u_command;       ///< [f; u_q] before saturation (dim k + n)
+  VecX u;               ///< [f; u_q] after saturation
+  VecX tau_achievable;  ///< B u_command (dim nv): what allocation can produce without limits
+  VecX tau_applied;     ///< B u: what the actuators produce
+  double damping_squared = 0.0;  ///< lambda^2 used for this call
   /// Smallest singular value of T; computed in the variable mode only (NaN otherwise).
   double min_singular_value = 0.0;
 

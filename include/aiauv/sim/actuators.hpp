@@ -1,6 +1,7 @@
 #pragma once
 // The plant side of actuation: thrust and joint-torque saturation at the limits of the robot
-// description, then tau_applied = B(q) u_saturated (or the ideal generalized force).
+// description (actuation/saturation.hpp), then tau_applied = B(q) u_saturated (or the ideal
+// generalized force).
 #include "aiauv/dynamics/workspace.hpp"
 #include "aiauv/sim/control_system.hpp"
 
