@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "aiauv/actuation/saturation.hpp"
 #include "aiauv/actuation/thruster_map.hpp"
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
@@ -81,6 +82,8 @@ TEST_P(DynamicsNoAlloc, OtherStagesOfTheHotPath) {
   VecX x(packedStateSize(model_)), x_dot(packedStateSize(model_));
   packState(state, x);
   PlantState scratch = PlantState::zero(model_);
+  const VecX u_command = randomVector(rng, model_.numInputs(), 200.0);
+  VecX u_saturated(model_.numInputs());
 
   struct Stage {
     const char* name;
@@ -99,6 +102,11 @@ TEST_P(DynamicsNoAlloc, OtherStagesOfTheHotPath) {
        }},
       {"inverseDynamics", [&] { inverseDynamics(model_, ws_, zeta_dot_in, out); }},
       {"plantStateDerivative", [&] { plantStateDerivative(model_, ws_, scratch, x, tau, x_dot); }},
+      // Plain assignment of a same-size state copies into the existing storage (the closed
+      // loop's and the controllers' copies of the measured state rely on it).
+      {"PlantState assignment", [&] { scratch = state; }},
+      {"Configuration assignment", [&] { scratch.config = state.config; }},
+      {"saturateInputs", [&] { saturateInputs(model_, u_command, u_saturated); }},
   };
   for (const Stage& s : stages) {
     s.run();  // warm-up

@@ -81,10 +81,7 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
     kinematics_.evaluate(t - h, shifted_, xc_shift_, kin_dot_scratch_);
     zeta_r_dot_ = (zeta_r_plus_ - kinematics_.zetaRef()) / (2.0 * h);
     last_t_ = t;
-    last_measured_.config.p_world_base_m = measured.config.p_world_base_m;
-    last_measured_.config.q_world_base = measured.config.q_world_base;
-    last_measured_.config.joint_angles_rad = measured.config.joint_angles_rad;
-    last_measured_.zeta = measured.zeta;
+    last_measured_ = measured;  // same sizes after the first call: no reallocation
     last_xk_ = xk;
   }
   s_ = measured.zeta - zeta_r_;

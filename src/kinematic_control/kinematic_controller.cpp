@@ -85,9 +85,7 @@ void KinematicController::evaluate(double t, const PlantState& measured,
     f.velocity(state, desired_rate_[i]);
   }
   updateKinematics(model_, ws_, measured.config);
-  last_config_.p_world_base_m = measured.config.p_world_base_m;  // no reallocation once sized
-  last_config_.q_world_base = measured.config.q_world_base;
-  last_config_.joint_angles_rad = measured.config.joint_angles_rad;
+  last_config_ = measured.config;  // no reallocation once sized (same-size Eigen assignment)
   // Diagnostics (SVDs, P of eq. 16) cost more than zeta_r itself: computed when recording.
   srmtp_.compute(model_, ws_, measured.config, desired_, desired_rate_, zeta_r_, &error_);
   for (int i = 0; i < srmtp_.numTasks(); ++i)

@@ -55,10 +55,7 @@ void ClosedLoop::evaluateControl(double t, const Eigen::Ref<const VecX>& x) {
     control_.evaluate(t, signals_.plant, xc, signals_.command, xc_dot_);
     return;
   }
-  measured_.config.p_world_base_m = signals_.plant.config.p_world_base_m;
-  measured_.config.q_world_base = signals_.plant.config.q_world_base;
-  measured_.config.joint_angles_rad = signals_.plant.config.joint_angles_rad;
-  measured_.zeta = signals_.plant.zeta;
+  measured_ = signals_.plant;  // same sizes: no reallocation
   const double k = std::round(t * options_.control_rate_hz);
   addMeasurementNoise(options_.noise, static_cast<std::uint64_t>(std::max(0.0, k)), measured_);
   control_.evaluate(t, measured_, xc, signals_.command, xc_dot_);
