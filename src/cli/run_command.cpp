@@ -52,7 +52,8 @@ struct RunCliOptions {
   std::string scenario;
   std::vector<std::string> sets;
   std::string output;
-  bool quiet = false;
+  bool quiet = false;           ///< run: no progress output
+  bool print_resolved = false;  ///< validate --print: the resolved scenario on stdout
   double progress_interval_s = 10.0;
 };
 
@@ -174,7 +175,7 @@ void registerValidate(CLI::App& app, int& exit_status) {
   cmd->add_option("scenario", opts->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("--set", opts->sets, "Override a scenario value (repeatable)")
       ->type_name("KEY=VALUE");
-  cmd->add_flag("--print", opts->quiet, "Print the resolved scenario (after --set)");
+  cmd->add_flag("--print", opts->print_resolved, "Print the resolved scenario (after --set)");
   cmd->callback([opts, &exit_status]() {
     const Scenario sc = loadScenario(opts->scenario, parseOverrides(opts->sets));
     const RobotModel plant(sc.robot);
@@ -185,7 +186,7 @@ void registerValidate(CLI::App& app, int& exit_status) {
       std::fprintf(stdout, "  %s: %s -> %s (%s)\n", r.key.c_str(), r.reference.c_str(),
                    r.path.c_str(), r.origin.c_str());
     announceFallbacks(sc);
-    if (opts->quiet) std::fputs(sc.resolved_yaml.c_str(), stdout);
+    if (opts->print_resolved) std::fputs(sc.resolved_yaml.c_str(), stdout);
     exit_status = exit_code::kOk;
   });
 }

@@ -84,10 +84,6 @@ class AdaptiveGsta {
                 Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const;
   const GstaGains& gains() const { return gains_; }
 
-  /// Offsets of z and k1 in the state vector.
-  int zOffset() const { return 0; }
-  int k1Offset() const { return dim_; }
-
   /// Scalar building blocks (elementwise laws).
   static double phi1(double s, double beta);  ///< |s|^1/2 sgn(s) + beta s
   static double phi2(double s, double beta);  ///< 1/2 sgn(s) + 3/2 beta |s|^1/2 sgn(s) + beta^2 s

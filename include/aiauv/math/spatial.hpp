@@ -55,17 +55,6 @@ inline Vec6 wrenchToParent(const Transform& T_AB, const Vec6& f_B) {
   return out;
 }
 
-/// 6x6 matrix of twistToChild (the adjoint of T_AB^{-1}).
-inline Mat6 twistToChildMatrix(const Transform& T_AB) {
-  Mat6 X;
-  const Mat3 Rt = T_AB.R.transpose();
-  X.topLeftCorner<3, 3>() = Rt;
-  X.topRightCorner<3, 3>().noalias() = -Rt * skew(T_AB.p);
-  X.bottomLeftCorner<3, 3>().setZero();
-  X.bottomRightCorner<3, 3>() = Rt;
-  return X;
-}
-
 /// Motion cross product nu x m (the spatial "ad" operator): the rate of change of a motion
 /// vector m fixed in a frame moving with twist nu. [w x m_v + v x m_w; w x m_w].
 inline Vec6 motionCross(const Vec6& nu, const Vec6& m) {
@@ -92,9 +81,10 @@ inline Vec6 forceCross(const Vec6& nu, const Vec6& h) {
 Mat3 rotateCongruent(const Mat3& R, const Mat3& M, int rotation_axis = -1);
 
 /// Spatial inertia of a body given in frame B (about B's origin) re-expressed in frame A, given
-/// T_AB: I_A = X^T I_B X with X = twistToChildMatrix(T_AB). Exploits the rotation/translation
-/// structure instead of two dense 6x6 products. Accepts any symmetric 6x6 (rigid + added mass).
-/// rotation_axis as in rotateCongruent, for T_AB.R.
+/// T_AB: I_A = X^T I_B X with X = [R^T, -R^T S(p); 0, R^T] the matrix of twistToChild
+/// (nu_B = X nu_A; R, p of T_AB, S = skew). Exploits the rotation/translation structure instead
+/// of two dense 6x6 products. Accepts any symmetric 6x6 (rigid + added mass). rotation_axis as
+/// in rotateCongruent, for T_AB.R.
 Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis = -1);
 /// I_A += inertiaToParent(T_AB, I_B, rotation_axis), without the temporary (CRBA's hot loop).
 void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis, Mat6& I_A);

@@ -36,8 +36,6 @@ class ClosedLoop {
   ControlSystem& control() { return control_; }
   int plantStateSize() const { return n_plant_; }
   int stateSize() const { return n_plant_ + n_control_ + n_lag_; }
-  /// Number of thrusters with first-order dynamics (their states follow the control states).
-  int numThrustStates() const { return n_lag_; }
 
   VecX initialState(double t0, const PlantState& initial) const;
 

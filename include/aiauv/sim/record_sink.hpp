@@ -1,6 +1,6 @@
 #pragma once
 // Where recorded signals go. The simulator and control components declare named time series
-// once and put one sample per output time; io/hdf5_record_sink.hpp writes them to HDF5.
+// once and put one sample per output time; Hdf5Writer (io/hdf5_writer.hpp) writes them to HDF5.
 #include <cstdint>
 #include <stdexcept>
 #include <string>

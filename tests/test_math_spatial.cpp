@@ -1,0 +1,52 @@
+// Spatial inertia transforms (math/spatial.hpp) against their definition I_A = X^T I_B X with
+// X = [R^T, -R^T S(p); 0, R^T] the matrix of twistToChild, formed densely here.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "aiauv/math/rotation.hpp"
+#include "aiauv/math/spatial.hpp"
+#include "support/test_robots.hpp"
+
+namespace aiauv::test {
+namespace {
+
+Mat6 twistToChildMatrix(const Transform& T_AB) {
+  const Mat3 Rt = T_AB.R.transpose();
+  Mat6 X = Mat6::Zero();
+  X.topLeftCorner<3, 3>() = Rt;
+  X.topRightCorner<3, 3>() = -Rt * skew(T_AB.p);
+  X.bottomRightCorner<3, 3>() = Rt;
+  return X;
+}
+
+Mat6 randomSymmetric(std::mt19937& rng) {
+  const MatX A = randomVector(rng, 36, 5.0).reshaped(6, 6);
+  return Mat6(A + A.transpose());
+}
+
+TEST(SpatialInertia, IsTheCongruenceByTheTwistTransform) {
+  std::mt19937 rng(17u);
+  for (int k = 0; k < 50; ++k) {
+    Transform T;
+    T.p = randomVector(rng, 3, 2.0);
+    T.R = rotationFromEulerZYX(randomVector(rng, 3, 3.0));
+    const Mat6 X = twistToChildMatrix(T);
+    const Vec6 nu = randomVector(rng, 6, 1.0);
+    EXPECT_MATRIX_NEAR(twistToChild(T, nu), X * nu, 1e-13);  // X is twistToChild's matrix
+    const Mat6 I_B = randomSymmetric(rng);
+    EXPECT_MATRIX_NEAR(inertiaToParent(T, I_B), X.transpose() * I_B * X, 1e-12);
+    // Plane rotations about a coordinate axis, the joints' fast path.
+    for (int axis = 0; axis < 3; ++axis) {
+      Transform Ta = T;
+      Ta.R = axisAngleRotation(Vec3::Unit(axis), 1.7 * (k + 1) / 50.0);
+      const Mat6 Xa = twistToChildMatrix(Ta);
+      Mat6 sum = I_B;
+      addInertiaToParent(Ta, I_B, axis, sum);
+      EXPECT_MATRIX_NEAR(sum, I_B + Xa.transpose() * I_B * Xa, 1e-12) << "axis " << axis;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aiauv::test
