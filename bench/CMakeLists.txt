@@ -1,5 +1,6 @@
 # Google Benchmark suites; run them from a Release build:
-#   ./build/bench/aiauv_bench       plant model (forward dynamics and its stages)
+#   ./build/bench/aiauv_bench       plant model (forward dynamics and its stages; the 14x14
+#                                   Cholesky against Eigen LLT/LDLT: BM_MassMatrixSolve*)
 #   ./build/bench/aiauv_bench_sim   end-to-end runs (100 s open loop, RK4 and CVODE)
 add_executable(aiauv_bench bench_dynamics.cpp)
 target_link_libraries(aiauv_bench PRIVATE aiauv benchmark::benchmark aiauv_warnings)

@@ -3,6 +3,7 @@
 // calls it (kinematics, M, bias, drag, restoring, thruster map B, tau = B u and the solve).
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Cholesky>
 #include <random>
 
 #include "aiauv/actuation/thruster_map.hpp"
@@ -107,22 +108,56 @@ void BM_Drag(benchmark::State& bench) {
 }
 BENCHMARK(BM_Drag);
 
-void BM_MassMatrixSolve(benchmark::State& bench) {
+/// The 14 x 14 mass matrix at the first random state: the matrix every solve benchmark factors.
+MatX benchMassMatrix() {
   const RobotModel& model = table1();
   DynamicsWorkspace ws(model);
-  const auto states = randomStates(model, 64);
-  updateKinematics(model, ws, states[0].config);
+  updateKinematics(model, ws, randomStates(model, 1)[0].config);
   computeMassMatrix(model, ws);
-  VecX rhs = VecX::Ones(model.numVelocities());
+  return ws.mass_matrix;
+}
+
+/// Factor and solve M x = 1 per iteration, storage allocated before the loop. The project's
+/// dense Cholesky (dense_cholesky.hpp, as forwardDynamics uses it) against Eigen's dense LLT and
+/// LDLT of dynamic size, for the speed claim of dense_cholesky.hpp.
+void BM_MassMatrixSolve(benchmark::State& bench) {
+  const MatX M = benchMassMatrix();
+  MatX L(M.rows(), M.cols());
+  const VecX rhs = VecX::Ones(M.rows());
+  VecX x(M.rows());
   for (auto _ : bench) {
-    ws.mass_cholesky = ws.mass_matrix;
-    choleskyFactorInPlace(ws.mass_cholesky);
-    ws.rhs = rhs;
-    choleskySolveInPlace(ws.mass_cholesky, ws.rhs);
-    benchmark::DoNotOptimize(ws.rhs.data());
+    L = M;
+    choleskyFactorInPlace(L);
+    x = rhs;
+    choleskySolveInPlace(L, x);
+    benchmark::DoNotOptimize(x.data());
   }
 }
 BENCHMARK(BM_MassMatrixSolve);
+
+template <typename Decomposition>
+void benchEigenMassMatrixSolve(benchmark::State& bench) {
+  const MatX M = benchMassMatrix();
+  Decomposition decomposition(M.rows());
+  const VecX rhs = VecX::Ones(M.rows());
+  VecX x(M.rows());
+  for (auto _ : bench) {
+    decomposition.compute(M);
+    x = rhs;
+    decomposition.solveInPlace(x);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+
+void BM_MassMatrixSolveEigenLLT(benchmark::State& bench) {
+  benchEigenMassMatrixSolve<Eigen::LLT<MatX>>(bench);
+}
+BENCHMARK(BM_MassMatrixSolveEigenLLT);
+
+void BM_MassMatrixSolveEigenLDLT(benchmark::State& bench) {
+  benchEigenMassMatrixSolve<Eigen::LDLT<MatX>>(bench);
+}
+BENCHMARK(BM_MassMatrixSolveEigenLDLT);
 
 void BM_ActuationMatrix(benchmark::State& bench) {
   benchStage(bench, false, [](const RobotModel& m, DynamicsWorkspace& ws) {

@@ -1,7 +1,10 @@
 #pragma once
 // Cholesky factorisation and solve for the small dense SPD systems of the dynamics (the 14 x 14
 // mass matrix of the AIAUV). Column-oriented (right-looking) so the inner loops run over
-// contiguous memory; roughly 2x faster than Eigen::LLT<MatrixXd> at this size, no allocation.
+// contiguous memory; in place on a workspace matrix, no allocation. Speed at 14 x 14 (factor and
+// solve, bench/bench_dynamics.cpp BM_MassMatrixSolve*, Release, median CPU time of 3 repetitions
+// on a shared 2-vCPU machine, README "Performance"): ~655 ns, on par with Eigen::LLT<MatrixXd>
+// (~665 ns: 1.0-1.03x) and ~1.15x faster than Eigen::LDLT<MatrixXd> (~755 ns).
 #include "aiauv/math/types.hpp"
 
 namespace aiauv {
