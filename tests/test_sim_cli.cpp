@@ -129,6 +129,7 @@ TEST(SimCli, ValidateAcceptsAGoodScenarioWithoutRunningIt) {
             std::string::npos)
       << r.output;
   EXPECT_TRUE(outputsIn(dir).empty());
+  EXPECT_EQ(r.output.find("duration_s"), std::string::npos) << "resolved YAML without --print";
   const CliResult example = runCli({"validate", exampleScenarioPath()}, dir.path());
   EXPECT_EQ(example.exit_code, exit_code::kOk) << example.output;
   // --print shows the resolved scenario, overrides included.
