@@ -23,6 +23,7 @@
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/kinematic_control/srmtp.hpp"
 #include "aiauv/kinematic_control/task.hpp"
+#include "aiauv/math/damping.hpp"
 #include "aiauv/math/rotation.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/test_robots.hpp"
@@ -232,7 +233,7 @@ TEST_F(SrmtpCaseStudy, ModelAndCentreCoordinatesAgreeForTheCentreTaskAlone) {
     SrmtpDiagnostics diag;
     const VecX z_c = solve(centre, c, d, &e_c);
     const VecX z_m = solve(model, c, d, &e_m, &diag);
-    EXPECT_EQ(diag.task_damping[0], 0.0);
+    EXPECT_EQ(diag.task_damping_squared[0], 0.0);
     // Model coordinates: task 1's Jacobian is the centre link's body Jacobian.
     MatX Jc(6, nv);
     linkJacobian(model_, ws_, kCentre, Jc);
@@ -268,8 +269,8 @@ TEST_F(SrmtpCaseStudy, DiagnosticsAreSensibleAtModeratelyBentConfigurations) {
     EXPECT_GE(diag.task_sigma_min[1], 1.0 - 1e-9);
     EXPECT_GE(diag.task_sigma_min[2], 1.0 - 1e-9);
     EXPECT_LT(diag.task_sigma_min[1], 10.0);
-    EXPECT_EQ(diag.task_damping.size(), 3);
-    EXPECT_EQ(diag.task_damping.maxCoeff(), 0.0);
+    EXPECT_EQ(diag.task_damping_squared.size(), 3);
+    EXPECT_EQ(diag.task_damping_squared.maxCoeff(), 0.0);
     EXPECT_GT(diag.stacked_sigma_min, 0.1);
     EXPECT_LE(diag.stacked_sigma_min, 1.0 + 1e-9);
     EXPECT_GT(diag.p_min_eigenvalue, 0.0);
@@ -544,6 +545,7 @@ TEST(SrmtpDampedInverse, StaysBoundedThroughASingularity) {
       EXPECT_NEAR(sigma_min, a, 1e-7);
       const double l2 = a < st.eps ? (1.0 - a * a / (st.eps * st.eps)) * st.l_max * st.l_max : 0.0;
       EXPECT_NEAR(damping, l2, 1e-9);
+      EXPECT_EQ(damping, dampingSquared(sigma_min, st.eps, st.l_max));  // the one law, bitwise
       // Exactly V diag(2/(4+l^2), s/(s^2+l^2)) U^T.
       const MatX expected = V.topRows(2).transpose() *
                             Eigen::Vector2d(2.0 / (4.0 + l2), s / (s * s + l2)).asDiagonal() *

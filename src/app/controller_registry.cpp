@@ -44,7 +44,7 @@ void readDynamic(const VelocityLawEntry& law, const io::YamlNode& node, const Ro
       dc.allocation.mode = mode == 1 ? AllocationDamping::kVariable : AllocationDamping::kConstant;
     }
     if (auto d = a->find("damping"))
-      dc.allocation.damping = d->asNonNegativeDoubleAtMost(kMaxDamping);
+      dc.allocation.damping_squared = d->asNonNegativeDoubleAtMost(kMaxDamping);
     if (auto d = a->find("singular_threshold"))
       dc.allocation.singular_threshold = d->asPositiveDoubleAtMost(kMaxDamping);
   }

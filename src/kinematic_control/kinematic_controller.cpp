@@ -164,7 +164,7 @@ void KinematicController::recordSignals(RecordSink& sink, const KinematicChannel
   }
   sink.put(ch.zeta_ref, out.zeta_r);
   sink.put(ch.sigma_min, data.diagnostics.task_sigma_min);
-  sink.put(ch.damping, data.diagnostics.task_damping);
+  sink.put(ch.damping, data.diagnostics.task_damping_squared);
   sink.put(ch.stacked, &data.diagnostics.stacked_sigma_min);
   sink.put(ch.p_min, &data.diagnostics.p_min_eigenvalue);
 }

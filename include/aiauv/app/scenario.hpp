@@ -1,6 +1,6 @@
 #pragma once
 // A scenario: everything one run needs, as plain structs (docs/scenario.md documents every key
-// and default). Loaded and validated by io/scenario_loader.hpp; the robots are already parsed.
+// and default). Loaded and validated by app/scenario_loader.hpp; the robots are already parsed.
 #include <optional>
 #include <string>
 
