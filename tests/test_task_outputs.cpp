@@ -94,6 +94,18 @@ TEST(TaskLibrary, NamesTheTypesAndComponentsOfEveryTaskType) {
   EXPECT_EQ(units(joint), (Strings{"rad", "rad"}));
 }
 
+/// summary's groups of the paper's stack, in the stack's order, with their units.
+void expectPaperGroups(const RunMetrics& m) {
+  ASSERT_EQ(m.groups.size(), 4u);
+  const char* names[] = {"centre_pose.position", "centre_pose.orientation", "front_orientation",
+                         "back_orientation"};
+  const char* units[] = {"m", "rad", "rad", "rad"};
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(m.groups[i].name, names[i]);
+    EXPECT_EQ(m.groups[i].unit, units[i]);
+  }
+}
+
 // The paper's stack (link_pose, two link_orientation tasks) on the Table 3 plant with the
 // Table 1 controller model, so that value_plant is recorded too.
 TEST(TaskOutputs, PaperTasksDescribeThemselves) {
@@ -139,13 +151,7 @@ TEST(TaskOutputs, PaperTasksDescribeThemselves) {
 
   // summary reads them: the paper's groups, in the stack's order.
   const RunMetrics m = computeRunMetrics(f, MetricsOptions{});
-  ASSERT_EQ(m.groups.size(), 4u);
-  EXPECT_EQ(m.groups[0].name, "centre_pose.position");
-  EXPECT_EQ(m.groups[0].unit, "m");
-  EXPECT_EQ(m.groups[1].name, "centre_pose.orientation");
-  EXPECT_EQ(m.groups[1].unit, "rad");
-  EXPECT_EQ(m.groups[2].name, "front_orientation");
-  EXPECT_EQ(m.groups[3].name, "back_orientation");
+  expectPaperGroups(m);
 }
 
 // A joint task and a position task, listed against the alphabet (HDF5 lists groups sorted).
@@ -267,12 +273,7 @@ TEST(TaskOutputs, SummaryOfAnOldFileReadsTheProvenance) {
   const Hdf5Reader old(sourcePath("tests/data/paper_short/fig2_smc.h5"));
   ASSERT_FALSE(old.hasAttribute("/tasks/centre_pose", "type"));
   const RunMetrics m = computeRunMetrics(old, MetricsOptions{});
-  ASSERT_EQ(m.groups.size(), 4u);
-  EXPECT_EQ(m.groups[0].name, "centre_pose.position");
-  EXPECT_EQ(m.groups[1].name, "centre_pose.orientation");
-  EXPECT_EQ(m.groups[2].name, "front_orientation");
-  EXPECT_EQ(m.groups[3].name, "back_orientation");
-  EXPECT_EQ(m.groups[2].unit, "rad");
+  expectPaperGroups(m);
 }
 
 TEST(TaskOutputs, CompareNamesTheWorstComponent) {
