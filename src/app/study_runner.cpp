@@ -203,15 +203,18 @@ StudyRunResult runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
   std::map<pid_t, std::size_t> running;
   std::map<pid_t, std::chrono::steady_clock::time_point> started;
   std::size_t next = 0;
-  int forwarded = 0;
+  int forwarded = 0;  // signals forwarded so far
+  const auto signalCount = [&] {
+    return options.signal_count ? options.signal_count->load() : (stopSignal() != 0 ? 1 : 0);
+  };
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, options.jobs));
   while (next < pending.size() || !running.empty()) {
     const int sig = stopSignal();
-    if (sig != 0 && sig != forwarded) {
+    if (sig != 0 && signalCount() != forwarded) {
       // Every running case stops at its next step and writes its file as interrupted.
       for (const auto& [pid, index] : running)
         ::kill(pid, sig);
-      forwarded = sig;
+      forwarded = signalCount();
       result.signal = sig;
     }
     while (sig == 0 && next < pending.size() && running.size() < jobs) {

@@ -2,6 +2,7 @@
 // (docs/sweeps.md).
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -20,9 +21,13 @@ namespace aiauv::cli {
 namespace {
 
 std::atomic<int> g_stop_signal{0};
+std::atomic<int> g_signal_count{0};
 static_assert(std::atomic<int>::is_always_lock_free);
 
-extern "C" void onSweepSignal(int signo) { g_stop_signal.store(signo); }
+extern "C" void onSweepSignal(int signo) {
+  g_stop_signal.store(signo);
+  g_signal_count.fetch_add(1);
+}
 
 /// No SA_RESTART: the wait for a worker returns, and the study forwards the signal at once.
 void setSweepHandlers(void (*handler)(int)) {
@@ -40,6 +45,7 @@ struct SweepCliOptions {
   std::string plan_dir;
   std::string collect_dir;
   int jobs = 0;
+  int samples = 0;
   double progress_interval_s = 10.0;
 };
 
@@ -95,6 +101,10 @@ void registerSweep(CLI::App& app, int& exit_status) {
                   "(default results/<study name>)");
   cmd->add_option("-j,--jobs", opts->jobs, "Worker processes (default: the number of cores)")
       ->check(CLI::Range(1, 4096));
+  cmd->add_option("--samples", opts->samples,
+                  "Random draws per grid point instead of the study's samples (a quicker look: "
+                  "sample k is the same draw either way)")
+      ->check(CLI::Range(1, 10000000));
   cmd->add_option("--plan", opts->plan_dir,
                   "Only write the cases and the job list (DIR/jobs.txt) into DIR, for GNU "
                   "parallel or a Slurm array");
@@ -116,7 +126,17 @@ void registerSweep(CLI::App& app, int& exit_status) {
       exit_status = exit_code::kUsage;
       return;
     }
-    const Study study = loadStudy(opts->study);
+    Study study = loadStudy(opts->study);
+    if (opts->samples > 0) {
+      const bool random = std::any_of(study.axes.begin(), study.axes.end(),
+                                      [](const StudyAxis& a) { return a.random(); });
+      if (!random && opts->samples > 1) {
+        std::cerr << "error: --samples: " << opts->study << " has no random axis\n";
+        exit_status = exit_code::kUsage;
+        return;
+      }
+      study.samples = opts->samples;
+    }
     const std::string exe = selfExecutable();
     if (!opts->plan_dir.empty()) {
       const StudyPlan plan = planStudy(study, opts->plan_dir, exe);
@@ -133,6 +153,7 @@ void registerSweep(CLI::App& app, int& exit_status) {
                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     ro.executable = exe;
     ro.stop_signal = &g_stop_signal;
+    ro.signal_count = &g_signal_count;
     const bool tty = ::isatty(STDERR_FILENO) == 1;
     ro.progress = [name = study.name, tty](const StudyProgress& p) { printProgress(name, tty, p); };
     g_stop_signal.store(0);

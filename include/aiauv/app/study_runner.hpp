@@ -34,6 +34,9 @@ struct StudyRunOptions {
   std::string executable;  ///< the aiauv-sim binary run for each case
   /// Set (to the signal number) by the caller's signal handler: stop, forward it to children.
   const std::atomic<int>* stop_signal = nullptr;
+  /// Incremented by the handler on every signal: each one is forwarded (a second kills the
+  /// cases at once, as for `run`).
+  const std::atomic<int>* signal_count = nullptr;
   std::function<void(const StudyProgress&)> progress;
 };
 
