@@ -4,7 +4,7 @@
 # model (controller_robot is pinned to it). Sample k is the same robot for every controller
 # (draws depend on the seed, the sample number and the key, not on the controller).
 # 4 controllers x 100 samples, 60 s each (the set-point steps at 10 s and 60 s of the case
-# study's first task); --samples 20 for a quicker look (docs/sweeps.md).
+# study's first task); --samples 10 for a quicker look (docs/sweeps.md).
 #   build/aiauv-sim sweep scenarios/studies/robustness.yaml -o results/robustness
 #   python3 scripts/plot_sweep.py box results/robustness/summary.csv --by set:controller
 name: robustness
@@ -13,8 +13,17 @@ set: {duration_s: 60, output.rate_hz: 10}
 seed: 2026
 samples: 100
 axes:
-  - key: controller
-    values: [controllers/smc.yaml, controllers/gsta.yaml, controllers/pid.yaml, controllers/fl.yaml]
+  # Each controller with the integrator of its fast paper scenario: the adaptive GSTA is too
+  # stiff for BDF at these tolerances and runs on RK4 (docs/paper-reproduction.md).
+  - zip:
+      - key: controller
+        values: [controllers/smc.yaml, controllers/gsta.yaml, controllers/pid.yaml, controllers/fl.yaml]
+      - key: integrator
+        values:
+          - {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+          - {method: rk4, step_s: 5.0e-4}
+          - {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+          - {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
   - {key: 'links[*].length_m', target: plant, relative: true, uniform: [-0.2, 0.2]}
   - {key: hydrodynamics.drag_crossflow, target: plant, relative: true, uniform: [-0.3, 0.3]}
   - {key: hydrodynamics.drag_surge, target: plant, relative: true, uniform: [-0.3, 0.3]}
