@@ -269,6 +269,17 @@ TEST(Sweep, PlanRunByGnuParallelCollectsTheSameTable) {
   EXPECT_EQ(readTextFile(dir.file("planned/summary.csv")), readTextFile(dir.file("local/summary.csv")));
 }
 
+TEST(Sweep, SamplesOptionReplacesTheStudysSamples) {
+  TempDir dir;
+  dir.write("r.yaml", study(kSixCases, "samples: 3\n"));
+  dir.write("g.yaml", study("  - {key: output.rate_hz, values: [5, 10]}\n"));
+  ASSERT_EQ(runCli({"sweep", "r.yaml", "--plan", "p", "--samples", "5"}, dir.path()).exit_code, 0);
+  EXPECT_EQ(dir.entries("p/cases").size(), 10u);
+  const CliResult r = runCli({"sweep", "g.yaml", "--plan", "q", "--samples", "5"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("has no random axis"), std::string::npos) << r.output;
+}
+
 TEST(Sweep, SlurmScriptRunsExactlyTheCaseOfItsArrayIndex) {
   const std::string script = sourcePath("scripts/slurm_sweep.sbatch");
   EXPECT_EQ(std::system(("bash -n " + shellQuote(script)).c_str()), 0);
