@@ -538,6 +538,19 @@ TEST(HostileInputs, AFileThatHangsLibhdf5IsGivenUpAfterTheReadTimeout) {
   EXPECT_LT(seconds, 10.0);
 }
 
+// libhdf5 1.10.8 segfaults reading a string dataset of this mutated file (fuzz_hdf5,
+// tests/fuzz/known/README.md); `compare` reads it. The crash is reported with the file's name and
+// exit 2, like any unreadable input, instead of a core dump (139).
+TEST(HostileInputs, AFileThatCrashesLibhdf5IsReportedAsUnreadable) {
+  TempDir dir;
+  const std::string segv = sourcePath("tests/fuzz/known/libhdf5_global_heap_segv.h5");
+  fs::copy_file(segv, dir.file("copy.h5"));  // equal shapes, so compare reaches the strings
+  const CliResult r = runCli({"compare", segv, "copy.h5"}, dir.path());
+  EXPECT_EQ(r.exit_code, exit_code::kUsage) << r.output;
+  EXPECT_TRUE(contains(r.output, "the HDF5 library crashed while reading")) << r.output;
+  EXPECT_TRUE(contains(r.output, segv)) << r.output;
+}
+
 // ---- summary segments
 // --------------------------------------------------------------------------------
 

@@ -14,13 +14,29 @@
 namespace aiauv::cli {
 namespace {
 
-// Formatted before arming: the handler may only call async-signal-safe functions.
-char g_message[1024];
-size_t g_message_size = 0;
+// Formatted before arming: the handlers may only call async-signal-safe functions.
+char g_deadline_message[1024];
+size_t g_deadline_size = 0;
+char g_crash_message[1024];
+size_t g_crash_size = 0;
 
-extern "C" void onReadDeadline(int) {
-  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, g_message, g_message_size);
+void writeAndExit(const char* message, size_t size) {
+  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, message, size);
   ::_exit(exit_code::kUsage);
+}
+
+extern "C" void onReadDeadline(int) { writeAndExit(g_deadline_message, g_deadline_size); }
+extern "C" void onReadCrash(int) { writeAndExit(g_crash_message, g_crash_size); }
+
+size_t clamp(int n, size_t capacity) {
+  return n < 0 ? 0 : std::min(static_cast<size_t>(n), capacity - 1);
+}
+
+void setHandler(int signo, void (*handler)(int)) {
+  struct sigaction action {};
+  action.sa_handler = handler;
+  sigemptyset(&action.sa_mask);
+  ::sigaction(signo, &action, nullptr);
 }
 
 void setTimer(double seconds) {
@@ -34,20 +50,31 @@ void setTimer(double seconds) {
 }  // namespace
 
 ReadWatchdog::ReadWatchdog(const std::string& file, double seconds) {
+  // A crash inside libhdf5 on a corrupt file (tests/fuzz/known/) is reported as such.
+  g_crash_size = clamp(std::snprintf(g_crash_message, sizeof g_crash_message,
+                                     "error: %s: the HDF5 library crashed while reading (a "
+                                     "corrupt file; if the file is sound, please report)\n",
+                                     file.c_str()),
+                       sizeof g_crash_message);
+  setHandler(SIGSEGV, onReadCrash);
+  setHandler(SIGBUS, onReadCrash);
   // Beyond a year is "never" (and would overflow the timer's fields).
   if (!(seconds > 0.0) || seconds > 3.2e7) return;
-  const int n = std::snprintf(g_message, sizeof g_message,
-                              "error: %s: reading did not finish within %g s (a corrupt file can "
-                              "make libhdf5 loop; --read-timeout-s sets the limit)\n",
-                              file.c_str(), seconds);
-  g_message_size = n < 0 ? 0 : std::min(static_cast<size_t>(n), sizeof g_message - 1);
-  struct sigaction action {};
-  action.sa_handler = onReadDeadline;
-  sigemptyset(&action.sa_mask);
-  ::sigaction(SIGALRM, &action, nullptr);
+  g_deadline_size = clamp(std::snprintf(g_deadline_message, sizeof g_deadline_message,
+                                        "error: %s: reading did not finish within %g s (a corrupt "
+                                        "file can make libhdf5 loop; --read-timeout-s sets the "
+                                        "limit)\n",
+                                        file.c_str(), seconds),
+                          sizeof g_deadline_message);
+  setHandler(SIGALRM, onReadDeadline);
+  armed_ = true;
   setTimer(seconds);
 }
 
-ReadWatchdog::~ReadWatchdog() { setTimer(0.0); }
+ReadWatchdog::~ReadWatchdog() {
+  if (armed_) setTimer(0.0);
+  setHandler(SIGSEGV, SIG_DFL);
+  setHandler(SIGBUS, SIG_DFL);
+}
 
 }  // namespace aiauv::cli

@@ -3,7 +3,9 @@
 // mutated global heap makes H5Aread spin: tests/fuzz/known/README.md), where no check of ours
 // can run. `summary` and `compare` therefore arm a watchdog around each read: when the deadline
 // passes, the process prints which file did not finish and exits 2 (unreadable input) from the
-// signal handler, so a script or a sweep gets an answer instead of a job that never ends.
+// signal handler, so a script or a sweep gets an answer instead of a job that never ends. For the
+// same reason a segmentation fault or bus error during the read (libhdf5 can also crash on a
+// corrupt global heap) prints which file was being read and exits 2 instead of dumping core.
 #include <string>
 
 namespace aiauv::cli {
@@ -12,14 +14,17 @@ namespace aiauv::cli {
 /// seconds), short against a cluster job's time limit.
 constexpr double kDefaultReadTimeoutS = 60.0;
 
-/// Arms SIGALRM for `seconds` (0 = no deadline) on construction, disarms on destruction.
-/// One at a time per process.
+/// Arms SIGALRM for `seconds` (0 = no deadline) and the crash handlers on construction, disarms
+/// on destruction. One at a time per process.
 class ReadWatchdog {
  public:
   ReadWatchdog(const std::string& file, double seconds);
   ~ReadWatchdog();
   ReadWatchdog(const ReadWatchdog&) = delete;
   ReadWatchdog& operator=(const ReadWatchdog&) = delete;
+
+ private:
+  bool armed_ = false;
 };
 
 }  // namespace aiauv::cli
