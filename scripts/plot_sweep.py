@@ -3,7 +3,7 @@
 
   plot_sweep.py box CSV --by COLUMN [--tolerance M] [-o FIG.png]
       per value of COLUMN (e.g. set:controller): the success rate (completed and the centre
-      link's final position error below --tolerance, default 0.05 m), box plots of the final
+      link's final position error below --tolerance, default 0.02 m), box plots of the final
       task errors and of the peak thrust.
   plot_sweep.py heatmap CSV --x COLUMN --y COLUMN --z METRIC [-o FIG.png]
       a grid study's metric over two axes (e.g. the SMC's phi against its gain K).
@@ -109,7 +109,7 @@ def main():
     b = sub.add_parser("box")
     b.add_argument("csv")
     b.add_argument("--by", required=True)
-    b.add_argument("--tolerance", type=float, default=0.05)
+    b.add_argument("--tolerance", type=float, default=0.02)
     b.add_argument("-o", "--output")
     h = sub.add_parser("heatmap")
     h.add_argument("csv")

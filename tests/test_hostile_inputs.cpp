@@ -26,6 +26,7 @@
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/analysis/run_metrics.hpp"
 #include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/study.hpp"
 #include "aiauv/io/state_loader.hpp"
 #include "io/yaml_reader.hpp"
 #include "support/input_error_capture.hpp"
@@ -348,6 +349,11 @@ TEST(HostileInputs, EveryConfigAndScenarioOfTheRepositoryIsWithinTheRanges) {
   int scenarios = 0;
   for (const auto& entry : fs::recursive_directory_iterator(sourcePath("scenarios"))) {
     if (entry.path().extension() != ".yaml") continue;
+    // scenarios/studies/ holds studies (docs/sweeps.md), not scenarios.
+    if (entry.path().parent_path().filename() == "studies") {
+      EXPECT_NO_THROW(loadStudy(entry.path().string())) << entry.path();
+      continue;
+    }
     EXPECT_NO_THROW(loadScenario(entry.path().string())) << entry.path();
     ++scenarios;
   }

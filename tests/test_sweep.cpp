@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -171,6 +172,18 @@ TEST(StudyExpansion, BadStudiesNameTheFileKeyAndLine) {
     EXPECT_NE(std::string(e.what()).find("case_0002"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("integrator.step_s"), std::string::npos) << e.what();
   }
+}
+
+TEST(StudyExpansion, TheRepositorysStudiesExpandToValidCases) {
+  int studies = 0;
+  for (const auto& entry : fs::directory_iterator(sourcePath("scenarios/studies"))) {
+    Study s = loadStudy(entry.path().string());
+    s.samples = std::min(s.samples, 2);  // every grid point, two draws: enough to validate
+    TempDir dir;
+    EXPECT_NO_THROW(planStudy(s, dir.file("plan"), "aiauv-sim")) << entry.path();
+    ++studies;
+  }
+  EXPECT_GE(studies, 3);
 }
 
 const char* kSixCases =
