@@ -551,6 +551,30 @@ TEST(HostileInputs, AFileThatCrashesLibhdf5IsReportedAsUnreadable) {
   EXPECT_TRUE(contains(r.output, segv)) << r.output;
 }
 
+// fuzz_set found (tests/data/fuzz/set_yaml_cpp_loop.txt): yaml-cpp 0.7 emits events without end
+// for `,.81`; the loop used to run into the alias-bomb budget (1e6 nodes, seconds under ASan,
+// "an alias bomb?"). Now the parser's lack of progress is seen within a few events.
+TEST(HostileInputs, TextOnWhichYamlCppLoopsIsASyntaxErrorAtOnce) {
+  for (const char* value : {",.81", ",", ", , ,"}) {
+    SCOPED_TRACE(value);
+    InputError e("", "", 0, "");
+    EXPECT_LT(secondsFor([&] { e = catchInputError([&] { io::parseString(value, "--set"); }); }),
+              0.05);
+    EXPECT_TRUE(contains(e.what(), "the parser does not advance")) << e.what();
+  }
+  // The fuzzer's input itself, through the scenario loader's --set path.
+  const std::string input = readTextFile(sourcePath("tests/data/fuzz/set_yaml_cpp_loop.txt"));
+  const std::string first_line = input.substr(0, input.find('\n'));
+  const InputError e = catchInputError(
+      [&] { loadScenario(exampleScenarioPath(), {parseOverride(first_line)}); });
+  EXPECT_TRUE(contains(e.what(), "the parser does not advance")) << e.what();
+  // Valid YAML dense in events stays accepted: nested empty flows, implicit nulls.
+  EXPECT_NO_THROW(io::parseString("[[[[[[[[]]]]]]]]", "t"));
+  EXPECT_NO_THROW(io::parseString("{a: , b: , c: , d: }", "t"));
+  EXPECT_NO_THROW(io::parseString("- - - - - - - -", "t"));
+  EXPECT_NO_THROW(io::parseString("? a\n? b\n? c\n", "t"));
+}
+
 // ---- summary segments
 // --------------------------------------------------------------------------------
 

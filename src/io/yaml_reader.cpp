@@ -70,9 +70,15 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 /// Counts the nodes of the event stream as they would be after alias expansion (an alias adds
 /// the size of the node it names) and the nesting depth, and stops at the first excess.
+///
+/// It also catches yaml-cpp 0.7 looping on some malformed text (`,.81` as a --set value emits
+/// events without end, found by fuzz_set): without aliases a document cannot have more events
+/// than a few per byte (an implicit null takes none, a key and its ':' two), so more than
+/// kMaxEventsPerByte per byte means the parser no longer advances.
 class BudgetCounter final : public YAML::EventHandler {
  public:
-  explicit BudgetCounter(std::string source) : source_(std::move(source)) {}
+  BudgetCounter(std::string source, std::size_t text_bytes)
+      : source_(std::move(source)), max_events_(kMaxEventsPerByte * (text_bytes + 4)) {}
 
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
@@ -105,10 +111,14 @@ class BudgetCounter final : public YAML::EventHandler {
     std::size_t nodes;
   };
 
+  static constexpr std::size_t kMaxEventsPerByte = 8;
+
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& what) const {
     throw InputError(source_, "", mark.is_null() ? 0 : mark.line + 1, what);
   }
   void count(const YAML::Mark& mark, std::size_t n) {
+    if (++events_ > max_events_)
+      fail(mark, "YAML syntax error: the parser does not advance (text yaml-cpp cannot parse)");
     total_ += n;
     if (total_ > kMaxYamlNodes)
       fail(mark, "more than " + std::to_string(kMaxYamlNodes) +
@@ -138,9 +148,11 @@ class BudgetCounter final : public YAML::EventHandler {
   }
 
   std::string source_;
+  std::size_t max_events_;
   std::vector<Open> stack_;
   std::map<YAML::anchor_t, std::size_t> sizes_;
-  std::size_t total_ = 0;
+  std::size_t total_ = 0;   ///< nodes after alias expansion
+  std::size_t events_ = 0;  ///< events as parsed
 };
 
 void checkDuplicateKeys(const YamlNode& node) {
@@ -537,7 +549,7 @@ std::vector<YAML::Node> loadAllBounded(const std::string& text, const std::strin
   try {
     std::istringstream events(text);
     YAML::Parser parser(events);
-    BudgetCounter budget(source_name);
+    BudgetCounter budget(source_name, text.size());
     while (parser.HandleNextDocument(budget)) {
     }
     return YAML::LoadAll(text);
