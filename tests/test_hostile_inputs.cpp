@@ -581,6 +581,36 @@ TEST(HostileInputs, TextOnWhichYamlCppLoopsIsASyntaxErrorAtOnce) {
   EXPECT_NO_THROW(io::parseString("? a\n? b\n? c\n", "t"));
 }
 
+// fuzz_hdf5: a legacy file (no task attributes) whose /tasks/<name>/components holds 1e308 made
+// summary convert it to int (undefined behaviour: UBSan aborts, so under scripts/sanitize.sh this
+// test fails without the range check). Out-of-range components are ignored.
+TEST(HostileInputs, AbsurdTaskComponentsInALegacyFileAreIgnored) {
+  TempDir dir;
+  {
+    Hdf5Writer w(dir.file("components.h5"), 64, 1);  // a one-task run, absurd components
+    const std::vector<double> t = uniformTimes(11, 0.1);
+    const int time = w.addSeries("/time", {}, "s", "");
+    const int sp = w.addSeries("/tasks/reach/setpoint", {1}, "m", "");
+    const int value = w.addSeries("/tasks/reach/value", {1}, "m", "");
+    const int error = w.addSeries("/tasks/reach/error", {1}, "m", "");
+    for (double tk : t) {
+      const double s = 1.0, v = 1.0 - std::exp(-tk), e = s - v;
+      w.append(time, &tk);
+      w.append(sp, &s);
+      w.append(value, &v);
+      w.append(error, &e);
+    }
+    w.writeArray("/tasks/reach/components", {8.98847e307}, {1}, "");
+    w.writeStrings("/provenance/kinematic_control_file",
+                   {"tasks:\n  - {name: reach, type: link_pose}\n"});
+    w.setAttribute("/", "status", std::string("completed"));
+    w.close();
+  }
+  const RunMetrics m = computeRunMetrics(Hdf5Reader(dir.file("components.h5")), MetricsOptions{});
+  ASSERT_EQ(m.groups.size(), 1u);
+  EXPECT_EQ(m.groups[0].unit, "m");  // component 0 of a pose: a position, as for no components
+}
+
 // ---- summary segments
 // --------------------------------------------------------------------------------
 

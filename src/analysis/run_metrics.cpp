@@ -161,8 +161,15 @@ std::vector<Kind> legacyKinds(const Hdf5Reader& file, const std::string& task,
   const std::int64_t m = shape.size() == 2 ? shape[1] : 1;
   std::vector<int> components;
   if (file.isDataset(base + "/components"))
-    for (double c : file.readDoubles(base + "/components").data)
+    for (double c : file.readDoubles(base + "/components").data) {
+      // Component indices of a 6-D pose or a joint list; anything else is a corrupt file
+      // (a value like 1e308 must not reach the int conversion: found by fuzz_hdf5).
+      if (!(c >= 0.0 && c < 1e6)) {
+        components.clear();
+        break;
+      }
       components.push_back(static_cast<int>(c));
+    }
   if (static_cast<std::int64_t>(components.size()) != m) {
     components.clear();
     for (int c = 0; c < m; ++c)
