@@ -1,4 +1,5 @@
 #include "aiauv/app/study.hpp"
+#include "app/text_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -277,26 +278,6 @@ std::string caseName(int number) {
   return buf;
 }
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw OutputError(path + ": cannot write");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw OutputError(path + ": cannot write: " + ec.message());
-}
-
 }  // namespace
 
 Study loadStudy(const std::string& path) {
@@ -415,7 +396,7 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
   const std::string base_file = plan.dir + "/base.yaml";
   YAML::Emitter emitted;
   emitted << tree;
-  writeText(base_file, "# " + study.name + ": the base scenario of the study " + study.file +
+  writeFileAtomically(base_file, "# " + study.name + ": the base scenario of the study " + study.file +
                            ", file references inlined\n" + emitted.c_str() + "\n");
 
   // Each axis key, expanded over [*] on the base scenario once.
@@ -491,13 +472,13 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
     for (const StudyValue& v : pc.spec.values)
       text += "\n#   " + v.key + " = " + v.shown;
     text += "\n" + sc.resolved_yaml;
-    if (fs::exists(pc.scenario_file) && readAll(pc.scenario_file) != text) {
+    if (fs::exists(pc.scenario_file) && readTextFile(pc.scenario_file) != text) {
       // Another study (or an edited one) planned this case before: its output is stale.
       fs::remove(pc.output_file, ec);
       fs::remove(pc.log_file, ec);
     }
-    if (!fs::exists(pc.scenario_file) || readAll(pc.scenario_file) != text)
-      writeText(pc.scenario_file, text);
+    if (!fs::exists(pc.scenario_file) || readTextFile(pc.scenario_file) != text)
+      writeFileAtomically(pc.scenario_file, text);
     for (const StudyValue& v : pc.spec.values)
       if (std::find(plan.value_columns.begin(), plan.value_columns.end(), v.key) ==
           plan.value_columns.end())
@@ -512,7 +493,7 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
       line += (line.empty() ? "" : " ") + shellWord(arg);
     jobs += line + "\n";
   }
-  writeText(plan.dir + "/jobs.txt", jobs);
+  writeFileAtomically(plan.dir + "/jobs.txt", jobs);
   return plan;
 }
 

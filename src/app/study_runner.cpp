@@ -1,4 +1,5 @@
 #include "aiauv/app/study_runner.hpp"
+#include "app/text_file.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -84,18 +85,6 @@ std::string relativeTo(const std::string& path, const std::string& dir) {
   return fs::path(path).lexically_relative(dir).string();
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw OutputError(path + ": cannot write");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw OutputError(path + ": cannot write: " + ec.message());
-}
 
 /// Starts one case: its own process group (a Ctrl-C on the terminal reaches the study, which
 /// forwards it once), stdout and stderr to the case's log.

@@ -14,6 +14,7 @@
 #include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "cli/commands.hpp"
+#include "cli/timestamp.hpp"
 
 namespace aiauv::cli {
 namespace {
@@ -92,16 +93,6 @@ class ProgressPrinter {
   }
 
  private:
-  /// ISO 8601 UTC with seconds: 2026-12-15T04:05:06Z.
-  static std::string utcTimestamp() {
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    ::gmtime_r(&now, &utc);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return buf;
-  }
-
   bool tty_;
   double interval_s_;
   std::string label_;

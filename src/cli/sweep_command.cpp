@@ -16,6 +16,7 @@
 #include "aiauv/app/study.hpp"
 #include "aiauv/app/study_runner.hpp"
 #include "cli/commands.hpp"
+#include "cli/timestamp.hpp"
 
 namespace aiauv::cli {
 namespace {
@@ -55,14 +56,6 @@ std::string selfExecutable() {
   return ec ? std::string("/proc/self/exe") : p.string();
 }
 
-std::string utcTimestamp() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  ::gmtime_r(&now, &utc);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return buf;
-}
 
 /// One line for the whole study: redrawn on a terminal, a line per finished case in logs.
 void printProgress(const std::string& name, bool tty, const StudyProgress& p) {
