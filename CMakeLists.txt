@@ -19,8 +19,10 @@ option(AIAUV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehav
 if(AIAUV_SANITIZE)
   # Every target, the tests included: a sanitizer runtime needs the whole binary instrumented.
   # UB aborts at the first report so that a test fails instead of printing and passing.
+  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (<regex>'s std::function)
+  # when sanitizers instrument it; -Werror would turn them into errors.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g)
+                      -fno-sanitize-recover=undefined -g -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -22,15 +22,7 @@
 namespace aiauv::test {
 namespace {
 
-const char* const kScenario =
-    "name: cli_probe\n"
-    "robot: robots/eelume_table1.yaml\n"
-    "duration_s: 0.5\n"
-    "integrator: {method: rk4, step_s: 1.0e-3}\n"
-    "open_loop:\n"
-    "  thrust_n:\n"
-    "    - {time_s: 0, value: [0, 0, 0, 20, 20, 0, 0]}\n"
-    "output: {rate_hz: 20}\n";
+const std::string kScenario = openLoopProbeScenario("cli_probe");
 
 /// Entries of dir (or of its subdirectory sub) that are not the given scenario files.
 std::vector<std::string> outputsIn(const TempDir& dir, const std::string& sub = "") {
@@ -72,7 +64,7 @@ TEST(SimCli, OutputPathFromTheScenarioAndProgressLines) {
 TEST(SimCli, InvalidInputExitsWith3AndWritesNothing) {
   TempDir dir;
   dir.write("s.yaml", kScenario);
-  dir.write("bad.yaml", std::string(kScenario) + "duraton_s: 3\n");
+  dir.write("bad.yaml", kScenario + "duraton_s: 3\n");
   struct Case {
     std::vector<std::string> args;
     std::string fragment;

@@ -32,15 +32,7 @@
 namespace aiauv::test {
 namespace {
 
-const char* const kShort =
-    "name: short\n"
-    "robot: robots/eelume_table1.yaml\n"
-    "duration_s: 0.5\n"
-    "integrator: {method: rk4, step_s: 1.0e-3}\n"
-    "open_loop:\n"
-    "  thrust_n:\n"
-    "    - {time_s: 0, value: [0, 0, 0, 20, 20, 0, 0]}\n"
-    "output: {rate_hz: 20}\n";
+const std::string kShort = openLoopProbeScenario("short");
 
 /// Far longer than any test: ~10^4 s of simulated time at ~100x real time.
 const char* const kLong =
@@ -134,20 +126,20 @@ TEST(Reliability, OpenLoopRunawayStopsAtTheConfiguredLimits) {
 
 TEST(Reliability, DivergenceGuardSectionIsParsedStrictly) {
   TempDir dir;
-  dir.write("g.yaml", std::string(kShort) + "divergence_guard:\n  max_linear_sped_m_s: 3\n");
+  dir.write("g.yaml", kShort + "divergence_guard:\n  max_linear_sped_m_s: 3\n");
   const CliResult typo = runCli({"validate", "g.yaml"}, dir.path());
   EXPECT_EQ(typo.exit_code, exit_code::kInvalidInput);
   EXPECT_TRUE(contains(typo.output, "g.yaml:10: divergence_guard.max_linear_sped_m_s: unknown key"))
       << typo.output;
   EXPECT_TRUE(contains(typo.output, "did you mean 'max_linear_speed_m_s'")) << typo.output;
-  dir.write("n.yaml", std::string(kShort) + "divergence_guard: {max_distance_m: -1}\n");
+  dir.write("n.yaml", kShort + "divergence_guard: {max_distance_m: -1}\n");
   const CliResult negative = runCli({"validate", "n.yaml"}, dir.path());
   EXPECT_EQ(negative.exit_code, exit_code::kInvalidInput);
   EXPECT_TRUE(contains(negative.output, "divergence_guard.max_distance_m: must be positive"))
       << negative.output;
   const Scenario sc = loadScenario(
       dir.write("ok.yaml",
-                std::string(kShort) +
+                kShort +
                     "divergence_guard: {max_sliding_variable: none, max_joint_rate_rad_s: 2}\n"),
       {});
   EXPECT_TRUE(std::isinf(sc.divergence.max_sliding_variable));
@@ -526,7 +518,7 @@ TEST(Reliability, AProgrammingErrorIsAnInternalErrorNotAFailedSimulation) {
 TEST(Reliability, AbsurdRatesAreRejectedWithTheirKey) {
   TempDir dir;
   dir.write("s.yaml", kShort);
-  dir.write("c.yaml", std::string(kShort) + "control_timing:\n  mode: sampled\n  rate_hz: 1e300\n");
+  dir.write("c.yaml", kShort + "control_timing:\n  mode: sampled\n  rate_hz: 1e300\n");
   struct Case {
     std::vector<std::string> args;
     std::string fragment;

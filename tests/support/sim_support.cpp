@@ -71,6 +71,18 @@ std::string sourcePath(const std::string& relative) {
 std::string exampleScenarioPath() {
   return sourcePath("scenarios/examples/open_loop_surge.yaml");
 }
+std::string openLoopProbeScenario(const std::string& name) {
+  return "name: " + name +
+         "\n"
+         "robot: robots/eelume_table1.yaml\n"
+         "duration_s: 0.5\n"
+         "integrator: {method: rk4, step_s: 1.0e-3}\n"
+         "open_loop:\n"
+         "  thrust_n:\n"
+         "    - {time_s: 0, value: [0, 0, 0, 20, 20, 0, 0]}\n"
+         "output: {rate_hz: 20}\n";
+}
+
 std::string table1RobotPath() {
   return sourcePath("configs/robots/eelume_table1.yaml");
 }

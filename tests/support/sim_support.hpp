@@ -43,6 +43,10 @@ std::string sourcePath(const std::string& relative);
 /// The repository's example scenario and Table 1 robot.
 std::string exampleScenarioPath();
 std::string table1RobotPath();
+/// A 0.5 s open-loop scenario (two thrusters at 20 N, RK4 1e-3 s, 20 Hz output) on the Table 1
+/// robot of configs/, named `name`: the quick run of the CLI and reliability tests. Written
+/// into a test's directory it finds the robot through the build's configs/.
+std::string openLoopProbeScenario(const std::string& name);
 
 /// Quotes an argument for /bin/sh.
 std::string shellQuote(const std::string& s);
