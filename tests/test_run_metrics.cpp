@@ -16,6 +16,7 @@
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/analysis/run_metrics.hpp"
 #include "support/sim_support.hpp"
+#include "support/text_helpers.hpp"
 
 namespace aiauv::test {
 namespace {
@@ -189,14 +190,6 @@ std::vector<std::string> csvFields(const std::string& line) {
       out.back() += c;
     }
   }
-  return out;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);)
-    out.push_back(l);
   return out;
 }
 
@@ -390,7 +383,7 @@ TEST(RunMetrics, CsvHasAStableHeaderAndOneRowPerRun) {
   writeRun(b, {twoStepPoseTask()}, {}, "failed", kPoseYaml);
   const std::vector<RunMetrics> runs = {computeRunMetrics(Hdf5Reader(a), MetricsOptions{}),
                                         computeRunMetrics(Hdf5Reader(b), MetricsOptions{})};
-  const std::vector<std::string> rows = lines(toCsv(runs));
+  const std::vector<std::string> rows = splitLines(toCsv(runs));
   ASSERT_EQ(rows.size(), 3u);
   const std::vector<std::string> header = csvFields(rows[0]);
   const std::vector<std::string> fixed = {
@@ -420,7 +413,7 @@ TEST(RunMetrics, CsvHasAStableHeaderAndOneRowPerRun) {
   EXPECT_EQ(second[33], "");           // b has no reach task: empty cells
   EXPECT_NE(second.back(), "");
 
-  const std::vector<std::string> md = lines(toMarkdown(runs, false));
+  const std::vector<std::string> md = splitLines(toMarkdown(runs, false));
   ASSERT_EQ(md.size(), 4u);  // header, separator, two rows
   EXPECT_NE(md[3].find("| b |"), std::string::npos);
   EXPECT_NE(md[3].find("| failed |"), std::string::npos);
@@ -446,7 +439,7 @@ TEST(SummaryCli, RealRunsGiveOneRowEach) {
 
   const CliResult md = runCli({"summary", "kin.h5", "smc.h5", "--csv", "all.csv"}, dir.path());
   ASSERT_EQ(md.exit_code, exit_code::kOk) << md.output;
-  const std::vector<std::string> rows = lines(md.output);
+  const std::vector<std::string> rows = splitLines(md.output);
   ASSERT_EQ(rows.size(), 4u) << md.output;
   EXPECT_EQ(rows[2].rfind("| kin | eelume_table1 | kinematic_only | completed |", 0), 0u)
       << rows[2];
@@ -454,12 +447,13 @@ TEST(SummaryCli, RealRunsGiveOneRowEach) {
   for (const char* g : {"centre_pose.position [m]", "centre_pose.orientation [rad]",
                         "front_orientation [rad]", "back_orientation [rad]"})
     EXPECT_NE(rows[0].find(g), std::string::npos) << g;
-  EXPECT_EQ(lines(readTextFile(dir.file("all.csv"))).size(), 3u);
+  EXPECT_EQ(splitLines(readTextFile(dir.file("all.csv"))).size(), 3u);
 
   const CliResult csv = runCli({"summary", "smc.h5", "--format", "csv"}, dir.path());
   ASSERT_EQ(csv.exit_code, exit_code::kOk) << csv.output;
-  ASSERT_EQ(lines(csv.output).size(), 2u);
-  EXPECT_EQ(csvFields(lines(csv.output)[0]).size(), csvFields(lines(csv.output)[1]).size());
+  const std::vector<std::string> csv_rows = splitLines(csv.output);
+  ASSERT_EQ(csv_rows.size(), 2u);
+  EXPECT_EQ(csvFields(csv_rows[0]).size(), csvFields(csv_rows[1]).size());
 
   const CliResult seg = runCli({"summary", "kin.h5", "--segments"}, dir.path());
   ASSERT_EQ(seg.exit_code, exit_code::kOk) << seg.output;

@@ -18,6 +18,7 @@
 #include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "support/sim_support.hpp"
+#include "support/text_helpers.hpp"
 
 namespace aiauv::test {
 namespace {
@@ -184,16 +185,7 @@ TEST(SimCli, FailingRunExitsWith1AndKeepsTheSamplesUpToTheFailure) {
 
 TEST(SimCli, SigintEndsTheRunWith130AndAnInterruptedFile) {
   TempDir dir;
-  // Far longer than the test: about 10^4 s of simulated time at ~100x real time.
-  dir.write("long.yaml",
-            "name: long_run\n"
-            "robot: robots/eelume_table1.yaml\n"
-            "duration_s: 10000\n"
-            "integrator: {method: rk4, step_s: 1.0e-3}\n"
-            "open_loop:\n"
-            "  thrust_n:\n"
-            "    - {time_s: 0, value: [0, 5, 0, 20, 20, -5, 0]}\n"
-            "output: {rate_hz: 10, chunk_samples: 16}\n");
+  dir.write("long.yaml", longOpenLoopScenario());  // far longer than the test
   const pid_t pid = spawnAiauvSim(dir.path(), {"run", "long.yaml", "-o", "long.h5"});
   ASSERT_GT(pid, 0);
   // The temporary file appears once the run has started (the SIGINT handler is installed

@@ -27,6 +27,7 @@
 #include "aiauv/sim/run_loop.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/sim_support.hpp"
+#include "support/text_helpers.hpp"
 #include "support/test_robots.hpp"
 
 namespace aiauv::test {
@@ -34,16 +35,7 @@ namespace {
 
 const std::string kShort = openLoopProbeScenario("short");
 
-/// Far longer than any test: ~10^4 s of simulated time at ~100x real time.
-const char* const kLong =
-    "name: long_run\n"
-    "robot: robots/eelume_table1.yaml\n"
-    "duration_s: 10000\n"
-    "integrator: {method: rk4, step_s: 1.0e-3}\n"
-    "open_loop:\n"
-    "  thrust_n:\n"
-    "    - {time_s: 0, value: [0, 5, 0, 20, 20, -5, 0]}\n"
-    "output: {rate_hz: 10, chunk_samples: 16}\n";
+const std::string kLong = longOpenLoopScenario();
 
 bool contains(const std::string& text, const std::string& fragment) {
   return text.find(fragment) != std::string::npos;
@@ -238,7 +230,7 @@ TEST(Reliability, SigintInsideOneLongIntegratorSegmentStopsPromptly) {
   // One output sample every 10^4 s: the first segment alone is 10^7 RK4 steps (minutes); the
   // integrator polls the flag, so the run still stops within the timeout.
   TempDir dir;
-  dir.write("slow.yaml", std::string(kLong) + "divergence_guard: {enabled: false}\n");
+  dir.write("slow.yaml", kLong + "divergence_guard: {enabled: false}\n");
   const pid_t pid = spawnAiauvSim(
       dir.path(), {"run", "slow.yaml", "-o", "slow.h5", "--set", "output.rate_hz=1.0e-4"});
   ASSERT_TRUE(

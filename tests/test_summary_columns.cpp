@@ -7,17 +7,10 @@
 
 #include "aiauv/analysis/summary_table.hpp"
 #include "support/sim_support.hpp"
+#include "support/text_helpers.hpp"
 
 namespace aiauv::test {
 namespace {
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);)
-    out.push_back(l);
-  return out;
-}
 
 /// Two short open-loop runs that differ in one override, and one without any.
 class SummaryColumns : public ::testing::Test {
@@ -42,7 +35,7 @@ TEST_F(SummaryColumns, CsvHasOneColumnPerOverriddenKeyLast) {
   const CliResult r =
       runCli({"summary", "r10.h5", "r20.h5", "plain.h5", "--format", "csv"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto rows = lines(r.output);
+  const auto rows = splitLines(r.output);
   ASSERT_EQ(rows.size(), 4u);
   const std::string& header = rows[0];
   EXPECT_NE(header.find(",set:duration_s,set:output.rate_hz"), std::string::npos) << header;
@@ -88,7 +81,7 @@ TEST_F(SummaryColumns, DefaultTableFitsInAWideTerminal) {
   const CliResult r =
       runCli({"summary", "r10.h5", "r20.h5", "plain.h5", "--format", "table"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto rows = lines(r.output);
+  const auto rows = splitLines(r.output);
   ASSERT_EQ(rows.size(), 4u);
   std::istringstream header(rows[0]);
   std::vector<std::string> names;
@@ -122,7 +115,7 @@ TEST(RunProgress, PlainLinesStartWithTheLabelAndAnIsoTime) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::regex line(R"(^case_0007 \d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ progress: t = )");
   int progress = 0;
-  for (const std::string& l : lines(r.output))
+  for (const std::string& l : splitLines(r.output))
     if (l.find("progress:") != std::string::npos) {
       EXPECT_TRUE(std::regex_search(l, line)) << l;
       ++progress;

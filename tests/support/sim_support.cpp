@@ -1,4 +1,5 @@
 #include "support/sim_support.hpp"
+#include "support/text_helpers.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -81,6 +82,25 @@ std::string openLoopProbeScenario(const std::string& name) {
          "  thrust_n:\n"
          "    - {time_s: 0, value: [0, 0, 0, 20, 20, 0, 0]}\n"
          "output: {rate_hz: 20}\n";
+}
+
+std::string longOpenLoopScenario() {
+  return "name: long_run\n"
+         "robot: robots/eelume_table1.yaml\n"
+         "duration_s: 10000\n"
+         "integrator: {method: rk4, step_s: 1.0e-3}\n"
+         "open_loop:\n"
+         "  thrust_n:\n"
+         "    - {time_s: 0, value: [0, 5, 0, 20, 20, -5, 0]}\n"
+         "output: {rate_hz: 10, chunk_samples: 16}\n";
+}
+
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    out.push_back(l);
+  return out;
 }
 
 std::string table1RobotPath() {
