@@ -51,9 +51,11 @@ MatX difference4(const std::function<MatX(double)>& f, double h) {
 }
 
 // The difference quotient at kStep, after checking it against kStep / 2 (its own accuracy).
+// The rounding floor of that check is 1.5 e_f / (kStep / 2) ~ 1.2e4 e_f for f's rounding noise
+// e_f, measured at 2-8e-15 (10-40 ulp) for the SRMTP's zeta_r ~ 1: hence 2e-11, not tighter.
 MatX checkedDifference(const std::function<MatX(double)>& f) {
   const MatX d = difference4(f, kStep), d_half = difference4(f, 0.5 * kStep);
-  EXPECT_LE((d - d_half).lpNorm<Eigen::Infinity>(), 1e-11 * std::max(1.0, d.lpNorm<Eigen::Infinity>()))
+  EXPECT_LE((d - d_half).lpNorm<Eigen::Infinity>(), 2e-11 * std::max(1.0, d.lpNorm<Eigen::Infinity>()))
       << "the difference quotient itself is not accurate enough";
   return d;
 }

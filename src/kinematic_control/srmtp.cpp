@@ -12,6 +12,9 @@
 #include "aiauv/dynamics/jacobian_rates.hpp"
 #include "aiauv/dynamics/jacobians.hpp"
 #include "aiauv/math/damping.hpp"
+#include "aiauv/math/dense_cholesky.hpp"
+#include "aiauv/math/spatial.hpp"
+#include "kinematic_control/small_gram.hpp"
 
 namespace aiauv {
 
@@ -89,7 +92,7 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     // of the Srmtp) copies the solvers, and a never-computed one has an indeterminate `info`.
     const MatX identity = MatX::Identity(m, m);
     gram_eigen_.emplace_back(identity, Eigen::EigenvaluesOnly);
-    gram_llt_.emplace_back(identity);
+    gram_factor_.emplace_back(identity);
     J_dot_.emplace_back(MatX::Zero(m, nv));
     J_dot_model_.emplace_back(MatX::Zero(m, nv));
     gram_dot_.emplace_back(MatX::Zero(m, m));
@@ -99,10 +102,36 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     y_dot_.emplace_back(VecX::Zero(m));
     gram_eigenvectors_.emplace_back(identity, Eigen::ComputeEigenvectors);
   }
+  // Tasks whose Jacobian in centre-link coordinates is known in closed form.
+  int max_rows = 0;
+  for (const Task& t : tasks_) {
+    const bool joint = t.spec().type == TaskType::kJointConfiguration;
+    const bool on_link = !joint && t.spec().link == settings_.coordinate_link;
+    direct_.push_back(settings_.coordinate_link >= 0 && (joint || on_link) ? 1 : 0);
+    // nu_point = [v + omega x r; omega] = [[I, -[r]x]; [0, I]] nu_link, in the link's axes.
+    MatX X = MatX::Zero(6, nv);
+    X.leftCols<6>().setIdentity();
+    X.block<3, 3>(0, 3) = -skew(t.spec().point_m);
+    direct_point_jacobian_.push_back(X);
+    task_undamped_factor_.push_back(0);
+    task_inverse_frobenius_.push_back(-1.0);
+    max_rows = std::max(max_rows, t.dimension());
+  }
+  zero_6xnv_ = MatX::Zero(6, nv);
   // Level L is projected by the stacked rows of levels 0..L-1.
   int rows_above = 0;
   for (int L = 0; L < num_levels_; ++L) {
+    max_rows = std::max(max_rows, rows_above);
     stacked_T_.emplace_back(MatX::Zero(nv, rows_above));
+    level_gram_.emplace_back(MatX::Identity(rows_above, rows_above));
+    // The one task above level L, if the stack is a single task (level 1 under a lone task):
+    // its own undamped Gram factor then projects.
+    int single = -1;
+    for (int i = 0; i < numTasks(); ++i)
+      if (level_[i] < L) single = single == -1 && tasks_[i].dimension() == rows_above ? i : -2;
+    level_single_task_.push_back(single >= 0 ? single : -1);
+    level_factor_task_.push_back(-1);
+    level_z_.emplace_back(VecX::Zero(rows_above));
     stacked_qr_.emplace_back(nv, rows_above);
     stacked_qr_.back().setThreshold(settings_.projector_tolerance);
     stacked_T_dot_.emplace_back(MatX::Zero(nv, rows_above));
@@ -112,7 +141,7 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
   }
   scratch6_ = MatX::Zero(6, nv);
   T_ = MatX::Identity(nv, nv);
-  T_inv_ = MatX::Identity(nv, nv);
+  bound_scratch_ = VecX::Zero(max_rows);
   zeta_c_ = VecX::Zero(nv);
   v_ = VecX::Zero(nv);
   scratch6_dot_ = T_dot_top_ = MatX::Zero(6, nv);
@@ -153,16 +182,23 @@ void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
   const bool change = settings_.coordinate_link >= 0;
   if (change) {
     coordinateTransform(model, ws, T_);
-    Ad_inv_ = T_.topLeftCorner<6, 6>().inverse();
-    T_inv_.topLeftCorner<6, 6>() = Ad_inv_;
-    T_inv_.topRightCorner(6, nv - 6).noalias() = -Ad_inv_ * T_.topRightCorner(6, nv - 6);
+    const Mat6 Ad = T_.topLeftCorner<6, 6>();
+    if (!srmtp_detail::invertAdjointBlock(Ad, Ad_inv_)) Ad_inv_ = Ad.inverse();
   }
 
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
     task.value(ws, config, sigma_[i]);
     task.error(ws, desired[i], sigma_[i], error_[i]);
-    if (change) {
+    if (direct_[i]) {
+      // J_model T^-1 in closed form: the coordinate link's own point Jacobian is [X_r 0] in
+      // these coordinates (constant), a joint task's rows are unchanged.
+      if (with_rate)
+        task.jacobianWithRateFromPointJacobian(ws, direct_point_jacobian_[i], zero_6xnv_, J_[i],
+                                               J_dot_[i]);
+      else
+        task.jacobianFromPointJacobian(ws, direct_point_jacobian_[i], J_[i]);
+    } else if (change) {
       if (with_rate)
         task.jacobianWithRate(model, ws, J_model_[i], J_dot_model_[i], scratch6_, scratch6_dot_);
       else
@@ -252,7 +288,7 @@ void Srmtp::evaluateTaskRates(const RobotModel& model, const DynamicsWorkspace& 
                            ff_dot_[i]);
       rhs_dot_[i] += ff_dot_[i];
     }
-    if (change) {
+    if (change && !direct_[i]) {
       // J = J_model T^-1, so J_dot = (J_model_dot - J T_dot) T^-1 = (J_model_dot - J_b J_c_dot)
       // T^-1 with J_b the first six columns of J; T^-1 applied through its block structure.
       J_dot_model_[i].noalias() -= J_[i].leftCols<6>().lazyProduct(T_dot_top_);
@@ -341,7 +377,7 @@ void Srmtp::inverseRate(int i, double s_min, double lambda2, bool regular) {
     y_dot.noalias() -= J * u_;
     y_dot -= lambda2_dot * y_[i];
     if (regular) {
-      gram_llt_[i].solveInPlace(y_dot);
+      choleskySolveInPlace(gram_factor_[i], y_dot);
     } else {  // Cholesky failed on a damped Gram (not expected): as the fallback of compute
       y_dot = Eigen::LDLT<MatX>(JJt_[i]).solve(y_dot);
     }
@@ -427,21 +463,111 @@ double smallestEigenvalue(const MatX& gram, Eigen::SelfAdjointEigenSolver<MatX>&
   return eig.eigenvalues().minCoeff();
 }
 
+// v <- N v = v - A^T G^-1 A v for a level's stacked A (At = A^T) of full row rank, G = A A^T
+// given by its Cholesky factor; z = G^-1 A v = (A^T)^+ v on return.
+void projectThroughGram(const MatX& At, const MatX& gram_factor, VecX& z, VecX& v) {
+  z.noalias() = At.transpose() * v;
+  choleskySolveInPlace(gram_factor, z);
+  v.noalias() -= At * z;
+}
+
+// The lower triangle of J J^T (J: m x nv) as a sum over J's contiguous columns.
+void gramOfRows(const MatX& J, MatX& G) {
+  const Eigen::Index m = J.rows(), n = J.cols();
+  G.setZero();
+  double* g = G.data();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double* col = J.data() + k * m;
+    for (Eigen::Index b = 0; b < m; ++b) {
+      const double c_b = col[b];
+      for (Eigen::Index a = b; a < m; ++a)
+        g[a + b * m] += col[a] * c_b;
+    }
+  }
+}
+
+// Largest bound on cond(A A^T) (trace / lambda_min bound, below) for which a level is projected
+// through its Gram. The normal equations lose up to cond(A)^2 eps where the QR loses cond(A)
+// eps: this keeps the difference to ~30 eps (the case study's [I 0] has the bound 36, cond 1),
+// and far inside the QR's own full-rank test |R_kk| > tol |R_11| (cond(A) < 1 / tol).
+double maxGramCondition(double projector_tolerance) {
+  const double qr_limit = 0.1 / projector_tolerance;
+  return std::min(1e3, qr_limit * qr_limit);
+}
+
 }  // namespace
+
+void Srmtp::projectThroughGramWithRate(int L) {
+  // w = N v, N = I - B B^+ with B = A^T of full column rank, B^+ = G^-1 A, G = A A^T:
+  // w_dot = N (v_dot - B_dot B^+ v) - B^+T B_dot^T w = t - A^T G^-1 (A t + B_dot^T w) with
+  // t = v_dot - B_dot B^+ v (the QR form of projectWithRate, through G's factor).
+  const size_t l = static_cast<size_t>(L);
+  const MatX& At = stacked_T_[l];
+  const MatX& At_dot = stacked_T_dot_[l];
+  VecX& z = level_z_[l];
+  const MatX& factor = levelFactor(l);
+  projectThroughGram(At, factor, z, v_);  // bit-identical to computeFast's
+  v_dot_.noalias() -= At_dot * z;
+  VecX& h = level_rows_[l];
+  h.noalias() = At.transpose() * v_dot_;
+  h.noalias() += At_dot.transpose() * v_;
+  choleskySolveInPlace(factor, h);
+  v_dot_.noalias() -= At * h;
+}
+
+bool Srmtp::factorLevelGram(int L) {
+  const size_t l = static_cast<size_t>(L);
+  const double max_cond = maxGramCondition(settings_.projector_tolerance);
+  const int single = level_single_task_[l];
+  level_factor_task_[l] = -1;
+  if (single >= 0 && task_undamped_factor_[static_cast<size_t>(single)]) {
+    // The stack is that task's J: its Gram (no damping added) is factored already.
+    const size_t i = static_cast<size_t>(single);
+    if (task_inverse_frobenius_[i] < 0.0)
+      task_inverse_frobenius_[i] =
+          srmtp_detail::inverseFrobeniusSquared(gram_factor_[i], bound_scratch_);
+    level_factor_task_[l] = single;
+    return JJt_[i].diagonal().sum() * task_inverse_frobenius_[i] <= max_cond;
+  }
+  MatX& G = level_gram_[l];
+  srmtp_detail::gramFromTransposed(stacked_T_[l], G);
+  const double trace = G.diagonal().sum();  // >= lambda_max(G)
+  if (!choleskyFactorInPlace(G)) return false;
+  // cond(G) <= trace / lambda_min and 1 / lambda_min <= ||L^-1||_F^2.
+  return trace * srmtp_detail::inverseFrobeniusSquared(G, bound_scratch_) <= max_cond;
+}
+
+void Srmtp::toModelCoordinates(const VecX& x_c, VecX& x) const {
+  // T^-1 = [[Ad^-1, -Ad^-1 J_cq]; [0, I]]: x = [Ad^-1 (x_c,b - J_cq x_c,q); x_c,q].
+  x.resize(nv_);
+  if (settings_.coordinate_link < 0) {
+    x = x_c;
+    return;
+  }
+  const Eigen::Index n_joints = nv_ - 6;
+  Vec6 top = x_c.head<6>();
+  top.noalias() -= T_.topRightCorner(6, n_joints).lazyProduct(x_c.tail(n_joints));
+  x.head<6>().noalias() = Ad_inv_.lazyProduct(top);
+  x.tail(n_joints) = x_c.tail(n_joints);
+}
 
 void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
   // Level by level: each task's own damped inverse J^T (J J^T + lambda^2 I)^-1 rhs, projected
-  // onto the null space of the stacked Jacobian J_A of every higher level: N v = v - Q_r Q_r^T v
-  // with J_A^T = Q R P^T (column-pivoted QR, rank r by the relative tolerance); applied as
+  // onto the null space of the stacked Jacobian J_A of every higher level, N v = v - J_A^+ J_A v:
+  // through the Cholesky factor of J_A J_A^T while that is well conditioned (factorLevelGram),
+  // else with J_A^T = Q R P^T (column-pivoted QR, rank r by the relative tolerance) as
   // Q (I - E_r) Q^T v so that Q is never formed.
   // With zeta_r_dot, every step is differentiated alongside (computeWithRate).
   const bool rate = zeta_r_dot != nullptr;
+  const double eps = settings_.singular_threshold;
   zeta_c_.setZero();
   if (rate) zeta_c_dot_.setZero();
   for (int L = 0; L < num_levels_; ++L) {
-    MatX& AT = stacked_T_[static_cast<size_t>(L)];
-    Eigen::ColPivHouseholderQR<MatX>& qr = stacked_qr_[static_cast<size_t>(L)];
-    Eigen::Index rank = 0;
+    const size_t l = static_cast<size_t>(L);
+    MatX& AT = stacked_T_[l];
+    Eigen::ColPivHouseholderQR<MatX>& qr = stacked_qr_[l];
+    Eigen::Index rank = 0;  // of the QR path
+    bool through_gram = false;
     if (L > 0) {
       int row = 0;
       for (int i = 0; i < numTasks(); ++i) {
@@ -449,12 +575,15 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
         AT.middleCols(row, tasks_[i].dimension()) = J_[i].transpose();
         row += tasks_[i].dimension();
       }
-      qr.compute(AT);
-      // Eigen's rank() counts |R_kk| > threshold * max |R_kk|; all zero rows give rank 0.
-      rank = qr.maxPivot() > 0.0 ? qr.rank() : 0;
+      through_gram = factorLevelGram(L);
+      if (!through_gram) {
+        qr.compute(AT);
+        // Eigen's rank() counts |R_kk| > threshold * max |R_kk|; all zero rows give rank 0.
+        rank = qr.maxPivot() > 0.0 ? qr.rank() : 0;
+      }
     }
-    if (rate && rank > 0) {
-      MatX& AT_dot = stacked_T_dot_[static_cast<size_t>(L)];
+    if (rate && (through_gram || rank > 0)) {
+      MatX& AT_dot = stacked_T_dot_[l];
       int row = 0;
       for (int i = 0; i < numTasks(); ++i) {
         if (level_[i] >= L) continue;
@@ -466,21 +595,45 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
       if (level_[i] != L) continue;
       const MatX& J = J_[i];
       MatX& JJt = JJt_[i];
-      JJt.noalias() = J * J.transpose();
-      const double s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
-      const double lambda2 =
-          dampingSquared(s_min, settings_.singular_threshold, settings_.damping_max);
+      MatX& factor = gram_factor_[i];
+      gramOfRows(J, JJt);
+      // sigma_min decides the damping. Closed forms for one and two rows; beyond, the
+      // undamped Gram's Cholesky factor bounds lambda_min from below, and only when that bound
+      // does not clear eps^2 (near or below the threshold) are the eigenvalues computed.
+      double s_min = 0.0, inverse_frobenius = -1.0;
+      bool factored_undamped = false;
+      if (J.rows() <= 2) {
+        s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
+      } else {
+        factor = JJt;
+        if (choleskyFactorInPlace(factor)) {
+          factored_undamped = true;
+          inverse_frobenius = srmtp_detail::inverseFrobeniusSquared(factor, bound_scratch_);
+          if (inverse_frobenius * eps * eps < 1.0)
+            s_min = 1.0 / std::sqrt(inverse_frobenius);  // > eps
+        }
+        if (!(s_min > eps))
+          s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
+      }
+      const double lambda2 = dampingSquared(s_min, eps, settings_.damping_max);
       JJt.diagonal().array() += lambda2;
-      auto& llt = gram_llt_[i];
       // Undamped below the threshold (damping_max = 0) J J^T may be numerically singular with
       // tiny positive pivots: Cholesky would "succeed" with a meaningless inverse, so that case
       // takes the minimum-norm fallback, as the explicit path does.
-      const bool regular = lambda2 > 0.0 || s_min >= settings_.singular_threshold;
-      if (regular) llt.compute(JJt);
-      const bool cholesky = regular && llt.info() == Eigen::Success;
+      const bool regular = lambda2 > 0.0 || s_min >= eps;
+      bool cholesky = false;
+      if (regular) {
+        if (!(lambda2 == 0.0 && factored_undamped)) {
+          factor = JJt;
+          factored_undamped = choleskyFactorInPlace(factor);
+        }
+        cholesky = factored_undamped;
+      }
+      task_undamped_factor_[static_cast<size_t>(i)] = cholesky && lambda2 == 0.0 ? 1 : 0;
+      task_inverse_frobenius_[static_cast<size_t>(i)] = inverse_frobenius;
       if (cholesky) {
         y_[i] = rhs_[i];
-        llt.solveInPlace(y_[i]);
+        choleskySolveInPlace(factor, y_[i]);
         v_.noalias() = J.transpose() * y_[i];
       } else {
         // Singular without damping (damping_max = 0): the minimum-norm solution (allocates;
@@ -491,29 +644,25 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
       }
       if (rate) {
         inverseRate(i, s_min, lambda2, cholesky);
-        if (rank > 0) projectWithRate(L, rank);  // v_ and v_dot_ both
+        if (through_gram)
+          projectThroughGramWithRate(L);  // v_ and v_dot_ both
+        else if (rank > 0)
+          projectWithRate(L, rank);
         zeta_c_dot_ += v_dot_;
+      } else if (through_gram) {
+        projectThroughGram(AT, levelFactor(l), level_z_[l], v_);
       } else if (rank > 0) {
         projectOntoNullSpace(qr, rank, v_);
       }
       zeta_c_ += v_;
     }
   }
-  zeta_r.resize(nv_);
-  if (settings_.coordinate_link >= 0)
-    zeta_r.noalias() = T_inv_ * zeta_c_;
-  else
-    zeta_r = zeta_c_;
+  toModelCoordinates(zeta_c_, zeta_r);
   if (!rate) return;
   // zeta_r = T^-1 zeta_c: zeta_r_dot = T^-1 (zeta_c_dot - T_dot zeta_r), T_dot = [J_c_dot; 0].
-  zeta_r_dot->resize(nv_);
-  if (settings_.coordinate_link >= 0) {
-    u_ = zeta_c_dot_;
-    u_.head<6>().noalias() -= T_dot_top_ * zeta_r;
-    zeta_r_dot->noalias() = T_inv_ * u_;
-  } else {
-    *zeta_r_dot = zeta_c_dot_;
-  }
+  u_ = zeta_c_dot_;
+  if (settings_.coordinate_link >= 0) u_.head<6>().noalias() -= T_dot_top_.lazyProduct(zeta_r);
+  toModelCoordinates(u_, *zeta_r_dot);
 }
 
 void Srmtp::computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const {
@@ -542,7 +691,7 @@ void Srmtp::computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const {
       stacked = std::move(grown);
     }
   }
-  zeta_r = T_inv_ * zeta_c;
+  toModelCoordinates(zeta_c, zeta_r);
 
   Eigen::JacobiSVD<MatX> svd(stacked);
   diagnostics.stacked_sigma_min =

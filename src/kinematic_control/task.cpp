@@ -228,13 +228,20 @@ void Task::feedforward(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>
 
 void Task::jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen::Ref<MatX> J,
                     Eigen::Ref<MatX> scratch) const {
+  if (spec_.type != TaskType::kJointConfiguration)
+    pointJacobian(model, ws, spec_.link, spec_.point_m, scratch);  // body frame of the link
+  jacobianFromPointJacobian(ws, scratch, J);
+}
+
+void Task::jacobianFromPointJacobian(const DynamicsWorkspace& ws,
+                                     const Eigen::Ref<const MatX>& J_point,
+                                     Eigen::Ref<MatX> J) const {
   J.setZero();
   if (spec_.type == TaskType::kJointConfiguration) {
     for (int i = 0; i < dimension(); ++i)
       J(i, 6 + components_[static_cast<size_t>(i)].index) = 1.0;
     return;
   }
-  pointJacobian(model, ws, spec_.link, spec_.point_m, scratch);  // body frame of the link
   const Mat3& R = ws.T_world_link[spec_.link].R;
   Mat3 T_euler = Mat3::Identity();
   if (spec_.orientation_jacobian == OrientationJacobian::kAnalytic)
@@ -246,13 +253,13 @@ void Task::jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen:
     if (c.kind == kPosition) {
       // Link-frame error: body linear velocity rows; inertial error: rotate them.
       if (spec_.position_frame == PositionErrorFrame::kLink)
-        J.row(i) = scratch.row(c.index);
+        J.row(i) = J_point.row(c.index);
       else
-        J.row(i) = R(c.index, 0) * scratch.row(0) + R(c.index, 1) * scratch.row(1) +
-                   R(c.index, 2) * scratch.row(2);
+        J.row(i) = R(c.index, 0) * J_point.row(0) + R(c.index, 1) * J_point.row(1) +
+                   R(c.index, 2) * J_point.row(2);
     } else {
-      J.row(i) = T_euler(c.index, 0) * scratch.row(3) + T_euler(c.index, 1) * scratch.row(4) +
-                 T_euler(c.index, 2) * scratch.row(5);
+      J.row(i) = T_euler(c.index, 0) * J_point.row(3) + T_euler(c.index, 1) * J_point.row(4) +
+                 T_euler(c.index, 2) * J_point.row(5);
     }
   }
 }
@@ -340,9 +347,24 @@ void Task::jacobianWithRate(const RobotModel& model, const DynamicsWorkspace& ws
                             Eigen::Ref<MatX> J, Eigen::Ref<MatX> J_dot, Eigen::Ref<MatX> scratch,
                             Eigen::Ref<MatX> scratch_dot) const {
   jacobian(model, ws, J, scratch);  // scratch: the point Jacobian (link tasks)
+  if (spec_.type != TaskType::kJointConfiguration)
+    pointJacobianRate(model, ws, spec_.link, spec_.point_m, scratch_dot);
+  jacobianRateRows(ws, scratch, scratch_dot, J_dot);
+}
+
+void Task::jacobianWithRateFromPointJacobian(const DynamicsWorkspace& ws,
+                                             const Eigen::Ref<const MatX>& J_point,
+                                             const Eigen::Ref<const MatX>& J_point_dot,
+                                             Eigen::Ref<MatX> J, Eigen::Ref<MatX> J_dot) const {
+  jacobianFromPointJacobian(ws, J_point, J);
+  jacobianRateRows(ws, J_point, J_point_dot, J_dot);
+}
+
+void Task::jacobianRateRows(const DynamicsWorkspace& ws, const Eigen::Ref<const MatX>& J_point,
+                            const Eigen::Ref<const MatX>& J_point_dot,
+                            Eigen::Ref<MatX> J_dot) const {
   J_dot.setZero();
   if (spec_.type == TaskType::kJointConfiguration) return;  // constant rows
-  pointJacobianRate(model, ws, spec_.link, spec_.point_m, scratch_dot);
   const Mat3& R = ws.T_world_link[spec_.link].R;
   const Vec3 omega = bodyOmega(ws, spec_.link);
   const Mat3 R_dot = R * skew(omega);
@@ -356,15 +378,15 @@ void Task::jacobianWithRate(const RobotModel& model, const DynamicsWorkspace& ws
     const Component& c = components_[static_cast<size_t>(i)];
     if (c.kind == kPosition) {
       if (spec_.position_frame == PositionErrorFrame::kLink) {
-        J_dot.row(i) = scratch_dot.row(c.index);
+        J_dot.row(i) = J_point_dot.row(c.index);
       } else {
         for (int k = 0; k < 3; ++k)
-          J_dot.row(i) += R(c.index, k) * scratch_dot.row(k) + R_dot(c.index, k) * scratch.row(k);
+          J_dot.row(i) += R(c.index, k) * J_point_dot.row(k) + R_dot(c.index, k) * J_point.row(k);
       }
     } else {
       for (int k = 0; k < 3; ++k)
-        J_dot.row(i) +=
-            T_euler(c.index, k) * scratch_dot.row(3 + k) + T_euler_dot(c.index, k) * scratch.row(3 + k);
+        J_dot.row(i) += T_euler(c.index, k) * J_point_dot.row(3 + k) +
+                        T_euler_dot(c.index, k) * J_point.row(3 + k);
     }
   }
 }

@@ -19,11 +19,12 @@
 // it works on the model's zeta directly.
 //
 // Two implementations of the same map: compute() without diagnostics is the hot path (called at
-// every right-hand side; no heap allocation after construction): projections through a rank-
-// revealing QR of each level's stacked Jacobian and the task inverses through Cholesky. With
+// every right-hand side; no heap allocation after construction): the task inverses through
+// Cholesky (the damping decided by a bound from the factor, the eigenvalues only near the
+// threshold), projections through the Cholesky factor of each level's stacked Gram J_A J_A^T
+// while it is well conditioned, else through a rank-revealing QR of J_A^T. With
 // diagnostics it builds the explicit projectors and pseudo-inverses (SVDs, P of eq. 16), which
 // the recorder needs at output samples only; the tests check that both give the same zeta_r.
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <vector>
@@ -119,6 +120,13 @@ class Srmtp {
   void inverseRate(int i, double s_min, double lambda2, bool regular);
   /// Projects v_ as computeFast does (N v, level L's QR) and v_dot_ into d/dt (N v).
   void projectWithRate(int L, Eigen::Index rank);
+  /// The same through level L's factored stacked Gram (full rank, well conditioned).
+  void projectThroughGramWithRate(int L);
+  /// Factors level L's stacked Gram (stacked_T_ filled); false if it is not well enough
+  /// conditioned for the normal equations (the QR decides the rank then).
+  bool factorLevelGram(int L);
+  /// x = T^-1 x_c through T's block structure (x_c itself in model coordinates).
+  void toModelCoordinates(const VecX& x_c, VecX& x) const;
   void computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const;
 
   std::vector<Task> tasks_;
@@ -129,13 +137,29 @@ class Srmtp {
   // Per-task scratch, sized at construction.
   std::vector<MatX> J_, J_model_, JJt_;
   std::vector<VecX> sigma_, error_, rhs_, ff_, y_;
-  std::vector<Eigen::SelfAdjointEigenSolver<MatX>> gram_eigen_;
-  std::vector<Eigen::LLT<MatX>> gram_llt_;
-  // Per-level scratch: the transposed stacked Jacobian of every higher level and its QR.
-  std::vector<MatX> stacked_T_;
+  std::vector<Eigen::SelfAdjointEigenSolver<MatX>> gram_eigen_;  ///< m >= 3, near eps only
+  std::vector<MatX> gram_factor_;  ///< Cholesky factor (lower) of J J^T + lambda^2 I
+  std::vector<char> task_undamped_factor_;      ///< gram_factor_ is of J J^T itself (no damping)
+  std::vector<double> task_inverse_frobenius_;  ///< ||gram_factor_^-1||_F^2, -1 if not formed
+  /// J formed directly in the SRMTP's coordinates: a task on the coordinate link (its point
+  /// Jacobian there is [X_r 0], constant: direct_point_jacobian_) or a joint task.
+  std::vector<char> direct_;
+  std::vector<MatX> direct_point_jacobian_;
+  MatX zero_6xnv_;  ///< the rate of direct_point_jacobian_
+  // Per-level scratch: the transposed stacked Jacobian of every higher level, the Cholesky
+  // factor of its Gram and, when that is ill conditioned, its QR.
+  std::vector<MatX> stacked_T_, level_gram_;
+  std::vector<int> level_single_task_;  ///< the one task above a level (its J is the stack), or -1
+  std::vector<int> level_factor_task_;  ///< this evaluation: that task's factor projects, or -1
+  const MatX& levelFactor(size_t l) const {
+    return level_factor_task_[l] >= 0 ? gram_factor_[static_cast<size_t>(level_factor_task_[l])]
+                                      : level_gram_[l];
+  }
+  std::vector<VecX> level_z_;
   std::vector<Eigen::ColPivHouseholderQR<MatX>> stacked_qr_;
-  MatX scratch6_, T_, T_inv_;
+  MatX scratch6_, T_;
   Mat6 Ad_inv_ = Mat6::Identity();  ///< inverse of the coordinate link's base adjoint block
+  VecX bound_scratch_;              ///< inverseFrobeniusSquared's, max(m, rows above)
   VecX zeta_c_, v_;
   // Scratch of the rate (computeWithRate), sized at construction like the above.
   std::vector<MatX> J_dot_, J_dot_model_, gram_dot_;

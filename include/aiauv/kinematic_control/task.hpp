@@ -82,6 +82,12 @@ class Task {
   /// J: dimension x nv with respect to the model's zeta. scratch: 6 x nv.
   void jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen::Ref<MatX> J,
                 Eigen::Ref<MatX> scratch) const;
+  /// J from a given 6 x nv body Jacobian of the task's point (the rows jacobian() forms from
+  /// pointJacobian): in any velocity coordinates the point Jacobian is given in (the SRMTP's
+  /// coordinate link: [X_r 0], constant). Joint tasks select joint columns and ignore it.
+  void jacobianFromPointJacobian(const DynamicsWorkspace& ws,
+                                 const Eigen::Ref<const MatX>& J_point,
+                                 Eigen::Ref<MatX> J) const;
 
   // Rates along the motion (zeta_r_dot): d/dt of the quantities above while the configuration
   // moves with zeta and the set-points with their given rates. They require updateVelocities on
@@ -100,6 +106,11 @@ class Task {
   void jacobianWithRate(const RobotModel& model, const DynamicsWorkspace& ws, Eigen::Ref<MatX> J,
                         Eigen::Ref<MatX> J_dot, Eigen::Ref<MatX> scratch,
                         Eigen::Ref<MatX> scratch_dot) const;
+  /// J and J_dot from a given point Jacobian and its rate (as jacobianFromPointJacobian).
+  void jacobianWithRateFromPointJacobian(const DynamicsWorkspace& ws,
+                                         const Eigen::Ref<const MatX>& J_point,
+                                         const Eigen::Ref<const MatX>& J_point_dot,
+                                         Eigen::Ref<MatX> J, Eigen::Ref<MatX> J_dot) const;
 
  private:
   // Each selected component as (kind, axis): 0 position, 1 orientation, 2 joint.
@@ -107,6 +118,11 @@ class Task {
     int kind;
     int index;
   };
+  /// J_dot's rows from the point Jacobian and its rate (jacobianWithRate's second half).
+  void jacobianRateRows(const DynamicsWorkspace& ws, const Eigen::Ref<const MatX>& J_point,
+                        const Eigen::Ref<const MatX>& J_point_dot,
+                        Eigen::Ref<MatX> J_dot) const;
+
   TaskSpec spec_;
   std::vector<Component> components_;
   std::vector<std::string> component_names_;

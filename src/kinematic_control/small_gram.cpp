@@ -1,0 +1,43 @@
+#include "kinematic_control/small_gram.hpp"
+
+namespace aiauv::srmtp_detail {
+
+void gramFromTransposed(const Eigen::Ref<const MatX>& At, Eigen::Ref<MatX> G) {
+  const Eigen::Index m = At.cols();
+  for (Eigen::Index b = 0; b < m; ++b)
+    for (Eigen::Index a = b; a < m; ++a)
+      G(a, b) = At.col(a).dot(At.col(b));
+}
+
+double inverseFrobeniusSquared(const Eigen::Ref<const MatX>& L, Eigen::Ref<VecX> x) {
+  // Column j of L^-1 by forward substitution from e_j (zero above row j), column-oriented.
+  const Eigen::Index n = L.rows();
+  double sum = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i)
+      x[i] = 0.0;
+    x[j] = 1.0;
+    for (Eigen::Index k = j; k < n; ++k) {
+      const double x_k = x[k] / L(k, k);
+      x[k] = x_k;
+      sum += x_k * x_k;
+      for (Eigen::Index i = k + 1; i < n; ++i)
+        x[i] -= L(i, k) * x_k;
+    }
+  }
+  return sum;
+}
+
+bool invertAdjointBlock(const Mat6& Ad, Mat6& Ad_inv) {
+  if (!Ad.bottomLeftCorner<3, 3>().isZero(0.0) ||
+      Ad.topLeftCorner<3, 3>() != Ad.bottomRightCorner<3, 3>())
+    return false;
+  const Mat3 Et = Ad.topLeftCorner<3, 3>().transpose();
+  Ad_inv.topLeftCorner<3, 3>() = Et;
+  Ad_inv.bottomRightCorner<3, 3>() = Et;
+  Ad_inv.bottomLeftCorner<3, 3>().setZero();
+  Ad_inv.topRightCorner<3, 3>().noalias() = -Et * (Ad.topRightCorner<3, 3>() * Et);
+  return true;
+}
+
+}  // namespace aiauv::srmtp_detail

@@ -1,0 +1,285 @@
+// The SRMTP hot path's closed forms and bounds (src/kinematic_control/small_gram.hpp, srmtp.cpp),
+// each against the general algorithm it replaces: the eigenvalue bound from a Cholesky factor
+// against the eigen-solver, the adjoint block's inverse against a general inverse on every test
+// robot, the closed-form Jacobians of tasks on the coordinate link against J_model T^-1, and the
+// whole fast path (Gram projection while well conditioned, QR beyond; the damping decided by the
+// bound, the eigenvalues near the threshold) against the explicit SVD path on full-rank,
+// near-singular and rank-deficient stacks in both null-space modes.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "aiauv/dynamics/jacobians.hpp"
+#include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/io/robot_loader.hpp"
+#include "aiauv/kinematic_control/srmtp.hpp"
+#include "aiauv/math/dense_cholesky.hpp"
+#include "kinematic_control/small_gram.hpp"
+#include "support/test_robots.hpp"
+
+namespace aiauv::test {
+namespace {
+
+using srmtp_detail::gramFromTransposed;
+using srmtp_detail::invertAdjointBlock;
+using srmtp_detail::inverseFrobeniusSquared;
+
+const std::string kTable1 = std::string(AIAUV_SOURCE_DIR) + "/configs/robots/eelume_table1.yaml";
+constexpr int kCentre = 4, kFront = 8, kBack = 0;
+
+// A random SPD matrix with eigenvalues spread over `decades` decades.
+MatX randomSpd(std::mt19937& rng, int n, double decades) {
+  const MatX Q = MatX(randomVector(rng, n * n, 1.0).reshaped(n, n)).householderQr().householderQ();
+  VecX d(n);
+  for (int k = 0; k < n; ++k)
+    d[k] = std::pow(10.0, -decades * k / std::max(1, n - 1));
+  return Q * d.asDiagonal() * Q.transpose();
+}
+
+TEST(SrmtpSmallGram, GramFromTransposedIsTheLowerTriangleOfAAt) {
+  std::mt19937 rng(11u);
+  for (int m : {1, 2, 6, 9}) {
+    const MatX A = MatX(randomVector(rng, m * 14, 1.0).reshaped(m, 14));
+    MatX G = MatX::Zero(m, m);
+    gramFromTransposed(A.transpose(), G);
+    const MatX expected = A * A.transpose();
+    EXPECT_MATRIX_NEAR(MatX(G.triangularView<Eigen::Lower>()),
+                       MatX(expected.triangularView<Eigen::Lower>()), 1e-14);
+  }
+}
+
+// 1 / ||L^-1||_F^2 <= lambda_min <= n / ||L^-1||_F^2, and ||L^-1||_F^2 itself as formed from
+// a general inverse.
+TEST(SrmtpSmallGram, InverseFrobeniusBoundsTheSmallestEigenvalue) {
+  std::mt19937 rng(12u);
+  VecX scratch(9);
+  for (int n : {1, 2, 3, 6, 9})
+    for (double decades : {0.0, 2.0, 6.0, 10.0}) {
+      const MatX G = randomSpd(rng, n, decades);
+      MatX L = G;
+      ASSERT_TRUE(choleskyFactorInPlace(L));
+      const MatX Lower = L.triangularView<Eigen::Lower>();
+      const double f = inverseFrobeniusSquared(L, scratch);
+      const double general = Lower.inverse().squaredNorm();
+      EXPECT_NEAR(f, general, 1e-12 * general) << "n " << n << " decades " << decades;
+      const double lambda_min =
+          Eigen::SelfAdjointEigenSolver<MatX>(G, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+      const double slack = 1e-14;  // the eigen-solver's absolute accuracy, ||G|| = 1
+      EXPECT_LE(1.0 / f, lambda_min + slack) << "n " << n << " decades " << decades;
+      EXPECT_GE(n / f, lambda_min - slack) << "n " << n << " decades " << decades;
+    }
+  // The identity (the case study's task 1 Gram): exact.
+  MatX I = MatX::Identity(6, 6);
+  ASSERT_TRUE(choleskyFactorInPlace(I));
+  EXPECT_EQ(inverseFrobeniusSquared(I, scratch), 6.0);
+}
+
+// The base columns of every link's body Jacobian on every test robot: the closed form equals the
+// general inverse; a matrix without the block structure is refused.
+TEST(SrmtpSmallGram, AdjointBlockInverseMatchesTheGeneralInverse) {
+  std::mt19937 rng(13u);
+  for (const RobotCase& rc : allRobotCases()) {
+    const RobotModel model(rc.make());
+    DynamicsWorkspace ws(model);
+    MatX J(6, model.numVelocities());
+    for (int trial = 0; trial < 3; ++trial) {
+      updateKinematics(model, ws, randomConfiguration(model, rng, 1.0));
+      for (int link = 0; link < model.numLinks(); ++link) {
+        linkJacobian(model, ws, link, J);
+        const Mat6 Ad = J.leftCols<6>();
+        Mat6 Ad_inv;
+        ASSERT_TRUE(invertAdjointBlock(Ad, Ad_inv)) << rc.name << " link " << link;
+        EXPECT_MATRIX_NEAR(MatX(Ad_inv), MatX(Ad.inverse()), 1e-13) << rc.name << " " << link;
+      }
+    }
+  }
+  Mat6 general = Mat6::Identity(), out = Mat6::Zero();
+  general(4, 1) = 0.5;  // lower-left block not zero
+  EXPECT_FALSE(invertAdjointBlock(general, out));
+  general = Mat6::Identity();
+  general(5, 5) = 2.0;  // diagonal blocks differ
+  EXPECT_FALSE(invertAdjointBlock(general, out));
+  EXPECT_EQ(out, Mat6::Zero());
+}
+
+TaskSpec linkTask(const std::string& name, TaskType type, int link, std::vector<int> components,
+                  PositionErrorFrame frame, OrientationJacobian rows, int priority,
+                  const Vec3& point = Vec3::Zero()) {
+  TaskSpec s;
+  s.name = name;
+  s.type = type;
+  s.link = link;
+  s.components = std::move(components);
+  s.position_frame = frame;
+  s.orientation_jacobian = rows;
+  s.point_m = point;
+  const int dim = s.components.empty() ? (type == TaskType::kLinkPose ? 6 : 3)
+                                       : static_cast<int>(s.components.size());
+  s.gain = VecX::LinSpaced(dim, 0.3, 0.9);
+  s.priority = priority;
+  return s;
+}
+
+TaskSpec jointTask(std::vector<int> joints, int priority) {
+  TaskSpec s;
+  s.name = "joints";
+  s.type = TaskType::kJointConfiguration;
+  s.components = std::move(joints);
+  s.gain = VecX::Constant(static_cast<int>(s.components.size()), 0.4);
+  s.priority = priority;
+  return s;
+}
+
+class SrmtpFastPath : public ::testing::Test {
+ protected:
+  SrmtpFastPath() : model_(loadRobotModel(kTable1)), ws_(model_) {}
+
+  Srmtp make(const std::vector<TaskSpec>& specs, NullSpaceMode mode, int coordinate_link,
+             double eps = 0.05, double lambda_max = 0.1) const {
+    std::vector<Task> tasks;
+    for (const TaskSpec& s : specs)
+      tasks.emplace_back(model_, s);
+    SrmtpSettings settings;
+    settings.null_space = mode;
+    settings.coordinate_link = coordinate_link;
+    settings.singular_threshold = eps;
+    settings.damping_max = lambda_max;
+    return Srmtp(model_, std::move(tasks), settings);
+  }
+
+  std::vector<VecX> desiredNear(const std::vector<TaskSpec>& specs, const Configuration& c) {
+    updateKinematics(model_, ws_, c);
+    std::vector<VecX> d;
+    for (const TaskSpec& s : specs) {
+      const Task t(model_, s);
+      VecX sigma(t.dimension());
+      t.value(ws_, c, sigma);
+      d.push_back(sigma + randomVector(rng_, t.dimension(), 0.4));
+    }
+    return d;
+  }
+
+  // Fast against explicit at c; returns |zeta_r|.
+  double expectFastEqualsExplicit(Srmtp& srmtp, const std::vector<TaskSpec>& specs,
+                                  const Configuration& c) {
+    const std::vector<VecX> d = desiredNear(specs, c);
+    updateKinematics(model_, ws_, c);
+    VecX fast, slow;
+    srmtp.compute(model_, ws_, c, d, {}, fast);
+    SrmtpDiagnostics diag;
+    srmtp.compute(model_, ws_, c, d, {}, slow, nullptr, &diag);
+    EXPECT_MATRIX_NEAR(fast, slow, 1e-10 * std::max(1.0, slow.norm()));
+    return slow.norm();
+  }
+
+  RobotModel model_;
+  DynamicsWorkspace ws_;
+  std::mt19937 rng_{4242u};
+};
+
+// Tasks on the coordinate link (every row form, a point offset) and joint tasks get their
+// centre-coordinate Jacobian in closed form; it equals J_model T^-1 with a general inverse.
+TEST_F(SrmtpFastPath, ClosedFormJacobiansEqualTheModelJacobianTimesTInverse) {
+  using F = PositionErrorFrame;
+  using O = OrientationJacobian;
+  const Vec3 r(0.11, -0.05, 0.02);
+  const std::vector<TaskSpec> specs = {
+      linkTask("pose_link", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
+      linkTask("pose_inertial", TaskType::kLinkPose, kCentre, {0, 2, 3, 5}, F::kInertial,
+               O::kAnalytic, 2, r),
+      linkTask("point", TaskType::kLinkPosition, kCentre, {}, F::kLink, O::kBodyRates, 3, r),
+      linkTask("rpy", TaskType::kLinkOrientation, kCentre, {0, 1}, F::kLink, O::kAnalytic, 4),
+      linkTask("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink, O::kBodyRates, 5),
+      jointTask({1, 6}, 6)};
+  Srmtp srmtp = make(specs, NullSpaceMode::kStacked, kCentre);
+  MatX T, scratch(6, model_.numVelocities());
+  for (int trial = 0; trial < 4; ++trial) {
+    const Configuration c = randomConfiguration(model_, rng_, 1.0);
+    const std::vector<VecX> d = desiredNear(specs, c);
+    updateKinematics(model_, ws_, c);
+    VecX zeta_r;
+    srmtp.compute(model_, ws_, c, d, {}, zeta_r);
+    srmtp.coordinateTransform(model_, ws_, T);
+    const MatX T_inv = T.inverse();
+    for (size_t i = 0; i < specs.size(); ++i) {
+      const Task task(model_, specs[i]);
+      MatX J_model(task.dimension(), model_.numVelocities());
+      task.jacobian(model_, ws_, J_model, scratch);
+      EXPECT_MATRIX_NEAR(srmtp.lastJacobians()[i], MatX(J_model * T_inv), 1e-12)
+          << specs[i].name << " trial " << trial;
+    }
+  }
+}
+
+// Full-rank stacks (Gram projections), near-singular ones (conditioned beyond the Gram's limit:
+// the QR projects, full rank) and rank-deficient ones (the QR finds the rank), in both modes and
+// both coordinates: the fast path equals the explicit one.
+TEST_F(SrmtpFastPath, EqualsTheExplicitPathFromFullRankToRankDeficientStacks) {
+  using F = PositionErrorFrame;
+  using O = OrientationJacobian;
+  // A point on the centre link at distance h: its position rows are v - h [e]x omega, so the
+  // stack [pose; point] loses rank as h -> 0 (conditioned ~1/h).
+  for (double h : {0.3, 1e-3, 1e-5, 1e-13, 0.0}) {
+    for (NullSpaceMode mode : {NullSpaceMode::kPerLevel, NullSpaceMode::kStacked})
+      for (int coordinate_link : {kCentre, -1}) {
+        SCOPED_TRACE("h " + std::to_string(h) + " mode " + std::to_string(static_cast<int>(mode)) +
+                     " coordinates " + std::to_string(coordinate_link));
+        const bool per_level = mode == NullSpaceMode::kPerLevel;
+        const std::vector<TaskSpec> specs = {
+            linkTask("pose", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
+            linkTask("point", TaskType::kLinkPosition, kCentre, {}, F::kInertial, O::kBodyRates,
+                     per_level ? 1 : 2, Vec3(0.0, h, 0.0)),
+            linkTask("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink,
+                     O::kAnalytic, per_level ? 2 : 3),
+            linkTask("back", TaskType::kLinkPosition, kBack, {0, 2}, F::kInertial,
+                     O::kBodyRates, per_level ? 2 : 4, Vec3(0.1, 0.0, 0.0)),
+            jointTask({3, 7}, per_level ? 3 : 5)};
+        Srmtp srmtp = make(specs, mode, coordinate_link);
+        for (int trial = 0; trial < 3; ++trial) {
+          const Configuration c = trial == 0 ? Configuration::zero(model_)
+                                             : randomConfiguration(model_, rng_, 1.0);
+          EXPECT_GT(expectFastEqualsExplicit(srmtp, specs, c), 1e-3);
+        }
+      }
+  }
+}
+
+// The damping of a three-row task decided around its threshold: the bound from the Cholesky
+// factor clears eps only with margin, the eigenvalues decide in between; damped and undamped
+// alike equal the explicit path (which always takes sigma_min from the eigenvalues).
+TEST_F(SrmtpFastPath, DampingAroundTheThresholdEqualsTheExplicitPath) {
+  using F = PositionErrorFrame;
+  using O = OrientationJacobian;
+  const std::vector<TaskSpec> specs = {
+      linkTask("point", TaskType::kLinkPosition, kFront, {}, F::kInertial, O::kBodyRates, 1,
+               Vec3(0.2, 0.0, 0.0)),
+      linkTask("rpy", TaskType::kLinkOrientation, kBack, {}, F::kLink, O::kAnalytic, 2),
+      jointTask({0, 1, 2, 3, 4, 5, 6, 7}, 3)};
+  for (int trial = 0; trial < 4; ++trial) {
+    const Configuration c =
+        trial == 0 ? Configuration::zero(model_) : randomConfiguration(model_, rng_, 1.0);
+    updateKinematics(model_, ws_, c);
+    // sigma_min of the first task in model coordinates.
+    const Task first(model_, specs[0]);
+    MatX J(3, model_.numVelocities()), scratch(6, model_.numVelocities());
+    first.jacobian(model_, ws_, J, scratch);
+    const double sigma = Eigen::JacobiSVD<MatX>(J).singularValues().minCoeff();
+    for (double ratio : {0.2, 0.7, 0.99, 1.0, 1.01, 1.5, 5.0}) {
+      SCOPED_TRACE("eps / sigma_min " + std::to_string(ratio));
+      for (double lambda_max : {0.1, 0.0}) {
+        Srmtp srmtp = make(specs, NullSpaceMode::kStacked, -1, ratio * sigma, lambda_max);
+        expectFastEqualsExplicit(srmtp, specs, c);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aiauv::test
