@@ -83,8 +83,9 @@ class Srmtp {
   /// factorisations: Jacobian rates from the link twists, d/dt (J J^T + lambda^2 I)^-1 through the
   /// same Cholesky factor, the damping's rate through the rate of the smallest eigenvalue of
   /// J J^T, the projectors' rate N_dot = -(N B_dot B^+ + (N B_dot B^+)^T) (B = J_A^T of constant
-  /// rank) through the same QR. At the non-smooth points it is the right derivative (the rate
-  /// the motion sees next): at the damping threshold, the damping's; a change of the projectors'
+  /// rank) through the same Gram factor or QR. At the non-smooth points it is the right
+  /// derivative (the rate the motion sees next): at the damping threshold, the damping's; a
+  /// change of the projectors'
   /// rank has no derivative and gives the rate at the current rank. No allocation, except in
   /// the rank-deficient projector and the undamped singular fallback (as compute()).
   void computeWithRate(const RobotModel& model, const DynamicsWorkspace& ws,
