@@ -1,8 +1,7 @@
 #include "aiauv/dynamics/forward_dynamics.hpp"
 
-#include "aiauv/dynamics/generalized_forces.hpp"
+#include "aiauv/dynamics/articulated_body.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
-#include "aiauv/dynamics/mass_matrix.hpp"
 #include "aiauv/math/dense_cholesky.hpp"
 
 namespace aiauv {
@@ -17,9 +16,7 @@ void forwardDynamicsAfterKinematics(const RobotModel& model, DynamicsWorkspace& 
                                     const Eigen::Ref<const VecX>& zeta,
                                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot) {
   updateVelocities(model, ws, zeta);
-  computeMassMatrix(model, ws);
-  computeNonlinearForce(model, ws);
-  forwardDynamicsFromTerms(ws, tau, zeta_dot);
+  articulatedBodyForwardDynamics(model, ws, tau, zeta_dot);
 }
 
 void forwardDynamicsFromTerms(DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& tau,

@@ -71,10 +71,14 @@ void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws) {
   projectLinkWrenches(model, ws, ws.restoring_force);
 }
 
-void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws) {
+void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws) {
   for (int i = 0; i < model.numLinks(); ++i)
     ws.link_wrench[i] = inertialWrench(model, ws, i, ws.nu_dot_bias_link[i]) +
                         dragWrench(model, ws, i) + restoringWrench(model, ws, i);
+}
+
+void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws) {
+  computeNonlinearLinkWrenches(model, ws);
   projectLinkWrenches(model, ws, ws.nonlinear_force);
 }
 

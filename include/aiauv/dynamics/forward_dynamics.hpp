@@ -10,9 +10,10 @@ class NumericalError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// zeta_dot = M^-1 (tau - C zeta - D zeta - g): kinematics, CRBA, one RNEA-style pass for the
-/// nonlinear forces and a Cholesky solve. tau, zeta_dot: dim nv. Leaves M, its factorisation
-/// and the nonlinear forces in ws.
+/// zeta_dot = M^-1 (tau - C zeta - D zeta - g): kinematics, twists and the articulated-body
+/// algorithm (articulated_body.hpp; O(n), faster than CRBA + Cholesky at n = 14,
+/// docs/performance.md). tau, zeta_dot: dim nv. Does not compute M or the generalized
+/// nonlinear force: who needs them calls computeMassMatrix / computeNonlinearForce.
 void forwardDynamics(const RobotModel& model, DynamicsWorkspace& ws, const PlantState& state,
                      const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot);
 

@@ -16,6 +16,10 @@ void computeDragForce(const RobotModel& model, DynamicsWorkspace& ws);
 void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws);
 /// C zeta + D zeta + g in a single backward pass. -> ws.nonlinear_force
 void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws);
+/// The link wrenches that computeNonlinearForce projects, before the projection: per link the
+/// Kirchhoff terms at the velocity-product acceleration, drag and restoring (link frame, about
+/// the link origin). -> ws.link_wrench
+void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws);
 
 /// Recursive Newton-Euler inverse dynamics: tau = M zeta_dot + C zeta + D zeta + g.
 /// Requires updateKinematics and updateVelocities. zeta_dot, tau: dim nv.

@@ -26,7 +26,12 @@ struct DynamicsWorkspace {
   // Scratch of the recursive algorithms.
   std::vector<Mat6> composite_inertia;  ///< CRBA composite inertia, link frame
   std::vector<Vec6> link_wrench;        ///< wrench accumulated on each link, link frame
-  std::vector<Vec6> link_accel;         ///< body accelerations (inverse dynamics)
+  std::vector<Vec6> link_accel;         ///< body accelerations (inverse and ABA forward dynamics)
+  std::vector<Mat6> articulated_inertia;  ///< ABA: articulated-body inertia, link frame
+  std::vector<Vec6> articulated_bias;     ///< ABA: articulated bias wrench, link frame
+  std::vector<Vec6> articulated_U;        ///< ABA, per joint: U = I^A S
+  VecX articulated_D_inv;                 ///< ABA, per joint: 1 / (S^T U)
+  VecX articulated_u;                     ///< ABA, per joint: tau_j - S^T p^A
 
   // Results.
   MatX mass_matrix;       ///< M(q), dim nv x nv

@@ -1,0 +1,104 @@
+// The articulated-body algorithm (forward dynamics without M) against CRBA + Cholesky and
+// against the equations of motion themselves, on every test robot (chains, trees, hulls,
+// currents, robots out of any fluid).
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "aiauv/dynamics/articulated_body.hpp"
+#include "aiauv/dynamics/forward_dynamics.hpp"
+#include "aiauv/dynamics/generalized_forces.hpp"
+#include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/dynamics/mass_matrix.hpp"
+#include "support/test_robots.hpp"
+
+namespace aiauv::test {
+namespace {
+
+constexpr int kSamples = 8;
+
+class ArticulatedBody : public ::testing::TestWithParam<RobotCase> {
+ protected:
+  ArticulatedBody() : model_(GetParam().make()), ws_(model_) {}
+
+  /// Random state and generalized force; every other sample far from rest (fast motion, large
+  /// joint angles), one at the straight configuration.
+  PlantState sample(int n, VecX& tau) {
+    PlantState s = randomState(model_, rng_, n % 2 == 0 ? 1.0 : 4.0);
+    if (n == 0) s.config.joint_angles_rad.setZero();
+    tau = randomVector(rng_, model_.numVelocities(), n % 3 == 0 ? 1.0 : 50.0);
+    return s;
+  }
+
+  RobotModel model_;
+  DynamicsWorkspace ws_;
+  std::mt19937 rng_{777u};
+};
+
+TEST_P(ArticulatedBody, MatchesCompositeRigidBodyAndCholesky) {
+  const int nv = model_.numVelocities();
+  VecX tau(nv), zeta_dot_aba(nv), zeta_dot_crba(nv);
+  for (int n = 0; n < kSamples; ++n) {
+    const PlantState s = sample(n, tau);
+    updateKinematics(model_, ws_, s.config);
+    updateVelocities(model_, ws_, s.zeta);
+    articulatedBodyForwardDynamics(model_, ws_, tau, zeta_dot_aba);
+    computeMassMatrix(model_, ws_);
+    computeNonlinearForce(model_, ws_);
+    forwardDynamicsFromTerms(ws_, tau, zeta_dot_crba);
+    EXPECT_MATRIX_NEAR(zeta_dot_aba, zeta_dot_crba, 1e-12) << "sample " << n;
+  }
+}
+
+// M zeta_dot + n = tau with M and n of the CRBA and the RNEA-style pass: a residual test that
+// does not depend on the conditioning of M.
+TEST_P(ArticulatedBody, SatisfiesTheEquationsOfMotion) {
+  const int nv = model_.numVelocities();
+  VecX tau(nv), zeta_dot(nv);
+  for (int n = 0; n < kSamples; ++n) {
+    const PlantState s = sample(n, tau);
+    updateKinematics(model_, ws_, s.config);
+    updateVelocities(model_, ws_, s.zeta);
+    articulatedBodyForwardDynamics(model_, ws_, tau, zeta_dot);
+    computeMassMatrix(model_, ws_);
+    computeNonlinearForce(model_, ws_);
+    const VecX lhs = ws_.mass_matrix * zeta_dot + ws_.nonlinear_force;
+    const double scale = tau.cwiseAbs().maxCoeff() + ws_.nonlinear_force.cwiseAbs().maxCoeff() +
+                         (ws_.mass_matrix.cwiseAbs() * zeta_dot.cwiseAbs()).maxCoeff();
+    EXPECT_LE((lhs - tau).cwiseAbs().maxCoeff(), 1e-14 * scale) << "sample " << n;
+  }
+}
+
+// forwardDynamics is the articulated-body path and inverts inverse dynamics (RNEA).
+TEST_P(ArticulatedBody, ForwardDynamicsInvertsInverseDynamics) {
+  const int nv = model_.numVelocities();
+  VecX tau(nv), zeta_dot(nv);
+  for (int n = 0; n < kSamples; ++n) {
+    VecX unused;
+    const PlantState s = sample(n, unused);
+    const VecX zeta_dot_in = randomVector(rng_, nv, 3.0);
+    updateKinematics(model_, ws_, s.config);
+    updateVelocities(model_, ws_, s.zeta);
+    inverseDynamics(model_, ws_, zeta_dot_in, tau);
+    forwardDynamics(model_, ws_, s, tau, zeta_dot);
+    EXPECT_MATRIX_NEAR(zeta_dot, zeta_dot_in, 1e-11) << "sample " << n;
+  }
+}
+
+// As CRBA + Cholesky does: M depends on the joint angles only, so a NaN angle must throw.
+TEST_P(ArticulatedBody, NonFiniteJointAngleThrows) {
+  if (model_.numJoints() == 0) GTEST_SKIP() << "no joints";
+  PlantState s = PlantState::zero(model_);
+  s.config.joint_angles_rad[0] = std::numeric_limits<double>::quiet_NaN();
+  const VecX tau = VecX::Zero(model_.numVelocities());
+  VecX zeta_dot(model_.numVelocities());
+  EXPECT_THROW(forwardDynamics(model_, ws_, s, tau, zeta_dot), NumericalError);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dynamics, ArticulatedBody, ::testing::ValuesIn(allRobotCases()),
+                         RobotCaseName());
+
+}  // namespace
+}  // namespace aiauv::test
