@@ -1,10 +1,13 @@
 // The closed loop lends the plant's workspace to a dynamic controller on a model of the plant's
 // content, so kinematics, M, C+D+g and B(q) of one state are computed once (issue 14, "no work
 // done twice"). The loan must change no result: the right-hand side with and without it is
-// bit-identical for every paper controller (also with a rescaled restoring term, whose
-// C+D+g the plant must not take over), and it is only made when it is exact.
+// bit-identical for every paper controller but feedback linearisation, whose lent M the plant
+// solves by Cholesky where it would otherwise use the articulated-body algorithm (rounding
+// only); also with a rescaled restoring term, whose C+D+g the plant must not take over; and the
+// loan is only made when it is exact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <random>
 
@@ -44,7 +47,11 @@ std::vector<std::pair<double, VecX>> randomStates(const ClosedLoop& loop, const 
   return out;
 }
 
-void expectSameRhsWithAndWithoutLoan(Scenario sc) {
+/// With the loan the right-hand sides are the same to the bit, except where the controller lends
+/// M (feedback linearisation): the plant then solves with the lent M by Cholesky, and without
+/// the loan by the articulated-body algorithm, so the two agree to rounding (max_abs_diff,
+/// relative to max(1, |x_dot|)).
+void expectSameRhsWithAndWithoutLoan(Scenario sc, double max_abs_diff = 0.0) {
   const RobotModel plant(sc.robot), controller_model(sc.controller_robot);
   auto shared_control = makeControl(sc, plant, controller_model);
   auto own_control = makeControl(sc, plant, controller_model);
@@ -58,7 +65,13 @@ void expectSameRhsWithAndWithoutLoan(Scenario sc) {
     shared.rhs(t, x, a);
     own.rhs(t, x, b);
     ASSERT_TRUE(a.allFinite());
-    EXPECT_EQ(a, b) << "t = " << t << ", max |diff| " << (a - b).cwiseAbs().maxCoeff();
+    if (max_abs_diff == 0.0) {
+      EXPECT_EQ(a, b) << "t = " << t << ", max |diff| " << (a - b).cwiseAbs().maxCoeff();
+    } else {
+      EXPECT_LE((a - b).cwiseAbs().maxCoeff(),
+                max_abs_diff * std::max(1.0, b.cwiseAbs().maxCoeff()))
+          << "t = " << t;
+    }
     // The recorded signals too (the controller's recordSignals reads the lent workspace).
     const auto& sa = shared.evaluateSignals(t, x);
     const auto& sb = own.evaluateSignals(t, x);
@@ -76,9 +89,12 @@ TEST(ClosedLoopSharing, GstaRhsIsBitIdenticalWithTheLoan) {
 TEST(ClosedLoopSharing, PidRhsIsBitIdenticalWithTheLoan) {
   expectSameRhsWithAndWithoutLoan(paperScenario("fig4_pid"));
 }
-TEST(ClosedLoopSharing, FlAllocationAndIdealRhsAreBitIdenticalWithTheLoan) {
-  expectSameRhsWithAndWithoutLoan(paperScenario("fig5_fl_alloc"));
-  expectSameRhsWithAndWithoutLoan(paperScenario("fig6_fl_ideal"));
+// Feedback linearisation lends M: the plant's solve differs by rounding only (above).
+constexpr double kLentMassMatrixRounding = 1e-11;  // measured: <= 2.2e-13
+
+TEST(ClosedLoopSharing, FlAllocationAndIdealRhsAgreeWithTheLoan) {
+  expectSameRhsWithAndWithoutLoan(paperScenario("fig5_fl_alloc"), kLentMassMatrixRounding);
+  expectSameRhsWithAndWithoutLoan(paperScenario("fig6_fl_ideal"), kLentMassMatrixRounding);
 }
 TEST(ClosedLoopSharing, RestoringRobotRhsIsBitIdenticalWithTheLoan) {
   // The SMC and GSTA restoring scenarios give the controller the CG = CB robot (it does not
@@ -91,7 +107,8 @@ TEST(ClosedLoopSharing, RestoringRobotRhsIsBitIdenticalWithTheLoan) {
     sc.controller_robot = sc.robot;
     expectSameRhsWithAndWithoutLoan(sc);
   }
-  expectSameRhsWithAndWithoutLoan(paperScenario("fig6_fl_ideal", "paper_restoring"));
+  expectSameRhsWithAndWithoutLoan(paperScenario("fig6_fl_ideal", "paper_restoring"),
+                                  kLentMassMatrixRounding);
 }
 TEST(ClosedLoopSharing, RescaledRestoringTermIsNotTakenOverByThePlant) {
   // Feedback linearisation's n = C zeta + D zeta + restoring_scale g differs from the plant's:
@@ -99,7 +116,7 @@ TEST(ClosedLoopSharing, RescaledRestoringTermIsNotTakenOverByThePlant) {
   // The robot with its CB above the CG: g is not zero.
   Scenario sc = paperScenario("fig5_fl_alloc", "paper_restoring");
   sc.dynamic_control.restoring_scale = 0.5;
-  expectSameRhsWithAndWithoutLoan(sc);
+  expectSameRhsWithAndWithoutLoan(sc, kLentMassMatrixRounding);
 }
 
 TEST(ClosedLoopSharing, LoanOnlyWhenTheModelsAndStatesAgree) {

@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "aiauv/dynamics/articulated_body.hpp"
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
-#include "aiauv/dynamics/mass_matrix.hpp"
 
 namespace aiauv {
 
@@ -132,10 +132,14 @@ void ClosedLoop::plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<Vec
   actuate(x, &x_dot, done && done->actuation_matrix);
   configurationRate(plant_, x.head(n_plant_), x_dot.head(n_config));
   if (!done || !done->velocities) updateVelocities(plant_, ws_, s.zeta);
-  if (!done || !done->mass_matrix) computeMassMatrix(plant_, ws_);
-  if (!done || !done->nonlinear_force) computeNonlinearForce(plant_, ws_);
-  forwardDynamicsFromTerms(ws_, signals_.applied.tau,
-                           x_dot.segment(n_config, plant_.numVelocities()));
+  auto zeta_dot = x_dot.segment(n_config, plant_.numVelocities());
+  if (done && done->mass_matrix) {
+    // The controller's M (feedback linearisation): one Cholesky solve is cheaper than ABA.
+    if (!done->nonlinear_force) computeNonlinearForce(plant_, ws_);
+    forwardDynamicsFromTerms(ws_, signals_.applied.tau, zeta_dot);
+  } else {
+    articulatedBodyForwardDynamics(plant_, ws_, signals_.applied.tau, zeta_dot);
+  }
   x_dot.segment(n_plant_, n_control_) = xc_dot_;
 }
 
