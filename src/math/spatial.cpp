@@ -3,24 +3,40 @@
 namespace aiauv {
 namespace {
 
-/// M <- R M R^T in place. For a plane rotation about coordinate axis c (R is the identity
-/// outside the (i, j) plane) only rows and columns i, j mix.
-inline void rotateCongruentInPlace(const Mat3& R, Mat3& M, int rotation_axis) {
-  if (rotation_axis < 0) {
+/// M <- R M R^T in place for a plane rotation about coordinate axis Axis (R is the identity
+/// outside the (i, j) plane, so only rows and columns i, j mix), or a general R for Axis < 0.
+/// The axis is a template parameter so the indices are constants (no index arithmetic in the
+/// CRBA's and ABA's hot loops); the operations are the same for every Axis.
+template <int Axis>
+inline void rotateCongruentInPlace(const Mat3& R, Mat3& M) {
+  if constexpr (Axis < 0) {
     M = R * M * R.transpose();
-    return;
+  } else {
+    constexpr int i = (Axis + 1) % 3, j = (Axis + 2) % 3;
+    const double a = R(i, i), b = R(i, j), c = R(j, i), d = R(j, j);
+    for (int k = 0; k < 3; ++k) {
+      const double mi = M(i, k), mj = M(j, k);
+      M(i, k) = a * mi + b * mj;
+      M(j, k) = c * mi + d * mj;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const double mi = M(k, i), mj = M(k, j);
+      M(k, i) = a * mi + b * mj;
+      M(k, j) = c * mi + d * mj;
+    }
   }
-  const int i = (rotation_axis + 1) % 3, j = (rotation_axis + 2) % 3;
-  const double a = R(i, i), b = R(i, j), c = R(j, i), d = R(j, j);
-  for (int k = 0; k < 3; ++k) {
-    const double mi = M(i, k), mj = M(j, k);
-    M(i, k) = a * mi + b * mj;
-    M(j, k) = c * mi + d * mj;
-  }
-  for (int k = 0; k < 3; ++k) {
-    const double mi = M(k, i), mj = M(k, j);
-    M(k, i) = a * mi + b * mj;
-    M(k, j) = c * mi + d * mj;
+}
+
+inline void rotateCongruentInPlace(const Mat3& R, Mat3& M, int rotation_axis) {
+  switch (rotation_axis) {
+    case 0:
+      return rotateCongruentInPlace<0>(R, M);
+    case 1:
+      return rotateCongruentInPlace<1>(R, M);
+    case 2:
+      return rotateCongruentInPlace<2>(R, M);
+    default:
+      return rotateCongruentInPlace<-1>(R, M);
   }
 }
 
@@ -33,15 +49,8 @@ inline Mat3 crossColumns(const Vec3& p, const Mat3& M) {
   return out;
 }
 
-}  // namespace
-
-Mat3 rotateCongruent(const Mat3& R, const Mat3& M, int rotation_axis) {
-  Mat3 out = M;
-  rotateCongruentInPlace(R, out, rotation_axis);
-  return out;
-}
-
-void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis, Mat6& I_A) {
+template <int Axis>
+void addInertiaToParentImpl(const Transform& T_AB, const Mat6& I_B, Mat6& I_A) {
   // Rotate the blocks into A's orientation (still about B's origin), then shift the reference
   // point from B's origin to A's origin: with X = [I -S(p); 0 I] and I' = [A B; B^T C],
   // X^T I' X = [A, B - A S; B^T + S A, C + S B - B^T S - S A S]. A is symmetric, so
@@ -49,9 +58,9 @@ void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axi
   Mat3 A = I_B.topLeftCorner<3, 3>();
   Mat3 B = I_B.topRightCorner<3, 3>();
   Mat3 C = I_B.bottomRightCorner<3, 3>();
-  rotateCongruentInPlace(T_AB.R, A, rotation_axis);
-  rotateCongruentInPlace(T_AB.R, B, rotation_axis);
-  rotateCongruentInPlace(T_AB.R, C, rotation_axis);
+  rotateCongruentInPlace<Axis>(T_AB.R, A);
+  rotateCongruentInPlace<Axis>(T_AB.R, B);
+  rotateCongruentInPlace<Axis>(T_AB.R, C);
   const Vec3& p = T_AB.p;
   const Mat3 SA = crossColumns(p, A);
   const Mat3 top_right = B + SA.transpose();  // B - A S
@@ -61,6 +70,27 @@ void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axi
   I_A.topRightCorner<3, 3>() += top_right;
   I_A.bottomLeftCorner<3, 3>() += top_right.transpose();
   I_A.bottomRightCorner<3, 3>() += C + SB + SB.transpose() + SAS;
+}
+
+}  // namespace
+
+Mat3 rotateCongruent(const Mat3& R, const Mat3& M, int rotation_axis) {
+  Mat3 out = M;
+  rotateCongruentInPlace(R, out, rotation_axis);
+  return out;
+}
+
+void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis, Mat6& I_A) {
+  switch (rotation_axis) {
+    case 0:
+      return addInertiaToParentImpl<0>(T_AB, I_B, I_A);
+    case 1:
+      return addInertiaToParentImpl<1>(T_AB, I_B, I_A);
+    case 2:
+      return addInertiaToParentImpl<2>(T_AB, I_B, I_A);
+    default:
+      return addInertiaToParentImpl<-1>(T_AB, I_B, I_A);
+  }
 }
 
 Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis) {
