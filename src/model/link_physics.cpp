@@ -57,6 +57,48 @@ LinkDragConstants makeDragConstants(double length_m, double radius_m, double den
   return d;
 }
 
+namespace {
+
+/// The four cross-flow trapezoid sums [Y, Z, Mq, Nr] of linkDragWrench over n stations of
+/// spacing h (lever arm k h lever_scale): the stations' speeds first, in a loop without a
+/// carried dependence (its square roots vectorise: this file is compiled with
+/// -fno-math-errno), then the sums in station order in two lanes, [Y, Z] and [Nr, Mq]; each
+/// lane adds the same products in the same order as one scalar loop (Mq - x == Mq + (-x)
+/// exactly), so the bits are the same. N > 0 fixes n = N at compile time (the loops unroll,
+/// the same operations), N = 0 takes n <= kMaxVectorStations at run time.
+constexpr int kMaxVectorStations = 32;
+
+template <int N>
+void crossflowSums(int n_runtime, double h, double lever_scale, double v, double w, double q,
+                   double r, double& Y, double& Z, double& Mq, double& Nr) {
+  constexpr int kSize = N > 0 ? N : kMaxVectorStations;
+  const int n = N > 0 ? N : n_runtime;
+  double s[kSize], vy[kSize], vz[kSize], V[kSize];
+  for (int k = 0; k < n; ++k) {
+    s[k] = k * h * lever_scale;
+    vy[k] = v + s[k] * r;
+    vz[k] = w - s[k] * q;
+    V[k] = std::sqrt(vy[k] * vy[k] + vz[k] * vz[k]) * h;
+  }
+  // Trapezoid weights h, halved at the ends (halving is exact: the same bits as h / 2).
+  V[0] *= 0.5;
+  V[n - 1] *= 0.5;
+  Eigen::Array2d force(0.0, 0.0), moment(0.0, 0.0);
+  for (int k = 0; k < n; ++k) {
+    force += V[k] * Eigen::Array2d(vy[k], vz[k]);
+    moment += (V[k] * s[k]) * Eigen::Array2d(vy[k], -vz[k]);
+  }
+  Y = force[0];
+  Z = force[1];
+  Nr = moment[0];
+  Mq = moment[1];
+}
+
+// The default number of stations (robot-format.md), unrolled.
+constexpr int kDefaultStations = 10;
+
+}  // namespace
+
 Vec6 linkDragWrench(const LinkDragConstants& c, const Vec6& nu) {
   const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
   const double l = c.length_m;
@@ -71,39 +113,21 @@ Vec6 linkDragWrench(const LinkDragConstants& c, const Vec6& nu) {
   const int n = c.points;
   const double h = l / (n - 1);
   double Y = 0.0, Z = 0.0, Mq = 0.0, Nr = 0.0;
-  // Trapezoid weights h, halved at the ends afterwards (halving is exact: the same bits as
-  // weighting by h / 2).
-  const auto station = [&](int k, double& s, double& vy, double& vz, double& V) {
-    s = k * h * lever_scale;
-    vy = v + s * r;
-    vz = w - s * q;
-    V = std::sqrt(vy * vy + vz * vz) * h;
-  };
-  const auto accumulate = [&](double s, double vy, double vz, double V) {
-    Y += V * vy;
-    Z += V * vz;
-    Mq -= V * s * vz;
-    Nr += V * s * vy;
-  };
-  // The stations' speeds first, in a loop without a carried dependence (its square roots
-  // vectorise: this file is compiled with -fno-math-errno), then the sums in station order,
-  // so the result is the same to the bit as one loop.
-  constexpr int kMaxVectorStations = 32;
-  if (n <= kMaxVectorStations) {
-    double s[kMaxVectorStations], vy[kMaxVectorStations], vz[kMaxVectorStations],
-        V[kMaxVectorStations];
-    for (int k = 0; k < n; ++k)
-      station(k, s[k], vy[k], vz[k], V[k]);
-    V[0] *= 0.5;
-    V[n - 1] *= 0.5;
-    for (int k = 0; k < n; ++k)
-      accumulate(s[k], vy[k], vz[k], V[k]);
+  if (n == kDefaultStations) {
+    crossflowSums<kDefaultStations>(n, h, lever_scale, v, w, q, r, Y, Z, Mq, Nr);
+  } else if (n <= kMaxVectorStations) {
+    crossflowSums<0>(n, h, lever_scale, v, w, q, r, Y, Z, Mq, Nr);
   } else {
+    // Many stations: one scalar loop, the same operations in the same order.
     for (int k = 0; k < n; ++k) {
-      double s = 0.0, vy = 0.0, vz = 0.0, V = 0.0;
-      station(k, s, vy, vz, V);
+      const double s = k * h * lever_scale;
+      const double vy = v + s * r, vz = w - s * q;
+      double V = std::sqrt(vy * vy + vz * vz) * h;
       if (k == 0 || k == n - 1) V *= 0.5;
-      accumulate(s, vy, vz, V);
+      Y += V * vy;
+      Z += V * vz;
+      Mq -= V * s * vz;
+      Nr += V * s * vy;
     }
   }
   d[1] = c.crossflow * Y;
