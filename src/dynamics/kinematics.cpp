@@ -60,11 +60,22 @@ void updateVelocities(const RobotModel& model, DynamicsWorkspace& ws,
   ws.nu_dot_bias_link[base].setZero();
   for (size_t k = 1; k < tree.size(); ++k) {
     const TreeEdge& e = tree[k];
-    const Vec6 joint_twist = e.motion_subspace * zeta[6 + e.joint];
     const Transform& T = ws.T_parent_link[e.link];
-    ws.nu_link[e.link] = twistToChild(T, ws.nu_link[e.tree_parent]) + joint_twist;
-    ws.nu_dot_bias_link[e.link] = twistToChild(T, ws.nu_dot_bias_link[e.tree_parent]) +
-                                  motionCross(ws.nu_link[e.link], joint_twist);
+    Vec6& nu = ws.nu_link[e.link];
+    Vec6& nu_dot_bias = ws.nu_dot_bias_link[e.link];
+    nu = twistToChild(T, ws.nu_link[e.tree_parent]);
+    nu_dot_bias = twistToChild(T, ws.nu_dot_bias_link[e.tree_parent]);
+    if (e.has_post) {
+      const Vec6 joint_twist = e.motion_subspace * zeta[6 + e.joint];
+      nu += joint_twist;
+      nu_dot_bias += motionCross(nu, joint_twist);
+    } else {
+      // A joint at the link origin, S = [0; axis]: the zero half adds nothing (the same sums).
+      const Vec3 w_joint = e.motion_subspace.tail<3>() * zeta[6 + e.joint];
+      nu.tail<3>() += w_joint;
+      nu_dot_bias.head<3>() += nu.head<3>().cross(w_joint);
+      nu_dot_bias.tail<3>() += nu.tail<3>().cross(w_joint);
+    }
   }
   // Hydrodynamics sees the twist relative to the water: a constant, irrotational current only
   // shifts the linear part, by the current expressed in each link's frame.
