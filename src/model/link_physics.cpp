@@ -59,39 +59,51 @@ LinkDragConstants makeDragConstants(double length_m, double radius_m, double den
 
 namespace {
 
-/// The four cross-flow trapezoid sums [Y, Z, Mq, Nr] of linkDragWrench over n stations of
-/// spacing h (lever arm k h lever_scale): the stations' speeds first, in a loop without a
-/// carried dependence (its square roots vectorise: this file is compiled with
-/// -fno-math-errno), then the sums in station order in two lanes, [Y, Z] and [Nr, Mq]; each
-/// lane adds the same products in the same order as one scalar loop (Mq - x == Mq + (-x)
-/// exactly), so the bits are the same. N > 0 fixes n = N at compile time (the loops unroll,
-/// the same operations), N = 0 takes n <= kMaxVectorStations at run time.
+/// The trapezoid moments of the cross-flow speed over the strip, S_m = sum_k w_k V_k s_k^m for
+/// m = 0, 1, 2 (s_k = k h lever_scale, V_k = |(v + s_k r, w - s_k q)|, w_k = h halved at the
+/// ends): the four strip integrals of linkDragWrench are linear in them, e.g. Y = v S0 + r S1,
+/// so each station costs one square root and three products. The speeds in a loop without a
+/// carried dependence (its square roots vectorise: this file is compiled with -fno-math-errno),
+/// then the sums in two lanes (even and odd stations). N > 0 fixes n = N at compile time (the
+/// loops unroll), N = 0 takes n <= kMaxVectorStations at run time.
+struct StripMoments {
+  double S0 = 0.0, S1 = 0.0, S2 = 0.0;
+};
+
 constexpr int kMaxVectorStations = 32;
 
 template <int N>
-void crossflowSums(int n_runtime, double h, double lever_scale, double v, double w, double q,
-                   double r, double& Y, double& Z, double& Mq, double& Nr) {
+StripMoments stripMoments(int n_runtime, double h, double lever_scale, double v, double w,
+                          double q, double r) {
   constexpr int kSize = N > 0 ? N : kMaxVectorStations;
   const int n = N > 0 ? N : n_runtime;
-  double s[kSize], vy[kSize], vz[kSize], V[kSize];
+  double s[kSize], V[kSize];
   for (int k = 0; k < n; ++k) {
     s[k] = k * h * lever_scale;
-    vy[k] = v + s[k] * r;
-    vz[k] = w - s[k] * q;
-    V[k] = std::sqrt(vy[k] * vy[k] + vz[k] * vz[k]) * h;
+    const double vy = v + s[k] * r, vz = w - s[k] * q;
+    V[k] = std::sqrt(vy * vy + vz * vz) * h;
   }
-  // Trapezoid weights h, halved at the ends (halving is exact: the same bits as h / 2).
   V[0] *= 0.5;
   V[n - 1] *= 0.5;
-  Eigen::Array2d force(0.0, 0.0), moment(0.0, 0.0);
-  for (int k = 0; k < n; ++k) {
-    force += V[k] * Eigen::Array2d(vy[k], vz[k]);
-    moment += (V[k] * s[k]) * Eigen::Array2d(vy[k], -vz[k]);
+  Eigen::Array2d m0(0.0, 0.0), m1(0.0, 0.0), m2(0.0, 0.0);
+  int k = 0;
+  for (; k + 1 < n; k += 2) {
+    const Eigen::Array2d Vk(V[k], V[k + 1]), sk(s[k], s[k + 1]);
+    const Eigen::Array2d Vs = Vk * sk;
+    m0 += Vk;
+    m1 += Vs;
+    m2 += Vs * sk;
   }
-  Y = force[0];
-  Z = force[1];
-  Nr = moment[0];
-  Mq = moment[1];
+  StripMoments out;
+  out.S0 = m0[0] + m0[1];
+  out.S1 = m1[0] + m1[1];
+  out.S2 = m2[0] + m2[1];
+  if (k < n) {  // odd n: the last station
+    out.S0 += V[k];
+    out.S1 += V[k] * s[k];
+    out.S2 += V[k] * s[k] * s[k];
+  }
+  return out;
 }
 
 // The default number of stations (robot-format.md), unrolled.
@@ -112,24 +124,28 @@ Vec6 linkDragWrench(const LinkDragConstants& c, const Vec6& nu) {
   const double lever_scale = c.lever_arm == CrossflowLeverArm::kNormalised ? 1.0 / l : 1.0;
   const int n = c.points;
   const double h = l / (n - 1);
-  double Y = 0.0, Z = 0.0, Mq = 0.0, Nr = 0.0;
+  StripMoments m;
   if (n == kDefaultStations) {
-    crossflowSums<kDefaultStations>(n, h, lever_scale, v, w, q, r, Y, Z, Mq, Nr);
+    m = stripMoments<kDefaultStations>(n, h, lever_scale, v, w, q, r);
   } else if (n <= kMaxVectorStations) {
-    crossflowSums<0>(n, h, lever_scale, v, w, q, r, Y, Z, Mq, Nr);
+    m = stripMoments<0>(n, h, lever_scale, v, w, q, r);
   } else {
-    // Many stations: one scalar loop, the same operations in the same order.
     for (int k = 0; k < n; ++k) {
       const double s = k * h * lever_scale;
       const double vy = v + s * r, vz = w - s * q;
       double V = std::sqrt(vy * vy + vz * vz) * h;
       if (k == 0 || k == n - 1) V *= 0.5;
-      Y += V * vy;
-      Z += V * vz;
-      Mq -= V * s * vz;
-      Nr += V * s * vy;
+      m.S0 += V;
+      m.S1 += V * s;
+      m.S2 += V * s * s;
     }
   }
+  // With vy = v + s r and vz = w - s q: Y = sum V vy, Z = sum V vz, Mq = -sum V s vz,
+  // Nr = sum V s vy.
+  const double Y = v * m.S0 + r * m.S1;
+  const double Z = w * m.S0 - q * m.S1;
+  const double Mq = q * m.S2 - w * m.S1;
+  const double Nr = v * m.S1 + r * m.S2;
   d[1] = c.crossflow * Y;
   d[2] = c.crossflow * Z;
   d[4] = c.crossflow * Mq;
