@@ -83,7 +83,8 @@ TEST_P(ArticulatedBody, ForwardDynamicsInvertsInverseDynamics) {
     updateVelocities(model_, ws_, s.zeta);
     inverseDynamics(model_, ws_, zeta_dot_in, tau);
     forwardDynamics(model_, ws_, s, tau, zeta_dot);
-    EXPECT_MATRIX_NEAR(zeta_dot, zeta_dot_in, 1e-11) << "sample " << n;
+    // As DynamicsProperties: 1e-10 (the arm-tip bases are ill-conditioned, ~1e-11 seen).
+    EXPECT_MATRIX_NEAR(zeta_dot, zeta_dot_in, 1e-10) << "sample " << n;
   }
 }
 

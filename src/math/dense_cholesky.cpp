@@ -54,23 +54,19 @@ void solve(Eigen::Index n_runtime, Eigen::Index ld, const double* l, double* x) 
   }
 }
 
-// The Eelume-type robots of the paper: 6 + 8 joints; and the 6 x 6 articulated inertia of a
-// floating base (articulated_body.cpp).
+// The Eelume-type robots of the paper: 6 + 8 joints.
 constexpr Eigen::Index kUnrolledSize = 14;
-constexpr Eigen::Index kSpatialSize = 6;
 
 }  // namespace
 
 bool choleskyFactorInPlace(Eigen::Ref<MatX> A) {
   if (A.rows() == kUnrolledSize) return factor<kUnrolledSize>(0, A.outerStride(), A.data());
-  if (A.rows() == kSpatialSize) return factor<kSpatialSize>(0, A.outerStride(), A.data());
   return factor<0>(A.rows(), A.outerStride(), A.data());
 }
 
 void choleskySolveInPlace(const Eigen::Ref<const MatX>& L, Eigen::Ref<VecX> b) {
   if (L.rows() == kUnrolledSize)
     return solve<kUnrolledSize>(0, L.outerStride(), L.data(), b.data());
-  if (L.rows() == kSpatialSize) return solve<kSpatialSize>(0, L.outerStride(), L.data(), b.data());
   solve<0>(L.rows(), L.outerStride(), L.data(), b.data());
 }
 
