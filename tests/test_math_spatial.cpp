@@ -44,7 +44,18 @@ TEST(SpatialInertia, IsTheCongruenceByTheTwistTransform) {
       Mat6 sum = I_B;
       addInertiaToParent(Ta, I_B, axis, sum);
       EXPECT_MATRIX_NEAR(sum, I_B + Xa.transpose() * I_B * Xa, 1e-12) << "axis " << axis;
+      // An offset along x only (a chain's joint at the end of its parent link): its own path.
+      Ta.p = Vec3(T.p.x(), 0.0, 0.0);
+      const Mat6 Xx = twistToChildMatrix(Ta);
+      Mat6 sum_x = I_B;
+      addInertiaToParent(Ta, I_B, axis, sum_x);
+      EXPECT_MATRIX_NEAR(sum_x, I_B + Xx.transpose() * I_B * Xx, 1e-12) << "axis " << axis;
     }
+    // The same with a general rotation.
+    Transform Tx = T;
+    Tx.p = Vec3(T.p.x(), 0.0, 0.0);
+    const Mat6 Xx = twistToChildMatrix(Tx);
+    EXPECT_MATRIX_NEAR(inertiaToParent(Tx, I_B), Xx.transpose() * I_B * Xx, 1e-12);
   }
 }
 

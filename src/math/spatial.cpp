@@ -40,16 +40,26 @@ inline void rotateCongruentInPlace(const Mat3& R, Mat3& M, int rotation_axis) {
   }
 }
 
-/// S(p) M, column by column as cross products.
+/// S(p) M, column by column as cross products. kAlongX promises p = (p_x, 0, 0) (a chain's
+/// joint offset along the link): p x m = (0, -p_x m_z, p_x m_y), the products with the zero
+/// components dropped, which added nothing (the same values up to the sign of a zero).
+template <bool kAlongX>
 inline Mat3 crossColumns(const Vec3& p, const Mat3& M) {
   Mat3 out;
-  out.col(0) = p.cross(M.col(0));
-  out.col(1) = p.cross(M.col(1));
-  out.col(2) = p.cross(M.col(2));
+  if constexpr (kAlongX) {
+    const double px = p.x();
+    out.row(0).setZero();
+    out.row(1) = -px * M.row(2);
+    out.row(2) = px * M.row(1);
+  } else {
+    out.col(0) = p.cross(M.col(0));
+    out.col(1) = p.cross(M.col(1));
+    out.col(2) = p.cross(M.col(2));
+  }
   return out;
 }
 
-template <int Axis>
+template <int Axis, bool kAlongX>
 void addInertiaToParentImpl(const Transform& T_AB, const Mat6& I_B, Mat6& I_A) {
   // Rotate the blocks into A's orientation (still about B's origin), then shift the reference
   // point from B's origin to A's origin: with X = [I -S(p); 0 I] and I' = [A B; B^T C],
@@ -62,14 +72,29 @@ void addInertiaToParentImpl(const Transform& T_AB, const Mat6& I_B, Mat6& I_A) {
   rotateCongruentInPlace<Axis>(T_AB.R, B);
   rotateCongruentInPlace<Axis>(T_AB.R, C);
   const Vec3& p = T_AB.p;
-  const Mat3 SA = crossColumns(p, A);
+  const Mat3 SA = crossColumns<kAlongX>(p, A);
   const Mat3 top_right = B + SA.transpose();  // B - A S
-  const Mat3 SB = crossColumns(p, B);
-  const Mat3 SAS = crossColumns(p, SA.transpose());  // = -S A S
+  const Mat3 SB = crossColumns<kAlongX>(p, B);
+  const Mat3 SAS = crossColumns<kAlongX>(p, SA.transpose());  // = -S A S
   I_A.topLeftCorner<3, 3>() += A;
   I_A.topRightCorner<3, 3>() += top_right;
   I_A.bottomLeftCorner<3, 3>() += top_right.transpose();
   I_A.bottomRightCorner<3, 3>() += C + SB + SB.transpose() + SAS;
+}
+
+template <bool kAlongX>
+void addInertiaToParentDispatch(const Transform& T_AB, const Mat6& I_B, int rotation_axis,
+                                Mat6& I_A) {
+  switch (rotation_axis) {
+    case 0:
+      return addInertiaToParentImpl<0, kAlongX>(T_AB, I_B, I_A);
+    case 1:
+      return addInertiaToParentImpl<1, kAlongX>(T_AB, I_B, I_A);
+    case 2:
+      return addInertiaToParentImpl<2, kAlongX>(T_AB, I_B, I_A);
+    default:
+      return addInertiaToParentImpl<-1, kAlongX>(T_AB, I_B, I_A);
+  }
 }
 
 }  // namespace
@@ -81,16 +106,11 @@ Mat3 rotateCongruent(const Mat3& R, const Mat3& M, int rotation_axis) {
 }
 
 void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis, Mat6& I_A) {
-  switch (rotation_axis) {
-    case 0:
-      return addInertiaToParentImpl<0>(T_AB, I_B, I_A);
-    case 1:
-      return addInertiaToParentImpl<1>(T_AB, I_B, I_A);
-    case 2:
-      return addInertiaToParentImpl<2>(T_AB, I_B, I_A);
-    default:
-      return addInertiaToParentImpl<-1>(T_AB, I_B, I_A);
-  }
+  // An offset along x only (the Eelume's joints at the end of the parent link): a third of the
+  // cross products' multiplications.
+  if (T_AB.p.y() == 0.0 && T_AB.p.z() == 0.0)
+    return addInertiaToParentDispatch<true>(T_AB, I_B, rotation_axis, I_A);
+  addInertiaToParentDispatch<false>(T_AB, I_B, rotation_axis, I_A);
 }
 
 Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis) {
