@@ -99,8 +99,8 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
     const TreeEdge& e = tree[k];
     Vec6& a = ws.link_accel[e.link];
     a = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent]);
-    const double q_ddot =
-        (ws.articulated_u[e.joint] - ws.articulated_U[e.joint].dot(a)) * ws.articulated_D_inv[e.joint];
+    const double q_ddot = (ws.articulated_u[e.joint] - ws.articulated_U[e.joint].dot(a)) *
+                          ws.articulated_D_inv[e.joint];
     zeta_dot[6 + e.joint] = q_ddot;
     if (e.has_post)
       a.noalias() += q_ddot * e.motion_subspace;
