@@ -19,6 +19,13 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#define AIAUV_TEST_HAS_LSAN 1
+#else
+#define AIAUV_TEST_HAS_LSAN 0
+#endif
+
 #include "aiauv/io/hdf5_reader.hpp"
 #include "aiauv/io/hdf5_writer.hpp"
 #include "aiauv/app/exit_codes.hpp"
@@ -402,6 +409,27 @@ TEST(HostileInputs, DatasetDeclaringUnwrittenRowsIsRefusedBeforeAllocating) {
   EXPECT_EQ(compare.exit_code, exit_code::kUsage) << compare.output;
 }
 
+/// While alive (and asked to), allocations of this thread are not reported as leaks by
+/// LeakSanitizer; nothing at all without AddressSanitizer.
+class LeakCheckPause {
+ public:
+  explicit LeakCheckPause(bool pause) : paused_(pause && AIAUV_TEST_HAS_LSAN) {
+#if AIAUV_TEST_HAS_LSAN
+    if (paused_) __lsan_disable();
+#endif
+  }
+  ~LeakCheckPause() {
+#if AIAUV_TEST_HAS_LSAN
+    if (paused_) __lsan_enable();
+#endif
+  }
+  LeakCheckPause(const LeakCheckPause&) = delete;
+  LeakCheckPause& operator=(const LeakCheckPause&) = delete;
+
+ private:
+  bool paused_;
+};
+
 /// Open HDF5 identifiers of this process (files, datasets, attributes, types, spaces, groups).
 long openHdf5Objects() {
   return static_cast<long>(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL));
@@ -412,9 +440,13 @@ TEST(HostileInputs, ReaderErrorPathsCloseEveryHdf5Handle) {
   // corrupt /time above: every failure must leave no identifier open.
   TempDir dir;
   writeUnwrittenTime(dir.file("corrupt.h5"), 100000000);
+  const std::string lvisit_error = sourcePath("tests/data/fuzz/hdf5_lvisit_error.h5");
   const long before = openHdf5Objects();
-  for (const std::string& path :
-       {sourcePath("tests/data/fuzz/hdf5_lvisit_error.h5"), dir.file("corrupt.h5")}) {
+  for (const std::string& path : {lvisit_error, dir.file("corrupt.h5")}) {
+    // libhdf5 1.10.8 itself leaks 128 bytes when H5Lvisit fails on that file
+    // (tests/fuzz/known/README.md); LeakSanitizer is told to ignore that file's reads only, so
+    // any other leak of this test still fails it under scripts/sanitize.sh.
+    const LeakCheckPause library_leak(path == lvisit_error);
     try {
       const Hdf5Reader file(path);
       for (const std::string& d : file.datasetPaths())
