@@ -201,7 +201,9 @@ void expectInterruptedFile(const TempDir& dir, const std::string& signal_name) {
   EXPECT_EQ(file.readStringAttribute("/", "status"), "interrupted");
   EXPECT_EQ(file.readStringAttribute("/", "interrupt_signal"), signal_name);
   const Hdf5Array time = file.readDoubles("/time");
-  EXPECT_GT(time.size(), 1);
+  // At least the initial sample; on a loaded machine the signal can arrive before the second
+  // (300 ms after the temporary appears is not a guaranteed amount of simulated time).
+  EXPECT_GE(time.size(), 1);
   EXPECT_EQ(file.readIntAttribute("/", "samples"), time.size());
   EXPECT_EQ(file.shape("/velocity").front(), time.size());
 }
