@@ -441,6 +441,7 @@ TEST(Reliability, CvodeFailureMessageIsShortWithTheCauseFirst) {
   };
   CvodeSettings settings;
   settings.max_num_steps = 5000;
+  settings.min_mean_step_s = 0.0;  // CVODE's own failure, not the stall guard's (below)
   auto cvode = makeCvodeIntegrator(rhs, 1, settings);
   VecX x = VecX::Ones(1);
   cvode->reset(0.0, x);
@@ -456,6 +457,86 @@ TEST(Reliability, CvodeFailureMessageIsShortWithTheCauseFirst) {
   // Every distinct text once: no sentence of 30 characters appears twice.
   for (size_t i = 0; i + 30 < message.size(); i += 10)
     EXPECT_EQ(message.find(message.substr(i, 30), i + 1), std::string::npos) << message;
+}
+
+// A state that reaches a discontinuity of its vector field and slides on it: x' = -sgn(x) from
+// x = 1 reaches 0 at t = 1 and stays there (Filippov). CVODE cannot step across the switch, so
+// its step collapses for good at t = 1.
+namespace {
+std::string runToStall(const CvodeSettings& settings, double* t_failed, long* rhs_evaluations) {
+  OdeRhs rhs = [](double, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> xd) {
+    xd[0] = x[0] >= 0.0 ? -1.0 : 1.0;
+  };
+  auto cvode = makeCvodeIntegrator(rhs, 1, settings);
+  VecX x = VecX::Ones(1);
+  cvode->reset(0.0, x);
+  std::string message;
+  try {
+    cvode->advanceTo(3.0, x);
+  } catch (const IntegrationError& e) {
+    message = e.what();
+    *t_failed = e.time();
+  }
+  *rhs_evaluations = cvode->stats().rhs_evaluations;
+  return message;
+}
+}  // namespace
+
+TEST(Reliability, CvodeStallGuardEndsASlidingMotionAtOnce) {
+  CvodeSettings settings;  // the defaults: 1000 steps must cover at least 1e-3 s
+  double t_failed = -1.0;
+  long rhs = 0;
+  const std::string message = runToStall(settings, &t_failed, &rhs);
+  ASSERT_FALSE(message.empty()) << "CVODE integrated through the sliding motion";
+  EXPECT_EQ(message.rfind("CVODE stalled: its last 1000 steps covered ", 0), 0u) << message;
+  EXPECT_NE(message.find("integrator.min_mean_step_s = 1e-06 s"), std::string::npos) << message;
+  EXPECT_NEAR(t_failed, 1.0, 1e-3) << message;
+  // Without the guard the same run grinds on until max_num_steps: the guard is what ends it.
+  settings.min_mean_step_s = 0.0;
+  settings.max_num_steps = 20000;
+  double t_unguarded = -1.0;
+  long rhs_unguarded = 0;
+  const std::string unguarded = runToStall(settings, &t_unguarded, &rhs_unguarded);
+  EXPECT_EQ(unguarded.rfind("CVODE failed (CV_TOO_MUCH_WORK)", 0), 0u) << unguarded;
+  EXPECT_GT(rhs_unguarded, 5 * rhs) << "guarded " << rhs << ", unguarded " << rhs_unguarded;
+}
+
+TEST(Reliability, CvodeStallGuardLetsASingleDiscontinuityPass) {
+  // x' jumps from 1 to 3 where x crosses 0.5 (at t = 0.5) and from 3 to -2 at t = 1.2 (a
+  // switch in time): CVODE shrinks its step to pass each switch and grows it again.
+  OdeRhs rhs = [](double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> xd) {
+    xd[0] = t >= 1.2 ? -2.0 : (x[0] >= 0.5 ? 3.0 : 1.0);
+  };
+  auto cvode = makeCvodeIntegrator(rhs, 1, CvodeSettings{});
+  VecX x = VecX::Zero(1);
+  cvode->reset(0.0, x);
+  ASSERT_NO_THROW(cvode->advanceTo(2.0, x));
+  EXPECT_NEAR(x[0], 0.5 + 3.0 * 0.7 - 2.0 * 0.8, 1e-5);
+}
+
+TEST(Reliability, CvodeStallGuardStartsAfreshAtAReset) {
+  // A window of 50 steps that must cover 0.5 s: the first 49 steps of a segment never fail it,
+  // and a reset forgets the steps before it.
+  CvodeSettings settings;
+  settings.min_mean_step_s = 1e-2;
+  settings.mean_step_window = 50;
+  settings.max_step_s = 1e-3;  // every step is at most 1e-3 s, so 50 steps cover <= 0.05 s
+  OdeRhs rhs = [](double, const Eigen::Ref<const VecX>&, Eigen::Ref<VecX> xd) { xd[0] = 1.0; };
+  auto cvode = makeCvodeIntegrator(rhs, 1, settings);
+  VecX x = VecX::Zero(1);
+  for (int segment = 0; segment < 5; ++segment) {
+    const double t0 = 0.02 * segment;
+    cvode->reset(t0, x);
+    ASSERT_NO_THROW(cvode->advanceTo(t0 + 0.02, x)) << "segment " << segment;  // 20 steps
+  }
+  // The same five stops without the resets in between: the window spans the stops and fails.
+  auto unreset = makeCvodeIntegrator(rhs, 1, settings);
+  unreset->reset(0.0, x);
+  EXPECT_THROW(
+      {
+        for (int stop = 1; stop <= 5; ++stop) unreset->advanceTo(0.02 * stop, x);
+      },
+      IntegrationError);
 }
 
 // ---- 6. internal errors --------------------------------------------------------------------

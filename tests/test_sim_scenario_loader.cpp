@@ -115,6 +115,8 @@ TEST_F(SimScenarioLoader, MinimalScenarioGetsTheDocumentedDefaults) {
   EXPECT_EQ(sc.integrator.cvode.max_step_s, 0.0);
   EXPECT_EQ(sc.integrator.cvode.initial_step_s, 0.0);
   EXPECT_EQ(sc.integrator.cvode.max_num_steps, 100000);
+  EXPECT_EQ(sc.integrator.cvode.min_mean_step_s, 1e-6);
+  EXPECT_EQ(sc.integrator.cvode.mean_step_window, 1000);
   EXPECT_EQ(sc.integrator.cvode.max_order, 0);
   EXPECT_EQ(sc.integrator.quaternion_tolerance, 1e-9);
   EXPECT_FALSE(sc.control_timing.sampled);
@@ -149,7 +151,8 @@ TEST_F(SimScenarioLoader, CvodeDefaultsAndSettings) {
   const Scenario sc = loadScenario(write(
       "robot: robots/eelume_table1.yaml\nduration_s: 2\n"
       "integrator: {method: cvode_adams, rtol: 1.0e-7, atol: 1.0e-9, max_step_s: 0.01,\n"
-      "             initial_step_s: 1.0e-5, max_num_steps: 5000, max_order: 7}\n"
+      "             initial_step_s: 1.0e-5, max_num_steps: 5000, max_order: 7,\n"
+      "             min_mean_step_s: 1.0e-8, mean_step_window: 50}\n"
       "control_timing: {mode: sampled, rate_hz: 200}\n"
       "output: {path: out/x.h5, rate_hz: 25, links: false, chunk_samples: 64, compression: 0}\n"));
   EXPECT_EQ(sc.integrator.method, "cvode_adams");
@@ -160,6 +163,8 @@ TEST_F(SimScenarioLoader, CvodeDefaultsAndSettings) {
   EXPECT_EQ(sc.integrator.cvode.initial_step_s, 1e-5);
   EXPECT_EQ(sc.integrator.cvode.max_num_steps, 5000);
   EXPECT_EQ(sc.integrator.cvode.max_order, 7);
+  EXPECT_EQ(sc.integrator.cvode.min_mean_step_s, 1e-8);
+  EXPECT_EQ(sc.integrator.cvode.mean_step_window, 50);
   EXPECT_EQ(sc.integrator.quaternion_tolerance, 1e-6);  // the CVODE default
   EXPECT_TRUE(sc.control_timing.sampled);
   EXPECT_EQ(sc.control_timing.rate_hz, 200.0);
@@ -285,6 +290,10 @@ TEST_F(SimScenarioLoader, OutOfRangeValues) {
   expectError(withLine(8, "  max_order: 13"), "integrator.max_order", 8, "must be in [1, 12]");
   expectError(withLine(7, "  method: cvode_bdf\n  max_order: 6"), "integrator.max_order", 8,
               "BDF supports orders 1 to 5");
+  expectError(withLine(8, "  min_mean_step_s: -1.0e-6"), "integrator.min_mean_step_s", 8,
+              "must not be negative");
+  expectError(withLine(8, "  mean_step_window: 0"), "integrator.mean_step_window", 8,
+              "must be in [1, 10000000]");
   expectError(std::string(kBase) + "control_timing: {mode: sampled, rate_hz: 0}\n",
               "control_timing.rate_hz", 15, "must be positive");
   expectError(std::string(kBase) + "control_timing: {mode: sometimes}\n", "control_timing.mode", 15,

@@ -33,7 +33,9 @@ std::unique_ptr<Integrator> makeCvode(const IntegratorConfig& c, OdeRhs rhs, int
 std::vector<std::pair<std::string, double>> cvodeAttributes(const IntegratorConfig& c) {
   return {{"integrator_rtol", c.cvode.rtol},
           {"integrator_atol", c.cvode.atol},
-          {"integrator_max_step_s", c.cvode.max_step_s}};
+          {"integrator_max_step_s", c.cvode.max_step_s},
+          {"integrator_min_mean_step_s", c.cvode.min_mean_step_s},
+          {"integrator_mean_step_window", static_cast<double>(c.cvode.mean_step_window)}};
 }
 
 }  // namespace

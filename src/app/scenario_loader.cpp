@@ -65,7 +65,8 @@ const std::vector<std::string> kNoiseKeys = {
 const std::vector<std::string> kIntegratorKeys = {
     "method",        "step_s",     "rtol",
     "atol",          "max_step_s", "initial_step_s",
-    "max_num_steps", "max_order",  "quaternion_tolerance"};
+    "max_num_steps", "max_order",  "quaternion_tolerance", "min_mean_step_s",
+    "mean_step_window"};
 const std::vector<std::string> kTimingKeys = {"mode", "rate_hz"};
 const std::vector<std::string> kTimingModes = {"continuous", "sampled"};
 const std::vector<std::string> kOpenLoopKeys = {"interpolation", "thrust_n", "joint_torque_nm",
@@ -279,6 +280,10 @@ IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
     c.cvode.max_step_s = v->asNonNegativeDoubleAtMost(kMaxDuration_s);
   if (auto v = node.find("initial_step_s"))
     c.cvode.initial_step_s = v->asNonNegativeDoubleAtMost(kMaxDuration_s);
+  if (auto v = node.find("min_mean_step_s"))
+    c.cvode.min_mean_step_s = v->asNonNegativeDoubleAtMost(1.0);
+  if (auto v = node.find("mean_step_window"))
+    c.cvode.mean_step_window = v->asIntInRange(1, 10000000);
   if (auto v = node.find("max_num_steps")) c.cvode.max_num_steps = v->asIntAtLeast(1);
   if (auto v = node.find("max_order")) c.cvode.max_order = v->asIntInRange(1, 12);
   if (auto v = node.find("quaternion_tolerance"))

@@ -11,6 +11,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -92,10 +93,47 @@ class MessageLog {
   int last_ = -1;
 };
 
+/// The stall guard (CvodeSettings::min_mean_step_s): the end times of the last `window` steps
+/// in a ring; stalled once they span less than window * min_mean_step_s.
+class StallGuard {
+ public:
+  StallGuard(double min_mean_step_s, int window)
+      : min_span_s_(min_mean_step_s * window),
+        times_(min_mean_step_s > 0.0 ? static_cast<size_t>(window) : 0u) {}
+  void clear() {
+    count_ = 0;
+    next_ = 0;
+  }
+  /// A step ended at t_s; true when the window is full and spans too little time.
+  bool stalledAfterStep(double t_s) {
+    if (times_.empty()) return false;
+    const double oldest = times_[next_];  // the step `window` steps ago, once the ring is full
+    times_[next_] = t_s;
+    next_ = (next_ + 1) % times_.size();
+    if (count_ < times_.size()) {
+      ++count_;
+      return false;
+    }
+    span_s_ = t_s - oldest;
+    return span_s_ < min_span_s_;
+  }
+  double lastSpan() const { return span_s_; }
+
+ private:
+  double min_span_s_;
+  std::vector<double> times_;
+  size_t count_ = 0;
+  size_t next_ = 0;
+  double span_s_ = 0.0;
+};
+
 class CvodeIntegrator final : public Integrator {
  public:
   CvodeIntegrator(OdeRhs rhs, int size, const CvodeSettings& settings)
-      : rhs_(std::move(rhs)), size_(size), settings_(settings) {
+      : rhs_(std::move(rhs)),
+        size_(size),
+        settings_(settings),
+        stall_(settings.min_mean_step_s, settings.mean_step_window) {
     if (SUNContext_Create(nullptr, &ctx_) != 0)
       throw std::runtime_error("SUNContext_Create failed");
     y_ = N_VNew_Serial(size_, ctx_);
@@ -128,6 +166,8 @@ class CvodeIntegrator final : public Integrator {
       ++stats_.reinitialisations;
     }
     advanced_since_init_ = false;
+    stall_.clear();
+    steps_seen_ = 0;
   }
 
   void advanceTo(double t_end, VecX& x) override {
@@ -141,12 +181,14 @@ class CvodeIntegrator final : public Integrator {
     rhs_exception_ = nullptr;
     rhs_cause_.clear();
     interrupted_ = false;
+    stalled_at_s_ = -1.0;
     const int flag = CVode(mem_, t_end, y_, &t_reached, CV_NORMAL);
     advanced_since_init_ = true;
     collectStats();
     if (flag < 0) {
       if (rhs_exception_) std::rethrow_exception(rhs_exception_);  // a programming error
       if (interrupted_) throw IntegrationInterrupted();
+      if (stalled_at_s_ >= 0.0) throw IntegrationError(stallMessage(), stalled_at_s_);
       std::string msg = "CVODE failed (" + flagName(flag) + ")";
       // The cause first: the model's own error if the RHS failed, else CVODE's last message.
       if (!rhs_cause_.empty()) {
@@ -175,6 +217,7 @@ class CvodeIntegrator final : public Integrator {
       self->interrupted_ = true;
       return -1;  // unrecoverable: CVode returns at once
     }
+    if (self->stepCompletedAndStalled()) return -1;
     const Eigen::Map<const VecX> x(N_VGetArrayPointer(y), self->size_);
     Eigen::Map<VecX> xd(N_VGetArrayPointer(ydot), self->size_);
     try {
@@ -217,6 +260,30 @@ class CvodeIntegrator final : public Integrator {
     }
     check(CVodeSetErrHandlerFn(mem_, &CvodeIntegrator::errorHandler, this), "CVodeSetErrHandlerFn",
           t0);
+  }
+
+  /// Called by every RHS evaluation: every step evaluates the RHS at least once after the
+  /// step before it was accepted, so a change of CVODE's step count is seen at each step.
+  bool stepCompletedAndStalled() {
+    long steps = 0;
+    if (CVodeGetNumSteps(mem_, &steps) != 0 || steps == steps_seen_) return false;
+    steps_seen_ = steps;
+    sunrealtype t_n = 0.0;
+    CVodeGetCurrentTime(mem_, &t_n);
+    if (!stall_.stalledAfterStep(t_n)) return false;
+    stalled_at_s_ = t_n;
+    return true;
+  }
+
+  std::string stallMessage() const {
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "CVODE stalled: its last %d steps covered %.3g s up to t = %.6g s (mean step "
+                  "%.3g s, below integrator.min_mean_step_s = %.3g s); the state is diverging, "
+                  "or the right-hand side is not smooth where the state sits",
+                  settings_.mean_step_window, stall_.lastSpan(), stalled_at_s_,
+                  stall_.lastSpan() / settings_.mean_step_window, settings_.min_mean_step_s);
+    return text;
   }
 
   static void errorHandler(int, const char* module, const char* function, char* msg, void* user) {
@@ -267,6 +334,9 @@ class CvodeIntegrator final : public Integrator {
   std::exception_ptr rhs_exception_;  ///< a non-numerical exception of the RHS
   std::string rhs_cause_;             ///< the RHS's numerical failure, if it failed
   bool interrupted_ = false;
+  StallGuard stall_;
+  long steps_seen_ = 0;        ///< CVODE's step count at the last RHS evaluation
+  double stalled_at_s_ = -1.0;  ///< where the stall guard ended the integration, or < 0
 };
 
 }  // namespace

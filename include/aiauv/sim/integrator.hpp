@@ -79,6 +79,14 @@ struct CvodeSettings {
   double rtol = 1e-6;
   double atol = 1e-8;
   double max_step_s = 0.0;      ///< 0 = unlimited
+  /// The stall guard: the integration fails once `mean_step_window` consecutive steps have
+  /// covered less than mean_step_window * min_mean_step_s of simulated time. A diverging state,
+  /// or a right-hand side that switches where the state sits (Filippov sliding on a
+  /// discontinuity), drives CVODE's step towards zero for good, and without the guard it
+  /// grinds through millions of right-hand sides before max_num_steps ends it. A single
+  /// discontinuity costs a few tiny steps and passes. 0 = no guard.
+  double min_mean_step_s = 1e-6;
+  int mean_step_window = 1000;
   double initial_step_s = 0.0;  ///< 0 = CVODE's estimate
   long max_num_steps = 100000;  ///< per advanceTo call
   int max_order = 0;            ///< 0 = CVODE's default (5 for BDF, 12 for Adams)
