@@ -96,7 +96,12 @@ run_one() {
   printf '  %-28s exit %d  %6.1f s wall\n' "$name" "$rc" "$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')"
 }
 export -f run_one
-printf '%s\n' "${scenarios[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one "$@"' _ {} "$bin" "$out" || true
+# Longest first, so that no long run starts last: the fixed-step RK4 runs (the GSTA's in the
+# fast set) before the CVODE ones; the summary keeps the alphabetical order.
+run_order=()
+for f in "${scenarios[@]}"; do grep -q 'method: *rk4' "$f" && run_order+=("$f"); done
+for f in "${scenarios[@]}"; do grep -q 'method: *rk4' "$f" || run_order+=("$f"); done
+printf '%s\n' "${run_order[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one "$@"' _ {} "$bin" "$out" || true
 
 status=0
 files=()

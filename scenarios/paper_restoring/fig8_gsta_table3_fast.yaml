@@ -13,7 +13,7 @@
 # ends 50 s later so that its final state shows whether the tasks are fulfilled.
 # Fast variant: fixed-step RK4 at h = 5e-4 s (5x fewer steps than the paper's 1e-4 s), not
 # CVODE. The GSTA's |s|^(1/2) sgn(s) and sgn(s) terms are not smooth at s = 0 and s sits there
-# once sliding, so CVODE's error test and Newton iteration fail (CV_TOO_MUCH_WORK within 1e-4 s).
+# once sliding, so CVODE's error test and Newton iteration fail (its step collapses at once: "CVODE stalled").
 # The regularised laws (controller.gains.sign: band or smooth) run under CVODE BDF but were
 # measured either slower than this or further than 1e-4 from the reference, and a sampled GSTA
 # needs >= 2 kHz (docs/performance.md, "The GSTA in fast mode"). At 5e-4 s the task errors stay
