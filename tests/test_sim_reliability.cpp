@@ -433,6 +433,38 @@ TEST(Reliability, WriteFailureLeavesNothingAndExitsWith4) {
 
 // ---- 5. CVODE failures ---------------------------------------------------------------------
 
+namespace {
+/// How a one-state CVODE integration from x(0) = x0 to t_end ended.
+struct CvodeEnding {
+  std::string message;  ///< the IntegrationError's text, empty if it reached t_end
+  double time_s = -1.0;
+  long rhs_evaluations = 0;
+};
+
+CvodeEnding integrateScalar(const OdeRhs& rhs, const CvodeSettings& settings, double x0,
+                            double t_end) {
+  auto cvode = makeCvodeIntegrator(rhs, 1, settings);
+  VecX x = VecX::Constant(1, x0);
+  cvode->reset(0.0, x);
+  CvodeEnding ending;
+  try {
+    cvode->advanceTo(t_end, x);
+  } catch (const IntegrationError& e) {
+    ending.message = e.what();
+    ending.time_s = e.time();
+  }
+  ending.rhs_evaluations = cvode->stats().rhs_evaluations;
+  return ending;
+}
+
+// A state that reaches a discontinuity of its vector field and slides on it: x' = -sgn(x) from
+// x = 1 reaches 0 at t = 1 and stays there (Filippov). CVODE cannot step across the switch, so
+// its step collapses for good at t = 1.
+void slideOnASwitch(double, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> xd) {
+  xd[0] = x[0] >= 0.0 ? -1.0 : 1.0;
+}
+}  // namespace
+
 TEST(Reliability, CvodeFailureMessageIsShortWithTheCauseFirst) {
   // x' = x^2, x(0) = 1 blows up at t = 1: CVODE shrinks its step until it gives up, after many
   // identical warnings.
@@ -442,15 +474,7 @@ TEST(Reliability, CvodeFailureMessageIsShortWithTheCauseFirst) {
   CvodeSettings settings;
   settings.max_num_steps = 5000;
   settings.min_mean_step_s = 0.0;  // CVODE's own failure, not the stall guard's (below)
-  auto cvode = makeCvodeIntegrator(rhs, 1, settings);
-  VecX x = VecX::Ones(1);
-  cvode->reset(0.0, x);
-  std::string message;
-  try {
-    cvode->advanceTo(2.0, x);
-  } catch (const IntegrationError& e) {
-    message = e.what();
-  }
+  const std::string message = integrateScalar(rhs, settings, 1.0, 2.0).message;
   ASSERT_FALSE(message.empty()) << "CVODE integrated through the singularity";
   EXPECT_EQ(message.rfind("CVODE failed (CV_", 0), 0u) << message;
   EXPECT_LT(message.size(), 600u) << message;
@@ -459,46 +483,22 @@ TEST(Reliability, CvodeFailureMessageIsShortWithTheCauseFirst) {
     EXPECT_EQ(message.find(message.substr(i, 30), i + 1), std::string::npos) << message;
 }
 
-// A state that reaches a discontinuity of its vector field and slides on it: x' = -sgn(x) from
-// x = 1 reaches 0 at t = 1 and stays there (Filippov). CVODE cannot step across the switch, so
-// its step collapses for good at t = 1.
-namespace {
-std::string runToStall(const CvodeSettings& settings, double* t_failed, long* rhs_evaluations) {
-  OdeRhs rhs = [](double, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> xd) {
-    xd[0] = x[0] >= 0.0 ? -1.0 : 1.0;
-  };
-  auto cvode = makeCvodeIntegrator(rhs, 1, settings);
-  VecX x = VecX::Ones(1);
-  cvode->reset(0.0, x);
-  std::string message;
-  try {
-    cvode->advanceTo(3.0, x);
-  } catch (const IntegrationError& e) {
-    message = e.what();
-    *t_failed = e.time();
-  }
-  *rhs_evaluations = cvode->stats().rhs_evaluations;
-  return message;
-}
-}  // namespace
-
 TEST(Reliability, CvodeStallGuardEndsASlidingMotionAtOnce) {
   CvodeSettings settings;  // the defaults: 1000 steps must cover at least 1e-3 s
-  double t_failed = -1.0;
-  long rhs = 0;
-  const std::string message = runToStall(settings, &t_failed, &rhs);
+  const CvodeEnding guarded = integrateScalar(slideOnASwitch, settings, 1.0, 3.0);
+  const std::string& message = guarded.message;
   ASSERT_FALSE(message.empty()) << "CVODE integrated through the sliding motion";
   EXPECT_EQ(message.rfind("CVODE stalled: its last 1000 steps covered ", 0), 0u) << message;
   EXPECT_NE(message.find("integrator.min_mean_step_s = 1e-06 s"), std::string::npos) << message;
-  EXPECT_NEAR(t_failed, 1.0, 1e-3) << message;
+  EXPECT_NEAR(guarded.time_s, 1.0, 1e-3) << message;
   // Without the guard the same run grinds on until max_num_steps: the guard is what ends it.
   settings.min_mean_step_s = 0.0;
   settings.max_num_steps = 20000;
-  double t_unguarded = -1.0;
-  long rhs_unguarded = 0;
-  const std::string unguarded = runToStall(settings, &t_unguarded, &rhs_unguarded);
-  EXPECT_EQ(unguarded.rfind("CVODE failed (CV_TOO_MUCH_WORK)", 0), 0u) << unguarded;
-  EXPECT_GT(rhs_unguarded, 5 * rhs) << "guarded " << rhs << ", unguarded " << rhs_unguarded;
+  const CvodeEnding unguarded = integrateScalar(slideOnASwitch, settings, 1.0, 3.0);
+  EXPECT_EQ(unguarded.message.rfind("CVODE failed (CV_TOO_MUCH_WORK)", 0), 0u)
+      << unguarded.message;
+  EXPECT_GT(unguarded.rhs_evaluations, 5 * guarded.rhs_evaluations)
+      << "guarded " << guarded.rhs_evaluations << ", unguarded " << unguarded.rhs_evaluations;
 }
 
 TEST(Reliability, CvodeStallGuardLetsASingleDiscontinuityPass) {
