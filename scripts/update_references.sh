@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the regression references tests/data/SET_short/*.h5 after a deliberate change of
 # results, and says what changed: each new run is compared with the reference it replaces
-# (rtol 1e-6 / atol 1e-6, as the regression tests) before it is written. SET = paper and
+# (within the regression tests' tolerances: rtol = atol = 1e-9 for the paper sets,
+# tests/paper_regression.sh; 1e-6 for vms, tests/vms_regression.sh) before it is written. SET = paper and
 # paper_restoring: the short runs of scripts/paper_short_run.sh for every RK4 scenario of
 # scenarios/SET/ (not the *_fast variants); SET = vms: the runs of scripts/vms_short_run.sh for
 # every scenario of scenarios/vms/.
@@ -35,7 +36,8 @@ changed=0 added=0 same=0
 for set in "${sets[@]}"; do
   [ -d "$root/scenarios/$set" ] || { echo "update_references.sh: no scenario set '$set'" >&2; exit 2; }
   runner="$root/scripts/paper_short_run.sh"
-  [ "$set" = vms ] && runner="$root/scripts/vms_short_run.sh"
+  tol=1e-9
+  if [ "$set" = vms ]; then runner="$root/scripts/vms_short_run.sh"; tol=1e-6; fi
   set_names=("${names[@]}")
   if [ ${#set_names[@]} -eq 0 ]; then
     for f in "$root"/scenarios/"$set"/*.yaml; do
@@ -53,7 +55,7 @@ for set in "${sets[@]}"; do
       added=$((added + 1))
     else
       rc=0
-      "$bin" compare "$out" "$data/$n.h5" --rtol 1e-6 --atol 1e-6 -q > "$work/$set/$n.txt" 2>&1 || rc=$?
+      "$bin" compare "$out" "$data/$n.h5" --rtol "$tol" --atol "$tol" -q > "$work/$set/$n.txt" 2>&1 || rc=$?
       if [ $rc = 0 ]; then
         echo "unchanged $set/$n"
         same=$((same + 1))

@@ -2,8 +2,10 @@
 # Regression check of one paper scenario (ctest runs one per scenario of scenarios/paper/ and
 # scenarios/paper_restoring/):
 #  1. the short run (scripts/paper_short_run.sh) of scenarios/SET/NAME.yaml must match its
-#     committed reference tests/data/SET_short/NAME.h5 within rtol 1e-6 / atol 1e-6 on every
-#     dataset (provenance aside): a change of any result shows up here;
+#     committed reference tests/data/SET_short/NAME.h5 within rtol 1e-9 / atol 1e-9 on every
+#     dataset (provenance aside): a change of any result shows up here. (1e-6 while PID and
+#     feedback linearisation differentiated zeta_r numerically; the exact rate leaves rounding,
+#     a few 1e-12 between builds that reorder floating-point operations);
 #  2. the short run of the fast variant NAME_fast.yaml must match the same reference within
 #     rtol 1e-3 / atol 1e-4 on the states and task signals: the fast integrators stay close to
 #     the paper's fixed-step RK4.
@@ -22,7 +24,7 @@ trap 'rm -rf "$work"' EXIT
 
 "$root/scripts/paper_short_run.sh" "$bin" "$root/scenarios/$set/$name.yaml" "$work/$name.h5"
 echo "== $name against its reference"
-"$bin" compare "$work/$name.h5" "$reference" --rtol 1e-6 --atol 1e-6 -q
+"$bin" compare "$work/$name.h5" "$reference" --rtol 1e-9 --atol 1e-9 -q
 
 if [ -f "$root/scenarios/$set/${name}_fast.yaml" ]; then
   "$root/scripts/paper_short_run.sh" "$bin" "$root/scenarios/$set/${name}_fast.yaml" "$work/fast.h5"
