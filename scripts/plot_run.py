@@ -27,6 +27,11 @@ names, or by --label (one per run, in order).
 Usage:
     /usr/bin/python3 scripts/plot_run.py RUN.h5 [RUN2.h5 ...] [-o FIG.png] [--label NAME ...]
                                          [--tmin S] [--tmax S] [--dpi N] [--fit-thrust]
+    /usr/bin/python3 scripts/plot_run.py --each RUN.h5 [RUN2.h5 ...]   # RUN.png beside each
+
+--each draws one figure per run instead of overlaying them, each next to its run file, in one
+process (matplotlib is imported once: scripts/reproduce_paper.sh uses it); an unusable run file
+is reported and skipped, and the exit code is then 2.
 
 Needs only h5py, numpy and matplotlib (Agg backend, no display). On the development machine
 the Debian interpreter /usr/bin/python3 has them (python3-h5py, python3-numpy,
@@ -710,7 +715,11 @@ def parse_args(argv):
     parser.add_argument("--dpi", type=float, default=120.0, help="resolution (default 120)")
     parser.add_argument("--fit-thrust", action="store_true",
                         help="scale the thrust panel to the thrusts rather than to the ±limits")
+    parser.add_argument("--each", action="store_true",
+                        help="one figure per run, RUN.png next to each, instead of an overlay")
     args = parser.parse_args(argv)
+    if args.each and (args.output or args.label):
+        parser.error("--each writes RUN.png next to each run: it takes neither -o nor --label")
     if args.tmin is not None and args.tmax is not None and args.tmin >= args.tmax:
         parser.error("--tmin must be smaller than --tmax")
     if args.dpi <= 0:
@@ -718,7 +727,7 @@ def parse_args(argv):
     if args.label is not None and len(args.label) != len(args.runs):
         parser.error(f"--label given {len(args.label)} times for {len(args.runs)} runs "
                      "(one per run, in order)")
-    if len(args.runs) > 1 and not args.output:
+    if len(args.runs) > 1 and not args.output and not args.each:
         parser.error("several runs are overlaid into one figure: name it with -o")
     return args
 
@@ -742,18 +751,8 @@ def read_run(path, label, args):
         return 2, f"{path}: cannot read: {exc}"
 
 
-def main(argv=None):
-    args = parse_args(sys.argv[1:] if argv is None else argv)
-    paths = [Path(r) for r in args.runs]
-    labels = args.label or [p.stem for p in paths]
-    output = Path(args.output) if args.output else paths[0].with_suffix(".png")
-    runs = []
-    for path, label in zip(paths, labels):
-        run = read_run(path, label, args)
-        if isinstance(run, tuple):
-            sys.stderr.write(f"plot_run.py: {run[1]}\n")
-            return run[0]
-        runs.append(run)
+def write_figure(runs, output, args):
+    """0 when the figure of runs is written to output, else 1 (reported)."""
     fig = make_figure(runs, args)
     try:
         fig.savefig(output, dpi=args.dpi)
@@ -764,6 +763,31 @@ def main(argv=None):
         plt.close(fig)
     print(output)
     return 0
+
+
+def main(argv=None):
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    paths = [Path(r) for r in args.runs]
+    if args.each:
+        status = 0
+        for path in paths:
+            run = read_run(path, path.stem, args)
+            if isinstance(run, tuple):
+                sys.stderr.write(f"plot_run.py: {run[1]}\n")
+                status = max(status, run[0])
+                continue
+            status = max(status, write_figure([run], path.with_suffix(".png"), args))
+        return status
+    labels = args.label or [p.stem for p in paths]
+    output = Path(args.output) if args.output else paths[0].with_suffix(".png")
+    runs = []
+    for path, label in zip(paths, labels):
+        run = read_run(path, label, args)
+        if isinstance(run, tuple):
+            sys.stderr.write(f"plot_run.py: {run[1]}\n")
+            return run[0]
+        runs.append(run)
+    return write_figure(runs, output, args)
 
 
 if __name__ == "__main__":

@@ -121,8 +121,11 @@ done
 
 if [ $plots = 1 ] && [ ${#files[@]} -gt 0 ]; then
   if "$python" -c 'import h5py, numpy, matplotlib' 2>/dev/null; then
-    printf '%s\n' "${files[@]}" | xargs -P "$jobs" -I{} sh -c \
-      "'$python' scripts/plot_run.py '{}' -o \"\$(dirname '{}')/\$(basename '{}' .h5).png\" > /dev/null" || status=1
+    # One plotting process per job, each drawing its share (matplotlib's import costs about as
+    # much as a figure).
+    per_job=$(( (${#files[@]} + jobs - 1) / jobs ))
+    printf '%s\n' "${files[@]}" | xargs -P "$jobs" -n "$per_job" -d '\n' \
+      "$python" scripts/plot_run.py --each > /dev/null || status=1
   else
     echo "  figures skipped: $python lacks h5py, numpy or matplotlib (bash scripts/setup.sh installs them)" >&2
   fi

@@ -131,6 +131,20 @@ rc=$?
 [ "$rc" -eq 2 ] || fail "overlay with a missing file: exit code $rc, expected 2"
 [ ! -e "$work/partial.png" ] || fail "overlay with a missing file: a figure was written"
 
+# 10. --each: one figure next to each run in one process; a missing file is reported and
+#     skipped (exit 2), the others are still drawn; -o does not go with it.
+rm -f "$work/run.png" "$work/open.png"
+"$python" "$script" --each "$work/run.h5" "$work/missing.h5" "$work/open.h5" \
+    >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || fail "--each with a missing file: exit code $rc, expected 2"
+grep -q "missing.h5: no such file" "$work/out.txt" || fail "--each: the missing file is not named"
+is_png "$work/run.png" || fail "--each: no run.png"
+is_png "$work/open.png" || fail "--each: no open.png after the missing file"
+"$python" "$script" --each "$work/run.h5" -o "$work/x.png" >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || fail "--each with -o: exit code $rc, expected 2"
+
 if [ "$failures" -ne 0 ]; then
     echo "$failures check(s) failed"
     exit 1
