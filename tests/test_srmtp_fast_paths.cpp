@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -52,6 +53,31 @@ TEST(SrmtpSmallGram, GramFromTransposedIsTheLowerTriangleOfAAt) {
     const MatX expected = A * A.transpose();
     EXPECT_MATRIX_NEAR(MatX(G.triangularView<Eigen::Lower>()),
                        MatX(expected.triangularView<Eigen::Lower>()), 1e-14);
+  }
+}
+
+// The Cholesky loops with the size fixed at compile time (1-6: the SRMTP's Grams, 14: the mass
+// matrix) against Eigen's LLT at every size around them, on a strided block (the SRMTP factors
+// blocks of larger scratch); a matrix that is not positive definite is refused at every size.
+TEST(SrmtpSmallGram, CholeskyAtEverySmallSizeMatchesEigen) {
+  std::mt19937 rng(14u);
+  for (int n = 1; n <= 16; ++n) {
+    const MatX G = randomSpd(rng, n, 3.0);
+    MatX storage = MatX::Constant(n + 2, n, 7.0);
+    auto A = storage.topRows(n);
+    A = G;
+    ASSERT_TRUE(choleskyFactorInPlace(A)) << n;
+    const MatX L = MatX(A).triangularView<Eigen::Lower>();
+    const Eigen::LLT<MatX> llt(G);
+    EXPECT_MATRIX_NEAR(L, MatX(llt.matrixL()), 1e-12) << "n " << n;
+    EXPECT_TRUE((storage.bottomRows(2).array() == 7.0).all()) << "n " << n;
+    const VecX b = randomVector(rng, n, 1.0);
+    VecX x = b;
+    choleskySolveInPlace(A, x);
+    EXPECT_LE((G * x - b).norm(), 1e-11 * b.norm() * 1e3) << "n " << n;
+    MatX indefinite = G;
+    indefinite(n - 1, n - 1) = -1.0;
+    EXPECT_FALSE(choleskyFactorInPlace(indefinite)) << "n " << n;
   }
 }
 

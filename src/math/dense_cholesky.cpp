@@ -59,15 +59,38 @@ constexpr Eigen::Index kUnrolledSize = 14;
 
 }  // namespace
 
+// The sizes fixed at compile time: the mass matrix and the kinematic layer's small Grams (a
+// task's J J^T, a level's stack: 1-6 rows in the case study), which run at every right-hand
+// side and where the run-time loop bounds cost as much as the arithmetic.
 bool choleskyFactorInPlace(Eigen::Ref<MatX> A) {
-  if (A.rows() == kUnrolledSize) return factor<kUnrolledSize>(0, A.outerStride(), A.data());
-  return factor<0>(A.rows(), A.outerStride(), A.data());
+  const Eigen::Index ld = A.outerStride();
+  double* a = A.data();
+  switch (A.rows()) {
+    case 1: return factor<1>(0, ld, a);
+    case 2: return factor<2>(0, ld, a);
+    case 3: return factor<3>(0, ld, a);
+    case 4: return factor<4>(0, ld, a);
+    case 5: return factor<5>(0, ld, a);
+    case 6: return factor<6>(0, ld, a);
+    case kUnrolledSize: return factor<kUnrolledSize>(0, ld, a);
+    default: return factor<0>(A.rows(), ld, a);
+  }
 }
 
 void choleskySolveInPlace(const Eigen::Ref<const MatX>& L, Eigen::Ref<VecX> b) {
-  if (L.rows() == kUnrolledSize)
-    return solve<kUnrolledSize>(0, L.outerStride(), L.data(), b.data());
-  solve<0>(L.rows(), L.outerStride(), L.data(), b.data());
+  const Eigen::Index ld = L.outerStride();
+  const double* l = L.data();
+  double* x = b.data();
+  switch (L.rows()) {
+    case 1: return solve<1>(0, ld, l, x);
+    case 2: return solve<2>(0, ld, l, x);
+    case 3: return solve<3>(0, ld, l, x);
+    case 4: return solve<4>(0, ld, l, x);
+    case 5: return solve<5>(0, ld, l, x);
+    case 6: return solve<6>(0, ld, l, x);
+    case kUnrolledSize: return solve<kUnrolledSize>(0, ld, l, x);
+    default: return solve<0>(L.rows(), ld, l, x);
+  }
 }
 
 }  // namespace aiauv

@@ -6,7 +6,7 @@
 // on a shared 2-vCPU machine, README "Performance"): ~655 ns, on par with Eigen::LLT<MatrixXd>
 // (~665 ns: 1.0-1.03x) and ~1.15x faster than Eigen::LDLT<MatrixXd> (~755 ns). n = 14 (the
 // paper's robots) runs the same loops with the size fixed at compile time: 0.82x of that
-// (docs/performance.md), the same results to the bit.
+// (docs/performance.md), the same results to the bit; so do n = 1-6 (the SRMTP's Grams).
 #include "aiauv/math/types.hpp"
 
 namespace aiauv {
