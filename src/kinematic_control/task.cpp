@@ -233,33 +233,54 @@ void Task::jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen:
   jacobianFromPointJacobian(ws, scratch, J);
 }
 
+namespace {
+
+// The rows of a link task's J (or J_dot) as combinations of the point Jacobian's rows: row i is
+// row source[i] of J_point (a copy) or, if combined[i], w_i^T of the three rows from source[i]
+// (rate: also w_dot_i^T of the point Jacobian's). At most six rows (link_pose).
+struct RowCombination {
+  int source[6];
+  bool combined[6];
+  double w[6][3], w_dot[6][3];
+};
+
+}  // namespace
+
 void Task::jacobianFromPointJacobian(const DynamicsWorkspace& ws,
                                      const Eigen::Ref<const MatX>& J_point,
                                      Eigen::Ref<MatX> J) const {
-  J.setZero();
   if (spec_.type == TaskType::kJointConfiguration) {
+    J.setZero();
     for (int i = 0; i < dimension(); ++i)
       J(i, 6 + components_[static_cast<size_t>(i)].index) = 1.0;
     return;
   }
   const Mat3& R = ws.T_world_link[spec_.link].R;
+  const bool analytic = spec_.orientation_jacobian == OrientationJacobian::kAnalytic;
   Mat3 T_euler = Mat3::Identity();
-  if (spec_.orientation_jacobian == OrientationJacobian::kAnalytic)
-    T_euler = eulerRateMatrix(eulerZYXFromRotation(R));
-  for (int i = 0; i < dimension(); ++i) {
+  if (analytic) T_euler = eulerRateMatrix(eulerZYXFromRotation(R));
+  // Link-frame positions are the body linear velocity rows and body-rate orientations the
+  // body angular rows: copies. Inertial positions (R) and analytic Euler rates (T(Theta))
+  // combine three rows, as a0 x0 + a1 x1 + a2 x2. Column by column, as J and J_point are
+  // stored: Eigen's strided row expressions cost several times this arithmetic.
+  RowCombination rows;
+  const int m = dimension();
+  for (int i = 0; i < m; ++i) {
     const Component& c = components_[static_cast<size_t>(i)];
-    // Rows as explicit combinations: a 1x3 * 3xnv product into a strided row makes Eigen
-    // allocate a temporary, and this runs at every right-hand side.
-    if (c.kind == kPosition) {
-      // Link-frame error: body linear velocity rows; inertial error: rotate them.
-      if (spec_.position_frame == PositionErrorFrame::kLink)
-        J.row(i) = J_point.row(c.index);
-      else
-        J.row(i) = R(c.index, 0) * J_point.row(0) + R(c.index, 1) * J_point.row(1) +
-                   R(c.index, 2) * J_point.row(2);
-    } else {
-      J.row(i) = T_euler(c.index, 0) * J_point.row(3) + T_euler(c.index, 1) * J_point.row(4) +
-                 T_euler(c.index, 2) * J_point.row(5);
+    const bool position = c.kind == kPosition;
+    rows.combined[i] = position ? spec_.position_frame == PositionErrorFrame::kInertial : analytic;
+    rows.source[i] = (position ? 0 : 3) + (rows.combined[i] ? 0 : c.index);
+    const Mat3& W = position ? R : T_euler;
+    for (int k = 0; k < 3; ++k)
+      rows.w[i][k] = W(c.index, k);
+  }
+  for (Eigen::Index col = 0; col < J.cols(); ++col) {
+    const double* p = J_point.col(col).data();
+    double* out = J.col(col).data();
+    for (int i = 0; i < m; ++i) {
+      const double* x = p + rows.source[i];
+      const double* w = rows.w[i];
+      out[i] = rows.combined[i] ? w[0] * x[0] + w[1] * x[1] + w[2] * x[2] : x[0];
     }
   }
 }
@@ -363,30 +384,50 @@ void Task::jacobianWithRateFromPointJacobian(const DynamicsWorkspace& ws,
 void Task::jacobianRateRows(const DynamicsWorkspace& ws, const Eigen::Ref<const MatX>& J_point,
                             const Eigen::Ref<const MatX>& J_point_dot,
                             Eigen::Ref<MatX> J_dot) const {
-  J_dot.setZero();
-  if (spec_.type == TaskType::kJointConfiguration) return;  // constant rows
+  if (spec_.type == TaskType::kJointConfiguration) {  // constant rows
+    J_dot.setZero();
+    return;
+  }
   const Mat3& R = ws.T_world_link[spec_.link].R;
   const Vec3 omega = bodyOmega(ws, spec_.link);
   const Mat3 R_dot = R * skew(omega);
+  const bool analytic = spec_.orientation_jacobian == OrientationJacobian::kAnalytic;
   Mat3 T_euler = Mat3::Identity(), T_euler_dot = Mat3::Zero();
-  if (spec_.orientation_jacobian == OrientationJacobian::kAnalytic) {
+  if (analytic) {
     const Vec3 rpy = eulerZYXFromRotation(R);
     T_euler = eulerRateMatrix(rpy);
     T_euler_dot = eulerRateMatrixRate(rpy, T_euler * omega);
   }
-  for (int i = 0; i < dimension(); ++i) {
+  // As jacobianFromPointJacobian: copied rows move with the point Jacobian's rate; combined
+  // rows w^T x move at w^T x_dot + w_dot^T x, summed as (a0 + b0) + (a1 + b1) + (a2 + b2).
+  RowCombination rows;
+  const int m = dimension();
+  for (int i = 0; i < m; ++i) {
     const Component& c = components_[static_cast<size_t>(i)];
-    if (c.kind == kPosition) {
-      if (spec_.position_frame == PositionErrorFrame::kLink) {
-        J_dot.row(i) = J_point_dot.row(c.index);
-      } else {
-        for (int k = 0; k < 3; ++k)
-          J_dot.row(i) += R(c.index, k) * J_point_dot.row(k) + R_dot(c.index, k) * J_point.row(k);
+    const bool position = c.kind == kPosition;
+    rows.combined[i] = position ? spec_.position_frame == PositionErrorFrame::kInertial : analytic;
+    rows.source[i] = (position ? 0 : 3) + (rows.combined[i] ? 0 : c.index);
+    const Mat3& W = position ? R : T_euler;
+    const Mat3& W_dot = position ? R_dot : T_euler_dot;
+    for (int k = 0; k < 3; ++k) {
+      rows.w[i][k] = W(c.index, k);
+      rows.w_dot[i][k] = W_dot(c.index, k);
+    }
+  }
+  for (Eigen::Index col = 0; col < J_dot.cols(); ++col) {
+    const double* p = J_point.col(col).data();
+    const double* p_dot = J_point_dot.col(col).data();
+    double* out = J_dot.col(col).data();
+    for (int i = 0; i < m; ++i) {
+      const int s = rows.source[i];
+      if (!rows.combined[i]) {
+        out[i] = p_dot[s];
+        continue;
       }
-    } else {
-      for (int k = 0; k < 3; ++k)
-        J_dot.row(i) += T_euler(c.index, k) * J_point_dot.row(3 + k) +
-                        T_euler_dot(c.index, k) * J_point.row(3 + k);
+      const double* w = rows.w[i];
+      const double* w_dot = rows.w_dot[i];
+      out[i] = ((w[0] * p_dot[s] + w_dot[0] * p[s]) + (w[1] * p_dot[s + 1] + w_dot[1] * p[s + 1])) +
+               (w[2] * p_dot[s + 2] + w_dot[2] * p[s + 2]);
     }
   }
 }
