@@ -135,6 +135,40 @@ TEST(SrmtpSmallGram, AdjointBlockInverseMatchesTheGeneralInverse) {
   EXPECT_EQ(out, Mat6::Zero());
 }
 
+// The Jacobian of the tree re-rooted at a link (the SRMTP's end tasks in centre-link
+// coordinates) against the product it replaces, J_model T^-1 with T = [[J_root]; [0 I]], for
+// every pair of links on every test robot (chains, trees, other bases) at a point off the
+// origin; each block alone leaves the other rows zero.
+TEST(SrmtpSmallGram, ReRootedPointJacobianIsTheModelJacobianTimesTInverse) {
+  std::mt19937 rng(15u);
+  for (const RobotCase& rc : allRobotCases()) {
+    const RobotModel model(rc.make());
+    DynamicsWorkspace ws(model);
+    const int nv = model.numVelocities();
+    MatX T = MatX::Identity(nv, nv), J_model(6, nv), J(6, nv), J_block(6, nv);
+    for (int trial = 0; trial < 2; ++trial) {
+      updateKinematics(model, ws, randomConfiguration(model, rng, 1.0));
+      for (int root = 0; root < model.numLinks(); ++root) {
+        linkJacobian(model, ws, root, T.topRows(6));
+        const MatX T_inv = T.inverse();
+        for (int link = 0; link < model.numLinks(); ++link) {
+          const Vec3 r = randomVector(rng, 3, 0.5);
+          pointJacobian(model, ws, link, r, J_model);
+          const MatX expected = J_model * T_inv;
+          pointJacobianFromLink(model, ws, root, link, r, J);
+          EXPECT_MATRIX_NEAR(J, expected, 1e-12) << rc.name << " root " << root << " link " << link;
+          pointJacobianFromLink(model, ws, root, link, r, J_block, JacobianBlocks::kLinear);
+          EXPECT_EQ(J_block.topRows(3), J.topRows(3)) << rc.name << " " << root << " " << link;
+          EXPECT_TRUE(J_block.bottomRows(3).isZero(0.0));
+          pointJacobianFromLink(model, ws, root, link, r, J_block, JacobianBlocks::kAngular);
+          EXPECT_EQ(J_block.bottomRows(3), J.bottomRows(3)) << rc.name << " " << root << " " << link;
+          EXPECT_TRUE(J_block.topRows(3).isZero(0.0));
+        }
+      }
+    }
+  }
+}
+
 TaskSpec linkTask(const std::string& name, TaskType type, int link, std::vector<int> components,
                   PositionErrorFrame frame, OrientationJacobian rows, int priority,
                   const Vec3& point = Vec3::Zero()) {

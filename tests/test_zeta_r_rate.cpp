@@ -117,6 +117,40 @@ TEST_P(JacobianRate, MatchesTheDifferenceOfThePointJacobianAlongTheMotion) {
   }
 }
 
+// The rate of the Jacobian of the tree re-rooted at each link (the SRMTP's centre-link
+// coordinates) against the difference quotient of pointJacobianFromLink, every pair of links;
+// a single block's rate equals the same rows of the full one and leaves the others zero.
+TEST_P(JacobianRate, ReRootedMatchesTheDifferenceAlongTheMotion) {
+  const RobotModel model(GetParam().make());
+  DynamicsWorkspace ws(model);
+  std::mt19937 rng(12);
+  const int nv = model.numVelocities();
+  const Configuration c0 = randomConfiguration(model, rng);
+  const VecX zeta = randomZeta(model, rng);
+  MatX exact(6, nv), block(6, nv);
+  for (int root = 0; root < model.numLinks(); ++root)
+    for (int link = 0; link < model.numLinks(); ++link) {
+      const Vec3 r = randomVector(rng, 3, 0.3);
+      updateKinematics(model, ws, c0);
+      updateVelocities(model, ws, zeta);
+      pointJacobianFromLinkRate(model, ws, root, link, r, exact);
+      pointJacobianFromLinkRate(model, ws, root, link, r, block, JacobianBlocks::kAngular);
+      EXPECT_EQ(block.bottomRows(3), exact.bottomRows(3));
+      EXPECT_TRUE(block.topRows(3).isZero(0.0));
+      pointJacobianFromLinkRate(model, ws, root, link, r, block, JacobianBlocks::kLinear);
+      EXPECT_EQ(block.topRows(3), exact.topRows(3));
+      EXPECT_TRUE(block.bottomRows(3).isZero(0.0));
+      const auto J = [&](double s) {
+        updateKinematics(model, ws, integrateConfiguration(c0, zeta, s));
+        MatX out(6, nv);
+        pointJacobianFromLink(model, ws, root, link, r, out);
+        return out;
+      };
+      EXPECT_LT(relativeDeviation(exact, checkedDifference(J)), 1e-10)
+          << "root " << root << " link " << link;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllRobots, JacobianRate, ::testing::ValuesIn(allRobotCases()),
                          RobotCaseName());
 

@@ -1,5 +1,7 @@
 #include "aiauv/dynamics/jacobian_rates.hpp"
 
+#include "dynamics/tree_path.hpp"
+
 namespace aiauv {
 namespace {
 
@@ -69,6 +71,49 @@ void pointJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int
     J_dot.block<3, 1>(0, 6 + j).noalias() = Rt * (l_dot - mi.omega.cross(l));
     J_dot.block<3, 1>(3, 6 + j).noalias() = Rt * (a_dot - mi.omega.cross(a));
   }
+}
+
+void pointJacobianFromLinkRate(const RobotModel& model, const DynamicsWorkspace& ws, int root,
+                               int link, const Vec3& r_link_m, Eigen::Ref<MatX> J_dot,
+                               JacobianBlocks blocks) {
+  // pointJacobianRate with the root link in the base's place (its axes R_c e_k move with
+  // omega_c, its origin with v_c) and the joints between the two links with their signs.
+  const bool linear = (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kLinear)) != 0;
+  const bool angular =
+      (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kAngular)) != 0;
+  const Transform& T_wi = ws.T_world_link[link];
+  const Mat3 Rt = T_wi.R.transpose();
+  const WorldMotion mi = worldMotion(ws, link), mc = worldMotion(ws, root);
+  const Vec3 p = T_wi.apply(r_link_m);
+  const Vec3 p_dot = mi.pointVelocity(p);
+  const Mat3& R_c = ws.T_world_link[root].R;
+  const Vec3 d = p - mc.origin, d_dot = p_dot - mc.v_origin;
+  J_dot.setZero();
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 a = R_c.col(k), a_dot = mc.omega.cross(a);
+    const Vec3 axis_rate = Rt * (a_dot - mi.omega.cross(a));  // d/dt (R_i^T a)
+    if (linear) {
+      J_dot.block<3, 1>(0, k) = axis_rate;  // translation along a
+      const Vec3 l = a.cross(d);            // rotation about a through root's origin
+      const Vec3 l_dot = a_dot.cross(d) + a.cross(d_dot);
+      J_dot.block<3, 1>(0, 3 + k).noalias() = Rt * (l_dot - mi.omega.cross(l));
+    }
+    if (angular) J_dot.block<3, 1>(3, 3 + k) = axis_rate;
+  }
+  dynamics_detail::forEachJointBetween(model, link, root, [&](const TreeEdge& e, double sign) {
+    const int j = e.joint;
+    const WorldMotion m_axis = worldMotion(ws, e.link);  // the edge's child carries the axis
+    const Vec3& a = ws.joint_axis_world[j];
+    const Vec3 a_dot = m_axis.omega.cross(a);
+    if (linear) {
+      const Vec3& o = ws.joint_point_world[j];
+      const Vec3 r = p - o, r_dot = p_dot - m_axis.pointVelocity(o);
+      const Vec3 l = a.cross(r);
+      const Vec3 l_dot = a_dot.cross(r) + a.cross(r_dot);
+      J_dot.block<3, 1>(0, 6 + j).noalias() = sign * (Rt * (l_dot - mi.omega.cross(l)));
+    }
+    if (angular) J_dot.block<3, 1>(3, 6 + j).noalias() = sign * (Rt * (a_dot - mi.omega.cross(a)));
+  });
 }
 
 }  // namespace aiauv

@@ -1,6 +1,7 @@
 #include "aiauv/dynamics/jacobians.hpp"
 
 #include "aiauv/math/spatial.hpp"
+#include "dynamics/tree_path.hpp"
 
 namespace aiauv {
 
@@ -26,6 +27,33 @@ void pointJacobian(const RobotModel& model, const DynamicsWorkspace& ws, int lin
     J.block<3, 1>(0, 6 + j).noalias() = Rt * a.cross(p - ws.joint_point_world[j]);
     J.block<3, 1>(3, 6 + j).noalias() = Rt * a;
   }
+}
+
+void pointJacobianFromLink(const RobotModel& model, const DynamicsWorkspace& ws, int root,
+                           int link, const Vec3& r_link_m, Eigen::Ref<MatX> J,
+                           JacobianBlocks blocks) {
+  // As pointJacobian with the root link in the base's place: its twist carried to the point,
+  // then the joints between the two links, in the inertial frame, rotated into the link frame.
+  const bool linear = (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kLinear)) != 0;
+  const bool angular =
+      (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kAngular)) != 0;
+  const Transform& T_wi = ws.T_world_link[link];
+  const Transform& T_wc = ws.T_world_link[root];
+  const Vec3 p = T_wi.apply(r_link_m);
+  const Mat3 Rt = T_wi.R.transpose();
+  J.setZero();
+  const Mat3 R_ic = Rt * T_wc.R;
+  if (linear) {
+    J.topLeftCorner<3, 3>() = R_ic;
+    J.block<3, 3>(0, 3).noalias() = -Rt * skew(p - T_wc.p) * T_wc.R;
+  }
+  if (angular) J.block<3, 3>(3, 3) = R_ic;
+  dynamics_detail::forEachJointBetween(model, link, root, [&](const TreeEdge& e, double sign) {
+    const int j = e.joint;
+    const Vec3& a = ws.joint_axis_world[j];
+    if (linear) J.block<3, 1>(0, 6 + j).noalias() = sign * (Rt * a.cross(p - ws.joint_point_world[j]));
+    if (angular) J.block<3, 1>(3, 6 + j).noalias() = sign * (Rt * a);
+  });
 }
 
 }  // namespace aiauv

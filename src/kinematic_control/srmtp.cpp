@@ -81,7 +81,6 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
   for (const Task& t : tasks_) {
     const int m = t.dimension();
     J_.emplace_back(MatX::Zero(m, nv));
-    J_model_.emplace_back(MatX::Zero(m, nv));
     JJt_.emplace_back(MatX::Zero(m, m));
     sigma_.emplace_back(VecX::Zero(m));
     error_.emplace_back(VecX::Zero(m));
@@ -94,7 +93,6 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     gram_eigen_.emplace_back(identity, Eigen::EigenvaluesOnly);
     gram_factor_.emplace_back(identity);
     J_dot_.emplace_back(MatX::Zero(m, nv));
-    J_dot_model_.emplace_back(MatX::Zero(m, nv));
     gram_dot_.emplace_back(MatX::Zero(m, m));
     error_dot_.emplace_back(VecX::Zero(m));
     rhs_dot_.emplace_back(VecX::Zero(m));
@@ -160,7 +158,6 @@ void Srmtp::coordinateTransform(const RobotModel& model, const DynamicsWorkspace
 void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
                           const Configuration& config, const std::vector<VecX>& desired,
                           const std::vector<VecX>& desired_rate, bool with_rate) {
-  const int nv = nv_;
   if (static_cast<int>(desired.size()) != numTasks())
     throw std::invalid_argument("SRMTP: one desired value per task");
   for (int i = 0; i < numTasks(); ++i) {
@@ -199,17 +196,13 @@ void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
       else
         task.jacobianFromPointJacobian(ws, direct_point_jacobian_[i], J_[i]);
     } else if (change) {
+      // J_model T^-1 from the tree re-rooted at the coordinate link (its rate likewise): no
+      // products with T^-1, and only the joints between the two links.
+      const int root = settings_.coordinate_link;
       if (with_rate)
-        task.jacobianWithRate(model, ws, J_model_[i], J_dot_model_[i], scratch6_, scratch6_dot_);
+        task.jacobianWithRateFromLink(model, ws, root, J_[i], J_dot_[i], scratch6_, scratch6_dot_);
       else
-        task.jacobian(model, ws, J_model_[i], scratch6_);
-      // J T^-1 through the block structure of T^-1 (see above): [J_b Ad^-1, J_q - (J_b Ad^-1)
-      // J_cq]. Coefficient-wise (lazy) products: at these sizes Eigen's GEMM path costs more
-      // than the arithmetic.
-      const Eigen::Index n_joints = nv - 6;
-      J_[i].leftCols<6>() = J_model_[i].leftCols<6>().lazyProduct(Ad_inv_);
-      J_[i].rightCols(n_joints) = J_model_[i].rightCols(n_joints);
-      J_[i].rightCols(n_joints) -= J_[i].leftCols<6>().lazyProduct(T_.topRightCorner(6, n_joints));
+        task.jacobianFromLink(model, ws, root, J_[i], scratch6_);
     } else if (with_rate) {
       task.jacobianWithRate(model, ws, J_[i], J_dot_[i], scratch6_, scratch6_dot_);
     } else {
@@ -273,7 +266,6 @@ void Srmtp::evaluateTaskRates(const RobotModel& model, const DynamicsWorkspace& 
   const bool change = settings_.coordinate_link >= 0;
   // T_dot = [J_c_dot; 0]: only the coordinate link's rows move.
   if (change) linkJacobianRate(model, ws, settings_.coordinate_link, T_dot_top_);
-  const Eigen::Index n_joints = nv_ - 6;
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
     const int m = task.dimension();
@@ -287,15 +279,6 @@ void Srmtp::evaluateTaskRates(const RobotModel& model, const DynamicsWorkspace& 
       task.feedforwardRate(ws, desired_rate[i], given ? desired_rate_dot[i] : y_dot_[i],
                            ff_dot_[i]);
       rhs_dot_[i] += ff_dot_[i];
-    }
-    if (change && !direct_[i]) {
-      // J = J_model T^-1, so J_dot = (J_model_dot - J T_dot) T^-1 = (J_model_dot - J_b J_c_dot)
-      // T^-1 with J_b the first six columns of J; T^-1 applied through its block structure.
-      J_dot_model_[i].noalias() -= J_[i].leftCols<6>().lazyProduct(T_dot_top_);
-      J_dot_[i].leftCols<6>() = J_dot_model_[i].leftCols<6>().lazyProduct(Ad_inv_);
-      J_dot_[i].rightCols(n_joints) = J_dot_model_[i].rightCols(n_joints);
-      J_dot_[i].rightCols(n_joints) -=
-          J_dot_[i].leftCols<6>().lazyProduct(T_.topRightCorner(6, n_joints));
     }
   }
 }

@@ -119,6 +119,10 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
   }
   spec_.components = selection;
   if (dimension() == 0) bad("selects no components");
+  for (const Component& c : components_)
+    point_blocks_ |= c.kind == kPosition ? static_cast<int>(JacobianBlocks::kLinear)
+                     : c.kind == kOrientation ? static_cast<int>(JacobianBlocks::kAngular)
+                                              : 0;
   const std::vector<std::string> available_names = taskComponentNames(spec_.type, model);
   for (int c : selection)
     component_names_.push_back(available_names.at(static_cast<size_t>(c)));
@@ -246,6 +250,14 @@ struct RowCombination {
 
 }  // namespace
 
+void Task::jacobianFromLink(const RobotModel& model, const DynamicsWorkspace& ws, int root,
+                            Eigen::Ref<MatX> J, Eigen::Ref<MatX> scratch) const {
+  if (spec_.type != TaskType::kJointConfiguration)
+    pointJacobianFromLink(model, ws, root, spec_.link, spec_.point_m, scratch,
+                          static_cast<JacobianBlocks>(point_blocks_));
+  jacobianFromPointJacobian(ws, scratch, J);
+}
+
 void Task::jacobianFromPointJacobian(const DynamicsWorkspace& ws,
                                      const Eigen::Ref<const MatX>& J_point,
                                      Eigen::Ref<MatX> J) const {
@@ -370,6 +382,18 @@ void Task::jacobianWithRate(const RobotModel& model, const DynamicsWorkspace& ws
   jacobian(model, ws, J, scratch);  // scratch: the point Jacobian (link tasks)
   if (spec_.type != TaskType::kJointConfiguration)
     pointJacobianRate(model, ws, spec_.link, spec_.point_m, scratch_dot);
+  jacobianRateRows(ws, scratch, scratch_dot, J_dot);
+}
+
+void Task::jacobianWithRateFromLink(const RobotModel& model, const DynamicsWorkspace& ws,
+                                    int root, Eigen::Ref<MatX> J, Eigen::Ref<MatX> J_dot,
+                                    Eigen::Ref<MatX> scratch, Eigen::Ref<MatX> scratch_dot) const {
+  if (spec_.type != TaskType::kJointConfiguration) {
+    const auto blocks = static_cast<JacobianBlocks>(point_blocks_);
+    pointJacobianFromLink(model, ws, root, spec_.link, spec_.point_m, scratch, blocks);
+    pointJacobianFromLinkRate(model, ws, root, spec_.link, spec_.point_m, scratch_dot, blocks);
+  }
+  jacobianFromPointJacobian(ws, scratch, J);
   jacobianRateRows(ws, scratch, scratch_dot, J_dot);
 }
 

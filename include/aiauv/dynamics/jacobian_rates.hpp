@@ -5,6 +5,7 @@
 // are cross products of the link twists with them (Featherstone's S_dot = v x S). The kinematic
 // controller needs the whole matrix (J_dot zeta alone is ws.nu_dot_bias_link) to differentiate
 // the damped pseudo-inverses and projectors of the SRMTP (zeta_r_dot).
+#include "aiauv/dynamics/jacobians.hpp"
 #include "aiauv/dynamics/workspace.hpp"
 
 namespace aiauv {
@@ -17,5 +18,11 @@ void pointJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int
 /// d/dt of linkJacobian(model, ws, link): pointJacobianRate at the link's origin.
 void linkJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int link,
                       Eigen::Ref<MatX> J_dot);
+
+/// d/dt of pointJacobianFromLink(model, ws, root, link, r_link_m, ., blocks) along the motion
+/// (the rows of `blocks`; the others zero). Requires updateKinematics and updateVelocities.
+void pointJacobianFromLinkRate(const RobotModel& model, const DynamicsWorkspace& ws, int root,
+                               int link, const Vec3& r_link_m, Eigen::Ref<MatX> J_dot,
+                               JacobianBlocks blocks = JacobianBlocks::kBoth);
 
 }  // namespace aiauv

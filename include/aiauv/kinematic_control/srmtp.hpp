@@ -105,7 +105,7 @@ class Srmtp {
 
  private:
   /// J_i (SRMTP coordinates), errors and right-hand sides Lambda_i sigma_tilde_i (+ ff); with
-  /// with_rate also the model Jacobians' rates (J_dot_model_, or J_dot_ in model coordinates).
+  /// with_rate also the Jacobians' rates J_dot_ (the same coordinates).
   void evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
                      const Configuration& config, const std::vector<VecX>& desired,
                      const std::vector<VecX>& desired_rate, bool with_rate);
@@ -136,7 +136,7 @@ class Srmtp {
   int num_levels_ = 0;
   int nv_ = 0;
   // Per-task scratch, sized at construction.
-  std::vector<MatX> J_, J_model_, JJt_;
+  std::vector<MatX> J_, JJt_;
   std::vector<VecX> sigma_, error_, rhs_, ff_, y_;
   std::vector<Eigen::SelfAdjointEigenSolver<MatX>> gram_eigen_;  ///< m >= 3, near eps only
   std::vector<MatX> gram_factor_;  ///< Cholesky factor (lower) of J J^T + lambda^2 I
@@ -163,7 +163,7 @@ class Srmtp {
   VecX bound_scratch_;              ///< inverseFrobeniusSquared's, max(m, rows above)
   VecX zeta_c_, v_;
   // Scratch of the rate (computeWithRate), sized at construction like the above.
-  std::vector<MatX> J_dot_, J_dot_model_, gram_dot_;
+  std::vector<MatX> J_dot_, gram_dot_;
   std::vector<VecX> error_dot_, rhs_dot_, ff_dot_, y_dot_;
   std::vector<Eigen::SelfAdjointEigenSolver<MatX>> gram_eigenvectors_;  ///< m >= 3, damped only
   std::vector<MatX> stacked_T_dot_;  ///< per level: B_dot = d/dt J_A^T

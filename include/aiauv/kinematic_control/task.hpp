@@ -106,6 +106,15 @@ class Task {
   void jacobianWithRate(const RobotModel& model, const DynamicsWorkspace& ws, Eigen::Ref<MatX> J,
                         Eigen::Ref<MatX> J_dot, Eigen::Ref<MatX> scratch,
                         Eigen::Ref<MatX> scratch_dot) const;
+  /// J with respect to zeta_c = [nu_root; q_dot] (the SRMTP's centre-link coordinates, root the
+  /// coordinate link): J_model T^-1 formed directly from the tree re-rooted at root
+  /// (pointJacobianFromLink, only the point Jacobian's blocks the task's rows use). scratch: 6 x nv.
+  void jacobianFromLink(const RobotModel& model, const DynamicsWorkspace& ws, int root,
+                        Eigen::Ref<MatX> J, Eigen::Ref<MatX> scratch) const;
+  /// The same and its rate J_dot = d/dt (J_model T^-1). scratch, scratch_dot: 6 x nv.
+  void jacobianWithRateFromLink(const RobotModel& model, const DynamicsWorkspace& ws, int root,
+                                Eigen::Ref<MatX> J, Eigen::Ref<MatX> J_dot,
+                                Eigen::Ref<MatX> scratch, Eigen::Ref<MatX> scratch_dot) const;
   /// J and J_dot from a given point Jacobian and its rate (as jacobianFromPointJacobian).
   void jacobianWithRateFromPointJacobian(const DynamicsWorkspace& ws,
                                          const Eigen::Ref<const MatX>& J_point,
@@ -125,6 +134,7 @@ class Task {
 
   TaskSpec spec_;
   std::vector<Component> components_;
+  int point_blocks_ = 0;  ///< JacobianBlocks the rows read: 1 linear, 2 angular, 3 both
   std::vector<std::string> component_names_;
 };
 

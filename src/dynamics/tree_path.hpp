@@ -1,0 +1,35 @@
+#pragma once
+// The joints between two links of the kinematic tree, for Jacobians of a tree re-rooted at a
+// link (jacobians.cpp, jacobian_rates.cpp). With supp(i) the joints from the base link to link
+// i, the twist of link i seen from link c is that of c plus the joints of supp(i) \ supp(c)
+// (moving i away from c: sign +1) minus those of supp(c) \ supp(i) (moving c: sign -1); the
+// common joints (the path from the base to the nearest common ancestor) cancel.
+#include "aiauv/model/robot_model.hpp"
+
+namespace aiauv::dynamics_detail {
+
+/// Calls visit(edge, sign) for each tree edge on the path from link `link` to link `root`
+/// (not through the base unless it lies on the path), the edge's child carrying the joint's
+/// axis: sign +1 for the joints supporting `link` only, -1 for those supporting `root` only.
+template <typename Visit>
+void forEachJointBetween(const RobotModel& model, int link, int root, Visit&& visit) {
+  const std::vector<int>& to_link = model.supportingJoints(link);
+  const std::vector<int>& to_root = model.supportingJoints(root);
+  size_t common = 0;  // both lists run base side first: the shared prefix
+  while (common < to_link.size() && common < to_root.size() &&
+         to_link[common] == to_root[common])
+    ++common;
+  const auto& tree = model.tree();
+  const auto walk = [&](int from, size_t edges, double sign) {
+    int k = model.treeIndexOfLink(from);
+    for (size_t n = 0; n < edges; ++n) {
+      const TreeEdge& e = tree[static_cast<size_t>(k)];
+      visit(e, sign);
+      k = model.treeIndexOfLink(e.tree_parent);
+    }
+  };
+  walk(link, to_link.size() - common, 1.0);
+  walk(root, to_root.size() - common, -1.0);
+}
+
+}  // namespace aiauv::dynamics_detail
