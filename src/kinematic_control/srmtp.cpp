@@ -353,11 +353,12 @@ void Srmtp::inverseRate(int i, double s_min, double lambda2, bool regular) {
       if (s_min == 0.0) rate = std::max(0.0, rate);  // sigma^2 = max(0, lambda_min)
       lambda2_dot = dampingFractionRate(s_min, rate, eps) * lambda_max * lambda_max;
     }
-    u_.noalias() = J_dot.transpose() * y_[i];
+    using srmtp_detail::Store;
+    srmtp_detail::wideTransposedProduct<Store::kSet>(J_dot, y_[i], u_);
     VecX& y_dot = y_dot_[i];
     y_dot = rhs_dot_[i];
-    y_dot.noalias() -= J_dot * v_;
-    y_dot.noalias() -= J * u_;
+    srmtp_detail::wideProduct<Store::kSubtract>(J_dot, v_, y_dot);
+    srmtp_detail::wideProduct<Store::kSubtract>(J, u_, y_dot);
     y_dot -= lambda2_dot * y_[i];
     if (regular) {
       choleskySolveInPlace(gram_factor_[i], y_dot);
@@ -365,7 +366,7 @@ void Srmtp::inverseRate(int i, double s_min, double lambda2, bool regular) {
       y_dot = Eigen::LDLT<MatX>(JJt_[i]).solve(y_dot);
     }
     v_dot_ = u_;
-    v_dot_.noalias() += J.transpose() * y_dot;
+    srmtp_detail::wideTransposedProduct<Store::kAdd>(J, y_dot, v_dot_);
     return;
   }
   // Undamped and singular-ish: v = J^+ rhs (minimum norm). At constant rank (Golub & Pereyra)
@@ -449,24 +450,9 @@ double smallestEigenvalue(const MatX& gram, Eigen::SelfAdjointEigenSolver<MatX>&
 // v <- N v = v - A^T G^-1 A v for a level's stacked A (At = A^T) of full row rank, G = A A^T
 // given by its Cholesky factor; z = G^-1 A v = (A^T)^+ v on return.
 void projectThroughGram(const MatX& At, const MatX& gram_factor, VecX& z, VecX& v) {
-  z.noalias() = At.transpose() * v;
+  srmtp_detail::tallTransposedProduct<srmtp_detail::Store::kSet>(At, v, z);
   choleskySolveInPlace(gram_factor, z);
-  v.noalias() -= At * z;
-}
-
-// The lower triangle of J J^T (J: m x nv) as a sum over J's contiguous columns.
-void gramOfRows(const MatX& J, MatX& G) {
-  const Eigen::Index m = J.rows(), n = J.cols();
-  G.setZero();
-  double* g = G.data();
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const double* col = J.data() + k * m;
-    for (Eigen::Index b = 0; b < m; ++b) {
-      const double c_b = col[b];
-      for (Eigen::Index a = b; a < m; ++a)
-        g[a + b * m] += col[a] * c_b;
-    }
-  }
+  srmtp_detail::tallProduct<srmtp_detail::Store::kSubtract>(At, z, v);
 }
 
 // Largest bound on cond(A A^T) (trace / lambda_min bound, below) for which a level is projected
@@ -490,12 +476,13 @@ void Srmtp::projectThroughGramWithRate(int L) {
   VecX& z = level_z_[l];
   const MatX& factor = levelFactor(l);
   projectThroughGram(At, factor, z, v_);  // bit-identical to computeFast's
-  v_dot_.noalias() -= At_dot * z;
+  using srmtp_detail::Store;
+  srmtp_detail::tallProduct<Store::kSubtract>(At_dot, z, v_dot_);
   VecX& h = level_rows_[l];
-  h.noalias() = At.transpose() * v_dot_;
-  h.noalias() += At_dot.transpose() * v_;
+  srmtp_detail::tallTransposedProduct<Store::kSet>(At, v_dot_, h);
+  srmtp_detail::tallTransposedProduct<Store::kAdd>(At_dot, v_, h);
   choleskySolveInPlace(factor, h);
-  v_dot_.noalias() -= At * h;
+  srmtp_detail::tallProduct<Store::kSubtract>(At, h, v_dot_);
 }
 
 bool Srmtp::factorLevelGram(int L) {
@@ -579,7 +566,7 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
       const MatX& J = J_[i];
       MatX& JJt = JJt_[i];
       MatX& factor = gram_factor_[i];
-      gramOfRows(J, JJt);
+      srmtp_detail::gramOfRows(J, JJt);
       // sigma_min decides the damping. Closed forms for one and two rows; beyond, the
       // undamped Gram's Cholesky factor bounds lambda_min from below, and only when that bound
       // does not clear eps^2 (near or below the threshold) are the eigenvalues computed.
@@ -617,7 +604,7 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
       if (cholesky) {
         y_[i] = rhs_[i];
         choleskySolveInPlace(factor, y_[i]);
-        v_.noalias() = J.transpose() * y_[i];
+        srmtp_detail::wideTransposedProduct<srmtp_detail::Store::kSet>(J, y_[i], v_);
       } else {
         // Singular without damping (damping_max = 0): the minimum-norm solution (allocates;
         // only for that configuration).
