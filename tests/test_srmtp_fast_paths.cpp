@@ -81,6 +81,48 @@ TEST(SrmtpSmallGram, CholeskyAtEverySmallSizeMatchesEigen) {
   }
 }
 
+// The small products and Grams of the hot path against Eigen's, for short sizes 1-6 (unrolled)
+// and beyond (Eigen's own path), each way of storing; the Gram is exact to the bit (the same
+// sums in the same order).
+TEST(SrmtpSmallGram, SmallProductsMatchEigen) {
+  using srmtp_detail::Store;
+  std::mt19937 rng(16u);
+  const int n = 14;
+  for (int m = 1; m <= 9; ++m) {
+    const MatX J = MatX(randomVector(rng, m * n, 1.0).reshaped(m, n)), At = J.transpose();
+    const VecX y = randomVector(rng, m, 1.0), x = randomVector(rng, n, 1.0);
+    const VecX out_n = randomVector(rng, n, 1.0), out_m = randomVector(rng, m, 1.0);
+    const double tol = 1e-14 * n;
+    VecX o = out_n;
+    srmtp_detail::wideTransposedProduct<Store::kSet>(J, y, o);
+    EXPECT_MATRIX_NEAR(o, VecX(J.transpose() * y), tol) << m;
+    o = out_n;
+    srmtp_detail::wideTransposedProduct<Store::kAdd>(J, y, o);
+    EXPECT_MATRIX_NEAR(o, VecX(out_n + J.transpose() * y), tol) << m;
+    o = out_m;
+    srmtp_detail::wideProduct<Store::kSubtract>(J, x, o);
+    EXPECT_MATRIX_NEAR(o, VecX(out_m - J * x), tol) << m;
+    o = out_m;
+    srmtp_detail::tallTransposedProduct<Store::kSet>(At, x, o);
+    EXPECT_MATRIX_NEAR(o, VecX(At.transpose() * x), tol) << m;
+    o = out_m;
+    srmtp_detail::tallTransposedProduct<Store::kAdd>(At, x, o);
+    EXPECT_MATRIX_NEAR(o, VecX(out_m + At.transpose() * x), tol) << m;
+    o = out_n;
+    srmtp_detail::tallProduct<Store::kSubtract>(At, y, o);
+    EXPECT_MATRIX_NEAR(o, VecX(out_n - At * y), tol) << m;
+    MatX G = MatX::Constant(m, m, 3.0), reference = MatX::Zero(m, m);
+    srmtp_detail::gramOfRows(J, G);
+    for (Eigen::Index k = 0; k < n; ++k)  // the former loop: sums over the columns in order
+      for (int b = 0; b < m; ++b)
+        for (int a = b; a < m; ++a)
+          reference(a, b) += J(a, k) * J(b, k);
+    for (int b = 0; b < m; ++b)
+      for (int a = b; a < m; ++a)
+        EXPECT_EQ(G(a, b), reference(a, b)) << "m " << m << " (" << a << ", " << b << ")";
+  }
+}
+
 // 1 / ||L^-1||_F^2 <= lambda_min <= n / ||L^-1||_F^2, and ||L^-1||_F^2 itself as formed from
 // a general inverse.
 TEST(SrmtpSmallGram, InverseFrobeniusBoundsTheSmallestEigenvalue) {
