@@ -203,7 +203,8 @@ TEST(SrmtpSmallGram, ReRootedPointJacobianIsTheModelJacobianTimesTInverse) {
           EXPECT_EQ(J_block.topRows(3), J.topRows(3)) << rc.name << " " << root << " " << link;
           EXPECT_TRUE(J_block.bottomRows(3).isZero(0.0));
           pointJacobianFromLink(model, ws, root, link, r, J_block, JacobianBlocks::kAngular);
-          EXPECT_EQ(J_block.bottomRows(3), J.bottomRows(3)) << rc.name << " " << root << " " << link;
+          EXPECT_EQ(J_block.bottomRows(3), J.bottomRows(3))
+              << rc.name << " " << root << " " << link;
           EXPECT_TRUE(J_block.topRows(3).isZero(0.0));
         }
       }

@@ -51,7 +51,8 @@ void pointJacobianFromLink(const RobotModel& model, const DynamicsWorkspace& ws,
   dynamics_detail::forEachJointBetween(model, link, root, [&](const TreeEdge& e, double sign) {
     const int j = e.joint;
     const Vec3& a = ws.joint_axis_world[j];
-    if (linear) J.block<3, 1>(0, 6 + j).noalias() = sign * (Rt * a.cross(p - ws.joint_point_world[j]));
+    if (linear)
+      J.block<3, 1>(0, 6 + j).noalias() = sign * (Rt * a.cross(p - ws.joint_point_world[j]));
     if (angular) J.block<3, 1>(3, 6 + j).noalias() = sign * (Rt * a);
   });
 }

@@ -108,7 +108,8 @@ class Task {
                         Eigen::Ref<MatX> scratch_dot) const;
   /// J with respect to zeta_c = [nu_root; q_dot] (the SRMTP's centre-link coordinates, root the
   /// coordinate link): J_model T^-1 formed directly from the tree re-rooted at root
-  /// (pointJacobianFromLink, only the point Jacobian's blocks the task's rows use). scratch: 6 x nv.
+  /// (pointJacobianFromLink, only the point Jacobian's blocks the task's rows use).
+  /// scratch: 6 x nv.
   void jacobianFromLink(const RobotModel& model, const DynamicsWorkspace& ws, int root,
                         Eigen::Ref<MatX> J, Eigen::Ref<MatX> scratch) const;
   /// The same and its rate J_dot = d/dt (J_model T^-1). scratch, scratch_dot: 6 x nv.
