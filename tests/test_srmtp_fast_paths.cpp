@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -52,6 +53,73 @@ TEST(SrmtpSmallGram, GramFromTransposedIsTheLowerTriangleOfAAt) {
     const MatX expected = A * A.transpose();
     EXPECT_MATRIX_NEAR(MatX(G.triangularView<Eigen::Lower>()),
                        MatX(expected.triangularView<Eigen::Lower>()), 1e-14);
+  }
+}
+
+// The Cholesky loops with the size fixed at compile time (1-6: the SRMTP's Grams, 14: the mass
+// matrix) against Eigen's LLT at every size around them, on a strided block (the SRMTP factors
+// blocks of larger scratch); a matrix that is not positive definite is refused at every size.
+TEST(SrmtpSmallGram, CholeskyAtEverySmallSizeMatchesEigen) {
+  std::mt19937 rng(14u);
+  for (int n = 1; n <= 16; ++n) {
+    const MatX G = randomSpd(rng, n, 3.0);
+    MatX storage = MatX::Constant(n + 2, n, 7.0);
+    auto A = storage.topRows(n);
+    A = G;
+    ASSERT_TRUE(choleskyFactorInPlace(A)) << n;
+    const MatX L = MatX(A).triangularView<Eigen::Lower>();
+    const Eigen::LLT<MatX> llt(G);
+    EXPECT_MATRIX_NEAR(L, MatX(llt.matrixL()), 1e-12) << "n " << n;
+    EXPECT_TRUE((storage.bottomRows(2).array() == 7.0).all()) << "n " << n;
+    const VecX b = randomVector(rng, n, 1.0);
+    VecX x = b;
+    choleskySolveInPlace(A, x);
+    EXPECT_LE((G * x - b).norm(), 1e-11 * b.norm() * 1e3) << "n " << n;
+    MatX indefinite = G;
+    indefinite(n - 1, n - 1) = -1.0;
+    EXPECT_FALSE(choleskyFactorInPlace(indefinite)) << "n " << n;
+  }
+}
+
+// The small products and Grams of the hot path against Eigen's, for short sizes 1-6 (unrolled)
+// and beyond (Eigen's own path), each way of storing; the Gram is exact to the bit (the same
+// sums in the same order).
+TEST(SrmtpSmallGram, SmallProductsMatchEigen) {
+  using srmtp_detail::Store;
+  std::mt19937 rng(16u);
+  const int n = 14;
+  for (int m = 1; m <= 9; ++m) {
+    const MatX J = MatX(randomVector(rng, m * n, 1.0).reshaped(m, n)), At = J.transpose();
+    const VecX y = randomVector(rng, m, 1.0), x = randomVector(rng, n, 1.0);
+    const VecX out_n = randomVector(rng, n, 1.0), out_m = randomVector(rng, m, 1.0);
+    const double tol = 1e-14 * n;
+    VecX o = out_n;
+    srmtp_detail::wideTransposedProduct<Store::kSet>(J, y, o);
+    EXPECT_MATRIX_NEAR(o, VecX(J.transpose() * y), tol) << m;
+    o = out_n;
+    srmtp_detail::wideTransposedProduct<Store::kAdd>(J, y, o);
+    EXPECT_MATRIX_NEAR(o, VecX(out_n + J.transpose() * y), tol) << m;
+    o = out_m;
+    srmtp_detail::wideProduct<Store::kSubtract>(J, x, o);
+    EXPECT_MATRIX_NEAR(o, VecX(out_m - J * x), tol) << m;
+    o = out_m;
+    srmtp_detail::tallTransposedProduct<Store::kSet>(At, x, o);
+    EXPECT_MATRIX_NEAR(o, VecX(At.transpose() * x), tol) << m;
+    o = out_m;
+    srmtp_detail::tallTransposedProduct<Store::kAdd>(At, x, o);
+    EXPECT_MATRIX_NEAR(o, VecX(out_m + At.transpose() * x), tol) << m;
+    o = out_n;
+    srmtp_detail::tallProduct<Store::kSubtract>(At, y, o);
+    EXPECT_MATRIX_NEAR(o, VecX(out_n - At * y), tol) << m;
+    MatX G = MatX::Constant(m, m, 3.0), reference = MatX::Zero(m, m);
+    srmtp_detail::gramOfRows(J, G);
+    for (Eigen::Index k = 0; k < n; ++k)  // the former loop: sums over the columns in order
+      for (int b = 0; b < m; ++b)
+        for (int a = b; a < m; ++a)
+          reference(a, b) += J(a, k) * J(b, k);
+    for (int b = 0; b < m; ++b)
+      for (int a = b; a < m; ++a)
+        EXPECT_EQ(G(a, b), reference(a, b)) << "m " << m << " (" << a << ", " << b << ")";
   }
 }
 
@@ -107,6 +175,41 @@ TEST(SrmtpSmallGram, AdjointBlockInverseMatchesTheGeneralInverse) {
   general(5, 5) = 2.0;  // diagonal blocks differ
   EXPECT_FALSE(invertAdjointBlock(general, out));
   EXPECT_EQ(out, Mat6::Zero());
+}
+
+// The Jacobian of the tree re-rooted at a link (the SRMTP's end tasks in centre-link
+// coordinates) against the product it replaces, J_model T^-1 with T = [[J_root]; [0 I]], for
+// every pair of links on every test robot (chains, trees, other bases) at a point off the
+// origin; each block alone leaves the other rows zero.
+TEST(SrmtpSmallGram, ReRootedPointJacobianIsTheModelJacobianTimesTInverse) {
+  std::mt19937 rng(15u);
+  for (const RobotCase& rc : allRobotCases()) {
+    const RobotModel model(rc.make());
+    DynamicsWorkspace ws(model);
+    const int nv = model.numVelocities();
+    MatX T = MatX::Identity(nv, nv), J_model(6, nv), J(6, nv), J_block(6, nv);
+    for (int trial = 0; trial < 2; ++trial) {
+      updateKinematics(model, ws, randomConfiguration(model, rng, 1.0));
+      for (int root = 0; root < model.numLinks(); ++root) {
+        linkJacobian(model, ws, root, T.topRows(6));
+        const MatX T_inv = T.inverse();
+        for (int link = 0; link < model.numLinks(); ++link) {
+          const Vec3 r = randomVector(rng, 3, 0.5);
+          pointJacobian(model, ws, link, r, J_model);
+          const MatX expected = J_model * T_inv;
+          pointJacobianFromLink(model, ws, root, link, r, J);
+          EXPECT_MATRIX_NEAR(J, expected, 1e-12) << rc.name << " root " << root << " link " << link;
+          pointJacobianFromLink(model, ws, root, link, r, J_block, JacobianBlocks::kLinear);
+          EXPECT_EQ(J_block.topRows(3), J.topRows(3)) << rc.name << " " << root << " " << link;
+          EXPECT_TRUE(J_block.bottomRows(3).isZero(0.0));
+          pointJacobianFromLink(model, ws, root, link, r, J_block, JacobianBlocks::kAngular);
+          EXPECT_EQ(J_block.bottomRows(3), J.bottomRows(3))
+              << rc.name << " " << root << " " << link;
+          EXPECT_TRUE(J_block.topRows(3).isZero(0.0));
+        }
+      }
+    }
+  }
 }
 
 TaskSpec linkTask(const std::string& name, TaskType type, int link, std::vector<int> components,

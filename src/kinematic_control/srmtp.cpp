@@ -81,7 +81,6 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
   for (const Task& t : tasks_) {
     const int m = t.dimension();
     J_.emplace_back(MatX::Zero(m, nv));
-    J_model_.emplace_back(MatX::Zero(m, nv));
     JJt_.emplace_back(MatX::Zero(m, m));
     sigma_.emplace_back(VecX::Zero(m));
     error_.emplace_back(VecX::Zero(m));
@@ -94,7 +93,6 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     gram_eigen_.emplace_back(identity, Eigen::EigenvaluesOnly);
     gram_factor_.emplace_back(identity);
     J_dot_.emplace_back(MatX::Zero(m, nv));
-    J_dot_model_.emplace_back(MatX::Zero(m, nv));
     gram_dot_.emplace_back(MatX::Zero(m, m));
     error_dot_.emplace_back(VecX::Zero(m));
     rhs_dot_.emplace_back(VecX::Zero(m));
@@ -160,7 +158,6 @@ void Srmtp::coordinateTransform(const RobotModel& model, const DynamicsWorkspace
 void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
                           const Configuration& config, const std::vector<VecX>& desired,
                           const std::vector<VecX>& desired_rate, bool with_rate) {
-  const int nv = nv_;
   if (static_cast<int>(desired.size()) != numTasks())
     throw std::invalid_argument("SRMTP: one desired value per task");
   for (int i = 0; i < numTasks(); ++i) {
@@ -199,17 +196,13 @@ void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
       else
         task.jacobianFromPointJacobian(ws, direct_point_jacobian_[i], J_[i]);
     } else if (change) {
+      // J_model T^-1 from the tree re-rooted at the coordinate link (its rate likewise): no
+      // products with T^-1, and only the joints between the two links.
+      const int root = settings_.coordinate_link;
       if (with_rate)
-        task.jacobianWithRate(model, ws, J_model_[i], J_dot_model_[i], scratch6_, scratch6_dot_);
+        task.jacobianWithRateFromLink(model, ws, root, J_[i], J_dot_[i], scratch6_, scratch6_dot_);
       else
-        task.jacobian(model, ws, J_model_[i], scratch6_);
-      // J T^-1 through the block structure of T^-1 (see above): [J_b Ad^-1, J_q - (J_b Ad^-1)
-      // J_cq]. Coefficient-wise (lazy) products: at these sizes Eigen's GEMM path costs more
-      // than the arithmetic.
-      const Eigen::Index n_joints = nv - 6;
-      J_[i].leftCols<6>() = J_model_[i].leftCols<6>().lazyProduct(Ad_inv_);
-      J_[i].rightCols(n_joints) = J_model_[i].rightCols(n_joints);
-      J_[i].rightCols(n_joints) -= J_[i].leftCols<6>().lazyProduct(T_.topRightCorner(6, n_joints));
+        task.jacobianFromLink(model, ws, root, J_[i], scratch6_);
     } else if (with_rate) {
       task.jacobianWithRate(model, ws, J_[i], J_dot_[i], scratch6_, scratch6_dot_);
     } else {
@@ -273,7 +266,6 @@ void Srmtp::evaluateTaskRates(const RobotModel& model, const DynamicsWorkspace& 
   const bool change = settings_.coordinate_link >= 0;
   // T_dot = [J_c_dot; 0]: only the coordinate link's rows move.
   if (change) linkJacobianRate(model, ws, settings_.coordinate_link, T_dot_top_);
-  const Eigen::Index n_joints = nv_ - 6;
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
     const int m = task.dimension();
@@ -287,15 +279,6 @@ void Srmtp::evaluateTaskRates(const RobotModel& model, const DynamicsWorkspace& 
       task.feedforwardRate(ws, desired_rate[i], given ? desired_rate_dot[i] : y_dot_[i],
                            ff_dot_[i]);
       rhs_dot_[i] += ff_dot_[i];
-    }
-    if (change && !direct_[i]) {
-      // J = J_model T^-1, so J_dot = (J_model_dot - J T_dot) T^-1 = (J_model_dot - J_b J_c_dot)
-      // T^-1 with J_b the first six columns of J; T^-1 applied through its block structure.
-      J_dot_model_[i].noalias() -= J_[i].leftCols<6>().lazyProduct(T_dot_top_);
-      J_dot_[i].leftCols<6>() = J_dot_model_[i].leftCols<6>().lazyProduct(Ad_inv_);
-      J_dot_[i].rightCols(n_joints) = J_dot_model_[i].rightCols(n_joints);
-      J_dot_[i].rightCols(n_joints) -=
-          J_dot_[i].leftCols<6>().lazyProduct(T_.topRightCorner(6, n_joints));
     }
   }
 }
@@ -370,11 +353,12 @@ void Srmtp::inverseRate(int i, double s_min, double lambda2, bool regular) {
       if (s_min == 0.0) rate = std::max(0.0, rate);  // sigma^2 = max(0, lambda_min)
       lambda2_dot = dampingFractionRate(s_min, rate, eps) * lambda_max * lambda_max;
     }
-    u_.noalias() = J_dot.transpose() * y_[i];
+    using srmtp_detail::Store;
+    srmtp_detail::wideTransposedProduct<Store::kSet>(J_dot, y_[i], u_);
     VecX& y_dot = y_dot_[i];
     y_dot = rhs_dot_[i];
-    y_dot.noalias() -= J_dot * v_;
-    y_dot.noalias() -= J * u_;
+    srmtp_detail::wideProduct<Store::kSubtract>(J_dot, v_, y_dot);
+    srmtp_detail::wideProduct<Store::kSubtract>(J, u_, y_dot);
     y_dot -= lambda2_dot * y_[i];
     if (regular) {
       choleskySolveInPlace(gram_factor_[i], y_dot);
@@ -382,7 +366,7 @@ void Srmtp::inverseRate(int i, double s_min, double lambda2, bool regular) {
       y_dot = Eigen::LDLT<MatX>(JJt_[i]).solve(y_dot);
     }
     v_dot_ = u_;
-    v_dot_.noalias() += J.transpose() * y_dot;
+    srmtp_detail::wideTransposedProduct<Store::kAdd>(J, y_dot, v_dot_);
     return;
   }
   // Undamped and singular-ish: v = J^+ rhs (minimum norm). At constant rank (Golub & Pereyra)
@@ -466,24 +450,9 @@ double smallestEigenvalue(const MatX& gram, Eigen::SelfAdjointEigenSolver<MatX>&
 // v <- N v = v - A^T G^-1 A v for a level's stacked A (At = A^T) of full row rank, G = A A^T
 // given by its Cholesky factor; z = G^-1 A v = (A^T)^+ v on return.
 void projectThroughGram(const MatX& At, const MatX& gram_factor, VecX& z, VecX& v) {
-  z.noalias() = At.transpose() * v;
+  srmtp_detail::tallTransposedProduct<srmtp_detail::Store::kSet>(At, v, z);
   choleskySolveInPlace(gram_factor, z);
-  v.noalias() -= At * z;
-}
-
-// The lower triangle of J J^T (J: m x nv) as a sum over J's contiguous columns.
-void gramOfRows(const MatX& J, MatX& G) {
-  const Eigen::Index m = J.rows(), n = J.cols();
-  G.setZero();
-  double* g = G.data();
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const double* col = J.data() + k * m;
-    for (Eigen::Index b = 0; b < m; ++b) {
-      const double c_b = col[b];
-      for (Eigen::Index a = b; a < m; ++a)
-        g[a + b * m] += col[a] * c_b;
-    }
-  }
+  srmtp_detail::tallProduct<srmtp_detail::Store::kSubtract>(At, z, v);
 }
 
 // Largest bound on cond(A A^T) (trace / lambda_min bound, below) for which a level is projected
@@ -507,12 +476,13 @@ void Srmtp::projectThroughGramWithRate(int L) {
   VecX& z = level_z_[l];
   const MatX& factor = levelFactor(l);
   projectThroughGram(At, factor, z, v_);  // bit-identical to computeFast's
-  v_dot_.noalias() -= At_dot * z;
+  using srmtp_detail::Store;
+  srmtp_detail::tallProduct<Store::kSubtract>(At_dot, z, v_dot_);
   VecX& h = level_rows_[l];
-  h.noalias() = At.transpose() * v_dot_;
-  h.noalias() += At_dot.transpose() * v_;
+  srmtp_detail::tallTransposedProduct<Store::kSet>(At, v_dot_, h);
+  srmtp_detail::tallTransposedProduct<Store::kAdd>(At_dot, v_, h);
   choleskySolveInPlace(factor, h);
-  v_dot_.noalias() -= At * h;
+  srmtp_detail::tallProduct<Store::kSubtract>(At, h, v_dot_);
 }
 
 bool Srmtp::factorLevelGram(int L) {
@@ -596,7 +566,7 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
       const MatX& J = J_[i];
       MatX& JJt = JJt_[i];
       MatX& factor = gram_factor_[i];
-      gramOfRows(J, JJt);
+      srmtp_detail::gramOfRows(J, JJt);
       // sigma_min decides the damping. Closed forms for one and two rows; beyond, the
       // undamped Gram's Cholesky factor bounds lambda_min from below, and only when that bound
       // does not clear eps^2 (near or below the threshold) are the eigenvalues computed.
@@ -634,7 +604,7 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
       if (cholesky) {
         y_[i] = rhs_[i];
         choleskySolveInPlace(factor, y_[i]);
-        v_.noalias() = J.transpose() * y_[i];
+        srmtp_detail::wideTransposedProduct<srmtp_detail::Store::kSet>(J, y_[i], v_);
       } else {
         // Singular without damping (damping_max = 0): the minimum-norm solution (allocates;
         // only for that configuration).
