@@ -1,4 +1,5 @@
 // Thruster allocation of eq. (32) (control.md section 4).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -289,6 +290,58 @@ TEST_F(Allocation, DoesNotAllocateAfterConstruction) {
     EXPECT_EQ(c.news, 0);
     EXPECT_EQ(c.mallocs, 0);
   }
+}
+
+// The fixed-size path (lower-triangle Gram from B's columns, unpivoted 6 x 6 LDL^T, f and u_q
+// column by column) against eq. (32) written out with Eigen's general products and a
+// full-pivoting LU, on random bent configurations and commands; allocateCommand gives
+// allocate()'s numbers, and allocate()'s products are B u_command and B u.
+TEST_F(Allocation, MatchesTheDenseFormula) {
+  std::mt19937 rng(38u);
+  for (const AllocationOptions& opt : {constant(0.02), variable(0.02, 0.5), constant(0.0)}) {
+    ThrusterAllocator alloc(model_, opt);
+    AllocationResult r = alloc.makeResult(), c = alloc.makeResult();
+    for (int m = 0; m < 20; ++m) {
+      setAngles(randomVector(rng, nj(), 0.8));
+      const VecX tau = randomVector(rng, model_.numVelocities(), 300.0);
+      alloc.allocate(model_, ws_, tau, r);
+      const MatX T_ = T();
+      const MatX gram = T_ * T_.transpose() + r.damping_squared * MatX::Identity(6, 6);
+      const VecX f = T_.transpose() * gram.fullPivLu().solve(VecX(tau.head(6)));
+      const VecX uq = tau.tail(nj()) - ws_.actuation_matrix.bottomLeftCorner(nj(), nt()) * f;
+      const double scale = 1.0 + r.u_command.cwiseAbs().maxCoeff();
+      // Two solves of the Gram differ by ~eps cond(Gram) (large for lambda^2 = 0 near a
+      // singular T).
+      const Eigen::JacobiSVD<MatX> svd(gram);
+      const double cond = svd.singularValues()[0] / svd.singularValues()[5];
+      const double tol = std::max(1e-12, 1e-15 * cond) * scale;
+      EXPECT_LE((r.u_command.head(nt()) - f).cwiseAbs().maxCoeff(), tol) << "cond " << cond;
+      EXPECT_LE((r.u_command.tail(nj()) - uq).cwiseAbs().maxCoeff(), tol) << "cond " << cond;
+      const VecX achievable = ws_.actuation_matrix * r.u_command;
+      const VecX applied = ws_.actuation_matrix * r.u;
+      EXPECT_LE((r.tau_achievable - achievable).cwiseAbs().maxCoeff(), 1e-13 * scale);
+      EXPECT_LE((r.tau_applied - applied).cwiseAbs().maxCoeff(), 1e-13 * scale);
+      alloc.allocateCommand(ws_, tau, c);
+      EXPECT_MATRIX_NEAR(c.u_command, r.u_command, 0.0);
+      EXPECT_EQ(c.damping_squared, r.damping_squared);
+    }
+  }
+}
+
+// lambda^2 = 0 on the straight robot (rank-5 T): the Gram is singular, the unpivoted LDL^T
+// meets a zero pivot and the allocation falls back to the pivoted LDL^T; the result is finite
+// and meets the five producible components.
+TEST_F(Allocation, UndampedRankDeficientFallsBackToPivotedSolve) {
+  setAngles(VecX::Zero(8));
+  ASSERT_EQ(thrusterMatrixRank(model_, ws_), 5);
+  std::mt19937 rng(39u);
+  ThrusterAllocator alloc(model_, constant(0.0));
+  AllocationResult r = alloc.makeResult();
+  const VecX tau = ws_.actuation_matrix * feasibleInputs(rng);
+  alloc.allocate(model_, ws_, tau, r);
+  ASSERT_TRUE(r.u_command.allFinite()) << r.u_command.transpose();
+  const VecX gap = r.tau_achievable - tau;
+  EXPECT_LE(gap.cwiseAbs().maxCoeff(), 1e-6 * tau.norm()) << gap.transpose();
 }
 
 TEST_F(Allocation, RejectsBadOptions) {

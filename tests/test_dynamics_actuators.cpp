@@ -118,6 +118,22 @@ TEST_P(DynamicsActuators, ColumnsMatchTheJacobianSum) {
   }
 }
 
+// tau = B u through B's block structure [T 0; T_q I] (applyActuationMatrix) against the dense
+// product: the structure holds for every actuator type, and the sums differ by rounding only.
+TEST_P(DynamicsActuators, StructuredProductIsTheDenseProduct) {
+  std::mt19937 rng(63u);
+  for (int n = 0; n < 4; ++n) {
+    const PlantState s = randomState(model_, rng);
+    updateKinematics(model_, ws_, s.config);
+    computeActuationMatrix(model_, ws_);
+    const VecX u = randomVector(rng, model_.numInputs(), 50.0);
+    VecX tau = VecX::Constant(model_.numVelocities(), 7.0);  // every entry is overwritten
+    applyActuationMatrix(ws_.actuation_matrix, model_.numThrusters(), u, tau);
+    const VecX dense = ws_.actuation_matrix * u;
+    EXPECT_MATRIX_NEAR(tau, dense, 1e-13 * (1.0 + dense.cwiseAbs().maxCoeff()));
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Dynamics, DynamicsActuators, ::testing::ValuesIn(actuatorCases()),
                          RobotCaseName());
 

@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 #include "aiauv/actuation/saturation.hpp"
+#include "aiauv/actuation/thruster_map.hpp"
 #include "aiauv/math/damping.hpp"
+#include "aiauv/math/small_spd.hpp"
 
 namespace aiauv {
 
@@ -16,8 +18,8 @@ ThrusterAllocator::ThrusterAllocator(const RobotModel& model, AllocationOptions 
       nv_(model.numVelocities()),
       nt_(model.numThrusters()),
       nj_(model.numJoints()),
-      T_(MatX::Zero(6, model.numThrusters())),
       gram_(Mat6::Zero()),
+      gram_factor_(Mat6::Zero()),
       y_(Vec6::Zero()) {
   if (!(options_.damping_squared >= 0.0) || !std::isfinite(options_.damping_squared))
     throw std::invalid_argument("allocation: damping must be finite and >= 0");
@@ -44,8 +46,9 @@ AllocationResult ThrusterAllocator::makeResult() const {
   return r;
 }
 
-void ThrusterAllocator::allocate(const RobotModel& model, const DynamicsWorkspace& ws,
-                                 const Eigen::Ref<const VecX>& tau, AllocationResult& out) {
+void ThrusterAllocator::allocateCommand(const DynamicsWorkspace& ws,
+                                        const Eigen::Ref<const VecX>& tau,
+                                        AllocationResult& out) {
   const int nu = nt_ + nj_;
   if (tau.size() != nv_ || ws.actuation_matrix.rows() != nv_ || ws.actuation_matrix.cols() != nu)
     throw std::invalid_argument("allocation: dimension mismatch");
@@ -53,9 +56,13 @@ void ThrusterAllocator::allocate(const RobotModel& model, const DynamicsWorkspac
       out.tau_achievable.size() != nv_)
     out.resize(nv_, nu);
 
+  // T T^T as a sum of fixed-size outer products of B's contiguous thruster columns t_k.
   const MatX& B = ws.actuation_matrix;
-  T_ = B.topLeftCorner(6, nt_);
-  gram_.noalias() = T_ * T_.transpose();
+  gram_.setZero();
+  for (int k = 0; k < nt_; ++k) {
+    const Vec6 t = B.col(k).head<6>();
+    gram_.noalias() += t * t.transpose();
+  }
 
   // lambda^2 (the q of Q = q I_6): options_.damping_squared itself, or its fraction by the variable law.
   double lambda2 = options_.damping_squared;
@@ -68,19 +75,35 @@ void ThrusterAllocator::allocate(const RobotModel& model, const DynamicsWorkspac
   }
   out.damping_squared = lambda2;
   gram_.diagonal().array() += lambda2;
-  ldlt_.compute(gram_);
-  y_ = ldlt_.solve(tau.head<6>());
+  y_ = tau.head<6>();
+  gram_factor_ = gram_;
+  // Positive definite whenever lambda^2 > 0 or T has full rank: the unpivoted 6 x 6 LDL^T.
+  // Otherwise (lambda^2 = 0 and T rank-deficient, or not finite) Eigen's pivoted LDL^T, as
+  // before: its least-squares-like solve of the semidefinite system.
+  if (!solveSpd6InPlace(gram_factor_, y_)) {
+    ldlt_.compute(gram_);  // reads the lower triangle
+    y_ = ldlt_.solve(tau.head<6>());
+  }
 
+  // f = T^T y, u_q = tau_q - T_q f (the lower-right block of B is the identity).
   auto f = out.u_command.head(nt_);
-  f.noalias() = T_.transpose() * y_;
-  // u_q = tau_q - T_q f (the lower-right block of B is the identity).
   auto uq = out.u_command.tail(nj_);
   uq = tau.tail(nj_);
-  uq.noalias() -= B.bottomLeftCorner(nj_, nt_) * f;
+  for (int k = 0; k < nt_; ++k) {
+    const double* b = B.col(k).data();
+    double fk = 0.0;
+    for (int i = 0; i < 6; ++i) fk += b[i] * y_[i];
+    f[k] = fk;
+    for (int j = 0; j < nj_; ++j) uq[j] -= b[6 + j] * fk;
+  }
+}
 
+void ThrusterAllocator::allocate(const RobotModel& model, const DynamicsWorkspace& ws,
+                                 const Eigen::Ref<const VecX>& tau, AllocationResult& out) {
+  allocateCommand(ws, tau, out);
   saturateInputs(model, out.u_command, out.u);
-  out.tau_achievable.noalias() = B * out.u_command;
-  out.tau_applied.noalias() = B * out.u;
+  applyActuationMatrix(ws.actuation_matrix, nt_, out.u_command, out.tau_achievable);
+  applyActuationMatrix(ws.actuation_matrix, nt_, out.u, out.tau_applied);
 }
 
 }  // namespace aiauv

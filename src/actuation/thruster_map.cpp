@@ -31,6 +31,16 @@ void computeActuationMatrix(const RobotModel& model, DynamicsWorkspace& ws) {
     B(6 + j, model.numThrusters() + j) = 1.0;
 }
 
+void applyActuationMatrix(const MatX& B, int num_thrusters, const Eigen::Ref<const VecX>& u,
+                          Eigen::Ref<VecX> tau) {
+  const Eigen::Index nv = B.rows(), nj = B.cols() - num_thrusters;
+  tau.head(nv - nj).setZero();
+  tau.tail(nj) = u.tail(nj);
+  // Column by column: contiguous, and the sums in thruster order.
+  for (int k = 0; k < num_thrusters; ++k)
+    tau.noalias() += B.col(k) * u[k];
+}
+
 int thrusterMatrixRank(const RobotModel& model, const DynamicsWorkspace& ws, double rel_tol) {
   if (model.numThrusters() == 0) return 0;
   const MatX T = ws.actuation_matrix.topLeftCorner(6, model.numThrusters());

@@ -141,7 +141,7 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   // Allocation with the controller's own thruster map; the plant applies its own B(q).
   cmd.ideal = false;
   computeActuationMatrix(model_, ws);
-  allocator_.allocate(model_, ws, tau_, allocation_);
+  allocator_.allocateCommand(ws, tau_, allocation_);
   cmd.u = allocation_.u_command;
 }
 

@@ -4,42 +4,9 @@
 
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
+#include "aiauv/math/small_spd.hpp"
 
 namespace aiauv {
-namespace {
-
-/// Solves A x = b in place for a symmetric positive definite 6 x 6 A (lower triangle read,
-/// overwritten with the unit factor L of A = L D L^T). LDL^T with the pivots' reciprocals kept:
-/// no square roots and 6 divisions (the base's solve sits on the critical path of every
-/// evaluation; a Cholesky LL^T with divisions in both substitutions took ~10 % of it). False
-/// if a pivot is not positive or not finite (a NaN anywhere reaches a later pivot).
-bool solveSpd6InPlace(Mat6& A, Vec6& b) {
-  double d_inv[6];
-  for (int j = 0; j < 6; ++j) {
-    const double d = A(j, j);
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    d_inv[j] = 1.0 / d;
-    // Trailing update with the unscaled column c = d L(:, j): A(i, k) -= c_i c_k / d.
-    for (int k = j + 1; k < 6; ++k) {
-      const double l_kj = A(k, j) * d_inv[j];
-      for (int i = k; i < 6; ++i)
-        A(i, k) -= A(i, j) * l_kj;
-    }
-    for (int i = j + 1; i < 6; ++i)
-      A(i, j) *= d_inv[j];
-  }
-  for (int j = 0; j < 6; ++j)  // L y = b
-    for (int i = j + 1; i < 6; ++i)
-      b[i] -= A(i, j) * b[j];
-  for (int j = 0; j < 6; ++j)  // D z = y
-    b[j] *= d_inv[j];
-  for (int j = 5; j >= 0; --j)  // L^T x = z
-    for (int i = j + 1; i < 6; ++i)
-      b[j] -= A(i, j) * b[i];
-  return true;
-}
-
-}  // namespace
 
 void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& ws,
                                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot) {

@@ -15,11 +15,11 @@ void applyActuators(const RobotModel& model, DynamicsWorkspace& ws, const Actuat
   }
   saturateInputs(model, cmd.u, out.u);
   if (!actuation_matrix_ready) computeActuationMatrix(model, ws);
-  out.tau.noalias() = ws.actuation_matrix * out.u;
+  applyActuationMatrix(ws.actuation_matrix, model.numThrusters(), out.u, out.tau);
   if (cmd.has_tau)
     out.tau_command = cmd.tau;
   else
-    out.tau_command.noalias() = ws.actuation_matrix * cmd.u;
+    applyActuationMatrix(ws.actuation_matrix, model.numThrusters(), cmd.u, out.tau_command);
 }
 
 }  // namespace aiauv

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "aiauv/actuation/thruster_map.hpp"
 #include "aiauv/dynamics/articulated_body.hpp"
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
@@ -109,7 +110,8 @@ void ClosedLoop::actuate(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX>* x_do
           (signals_.applied.u[i] - f[s]) / options_.thruster_time_constant_s[i];
     signals_.applied.u[i] = f[s];
   }
-  signals_.applied.tau.noalias() = ws_.actuation_matrix * signals_.applied.u;
+  applyActuationMatrix(ws_.actuation_matrix, plant_.numThrusters(), signals_.applied.u,
+                       signals_.applied.tau);
 }
 
 void ClosedLoop::plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {

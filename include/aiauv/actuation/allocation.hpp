@@ -2,7 +2,7 @@
 // Thruster allocation of eq. (32) (control.md section 4): the commanded generalized force
 // tau = [tau_b (6); tau_q (n)] becomes actuator inputs u = [f (k thrusts); u_q (n torques)] with
 //
-//   f   = T+ tau_b,   T+ = T^T (T T^T + lambda^2 I_6)^-1   (damped inverse, LDLT of the 6x6)
+//   f   = T+ tau_b,   T+ = T^T (T T^T + lambda^2 I_6)^-1   (damped inverse, LDL^T of the 6x6)
 //   u_q = tau_q - T_q f
 //
 // for B(q) = [T 0; T_q I] (ws.actuation_matrix, see thruster_map.hpp), then |f_k| is saturated
@@ -85,12 +85,17 @@ class ThrusterAllocator {
   /// out is resized if needed (no allocation when it already has the model's sizes).
   void allocate(const RobotModel& model, const DynamicsWorkspace& ws,
                 const Eigen::Ref<const VecX>& tau, AllocationResult& out);
+  /// The part of allocate() a controller needs: out.u_command, damping_squared and
+  /// min_singular_value only (u, tau_achievable and tau_applied are left as they are; the
+  /// plant saturates and applies u itself). The same numbers as allocate().
+  void allocateCommand(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& tau,
+                       AllocationResult& out);
 
  private:
   AllocationOptions options_;
   int nv_ = 6, nt_ = 0, nj_ = 0;
-  MatX T_;     // 6 x k
-  Mat6 gram_;  // T T^T + q I
+  Mat6 gram_;         // T T^T + q I (lower triangle)
+  Mat6 gram_factor_;  // its LDL^T factor
   Vec6 y_;     // (T T^T + q I)^-1 tau_b
   Eigen::LDLT<Mat6> ldlt_;
   Eigen::SelfAdjointEigenSolver<Mat6> eig_;

@@ -8,6 +8,13 @@ namespace aiauv {
 /// sum_i J_i^T [e_k; r_k x e_k] for thruster k on link i. Requires updateKinematics.
 void computeActuationMatrix(const RobotModel& model, DynamicsWorkspace& ws);
 
+/// tau = B u for B = ws.actuation_matrix as computeActuationMatrix forms it: [T 0; T_q I] with
+/// num_thrusters columns [T; T_q], so tau = [T f; T_q f + u_q] (the zero block and the identity
+/// are not multiplied: 14 x 7 products instead of 14 x 15 for the Eelume). u: dim thrusters +
+/// joints, tau: dim nv; tau must not alias u.
+void applyActuationMatrix(const MatX& B, int num_thrusters, const Eigen::Ref<const VecX>& u,
+                          Eigen::Ref<VecX> tau);
+
 /// Rank of the 6 x thrusters block T(q) of ws.actuation_matrix (SVD, relative tolerance).
 int thrusterMatrixRank(const RobotModel& model, const DynamicsWorkspace& ws, double rel_tol = 1e-9);
 
