@@ -98,6 +98,31 @@ TEST_P(ArticulatedBody, NonFiniteJointAngleThrows) {
   EXPECT_THROW(forwardDynamics(model_, ws_, s, tau, zeta_dot), NumericalError);
 }
 
+// updateKinematics composes the joints' plane rotations and offsets along x without the
+// products with their zeros (TreeEdge::shape): every pose, joint point and axis equals the
+// general composition T_world_parent * T_parent_link to the bit (+0 == -0).
+TEST_P(ArticulatedBody, ShapedPosesEqualTheGeneralComposition) {
+  VecX tau;
+  for (int n = 0; n < kSamples; ++n) {
+    const PlantState s = sample(n, tau);
+    updateKinematics(model_, ws_, s.config);
+    for (size_t k = 1; k < model_.tree().size(); ++k) {
+      const TreeEdge& e = model_.tree()[k];
+      const Transform& T_wp = ws_.T_world_link[e.tree_parent];
+      const Transform T_wl = T_wp * ws_.T_parent_link[e.link];
+      const Vec3 point = T_wp.apply(e.pre.p);
+      const Vec3 axis = T_wp.R * (e.pre.R * e.axis);
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c)
+          EXPECT_EQ(ws_.T_world_link[e.link].R(r, c), T_wl.R(r, c)) << "link " << e.link;
+        EXPECT_EQ(ws_.T_world_link[e.link].p[r], T_wl.p[r]) << "link " << e.link;
+        EXPECT_EQ(ws_.joint_point_world[e.joint][r], point[r]) << "joint " << e.joint;
+        EXPECT_EQ(ws_.joint_axis_world[e.joint][r], axis[r]) << "joint " << e.joint;
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Dynamics, ArticulatedBody, ::testing::ValuesIn(allRobotCases()),
                          RobotCaseName());
 

@@ -1,5 +1,6 @@
 // Spatial inertia transforms (math/spatial.hpp) against their definition I_A = X^T I_B X with
 // X = [R^T, -R^T S(p); 0, R^T] the matrix of twistToChild, formed densely here.
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -56,6 +57,50 @@ TEST(SpatialInertia, IsTheCongruenceByTheTwistTransform) {
     Tx.p = Vec3(T.p.x(), 0.0, 0.0);
     const Mat6 Xx = twistToChildMatrix(Tx);
     EXPECT_MATRIX_NEAR(inertiaToParent(Tx, I_B), Xx.transpose() * I_B * Xx, 1e-12);
+  }
+}
+
+/// A rotation about coordinate axis a by angle q with exact zeros and one, as a joint's.
+Mat3 planeRotation(int a, double q) {
+  const int i = (a + 1) % 3, j = (a + 2) % 3;
+  Mat3 R = Mat3::Zero();
+  R(a, a) = 1.0;
+  R(i, i) = R(j, j) = std::cos(q);
+  R(j, i) = std::sin(q);
+  R(i, j) = -std::sin(q);
+  return R;
+}
+
+/// Entry by entry with ==, so that a difference in the last bit fails (+0 == -0 passes).
+template <typename A, typename B>
+void expectBitIdentical(const A& a, const B& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size());
+  for (Eigen::Index k = 0; k < a.size(); ++k)
+    EXPECT_EQ(a.data()[k], b.data()[k]) << what << " entry " << k;
+}
+
+// The shaped transforms of the joints (plane rotation, offset along x) give the general
+// transforms' results to the bit: the products they skip only added exact zeros.
+TEST(SpatialShapedTransforms, EqualTheGeneralOnesBitForBit) {
+  std::mt19937 rng(18u);
+  for (int k = 0; k < 50; ++k) {
+    const double q = 3.0 * (randomVector(rng, 1, 1.0))[0];
+    const Vec6 nu = randomVector(rng, 6, 2.0);
+    const Vec3 v = nu.head<3>();
+    for (int axis = 0; axis < 3; ++axis) {
+      Transform T;
+      T.R = planeRotation(axis, q);
+      const Vec3 Rv = T.R * v, Rtv = T.R.transpose() * v;
+      expectBitIdentical(planeRotate(T.R, axis, v), Rv, "R v");
+      expectBitIdentical(planeRotateTransposed(T.R, axis, v), Rtv, "R^T v");
+      for (bool along_x : {false, true}) {
+        T.p = randomVector(rng, 3, 1.5);
+        if (along_x) T.p.tail<2>().setZero();
+        const TransformShape shape{axis, along_x};
+        expectBitIdentical(twistToChild(T, nu, shape), twistToChild(T, nu), "twistToChild");
+        expectBitIdentical(wrenchToParent(T, nu, shape), wrenchToParent(T, nu), "wrenchToParent");
+      }
+    }
   }
 }
 

@@ -35,6 +35,14 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
       U.noalias() = I_A * S;
       D = S.dot(U);
       u -= S.dot(p_A);
+    } else if (e.coordinate_axis >= 0) {
+      // A coordinate-axis joint at the link origin, S = s e_c: U is a column of I^A, D and
+      // S^T p^A single entries (the products with S's zeros added nothing).
+      const int c = 3 + e.coordinate_axis;
+      const double s = S[c];
+      U = s * I_A.col(c);
+      D = s * U[c];
+      u -= s * p_A[c];
     } else {
       // A joint at the link origin: S = [0; axis], half the products.
       const Vec3 axis = S.tail<3>();
@@ -50,10 +58,9 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
     I_A.noalias() -= (D_inv * U) * U.transpose();
     p_A.noalias() += (u * D_inv) * U;
     // Edges without fixed rotations rotate about their (coordinate) joint axis only.
-    const int axis = (e.pre_rotation_identity && !e.has_post) ? e.coordinate_axis : -1;
     const Transform& T = ws.T_parent_link[e.link];
-    addInertiaToParent(T, I_A, axis, ws.articulated_inertia[e.tree_parent]);
-    ws.articulated_bias[e.tree_parent] += wrenchToParent(T, p_A);
+    addInertiaToParent(T, I_A, e.shape.axis, ws.articulated_inertia[e.tree_parent]);
+    ws.articulated_bias[e.tree_parent] += wrenchToParent(T, p_A, e.shape);
   }
   // The floating base: I^A_b a_b = tau_b - p^A_b (the factor overwrites I^A_b, scratch).
   Vec6& a_base = ws.link_accel[base];
@@ -65,7 +72,7 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
   for (int k = 1; k < n_edges; ++k) {
     const TreeEdge& e = tree[k];
     Vec6& a = ws.link_accel[e.link];
-    a = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent]);
+    a = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent], e.shape);
     const double q_ddot = (ws.articulated_u[e.joint] - ws.articulated_U[e.joint].dot(a)) *
                           ws.articulated_D_inv[e.joint];
     zeta_dot[6 + e.joint] = q_ddot;

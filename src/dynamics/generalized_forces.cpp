@@ -48,7 +48,7 @@ void projectLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws, Eigen::
     const TreeEdge& e = tree[k];
     const Vec6& f = ws.link_wrench[e.link];
     tau[6 + e.joint] = e.motion_subspace.dot(f);
-    ws.link_wrench[e.tree_parent] += wrenchToParent(ws.T_parent_link[e.link], f);
+    ws.link_wrench[e.tree_parent] += wrenchToParent(ws.T_parent_link[e.link], f, e.shape);
   }
   tau.head<6>() = ws.link_wrench[model.baseLink()];
 }
@@ -91,8 +91,9 @@ void inverseDynamics(const RobotModel& model, DynamicsWorkspace& ws,
   ws.link_accel[base] = zeta_dot.head<6>();
   for (size_t k = 1; k < tree.size(); ++k) {
     const TreeEdge& e = tree[k];
-    ws.link_accel[e.link] = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent]) +
-                            e.motion_subspace * zeta_dot[6 + e.joint];
+    ws.link_accel[e.link] =
+        twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent], e.shape) +
+        e.motion_subspace * zeta_dot[6 + e.joint];
   }
   for (int i = 0; i < model.numLinks(); ++i)
     ws.link_accel[i] += ws.nu_dot_bias_link[i];

@@ -44,11 +44,30 @@ void updateKinematics(const RobotModel& model, DynamicsWorkspace& ws, const Conf
     T.p = e.pre.p;
     if (e.has_post) T = T * e.post;
     const Transform& T_wp = ws.T_world_link[e.tree_parent];
-    ws.T_world_link[e.link] = T_wp * T;
-    // The joint frame (after `pre`) holds the axis; its origin lies on the axis.
-    ws.joint_point_world[e.joint] = T_wp.apply(e.pre.p);
-    ws.joint_axis_world[e.joint].noalias() =
-        T_wp.R * (e.pre_rotation_identity ? e.axis : Vec3(e.pre.R * e.axis));
+    Transform& T_wl = ws.T_world_link[e.link];
+    if (e.shape.axis < 0) {
+      T_wl = T_wp * T;
+    } else {
+      // T = [plane rotation about axis a, pre.p]: R_wp R mixes two of R_wp's columns and
+      // keeps the third; with p along x, R_wp p is a scaled column (the same sums without
+      // the products with T's zeros and ones).
+      const int a = e.shape.axis, i = (a + 1) % 3, j = (a + 2) % 3;
+      T_wl.R.col(a) = T_wp.R.col(a);
+      T_wl.R.col(i) = T_wp.R.col(i) * T.R(i, i) + T_wp.R.col(j) * T.R(j, i);
+      T_wl.R.col(j) = T_wp.R.col(i) * T.R(i, j) + T_wp.R.col(j) * T.R(j, j);
+      if (e.shape.along_x)
+        T_wl.p = T_wp.R.col(0) * T.p.x() + T_wp.p;
+      else
+        T_wl.p = T_wp.R * T.p + T_wp.p;
+    }
+    // The joint frame (after `pre`) holds the axis; its origin lies on the axis (without a
+    // post transform, the link's origin).
+    ws.joint_point_world[e.joint] = e.has_post ? T_wp.apply(e.pre.p) : T_wl.p;
+    if (e.pre_rotation_identity && e.coordinate_axis >= 0)
+      ws.joint_axis_world[e.joint] = T_wp.R.col(e.coordinate_axis) * e.axis[e.coordinate_axis];
+    else
+      ws.joint_axis_world[e.joint].noalias() =
+          T_wp.R * (e.pre_rotation_identity ? e.axis : Vec3(e.pre.R * e.axis));
   }
 }
 
@@ -63,8 +82,8 @@ void updateVelocities(const RobotModel& model, DynamicsWorkspace& ws,
     const Transform& T = ws.T_parent_link[e.link];
     Vec6& nu = ws.nu_link[e.link];
     Vec6& nu_dot_bias = ws.nu_dot_bias_link[e.link];
-    nu = twistToChild(T, ws.nu_link[e.tree_parent]);
-    nu_dot_bias = twistToChild(T, ws.nu_dot_bias_link[e.tree_parent]);
+    nu = twistToChild(T, ws.nu_link[e.tree_parent], e.shape);
+    nu_dot_bias = twistToChild(T, ws.nu_dot_bias_link[e.tree_parent], e.shape);
     if (e.has_post) {
       const Vec6 joint_twist = e.motion_subspace * zeta[6 + e.joint];
       nu += joint_twist;

@@ -283,6 +283,10 @@ void RobotModel::buildTree() {
           e.axis_sign = e.axis[c] > 0.0 ? 1.0 : -1.0;
         }
       }
+      if (e.pre_rotation_identity && !e.has_post && e.coordinate_axis >= 0) {
+        e.shape.axis = e.coordinate_axis;
+        e.shape.along_x = e.pre.p.y() == 0.0 && e.pre.p.z() == 0.0;
+      }
       support_[child] = support_[parent];
       support_[child].push_back(j);
       tree_index_of_link_[child] = static_cast<int>(tree_.size());

@@ -55,6 +55,101 @@ inline Vec6 wrenchToParent(const Transform& T_AB, const Vec6& f_B) {
   return out;
 }
 
+/// What is known in advance about a transform T_AB (a joint's, from the model): R a rotation
+/// about coordinate axis `axis` (0, 1, 2; -1: a general rotation) and, with along_x, an offset
+/// p = (p_x, 0, 0). The shaped transforms below skip the products with R's and p's structural
+/// zeros and ones; the sums they leave out added exact zeros, so the results are the same.
+struct TransformShape {
+  int axis = -1;
+  bool along_x = false;
+};
+
+namespace spatial_detail {
+
+/// R v (Transposed: R^T v) for a rotation R about coordinate axis A (the identity outside the
+/// plane of i = A + 1, j = A + 2 mod 3): 4 products instead of 9, with constant indices.
+template <int A, bool Transposed>
+inline Vec3 planeRotate(const Mat3& R, const Vec3& v) {
+  constexpr int i = (A + 1) % 3, j = (A + 2) % 3;
+  Vec3 out;
+  out[A] = v[A];
+  out[i] = R(i, i) * v[i] + (Transposed ? R(j, i) : R(i, j)) * v[j];
+  out[j] = (Transposed ? R(i, j) : R(j, i)) * v[i] + R(j, j) * v[j];
+  return out;
+}
+
+template <int A, bool AlongX>
+inline Vec6 twistToChildShaped(const Transform& T_AB, const Vec6& nu_A) {
+  const Vec3 w = nu_A.tail<3>();
+  Vec3 v = nu_A.head<3>();
+  if constexpr (AlongX) {  // w x (p_x, 0, 0) = (0, w_z p_x, -w_y p_x)
+    v.y() += w.z() * T_AB.p.x();
+    v.z() -= w.y() * T_AB.p.x();
+  } else {
+    v += w.cross(T_AB.p);
+  }
+  Vec6 out;
+  out.head<3>() = planeRotate<A, true>(T_AB.R, v);
+  out.tail<3>() = planeRotate<A, true>(T_AB.R, w);
+  return out;
+}
+
+template <int A, bool AlongX>
+inline Vec6 wrenchToParentShaped(const Transform& T_AB, const Vec6& f_B) {
+  Vec6 out;
+  out.head<3>() = planeRotate<A, false>(T_AB.R, f_B.head<3>());
+  out.tail<3>() = planeRotate<A, false>(T_AB.R, f_B.tail<3>());
+  if constexpr (AlongX) {  // (p_x, 0, 0) x F = (0, -p_x F_z, p_x F_y)
+    out[4] -= T_AB.p.x() * out[2];
+    out[5] += T_AB.p.x() * out[1];
+  } else {
+    out.tail<3>() += T_AB.p.cross(out.head<3>());
+  }
+  return out;
+}
+
+}  // namespace spatial_detail
+
+/// R v and R^T v for a rotation R about coordinate axis a (0, 1, 2).
+inline Vec3 planeRotate(const Mat3& R, int a, const Vec3& v) {
+  using spatial_detail::planeRotate;
+  return a == 0 ? planeRotate<0, false>(R, v)
+                : a == 1 ? planeRotate<1, false>(R, v) : planeRotate<2, false>(R, v);
+}
+inline Vec3 planeRotateTransposed(const Mat3& R, int a, const Vec3& v) {
+  using spatial_detail::planeRotate;
+  return a == 0 ? planeRotate<0, true>(R, v)
+                : a == 1 ? planeRotate<1, true>(R, v) : planeRotate<2, true>(R, v);
+}
+
+/// twistToChild for a transform of known shape (see TransformShape).
+inline Vec6 twistToChild(const Transform& T_AB, const Vec6& nu_A, TransformShape shape) {
+  using namespace spatial_detail;
+  switch (2 * shape.axis + (shape.along_x ? 1 : 0)) {
+    case 0: return twistToChildShaped<0, false>(T_AB, nu_A);
+    case 1: return twistToChildShaped<0, true>(T_AB, nu_A);
+    case 2: return twistToChildShaped<1, false>(T_AB, nu_A);
+    case 3: return twistToChildShaped<1, true>(T_AB, nu_A);
+    case 4: return twistToChildShaped<2, false>(T_AB, nu_A);
+    case 5: return twistToChildShaped<2, true>(T_AB, nu_A);
+    default: return twistToChild(T_AB, nu_A);
+  }
+}
+
+/// wrenchToParent for a transform of known shape (see TransformShape).
+inline Vec6 wrenchToParent(const Transform& T_AB, const Vec6& f_B, TransformShape shape) {
+  using namespace spatial_detail;
+  switch (2 * shape.axis + (shape.along_x ? 1 : 0)) {
+    case 0: return wrenchToParentShaped<0, false>(T_AB, f_B);
+    case 1: return wrenchToParentShaped<0, true>(T_AB, f_B);
+    case 2: return wrenchToParentShaped<1, false>(T_AB, f_B);
+    case 3: return wrenchToParentShaped<1, true>(T_AB, f_B);
+    case 4: return wrenchToParentShaped<2, false>(T_AB, f_B);
+    case 5: return wrenchToParentShaped<2, true>(T_AB, f_B);
+    default: return wrenchToParent(T_AB, f_B);
+  }
+}
+
 /// Motion cross product nu x m (the spatial "ad" operator): the rate of change of a motion
 /// vector m fixed in a frame moving with twist nu. [w x m_v + v x m_w; w x m_w].
 inline Vec6 motionCross(const Vec6& nu, const Vec6& m) {

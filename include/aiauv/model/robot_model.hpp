@@ -117,6 +117,10 @@ struct TreeEdge {
   int coordinate_axis = -1;
   double axis_sign = 1.0;
   Vec6 motion_subspace = Vec6::Zero();  ///< S: relative twist per unit joint rate, link frame
+  /// The structure of the parent -> link transform: a plane rotation about coordinate_axis
+  /// when pre.R = I and there is no post (the Eelume's joints), an offset along x when also
+  /// pre.p = (p_x, 0, 0).
+  TransformShape shape;
 };
 
 class RobotModel {
