@@ -53,7 +53,7 @@ void BM_ForwardDynamics(benchmark::State& bench) {
     const PlantState& s = states[i++ % states.size()];
     updateKinematics(model, ws, s.config);
     computeActuationMatrix(model, ws);
-    tau.noalias() = ws.actuation_matrix * u;
+    applyActuationMatrix(ws.actuation_matrix, model.numThrusters(), u, tau);  // as the plant does
     forwardDynamicsAfterKinematics(model, ws, s.zeta, tau, zeta_dot);
     benchmark::DoNotOptimize(zeta_dot.data());
   }

@@ -164,7 +164,7 @@ void BM_OurForwardDynamics(benchmark::State& bench) {
   for (auto _ : bench) {
     updateKinematics(model, ws, s.config);
     computeActuationMatrix(model, ws);
-    tau.noalias() = ws.actuation_matrix * u;
+    applyActuationMatrix(ws.actuation_matrix, model.numThrusters(), u, tau);  // as the plant does
     forwardDynamicsAfterKinematics(model, ws, s.zeta, tau, zeta_dot);
     benchmark::DoNotOptimize(zeta_dot.data());
   }
