@@ -4,42 +4,9 @@
 
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
+#include "aiauv/math/small_spd.hpp"
 
 namespace aiauv {
-namespace {
-
-/// Solves A x = b in place for a symmetric positive definite 6 x 6 A (lower triangle read,
-/// overwritten with the unit factor L of A = L D L^T). LDL^T with the pivots' reciprocals kept:
-/// no square roots and 6 divisions (the base's solve sits on the critical path of every
-/// evaluation; a Cholesky LL^T with divisions in both substitutions took ~10 % of it). False
-/// if a pivot is not positive or not finite (a NaN anywhere reaches a later pivot).
-bool solveSpd6InPlace(Mat6& A, Vec6& b) {
-  double d_inv[6];
-  for (int j = 0; j < 6; ++j) {
-    const double d = A(j, j);
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    d_inv[j] = 1.0 / d;
-    // Trailing update with the unscaled column c = d L(:, j): A(i, k) -= c_i c_k / d.
-    for (int k = j + 1; k < 6; ++k) {
-      const double l_kj = A(k, j) * d_inv[j];
-      for (int i = k; i < 6; ++i)
-        A(i, k) -= A(i, j) * l_kj;
-    }
-    for (int i = j + 1; i < 6; ++i)
-      A(i, j) *= d_inv[j];
-  }
-  for (int j = 0; j < 6; ++j)  // L y = b
-    for (int i = j + 1; i < 6; ++i)
-      b[i] -= A(i, j) * b[j];
-  for (int j = 0; j < 6; ++j)  // D z = y
-    b[j] *= d_inv[j];
-  for (int j = 5; j >= 0; --j)  // L^T x = z
-    for (int i = j + 1; i < 6; ++i)
-      b[j] -= A(i, j) * b[i];
-  return true;
-}
-
-}  // namespace
 
 void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& ws,
                                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot) {
@@ -68,6 +35,14 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
       U.noalias() = I_A * S;
       D = S.dot(U);
       u -= S.dot(p_A);
+    } else if (e.coordinate_axis >= 0) {
+      // A coordinate-axis joint at the link origin, S = s e_c: U is a column of I^A, D and
+      // S^T p^A single entries (the products with S's zeros added nothing).
+      const int c = 3 + e.coordinate_axis;
+      const double s = S[c];
+      U = s * I_A.col(c);
+      D = s * U[c];
+      u -= s * p_A[c];
     } else {
       // A joint at the link origin: S = [0; axis], half the products.
       const Vec3 axis = S.tail<3>();
@@ -83,10 +58,9 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
     I_A.noalias() -= (D_inv * U) * U.transpose();
     p_A.noalias() += (u * D_inv) * U;
     // Edges without fixed rotations rotate about their (coordinate) joint axis only.
-    const int axis = (e.pre_rotation_identity && !e.has_post) ? e.coordinate_axis : -1;
     const Transform& T = ws.T_parent_link[e.link];
-    addInertiaToParent(T, I_A, axis, ws.articulated_inertia[e.tree_parent]);
-    ws.articulated_bias[e.tree_parent] += wrenchToParent(T, p_A);
+    addInertiaToParent(T, I_A, e.shape.axis, ws.articulated_inertia[e.tree_parent]);
+    ws.articulated_bias[e.tree_parent] += wrenchToParent(T, p_A, e.shape);
   }
   // The floating base: I^A_b a_b = tau_b - p^A_b (the factor overwrites I^A_b, scratch).
   Vec6& a_base = ws.link_accel[base];
@@ -98,7 +72,7 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
   for (int k = 1; k < n_edges; ++k) {
     const TreeEdge& e = tree[k];
     Vec6& a = ws.link_accel[e.link];
-    a = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent]);
+    a = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent], e.shape);
     const double q_ddot = (ws.articulated_u[e.joint] - ws.articulated_U[e.joint].dot(a)) *
                           ws.articulated_D_inv[e.joint];
     zeta_dot[6 + e.joint] = q_ddot;
