@@ -30,54 +30,19 @@ void linkJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int 
 
 void pointJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int link,
                        const Vec3& r_link_m, Eigen::Ref<MatX> J_dot) {
-  // pointJacobian forms each column in the inertial frame, (l_k; a_k) with l_k = a_k x (p - o_k)
-  // for a rotation about the axis a_k through o_k and l_k = d_k for a translation, and rotates it
-  // into the link frame: J = R^T J_w. Hence J_dot = R^T (J_w_dot - omega_i x J_w) block by
-  // block, with a_dot = omega_c x a (the axis is fixed in the body c that carries it), o_dot and
-  // p_dot the velocities of those points.
-  const Transform& T_wi = ws.T_world_link[link];
-  const int base = model.baseLink();
-  const Mat3 Rt = T_wi.R.transpose();
-  const WorldMotion mi = worldMotion(ws, link), mb = worldMotion(ws, base);
-  const Vec3 p = T_wi.apply(r_link_m);
-  const Vec3 p_dot = mi.pointVelocity(p);
-  const Mat3& R_b = ws.T_world_link[base].R;
-  const Vec3 d = p - mb.origin, d_dot = p_dot - mb.v_origin;
-  J_dot.setZero();
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 a = R_b.col(k), a_dot = mb.omega.cross(a);
-    // Base translation along a: l = a.
-    J_dot.block<3, 1>(0, k).noalias() = Rt * (a_dot - mi.omega.cross(a));
-    // Base rotation about a through the base origin: l = a x d.
-    const Vec3 l = a.cross(d);
-    const Vec3 l_dot = a_dot.cross(d) + a.cross(d_dot);
-    J_dot.block<3, 1>(0, 3 + k).noalias() = Rt * (l_dot - mi.omega.cross(l));
-    J_dot.block<3, 1>(3, 3 + k).noalias() = Rt * (a_dot - mi.omega.cross(a));
-  }
-  // The joints on the path from the link to the base: each edge's child carries the axis (the
-  // axis and the points on it move alike with the edge's parent and child).
-  const auto& tree = model.tree();
-  for (int k = model.treeIndexOfLink(link); tree[static_cast<size_t>(k)].joint >= 0;
-       k = model.treeIndexOfLink(tree[static_cast<size_t>(k)].tree_parent)) {
-    const TreeEdge& e = tree[static_cast<size_t>(k)];
-    const int j = e.joint;
-    const WorldMotion mc = worldMotion(ws, e.link);
-    const Vec3& a = ws.joint_axis_world[j];
-    const Vec3& o = ws.joint_point_world[j];
-    const Vec3 a_dot = mc.omega.cross(a);
-    const Vec3 r = p - o, r_dot = p_dot - mc.pointVelocity(o);
-    const Vec3 l = a.cross(r);
-    const Vec3 l_dot = a_dot.cross(r) + a.cross(r_dot);
-    J_dot.block<3, 1>(0, 6 + j).noalias() = Rt * (l_dot - mi.omega.cross(l));
-    J_dot.block<3, 1>(3, 6 + j).noalias() = Rt * (a_dot - mi.omega.cross(a));
-  }
+  pointJacobianFromLinkRate(model, ws, model.baseLink(), link, r_link_m, J_dot);
 }
 
 void pointJacobianFromLinkRate(const RobotModel& model, const DynamicsWorkspace& ws, int root,
                                int link, const Vec3& r_link_m, Eigen::Ref<MatX> J_dot,
                                JacobianBlocks blocks) {
-  // pointJacobianRate with the root link in the base's place (its axes R_c e_k move with
-  // omega_c, its origin with v_c) and the joints between the two links with their signs.
+  // pointJacobianFromLink forms each column in the inertial frame, (l_k; a_k) with
+  // l_k = a_k x (p - o_k) for a rotation about the axis a_k through o_k and l_k = d_k for a
+  // translation, and rotates it into the link frame: J = R^T J_w. Hence
+  // J_dot = R^T (J_w_dot - omega_i x J_w) block by block, with a_dot = omega_c x a (the axis is
+  // fixed in the body c that carries it), o_dot and p_dot the velocities of those points. The
+  // root's axes R_c e_k move with omega_c, its origin with v_c; the joints between the two links
+  // come with their signs.
   const bool linear = (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kLinear)) != 0;
   const bool angular =
       (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kAngular)) != 0;

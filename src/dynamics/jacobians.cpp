@@ -12,21 +12,9 @@ void linkJacobian(const RobotModel& model, const DynamicsWorkspace& ws, int link
 
 void pointJacobian(const RobotModel& model, const DynamicsWorkspace& ws, int link,
                    const Vec3& r_link_m, Eigen::Ref<MatX> J) {
-  // Geometric Jacobian in the inertial frame, rotated into the link frame at the end.
-  const Transform& T_wi = ws.T_world_link[link];
-  const Transform& T_wb = ws.T_world_link[model.baseLink()];
-  const Vec3 p = T_wi.apply(r_link_m);
-  const Mat3 Rt = T_wi.R.transpose();
-  J.setZero();
-  const Mat3 R_ib = Rt * T_wb.R;
-  J.topLeftCorner<3, 3>() = R_ib;
-  J.block<3, 3>(0, 3).noalias() = -Rt * skew(p - T_wb.p) * T_wb.R;
-  J.block<3, 3>(3, 3) = R_ib;
-  for (int j : model.supportingJoints(link)) {
-    const Vec3& a = ws.joint_axis_world[j];
-    J.block<3, 1>(0, 6 + j).noalias() = Rt * a.cross(p - ws.joint_point_world[j]);
-    J.block<3, 1>(3, 6 + j).noalias() = Rt * a;
-  }
+  // The geometric Jacobian is the re-rooted one with the base as the root: the base's twist
+  // carried to the point plus every joint supporting the link (all with sign +1).
+  pointJacobianFromLink(model, ws, model.baseLink(), link, r_link_m, J);
 }
 
 void pointJacobianFromLink(const RobotModel& model, const DynamicsWorkspace& ws, int root,
