@@ -23,6 +23,7 @@
 #include "aiauv/kinematic_control/srmtp.hpp"
 #include "aiauv/math/dense_cholesky.hpp"
 #include "kinematic_control/small_gram.hpp"
+#include "support/task_specs.hpp"
 #include "support/test_robots.hpp"
 
 namespace aiauv::test {
@@ -212,24 +213,6 @@ TEST(SrmtpSmallGram, ReRootedPointJacobianIsTheModelJacobianTimesTInverse) {
   }
 }
 
-TaskSpec linkTask(const std::string& name, TaskType type, int link, std::vector<int> components,
-                  PositionErrorFrame frame, OrientationJacobian rows, int priority,
-                  const Vec3& point = Vec3::Zero()) {
-  TaskSpec s;
-  s.name = name;
-  s.type = type;
-  s.link = link;
-  s.components = std::move(components);
-  s.position_frame = frame;
-  s.orientation_jacobian = rows;
-  s.point_m = point;
-  const int dim = s.components.empty() ? (type == TaskType::kLinkPose ? 6 : 3)
-                                       : static_cast<int>(s.components.size());
-  s.gain = VecX::LinSpaced(dim, 0.3, 0.9);
-  s.priority = priority;
-  return s;
-}
-
 TaskSpec jointTask(std::vector<int> joints, int priority) {
   TaskSpec s;
   s.name = "joints";
@@ -294,12 +277,12 @@ TEST_F(SrmtpFastPath, ClosedFormJacobiansEqualTheModelJacobianTimesTInverse) {
   using O = OrientationJacobian;
   const Vec3 r(0.11, -0.05, 0.02);
   const std::vector<TaskSpec> specs = {
-      linkTask("pose_link", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
-      linkTask("pose_inertial", TaskType::kLinkPose, kCentre, {0, 2, 3, 5}, F::kInertial,
+      taskSpec("pose_link", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
+      taskSpec("pose_inertial", TaskType::kLinkPose, kCentre, {0, 2, 3, 5}, F::kInertial,
                O::kAnalytic, 2, r),
-      linkTask("point", TaskType::kLinkPosition, kCentre, {}, F::kLink, O::kBodyRates, 3, r),
-      linkTask("rpy", TaskType::kLinkOrientation, kCentre, {0, 1}, F::kLink, O::kAnalytic, 4),
-      linkTask("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink, O::kBodyRates, 5),
+      taskSpec("point", TaskType::kLinkPosition, kCentre, {}, F::kLink, O::kBodyRates, 3, r),
+      taskSpec("rpy", TaskType::kLinkOrientation, kCentre, {0, 1}, F::kLink, O::kAnalytic, 4),
+      taskSpec("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink, O::kBodyRates, 5),
       jointTask({1, 6}, 6)};
   Srmtp srmtp = make(specs, NullSpaceMode::kStacked, kCentre);
   MatX T, scratch(6, model_.numVelocities());
@@ -336,13 +319,13 @@ TEST_F(SrmtpFastPath, EqualsTheExplicitPathFromFullRankToRankDeficientStacks) {
                      " coordinates " + std::to_string(coordinate_link));
         const bool per_level = mode == NullSpaceMode::kPerLevel;
         const std::vector<TaskSpec> specs = {
-            linkTask("pose", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
-            linkTask("point", TaskType::kLinkPosition, kCentre, {}, F::kInertial, O::kBodyRates,
+            taskSpec("pose", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
+            taskSpec("point", TaskType::kLinkPosition, kCentre, {}, F::kInertial, O::kBodyRates,
                      per_level ? 1 : 2, Vec3(0.0, h, 0.0)),
-            linkTask("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink,
-                     O::kAnalytic, per_level ? 2 : 3),
-            linkTask("back", TaskType::kLinkPosition, kBack, {0, 2}, F::kInertial,
-                     O::kBodyRates, per_level ? 2 : 4, Vec3(0.1, 0.0, 0.0)),
+            taskSpec("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink, O::kAnalytic,
+                     per_level ? 2 : 3),
+            taskSpec("back", TaskType::kLinkPosition, kBack, {0, 2}, F::kInertial, O::kBodyRates,
+                     per_level ? 2 : 4, Vec3(0.1, 0.0, 0.0)),
             jointTask({3, 7}, per_level ? 3 : 5)};
         Srmtp srmtp = make(specs, mode, coordinate_link);
         for (int trial = 0; trial < 3; ++trial) {
@@ -361,9 +344,9 @@ TEST_F(SrmtpFastPath, DampingAroundTheThresholdEqualsTheExplicitPath) {
   using F = PositionErrorFrame;
   using O = OrientationJacobian;
   const std::vector<TaskSpec> specs = {
-      linkTask("point", TaskType::kLinkPosition, kFront, {}, F::kInertial, O::kBodyRates, 1,
+      taskSpec("point", TaskType::kLinkPosition, kFront, {}, F::kInertial, O::kBodyRates, 1,
                Vec3(0.2, 0.0, 0.0)),
-      linkTask("rpy", TaskType::kLinkOrientation, kBack, {}, F::kLink, O::kAnalytic, 2),
+      taskSpec("rpy", TaskType::kLinkOrientation, kBack, {}, F::kLink, O::kAnalytic, 2),
       jointTask({0, 1, 2, 3, 4, 5, 6, 7}, 3)};
   for (int trial = 0; trial < 4; ++trial) {
     const Configuration c =

@@ -36,6 +36,7 @@
 #include "aiauv/math/rotation.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/sim_support.hpp"
+#include "support/task_specs.hpp"
 #include "support/test_robots.hpp"
 
 namespace aiauv::test {
@@ -175,19 +176,6 @@ std::string caseName(const ::testing::TestParamInfo<SrmtpCase>& info) {
          damping[static_cast<int>(c.damping)] + "Stack" + std::to_string(c.stack);
 }
 
-TaskSpec spec(const std::string& name, TaskType type, int link, std::vector<int> components,
-              int dim, PositionErrorFrame frame, OrientationJacobian rows, int priority) {
-  TaskSpec s;
-  s.name = name;
-  s.type = type;
-  s.link = link;
-  s.components = std::move(components);
-  s.position_frame = frame;
-  s.orientation_jacobian = rows;
-  s.gain = VecX::LinSpaced(dim, 0.3, 0.9);
-  s.priority = priority;
-  return s;
-}
 
 // One task of every type (taskTypeNames() lists them; a new type fails here until it has a
 // case), in two forms per stack. Priorities: distinct in the stacked mode, shared in per-level.
@@ -200,23 +188,24 @@ std::vector<TaskSpec> taskStack(const RobotModel& model, int stack, NullSpaceMod
     const auto type = static_cast<TaskType>(k);
     switch (type) {
       case TaskType::kLinkPose:
-        specs.push_back(spec("pose", type, kCentre, {}, 6, a ? F::kLink : F::kInertial,
-                             a ? O::kBodyRates : O::kAnalytic, 1));
+        specs.push_back(taskSpec("pose", type, kCentre, {}, a ? F::kLink : F::kInertial,
+                                 a ? O::kBodyRates : O::kAnalytic, 1));
         break;
       case TaskType::kLinkOrientation:
-        specs.push_back(a ? spec("front", type, kFront, {1, 2}, 2, F::kLink, O::kAnalytic, 2)
-                          : spec("front", type, kFront, {}, 3, F::kLink, O::kBodyRates, 2));
+        specs.push_back(a ? taskSpec("front", type, kFront, {1, 2}, F::kLink, O::kAnalytic, 2)
+                          : taskSpec("front", type, kFront, {}, F::kLink, O::kBodyRates, 2));
         break;
       case TaskType::kLinkPosition: {
-        TaskSpec s = a ? spec("back", type, kBack, {0, 2}, 2, F::kInertial, O::kBodyRates, 3)
-                       : spec("back", type, kBack, {}, 3, F::kLink, O::kBodyRates, 3);
+        TaskSpec s = a ? taskSpec("back", type, kBack, {0, 2}, F::kInertial, O::kBodyRates, 3)
+                       : taskSpec("back", type, kBack, {}, F::kLink, O::kBodyRates, 3);
         s.point_m = Vec3(0.12, -0.04, 0.03);
         specs.push_back(s);
         break;
       }
       case TaskType::kJointConfiguration:
-        specs.push_back(spec("joints", type, -1, a ? std::vector<int>{2, 5} : std::vector<int>{6},
-                             a ? 2 : 1, F::kLink, O::kBodyRates, 4));
+        specs.push_back(taskSpec("joints", type, -1,
+                                 a ? std::vector<int>{2, 5} : std::vector<int>{6}, F::kLink,
+                                 O::kBodyRates, 4));
         break;
       default:
         ADD_FAILURE() << "task type " << taskTypeNames()[k] << " has no case in this test";
@@ -224,18 +213,16 @@ std::vector<TaskSpec> taskStack(const RobotModel& model, int stack, NullSpaceMod
   }
   (void)model;
   if (stack == 0)  // a partial inertial pose at the lowest priority: projected by 12 rows
-    specs.push_back(spec("seventh", TaskType::kLinkPose, kSeventh, {0, 1, 3}, 3, F::kInertial,
-                         O::kAnalytic, 5));
+    specs.push_back(taskSpec("seventh", TaskType::kLinkPose, kSeventh, {0, 1, 3}, F::kInertial,
+                             O::kAnalytic, 5));
   if (stack == 2) {
     // Per-level only: the centre's orientation twice in level 1 (pose and orientation rows
     // coincide), so the stacked Jacobian projecting level 2 has rank 6 of 9 rows.
-    specs = {spec("pose", TaskType::kLinkPose, kCentre, {}, 6, F::kLink, O::kBodyRates, 1),
-             spec("centre_rpy", TaskType::kLinkOrientation, kCentre, {}, 3, F::kLink,
-                  O::kBodyRates, 1),
-             spec("front", TaskType::kLinkOrientation, kFront, {1, 2}, 2, F::kLink,
-                  O::kBodyRates, 2),
-             spec("joints", TaskType::kJointConfiguration, -1, {3}, 1, F::kLink, O::kBodyRates,
-                  2)};
+    specs = {
+        taskSpec("pose", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
+        taskSpec("centre_rpy", TaskType::kLinkOrientation, kCentre, {}, F::kLink, O::kBodyRates, 1),
+        taskSpec("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink, O::kBodyRates, 2),
+        taskSpec("joints", TaskType::kJointConfiguration, -1, {3}, F::kLink, O::kBodyRates, 2)};
   }
   if (mode == NullSpaceMode::kPerLevel && stack != 2)
     for (TaskSpec& s : specs)  // share levels: {1}, {2, 3}, {4, 5}
@@ -335,8 +322,8 @@ INSTANTIATE_TEST_SUITE_P(AllModes, SrmtpRate, ::testing::ValuesIn(srmtpCases()),
 TEST(SrmtpRateAtTheDampingThreshold, IsTheRightDerivative) {
   const RobotModel model = loadRobotModel(kTable1);
   DynamicsWorkspace ws(model);
-  TaskSpec s = spec("front", TaskType::kLinkOrientation, kFront, {2}, 1, PositionErrorFrame::kLink,
-                    OrientationJacobian::kBodyRates, 1);
+  TaskSpec s = taskSpec("front", TaskType::kLinkOrientation, kFront, {2}, PositionErrorFrame::kLink,
+                        OrientationJacobian::kBodyRates, 1);
   std::mt19937 rng(5);
   const Configuration c0 = moderateConfiguration(model, rng);
   const VecX zeta = randomZeta(model, rng, 0.7);
@@ -388,11 +375,10 @@ KinematicControlConfig filteredCaseStudy() {
   KinematicControlConfig cfg;
   cfg.srmtp.coordinate_link = kCentre;
   cfg.srmtp.feedforward = true;
-  cfg.tasks = {spec("pose", TaskType::kLinkPose, kCentre, {}, 6, F::kLink, O::kBodyRates, 1),
-               spec("front", TaskType::kLinkOrientation, kFront, {1, 2}, 2, F::kLink,
-                    O::kBodyRates, 2),
-               spec("back", TaskType::kLinkOrientation, kBack, {1, 2}, 2, F::kLink,
-                    O::kBodyRates, 2)};
+  cfg.tasks = {
+      taskSpec("pose", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
+      taskSpec("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink, O::kBodyRates, 2),
+      taskSpec("back", TaskType::kLinkOrientation, kBack, {1, 2}, F::kLink, O::kBodyRates, 2)};
   ReferenceFilterComponent filter;
   filter.natural_frequency_rad_s = 0.4;
   std::vector<ReferenceFilterComponent> pose_filter(6, filter);
