@@ -181,14 +181,14 @@ class CvodeIntegrator final : public Integrator {
     rhs_exception_ = nullptr;
     rhs_cause_.clear();
     interrupted_ = false;
-    stalled_at_s_ = -1.0;
+    stalled_ = false;
     const int flag = CVode(mem_, t_end, y_, &t_reached, CV_NORMAL);
     advanced_since_init_ = true;
     collectStats();
     if (flag < 0) {
       if (rhs_exception_) std::rethrow_exception(rhs_exception_);  // a programming error
       if (interrupted_) throw IntegrationInterrupted();
-      if (stalled_at_s_ >= 0.0) throw IntegrationError(stallMessage(), stalled_at_s_);
+      if (stalled_) throw IntegrationError(stallMessage(), stalled_at_s_);
       std::string msg = "CVODE failed (" + flagName(flag) + ")";
       // The cause first: the model's own error if the RHS failed, else CVODE's last message.
       if (!rhs_cause_.empty()) {
@@ -271,6 +271,7 @@ class CvodeIntegrator final : public Integrator {
     sunrealtype t_n = 0.0;
     CVodeGetCurrentTime(mem_, &t_n);
     if (!stall_.stalledAfterStep(t_n)) return false;
+    stalled_ = true;
     stalled_at_s_ = t_n;
     return true;
   }
@@ -336,7 +337,8 @@ class CvodeIntegrator final : public Integrator {
   bool interrupted_ = false;
   StallGuard stall_;
   long steps_seen_ = 0;        ///< CVODE's step count at the last RHS evaluation
-  double stalled_at_s_ = -1.0;  ///< where the stall guard ended the integration, or < 0
+  bool stalled_ = false;       ///< the stall guard ended the last advanceTo
+  double stalled_at_s_ = 0.0;  ///< the time of the step at which it did
 };
 
 }  // namespace
