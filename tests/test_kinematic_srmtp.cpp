@@ -26,6 +26,7 @@
 #include "aiauv/math/damping.hpp"
 #include "aiauv/math/rotation.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/task_specs.hpp"
 #include "support/test_robots.hpp"
 
 namespace aiauv::test {
@@ -73,13 +74,10 @@ class SrmtpCaseStudy : public ::testing::Test {
   SrmtpCaseStudy() : model_(loadRobotModel(kTable1)), ws_(model_) {}
 
   Srmtp make(const std::vector<TaskSpec>& specs, NullSpaceMode mode, int coordinate_link) const {
-    std::vector<Task> tasks;
-    for (const TaskSpec& s : specs)
-      tasks.emplace_back(model_, s);
     SrmtpSettings settings;
     settings.null_space = mode;
     settings.coordinate_link = coordinate_link;
-    return Srmtp(model_, std::move(tasks), settings);
+    return makeSrmtp(model_, specs, settings);
   }
 
   // The three case-study tasks with the given priorities of tasks 2 and 3.
@@ -480,10 +478,7 @@ TEST_F(SrmtpCaseStudy, DesiredOfTheWrongSizeIsRejected) {
   SrmtpSettings ff;
   ff.coordinate_link = kCentre;
   ff.feedforward = true;
-  std::vector<Task> tasks;
-  for (const TaskSpec& s : caseStudy(2, 2))
-    tasks.emplace_back(model_, s);
-  Srmtp with_ff(model_, tasks, ff);
+  Srmtp with_ff = makeSrmtp(model_, caseStudy(2, 2), ff);
   // No rates (or an empty rate for a task) = zero rate; a rate of the wrong size is an error.
   EXPECT_NO_THROW(with_ff.compute(model_, ws_, c, good, {}, zeta_r));
   EXPECT_NO_THROW(
@@ -493,7 +488,7 @@ TEST_F(SrmtpCaseStudy, DesiredOfTheWrongSizeIsRejected) {
       std::invalid_argument);
   SrmtpSettings bad;
   bad.coordinate_link = -2;
-  EXPECT_THROW(Srmtp(model_, tasks, bad), std::invalid_argument);
+  EXPECT_THROW(makeSrmtp(model_, caseStudy(2, 2), bad), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -229,15 +229,12 @@ class SrmtpFastPath : public ::testing::Test {
 
   Srmtp make(const std::vector<TaskSpec>& specs, NullSpaceMode mode, int coordinate_link,
              double eps = 0.05, double lambda_max = 0.1) const {
-    std::vector<Task> tasks;
-    for (const TaskSpec& s : specs)
-      tasks.emplace_back(model_, s);
     SrmtpSettings settings;
     settings.null_space = mode;
     settings.coordinate_link = coordinate_link;
     settings.singular_threshold = eps;
     settings.damping_max = lambda_max;
-    return Srmtp(model_, std::move(tasks), settings);
+    return makeSrmtp(model_, specs, settings);
   }
 
   std::vector<VecX> desiredNear(const std::vector<TaskSpec>& specs, const Configuration& c) {

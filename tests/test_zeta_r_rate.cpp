@@ -237,9 +237,6 @@ TEST_P(SrmtpRate, ExactRateMatchesAFourthOrderDifference) {
   const RobotModel model = loadRobotModel(kTable1);
   DynamicsWorkspace ws(model);
   const std::vector<TaskSpec> specs = taskStack(model, c.stack, c.mode);
-  std::vector<Task> tasks;
-  for (const TaskSpec& s : specs)
-    tasks.emplace_back(model, s);
   SrmtpSettings settings;
   settings.null_space = c.mode;
   settings.coordinate_link = c.centre_coordinates ? kCentre : -1;
@@ -251,7 +248,7 @@ TEST_P(SrmtpRate, ExactRateMatchesAFourthOrderDifference) {
     settings.singular_threshold = 20.0;
     settings.damping_max = 0.0;
   }
-  Srmtp srmtp(model, std::move(tasks), settings);
+  Srmtp srmtp = makeSrmtp(model, specs, settings);
   std::mt19937 rng(7 + static_cast<unsigned>(c.stack));
   double worst = 0.0;
   for (int trial = 0; trial < 4; ++trial) {

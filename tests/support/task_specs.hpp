@@ -1,10 +1,11 @@
 #pragma once
-// A TaskSpec builder for the kinematic-layer tests (test_srmtp_fast_paths.cpp,
-// test_zeta_r_rate.cpp).
+// TaskSpec and Srmtp builders for the kinematic-layer tests (test_srmtp_fast_paths.cpp,
+// test_zeta_r_rate.cpp, test_kinematic_srmtp.cpp).
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "aiauv/kinematic_control/srmtp.hpp"
 #include "aiauv/kinematic_control/task.hpp"
 
 namespace aiauv::test {
@@ -29,6 +30,16 @@ inline TaskSpec taskSpec(const std::string& name, TaskType type, int link,
   s.gain = VecX::LinSpaced(dim, 0.3, 0.9);
   s.priority = priority;
   return s;
+}
+
+/// An SRMTP of the tasks `specs` on `model` with the given settings (the tests' one way to
+/// build one from specs).
+inline Srmtp makeSrmtp(const RobotModel& model, const std::vector<TaskSpec>& specs,
+                       const SrmtpSettings& settings) {
+  std::vector<Task> tasks;
+  for (const TaskSpec& s : specs)
+    tasks.emplace_back(model, s);
+  return Srmtp(model, std::move(tasks), settings);
 }
 
 }  // namespace aiauv::test
