@@ -88,15 +88,7 @@ class SrmtpCaseStudy : public ::testing::Test {
   // Set-points: each task's current value plus a random offset.
   std::vector<VecX> desiredNear(const std::vector<TaskSpec>& specs, const Configuration& c,
                                 double scale) {
-    updateKinematics(model_, ws_, c);
-    std::vector<VecX> d;
-    for (const TaskSpec& s : specs) {
-      const Task t(model_, s);
-      VecX sigma(t.dimension());
-      t.value(ws_, c, sigma);
-      d.push_back(sigma + randomVector(rng_, t.dimension(), scale));
-    }
-    return d;
+    return test::desiredNear(model_, ws_, specs, c, rng_, scale);
   }
 
   VecX solve(Srmtp& srmtp, const Configuration& c, const std::vector<VecX>& desired,

@@ -238,15 +238,7 @@ class SrmtpFastPath : public ::testing::Test {
   }
 
   std::vector<VecX> desiredNear(const std::vector<TaskSpec>& specs, const Configuration& c) {
-    updateKinematics(model_, ws_, c);
-    std::vector<VecX> d;
-    for (const TaskSpec& s : specs) {
-      const Task t(model_, s);
-      VecX sigma(t.dimension());
-      t.value(ws_, c, sigma);
-      d.push_back(sigma + randomVector(rng_, t.dimension(), 0.4));
-    }
-    return d;
+    return test::desiredNear(model_, ws_, specs, c, rng_, 0.4);
   }
 
   // Fast against explicit at c; returns |zeta_r|.

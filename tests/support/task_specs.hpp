@@ -1,12 +1,15 @@
 #pragma once
 // TaskSpec and Srmtp builders for the kinematic-layer tests (test_srmtp_fast_paths.cpp,
 // test_zeta_r_rate.cpp, test_kinematic_srmtp.cpp).
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/kinematic_control/srmtp.hpp"
 #include "aiauv/kinematic_control/task.hpp"
+#include "support/test_robots.hpp"
 
 namespace aiauv::test {
 
@@ -40,6 +43,22 @@ inline Srmtp makeSrmtp(const RobotModel& model, const std::vector<TaskSpec>& spe
   for (const TaskSpec& s : specs)
     tasks.emplace_back(model, s);
   return Srmtp(model, std::move(tasks), settings);
+}
+
+/// Set-points near configuration c: each task's current value plus a random offset of `scale`.
+/// Runs updateKinematics(model, ws, c).
+inline std::vector<VecX> desiredNear(const RobotModel& model, DynamicsWorkspace& ws,
+                                     const std::vector<TaskSpec>& specs, const Configuration& c,
+                                     std::mt19937& rng, double scale) {
+  updateKinematics(model, ws, c);
+  std::vector<VecX> d;
+  for (const TaskSpec& s : specs) {
+    const Task t(model, s);
+    VecX sigma(t.dimension());
+    t.value(ws, c, sigma);
+    d.push_back(sigma + randomVector(rng, t.dimension(), scale));
+  }
+  return d;
 }
 
 }  // namespace aiauv::test
