@@ -43,9 +43,8 @@ void pointJacobianFromLinkRate(const RobotModel& model, const DynamicsWorkspace&
   // fixed in the body c that carries it), o_dot and p_dot the velocities of those points. The
   // root's axes R_c e_k move with omega_c, its origin with v_c; the joints between the two links
   // come with their signs.
-  const bool linear = (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kLinear)) != 0;
-  const bool angular =
-      (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kAngular)) != 0;
+  const bool linear = hasBlock(blocks, JacobianBlocks::kLinear);
+  const bool angular = hasBlock(blocks, JacobianBlocks::kAngular);
   const Transform& T_wi = ws.T_world_link[link];
   const Mat3 Rt = T_wi.R.transpose();
   const WorldMotion mi = worldMotion(ws, link), mc = worldMotion(ws, root);

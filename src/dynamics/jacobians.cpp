@@ -22,9 +22,8 @@ void pointJacobianFromLink(const RobotModel& model, const DynamicsWorkspace& ws,
                            JacobianBlocks blocks) {
   // As pointJacobian with the root link in the base's place: its twist carried to the point,
   // then the joints between the two links, in the inertial frame, rotated into the link frame.
-  const bool linear = (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kLinear)) != 0;
-  const bool angular =
-      (static_cast<int>(blocks) & static_cast<int>(JacobianBlocks::kAngular)) != 0;
+  const bool linear = hasBlock(blocks, JacobianBlocks::kLinear);
+  const bool angular = hasBlock(blocks, JacobianBlocks::kAngular);
   const Transform& T_wi = ws.T_world_link[link];
   const Transform& T_wc = ws.T_world_link[root];
   const Vec3 p = T_wi.apply(r_link_m);

@@ -16,6 +16,10 @@ void pointJacobian(const RobotModel& model, const DynamicsWorkspace& ws, int lin
 
 /// The 3-row blocks of a point Jacobian: linear velocity rows 0-2, angular rows 3-5.
 enum class JacobianBlocks { kLinear = 1, kAngular = 2, kBoth = 3 };
+/// Whether `blocks` includes `part` (kLinear or kAngular).
+inline bool hasBlock(JacobianBlocks blocks, JacobianBlocks part) {
+  return (static_cast<int>(blocks) & static_cast<int>(part)) != 0;
+}
 
 /// J: 6 x nv, the body Jacobian of the frame at point r_link_m of link `link` with respect to
 /// zeta_c = [nu_root; q_dot], nu_root the body twist of link `root` (its frame, its origin): the
