@@ -1,10 +1,9 @@
 // The closed loop lends the plant's workspace to a dynamic controller on a model of the plant's
-// content, so kinematics, M, C+D+g and B(q) of one state are computed once (issue 14, "no work
-// done twice"). The loan must change no result: the right-hand side with and without it is
-// bit-identical for every paper controller but feedback linearisation, whose lent M the plant
-// solves by Cholesky where it would otherwise use the articulated-body algorithm (rounding
-// only); also with a rescaled restoring term, whose C+D+g the plant must not take over; and the
-// loan is only made when it is exact.
+// content, so kinematics, the link wrenches (C+D+g per link, or the restoring ones) and B(q)
+// of one state are computed once (issue 14, "no work done twice"). The loan must change no
+// result: the right-hand side with and without it is bit-identical for every paper controller,
+// also with a rescaled restoring term, whose n_hat the plant must not take over; and the loan
+// is only made when it is exact.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,11 +46,8 @@ std::vector<std::pair<double, VecX>> randomStates(const ClosedLoop& loop, const 
   return out;
 }
 
-/// With the loan the right-hand sides are the same to the bit, except where the controller lends
-/// M (feedback linearisation): the plant then solves with the lent M by Cholesky, and without
-/// the loan by the articulated-body algorithm, so the two agree to rounding (max_abs_diff,
-/// relative to max(1, |x_dot|)).
-void expectSameRhsWithAndWithoutLoan(Scenario sc, double max_abs_diff = 0.0) {
+/// With the loan the right-hand sides are the same to the bit.
+void expectSameRhsWithAndWithoutLoan(Scenario sc) {
   const RobotModel plant(sc.robot), controller_model(sc.controller_robot);
   auto shared_control = makeControl(sc, plant, controller_model);
   auto own_control = makeControl(sc, plant, controller_model);
@@ -65,13 +61,7 @@ void expectSameRhsWithAndWithoutLoan(Scenario sc, double max_abs_diff = 0.0) {
     shared.rhs(t, x, a);
     own.rhs(t, x, b);
     ASSERT_TRUE(a.allFinite());
-    if (max_abs_diff == 0.0) {
-      EXPECT_EQ(a, b) << "t = " << t << ", max |diff| " << (a - b).cwiseAbs().maxCoeff();
-    } else {
-      EXPECT_LE((a - b).cwiseAbs().maxCoeff(),
-                max_abs_diff * std::max(1.0, b.cwiseAbs().maxCoeff()))
-          << "t = " << t;
-    }
+    EXPECT_EQ(a, b) << "t = " << t << ", max |diff| " << (a - b).cwiseAbs().maxCoeff();
     // The recorded signals too (the controller's recordSignals reads the lent workspace).
     const auto& sa = shared.evaluateSignals(t, x);
     const auto& sb = own.evaluateSignals(t, x);
@@ -89,12 +79,11 @@ TEST(ClosedLoopSharing, GstaRhsIsBitIdenticalWithTheLoan) {
 TEST(ClosedLoopSharing, PidRhsIsBitIdenticalWithTheLoan) {
   expectSameRhsWithAndWithoutLoan(paperScenario("fig4_pid"));
 }
-// Feedback linearisation lends M: the plant's solve differs by rounding only (above).
-constexpr double kLentMassMatrixRounding = 1e-11;  // measured: <= 2.2e-13
-
-TEST(ClosedLoopSharing, FlAllocationAndIdealRhsAgreeWithTheLoan) {
-  expectSameRhsWithAndWithoutLoan(paperScenario("fig5_fl_alloc"), kLentMassMatrixRounding);
-  expectSameRhsWithAndWithoutLoan(paperScenario("fig6_fl_ideal"), kLentMassMatrixRounding);
+// Feedback linearisation's inverse dynamics leaves the bias link wrenches that the plant's ABA
+// then starts from.
+TEST(ClosedLoopSharing, FlAllocationAndIdealRhsAreBitIdenticalWithTheLoan) {
+  expectSameRhsWithAndWithoutLoan(paperScenario("fig5_fl_alloc"));
+  expectSameRhsWithAndWithoutLoan(paperScenario("fig6_fl_ideal"));
 }
 TEST(ClosedLoopSharing, RestoringRobotRhsIsBitIdenticalWithTheLoan) {
   // The SMC and GSTA restoring scenarios give the controller the CG = CB robot (it does not
@@ -107,16 +96,16 @@ TEST(ClosedLoopSharing, RestoringRobotRhsIsBitIdenticalWithTheLoan) {
     sc.controller_robot = sc.robot;
     expectSameRhsWithAndWithoutLoan(sc);
   }
-  expectSameRhsWithAndWithoutLoan(paperScenario("fig6_fl_ideal", "paper_restoring"),
-                                  kLentMassMatrixRounding);
+  expectSameRhsWithAndWithoutLoan(paperScenario("fig6_fl_ideal", "paper_restoring"));
 }
 TEST(ClosedLoopSharing, RescaledRestoringTermIsNotTakenOverByThePlant) {
   // Feedback linearisation's n = C zeta + D zeta + restoring_scale g differs from the plant's:
-  // the plant must compute its own (a wrong reuse would change zeta_dot by (1 - 0.5) M^-1 g).
+  // the plant may reuse only the unscaled link wrenches (a wrong reuse would change zeta_dot by
+  // (1 - 0.5) M^-1 g).
   // The robot with its CB above the CG: g is not zero.
   Scenario sc = paperScenario("fig5_fl_alloc", "paper_restoring");
   sc.dynamic_control.restoring_scale = 0.5;
-  expectSameRhsWithAndWithoutLoan(sc, kLentMassMatrixRounding);
+  expectSameRhsWithAndWithoutLoan(sc);
 }
 
 TEST(ClosedLoopSharing, LoanOnlyWhenTheModelsAndStatesAgree) {

@@ -88,6 +88,54 @@ TEST_P(ArticulatedBody, ForwardDynamicsInvertsInverseDynamics) {
   }
 }
 
+// RNEA (inverseDynamicsWithBias, feedback linearisation's path) is M a + n with M by CRBA and
+// n by the projection of the same bias link wrenches, to rounding relative to the terms' scale.
+TEST_P(ArticulatedBody, InverseDynamicsEqualsMassMatrixTimesAccelerationPlusN) {
+  const int nv = model_.numVelocities();
+  VecX unused, tau(nv);
+  for (int n = 0; n < kSamples; ++n) {
+    const PlantState s = sample(n, unused);
+    const VecX a = randomVector(rng_, nv, n % 2 == 0 ? 1.0 : 20.0);
+    updateKinematics(model_, ws_, s.config);
+    updateVelocities(model_, ws_, s.zeta);
+    computeMassMatrix(model_, ws_);
+    computeNonlinearForce(model_, ws_);
+    const VecX expected = ws_.mass_matrix * a + ws_.nonlinear_force;
+    computeNonlinearLinkWrenches(model_, ws_);
+    inverseDynamicsWithBias(model_, ws_, a, tau);
+    const double scale = ws_.nonlinear_force.cwiseAbs().maxCoeff() +
+                         (ws_.mass_matrix.cwiseAbs() * a.cwiseAbs()).maxCoeff();
+    EXPECT_LE((tau - expected).cwiseAbs().maxCoeff(), 1e-14 * scale) << "sample " << n;
+    // inverseDynamics (which computes the bias wrenches itself) is the same arithmetic.
+    VecX tau_full(nv);
+    inverseDynamics(model_, ws_, a, tau_full);
+    EXPECT_EQ(tau_full, tau) << "sample " << n;
+  }
+}
+
+// The plant reuses the bias link wrenches a controller's inverse dynamics computed (the
+// workspace loan): the inverse dynamics leaves them as they were, so ABA from them is ABA to
+// the bit; and the restoring link wrenches of computeRestoringForce are the ones
+// computeNonlinearLinkWrenches would compute.
+TEST_P(ArticulatedBody, ReusedLinkWrenchesGiveTheSameForwardDynamics) {
+  const int nv = model_.numVelocities();
+  VecX tau(nv), expected(nv), reused(nv), tau_id(nv);
+  for (int n = 0; n < kSamples; ++n) {
+    const PlantState s = sample(n, tau);
+    updateKinematics(model_, ws_, s.config);
+    updateVelocities(model_, ws_, s.zeta);
+    articulatedBodyForwardDynamics(model_, ws_, tau, expected);
+    computeNonlinearLinkWrenches(model_, ws_);
+    inverseDynamicsWithBias(model_, ws_, randomVector(rng_, nv, 1.0), tau_id);
+    articulatedBodyForwardDynamicsWithBias(model_, ws_, tau, reused);
+    EXPECT_EQ(reused, expected) << "sample " << n;
+    computeRestoringForce(model_, ws_);
+    computeNonlinearLinkWrenches(model_, ws_, /*restoring_ready=*/true);
+    articulatedBodyForwardDynamicsWithBias(model_, ws_, tau, reused);
+    EXPECT_EQ(reused, expected) << "sample " << n;
+  }
+}
+
 // As CRBA + Cholesky does: M depends on the joint angles only, so a NaN angle must throw.
 TEST_P(ArticulatedBody, NonFiniteJointAngleThrows) {
   if (model_.numJoints() == 0) GTEST_SKIP() << "no joints";

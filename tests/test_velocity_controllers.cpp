@@ -619,6 +619,28 @@ TEST(VelocityLawInterface, GivesTheTypedLawsTau) {
   fl.evaluate(s, zeta_r_dot, M, n, none, expected, none_dot);
   fl.evaluate(in, none, tau, none_dot);
   EXPECT_EQ(tau, expected);
+
+  // With an inverse dynamics (DynamicControl's RNEA) it hands v = -k_p s + zeta_r_dot over and
+  // returns what that gives: here M v + n of the same M and n, summed in another order.
+  struct DenseInverseDynamics final : ModelInverseDynamics {
+    const MatX* M;
+    const VecX* n;
+    VecX v_seen;
+    void apply(Eigen::Ref<VecX> v_to_tau) override {
+      v_seen = v_to_tau;
+      v_to_tau = *M * v_seen + *n;
+    }
+  } id;
+  id.M = &M;
+  id.n = &n;
+  in.inverse_dynamics = &id;
+  fl.evaluate(in, none, tau, none_dot);
+  EXPECT_EQ(id.v_seen, VecX(zeta_r_dot - vec(10.0, 20.0, 5.0).cwiseProduct(s)));
+  EXPECT_LE((tau - expected).cwiseAbs().maxCoeff(), 1e-14 * expected.cwiseAbs().maxCoeff());
+  in.mass_matrix = nullptr;  // not read when the inverse dynamics is there
+  in.nonlinear_force = nullptr;
+  fl.evaluate(in, none, tau, none_dot);
+  EXPECT_LE((tau - expected).cwiseAbs().maxCoeff(), 1e-14 * expected.cwiseAbs().maxCoeff());
 }
 
 TEST(VelocityLawInterface, NamesNeedsAndRestoringDefaults) {

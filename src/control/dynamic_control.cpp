@@ -6,7 +6,6 @@
 #include "aiauv/actuation/thruster_map.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
-#include "aiauv/dynamics/mass_matrix.hpp"
 
 namespace aiauv {
 namespace {
@@ -42,7 +41,7 @@ DynamicControl::DynamicControl(const RobotModel& controller_model,
   if (!std::isfinite(restoring_scale_))
     throw std::invalid_argument("dynamic control: restoring_scale must be finite");
   n_kin_ = kinematics_.numStates();
-  s_ = zeta_r_dot_ = tau_ = g_hat_ = VecX::Zero(nv);
+  s_ = zeta_r_dot_ = tau_ = g_hat_ = accel_ = VecX::Zero(nv);
   thrust_required_ = VecX::Zero(controller_model.numThrusters());
   xc_shift_ = kin_dot_scratch_ = VecX::Zero(n_kin_);
   law_state_ = VecX::Zero(n_law_);
@@ -95,11 +94,13 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   // g_hat = restoring_scale * g of the controller's model; scale 1 passes the model's g
   // itself (no rounding), scale 0 skips it (g_hat is then zero).
   in.restoring_on = restoring_scale_ != 0.0;
+  bool restoring_ready = false;  // ws.restoring_force and ws.restoring_link_wrench
   if (needs_.restoring_term) {
     if (!in.restoring_on) {
       g_hat_.setZero();
     } else {
       computeRestoringForce(model_, ws);  // g depends on the configuration only
+      restoring_ready = true;
       if (restoring_scale_ == 1.0) {
         g_hat_ = ws.restoring_force;
       } else {
@@ -109,21 +110,21 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
     in.g_hat = &g_hat_;
   }
   if (needs_.model_dynamics) {
+    // M_hat v + n_hat by RNEA (apply) rather than M_hat by CRBA: O(n), and the plant's ABA
+    // reuses the bias link wrenches (C zeta + D zeta + g per link) computed here.
     updateVelocities(model_, ws, measured.zeta);
-    computeMassMatrix(model_, ws);
-    computeNonlinearForce(model_, ws);  // C zeta + D zeta + g
-    if (restoring_scale_ != 1.0) {
-      computeRestoringForce(model_, ws);
-      ws.nonlinear_force -= (1.0 - restoring_scale_) * ws.restoring_force;
+    if (restoring_scale_ != 1.0 && !restoring_ready) {
+      computeRestoringForce(model_, ws);  // for n_hat's (restoring_scale - 1) g
+      restoring_ready = true;
     }
-    in.mass_matrix = &ws.mass_matrix;
-    in.nonlinear_force = &ws.nonlinear_force;
+    computeNonlinearLinkWrenches(model_, ws, restoring_ready);
+    in.inverse_dynamics = this;
   }
   if (lent_) {
     stages_.kinematics = true;
     stages_.velocities = needs_.model_dynamics || exact_rate;  // the exact rate's twists too
-    stages_.mass_matrix = needs_.model_dynamics;
-    stages_.nonlinear_force = needs_.model_dynamics && restoring_scale_ == 1.0;
+    stages_.bias_link_wrenches = needs_.model_dynamics;
+    stages_.restoring_link_wrenches = restoring_ready;
     stages_.actuation_matrix = !config_.ideal_actuation;
     stages_.config = measured.config;  // sized alike: no reallocation
     stages_.zeta = measured.zeta;
@@ -143,6 +144,13 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   computeActuationMatrix(model_, ws);
   allocator_.allocateCommand(ws, tau_, allocation_);
   cmd.u = allocation_.u_command;
+}
+
+void DynamicControl::apply(Eigen::Ref<VecX> v_to_tau) {
+  DynamicsWorkspace& ws = work();
+  accel_ = v_to_tau;
+  inverseDynamicsWithBias(model_, ws, accel_, v_to_tau);
+  if (restoring_scale_ != 1.0) v_to_tau.noalias() -= (1.0 - restoring_scale_) * ws.restoring_force;
 }
 
 bool DynamicControl::lendWorkspace(DynamicsWorkspace* ws) {

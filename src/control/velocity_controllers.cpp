@@ -316,6 +316,19 @@ void FeedbackLinearisation::evaluate(const VelocityLawInputs& in,
   const char* law = "FeedbackLinearisation";
   checkInput(in.s, law, "s");
   checkInput(in.zeta_r_dot, law, "zeta_r_dot");
+  if (in.inverse_dynamics) {
+    const VecX& s = *in.s;
+    const VecX& zeta_r_dot = *in.zeta_r_dot;
+    checkArg(s.size(), dim_, law, "s");
+    checkArg(zeta_r_dot.size(), dim_, law, "zeta_r_dot");
+    checkArg(state.size(), 0, law, "state");
+    checkArg(tau.size(), dim_, law, "tau");
+    checkArg(state_dot.size(), 0, law, "state_dot");
+    // tau = M v + n by inverse dynamics, v = -k_p s + zeta_r_dot.
+    tau = zeta_r_dot - gains_.k_p.cwiseProduct(s);
+    in.inverse_dynamics->apply(tau);
+    return;
+  }
   checkInput(in.mass_matrix, law, "mass_matrix");
   checkInput(in.nonlinear_force, law, "nonlinear_force");
   evaluate(*in.s, *in.zeta_r_dot, *in.mass_matrix, *in.nonlinear_force, state, tau, state_dot);

@@ -10,6 +10,13 @@ namespace aiauv {
 
 void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& ws,
                                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot) {
+  computeNonlinearLinkWrenches(model, ws);
+  articulatedBodyForwardDynamicsWithBias(model, ws, tau, zeta_dot);
+}
+
+void articulatedBodyForwardDynamicsWithBias(const RobotModel& model, DynamicsWorkspace& ws,
+                                            const Eigen::Ref<const VecX>& tau,
+                                            Eigen::Ref<VecX> zeta_dot) {
   const auto& tree = model.tree();
   const int n_edges = static_cast<int>(tree.size());
   const int base = model.baseLink();
@@ -17,10 +24,9 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
   // with a_i = J_i zeta_dot the acceleration from zeta_dot alone, link i needs
   // f_i = I_i a_i + w_i, so the recursion runs on a_i with bias wrenches w_i and no
   // velocity-product terms of its own.
-  computeNonlinearLinkWrenches(model, ws);
   for (int i = 0; i < model.numLinks(); ++i) {
     ws.articulated_inertia[i] = model.link(i).inertia;
-    ws.articulated_bias[i] = ws.link_wrench[i];
+    ws.articulated_bias[i] = ws.bias_link_wrench[i];
   }
   // Backward: each subtree's articulated inertia and bias, with its joint's motion eliminated,
   // carried to the parent. Children come after their parents in the traversal.

@@ -66,40 +66,51 @@ void computeDragForce(const RobotModel& model, DynamicsWorkspace& ws) {
 }
 
 void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws) {
-  for (int i = 0; i < model.numLinks(); ++i)
-    ws.link_wrench[i] = restoringWrench(model, ws, i);
+  for (int i = 0; i < model.numLinks(); ++i) {
+    ws.restoring_link_wrench[i] = restoringWrench(model, ws, i);
+    ws.link_wrench[i] = ws.restoring_link_wrench[i];
+  }
   projectLinkWrenches(model, ws, ws.restoring_force);
 }
 
-void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws) {
+void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws,
+                                  bool restoring_ready) {
   for (int i = 0; i < model.numLinks(); ++i)
-    ws.link_wrench[i] = inertialWrench(model, ws, i, ws.nu_dot_bias_link[i]) +
-                        dragWrench(model, ws, i) + restoringWrench(model, ws, i);
+    ws.bias_link_wrench[i] =
+        inertialWrench(model, ws, i, ws.nu_dot_bias_link[i]) + dragWrench(model, ws, i) +
+        (restoring_ready ? ws.restoring_link_wrench[i] : restoringWrench(model, ws, i));
 }
 
 void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws) {
   computeNonlinearLinkWrenches(model, ws);
+  ws.link_wrench = ws.bias_link_wrench;  // same size: no allocation
   projectLinkWrenches(model, ws, ws.nonlinear_force);
 }
 
 void inverseDynamics(const RobotModel& model, DynamicsWorkspace& ws,
                      const Eigen::Ref<const VecX>& zeta_dot, Eigen::Ref<VecX> tau) {
+  computeNonlinearLinkWrenches(model, ws);
+  inverseDynamicsWithBias(model, ws, zeta_dot, tau);
+}
+
+void inverseDynamicsWithBias(const RobotModel& model, DynamicsWorkspace& ws,
+                             const Eigen::Ref<const VecX>& zeta_dot, Eigen::Ref<VecX> tau) {
   const auto& tree = model.tree();
   const int base = model.baseLink();
-  // a_i = J_i zeta_dot + J_dot_i zeta: propagate J_i zeta_dot, then add the velocity-product
-  // part left in nu_dot_bias by updateVelocities.
+  // a_i = J_i zeta_dot + J_dot_i zeta, and the link wrench is linear in a_i: f_i = I_i J_i
+  // zeta_dot + w_i with w_i the bias wrench at J_dot_i zeta. Propagate J_i zeta_dot only.
   ws.link_accel[base] = zeta_dot.head<6>();
   for (size_t k = 1; k < tree.size(); ++k) {
     const TreeEdge& e = tree[k];
-    ws.link_accel[e.link] =
-        twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent], e.shape) +
-        e.motion_subspace * zeta_dot[6 + e.joint];
+    Vec6& a = ws.link_accel[e.link];
+    a = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent], e.shape);
+    if (e.has_post)
+      a.noalias() += e.motion_subspace * zeta_dot[6 + e.joint];
+    else
+      a.tail<3>() += e.motion_subspace.tail<3>() * zeta_dot[6 + e.joint];
   }
   for (int i = 0; i < model.numLinks(); ++i)
-    ws.link_accel[i] += ws.nu_dot_bias_link[i];
-  for (int i = 0; i < model.numLinks(); ++i)
-    ws.link_wrench[i] = inertialWrench(model, ws, i, ws.link_accel[i]) + dragWrench(model, ws, i) +
-                        restoringWrench(model, ws, i);
+    ws.link_wrench[i] = model.link(i).inertia * ws.link_accel[i] + ws.bias_link_wrench[i];
   projectLinkWrenches(model, ws, tau);
 }
 

@@ -12,6 +12,8 @@ DynamicsWorkspace::DynamicsWorkspace(const RobotModel& model)
       nu_dot_bias_link(model.numLinks(), Vec6::Zero()),
       composite_inertia(model.numLinks(), Mat6::Zero()),
       link_wrench(model.numLinks(), Vec6::Zero()),
+      bias_link_wrench(model.numLinks(), Vec6::Zero()),
+      restoring_link_wrench(model.numLinks(), Vec6::Zero()),
       link_accel(model.numLinks(), Vec6::Zero()),
       articulated_inertia(model.numLinks(), Mat6::Zero()),
       articulated_bias(model.numLinks(), Vec6::Zero()),

@@ -8,7 +8,6 @@
 
 #include "aiauv/actuation/thruster_map.hpp"
 #include "aiauv/dynamics/articulated_body.hpp"
-#include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 
@@ -135,13 +134,11 @@ void ClosedLoop::plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<Vec
   configurationRate(plant_, x.head(n_plant_), x_dot.head(n_config));
   if (!done || !done->velocities) updateVelocities(plant_, ws_, s.zeta);
   auto zeta_dot = x_dot.segment(n_config, plant_.numVelocities());
-  if (done && done->mass_matrix) {
-    // The controller's M (feedback linearisation): one Cholesky solve is cheaper than ABA.
-    if (!done->nonlinear_force) computeNonlinearForce(plant_, ws_);
-    forwardDynamicsFromTerms(ws_, signals_.applied.tau, zeta_dot);
-  } else {
-    articulatedBodyForwardDynamics(plant_, ws_, signals_.applied.tau, zeta_dot);
-  }
+  // The controller's bias link wrenches (feedback linearisation's inverse dynamics) or its
+  // restoring link wrenches (g_hat) of this state are the plant's.
+  if (!done || !done->bias_link_wrenches)
+    computeNonlinearLinkWrenches(plant_, ws_, done && done->restoring_link_wrenches);
+  articulatedBodyForwardDynamicsWithBias(plant_, ws_, signals_.applied.tau, zeta_dot);
   x_dot.segment(n_plant_, n_control_) = xc_dot_;
 }
 

@@ -45,7 +45,8 @@ struct DynamicControlConfig {
   std::optional<double> restoring_scale;
 };
 
-class DynamicControl final : public ControlSystem {
+/// ControlSystem for the plant loop; ModelInverseDynamics (private) for the law's M_hat v + n_hat.
+class DynamicControl final : public ControlSystem, private ModelInverseDynamics {
  public:
   DynamicControl(const RobotModel& controller_model, KinematicControlConfig kinematics,
                  DynamicControlConfig config);
@@ -69,6 +70,10 @@ class DynamicControl final : public ControlSystem {
   const KinematicOutputs& kinematicOutputs() const { return centre_; }
 
  private:
+  /// tau = M_hat v + n_hat by RNEA on the controller's model at the evaluated state, from the
+  /// bias link wrenches evaluate() computed (n_hat with the scaled restoring term).
+  void apply(Eigen::Ref<VecX> v_to_tau) override;
+
   const RobotModel& model_;
   const KinematicController kinematics_;
   DynamicControlConfig config_;
@@ -86,6 +91,7 @@ class DynamicControl final : public ControlSystem {
   ThrusterAllocator allocator_;
   AllocationResult allocation_;
   VecX s_, zeta_r_dot_, tau_, xc_shift_, kin_dot_scratch_, g_hat_;
+  VecX accel_;  ///< the law's v, copied for the inverse dynamics (apply)
   // Feasibility diagnostics at output samples (thrusts that tau_b needs through the exact T+).
   VecX thrust_required_;
   double sigma_min_ = 0.0;

@@ -183,9 +183,10 @@ struct FeedbackLinearisationGains {
   VecX k_p;  ///< > 0
 };
 
-/// tau = M (-k_p s + zeta_r_dot) + n, n = C zeta + D zeta + g, with M and n of the controller
-/// model (e.g. ws.M and ws.nonlinear_force after forwardDynamics / computeNonlinearForce). With a
-/// perfect model the closed loop is s_dot = -k_p s. No states.
+/// tau = M (-k_p s + zeta_r_dot) + n, n = C zeta + D zeta + g, of the controller model: through
+/// the interface by its inverse dynamics (in.inverse_dynamics, DynamicControl's RNEA), else with
+/// M and n given (e.g. computeMassMatrix, computeNonlinearForce). With a perfect model the
+/// closed loop is s_dot = -k_p s. No states.
 class FeedbackLinearisation final : public VelocityLaw {
  public:
   static constexpr const char* kName = "feedback_linearisation";
@@ -198,7 +199,8 @@ class FeedbackLinearisation final : public VelocityLaw {
   /// n_hat carries the restoring term (scaled by the caller); g_hat itself is not used.
   VelocityLawNeeds needs() const override { return {true, false, true}; }
   double defaultRestoringScale() const override { return 1.0; }  // eq. 37's n has g
-  /// The typed law with in.mass_matrix and in.nonlinear_force.
+  /// With in.inverse_dynamics if set, else the typed law with in.mass_matrix and
+  /// in.nonlinear_force.
   void evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
                 Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const override;
   void evaluate(const Eigen::Ref<const VecX>& s, const Eigen::Ref<const VecX>& zeta_r_dot,

@@ -17,11 +17,22 @@ namespace aiauv {
 struct VelocityLawNeeds {
   bool zeta_r_dot = false;      ///< d/dt zeta_r (two extra kinematic-layer evaluations)
   bool restoring_term = false;  ///< g_hat = restoring_scale * g of the controller's model
-  bool model_dynamics = false;  ///< M_hat and n_hat = C zeta + D zeta + restoring_scale * g
+  /// M_hat and n_hat = C zeta + D zeta + restoring_scale * g, or their inverse dynamics
+  bool model_dynamics = false;
+};
+
+/// The controller model's inverse dynamics, tau = M_hat v + n_hat for an acceleration v (by
+/// RNEA: O(n), without forming M_hat), for the laws that need model_dynamics.
+class ModelInverseDynamics {
+ public:
+  virtual ~ModelInverseDynamics() = default;
+  /// v_to_tau holds v on entry and tau = M_hat v + n_hat on return (dim N); no allocation.
+  virtual void apply(Eigen::Ref<VecX> v_to_tau) = 0;
 };
 
 /// One evaluation's inputs, all of dimension N = 6 + n (M_hat N x N). Pointers the law's
-/// needs() does not ask for are null.
+/// needs() does not ask for are null; for model_dynamics either inverse_dynamics or
+/// mass_matrix and nonlinear_force.
 struct VelocityLawInputs {
   const VecX* s = nullptr;           ///< sliding variable zeta - zeta_r [m/s, rad/s]
   const VecX* zeta_r_dot = nullptr;  ///< reference acceleration [m/s^2, rad/s^2]
@@ -30,6 +41,8 @@ struct VelocityLawInputs {
   bool restoring_on = false;  ///< restoring_scale != 0 (g_hat holds the scaled model force)
   const MatX* mass_matrix = nullptr;      ///< M_hat [kg, kg m, kg m^2]
   const VecX* nonlinear_force = nullptr;  ///< n_hat, with the restoring term scaled [N, N m]
+  /// M_hat v + n_hat without M_hat (DynamicControl's path); preferred when set.
+  ModelInverseDynamics* inverse_dynamics = nullptr;
 };
 
 /// A dataset a law records from its states (e.g. GSTA's z, k1 and k2).

@@ -12,19 +12,28 @@ void computeBiasForce(const RobotModel& model, DynamicsWorkspace& ws);
 /// D(q, zeta) zeta from the strip-theory drag of every link on relative velocities.
 /// -> ws.drag_force
 void computeDragForce(const RobotModel& model, DynamicsWorkspace& ws);
-/// g(q, R): gravity and buoyancy (needs updateKinematics only). -> ws.restoring_force
+/// g(q, R): gravity and buoyancy (needs updateKinematics only). -> ws.restoring_force, and
+/// the link wrenches before the projection -> ws.restoring_link_wrench
 void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws);
 /// C zeta + D zeta + g in a single backward pass. -> ws.nonlinear_force
 void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws);
 /// The link wrenches that computeNonlinearForce projects, before the projection: per link the
 /// Kirchhoff terms at the velocity-product acceleration, drag and restoring (link frame, about
-/// the link origin). -> ws.link_wrench
-void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws);
+/// the link origin). -> ws.bias_link_wrench. restoring_ready: ws.restoring_link_wrench holds
+/// this configuration's restoring wrenches (computeRestoringForce), which are then reused.
+void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws,
+                                  bool restoring_ready = false);
 
 /// Recursive Newton-Euler inverse dynamics: tau = M zeta_dot + C zeta + D zeta + g.
-/// Requires updateKinematics and updateVelocities. zeta_dot, tau: dim nv.
+/// Requires updateKinematics and updateVelocities. zeta_dot, tau: dim nv (may not alias).
+/// Overwrites ws.bias_link_wrench, ws.link_accel and ws.link_wrench.
 void inverseDynamics(const RobotModel& model, DynamicsWorkspace& ws,
                      const Eigen::Ref<const VecX>& zeta_dot, Eigen::Ref<VecX> tau);
+/// inverseDynamics with ws.bias_link_wrench already current (computeNonlinearLinkWrenches of
+/// this state): the O(n) part left, tau = sum_i J_i^T (I_i J_i zeta_dot + w_i), without M.
+/// Leaves ws.bias_link_wrench as it was, so the articulated-body algorithm may reuse it.
+void inverseDynamicsWithBias(const RobotModel& model, DynamicsWorkspace& ws,
+                             const Eigen::Ref<const VecX>& zeta_dot, Eigen::Ref<VecX> tau);
 
 /// sum_i J_i^T f_i for link wrenches f_i (link frame, about the link origin), dim numLinks.
 /// Overwrites ws.link_wrench. tau: dim nv.

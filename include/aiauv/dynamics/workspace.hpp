@@ -26,6 +26,10 @@ struct DynamicsWorkspace {
   // Scratch of the recursive algorithms.
   std::vector<Mat6> composite_inertia;  ///< CRBA composite inertia, link frame
   std::vector<Vec6> link_wrench;        ///< wrench accumulated on each link, link frame
+  /// computeNonlinearLinkWrenches: each link's Kirchhoff terms at the velocity-product
+  /// acceleration, drag and restoring, link frame (ABA's bias wrenches, RNEA's at zeta_dot = 0)
+  std::vector<Vec6> bias_link_wrench;
+  std::vector<Vec6> restoring_link_wrench;  ///< computeRestoringForce: gravity and buoyancy
   std::vector<Vec6> link_accel;         ///< body accelerations (inverse and ABA forward dynamics)
   std::vector<Mat6> articulated_inertia;  ///< ABA: articulated-body inertia, link frame
   std::vector<Vec6> articulated_bias;     ///< ABA: articulated bias wrench, link frame

@@ -39,8 +39,9 @@ struct ActuatorCommand {
 struct WorkspaceStages {
   bool kinematics = false;        ///< updateKinematics at `config`
   bool velocities = false;        ///< updateVelocities at `zeta`
-  bool mass_matrix = false;       ///< M(q)
-  bool nonlinear_force = false;   ///< C zeta + D zeta + g of the model itself (not rescaled)
+  /// bias_link_wrench: computeNonlinearLinkWrenches of the model itself (not rescaled)
+  bool bias_link_wrenches = false;
+  bool restoring_link_wrenches = false;  ///< restoring_link_wrench (computeRestoringForce)
   bool actuation_matrix = false;  ///< B(q)
   Configuration config;           ///< the state evaluated at (copied: the caller compares)
   VecX zeta;
