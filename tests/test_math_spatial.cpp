@@ -60,6 +60,36 @@ TEST(SpatialInertia, IsTheCongruenceByTheTwistTransform) {
   }
 }
 
+// ABA's step: the articulated inertia after its joint's rank-1 downdate, I - d U U^T, carried
+// to the parent without forming it; every rotation shape, with and without the offset along x.
+TEST(SpatialInertia, DowndatedInertiaToParentIsTheCongruenceOfTheDowndate) {
+  std::mt19937 rng(29u);
+  for (int k = 0; k < 50; ++k) {
+    const Mat6 I_B = randomSymmetric(rng);
+    const Vec6 U = randomVector(rng, 6, 3.0);
+    const double d = 0.1 + 0.02 * k;
+    const Mat6 J = I_B - d * U * U.transpose();
+    for (int axis = -1; axis < 3; ++axis) {
+      for (bool along_x : {false, true}) {
+        Transform T;
+        T.p = randomVector(rng, 3, 2.0);
+        if (along_x) T.p = Vec3(T.p.x(), 0.0, 0.0);
+        T.R = axis < 0 ? rotationFromEulerZYX(randomVector(rng, 3, 3.0))
+                       : axisAngleRotation(Vec3::Unit(axis), 1.7 * (k + 1) / 50.0 - 0.4);
+        const Mat6 X = twistToChildMatrix(T);
+        const Mat6 I_A = randomSymmetric(rng);
+        Mat6 sum = I_A;
+        addDowndatedInertiaToParent(T, I_B, U, d, axis, sum);
+        const Mat6 expected = I_A + X.transpose() * J * X;
+        const double scale = (X.cwiseAbs().transpose() * J.cwiseAbs() * X.cwiseAbs()).maxCoeff();
+        EXPECT_LE((sum - expected).cwiseAbs().maxCoeff(), 1e-14 * scale)
+            << "axis " << axis << ", along_x " << along_x;
+        EXPECT_EQ(Mat6(sum - I_A), Mat6((sum - I_A).transpose())) << "exactly symmetric";
+      }
+    }
+  }
+}
+
 /// A rotation about coordinate axis a by angle q with exact zeros and one, as a joint's.
 Mat3 planeRotation(int a, double q) {
   const int i = (a + 1) % 3, j = (a + 2) % 3;

@@ -33,7 +33,7 @@ void articulatedBodyForwardDynamicsWithBias(const RobotModel& model, DynamicsWor
   for (int k = n_edges - 1; k >= 1; --k) {
     const TreeEdge& e = tree[k];
     const Vec6& S = e.motion_subspace;
-    Mat6& I_A = ws.articulated_inertia[e.link];
+    const Mat6& I_A = ws.articulated_inertia[e.link];
     Vec6& p_A = ws.articulated_bias[e.link];
     Vec6& U = ws.articulated_U[e.joint];
     double D = 0.0, u = tau[6 + e.joint];
@@ -61,11 +61,12 @@ void articulatedBodyForwardDynamicsWithBias(const RobotModel& model, DynamicsWor
     const double D_inv = 1.0 / D;
     ws.articulated_D_inv[e.joint] = D_inv;
     ws.articulated_u[e.joint] = u;
-    I_A.noalias() -= (D_inv * U) * U.transpose();
     p_A.noalias() += (u * D_inv) * U;
+    // I^A - D^-1 U U^T carried to the parent in one pass (the downdated matrix is not stored).
     // Edges without fixed rotations rotate about their (coordinate) joint axis only.
     const Transform& T = ws.T_parent_link[e.link];
-    addInertiaToParent(T, I_A, e.shape.axis, ws.articulated_inertia[e.tree_parent]);
+    addDowndatedInertiaToParent(T, I_A, U, D_inv, e.shape.axis,
+                                ws.articulated_inertia[e.tree_parent]);
     ws.articulated_bias[e.tree_parent] += wrenchToParent(T, p_A, e.shape);
   }
   // The floating base: I^A_b a_b = tau_b - p^A_b (the factor overwrites I^A_b, scratch).

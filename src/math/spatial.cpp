@@ -82,6 +82,84 @@ void addInertiaToParentImpl(const Transform& T_AB, const Mat6& I_B, Mat6& I_A) {
   I_A.bottomRightCorner<3, 3>() += C + SB + SB.transpose() + SAS;
 }
 
+/// The symmetric 3x3 block rows/cols {r0, r1, r2} of J = I - d U U^T: 6 entries, mirrored.
+inline Mat3 downdatedSymmetricBlock(const Mat6& I, const Vec6& U, const Vec6& dU, int o) {
+  Mat3 M;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r <= c; ++r) M(r, c) = M(c, r) = I(o + r, o + c) - dU[o + r] * U[o + c];
+  return M;
+}
+
+/// R M R^T for a symmetric M and a plane rotation about coordinate axis Axis (general R for
+/// Axis < 0): each of the 6 distinct entries once, the result exactly symmetric.
+template <int Axis>
+inline void rotateSymmetricInPlace(const Mat3& R, Mat3& M) {
+  if constexpr (Axis < 0) {
+    const Mat3 RM = R * M;
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r <= c; ++r) M(r, c) = RM.row(r).dot(R.row(c));
+    for (int c = 0; c < 3; ++c)
+      for (int r = c + 1; r < 3; ++r) M(r, c) = M(c, r);
+  } else {
+    constexpr int a = Axis, i = (Axis + 1) % 3, j = (Axis + 2) % 3;
+    const double rii = R(i, i), rij = R(i, j), rji = R(j, i), rjj = R(j, j);
+    const double mia = M(i, a), mja = M(j, a), mii = M(i, i), mij = M(i, j), mjj = M(j, j);
+    M(i, a) = M(a, i) = rii * mia + rij * mja;
+    M(j, a) = M(a, j) = rji * mia + rjj * mja;
+    // The (i, j) block: rows first (T = R2 M2), then T R2^T's upper triangle.
+    const double tii = rii * mii + rij * mij, tij = rii * mij + rij * mjj;
+    const double tji = rji * mii + rjj * mij, tjj = rji * mij + rjj * mjj;
+    M(i, i) = tii * rii + tij * rij;
+    M(i, j) = M(j, i) = tii * rji + tij * rjj;
+    M(j, j) = tji * rji + tjj * rjj;
+  }
+}
+
+template <int Axis, bool kAlongX>
+void addDowndatedInertiaToParentImpl(const Transform& T_AB, const Mat6& I_B, const Vec6& U,
+                                     double d, Mat6& I_A) {
+  // J = I_B - d U U^T in blocks [A B; B^T C], A and C symmetric (each entry formed once), then
+  // the same congruence as addInertiaToParentImpl with the symmetric blocks' entries computed
+  // once and mirrored.
+  const Vec6 dU = d * U;
+  Mat3 A = downdatedSymmetricBlock(I_B, U, dU, 0);
+  Mat3 C = downdatedSymmetricBlock(I_B, U, dU, 3);
+  Mat3 B;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) B(r, c) = I_B(r, 3 + c) - dU[r] * U[3 + c];
+  rotateSymmetricInPlace<Axis>(T_AB.R, A);
+  rotateCongruentInPlace<Axis>(T_AB.R, B);
+  rotateSymmetricInPlace<Axis>(T_AB.R, C);
+  const Vec3& p = T_AB.p;
+  const Mat3 SA = crossColumns<kAlongX>(p, A);
+  const Mat3 top_right = B + SA.transpose();  // B - A S
+  const Mat3 SB = crossColumns<kAlongX>(p, B);
+  const Mat3 SAS = crossColumns<kAlongX>(p, SA.transpose());  // = -S A S, symmetric
+  Mat3 corner;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r <= c; ++r)
+      corner(r, c) = corner(c, r) = C(r, c) + SB(r, c) + SB(c, r) + SAS(r, c);
+  I_A.topLeftCorner<3, 3>() += A;
+  I_A.topRightCorner<3, 3>() += top_right;
+  I_A.bottomLeftCorner<3, 3>() += top_right.transpose();
+  I_A.bottomRightCorner<3, 3>() += corner;
+}
+
+template <bool kAlongX>
+void addDowndatedInertiaToParentDispatch(const Transform& T_AB, const Mat6& I_B, const Vec6& U,
+                                         double d, int rotation_axis, Mat6& I_A) {
+  switch (rotation_axis) {
+    case 0:
+      return addDowndatedInertiaToParentImpl<0, kAlongX>(T_AB, I_B, U, d, I_A);
+    case 1:
+      return addDowndatedInertiaToParentImpl<1, kAlongX>(T_AB, I_B, U, d, I_A);
+    case 2:
+      return addDowndatedInertiaToParentImpl<2, kAlongX>(T_AB, I_B, U, d, I_A);
+    default:
+      return addDowndatedInertiaToParentImpl<-1, kAlongX>(T_AB, I_B, U, d, I_A);
+  }
+}
+
 template <bool kAlongX>
 void addInertiaToParentDispatch(const Transform& T_AB, const Mat6& I_B, int rotation_axis,
                                 Mat6& I_A) {
@@ -111,6 +189,13 @@ void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axi
   if (T_AB.p.y() == 0.0 && T_AB.p.z() == 0.0)
     return addInertiaToParentDispatch<true>(T_AB, I_B, rotation_axis, I_A);
   addInertiaToParentDispatch<false>(T_AB, I_B, rotation_axis, I_A);
+}
+
+void addDowndatedInertiaToParent(const Transform& T_AB, const Mat6& I_B, const Vec6& U,
+                                 double d, int rotation_axis, Mat6& I_A) {
+  if (T_AB.p.y() == 0.0 && T_AB.p.z() == 0.0)
+    return addDowndatedInertiaToParentDispatch<true>(T_AB, I_B, U, d, rotation_axis, I_A);
+  addDowndatedInertiaToParentDispatch<false>(T_AB, I_B, U, d, rotation_axis, I_A);
 }
 
 Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis) {

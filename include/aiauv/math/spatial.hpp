@@ -183,6 +183,12 @@ Mat3 rotateCongruent(const Mat3& R, const Mat3& M, int rotation_axis = -1);
 Mat6 inertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis = -1);
 /// I_A += inertiaToParent(T_AB, I_B, rotation_axis), without the temporary (CRBA's hot loop).
 void addInertiaToParent(const Transform& T_AB, const Mat6& I_B, int rotation_axis, Mat6& I_A);
+/// I_A += inertiaToParent(T_AB, I_B - d U U^T, rotation_axis) for a symmetric I_B (ABA's
+/// articulated inertia after its joint's rank-1 downdate, d = 1 / (S^T U)), without forming
+/// the downdated matrix: the symmetric blocks' entries are computed once and mirrored, so the
+/// added part is exactly symmetric.
+void addDowndatedInertiaToParent(const Transform& T_AB, const Mat6& I_B, const Vec6& U,
+                                 double d, int rotation_axis, Mat6& I_A);
 
 /// Rigid-body spatial inertia about the frame origin for mass m [kg], centre of gravity r_g [m]
 /// and rotational inertia I_o about the origin [kg m^2]: [m I, -m S(r_g); m S(r_g), I_o].
