@@ -52,6 +52,17 @@ foreach(set paper paper_restoring)
   endforeach()
 endforeach()
 
+# The regularised GSTA under CVODE (tests/gsta_regularised_regression.sh) on the short runs of
+# the four GSTA paper scenarios, against the exact law's RK4 references.
+foreach(set paper paper_restoring)
+  foreach(name fig3_gsta fig8_gsta_table3)
+    add_test(NAME ${set}_gsta_smooth_regression_${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gsta_regularised_regression.sh $<TARGET_FILE:aiauv-sim> ${name} ${set}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    aiauv_test_timeout(${set}_gsta_smooth_regression_${name} 600)
+  endforeach()
+endforeach()
+
 # Every scenario of scenarios/vms/ (docs/vms.md): its run matches tests/data/vms_short/NAME.h5
 # and its tasks converge (tests/vms_regression.sh). Tests are named vms_regression_NAME.
 file(GLOB AIAUV_VMS_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/vms/*.yaml)
