@@ -35,9 +35,15 @@ Vec6 dragWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
   return linkDragWrench(link.drag, ws.nu_rel_link[i]);
 }
 
+// linkRestoringWrench from the link's net mass and first moment (LinkModel), with gravity
+// along -z: g_l = R^T g is the third row of R times -g (the products with g's zeros dropped).
 Vec6 restoringWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
-  return linkRestoringWrench(model.link(i), ws.T_world_link[i].R, model.fluid().density_kg_m3,
-                             model.gravityWorld());
+  const LinkModel& link = model.link(i);
+  const Vec3 g_link = ws.T_world_link[i].R.row(2).transpose() * -model.fluid().gravity_m_s2;
+  Vec6 out;
+  out.head<3>() = -link.net_mass_kg * g_link;
+  out.tail<3>() = g_link.cross(link.net_first_moment_kg_m);  // -(r x g_l)
+  return out;
 }
 
 }  // namespace

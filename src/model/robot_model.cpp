@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <unordered_map>
 
@@ -231,6 +232,19 @@ RobotModel::RobotModel(RobotDescription description) : description_(std::move(de
     base_link_ = it->second;
   }
   has_current_ = d.fluid.current_world_m_s.squaredNorm() > 0.0;
+  for (LinkModel& lm : links_) {
+    const double buoyant_mass_kg = d.fluid.density_kg_m3 * lm.displaced_volume_m3;  // rho V
+    lm.net_mass_kg = lm.mass_kg - buoyant_mass_kg;
+    lm.net_first_moment_kg_m = lm.mass_kg * lm.cg_m - buoyant_mass_kg * lm.cb_m;
+  }
+  input_limits_.resize(numInputs());
+  for (int k = 0; k < numThrusters(); ++k)
+    input_limits_[k] = thrusters_[static_cast<size_t>(k)].inputLimit();
+  for (int j = 0; j < numJoints(); ++j) {
+    const double limit = joints_[static_cast<size_t>(j)].torque_limit_nm;
+    input_limits_[numThrusters() + j] =
+        limit > 0.0 ? limit : std::numeric_limits<double>::infinity();
+  }
   buildTree();
 }
 

@@ -56,6 +56,10 @@ struct LinkModel {
   /// cb_m - cg_m along the link's z axis [m]: the restoring lever of a level link (m g d sin phi)
   double cb_above_cg_m = 0.0;
   double displaced_volume_m3 = 0.0;
+  /// Restoring wrench in the link frame from the link-frame gravity g_l (derived, with the
+  /// fluid's density rho): force -(m - rho V) g_l, moment -(m r_g - rho V r_b) x g_l.
+  double net_mass_kg = 0.0;               ///< m - rho V
+  Vec3 net_first_moment_kg_m = Vec3::Zero();  ///< m r_g - rho V r_b, link frame
   Mat6 rigid_body_inertia = Mat6::Zero();  ///< M_RB about the link origin
   Mat6 added_mass = Mat6::Zero();          ///< M_A about the link origin
   Mat6 inertia = Mat6::Zero();             ///< M_RB + M_A
@@ -144,6 +148,9 @@ class RobotModel {
   const std::vector<LinkModel>& links() const { return links_; }
   const std::vector<JointModel>& joints() const { return joints_; }
   const std::vector<ThrusterModel>& thrusters() const { return thrusters_; }
+  /// |u| limit per input [N, N m]: inputLimit() of each actuator, then each joint's
+  /// torque_limit_nm, +infinity where a joint is unlimited (saturateInputs).
+  const VecX& inputLimits() const { return input_limits_; }
 
   /// Link whose body twist forms zeta[0:6].
   int baseLink() const { return base_link_; }
@@ -173,6 +180,7 @@ class RobotModel {
   std::vector<TreeEdge> tree_;
   std::vector<int> tree_index_of_link_;
   std::vector<std::vector<int>> support_;
+  VecX input_limits_;
   int base_link_ = 0;
   bool has_current_ = false;
 };
