@@ -3,13 +3,16 @@
 #include <cmath>
 
 #include "aiauv/math/rotation.hpp"
+#include "aiauv/math/sincos.hpp"
 
 namespace aiauv {
 namespace {
 
 Mat3 jointRotation(const TreeEdge& e, double q) {
   if (e.coordinate_axis < 0) return axisAngleRotation(e.axis, q);
-  const double s = e.axis_sign * std::sin(q), c = std::cos(q);
+  double s = 0.0, c = 0.0;
+  sinCos(q, s, c);  // inline (math/sincos.hpp): a third of libm's sincos per joint
+  s *= e.axis_sign;
   Mat3 R;
   switch (e.coordinate_axis) {
     case 0:
