@@ -23,10 +23,10 @@ void forwardDynamicsAfterKinematics(const RobotModel& model, DynamicsWorkspace& 
                                     const Eigen::Ref<const VecX>& zeta,
                                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot);
 
-/// The last step of forwardDynamics: zeta_dot = M^-1 (tau - n) for the M and n = C zeta +
-/// D zeta + g already in ws (computeMassMatrix, computeNonlinearForce), by a Cholesky solve
-/// (factor left in ws). For a caller that has them from elsewhere (a controller on the same
-/// model and state, ClosedLoop).
+/// zeta_dot = M^-1 (tau - n) for the M and n = C zeta + D zeta + g already in ws
+/// (computeMassMatrix, computeNonlinearForce), by a Cholesky solve (factor left in ws): the
+/// CRBA path, a cross-check of ABA in tests. The plant runs ABA (feedback linearisation's
+/// controller uses RNEA, no M: DynamicControl).
 void forwardDynamicsFromTerms(DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& tau,
                               Eigen::Ref<VecX> zeta_dot);
 

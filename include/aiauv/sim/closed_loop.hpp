@@ -51,7 +51,7 @@ class ClosedLoop {
   bool sampled() const { return sampled_; }
 
   /// Whether the plant's workspace is lent to the control system (ControlSystem::lendWorkspace),
-  /// so that the kinematics, M, C+D+g and B(q) the controller computes for a state are not
+  /// so that the kinematics, link wrenches and B(q) the controller computes for a state are not
   /// computed again by the plant. Only when all hold: the option is on; the control system has
   /// a model of the plant's content (the same object or sameModelContent of the descriptions);
   /// it sees the true state (no measurement noise) at every right-hand side (continuous

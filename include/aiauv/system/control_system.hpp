@@ -76,8 +76,8 @@ class ControlSystem {
   virtual const RobotModel* model() const { return nullptr; }
   /// The simulator lends the plant's workspace when the control system's model is the plant's
   /// (same content) and it sees the true state (no measurement noise, continuous control): the
-  /// control system then computes its kinematics, M, C+D+g and B(q) of that state into it, and
-  /// the plant reuses what lentStages() reports instead of computing it again. nullptr ends the
+  /// control system then computes its kinematics, link wrenches and B(q) of that state into it,
+  /// and the plant reuses what lentStages() reports instead of computing it again. nullptr ends the
   /// loan. Returns whether the control system uses the workspace.
   virtual bool lendWorkspace(DynamicsWorkspace* /*ws*/) { return false; }
   /// What the last evaluate() left in the lent workspace (nothing when there is no loan).
