@@ -10,6 +10,13 @@ namespace aiauv {
 
 void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& ws,
                                     const Eigen::Ref<const VecX>& tau, Eigen::Ref<VecX> zeta_dot) {
+  computeNonlinearLinkWrenches(model, ws);
+  articulatedBodyForwardDynamicsWithBias(model, ws, tau, zeta_dot);
+}
+
+void articulatedBodyForwardDynamicsWithBias(const RobotModel& model, DynamicsWorkspace& ws,
+                                            const Eigen::Ref<const VecX>& tau,
+                                            Eigen::Ref<VecX> zeta_dot) {
   const auto& tree = model.tree();
   const int n_edges = static_cast<int>(tree.size());
   const int base = model.baseLink();
@@ -17,17 +24,16 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
   // with a_i = J_i zeta_dot the acceleration from zeta_dot alone, link i needs
   // f_i = I_i a_i + w_i, so the recursion runs on a_i with bias wrenches w_i and no
   // velocity-product terms of its own.
-  computeNonlinearLinkWrenches(model, ws);
   for (int i = 0; i < model.numLinks(); ++i) {
     ws.articulated_inertia[i] = model.link(i).inertia;
-    ws.articulated_bias[i] = ws.link_wrench[i];
+    ws.articulated_bias[i] = ws.bias_link_wrench[i];
   }
   // Backward: each subtree's articulated inertia and bias, with its joint's motion eliminated,
   // carried to the parent. Children come after their parents in the traversal.
   for (int k = n_edges - 1; k >= 1; --k) {
     const TreeEdge& e = tree[k];
     const Vec6& S = e.motion_subspace;
-    Mat6& I_A = ws.articulated_inertia[e.link];
+    const Mat6& I_A = ws.articulated_inertia[e.link];
     Vec6& p_A = ws.articulated_bias[e.link];
     Vec6& U = ws.articulated_U[e.joint];
     double D = 0.0, u = tau[6 + e.joint];
@@ -55,11 +61,12 @@ void articulatedBodyForwardDynamics(const RobotModel& model, DynamicsWorkspace& 
     const double D_inv = 1.0 / D;
     ws.articulated_D_inv[e.joint] = D_inv;
     ws.articulated_u[e.joint] = u;
-    I_A.noalias() -= (D_inv * U) * U.transpose();
     p_A.noalias() += (u * D_inv) * U;
+    // I^A - D^-1 U U^T carried to the parent in one pass (the downdated matrix is not stored).
     // Edges without fixed rotations rotate about their (coordinate) joint axis only.
     const Transform& T = ws.T_parent_link[e.link];
-    addInertiaToParent(T, I_A, e.shape.axis, ws.articulated_inertia[e.tree_parent]);
+    addDowndatedInertiaToParent(T, I_A, U, D_inv, e.shape.axis,
+                                ws.articulated_inertia[e.tree_parent]);
     ws.articulated_bias[e.tree_parent] += wrenchToParent(T, p_A, e.shape);
   }
   // The floating base: I^A_b a_b = tau_b - p^A_b (the factor overwrites I^A_b, scratch).

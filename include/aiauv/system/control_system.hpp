@@ -39,8 +39,9 @@ struct ActuatorCommand {
 struct WorkspaceStages {
   bool kinematics = false;        ///< updateKinematics at `config`
   bool velocities = false;        ///< updateVelocities at `zeta`
-  bool mass_matrix = false;       ///< M(q)
-  bool nonlinear_force = false;   ///< C zeta + D zeta + g of the model itself (not rescaled)
+  /// bias_link_wrench: computeNonlinearLinkWrenches of the model itself (not rescaled)
+  bool bias_link_wrenches = false;
+  bool restoring_link_wrenches = false;  ///< restoring_link_wrench (computeRestoringForce)
   bool actuation_matrix = false;  ///< B(q)
   Configuration config;           ///< the state evaluated at (copied: the caller compares)
   VecX zeta;
@@ -75,8 +76,8 @@ class ControlSystem {
   virtual const RobotModel* model() const { return nullptr; }
   /// The simulator lends the plant's workspace when the control system's model is the plant's
   /// (same content) and it sees the true state (no measurement noise, continuous control): the
-  /// control system then computes its kinematics, M, C+D+g and B(q) of that state into it, and
-  /// the plant reuses what lentStages() reports instead of computing it again. nullptr ends the
+  /// control system then computes its kinematics, link wrenches and B(q) of that state into it,
+  /// and the plant reuses what lentStages() reports instead of computing it again. nullptr ends the
   /// loan. Returns whether the control system uses the workspace.
   virtual bool lendWorkspace(DynamicsWorkspace* /*ws*/) { return false; }
   /// What the last evaluate() left in the lent workspace (nothing when there is no loan).
