@@ -124,6 +124,61 @@ TEST(SrmtpSmallGram, SmallProductsMatchEigen) {
   }
 }
 
+// A J whose rows select distinct columns (the case study's centre pose [I 0], joint tasks):
+// detected exactly, and the general forms on it reduce, to the bit, to a scatter (J^T y through
+// the Cholesky factor of J J^T = I) and to zeroing the columns (the Gram projection).
+TEST(SrmtpSmallGram, SelectionClosedFormsAreTheGeneralFormsExactly) {
+  using srmtp_detail::Store;
+  std::mt19937 rng(21u);
+  const int n = 14;
+  for (int m = 1; m <= 8; ++m) {
+    std::vector<int> order(n);
+    for (int k = 0; k < n; ++k)
+      order[static_cast<size_t>(k)] = k;
+    std::shuffle(order.begin(), order.end(), rng);
+    const std::vector<int> columns(order.begin(), order.begin() + m);
+    MatX J = MatX::Zero(m, n);
+    for (int r = 0; r < m; ++r)
+      J(r, columns[static_cast<size_t>(r)]) = 1.0;
+    ASSERT_EQ(srmtp_detail::selectedColumns(J), columns) << m;
+    MatX G = MatX::Zero(m, m);
+    srmtp_detail::gramOfRows(J, G);
+    ASSERT_TRUE(choleskyFactorInPlace(G));
+    EXPECT_TRUE(G.triangularView<Eigen::Lower>().toDenseMatrix().isIdentity(0.0)) << m;
+    const VecX rhs = randomVector(rng, m, 1.0);
+    VecX y = rhs, general(n), closed(n);
+    choleskySolveInPlace(G, y);
+    srmtp_detail::wideTransposedProduct<Store::kSet>(J, y, general);
+    srmtp_detail::scatterRows(columns, rhs, closed);
+    for (int k = 0; k < n; ++k)
+      EXPECT_EQ(general[k], closed[k]) << "m " << m << " entry " << k;
+    // N v = v - J^T G^-1 J v, as projectThroughGram forms it.
+    const MatX At = J.transpose();
+    const VecX v = randomVector(rng, n, 1.0);
+    VecX z(m), projected = v, zeroed = v;
+    srmtp_detail::tallTransposedProduct<Store::kSet>(At, v, z);
+    choleskySolveInPlace(G, z);
+    srmtp_detail::tallProduct<Store::kSubtract>(At, z, projected);
+    srmtp_detail::zeroEntries(columns, zeroed);
+    for (int k = 0; k < n; ++k)
+      EXPECT_EQ(projected[k], zeroed[k]) << "m " << m << " entry " << k;
+  }
+  // Not selections: another value, two entries in a row, a repeated column, a zero row.
+  MatX J = MatX::Zero(2, 5);
+  J(0, 1) = 1.0;
+  J(1, 3) = 1.0;
+  EXPECT_EQ(srmtp_detail::selectedColumns(J), (std::vector<int>{1, 3}));
+  for (int variant = 0; variant < 5; ++variant) {
+    MatX K = J;
+    if (variant == 0) K(1, 3) = -1.0;
+    if (variant == 1) K(1, 3) = 1.0 + 1e-16 * 4;
+    if (variant == 2) K(0, 4) = 1.0;
+    if (variant == 3) K.row(1) = K.row(0);
+    if (variant == 4) K.row(1).setZero();
+    EXPECT_TRUE(srmtp_detail::selectedColumns(K).empty()) << variant;
+  }
+}
+
 // 1 / ||L^-1||_F^2 <= lambda_min <= n / ||L^-1||_F^2, and ||L^-1||_F^2 itself as formed from
 // a general inverse.
 TEST(SrmtpSmallGram, InverseFrobeniusBoundsTheSmallestEigenvalue) {
@@ -354,6 +409,36 @@ TEST_F(SrmtpFastPath, DampingAroundTheThresholdEqualsTheExplicitPath) {
       }
     }
   }
+}
+
+// Selection tasks (the centre pose in centre-link coordinates, joint tasks) and a level under
+// them: the closed forms where these settings leave them undamped (eps below 1 / sqrt(m), or the
+// eigenvalues' 1 beyond), the general path where the threshold damps them (eps > 1); either
+// equals the explicit path, in both modes and both coordinates (model coordinates: the joint
+// task alone is a selection).
+TEST_F(SrmtpFastPath, SelectionTasksEqualTheExplicitPathUndampedAndDamped) {
+  using F = PositionErrorFrame;
+  using O = OrientationJacobian;
+  for (NullSpaceMode mode : {NullSpaceMode::kPerLevel, NullSpaceMode::kStacked})
+    for (int coordinate_link : {kCentre, -1})
+      for (double eps : {0.05, 0.45, 0.9, 1.5}) {
+        SCOPED_TRACE("mode " + std::to_string(static_cast<int>(mode)) + " coordinates " +
+                     std::to_string(coordinate_link) + " eps " + std::to_string(eps));
+        const bool per_level = mode == NullSpaceMode::kPerLevel;
+        const std::vector<TaskSpec> specs = {
+            taskSpec("pose", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
+            jointTask({2, 5}, per_level ? 1 : 2),
+            taskSpec("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink,
+                     O::kBodyRates, per_level ? 2 : 3),
+            taskSpec("back", TaskType::kLinkOrientation, kBack, {1, 2}, F::kLink, O::kBodyRates,
+                     per_level ? 2 : 4)};
+        Srmtp srmtp = make(specs, mode, coordinate_link, eps);
+        for (int trial = 0; trial < 3; ++trial) {
+          const Configuration c = trial == 0 ? Configuration::zero(model_)
+                                             : randomConfiguration(model_, rng_, 1.0);
+          EXPECT_GT(expectFastEqualsExplicit(srmtp, specs, c), 1e-3);
+        }
+      }
 }
 
 }  // namespace

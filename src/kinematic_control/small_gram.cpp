@@ -9,6 +9,23 @@ void gramFromTransposed(const Eigen::Ref<const MatX>& At, Eigen::Ref<MatX> G) {
       G(a, b) = At.col(a).dot(At.col(b));
 }
 
+std::vector<int> selectedColumns(const MatX& J) {
+  std::vector<int> columns;
+  std::vector<char> taken(static_cast<size_t>(J.cols()), 0);
+  for (Eigen::Index r = 0; r < J.rows(); ++r) {
+    int column = -1;
+    for (Eigen::Index c = 0; c < J.cols(); ++c) {
+      if (J(r, c) == 0.0) continue;
+      if (J(r, c) != 1.0 || column >= 0 || taken[static_cast<size_t>(c)]) return {};
+      column = static_cast<int>(c);
+    }
+    if (column < 0) return {};
+    taken[static_cast<size_t>(column)] = 1;
+    columns.push_back(column);
+  }
+  return columns;
+}
+
 double inverseFrobeniusSquared(const Eigen::Ref<const MatX>& L, Eigen::Ref<VecX> x) {
   // Column j of L^-1 by forward substitution from e_j (zero above row j), column-oriented.
   const Eigen::Index n = L.rows();

@@ -3,6 +3,7 @@
 // algorithm on small matrices whose structure is known; tests/test_srmtp_fast_paths.cpp checks
 // each against the algorithm it replaces.
 #include <type_traits>
+#include <vector>
 
 #include "aiauv/math/types.hpp"
 
@@ -22,6 +23,26 @@ double inverseFrobeniusSquared(const Eigen::Ref<const MatX>& L, Eigen::Ref<VecX>
 /// Returns false (Ad_inv untouched) if Ad does not have that block structure (lower-left block
 /// not zero or the diagonal blocks differ); the caller then inverts it in general.
 bool invertAdjointBlock(const Mat6& Ad, Mat6& Ad_inv);
+
+/// The columns c_r of a selection J, each row r exactly the unit row e_{c_r}^T (one entry 1.0,
+/// the others 0.0) with distinct c_r; empty if J is not one. For such J, J J^T = I (its Cholesky
+/// factor I), J^T y scatters y into the columns (scatterRows) and the projection
+/// v - J^T (J J^T)^-1 J v zeroes them (zeroEntries): the arithmetic of the general forms on
+/// these operands, exactly (up to the sign of zero).
+std::vector<int> selectedColumns(const MatX& J);
+
+/// out = J^T y for the selection J of `columns`.
+inline void scatterRows(const std::vector<int>& columns, const VecX& y, VecX& out) {
+  out.setZero();
+  for (size_t r = 0; r < columns.size(); ++r)
+    out[columns[r]] = y[static_cast<Eigen::Index>(r)];
+}
+
+/// v <- (I - J^T J) v for the selection J of `columns`.
+inline void zeroEntries(const std::vector<int>& columns, VecX& v) {
+  for (int c : columns)
+    v[c] = 0.0;
+}
 
 /// f(std::integral_constant<int, M>{}) with M = m for m = 1..6 (the SRMTP's task and stack
 /// rows: loops of that length unroll and keep their operands in registers), M = 0 otherwise

@@ -17,6 +17,29 @@
 #include "kinematic_control/small_gram.hpp"
 
 namespace aiauv {
+namespace {
+
+// Largest bound on cond(A A^T) (trace / lambda_min bound, below) for which a level is projected
+// through its Gram. The normal equations lose up to cond(A)^2 eps where the QR loses cond(A)
+// eps: this keeps the difference to ~30 eps (the case study's [I 0] has the bound 36, cond 1),
+// and far inside the QR's own full-rank test |R_kk| > tol |R_11| (cond(A) < 1 / tol).
+double maxGramCondition(double projector_tolerance) {
+  const double qr_limit = 0.1 / projector_tolerance;
+  return std::min(1e3, qr_limit * qr_limit);
+}
+
+// sigma_min as computeFast finds it for a Gram J J^T = I of m rows (a selection): the closed
+// forms (1) for one and two rows; beyond, the bound 1 / ||L^-1||_F^2 = 1 / m of the factor L = I
+// where it clears eps^2, else the eigenvalues (1).
+double selectionSigmaMin(int m, double eps) {
+  if (m <= 2) return 1.0;
+  const double inverse_frobenius = m;
+  if (inverse_frobenius * eps * eps < 1.0 && 1.0 / std::sqrt(inverse_frobenius) > eps)
+    return 1.0 / std::sqrt(inverse_frobenius);
+  return 1.0;
+}
+
+}  // namespace
 
 MatX dampedPseudoInverse(const MatX& J, double lambda_max, double threshold, double* sigma_min,
                          double* damping_squared) {
@@ -116,6 +139,26 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     max_rows = std::max(max_rows, t.dimension());
   }
   zero_6xnv_ = MatX::Zero(6, nv);
+  // Constant Jacobians, formed once (identity poses: the rows they copy read no pose).
+  const DynamicsWorkspace identity_ws(model);
+  for (int i = 0; i < numTasks(); ++i) {
+    const Task& t = tasks_[i];
+    const bool joint = t.spec().type == TaskType::kJointConfiguration;
+    constant_.push_back((joint || direct_[i]) && t.rowsCopyPointJacobian() ? 1 : 0);
+    selection_.emplace_back();
+    if (!constant_[i]) continue;
+    t.jacobianFromPointJacobian(identity_ws, direct_point_jacobian_[i], J_[i]);
+    std::vector<int> columns = srmtp_detail::selectedColumns(J_[i]);
+    const double s_min = selectionSigmaMin(t.dimension(), settings_.singular_threshold);
+    if (columns.empty() || !(s_min >= settings_.singular_threshold) ||
+        dampingSquared(s_min, settings_.singular_threshold, settings_.damping_max) != 0.0)
+      continue;
+    // What computeFast's general path would leave: J J^T = I factored undamped.
+    selection_[i] = std::move(columns);
+    JJt_[i].setIdentity();
+    task_undamped_factor_[i] = 1;
+    task_inverse_frobenius_[i] = t.dimension() >= 3 ? t.dimension() : -1.0;
+  }
   // Level L is projected by the stacked rows of levels 0..L-1.
   int rows_above = 0;
   for (int L = 0; L < num_levels_; ++L) {
@@ -130,6 +173,21 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     level_single_task_.push_back(single >= 0 ? single : -1);
     level_factor_task_.push_back(-1);
     level_z_.emplace_back(VecX::Zero(rows_above));
+    // Rows selecting distinct columns: G = I, and factorLevelGram's bound is rows^2.
+    bool constant = true, selection = rows_above > 0 &&
+        static_cast<double>(rows_above) * rows_above <= maxGramCondition(settings_.projector_tolerance);
+    std::vector<int> columns;
+    for (int i = 0; i < numTasks(); ++i) {
+      if (level_[i] >= L) continue;
+      constant = constant && constant_[i];
+      selection = selection && !selection_[i].empty();
+      if (selection) columns.insert(columns.end(), selection_[i].begin(), selection_[i].end());
+    }
+    std::vector<int> sorted = columns;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) selection = false;
+    level_constant_.push_back(constant ? 1 : 0);
+    level_selection_.push_back(selection ? columns : std::vector<int>{});
     stacked_qr_.emplace_back(nv, rows_above);
     stacked_qr_.back().setThreshold(settings_.projector_tolerance);
     stacked_T_dot_.emplace_back(MatX::Zero(nv, rows_above));
@@ -187,7 +245,9 @@ void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
     const Task& task = tasks_[i];
     task.value(ws, config, sigma_[i]);
     task.error(ws, desired[i], sigma_[i], error_[i]);
-    if (direct_[i]) {
+    if (constant_[i]) {
+      // J_ formed at construction, J_dot_ zero.
+    } else if (direct_[i]) {
       // J_model T^-1 in closed form: the coordinate link's own point Jacobian is [X_r 0] in
       // these coordinates (constant), a joint task's rows are unchanged.
       if (with_rate)
@@ -354,19 +414,26 @@ void Srmtp::inverseRate(int i, double s_min, double lambda2, bool regular) {
       lambda2_dot = dampingFractionRate(s_min, rate, eps) * lambda_max * lambda_max;
     }
     using srmtp_detail::Store;
-    srmtp_detail::wideTransposedProduct<Store::kSet>(J_dot, y_[i], u_);
+    const bool moving = !constant_[static_cast<size_t>(i)];  // else J_dot = 0: its terms vanish
+    if (moving) srmtp_detail::wideTransposedProduct<Store::kSet>(J_dot, y_[i], u_);
     VecX& y_dot = y_dot_[i];
     y_dot = rhs_dot_[i];
-    srmtp_detail::wideProduct<Store::kSubtract>(J_dot, v_, y_dot);
-    srmtp_detail::wideProduct<Store::kSubtract>(J, u_, y_dot);
+    if (moving) {
+      srmtp_detail::wideProduct<Store::kSubtract>(J_dot, v_, y_dot);
+      srmtp_detail::wideProduct<Store::kSubtract>(J, u_, y_dot);
+    }
     y_dot -= lambda2_dot * y_[i];
     if (regular) {
       choleskySolveInPlace(gram_factor_[i], y_dot);
     } else {  // Cholesky failed on a damped Gram (not expected): as the fallback of compute
       y_dot = Eigen::LDLT<MatX>(JJt_[i]).solve(y_dot);
     }
-    v_dot_ = u_;
-    srmtp_detail::wideTransposedProduct<Store::kAdd>(J, y_dot, v_dot_);
+    if (moving) {
+      v_dot_ = u_;
+      srmtp_detail::wideTransposedProduct<Store::kAdd>(J, y_dot, v_dot_);
+    } else {
+      srmtp_detail::wideTransposedProduct<Store::kSet>(J, y_dot, v_dot_);
+    }
     return;
   }
   // Undamped and singular-ish: v = J^+ rhs (minimum norm). At constant rank (Golub & Pereyra)
@@ -455,15 +522,6 @@ void projectThroughGram(const MatX& At, const MatX& gram_factor, VecX& z, VecX& 
   srmtp_detail::tallProduct<srmtp_detail::Store::kSubtract>(At, z, v);
 }
 
-// Largest bound on cond(A A^T) (trace / lambda_min bound, below) for which a level is projected
-// through its Gram. The normal equations lose up to cond(A)^2 eps where the QR loses cond(A)
-// eps: this keeps the difference to ~30 eps (the case study's [I 0] has the bound 36, cond 1),
-// and far inside the QR's own full-rank test |R_kk| > tol |R_11| (cond(A) < 1 / tol).
-double maxGramCondition(double projector_tolerance) {
-  const double qr_limit = 0.1 / projector_tolerance;
-  return std::min(1e3, qr_limit * qr_limit);
-}
-
 }  // namespace
 
 void Srmtp::projectThroughGramWithRate(int L) {
@@ -477,10 +535,11 @@ void Srmtp::projectThroughGramWithRate(int L) {
   const MatX& factor = levelFactor(l);
   projectThroughGram(At, factor, z, v_);  // bit-identical to computeFast's
   using srmtp_detail::Store;
-  srmtp_detail::tallProduct<Store::kSubtract>(At_dot, z, v_dot_);
+  const bool moving = !level_constant_[l];  // else B_dot = 0: its terms vanish
+  if (moving) srmtp_detail::tallProduct<Store::kSubtract>(At_dot, z, v_dot_);
   VecX& h = level_rows_[l];
   srmtp_detail::tallTransposedProduct<Store::kSet>(At, v_dot_, h);
-  srmtp_detail::tallTransposedProduct<Store::kAdd>(At_dot, v_, h);
+  if (moving) srmtp_detail::tallTransposedProduct<Store::kAdd>(At_dot, v_, h);
   choleskySolveInPlace(factor, h);
   srmtp_detail::tallProduct<Store::kSubtract>(At, h, v_dot_);
 }
@@ -529,7 +588,6 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
   // Q (I - E_r) Q^T v so that Q is never formed.
   // With zeta_r_dot, every step is differentiated alongside (computeWithRate).
   const bool rate = zeta_r_dot != nullptr;
-  const double eps = settings_.singular_threshold;
   zeta_c_.setZero();
   if (rate) zeta_c_dot_.setZero();
   for (int L = 0; L < num_levels_; ++L) {
@@ -538,7 +596,8 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
     Eigen::ColPivHouseholderQR<MatX>& qr = stacked_qr_[l];
     Eigen::Index rank = 0;  // of the QR path
     bool through_gram = false;
-    if (L > 0) {
+    const std::vector<int>& selected_above = level_selection_[l];  // N v zeroes these
+    if (L > 0 && selected_above.empty()) {
       int row = 0;
       for (int i = 0; i < numTasks(); ++i) {
         if (level_[i] >= L) continue;
@@ -552,7 +611,7 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
         rank = qr.maxPivot() > 0.0 ? qr.rank() : 0;
       }
     }
-    if (rate && (through_gram || rank > 0)) {
+    if (rate && !level_constant_[l] && (through_gram || rank > 0)) {
       MatX& AT_dot = stacked_T_dot_[l];
       int row = 0;
       for (int i = 0; i < numTasks(); ++i) {
@@ -563,67 +622,27 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
     }
     for (int i = 0; i < numTasks(); ++i) {
       if (level_[i] != L) continue;
-      const MatX& J = J_[i];
-      MatX& JJt = JJt_[i];
-      MatX& factor = gram_factor_[i];
-      srmtp_detail::gramOfRows(J, JJt);
-      // sigma_min decides the damping. Closed forms for one and two rows; beyond, the
-      // undamped Gram's Cholesky factor bounds lambda_min from below, and only when that bound
-      // does not clear eps^2 (near or below the threshold) are the eigenvalues computed.
-      double s_min = 0.0, inverse_frobenius = -1.0;
-      bool factored_undamped = false;
-      if (J.rows() <= 2) {
-        s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
+      if (!selection_[i].empty()) {
+        // J selects columns, undamped: v = J^T rhs, and its rate J^T rhs_dot (J_dot = 0).
+        srmtp_detail::scatterRows(selection_[i], rhs_[i], v_);
+        if (rate) srmtp_detail::scatterRows(selection_[i], rhs_dot_[i], v_dot_);
       } else {
-        factor = JJt;
-        if (choleskyFactorInPlace(factor)) {
-          factored_undamped = true;
-          inverse_frobenius = srmtp_detail::inverseFrobeniusSquared(factor, bound_scratch_);
-          if (inverse_frobenius * eps * eps < 1.0)
-            s_min = 1.0 / std::sqrt(inverse_frobenius);  // > eps
-        }
-        if (!(s_min > eps))
-          s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
+        invertTask(i, rate);
       }
-      const double lambda2 = dampingSquared(s_min, eps, settings_.damping_max);
-      JJt.diagonal().array() += lambda2;
-      // Undamped below the threshold (damping_max = 0) J J^T may be numerically singular with
-      // tiny positive pivots: Cholesky would "succeed" with a meaningless inverse, so that case
-      // takes the minimum-norm fallback, as the explicit path does.
-      const bool regular = lambda2 > 0.0 || s_min >= eps;
-      bool cholesky = false;
-      if (regular) {
-        if (!(lambda2 == 0.0 && factored_undamped)) {
-          factor = JJt;
-          factored_undamped = choleskyFactorInPlace(factor);
-        }
-        cholesky = factored_undamped;
-      }
-      task_undamped_factor_[static_cast<size_t>(i)] = cholesky && lambda2 == 0.0 ? 1 : 0;
-      task_inverse_frobenius_[static_cast<size_t>(i)] = inverse_frobenius;
-      if (cholesky) {
-        y_[i] = rhs_[i];
-        choleskySolveInPlace(factor, y_[i]);
-        srmtp_detail::wideTransposedProduct<srmtp_detail::Store::kSet>(J, y_[i], v_);
-      } else {
-        // Singular without damping (damping_max = 0): the minimum-norm solution (allocates;
-        // only for that configuration).
-        v_.noalias() = dampedPseudoInverse(J, settings_.damping_max, settings_.singular_threshold,
-                                           nullptr, nullptr) *
-                       rhs_[i];
-      }
-      if (rate) {
-        inverseRate(i, s_min, lambda2, cholesky);
+      if (!selected_above.empty()) {
+        srmtp_detail::zeroEntries(selected_above, v_);
+        if (rate) srmtp_detail::zeroEntries(selected_above, v_dot_);
+      } else if (rate) {
         if (through_gram)
           projectThroughGramWithRate(L);  // v_ and v_dot_ both
         else if (rank > 0)
           projectWithRate(L, rank);
-        zeta_c_dot_ += v_dot_;
       } else if (through_gram) {
         projectThroughGram(AT, levelFactor(l), level_z_[l], v_);
       } else if (rank > 0) {
         projectOntoNullSpace(qr, rank, v_);
       }
+      if (rate) zeta_c_dot_ += v_dot_;
       zeta_c_ += v_;
     }
   }
@@ -633,6 +652,60 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
   u_ = zeta_c_dot_;
   if (settings_.coordinate_link >= 0) u_.head<6>().noalias() -= T_dot_top_.lazyProduct(zeta_r);
   toModelCoordinates(u_, *zeta_r_dot);
+}
+
+void Srmtp::invertTask(int i, bool rate) {
+  const double eps = settings_.singular_threshold;
+  const MatX& J = J_[i];
+  MatX& JJt = JJt_[i];
+  MatX& factor = gram_factor_[i];
+  srmtp_detail::gramOfRows(J, JJt);
+  // sigma_min decides the damping. Closed forms for one and two rows; beyond, the
+  // undamped Gram's Cholesky factor bounds lambda_min from below, and only when that bound
+  // does not clear eps^2 (near or below the threshold) are the eigenvalues computed.
+  double s_min = 0.0, inverse_frobenius = -1.0;
+  bool factored_undamped = false;
+  if (J.rows() <= 2) {
+    s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
+  } else {
+    factor = JJt;
+    if (choleskyFactorInPlace(factor)) {
+      factored_undamped = true;
+      inverse_frobenius = srmtp_detail::inverseFrobeniusSquared(factor, bound_scratch_);
+      if (inverse_frobenius * eps * eps < 1.0)
+        s_min = 1.0 / std::sqrt(inverse_frobenius);  // > eps
+    }
+    if (!(s_min > eps))
+      s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
+  }
+  const double lambda2 = dampingSquared(s_min, eps, settings_.damping_max);
+  JJt.diagonal().array() += lambda2;
+  // Undamped below the threshold (damping_max = 0) J J^T may be numerically singular with
+  // tiny positive pivots: Cholesky would "succeed" with a meaningless inverse, so that case
+  // takes the minimum-norm fallback, as the explicit path does.
+  const bool regular = lambda2 > 0.0 || s_min >= eps;
+  bool cholesky = false;
+  if (regular) {
+    if (!(lambda2 == 0.0 && factored_undamped)) {
+      factor = JJt;
+      factored_undamped = choleskyFactorInPlace(factor);
+    }
+    cholesky = factored_undamped;
+  }
+  task_undamped_factor_[static_cast<size_t>(i)] = cholesky && lambda2 == 0.0 ? 1 : 0;
+  task_inverse_frobenius_[static_cast<size_t>(i)] = inverse_frobenius;
+  if (cholesky) {
+    y_[i] = rhs_[i];
+    choleskySolveInPlace(factor, y_[i]);
+    srmtp_detail::wideTransposedProduct<srmtp_detail::Store::kSet>(J, y_[i], v_);
+  } else {
+    // Singular without damping (damping_max = 0): the minimum-norm solution (allocates;
+    // only for that configuration).
+    v_.noalias() = dampedPseudoInverse(J, settings_.damping_max, settings_.singular_threshold,
+                                       nullptr, nullptr) *
+                   rhs_[i];
+  }
+  if (rate) inverseRate(i, s_min, lambda2, cholesky);
 }
 
 void Srmtp::computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const {

@@ -143,6 +143,16 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
   if (spec_.priority < 1) bad("priority must be at least 1");
 }
 
+bool Task::rowsCopyPointJacobian() const {
+  // The rows jacobianFromPointJacobian combines: inertial positions and analytic Euler rates.
+  for (const Component& c : components_) {
+    if (c.kind == kPosition && spec_.position_frame == PositionErrorFrame::kInertial) return false;
+    if (c.kind == kOrientation && spec_.orientation_jacobian == OrientationJacobian::kAnalytic)
+      return false;
+  }
+  return true;
+}
+
 bool Task::isAngular(int i) const {
   // Joint angles are not wrapped: a joint with limits cannot take the short way through +-pi.
   return components_.at(static_cast<size_t>(i)).kind == kOrientation;

@@ -22,7 +22,9 @@
 // every right-hand side; no heap allocation after construction): the task inverses through
 // Cholesky (the damping decided by a bound from the factor, the eigenvalues only near the
 // threshold), projections through the Cholesky factor of each level's stacked Gram J_A J_A^T
-// while it is well conditioned, else through a rank-revealing QR of J_A^T. With
+// while it is well conditioned, else through a rank-revealing QR of J_A^T; tasks and stacks
+// whose rows select columns (constant unit rows: the centre pose's [I 0], joint tasks) as the
+// scatter and the zeroing those forms reduce to, exactly. With
 // diagnostics it builds the explicit projectors and pseudo-inverses (SVDs, P of eq. 16), which
 // the recorder needs at output samples only; the tests check that both give the same zeta_r.
 #include <Eigen/Eigenvalues>
@@ -116,6 +118,8 @@ class Srmtp {
                          const std::vector<VecX>& desired_rate_dot);
   /// zeta_r; with zeta_r_dot, also its rate (after evaluateTaskRates).
   void computeFast(VecX& zeta_r, VecX* zeta_r_dot = nullptr);
+  /// Task i's damped inverse applied to its rhs into v_ (and with rate, inverseRate).
+  void invertTask(int i, bool rate);
   /// d/dt of task i's unprojected v = v_ into v_dot_: through the Cholesky factor when
   /// computeFast used it (regular), else the minimum-norm fallback's.
   void inverseRate(int i, double s_min, double lambda2, bool regular);
@@ -147,6 +151,12 @@ class Srmtp {
   std::vector<char> direct_;
   std::vector<MatX> direct_point_jacobian_;
   MatX zero_6xnv_;  ///< the rate of direct_point_jacobian_
+  /// J_ constant in these coordinates (formed at construction, J_dot_ zero): joint tasks and
+  /// direct tasks whose rows copy the point Jacobian (the case study's centre pose: [I 0]).
+  std::vector<char> constant_;
+  /// A constant J whose rows select distinct columns and that these settings leave undamped:
+  /// its inverse J^T (J J^T)^-1 rhs = J^T rhs scatters rhs into those columns; else empty.
+  std::vector<std::vector<int>> selection_;
   // Per-level scratch: the transposed stacked Jacobian of every higher level, the Cholesky
   // factor of its Gram and, when that is ill conditioned, its QR.
   std::vector<MatX> stacked_T_, level_gram_;
@@ -157,6 +167,10 @@ class Srmtp {
                                       : level_gram_[l];
   }
   std::vector<VecX> level_z_;
+  /// Per level: the stack above is constant (B_dot = 0), and, if every row above selects a
+  /// distinct column and the Gram path would be taken (G = I), those columns (N v zeroes them).
+  std::vector<char> level_constant_;
+  std::vector<std::vector<int>> level_selection_;
   std::vector<Eigen::ColPivHouseholderQR<MatX>> stacked_qr_;
   MatX scratch6_, T_;
   Mat6 Ad_inv_ = Mat6::Identity();  ///< inverse of the coordinate link's base adjoint block

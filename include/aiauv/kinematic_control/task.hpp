@@ -79,6 +79,10 @@ class Task {
   /// Euler angles are selected (as given otherwise); inertial, analytic and joint rows as given.
   void feedforward(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired_rate,
                    Eigen::Ref<VecX> out) const;
+  /// Whether every row of J is a row of the point Jacobian as it is (link-frame positions,
+  /// body-rate orientations) or a joint's column selection: then J is constant wherever the
+  /// point Jacobian is (the SRMTP's coordinate link), and its rate zero.
+  bool rowsCopyPointJacobian() const;
   /// J: dimension x nv with respect to the model's zeta. scratch: 6 x nv.
   void jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen::Ref<MatX> J,
                 Eigen::Ref<MatX> scratch) const;
