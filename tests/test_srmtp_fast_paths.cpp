@@ -1,8 +1,8 @@
 // The SRMTP hot path's closed forms and bounds (src/kinematic_control/small_gram.hpp, srmtp.cpp),
 // each against the general algorithm it replaces: the eigenvalue bound from a Cholesky factor
-// against the eigen-solver, the adjoint block's inverse against a general inverse on every test
-// robot, the closed-form Jacobians of tasks on the coordinate link against J_model T^-1, and the
-// whole fast path (Gram projection while well conditioned, QR beyond; the damping decided by the
+// against the eigen-solver, T^-1's top rows from the re-rooted tree against a general inverse on
+// every test robot, the closed-form Jacobians of tasks on the coordinate link against
+// J_model T^-1, selections against the general forms, and the whole fast path (Gram projection while well conditioned, QR beyond; the damping decided by the
 // bound, the eigenvalues near the threshold) against the explicit SVD path on full-rank,
 // near-singular and rank-deficient stacks in both null-space modes.
 #include <algorithm>
@@ -30,7 +30,6 @@ namespace aiauv::test {
 namespace {
 
 using srmtp_detail::gramFromTransposed;
-using srmtp_detail::invertAdjointBlock;
 using srmtp_detail::inverseFrobeniusSquared;
 
 const std::string kTable1 = std::string(AIAUV_SOURCE_DIR) + "/configs/robots/eelume_table1.yaml";
@@ -205,32 +204,26 @@ TEST(SrmtpSmallGram, InverseFrobeniusBoundsTheSmallestEigenvalue) {
   EXPECT_EQ(inverseFrobeniusSquared(I, scratch), 6.0);
 }
 
-// The base columns of every link's body Jacobian on every test robot: the closed form equals the
-// general inverse; a matrix without the block structure is refused.
-TEST(SrmtpSmallGram, AdjointBlockInverseMatchesTheGeneralInverse) {
+// T^-1's top rows as the SRMTP forms them, the base link's Jacobian in the tree re-rooted at
+// the coordinate link, against the general inverse of T = [[J_root]; [0 I]] for every link of
+// every test robot.
+TEST(SrmtpSmallGram, BaseLinkReRootedJacobianIsTheTopOfTInverse) {
   std::mt19937 rng(13u);
   for (const RobotCase& rc : allRobotCases()) {
     const RobotModel model(rc.make());
     DynamicsWorkspace ws(model);
-    MatX J(6, model.numVelocities());
+    const int nv = model.numVelocities();
+    MatX J_b(6, nv);
     for (int trial = 0; trial < 3; ++trial) {
       updateKinematics(model, ws, randomConfiguration(model, rng, 1.0));
-      for (int link = 0; link < model.numLinks(); ++link) {
-        linkJacobian(model, ws, link, J);
-        const Mat6 Ad = J.leftCols<6>();
-        Mat6 Ad_inv;
-        ASSERT_TRUE(invertAdjointBlock(Ad, Ad_inv)) << rc.name << " link " << link;
-        EXPECT_MATRIX_NEAR(MatX(Ad_inv), MatX(Ad.inverse()), 1e-13) << rc.name << " " << link;
+      for (int root = 0; root < model.numLinks(); ++root) {
+        MatX T = MatX::Identity(nv, nv);
+        linkJacobian(model, ws, root, T.topRows(6));
+        pointJacobianFromLink(model, ws, root, model.baseLink(), Vec3::Zero(), J_b);
+        EXPECT_MATRIX_NEAR(J_b, MatX(T.inverse().topRows(6)), 1e-12) << rc.name << " " << root;
       }
     }
   }
-  Mat6 general = Mat6::Identity(), out = Mat6::Zero();
-  general(4, 1) = 0.5;  // lower-left block not zero
-  EXPECT_FALSE(invertAdjointBlock(general, out));
-  general = Mat6::Identity();
-  general(5, 5) = 2.0;  // diagonal blocks differ
-  EXPECT_FALSE(invertAdjointBlock(general, out));
-  EXPECT_EQ(out, Mat6::Zero());
 }
 
 // The Jacobian of the tree re-rooted at a link (the SRMTP's end tasks in centre-link

@@ -45,16 +45,4 @@ double inverseFrobeniusSquared(const Eigen::Ref<const MatX>& L, Eigen::Ref<VecX>
   return sum;
 }
 
-bool invertAdjointBlock(const Mat6& Ad, Mat6& Ad_inv) {
-  if (!Ad.bottomLeftCorner<3, 3>().isZero(0.0) ||
-      Ad.topLeftCorner<3, 3>() != Ad.bottomRightCorner<3, 3>())
-    return false;
-  const Mat3 Et = Ad.topLeftCorner<3, 3>().transpose();
-  Ad_inv.topLeftCorner<3, 3>() = Et;
-  Ad_inv.bottomRightCorner<3, 3>() = Et;
-  Ad_inv.bottomLeftCorner<3, 3>().setZero();
-  Ad_inv.topRightCorner<3, 3>().noalias() = -Et * (Ad.topRightCorner<3, 3>() * Et);
-  return true;
-}
-
 }  // namespace aiauv::srmtp_detail

@@ -18,12 +18,6 @@ void gramFromTransposed(const Eigen::Ref<const MatX>& At, Eigen::Ref<MatX> G);
 /// smallest eigenvalue from the Cholesky factor, no eigen-solver. scratch: n entries.
 double inverseFrobeniusSquared(const Eigen::Ref<const MatX>& L, Eigen::Ref<VecX> scratch);
 
-/// The inverse of a base adjoint block Ad = [[E, F]; [0, E]] with E a rotation (the base
-/// columns of a link's body Jacobian, dynamics/jacobians.hpp): [[E^T, -E^T F E^T]; [0, E^T]].
-/// Returns false (Ad_inv untouched) if Ad does not have that block structure (lower-left block
-/// not zero or the diagonal blocks differ); the caller then inverts it in general.
-bool invertAdjointBlock(const Mat6& Ad, Mat6& Ad_inv);
-
 /// The columns c_r of a selection J, each row r exactly the unit row e_{c_r}^T (one entry 1.0,
 /// the others 0.0) with distinct c_r; empty if J is not one. For such J, J J^T = I (its Cholesky
 /// factor I), J^T y scatters y into the columns (scatterRows) and the projection

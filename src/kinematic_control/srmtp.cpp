@@ -196,11 +196,12 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
       if (level_[i] == L) rows_above += tasks_[i].dimension();
   }
   scratch6_ = MatX::Zero(6, nv);
-  T_ = MatX::Identity(nv, nv);
+  base_rows_ = MatX::Zero(6, nv);
+  base_rows_.leftCols<6>().setIdentity();
   bound_scratch_ = VecX::Zero(max_rows);
   zeta_c_ = VecX::Zero(nv);
   v_ = VecX::Zero(nv);
-  scratch6_dot_ = T_dot_top_ = MatX::Zero(6, nv);
+  scratch6_dot_ = base_rows_dot_ = MatX::Zero(6, nv);
   zeta_c_dot_ = v_dot_ = u_ = w_ = VecX::Zero(nv);
 }
 
@@ -232,14 +233,13 @@ void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
                                   std::to_string(desired_rate[i].size()));
   }
 
-  // zeta_c = T zeta with T = [[J_c]; [0 I]], J_c = [Ad, J_cq]; T^-1 = [[Ad^-1, -Ad^-1 J_cq]; [0
-  // I]].
+  // zeta_c = T zeta with T = [[J_c]; [0 I]]: T^-1 = [[J_b]; [0 I]] with J_b the base link's
+  // twist in terms of zeta_c, its Jacobian in the tree re-rooted at the coordinate link (only
+  // the joints between the two links; neither T nor an inverse is formed).
   const bool change = settings_.coordinate_link >= 0;
-  if (change) {
-    coordinateTransform(model, ws, T_);
-    const Mat6 Ad = T_.topLeftCorner<6, 6>();
-    if (!srmtp_detail::invertAdjointBlock(Ad, Ad_inv_)) Ad_inv_ = Ad.inverse();
-  }
+  if (change)
+    pointJacobianFromLink(model, ws, settings_.coordinate_link, model.baseLink(), Vec3::Zero(),
+                          base_rows_);
 
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
@@ -324,8 +324,10 @@ void Srmtp::evaluateTaskRates(const RobotModel& model, const DynamicsWorkspace& 
                               const std::vector<VecX>& desired_dot,
                               const std::vector<VecX>& desired_rate_dot) {
   const bool change = settings_.coordinate_link >= 0;
-  // T_dot = [J_c_dot; 0]: only the coordinate link's rows move.
-  if (change) linkJacobianRate(model, ws, settings_.coordinate_link, T_dot_top_);
+  // d/dt T^-1 = [[J_b_dot]; [0 0]].
+  if (change)
+    pointJacobianFromLinkRate(model, ws, settings_.coordinate_link, model.baseLink(),
+                              Vec3::Zero(), base_rows_dot_);
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
     const int m = task.dimension();
@@ -567,16 +569,14 @@ bool Srmtp::factorLevelGram(int L) {
 }
 
 void Srmtp::toModelCoordinates(const VecX& x_c, VecX& x) const {
-  // T^-1 = [[Ad^-1, -Ad^-1 J_cq]; [0, I]]: x = [Ad^-1 (x_c,b - J_cq x_c,q); x_c,q].
+  // T^-1 = [[J_b]; [0, I]]: x = [J_b x_c; x_c,q].
   x.resize(nv_);
   if (settings_.coordinate_link < 0) {
     x = x_c;
     return;
   }
   const Eigen::Index n_joints = nv_ - 6;
-  Vec6 top = x_c.head<6>();
-  top.noalias() -= T_.topRightCorner(6, n_joints).lazyProduct(x_c.tail(n_joints));
-  x.head<6>().noalias() = Ad_inv_.lazyProduct(top);
+  x.head<6>().noalias() = base_rows_.lazyProduct(x_c);
   x.tail(n_joints) = x_c.tail(n_joints);
 }
 
@@ -648,10 +648,10 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
   }
   toModelCoordinates(zeta_c_, zeta_r);
   if (!rate) return;
-  // zeta_r = T^-1 zeta_c: zeta_r_dot = T^-1 (zeta_c_dot - T_dot zeta_r), T_dot = [J_c_dot; 0].
-  u_ = zeta_c_dot_;
-  if (settings_.coordinate_link >= 0) u_.head<6>().noalias() -= T_dot_top_.lazyProduct(zeta_r);
-  toModelCoordinates(u_, *zeta_r_dot);
+  // zeta_r = T^-1 zeta_c: zeta_r_dot = T^-1 zeta_c_dot + [J_b_dot zeta_c; 0].
+  toModelCoordinates(zeta_c_dot_, *zeta_r_dot);
+  if (settings_.coordinate_link >= 0)
+    zeta_r_dot->head<6>().noalias() += base_rows_dot_.lazyProduct(zeta_c_);
 }
 
 void Srmtp::invertTask(int i, bool rate) {

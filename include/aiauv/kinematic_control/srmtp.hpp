@@ -111,7 +111,7 @@ class Srmtp {
   void evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
                      const Configuration& config, const std::vector<VecX>& desired,
                      const std::vector<VecX>& desired_rate, bool with_rate);
-  /// Rates of evaluateTasks' results (J_dot_, rhs_dot_, T_dot_top_); after evaluateTasks.
+  /// Rates of evaluateTasks' results (J_dot_, rhs_dot_, base_rows_dot_); after evaluateTasks.
   void evaluateTaskRates(const RobotModel& model, const DynamicsWorkspace& ws,
                          const Eigen::Ref<const VecX>& zeta, const std::vector<VecX>& desired_rate,
                          const std::vector<VecX>& desired_dot,
@@ -130,7 +130,7 @@ class Srmtp {
   /// Factors level L's stacked Gram (stacked_T_ filled); false if it is not well enough
   /// conditioned for the normal equations (the QR decides the rank then).
   bool factorLevelGram(int L);
-  /// x = T^-1 x_c through T's block structure (x_c itself in model coordinates).
+  /// x = T^-1 x_c through its block structure (x_c itself in model coordinates).
   void toModelCoordinates(const VecX& x_c, VecX& x) const;
   void computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const;
 
@@ -172,8 +172,8 @@ class Srmtp {
   std::vector<char> level_constant_;
   std::vector<std::vector<int>> level_selection_;
   std::vector<Eigen::ColPivHouseholderQR<MatX>> stacked_qr_;
-  MatX scratch6_, T_;
-  Mat6 Ad_inv_ = Mat6::Identity();  ///< inverse of the coordinate link's base adjoint block
+  MatX scratch6_;
+  MatX base_rows_;  ///< T^-1's top rows: the base link's Jacobian with respect to zeta_c
   VecX bound_scratch_;              ///< inverseFrobeniusSquared's, max(m, rows above)
   VecX zeta_c_, v_;
   // Scratch of the rate (computeWithRate), sized at construction like the above.
@@ -182,7 +182,7 @@ class Srmtp {
   std::vector<Eigen::SelfAdjointEigenSolver<MatX>> gram_eigenvectors_;  ///< m >= 3, damped only
   std::vector<MatX> stacked_T_dot_;  ///< per level: B_dot = d/dt J_A^T
   std::vector<VecX> level_rows_;     ///< per level: scratch, one entry per stacked row
-  MatX scratch6_dot_, T_dot_top_;    ///< T_dot's top rows (the coordinate link's J_dot)
+  MatX scratch6_dot_, base_rows_dot_;  ///< d/dt base_rows_
   VecX zeta_c_dot_, v_dot_, u_, w_;
 };
 
