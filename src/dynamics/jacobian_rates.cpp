@@ -3,25 +3,6 @@
 #include "dynamics/tree_path.hpp"
 
 namespace aiauv {
-namespace {
-
-// Velocity of link i's point p (inertial frame) and the link's angular velocity (inertial).
-struct WorldMotion {
-  Vec3 omega;  ///< angular velocity, inertial frame [rad/s]
-  Vec3 v_origin;  ///< velocity of the link origin, inertial frame [m/s]
-  Vec3 origin;    ///< link origin, inertial frame [m]
-  Vec3 pointVelocity(const Vec3& point_world) const {
-    return v_origin + omega.cross(point_world - origin);
-  }
-};
-
-WorldMotion worldMotion(const DynamicsWorkspace& ws, int link) {
-  const Transform& T = ws.T_world_link[link];
-  const Vec6& nu = ws.nu_link[link];
-  return {T.R * nu.tail<3>(), T.R * nu.head<3>(), T.p};
-}
-
-}  // namespace
 
 void linkJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int link,
                       Eigen::Ref<MatX> J_dot) {
@@ -36,47 +17,61 @@ void pointJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int
 void pointJacobianFromLinkRate(const RobotModel& model, const DynamicsWorkspace& ws, int root,
                                int link, const Vec3& r_link_m, Eigen::Ref<MatX> J_dot,
                                JacobianBlocks blocks) {
-  // pointJacobianFromLink forms each column in the inertial frame, (l_k; a_k) with
-  // l_k = a_k x (p - o_k) for a rotation about the axis a_k through o_k and l_k = d_k for a
-  // translation, and rotates it into the link frame: J = R^T J_w. Hence
-  // J_dot = R^T (J_w_dot - omega_i x J_w) block by block, with a_dot = omega_c x a (the axis is
-  // fixed in the body c that carries it), o_dot and p_dot the velocities of those points. The
-  // root's axes R_c e_k move with omega_c, its origin with v_c; the joints between the two links
-  // come with their signs.
+  // pointJacobianFromLink forms each column in the inertial frame, (l; a) with l = a x r for a
+  // rotation about the axis a through o (r = p - o) and l = a for a translation along it, and
+  // rotates it into the link frame: J = R^T J_w. Hence J_dot = R^T (J_w_dot - w_i x J_w) column by
+  // column, with a_dot = w_c x a (the axis is fixed in the body c that carries it, angular
+  // velocity w_c): the angular part is R^T ((w_c - w_i) x a), and with the Jacobi identity the
+  // linear part l_dot - w_i x l = ((w_c - w_i) x a) x r + a x (r_dot - w_i x r). The root's axes
+  // R_c e_k move with the root (through its origin), the joints between the two links come with
+  // their signs. All in the inertial frame from the link twists, one rotation per column.
   const bool linear = hasBlock(blocks, JacobianBlocks::kLinear);
   const bool angular = hasBlock(blocks, JacobianBlocks::kAngular);
   const Transform& T_wi = ws.T_world_link[link];
-  const Mat3 Rt = T_wi.R.transpose();
-  const WorldMotion mi = worldMotion(ws, link), mc = worldMotion(ws, root);
+  const Mat3& R = T_wi.R;
+  const Vec6& nu_i = ws.nu_link[link];
+  const Vec3 w_i = R * nu_i.tail<3>();
   const Vec3 p = T_wi.apply(r_link_m);
-  const Vec3 p_dot = mi.pointVelocity(p);
-  const Mat3& R_c = ws.T_world_link[root].R;
-  const Vec3 d = p - mc.origin, d_dot = p_dot - mc.v_origin;
-  J_dot.setZero();
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 a = R_c.col(k), a_dot = mc.omega.cross(a);
-    const Vec3 axis_rate = Rt * (a_dot - mi.omega.cross(a));  // d/dt (R_i^T a)
+  const Vec3 p_dot = R * (nu_i.head<3>() + nu_i.tail<3>().cross(r_link_m));
+  dynamics_detail::setZero(J_dot);
+  // Column col of J_dot from the inertial axis a carried by a body turning at w (and, for the
+  // linear rows, the lever r from the axis' point to p moving at r_dot).
+  const auto put = [&](Eigen::Index col, double sign, const Vec3& a, const Vec3& w, const Vec3& r,
+                       const Vec3& r_dot) {
+    const Vec3 a_rel = (w - w_i).cross(a);  // a_dot - w_i x a
+    double* out = J_dot.col(col).data();
     if (linear) {
-      J_dot.block<3, 1>(0, k) = axis_rate;  // translation along a
-      const Vec3 l = a.cross(d);            // rotation about a through root's origin
-      const Vec3 l_dot = a_dot.cross(d) + a.cross(d_dot);
-      J_dot.block<3, 1>(0, 3 + k).noalias() = Rt * (l_dot - mi.omega.cross(l));
+      const Vec3 l_rel = a_rel.cross(r) + a.cross(r_dot - w_i.cross(r));
+      Eigen::Map<Vec3>(out).noalias() = sign * (R.transpose() * l_rel);
     }
-    if (angular) J_dot.block<3, 1>(3, 3 + k) = axis_rate;
+    if (angular) Eigen::Map<Vec3>(out + 3).noalias() = sign * (R.transpose() * a_rel);
+  };
+  {
+    const Transform& T_wc = ws.T_world_link[root];
+    const Vec6& nu_c = ws.nu_link[root];
+    const Vec3 w_c = T_wc.R * nu_c.tail<3>();
+    const Vec3 d = p - T_wc.p, d_dot = p_dot - T_wc.R * nu_c.head<3>();
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a = T_wc.R.col(k);
+      const Vec3 a_rel = (w_c - w_i).cross(a);
+      if (linear)  // translation along a: l = a
+        Eigen::Map<Vec3>(J_dot.col(k).data()).noalias() = R.transpose() * a_rel;
+      put(3 + k, 1.0, a, w_c, d, d_dot);  // rotation about a through the root's origin
+    }
   }
   dynamics_detail::forEachJointBetween(model, link, root, [&](const TreeEdge& e, double sign) {
     const int j = e.joint;
-    const WorldMotion m_axis = worldMotion(ws, e.link);  // the edge's child carries the axis
+    const Transform& T_we = ws.T_world_link[e.link];  // the edge's child carries the axis
+    const Vec6& nu_e = ws.nu_link[e.link];
+    const Vec3 w_e = T_we.R * nu_e.tail<3>();
     const Vec3& a = ws.joint_axis_world[j];
-    const Vec3 a_dot = m_axis.omega.cross(a);
-    if (linear) {
-      const Vec3& o = ws.joint_point_world[j];
-      const Vec3 r = p - o, r_dot = p_dot - m_axis.pointVelocity(o);
-      const Vec3 l = a.cross(r);
-      const Vec3 l_dot = a_dot.cross(r) + a.cross(r_dot);
-      J_dot.block<3, 1>(0, 6 + j).noalias() = sign * (Rt * (l_dot - mi.omega.cross(l)));
+    if (!linear) {
+      put(6 + j, sign, a, w_e, Vec3::Zero(), Vec3::Zero());
+      return;
     }
-    if (angular) J_dot.block<3, 1>(3, 6 + j).noalias() = sign * (Rt * (a_dot - mi.omega.cross(a)));
+    const Vec3& o = ws.joint_point_world[j];
+    const Vec3 o_dot = T_we.R * nu_e.head<3>() + w_e.cross(o - T_we.p);
+    put(6 + j, sign, a, w_e, p - o, p_dot - o_dot);
   });
 }
 

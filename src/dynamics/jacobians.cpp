@@ -28,7 +28,7 @@ void pointJacobianFromLink(const RobotModel& model, const DynamicsWorkspace& ws,
   const Transform& T_wc = ws.T_world_link[root];
   const Vec3 p = T_wi.apply(r_link_m);
   const Mat3 Rt = T_wi.R.transpose();
-  J.setZero();
+  dynamics_detail::setZero(J);
   const Mat3 R_ic = Rt * T_wc.R;
   if (linear) {
     J.topLeftCorner<3, 3>() = R_ic;

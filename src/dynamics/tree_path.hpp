@@ -8,6 +8,15 @@
 
 namespace aiauv::dynamics_detail {
 
+/// M = 0 column by column (Eigen's setZero on a strided Ref peels alignment per column).
+inline void setZero(Eigen::Ref<MatX> M) {
+  for (Eigen::Index c = 0; c < M.cols(); ++c) {
+    double* col = M.col(c).data();
+    for (Eigen::Index r = 0; r < M.rows(); ++r)
+      col[r] = 0.0;
+  }
+}
+
 /// Calls visit(edge, sign) for each tree edge on the path from link `link` to link `root`
 /// (not through the base unless it lies on the path), the edge's child carrying the joint's
 /// axis: sign +1 for the joints supporting `link` only, -1 for those supporting `root` only.
