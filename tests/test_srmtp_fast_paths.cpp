@@ -22,6 +22,8 @@
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/kinematic_control/srmtp.hpp"
 #include "aiauv/math/dense_cholesky.hpp"
+#include "aiauv/math/rotation.hpp"
+#include "kinematic_control/euler_rates.hpp"
 #include "kinematic_control/small_gram.hpp"
 #include "support/task_specs.hpp"
 #include "support/test_robots.hpp"
@@ -202,6 +204,22 @@ TEST(SrmtpSmallGram, InverseFrobeniusBoundsTheSmallestEigenvalue) {
   MatX I = MatX::Identity(6, 6);
   ASSERT_TRUE(choleskyFactorInPlace(I));
   EXPECT_EQ(inverseFrobeniusSquared(I, scratch), 6.0);
+}
+
+// The Euler rates from R's last row against E(Theta) omega from the angles, over random
+// rotations with |pitch| up to 1.5 rad (c_theta >= 0.07).
+TEST(SrmtpSmallGram, EulerRatesFromTheRotationEqualTheAnglesRateMatrix) {
+  std::mt19937 rng(23u);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1), pitch(-1.5, 1.5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 rpy(angle(rng), pitch(rng), angle(rng));
+    const Mat3 R = rotationFromEulerZYX(rpy);
+    const Vec3 omega = randomVector(rng, 3, 2.0);
+    const Vec3 expected = eulerRateMatrix(eulerZYXFromRotation(R)) * omega;
+    const double scale = omega.norm() / std::pow(std::cos(rpy.y()), 2);
+    EXPECT_MATRIX_NEAR(task_detail::eulerZYXRates(R, omega), expected, 1e-14 * scale)
+        << trial;
+  }
 }
 
 // T^-1's top rows as the SRMTP forms them, the base link's Jacobian in the tree re-rooted at

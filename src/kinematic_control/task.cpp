@@ -6,6 +6,7 @@
 #include "aiauv/dynamics/jacobian_rates.hpp"
 #include "aiauv/dynamics/jacobians.hpp"
 #include "aiauv/math/rotation.hpp"
+#include "kinematic_control/euler_rates.hpp"
 
 namespace aiauv {
 namespace {
@@ -321,7 +322,7 @@ void Task::errorRate(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& 
     const Vec6& nu = ws.nu_link[spec_.link];
     omega = nu.tail<3>();
     p_dot = R * (nu.head<3>() + omega.cross(spec_.point_m));  // inertial velocity of the point
-    euler_dot = eulerRateMatrix(eulerZYXFromRotation(R)) * omega;
+    euler_dot = task_detail::eulerZYXRates(R, omega);
   }
   // The inertial difference's rate from the selected components (all three for a link frame).
   Vec3 dp_dot = Vec3::Zero(), e_p = Vec3::Zero();
