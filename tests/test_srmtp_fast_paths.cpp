@@ -17,6 +17,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "aiauv/dynamics/jacobian_rates.hpp"
 #include "aiauv/dynamics/jacobians.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/io/robot_loader.hpp"
@@ -275,6 +276,31 @@ TEST(SrmtpSmallGram, ReRootedPointJacobianIsTheModelJacobianTimesTInverse) {
           EXPECT_TRUE(J_block.topRows(3).isZero(0.0));
         }
       }
+    }
+  }
+}
+
+// J_dot x without J_dot (the SRMTP's [J_b_dot zeta_c; 0]) against the formed rate times x, for
+// every pair of links on every test robot, moving at a random twist, at a point off the origin.
+TEST(SrmtpSmallGram, ReRootedJacobianRateTimesAVectorIsTheFormedRateTimesIt) {
+  std::mt19937 rng(24u);
+  const Vec3 r(0.07, -0.03, 0.05);
+  for (const RobotCase& rc : allRobotCases()) {
+    const RobotModel model(rc.make());
+    DynamicsWorkspace ws(model);
+    const int nv = model.numVelocities();
+    MatX J_dot(6, nv);
+    for (int trial = 0; trial < 2; ++trial) {
+      updateKinematics(model, ws, randomConfiguration(model, rng, 1.0));
+      updateVelocities(model, ws, randomVector(rng, nv, 1.0));
+      const VecX x = randomVector(rng, nv, 1.0);
+      for (int root = 0; root < model.numLinks(); ++root)
+        for (int link = 0; link < model.numLinks(); ++link) {
+          pointJacobianFromLinkRate(model, ws, root, link, r, J_dot);
+          EXPECT_MATRIX_NEAR(MatX(pointJacobianFromLinkRateTimes(model, ws, root, link, r, x)),
+                             MatX(J_dot * x), 1e-13 * std::max(1.0, (J_dot * x).norm()))
+              << rc.name << " root " << root << " link " << link;
+        }
     }
   }
 }

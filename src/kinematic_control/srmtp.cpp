@@ -201,7 +201,7 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
   bound_scratch_ = VecX::Zero(max_rows);
   zeta_c_ = VecX::Zero(nv);
   v_ = VecX::Zero(nv);
-  scratch6_dot_ = base_rows_dot_ = MatX::Zero(6, nv);
+  scratch6_dot_ = MatX::Zero(6, nv);
   zeta_c_dot_ = v_dot_ = u_ = w_ = VecX::Zero(nv);
 }
 
@@ -309,8 +309,12 @@ void Srmtp::computeWithRate(const RobotModel& model, const DynamicsWorkspace& ws
       throw std::invalid_argument("SRMTP: task '" + tasks_[i].name() +
                                   "': d/dt of its set-point has the wrong size");
   evaluateTasks(model, ws, config, desired, desired_rate, true);
-  evaluateTaskRates(model, ws, zeta, desired_rate, desired_dot, desired_rate_dot);
+  evaluateTaskRates(ws, zeta, desired_rate, desired_dot, desired_rate_dot);
   computeFast(zeta_r, &zeta_r_dot);
+  // zeta_r = T^-1 zeta_c: computeFast added T^-1 zeta_c_dot, here [J_b_dot zeta_c; 0].
+  if (settings_.coordinate_link >= 0)
+    zeta_r_dot.head<6>() += pointJacobianFromLinkRateTimes(model, ws, settings_.coordinate_link,
+                                                           model.baseLink(), Vec3::Zero(), zeta_c_);
   if (errors_out) {
     errors_out->resize(error_.size());
     for (size_t i = 0; i < error_.size(); ++i)
@@ -318,16 +322,11 @@ void Srmtp::computeWithRate(const RobotModel& model, const DynamicsWorkspace& ws
   }
 }
 
-void Srmtp::evaluateTaskRates(const RobotModel& model, const DynamicsWorkspace& ws,
+void Srmtp::evaluateTaskRates(const DynamicsWorkspace& ws,
                               const Eigen::Ref<const VecX>& zeta,
                               const std::vector<VecX>& desired_rate,
                               const std::vector<VecX>& desired_dot,
                               const std::vector<VecX>& desired_rate_dot) {
-  const bool change = settings_.coordinate_link >= 0;
-  // d/dt T^-1 = [[J_b_dot]; [0 0]].
-  if (change)
-    pointJacobianFromLinkRate(model, ws, settings_.coordinate_link, model.baseLink(),
-                              Vec3::Zero(), base_rows_dot_);
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
     const int m = task.dimension();
@@ -648,10 +647,9 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
   }
   toModelCoordinates(zeta_c_, zeta_r);
   if (!rate) return;
-  // zeta_r = T^-1 zeta_c: zeta_r_dot = T^-1 zeta_c_dot + [J_b_dot zeta_c; 0].
+  // zeta_r = T^-1 zeta_c: zeta_r_dot = T^-1 zeta_c_dot + [J_b_dot zeta_c; 0] (computeWithRate
+  // adds the second term).
   toModelCoordinates(zeta_c_dot_, *zeta_r_dot);
-  if (settings_.coordinate_link >= 0)
-    zeta_r_dot->head<6>().noalias() += base_rows_dot_.lazyProduct(zeta_c_);
 }
 
 void Srmtp::invertTask(int i, bool rate) {

@@ -25,4 +25,10 @@ void pointJacobianFromLinkRate(const RobotModel& model, const DynamicsWorkspace&
                                int link, const Vec3& r_link_m, Eigen::Ref<MatX> J_dot,
                                JacobianBlocks blocks = JacobianBlocks::kBoth);
 
+/// pointJacobianFromLinkRate(model, ws, root, link, r_link_m, J_dot) * x (both blocks) without
+/// forming J_dot: one rotation for the sum of the columns. No allocation.
+Vec6 pointJacobianFromLinkRateTimes(const RobotModel& model, const DynamicsWorkspace& ws,
+                                    int root, int link, const Vec3& r_link_m,
+                                    const Eigen::Ref<const VecX>& x);
+
 }  // namespace aiauv

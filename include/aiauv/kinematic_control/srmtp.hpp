@@ -111,12 +111,13 @@ class Srmtp {
   void evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
                      const Configuration& config, const std::vector<VecX>& desired,
                      const std::vector<VecX>& desired_rate, bool with_rate);
-  /// Rates of evaluateTasks' results (J_dot_, rhs_dot_, base_rows_dot_); after evaluateTasks.
-  void evaluateTaskRates(const RobotModel& model, const DynamicsWorkspace& ws,
+  /// Rates of evaluateTasks' results (J_dot_, rhs_dot_); after evaluateTasks.
+  void evaluateTaskRates(const DynamicsWorkspace& ws,
                          const Eigen::Ref<const VecX>& zeta, const std::vector<VecX>& desired_rate,
                          const std::vector<VecX>& desired_dot,
                          const std::vector<VecX>& desired_rate_dot);
-  /// zeta_r; with zeta_r_dot, also its rate (after evaluateTaskRates).
+  /// zeta_r; with zeta_r_dot, also its rate (after evaluateTaskRates) but for the coordinate
+  /// change's own rate, [J_b_dot zeta_c; 0], which computeWithRate adds.
   void computeFast(VecX& zeta_r, VecX* zeta_r_dot = nullptr);
   /// Task i's damped inverse applied to its rhs into v_ (and with rate, inverseRate).
   void invertTask(int i, bool rate);
@@ -182,7 +183,7 @@ class Srmtp {
   std::vector<Eigen::SelfAdjointEigenSolver<MatX>> gram_eigenvectors_;  ///< m >= 3, damped only
   std::vector<MatX> stacked_T_dot_;  ///< per level: B_dot = d/dt J_A^T
   std::vector<VecX> level_rows_;     ///< per level: scratch, one entry per stacked row
-  MatX scratch6_dot_, base_rows_dot_;  ///< d/dt base_rows_
+  MatX scratch6_dot_;
   VecX zeta_c_dot_, v_dot_, u_, w_;
 };
 
