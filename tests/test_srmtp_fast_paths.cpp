@@ -1,8 +1,8 @@
 // The SRMTP hot path's closed forms and bounds (src/kinematic_control/small_gram.hpp, srmtp.cpp),
 // each against the general algorithm it replaces: the eigenvalue bound from a Cholesky factor
-// against the eigen-solver, the adjoint block's inverse against a general inverse on every test
-// robot, the closed-form Jacobians of tasks on the coordinate link against J_model T^-1, and the
-// whole fast path (Gram projection while well conditioned, QR beyond; the damping decided by the
+// against the eigen-solver, T^-1's top rows from the re-rooted tree against a general inverse on
+// every test robot, the closed-form Jacobians of tasks on the coordinate link against
+// J_model T^-1, selections against the general forms, and the whole fast path (Gram projection while well conditioned, QR beyond; the damping decided by the
 // bound, the eigenvalues near the threshold) against the explicit SVD path on full-rank,
 // near-singular and rank-deficient stacks in both null-space modes.
 #include <algorithm>
@@ -17,11 +17,14 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "aiauv/dynamics/jacobian_rates.hpp"
 #include "aiauv/dynamics/jacobians.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/kinematic_control/srmtp.hpp"
 #include "aiauv/math/dense_cholesky.hpp"
+#include "aiauv/math/rotation.hpp"
+#include "kinematic_control/euler_rates.hpp"
 #include "kinematic_control/small_gram.hpp"
 #include "support/task_specs.hpp"
 #include "support/test_robots.hpp"
@@ -30,7 +33,6 @@ namespace aiauv::test {
 namespace {
 
 using srmtp_detail::gramFromTransposed;
-using srmtp_detail::invertAdjointBlock;
 using srmtp_detail::inverseFrobeniusSquared;
 
 const std::string kTable1 = std::string(AIAUV_SOURCE_DIR) + "/configs/robots/eelume_table1.yaml";
@@ -124,6 +126,61 @@ TEST(SrmtpSmallGram, SmallProductsMatchEigen) {
   }
 }
 
+// A J whose rows select distinct columns (the case study's centre pose [I 0], joint tasks):
+// detected exactly, and the general forms on it reduce, to the bit, to a scatter (J^T y through
+// the Cholesky factor of J J^T = I) and to zeroing the columns (the Gram projection).
+TEST(SrmtpSmallGram, SelectionClosedFormsAreTheGeneralFormsExactly) {
+  using srmtp_detail::Store;
+  std::mt19937 rng(21u);
+  const int n = 14;
+  for (int m = 1; m <= 8; ++m) {
+    std::vector<int> order(n);
+    for (int k = 0; k < n; ++k)
+      order[static_cast<size_t>(k)] = k;
+    std::shuffle(order.begin(), order.end(), rng);
+    const std::vector<int> columns(order.begin(), order.begin() + m);
+    MatX J = MatX::Zero(m, n);
+    for (int r = 0; r < m; ++r)
+      J(r, columns[static_cast<size_t>(r)]) = 1.0;
+    ASSERT_EQ(srmtp_detail::selectedColumns(J), columns) << m;
+    MatX G = MatX::Zero(m, m);
+    srmtp_detail::gramOfRows(J, G);
+    ASSERT_TRUE(choleskyFactorInPlace(G));
+    EXPECT_TRUE(G.triangularView<Eigen::Lower>().toDenseMatrix().isIdentity(0.0)) << m;
+    const VecX rhs = randomVector(rng, m, 1.0);
+    VecX y = rhs, general(n), closed(n);
+    choleskySolveInPlace(G, y);
+    srmtp_detail::wideTransposedProduct<Store::kSet>(J, y, general);
+    srmtp_detail::scatterRows(columns, rhs, closed);
+    for (int k = 0; k < n; ++k)
+      EXPECT_EQ(general[k], closed[k]) << "m " << m << " entry " << k;
+    // N v = v - J^T G^-1 J v, as projectThroughGram forms it.
+    const MatX At = J.transpose();
+    const VecX v = randomVector(rng, n, 1.0);
+    VecX z(m), projected = v, zeroed = v;
+    srmtp_detail::tallTransposedProduct<Store::kSet>(At, v, z);
+    choleskySolveInPlace(G, z);
+    srmtp_detail::tallProduct<Store::kSubtract>(At, z, projected);
+    srmtp_detail::zeroEntries(columns, zeroed);
+    for (int k = 0; k < n; ++k)
+      EXPECT_EQ(projected[k], zeroed[k]) << "m " << m << " entry " << k;
+  }
+  // Not selections: another value, two entries in a row, a repeated column, a zero row.
+  MatX J = MatX::Zero(2, 5);
+  J(0, 1) = 1.0;
+  J(1, 3) = 1.0;
+  EXPECT_EQ(srmtp_detail::selectedColumns(J), (std::vector<int>{1, 3}));
+  for (int variant = 0; variant < 5; ++variant) {
+    MatX K = J;
+    if (variant == 0) K(1, 3) = -1.0;
+    if (variant == 1) K(1, 3) = 1.0 + 1e-16 * 4;
+    if (variant == 2) K(0, 4) = 1.0;
+    if (variant == 3) K.row(1) = K.row(0);
+    if (variant == 4) K.row(1).setZero();
+    EXPECT_TRUE(srmtp_detail::selectedColumns(K).empty()) << variant;
+  }
+}
+
 // 1 / ||L^-1||_F^2 <= lambda_min <= n / ||L^-1||_F^2, and ||L^-1||_F^2 itself as formed from
 // a general inverse.
 TEST(SrmtpSmallGram, InverseFrobeniusBoundsTheSmallestEigenvalue) {
@@ -150,32 +207,42 @@ TEST(SrmtpSmallGram, InverseFrobeniusBoundsTheSmallestEigenvalue) {
   EXPECT_EQ(inverseFrobeniusSquared(I, scratch), 6.0);
 }
 
-// The base columns of every link's body Jacobian on every test robot: the closed form equals the
-// general inverse; a matrix without the block structure is refused.
-TEST(SrmtpSmallGram, AdjointBlockInverseMatchesTheGeneralInverse) {
+// The Euler rates from R's last row against E(Theta) omega from the angles, over random
+// rotations with |pitch| up to 1.5 rad (c_theta >= 0.07).
+TEST(SrmtpSmallGram, EulerRatesFromTheRotationEqualTheAnglesRateMatrix) {
+  std::mt19937 rng(23u);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1), pitch(-1.5, 1.5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 rpy(angle(rng), pitch(rng), angle(rng));
+    const Mat3 R = rotationFromEulerZYX(rpy);
+    const Vec3 omega = randomVector(rng, 3, 2.0);
+    const Vec3 expected = eulerRateMatrix(eulerZYXFromRotation(R)) * omega;
+    const double scale = omega.norm() / std::pow(std::cos(rpy.y()), 2);
+    EXPECT_MATRIX_NEAR(task_detail::eulerZYXRates(R, omega), expected, 1e-14 * scale)
+        << trial;
+  }
+}
+
+// T^-1's top rows as the SRMTP forms them, the base link's Jacobian in the tree re-rooted at
+// the coordinate link, against the general inverse of T = [[J_root]; [0 I]] for every link of
+// every test robot.
+TEST(SrmtpSmallGram, BaseLinkReRootedJacobianIsTheTopOfTInverse) {
   std::mt19937 rng(13u);
   for (const RobotCase& rc : allRobotCases()) {
     const RobotModel model(rc.make());
     DynamicsWorkspace ws(model);
-    MatX J(6, model.numVelocities());
+    const int nv = model.numVelocities();
+    MatX J_b(6, nv);
     for (int trial = 0; trial < 3; ++trial) {
       updateKinematics(model, ws, randomConfiguration(model, rng, 1.0));
-      for (int link = 0; link < model.numLinks(); ++link) {
-        linkJacobian(model, ws, link, J);
-        const Mat6 Ad = J.leftCols<6>();
-        Mat6 Ad_inv;
-        ASSERT_TRUE(invertAdjointBlock(Ad, Ad_inv)) << rc.name << " link " << link;
-        EXPECT_MATRIX_NEAR(MatX(Ad_inv), MatX(Ad.inverse()), 1e-13) << rc.name << " " << link;
+      for (int root = 0; root < model.numLinks(); ++root) {
+        MatX T = MatX::Identity(nv, nv);
+        linkJacobian(model, ws, root, T.topRows(6));
+        pointJacobianFromLink(model, ws, root, model.baseLink(), Vec3::Zero(), J_b);
+        EXPECT_MATRIX_NEAR(J_b, MatX(T.inverse().topRows(6)), 1e-12) << rc.name << " " << root;
       }
     }
   }
-  Mat6 general = Mat6::Identity(), out = Mat6::Zero();
-  general(4, 1) = 0.5;  // lower-left block not zero
-  EXPECT_FALSE(invertAdjointBlock(general, out));
-  general = Mat6::Identity();
-  general(5, 5) = 2.0;  // diagonal blocks differ
-  EXPECT_FALSE(invertAdjointBlock(general, out));
-  EXPECT_EQ(out, Mat6::Zero());
 }
 
 // The Jacobian of the tree re-rooted at a link (the SRMTP's end tasks in centre-link
@@ -209,6 +276,31 @@ TEST(SrmtpSmallGram, ReRootedPointJacobianIsTheModelJacobianTimesTInverse) {
           EXPECT_TRUE(J_block.topRows(3).isZero(0.0));
         }
       }
+    }
+  }
+}
+
+// J_dot x without J_dot (the SRMTP's [J_b_dot zeta_c; 0]) against the formed rate times x, for
+// every pair of links on every test robot, moving at a random twist, at a point off the origin.
+TEST(SrmtpSmallGram, ReRootedJacobianRateTimesAVectorIsTheFormedRateTimesIt) {
+  std::mt19937 rng(24u);
+  const Vec3 r(0.07, -0.03, 0.05);
+  for (const RobotCase& rc : allRobotCases()) {
+    const RobotModel model(rc.make());
+    DynamicsWorkspace ws(model);
+    const int nv = model.numVelocities();
+    MatX J_dot(6, nv);
+    for (int trial = 0; trial < 2; ++trial) {
+      updateKinematics(model, ws, randomConfiguration(model, rng, 1.0));
+      updateVelocities(model, ws, randomVector(rng, nv, 1.0));
+      const VecX x = randomVector(rng, nv, 1.0);
+      for (int root = 0; root < model.numLinks(); ++root)
+        for (int link = 0; link < model.numLinks(); ++link) {
+          pointJacobianFromLinkRate(model, ws, root, link, r, J_dot);
+          EXPECT_MATRIX_NEAR(MatX(pointJacobianFromLinkRateTimes(model, ws, root, link, r, x)),
+                             MatX(J_dot * x), 1e-13 * std::max(1.0, (J_dot * x).norm()))
+              << rc.name << " root " << root << " link " << link;
+        }
     }
   }
 }
@@ -354,6 +446,36 @@ TEST_F(SrmtpFastPath, DampingAroundTheThresholdEqualsTheExplicitPath) {
       }
     }
   }
+}
+
+// Selection tasks (the centre pose in centre-link coordinates, joint tasks) and a level under
+// them: the closed forms where these settings leave them undamped (eps below 1 / sqrt(m), or the
+// eigenvalues' 1 beyond), the general path where the threshold damps them (eps > 1); either
+// equals the explicit path, in both modes and both coordinates (model coordinates: the joint
+// task alone is a selection).
+TEST_F(SrmtpFastPath, SelectionTasksEqualTheExplicitPathUndampedAndDamped) {
+  using F = PositionErrorFrame;
+  using O = OrientationJacobian;
+  for (NullSpaceMode mode : {NullSpaceMode::kPerLevel, NullSpaceMode::kStacked})
+    for (int coordinate_link : {kCentre, -1})
+      for (double eps : {0.05, 0.45, 0.9, 1.5}) {
+        SCOPED_TRACE("mode " + std::to_string(static_cast<int>(mode)) + " coordinates " +
+                     std::to_string(coordinate_link) + " eps " + std::to_string(eps));
+        const bool per_level = mode == NullSpaceMode::kPerLevel;
+        const std::vector<TaskSpec> specs = {
+            taskSpec("pose", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
+            jointTask({2, 5}, per_level ? 1 : 2),
+            taskSpec("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink,
+                     O::kBodyRates, per_level ? 2 : 3),
+            taskSpec("back", TaskType::kLinkOrientation, kBack, {1, 2}, F::kLink, O::kBodyRates,
+                     per_level ? 2 : 4)};
+        Srmtp srmtp = make(specs, mode, coordinate_link, eps);
+        for (int trial = 0; trial < 3; ++trial) {
+          const Configuration c = trial == 0 ? Configuration::zero(model_)
+                                             : randomConfiguration(model_, rng_, 1.0);
+          EXPECT_GT(expectFastEqualsExplicit(srmtp, specs, c), 1e-3);
+        }
+      }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "aiauv/dynamics/jacobian_rates.hpp"
 #include "aiauv/dynamics/jacobians.hpp"
 #include "aiauv/math/rotation.hpp"
+#include "kinematic_control/euler_rates.hpp"
 
 namespace aiauv {
 namespace {
@@ -141,6 +142,16 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
         std::to_string(dimension()) + " components");
   if (!(spec_.gain.array() > 0.0).all()) bad("gains must be positive");
   if (spec_.priority < 1) bad("priority must be at least 1");
+}
+
+bool Task::rowsCopyPointJacobian() const {
+  // The rows jacobianFromPointJacobian combines: inertial positions and analytic Euler rates.
+  for (const Component& c : components_) {
+    if (c.kind == kPosition && spec_.position_frame == PositionErrorFrame::kInertial) return false;
+    if (c.kind == kOrientation && spec_.orientation_jacobian == OrientationJacobian::kAnalytic)
+      return false;
+  }
+  return true;
 }
 
 bool Task::isAngular(int i) const {
@@ -311,7 +322,7 @@ void Task::errorRate(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& 
     const Vec6& nu = ws.nu_link[spec_.link];
     omega = nu.tail<3>();
     p_dot = R * (nu.head<3>() + omega.cross(spec_.point_m));  // inertial velocity of the point
-    euler_dot = eulerRateMatrix(eulerZYXFromRotation(R)) * omega;
+    euler_dot = task_detail::eulerZYXRates(R, omega);
   }
   // The inertial difference's rate from the selected components (all three for a link frame).
   Vec3 dp_dot = Vec3::Zero(), e_p = Vec3::Zero();
