@@ -59,19 +59,13 @@ inline Mat3 crossColumns(const Vec3& p, const Mat3& M) {
   return out;
 }
 
-template <int Axis, bool kAlongX>
-void addInertiaToParentImpl(const Transform& T_AB, const Mat6& I_B, Mat6& I_A) {
-  // Rotate the blocks into A's orientation (still about B's origin), then shift the reference
-  // point from B's origin to A's origin: with X = [I -S(p); 0 I] and I' = [A B; B^T C],
-  // X^T I' X = [A, B - A S; B^T + S A, C + S B - B^T S - S A S]. A is symmetric, so
-  // A S = -(S A)^T, and every product with S is a set of cross products.
-  Mat3 A = I_B.topLeftCorner<3, 3>();
-  Mat3 B = I_B.topRightCorner<3, 3>();
-  Mat3 C = I_B.bottomRightCorner<3, 3>();
-  rotateCongruentInPlace<Axis>(T_AB.R, A);
-  rotateCongruentInPlace<Axis>(T_AB.R, B);
-  rotateCongruentInPlace<Axis>(T_AB.R, C);
-  const Vec3& p = T_AB.p;
+/// I_A += X^T [A B; B^T C] X for X = [I -S(p); 0 I], the blocks already in A's orientation:
+/// [A, B - A S; B^T + S A, C + S B - B^T S - S A S] (A symmetric, so A S = -(S A)^T, and every
+/// product with S is a set of cross products). kMirror: the corner's upper triangle is formed
+/// once and mirrored (exactly symmetric); otherwise every entry is formed, in the same order.
+template <bool kAlongX, bool kMirror>
+inline void addShiftedBlocks(const Vec3& p, const Mat3& A, const Mat3& B, const Mat3& C,
+                             Mat6& I_A) {
   const Mat3 SA = crossColumns<kAlongX>(p, A);
   const Mat3 top_right = B + SA.transpose();  // B - A S
   const Mat3 SB = crossColumns<kAlongX>(p, B);
@@ -79,7 +73,28 @@ void addInertiaToParentImpl(const Transform& T_AB, const Mat6& I_B, Mat6& I_A) {
   I_A.topLeftCorner<3, 3>() += A;
   I_A.topRightCorner<3, 3>() += top_right;
   I_A.bottomLeftCorner<3, 3>() += top_right.transpose();
-  I_A.bottomRightCorner<3, 3>() += C + SB + SB.transpose() + SAS;
+  if constexpr (kMirror) {
+    Mat3 corner;
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r <= c; ++r)
+        corner(r, c) = corner(c, r) = C(r, c) + SB(r, c) + SB(c, r) + SAS(r, c);
+    I_A.bottomRightCorner<3, 3>() += corner;
+  } else {
+    I_A.bottomRightCorner<3, 3>() += C + SB + SB.transpose() + SAS;
+  }
+}
+
+template <int Axis, bool kAlongX>
+void addInertiaToParentImpl(const Transform& T_AB, const Mat6& I_B, Mat6& I_A) {
+  // Rotate the blocks into A's orientation (still about B's origin), then shift the reference
+  // point from B's origin to A's origin (addShiftedBlocks).
+  Mat3 A = I_B.topLeftCorner<3, 3>();
+  Mat3 B = I_B.topRightCorner<3, 3>();
+  Mat3 C = I_B.bottomRightCorner<3, 3>();
+  rotateCongruentInPlace<Axis>(T_AB.R, A);
+  rotateCongruentInPlace<Axis>(T_AB.R, B);
+  rotateCongruentInPlace<Axis>(T_AB.R, C);
+  addShiftedBlocks<kAlongX, false>(T_AB.p, A, B, C, I_A);
 }
 
 /// The symmetric 3x3 block rows/cols {r0, r1, r2} of J = I - d U U^T: 6 entries, mirrored.
@@ -130,19 +145,7 @@ void addDowndatedInertiaToParentImpl(const Transform& T_AB, const Mat6& I_B, con
   rotateSymmetricInPlace<Axis>(T_AB.R, A);
   rotateCongruentInPlace<Axis>(T_AB.R, B);
   rotateSymmetricInPlace<Axis>(T_AB.R, C);
-  const Vec3& p = T_AB.p;
-  const Mat3 SA = crossColumns<kAlongX>(p, A);
-  const Mat3 top_right = B + SA.transpose();  // B - A S
-  const Mat3 SB = crossColumns<kAlongX>(p, B);
-  const Mat3 SAS = crossColumns<kAlongX>(p, SA.transpose());  // = -S A S, symmetric
-  Mat3 corner;
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r <= c; ++r)
-      corner(r, c) = corner(c, r) = C(r, c) + SB(r, c) + SB(c, r) + SAS(r, c);
-  I_A.topLeftCorner<3, 3>() += A;
-  I_A.topRightCorner<3, 3>() += top_right;
-  I_A.bottomLeftCorner<3, 3>() += top_right.transpose();
-  I_A.bottomRightCorner<3, 3>() += corner;
+  addShiftedBlocks<kAlongX, true>(T_AB.p, A, B, C, I_A);
 }
 
 template <bool kAlongX>
