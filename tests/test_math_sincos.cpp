@@ -1,6 +1,7 @@
 // The inline sinCos (math/sincos.hpp) of the joints' rotations against std::sin and std::cos:
-// within one ulp (of the larger of the two results' ulps) over |x| <= 1e4, exact at the points
-// where the reduction is exact, and std's own values outside the inline range.
+// within one ulp (of the larger of the two results' ulps) over |x| <= 1e4, within 1e-22 in
+// absolute terms at the doubles nearest the multiples of pi/2 (where the result is tiny and
+// ulps are not the measure), and std's own values outside the inline range.
 #include <cmath>
 #include <limits>
 #include <random>
@@ -36,15 +37,37 @@ TEST(SinCos, WithinOneUlpOfStdOverTheInlineRange) {
   }
 }
 
+// At the doubles nearest k pi/2 (and their neighbours) the reduction cancels: the absolute
+// error is what the model sees.
+TEST(SinCos, WithinAbsoluteBoundNearTheMultiplesOfHalfPi) {
+  const double half_pi = std::acos(0.0);
+  double worst = 0.0;
+  for (int k = -6366; k <= 6366; ++k) {
+    double x = k * half_pi;
+    x = std::nextafter(std::nextafter(x, -1e5), -1e5);
+    for (int step = 0; step < 5; ++step, x = std::nextafter(x, 1e5)) {
+      double s = 0.0, c = 0.0;
+      sinCos(x, s, c);
+      worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+    }
+  }
+  EXPECT_LE(worst, 1e-22);
+  EXPECT_GT(worst, 0.0);  // the points do exercise the cancellation
+}
+
 TEST(SinCos, QuadrantsSignsAndSpecialValues) {
   double s = 1.0, c = 0.0;
   sinCos(0.0, s, c);
   EXPECT_EQ(s, 0.0);
   EXPECT_EQ(c, 1.0);
+  EXPECT_FALSE(std::signbit(s));
   sinCos(-0.0, s, c);  // +0 (not std's -0: the sign of a zero changes no rotation)
-  EXPECT_EQ(s, 0.0);
+  EXPECT_FALSE(std::signbit(s));
   EXPECT_EQ(c, 1.0);
-  for (double x : {1e-300, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, -1.0, -2.5, -4.0, -5.5}) {
+  sinCos(1e-300, s, c);
+  EXPECT_EQ(s, 1e-300);
+  EXPECT_EQ(c, 1.0);
+  for (double x : {0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, -1.0, -2.5, -4.0, -5.5}) {
     sinCos(x, s, c);
     EXPECT_NEAR(s, std::sin(x), 2.3e-16) << x;
     EXPECT_NEAR(c, std::cos(x), 2.3e-16) << x;

@@ -112,7 +112,8 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   if (needs_.model_dynamics) {
     // M_hat v + n_hat by RNEA (apply) rather than M_hat by CRBA: O(n), and the plant's ABA
     // reuses the bias link wrenches (C zeta + D zeta + g per link) computed here.
-    updateVelocities(model_, ws, measured.zeta);
+    // The exact rate's evaluation already formed the twists of this state on this workspace.
+    if (!exact_rate) updateVelocities(model_, ws, measured.zeta);
     if (restoring_scale_ != 1.0 && !restoring_ready) {
       computeRestoringForce(model_, ws);  // for n_hat's (restoring_scale - 1) g
       restoring_ready = true;

@@ -22,7 +22,8 @@ double inverseFrobeniusSquared(const Eigen::Ref<const MatX>& L, Eigen::Ref<VecX>
 /// the others 0.0) with distinct c_r; empty if J is not one. For such J, J J^T = I (its Cholesky
 /// factor I), J^T y scatters y into the columns (scatterRows) and the projection
 /// v - J^T (J J^T)^-1 J v zeroes them (zeroEntries): the arithmetic of the general forms on
-/// these operands, exactly (up to the sign of zero).
+/// these operands, exactly for finite operands (up to the sign of zero; a NaN or inf in v or y
+/// stays in its own entry instead of spreading, and still reaches zeta_r through it).
 std::vector<int> selectedColumns(const MatX& J);
 
 /// out = J^T y for the selection J of `columns`.

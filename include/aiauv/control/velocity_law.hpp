@@ -31,8 +31,10 @@ class ModelInverseDynamics {
 };
 
 /// One evaluation's inputs, all of dimension N = 6 + n (M_hat N x N). Pointers the law's
-/// needs() does not ask for are null; for model_dynamics either inverse_dynamics or
-/// mass_matrix and nonlinear_force.
+/// needs() does not ask for are null. For model_dynamics DynamicControl sets inverse_dynamics
+/// only (M_hat is never formed on the right-hand side): a law that needs model_dynamics must
+/// accept it; mass_matrix and nonlinear_force are for callers that hold M_hat and n_hat (tests,
+/// the law's typed evaluate).
 struct VelocityLawInputs {
   const VecX* s = nullptr;           ///< sliding variable zeta - zeta_r [m/s, rad/s]
   const VecX* zeta_r_dot = nullptr;  ///< reference acceleration [m/s^2, rad/s^2]

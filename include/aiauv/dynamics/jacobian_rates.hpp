@@ -15,7 +15,8 @@ namespace aiauv {
 void pointJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int link,
                        const Vec3& r_link_m, Eigen::Ref<MatX> J_dot);
 
-/// d/dt of linkJacobian(model, ws, link): pointJacobianRate at the link's origin.
+/// d/dt of linkJacobian(model, ws, link): pointJacobianRate at the link's origin. Not on the
+/// right-hand side since the SRMTP no longer forms T_dot; kept for callers and tests.
 void linkJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int link,
                       Eigen::Ref<MatX> J_dot);
 

@@ -24,7 +24,7 @@
 // threshold), projections through the Cholesky factor of each level's stacked Gram J_A J_A^T
 // while it is well conditioned, else through a rank-revealing QR of J_A^T; tasks and stacks
 // whose rows select columns (constant unit rows: the centre pose's [I 0], joint tasks) as the
-// scatter and the zeroing those forms reduce to, exactly. With
+// scatter and the zeroing those forms reduce to, exactly for finite operands. With
 // diagnostics it builds the explicit projectors and pseudo-inverses (SVDs, P of eq. 16), which
 // the recorder needs at output samples only; the tests check that both give the same zeta_r.
 #include <Eigen/Eigenvalues>
@@ -98,6 +98,7 @@ class Srmtp {
                        std::vector<VecX>* errors_out = nullptr);
 
   /// The coordinate change zeta_c = T zeta (identity in model coordinates). Requires kinematics.
+  /// Not used by compute (which applies T^-1 = [[J_b]; [0 I]] without T); for tests and tools.
   void coordinateTransform(const RobotModel& model, const DynamicsWorkspace& ws, MatX& T) const;
 
   /// The task Jacobians in SRMTP coordinates from the last compute().
@@ -111,7 +112,8 @@ class Srmtp {
   void evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
                      const Configuration& config, const std::vector<VecX>& desired,
                      const std::vector<VecX>& desired_rate, bool with_rate);
-  /// Rates of evaluateTasks' results (J_dot_, rhs_dot_); after evaluateTasks.
+  /// The rates rhs_dot_ of evaluateTasks' right-hand sides; after evaluateTasks(with_rate),
+  /// which forms J_dot_.
   void evaluateTaskRates(const DynamicsWorkspace& ws,
                          const Eigen::Ref<const VecX>& zeta, const std::vector<VecX>& desired_rate,
                          const std::vector<VecX>& desired_dot,

@@ -1,17 +1,31 @@
 #pragma once
 // sin and cos of one angle together, inline, for the joints' plane rotations (updateKinematics):
-// glibc's sincos is a call of ~110 instructions per joint. Cody-Waite reduction by pi/2 and
-// the Taylor series of both on |r| <= pi/4 (the terms left out are below 1e-20 relative);
-// within one ulp of std::sin / std::cos (tests/test_math_sincos.cpp measures it over
-// |x| <= 1e4). Outside |x| <= kSinCosInlineMaxRad (and for NaN and infinities) it is
-// std::sin / std::cos. sin(-0) is +0.
+// glibc's sincos is a call of ~110 instructions per joint. Cody-Waite reduction by pi/2 (two
+// parts of pi/2, 33 + 53 bits) and the Taylor series of both on |r| <= pi/4 (the terms left
+// out are below 2e-19 relative). Within one ulp of std::sin / std::cos on |x| <= 1e4, except
+// near the nonzero multiples k pi/2, where the result is tiny and the 53-bit second part of
+// pi/2 (off by <= 6.5e-27, times |k| <= 6367) shows in its last bits: there the error is below
+// 1e-22 in absolute terms (sin(pi) = 1.2e-16 is hundreds of thousands of its ulps off), which
+// no rotation can tell. tests/test_math_sincos.cpp measures both. Outside |x| <= kSinCosInlineMaxRad (and for NaN
+// and infinities) it is std::sin / std::cos. sin(-0) is +0.
 #include <cmath>
+
+// The reduction's k = round(x 2/pi) needs IEEE evaluation of (x 2/pi + 1.5 2^52) - 1.5 2^52:
+// -ffast-math (-fassociative-math) folds it to x 2/pi and breaks every angle.
+#if defined(__FAST_MATH__)
+#define AIAUV_SINCOS_STD_ONLY 1
+#endif
 
 namespace aiauv {
 
 inline constexpr double kSinCosInlineMaxRad = 1.0e4;
 
 inline void sinCos(double x, double& sin_x, double& cos_x) {
+#ifdef AIAUV_SINCOS_STD_ONLY
+  sin_x = std::sin(x);
+  cos_x = std::cos(x);
+  return;
+#endif
   if (!(std::abs(x) <= kSinCosInlineMaxRad)) {
     sin_x = std::sin(x);
     cos_x = std::cos(x);

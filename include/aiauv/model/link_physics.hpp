@@ -30,6 +30,9 @@ Vec6 linkDragWrench(const LinkDragConstants& c, const Vec6& nu_rel);
 
 /// Restoring term g_i (left-hand side) of one link: minus the wrench of gravity at the CG and
 /// buoyancy at the CB, link frame, about the link origin. R_world_link rotates link to world.
+/// The definition, for any gravity direction: the plant's pass computes the same wrench from
+/// LinkModel's net mass and first moment with gravity along -z (generalized_forces.cpp), and the
+/// independent reference model of the tests (tests/support) uses this one.
 Vec6 linkRestoringWrench(const LinkModel& link, const Mat3& R_world_link, double density_kg_m3,
                          const Vec3& gravity_world_m_s2);
 
