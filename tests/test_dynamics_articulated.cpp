@@ -32,6 +32,14 @@ class ArticulatedBody : public ::testing::TestWithParam<RobotCase> {
     return s;
   }
 
+  /// sample(n, tau) with its kinematics and velocities already in ws_.
+  PlantState sampleWithVelocities(int n, VecX& tau) {
+    PlantState s = sample(n, tau);
+    updateKinematics(model_, ws_, s.config);
+    updateVelocities(model_, ws_, s.zeta);
+    return s;
+  }
+
   RobotModel model_;
   DynamicsWorkspace ws_;
   std::mt19937 rng_{777u};
@@ -41,9 +49,7 @@ TEST_P(ArticulatedBody, MatchesCompositeRigidBodyAndCholesky) {
   const int nv = model_.numVelocities();
   VecX tau(nv), zeta_dot_aba(nv), zeta_dot_crba(nv);
   for (int n = 0; n < kSamples; ++n) {
-    const PlantState s = sample(n, tau);
-    updateKinematics(model_, ws_, s.config);
-    updateVelocities(model_, ws_, s.zeta);
+    const PlantState s = sampleWithVelocities(n, tau);
     articulatedBodyForwardDynamics(model_, ws_, tau, zeta_dot_aba);
     computeMassMatrix(model_, ws_);
     computeNonlinearForce(model_, ws_);
@@ -58,9 +64,7 @@ TEST_P(ArticulatedBody, SatisfiesTheEquationsOfMotion) {
   const int nv = model_.numVelocities();
   VecX tau(nv), zeta_dot(nv);
   for (int n = 0; n < kSamples; ++n) {
-    const PlantState s = sample(n, tau);
-    updateKinematics(model_, ws_, s.config);
-    updateVelocities(model_, ws_, s.zeta);
+    const PlantState s = sampleWithVelocities(n, tau);
     articulatedBodyForwardDynamics(model_, ws_, tau, zeta_dot);
     computeMassMatrix(model_, ws_);
     computeNonlinearForce(model_, ws_);
@@ -121,9 +125,7 @@ TEST_P(ArticulatedBody, ReusedLinkWrenchesGiveTheSameForwardDynamics) {
   const int nv = model_.numVelocities();
   VecX tau(nv), expected(nv), reused(nv), tau_id(nv);
   for (int n = 0; n < kSamples; ++n) {
-    const PlantState s = sample(n, tau);
-    updateKinematics(model_, ws_, s.config);
-    updateVelocities(model_, ws_, s.zeta);
+    const PlantState s = sampleWithVelocities(n, tau);
     articulatedBodyForwardDynamics(model_, ws_, tau, expected);
     computeNonlinearLinkWrenches(model_, ws_);
     inverseDynamicsWithBias(model_, ws_, randomVector(rng_, nv, 1.0), tau_id);
