@@ -687,8 +687,32 @@ def make_figure(runs, args):
         fig.legend(handles=handles, loc="upper center", ncol=min(len(handles), 8),
                    fontsize=9.5, frameon=False, bbox_to_anchor=(0.5, 1 - 0.035 * 3 / nrows),
                    handlelength=2.8)
-    fig.tight_layout(rect=(0, 0, 1, 1 - 0.048 * 3 / nrows))
+    title_lines = [max(flat[r * ncols + c].get_title().count("\n") + 1
+                       for c in range(ncols) if r * ncols + c < count) for r in range(nrows)]
+    place_panels(fig, nrows, ncols, header_in=0.72 + 0.22 * title.count("\n"),
+                 title_lines=title_lines)
     return fig
+
+
+def place_panels(fig, nrows, ncols, header_in, title_lines):
+    """Margins and gaps in inches, from the layout's known text: the figure title and legend
+    take header_in at the top, a panel title one line each (title_lines per row), y tick
+    labels and label about 0.8 in on the left of each column. This replaces tight_layout,
+    which measured every text twice and cost a third of each figure's time (the paper study
+    draws ten); tick labels are at most about seven characters (matplotlib's offset text takes
+    the rest), which the fixed widths hold."""
+    width_in, height_in = fig.get_size_inches()
+    left_in, right_in, gap_x_in = 0.80, 0.15, 0.90
+    line_in = 0.26  # one line of a 12 pt panel title with its pad
+    top_in = header_in + line_in * title_lines[0] + 0.06
+    bottom_in = 0.50
+    gaps_y_in = [0.12 + line_in * lines for lines in title_lines[1:]]
+    axes_w = (width_in - left_in - right_in - gap_x_in * (ncols - 1)) / ncols
+    axes_h = (height_in - top_in - bottom_in - sum(gaps_y_in)) / nrows
+    fig.subplots_adjust(left=left_in / width_in, right=1 - right_in / width_in,
+                        bottom=bottom_in / height_in, top=1 - top_in / height_in,
+                        wspace=gap_x_in / axes_w,
+                        hspace=max(gaps_y_in, default=0.0) / axes_h)
 
 
 def parse_args(argv):
