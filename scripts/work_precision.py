@@ -7,16 +7,18 @@ For every scenario NAME of scenarios/paper/ (the RK4 reference files, not the _f
 one reference run with RK4 at --ref-step (default 1e-5 s, ten times finer than the paper's
 step), then one run per integrator setting -- RK4 at each --rk4-steps, CVODE BDF at each
 --rtols (atol = rtol * --atol-ratio), and each --config LABEL=ARGS (extra `aiauv-sim run`
-arguments, e.g. a controller option) -- and for each its wall time (the run's own
-`wall_time_s` attribute: integration and output, not process start-up) against its deviation:
+arguments, e.g. a controller option) -- and for each its CPU time (the run's own
+`cpu_time_s` attribute: integration and output, not process start-up; the wall time is in the
+table too) against its deviation:
 the largest |task error - reference task error| over every task component and every output
 sample the two runs share (m and rad). A run that fails (or stops early) is reported so and
 plotted at the time it reached.
 
 Writes OUT/table.csv, OUT/table.md and OUT/work_precision.png (one panel per scenario, log-log;
 needs matplotlib) and keeps every run's HDF5 file in OUT/runs/, so a rerun only does the runs
-whose file is missing (delete OUT/runs to start again). Runs one at a time by default: wall
-times of runs sharing the cores are not comparable (--jobs N trades that for speed).
+whose file is missing (delete OUT/runs to start again). Runs one at a time by default: CPU
+times hold up when other work shares the machine better than wall times do, but runs sharing
+a core's caches still slow each other a little (--jobs N trades that for speed).
 Needs h5py and numpy (Debian's /usr/bin/python3); aiauv-sim from --bin (default build/).
 """
 import argparse
@@ -138,6 +140,10 @@ def main():
                     rows.append({"scenario": n, "setting": label, "status": attr(f, "status"),
                                  "end_time_s": float(attr(f, "end_time_s")),
                                  "wall_time_s": float(attr(f, "wall_time_s")),
+                                 # CPU time: what a loaded machine does not inflate (runs of
+                                 # builds before it was recorded fall back to the wall time)
+                                 "cpu_time_s": float(attr(f, "cpu_time_s") if "cpu_time_s" in f.attrs
+                                                     else attr(f, "wall_time_s")),
                                  "deviation": deviation(ref, f)})
     with open(os.path.join(a.out, "table.csv"), "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
@@ -145,12 +151,14 @@ def main():
         w.writerows(rows)
     with open(os.path.join(a.out, "table.md"), "w") as fh:
         fh.write(f"Deviation: max |task error - RK4 h={a.ref_step:g} reference| over {a.duration:g} s "
-                 "(m, rad); wall time of the run (s); x real time.\n\n")
-        fh.write("| scenario | setting | status | wall s | x real time | deviation |\n|---|---|---|---|---|---|\n")
+                 "(m, rad); CPU and wall time of the run (s); x real time by CPU time.\n\n")
+        fh.write("| scenario | setting | status | CPU s | wall s | x real time (CPU) | deviation |\n"
+                 "|---|---|---|---|---|---|---|\n")
         for r in rows:
             status = r["status"] if r["status"] == "completed" else f"**{r['status']} {r['end_time_s']:g} s**"
-            fh.write(f"| {r['scenario']} | {r['setting']} | {status} | {r['wall_time_s']:.3g} | "
-                     f"{r['end_time_s'] / max(r['wall_time_s'], 1e-9):.0f} | {r['deviation']:.2e} |\n")
+            fh.write(f"| {r['scenario']} | {r['setting']} | {status} | {r['cpu_time_s']:.3g} | "
+                     f"{r['wall_time_s']:.3g} | {r['end_time_s'] / max(r['cpu_time_s'], 1e-9):.0f} | "
+                     f"{r['deviation']:.2e} |\n")
     print(open(os.path.join(a.out, "table.md")).read())
     try:
         import matplotlib
@@ -166,14 +174,14 @@ def main():
         for family, marker in (("rk4", "o-"), ("bdf", "s-")):
             pts = [r for r in rows if r["scenario"] == n and r["setting"].startswith(family)]
             if pts:
-                ax.loglog([r["wall_time_s"] for r in pts], [max(r["deviation"], 1e-16) for r in pts],
+                ax.loglog([r["cpu_time_s"] for r in pts], [max(r["deviation"], 1e-16) for r in pts],
                           marker, label=family, ms=4)
         for r in rows:
             if r["scenario"] == n and not r["setting"].startswith(("rk4", "bdf")):
-                ax.loglog([r["wall_time_s"]], [max(r["deviation"], 1e-16)], "D", ms=6, label=r["setting"])
+                ax.loglog([r["cpu_time_s"]], [max(r["deviation"], 1e-16)], "D", ms=6, label=r["setting"])
         for r in rows:
             if r["scenario"] == n and r["status"] != "completed":
-                ax.loglog([r["wall_time_s"]], [max(r["deviation"], 1e-16)], "rx", ms=9)
+                ax.loglog([r["cpu_time_s"]], [max(r["deviation"], 1e-16)], "rx", ms=9)
         ax.axhline(1e-4, color="grey", lw=0.8, ls="--")
         ax.set_title(n, fontsize=9)
         ax.tick_params(labelsize=7)
@@ -181,7 +189,7 @@ def main():
     for ax in list(axes.flat)[len(names):]:
         ax.axis("off")
     axes[0][0].legend(fontsize=7)
-    fig.supxlabel("wall time [s]", fontsize=9)
+    fig.supxlabel("CPU time of the run [s]", fontsize=9)
     fig.supylabel(f"max task-error deviation from RK4 {a.ref_step:g} [m, rad]", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "work_precision.png"), dpi=110)

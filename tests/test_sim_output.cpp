@@ -168,6 +168,11 @@ TEST_F(SimOutput, RootAttributesHoldStatusAndProvenance) {
   EXPECT_EQ(f.readDoubleAttribute("/", "duration_s"), 0.5);
   EXPECT_EQ(f.readIntAttribute("/", "samples"), kN);
   EXPECT_GE(f.readDoubleAttribute("/", "wall_time_s"), 0.0);
+  // The thread's CPU time: positive for 2000 closed-loop evaluations, and not more than the
+  // wall time of the same span (one thread; 1 ms for the clocks' granularity).
+  const double cpu_s = f.readDoubleAttribute("/", "cpu_time_s");
+  EXPECT_GT(cpu_s, 0.0);
+  EXPECT_LE(cpu_s, f.readDoubleAttribute("/", "wall_time_s") + 1e-3);
   EXPECT_GE(f.readDoubleAttribute("/", "real_time_factor"), 0.0);
   // 500 RK4 steps of 4 evaluations each (every segment is a whole number of steps).
   EXPECT_EQ(f.readIntAttribute("/", "integrator_steps"), 500);

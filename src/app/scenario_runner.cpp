@@ -115,6 +115,7 @@ void writeOutcome(Hdf5Writer& w, const RunResult& r, const IntegratorStats& st, 
   w.setAttribute("/", "end_time_s", r.end_time_s);
   w.setAttribute("/", "samples", static_cast<std::int64_t>(r.samples));
   w.setAttribute("/", "wall_time_s", r.wall_time_s);
+  w.setAttribute("/", "cpu_time_s", r.cpu_time_s);
   w.setAttribute("/", "real_time_factor",
                  r.wall_time_s > 0.0 ? (r.end_time_s) / r.wall_time_s : 0.0);
   w.setAttribute("/", "duration_s", duration_s);

@@ -160,10 +160,11 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
     if (!opts->quiet || run.status != RunStatus::kCompleted) {
       std::fprintf(stderr,
                    "%s: %s at t = %.4f s, %ld samples, %.2f s wall (%.2fx real time), "
-                   "%s: %ld steps, %ld RHS evaluations -> %s\n",
+                   "%.2f s CPU, %s: %ld steps, %ld RHS evaluations -> %s\n",
                    (opts->label.empty() ? scenario.name : opts->label).c_str(), toString(run.status),
                    run.end_time_s, run.samples,
                    run.wall_time_s, run.wall_time_s > 0 ? run.end_time_s / run.wall_time_s : 0.0,
+                   run.cpu_time_s,
                    r.integrator.c_str(), r.stats.steps, r.stats.rhs_evaluations,
                    r.output_path.c_str());
       if (!run.message.empty()) std::fprintf(stderr, "  %s\n", run.message.c_str());

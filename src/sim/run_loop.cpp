@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <time.h>
 
 #include "aiauv/dynamics/forward_dynamics.hpp"
 
@@ -48,12 +49,20 @@ std::string internalErrorMessage(const std::exception& e, const char* phase, dou
   return std::string("internal error, please report: ") + e.what() + where;
 }
 
+/// CPU seconds the calling thread has used (POSIX CLOCK_THREAD_CPUTIME_ID; 0 if unavailable).
+double threadCpuSeconds() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0.0;
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 }  // namespace
 
 RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& recorder,
                         const PlantState& initial, const RunSettings& settings,
                         const std::atomic<bool>* interrupt, const ProgressCallback& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start_s = threadCpuSeconds();
   RunResult result;
   const double t0 = settings.t0_s, t_end = t0 + settings.duration_s;
   // Boundaries closer than this are one boundary (an event on an output sample, say).
@@ -81,6 +90,7 @@ RunResult runClosedLoop(ClosedLoop& loop, Integrator& integrator, Recorder& reco
     result.samples = recorder.samples();
     result.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    result.cpu_time_s = threadCpuSeconds() - cpu_start_s;
     return result;
   };
 

@@ -40,6 +40,9 @@ struct RunResult {
   double end_time_s = 0.0;
   long samples = 0;
   double wall_time_s = 0.0;
+  /// CPU time of the calling thread over the same span: unlike the wall time, it does not
+  /// grow when other work shares the core (benchmarks and work-precision on a loaded machine).
+  double cpu_time_s = 0.0;
 };
 
 /// Called after every output sample with (t, t_end); cheap calls, the callee throttles.
