@@ -138,6 +138,23 @@ TEST_P(ArticulatedBody, ReusedLinkWrenchesGiveTheSameForwardDynamics) {
   }
 }
 
+// The bias pass adds each link's restoring wrench entry by entry from scalars (session 9: no
+// Vec6 temporary); computeRestoringForce forms it as a Vec6. Both give the same bias link
+// wrenches, bit for bit.
+TEST_P(ArticulatedBody, RestoringAddedInPlaceEqualsTheRestoringLinkWrenches) {
+  VecX tau(model_.numVelocities());
+  for (int n = 0; n < kSamples; ++n) {
+    sampleWithVelocities(n, tau);
+    computeNonlinearLinkWrenches(model_, ws_);
+    const std::vector<Vec6> in_place = ws_.bias_link_wrench;
+    computeRestoringForce(model_, ws_);
+    computeNonlinearLinkWrenches(model_, ws_, /*restoring_ready=*/true);
+    for (int i = 0; i < model_.numLinks(); ++i)
+      for (int k = 0; k < 6; ++k)
+        EXPECT_EQ(in_place[i][k], ws_.bias_link_wrench[i][k]) << "sample " << n << " link " << i;
+  }
+}
+
 // As CRBA + Cholesky does: M depends on the joint angles only, so a NaN angle must throw.
 TEST_P(ArticulatedBody, NonFiniteJointAngleThrows) {
   if (model_.numJoints() == 0) GTEST_SKIP() << "no joints";

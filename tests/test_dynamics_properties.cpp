@@ -338,6 +338,89 @@ TEST(DynamicsModelNumbers, LinkDragFollowsModelMdFormulas) {
   }
 }
 
+// linkDragWrench's closing sums in lane pairs (session 9) against the scalar form they replaced,
+// with the same trapezoid moments (stations in order, even and odd stations in two lanes):
+// bit for bit, for both lever arms and 7, 10 and 40 stations (the unrolled, runtime and
+// scalar station loops).
+Vec6 scalarFormDrag(const LinkDragConstants& c, const Vec6& nu) {
+  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
+  const double l = c.length_m;
+  const double lever_scale = c.lever_arm == CrossflowLeverArm::kNormalised ? 1.0 / l : 1.0;
+  const int n = c.points;
+  const double h = l / (n - 1);
+  double S0 = 0.0, S1 = 0.0, S2 = 0.0;
+  if (n <= 32) {
+    double lane[3][2] = {{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+    std::vector<double> s(n), V(n);
+    for (int k = 0; k < n; ++k) {
+      s[k] = k * h * lever_scale;
+      const double vy = v + s[k] * r, vz = w - s[k] * q;
+      V[k] = std::sqrt(vy * vy + vz * vz) * h;
+    }
+    V[0] *= 0.5;
+    V[n - 1] *= 0.5;
+    int k = 0;
+    for (; k + 1 < n; k += 2)
+      for (int j = 0; j < 2; ++j) {
+        const double Vs = V[k + j] * s[k + j];
+        lane[0][j] += V[k + j];
+        lane[1][j] += Vs;
+        lane[2][j] += Vs * s[k + j];
+      }
+    S0 = lane[0][0] + lane[0][1];
+    S1 = lane[1][0] + lane[1][1];
+    S2 = lane[2][0] + lane[2][1];
+    if (k < n) {
+      S0 += V[k];
+      S1 += V[k] * s[k];
+      S2 += V[k] * s[k] * s[k];
+    }
+  } else {
+    for (int k = 0; k < n; ++k) {
+      const double s = k * h * lever_scale;
+      const double vy = v + s * r, vz = w - s * q;
+      double V = std::sqrt(vy * vy + vz * vz) * h;
+      if (k == 0 || k == n - 1) V *= 0.5;
+      S0 += V;
+      S1 += V * s;
+      S2 += V * s * s;
+    }
+  }
+  Vec6 d;
+  d[0] = c.surge_quadratic * std::abs(u) * u;
+  d[3] = c.roll_quadratic * std::abs(p) * p;
+  d[1] = c.crossflow * (v * S0 + r * S1);
+  d[2] = c.crossflow * (w * S0 - q * S1);
+  d[4] = c.crossflow * (q * S2 - w * S1);
+  d[5] = c.crossflow * (v * S1 + r * S2);
+  const double kL = c.linear;
+  d[0] += kL * c.linear_surge_ratio * u;
+  d[1] += kL * (v + 0.5 * l * r);
+  d[2] += kL * (w - 0.5 * l * q);
+  d[3] += kL * c.linear_roll_r2 * p;
+  d[4] += kL * (-0.5 * l * w + l * l / 3.0 * q);
+  d[5] += kL * (0.5 * l * v + l * l / 3.0 * r);
+  return d;
+}
+
+TEST(DynamicsModelNumbers, LinkDragPairsEqualTheScalarFormBitForBit) {
+  const RobotModel model(eelumeWithOffsets());
+  std::mt19937 rng(11u);
+  for (const CrossflowLeverArm arm : {CrossflowLeverArm::kPhysical, CrossflowLeverArm::kNormalised})
+    for (const int points : {7, 10, 40})
+      for (int i = 0; i < model.numLinks(); ++i) {
+        LinkDragConstants c = model.link(i).drag;
+        c.lever_arm = arm;
+        c.points = points;
+        for (int n = 0; n < 8; ++n) {
+          const Vec6 nu = randomVector(rng, 6, 1.5);
+          const Vec6 fast = linkDragWrench(c, nu), reference = scalarFormDrag(c, nu);
+          for (int k = 0; k < 6; ++k)
+            EXPECT_EQ(fast[k], reference[k]) << "link " << i << " points " << points << " entry " << k;
+        }
+      }
+}
+
 TEST(DynamicsModelNumbers, LinkRestoringWrenchIsGravityAndBuoyancy) {
   const RobotModel model(eelumeWithOffsets());
   std::mt19937 rng(9u);

@@ -10,7 +10,7 @@ namespace {
 // rigid body on absolute velocities and for the added mass on velocities relative to the
 // current. For a constant irrotational current u_c (link frame), d/dt of the relative twist
 // is a - a_c with a_c = [-w x u_c; 0] (Fossen 2011, section 8.3).
-Vec6 inertialWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i, const Vec6& a) {
+__attribute__((always_inline)) inline Vec6 inertialWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i, const Vec6& a) {
   const LinkModel& link = model.link(i);
   const Vec6& nu = ws.nu_link[i];
   if (!model.hasCurrent()) return link.inertia * a + forceCross(nu, link.inertia * nu);
@@ -22,7 +22,7 @@ Vec6 inertialWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i,
          forceCross(nu_r, link.added_mass * nu_r);
 }
 
-Vec6 dragWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
+__attribute__((always_inline)) inline Vec6 dragWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
   const LinkModel& link = model.link(i);
   switch (link.hydrodynamic_model) {
     case HydrodynamicModel::kCylinder:
@@ -37,13 +37,33 @@ Vec6 dragWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
 
 // linkRestoringWrench from the link's net mass and first moment (LinkModel), with gravity
 // along -z: g_l = R^T g is the third row of R times -g (the products with g's zeros dropped).
-Vec6 restoringWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
+__attribute__((always_inline)) inline Vec6 restoringWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
   const LinkModel& link = model.link(i);
   const Vec3 g_link = ws.T_world_link[i].R.row(2).transpose() * -model.fluid().gravity_m_s2;
   Vec6 out;
   out.head<3>() = -link.net_mass_kg * g_link;
   out.tail<3>() = g_link.cross(link.net_first_moment_kg_m);  // -(r x g_l)
   return out;
+}
+
+// f += restoringWrench(model, ws, i), entry by entry from scalars (the same products and sums).
+// Formed as a Vec6 temporary, GCC packs g_l's components into vectors through the stack: a
+// store-forwarding stall per link (perf: 6.5 % of the plant's time, session 9).
+__attribute__((always_inline)) inline void addRestoringWrench(const RobotModel& model,
+                                                              const DynamicsWorkspace& ws, int i,
+                                                              Vec6& f) {
+  const LinkModel& link = model.link(i);
+  const Mat3& R = ws.T_world_link[i].R;
+  const double minus_g = -model.fluid().gravity_m_s2;
+  const double gx = R(2, 0) * minus_g, gy = R(2, 1) * minus_g, gz = R(2, 2) * minus_g;
+  const double minus_m = -link.net_mass_kg;
+  const Vec3& c = link.net_first_moment_kg_m;
+  f[0] += minus_m * gx;
+  f[1] += minus_m * gy;
+  f[2] += minus_m * gz;
+  f[3] += gy * c.z() - gz * c.y();
+  f[4] += gz * c.x() - gx * c.z();
+  f[5] += gx * c.y() - gy * c.x();
 }
 
 }  // namespace
@@ -81,10 +101,14 @@ void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws) {
 
 void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws,
                                   bool restoring_ready) {
-  for (int i = 0; i < model.numLinks(); ++i)
-    ws.bias_link_wrench[i] =
-        inertialWrench(model, ws, i, ws.nu_dot_bias_link[i]) + dragWrench(model, ws, i) +
-        (restoring_ready ? ws.restoring_link_wrench[i] : restoringWrench(model, ws, i));
+  for (int i = 0; i < model.numLinks(); ++i) {
+    Vec6& f = ws.bias_link_wrench[i];
+    f = inertialWrench(model, ws, i, ws.nu_dot_bias_link[i]) + dragWrench(model, ws, i);
+    if (restoring_ready)
+      f += ws.restoring_link_wrench[i];
+    else
+      addRestoringWrench(model, ws, i, f);
+  }
 }
 
 void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws) {

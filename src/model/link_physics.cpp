@@ -141,23 +141,20 @@ Vec6 linkDragWrench(const LinkDragConstants& c, const Vec6& nu) {
     }
   }
   // With vy = v + s r and vz = w - s q: Y = sum V vy, Z = sum V vz, Mq = -sum V s vz,
-  // Nr = sum V s vy.
-  const double Y = v * m.S0 + r * m.S1;
-  const double Z = w * m.S0 - q * m.S1;
-  const double Mq = q * m.S2 - w * m.S1;
-  const double Nr = v * m.S1 + r * m.S2;
-  d[1] = c.crossflow * Y;
-  d[2] = c.crossflow * Z;
-  d[4] = c.crossflow * Mq;
-  d[5] = c.crossflow * Nr;
-
+  // Nr = sum V s vy; in lane pairs (Y, Z) = (v, w) S0 + (r, -q) S1, (Mq, Nr) = (q, r) S2 +
+  // (-w, v) S1 (the same products and sums: negation is exact). Pairs, not scalars: GCC
+  // otherwise packs the scalars into vectors through the stack, a store-forwarding stall.
+  using Pair = Eigen::Array2d;
+  const Pair YZ = Pair(v, w) * m.S0 + Pair(r, -q) * m.S1;
+  const Pair MN = Pair(q, r) * m.S2 + Pair(-w, v) * m.S1;
   const double kL = c.linear;
+  const Pair lin_12 = kL * (Pair(v, w) + (0.5 * l) * Pair(r, -q));
+  const Pair lin_45 = kL * (Pair(-0.5 * l, 0.5 * l) * Pair(w, v) + (l * l / 3.0) * Pair(q, r));
   d[0] += kL * c.linear_surge_ratio * u;
-  d[1] += kL * (v + 0.5 * l * r);
-  d[2] += kL * (w - 0.5 * l * q);
   d[3] += kL * c.linear_roll_r2 * p;
-  d[4] += kL * (-0.5 * l * w + l * l / 3.0 * q);
-  d[5] += kL * (0.5 * l * v + l * l / 3.0 * r);
+  d[1] = c.crossflow * YZ[0] + lin_12[0];
+  d[2] = c.crossflow * YZ[1] + lin_12[1];
+  d.segment<2>(4) = (c.crossflow * MN + lin_45).matrix();
   return d;
 }
 

@@ -78,6 +78,18 @@ inline Vec3 planeRotate(const Mat3& R, const Vec3& v) {
   return out;
 }
 
+/// Vec6 [a; b] from its entries in pairs (0, 1), (2, 3), (4, 5), the layout of Eigen's
+/// 16-byte packets. Assigned as two Vec3 halves, the (2, 3) packet straddles two stores that a
+/// following packet load cannot forward from (a store-forwarding stall, perf, session 9); the
+/// values are the same.
+inline Vec6 fromHalves(const Vec3& a, const Vec3& b) {
+  Vec6 out;
+  out.segment<2>(0) = Eigen::Vector2d(a[0], a[1]);
+  out.segment<2>(2) = Eigen::Vector2d(a[2], b[0]);
+  out.segment<2>(4) = Eigen::Vector2d(b[1], b[2]);
+  return out;
+}
+
 template <int A, bool AlongX>
 inline Vec6 twistToChildShaped(const Transform& T_AB, const Vec6& nu_A) {
   const Vec3 w = nu_A.tail<3>();
@@ -88,24 +100,20 @@ inline Vec6 twistToChildShaped(const Transform& T_AB, const Vec6& nu_A) {
   } else {
     v += w.cross(T_AB.p);
   }
-  Vec6 out;
-  out.head<3>() = planeRotate<A, true>(T_AB.R, v);
-  out.tail<3>() = planeRotate<A, true>(T_AB.R, w);
-  return out;
+  return fromHalves(planeRotate<A, true>(T_AB.R, v), planeRotate<A, true>(T_AB.R, w));
 }
 
 template <int A, bool AlongX>
 inline Vec6 wrenchToParentShaped(const Transform& T_AB, const Vec6& f_B) {
-  Vec6 out;
-  out.head<3>() = planeRotate<A, false>(T_AB.R, f_B.head<3>());
-  out.tail<3>() = planeRotate<A, false>(T_AB.R, f_B.tail<3>());
+  const Vec3 F = planeRotate<A, false>(T_AB.R, f_B.head<3>());
+  Vec3 M = planeRotate<A, false>(T_AB.R, f_B.tail<3>());
   if constexpr (AlongX) {  // (p_x, 0, 0) x F = (0, -p_x F_z, p_x F_y)
-    out[4] -= T_AB.p.x() * out[2];
-    out[5] += T_AB.p.x() * out[1];
+    M[1] -= T_AB.p.x() * F[2];
+    M[2] += T_AB.p.x() * F[1];
   } else {
-    out.tail<3>() += T_AB.p.cross(out.head<3>());
+    M += T_AB.p.cross(F);
   }
-  return out;
+  return fromHalves(F, M);
 }
 
 }  // namespace spatial_detail
