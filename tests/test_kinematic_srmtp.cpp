@@ -91,11 +91,12 @@ class SrmtpCaseStudy : public ::testing::Test {
     return test::desiredNear(model_, ws_, specs, c, rng_, scale);
   }
 
-  VecX solve(Srmtp& srmtp, const Configuration& c, const std::vector<VecX>& desired,
-             std::vector<VecX>* errors = nullptr, SrmtpDiagnostics* diag = nullptr) {
+  VecX solve(const Srmtp& srmtp, SrmtpWorkspace& work, const Configuration& c,
+             const std::vector<VecX>& desired, std::vector<VecX>* errors = nullptr,
+             SrmtpDiagnostics* diag = nullptr) {
     updateKinematics(model_, ws_, c);
     VecX zeta_r;
-    srmtp.compute(model_, ws_, c, desired, {}, zeta_r, errors, diag);
+    srmtp.compute(model_, ws_, work, c, desired, {}, zeta_r, errors, diag);
     return zeta_r;
   }
 
@@ -117,11 +118,12 @@ class SrmtpCaseStudy : public ::testing::Test {
 // joints behind the centre link (joints 1-4) and task 3 (back) not on those in front (5-8).
 TEST_F(SrmtpCaseStudy, CentreCoordinatesGiveIdentityPrimaryJacobian) {
   const int nv = model_.numVelocities();
-  Srmtp srmtp = make(caseStudy(2, 2), NullSpaceMode::kPerLevel, kCentre);
+  const Srmtp srmtp = make(caseStudy(2, 2), NullSpaceMode::kPerLevel, kCentre);
+  SrmtpWorkspace work(srmtp);
   for (int n = 0; n < 5; ++n) {
     const Configuration c = randomConfiguration(model_, rng_, 1.0);
-    solve(srmtp, c, desiredNear(caseStudy(2, 2), c, 0.3));
-    const std::vector<MatX>& J = srmtp.lastJacobians();
+    solve(srmtp, work, c, desiredNear(caseStudy(2, 2), c, 0.3));
+    const std::vector<MatX>& J = work.lastJacobians();
     MatX expected = MatX::Zero(6, nv);
     expected.leftCols<6>().setIdentity();
     EXPECT_MATRIX_NEAR(J[0], expected, 1e-12);
@@ -156,15 +158,16 @@ TEST_F(SrmtpCaseStudy, LowerPriorityNeverChangesHigherTaskVelocities) {
                  std::to_string(static_cast<int>(v.mode)));
     const bool stacked = v.mode == NullSpaceMode::kStacked;
     const std::vector<TaskSpec> all = caseStudy(2, stacked ? 3 : 2);
-    Srmtp srmtp_all = make(all, v.mode, v.coordinate_link);
-    Srmtp srmtp_1 = make({all[0]}, v.mode, v.coordinate_link);
-    Srmtp srmtp_12 = make({all[0], all[1]}, v.mode, v.coordinate_link);
+    const Srmtp srmtp_all = make(all, v.mode, v.coordinate_link);
+    const Srmtp srmtp_1 = make({all[0]}, v.mode, v.coordinate_link);
+    const Srmtp srmtp_12 = make({all[0], all[1]}, v.mode, v.coordinate_link);
+    SrmtpWorkspace work_all(srmtp_all), work_1(srmtp_1), work_12(srmtp_12);
     for (int n = 0; n < 6; ++n) {
       const Configuration c = randomConfiguration(model_, rng_, 1.0);
       const std::vector<VecX> d = desiredNear(all, c, 0.4);
-      const VecX z_all = solve(srmtp_all, c, d);
-      const VecX z_1 = solve(srmtp_1, c, {d[0]});
-      const VecX z_12 = solve(srmtp_12, c, {d[0], d[1]});
+      const VecX z_all = solve(srmtp_all, work_all, c, d);
+      const VecX z_1 = solve(srmtp_1, work_1, c, {d[0]});
+      const VecX z_12 = solve(srmtp_12, work_12, c, {d[0], d[1]});
       const MatX J1 = modelJacobian(all[0], c);
       const MatX J2 = modelJacobian(all[1], c);
       EXPECT_MATRIX_NEAR(VecX(J1 * (z_all - z_1)), VecX::Zero(6), 1e-10);
@@ -187,23 +190,25 @@ TEST_F(SrmtpCaseStudy, LowerPriorityNeverChangesHigherTaskVelocities) {
 // N_1 J_3^+ x; with N_12 = N_12 N_1 (null(J_A) within null(J_1)) that is N_12 J_3^+ x. The
 // tasks act on disjoint joints once the centre twist is removed.
 TEST_F(SrmtpCaseStudy, Eq34EqualsEq7ForTheCaseStudyTasks) {
-  Srmtp eq34 = make(caseStudy(2, 2), NullSpaceMode::kPerLevel, kCentre);
-  Srmtp eq7 = make(caseStudy(2, 3), NullSpaceMode::kStacked, kCentre);
+  const Srmtp eq34 = make(caseStudy(2, 2), NullSpaceMode::kPerLevel, kCentre);
+  const Srmtp eq7 = make(caseStudy(2, 3), NullSpaceMode::kStacked, kCentre);
+  SrmtpWorkspace w34(eq34), w7(eq7);
   // Contrast: with an overlapping task 3 (link7 shares joints 5 and 6 with the front end) the
   // two forms differ, so the comparison can tell them apart.
   std::vector<TaskSpec> overlap34 = caseStudy(2, 2), overlap7 = caseStudy(2, 3);
   overlap34[2].link = 6;
   overlap7[2].link = 6;
-  Srmtp o34 = make(overlap34, NullSpaceMode::kPerLevel, kCentre);
-  Srmtp o7 = make(overlap7, NullSpaceMode::kStacked, kCentre);
+  const Srmtp o34 = make(overlap34, NullSpaceMode::kPerLevel, kCentre);
+  const Srmtp o7 = make(overlap7, NullSpaceMode::kStacked, kCentre);
+  SrmtpWorkspace wo34(o34), wo7(o7);
   for (int n = 0; n < 8; ++n) {
     const Configuration c = randomConfiguration(model_, rng_, 1.0);
     const std::vector<VecX> d = desiredNear(caseStudy(2, 2), c, 0.4);
-    const VecX a = solve(eq34, c, d), b = solve(eq7, c, d);
+    const VecX a = solve(eq34, w34, c, d), b = solve(eq7, w7, c, d);
     EXPECT_MATRIX_NEAR(a, b, 1e-9);
     EXPECT_GT(a.norm(), 1e-2);
     const std::vector<VecX> od = desiredNear(overlap34, c, 0.4);
-    EXPECT_GT((solve(o34, c, od) - solve(o7, c, od)).norm(), 1e-4);
+    EXPECT_GT((solve(o34, wo34, c, od) - solve(o7, wo7, c, od)).norm(), 1e-4);
   }
 }
 
@@ -214,20 +219,21 @@ TEST_F(SrmtpCaseStudy, Eq34EqualsEq7ForTheCaseStudyTasks) {
 // joints as well); the two differ by a vector in the null space of J_1.
 TEST_F(SrmtpCaseStudy, ModelAndCentreCoordinatesAgreeForTheCentreTaskAlone) {
   const int nv = model_.numVelocities();
-  Srmtp centre = make({centreTask()}, NullSpaceMode::kPerLevel, kCentre);
-  Srmtp model = make({centreTask()}, NullSpaceMode::kPerLevel, -1);
+  const Srmtp centre = make({centreTask()}, NullSpaceMode::kPerLevel, kCentre);
+  const Srmtp model = make({centreTask()}, NullSpaceMode::kPerLevel, -1);
+  SrmtpWorkspace centre_work(centre), model_work(model);
   for (int n = 0; n < 6; ++n) {
     const Configuration c = randomConfiguration(model_, rng_, 1.0);
     const std::vector<VecX> d = desiredNear({centreTask()}, c, 0.5);
     std::vector<VecX> e_c, e_m;
     SrmtpDiagnostics diag;
-    const VecX z_c = solve(centre, c, d, &e_c);
-    const VecX z_m = solve(model, c, d, &e_m, &diag);
+    const VecX z_c = solve(centre, centre_work, c, d, &e_c);
+    const VecX z_m = solve(model, model_work, c, d, &e_m, &diag);
     EXPECT_EQ(diag.task_damping_squared[0], 0.0);
     // Model coordinates: task 1's Jacobian is the centre link's body Jacobian.
     MatX Jc(6, nv);
     linkJacobian(model_, ws_, kCentre, Jc);
-    EXPECT_MATRIX_NEAR(model.lastJacobians()[0], Jc, 1e-14);
+    EXPECT_MATRIX_NEAR(model_work.lastJacobians()[0], Jc, 1e-14);
     EXPECT_MATRIX_NEAR(e_c[0], e_m[0], 0.0);
     const VecX target = centreTask().gain.cwiseProduct(e_c[0]);
     EXPECT_MATRIX_NEAR(VecX(Jc * z_c), target, 1e-12);
@@ -247,13 +253,14 @@ TEST_F(SrmtpCaseStudy, ModelAndCentreCoordinatesAgreeForTheCentreTaskAlone) {
 // below (eq. 15: sigma~^T J zeta_r = sigma~^T P sigma~ >= lambda_min |sigma~|^2).
 TEST_F(SrmtpCaseStudy, DiagnosticsAreSensibleAtModeratelyBentConfigurations) {
   const std::vector<TaskSpec> specs = caseStudy(2, 2);
-  Srmtp srmtp = make(specs, NullSpaceMode::kPerLevel, kCentre);
+  const Srmtp srmtp = make(specs, NullSpaceMode::kPerLevel, kCentre);
+  SrmtpWorkspace work(srmtp);
   for (int n = 0; n < 8; ++n) {
     const Configuration c = randomConfiguration(model_, rng_, 0.5);
     const std::vector<VecX> d = desiredNear(specs, c, 0.3);
     std::vector<VecX> err;
     SrmtpDiagnostics diag;
-    const VecX z = solve(srmtp, c, d, &err, &diag);
+    const VecX z = solve(srmtp, work, c, d, &err, &diag);
     ASSERT_EQ(diag.task_sigma_min.size(), 3);
     EXPECT_NEAR(diag.task_sigma_min[0], 1.0, 1e-9);
     EXPECT_GE(diag.task_sigma_min[1], 1.0 - 1e-9);
@@ -267,7 +274,7 @@ TEST_F(SrmtpCaseStudy, DiagnosticsAreSensibleAtModeratelyBentConfigurations) {
     EXPECT_LE(diag.p_min_eigenvalue, 0.1 + 1e-9);  // P's (1,1) block is Lambda_1 (min 0.1)
     // P of eq. 16 built here from its definition in centre coordinates, where J_1^+ = [I; 0]
     // and N_1 = diag(0_6, I_8) exactly (tasks 2 and 3 share the level: both use N_1).
-    const std::vector<MatX>& J = srmtp.lastJacobians();
+    const std::vector<MatX>& J = work.lastJacobians();
     const int nv = model_.numVelocities();
     MatX N1 = MatX::Zero(nv, nv);
     N1.bottomRightCorner(nv - 6, nv - 6).setIdentity();
@@ -319,7 +326,8 @@ TEST_F(SrmtpCaseStudy, KinematicOnlyLoopConvergesFromRandomStarts) {
   for (const Variant& v : variants) {
     std::vector<TaskSpec> s = specs;
     if (v.mode == NullSpaceMode::kStacked) s[2].priority = 3;
-    Srmtp srmtp = make(s, v.mode, v.coordinate_link);
+    const Srmtp srmtp = make(s, v.mode, v.coordinate_link);
+    SrmtpWorkspace work(srmtp);
     for (int start = 0; start < v.starts; ++start) {
       SCOPED_TRACE("coordinate link " + std::to_string(v.coordinate_link) + " start " +
                    std::to_string(start));
@@ -337,7 +345,7 @@ TEST_F(SrmtpCaseStudy, KinematicOnlyLoopConvergesFromRandomStarts) {
       std::vector<VecX> err;
       double worst = 0.0, t = 0.0;
       for (; t <= t_max; t += h) {
-        const VecX z = solve(srmtp, c, d, &err);
+        const VecX z = solve(srmtp, work, c, d, &err);
         worst = 0.0;
         for (const VecX& e : err)
           worst = std::max(worst, e.cwiseAbs().maxCoeff());
@@ -380,7 +388,8 @@ TEST_F(SrmtpCaseStudy, FeedforwardTracksAMovingSetPoint) {
     SrmtpSettings settings;
     settings.coordinate_link = v.coordinate_link;
     settings.feedforward = true;
-    Srmtp srmtp(model_, std::move(tasks), settings);
+    const Srmtp srmtp(model_, std::move(tasks), settings);
+    SrmtpWorkspace work(srmtp);
     Configuration c = randomStart(model_, rng_, 0.4);
     const VecX start = desiredNear({v.spec}, c, 0.0)[0];
     double worst = 0.0;
@@ -388,7 +397,7 @@ TEST_F(SrmtpCaseStudy, FeedforwardTracksAMovingSetPoint) {
     for (double t = 0.0; t <= t_end; t += h) {
       updateKinematics(model_, ws_, c);
       VecX zeta_r;
-      srmtp.compute(model_, ws_, c, {VecX(start + t * rate)}, {rate}, zeta_r, &err);
+      srmtp.compute(model_, ws_, work, c, {VecX(start + t * rate)}, {rate}, zeta_r, &err);
       worst = std::max(worst, err[0].cwiseAbs().maxCoeff());
       c = integrateConfiguration(c, zeta_r, h);
     }
@@ -424,60 +433,64 @@ TEST_F(SrmtpCaseStudy, FastPathEqualsExplicitPath) {
   int v_index = 0;
   for (const Variant& v : variants) {
     SCOPED_TRACE("variant " + std::to_string(v_index++));
-    Srmtp srmtp = make(v.specs, v.mode, v.coordinate_link);
+    const Srmtp srmtp = make(v.specs, v.mode, v.coordinate_link);
+    SrmtpWorkspace work(srmtp);
     for (int n = 0; n < 6; ++n) {
       const Configuration c =
           n == 0 ? Configuration::zero(model_) : randomConfiguration(model_, rng_, 1.0);
       const std::vector<VecX> d = desiredNear(v.specs, c, 0.4);
       SrmtpDiagnostics diag;
-      const VecX fast = solve(srmtp, c, d), slow = solve(srmtp, c, d, nullptr, &diag);
+      const VecX fast = solve(srmtp, work, c, d), slow = solve(srmtp, work, c, d, nullptr, &diag);
       EXPECT_GT(fast.norm(), 1e-3);
       EXPECT_MATRIX_NEAR(fast, slow, 1e-10 * std::max(1.0, slow.norm()));
     }
   }
 }
 
-// The hot path allocates nothing after construction (it runs at every right-hand side).
+// The hot path allocates nothing once the workspace exists (it runs at every right-hand side).
 TEST_F(SrmtpCaseStudy, FastPathDoesNotAllocate) {
   AIAUV_SKIP_IF_ASAN();
   std::vector<TaskSpec> specs = caseStudy(2, 3);
-  Srmtp srmtp = make(specs, NullSpaceMode::kStacked, kCentre);
+  const Srmtp srmtp = make(specs, NullSpaceMode::kStacked, kCentre);
+  SrmtpWorkspace work(srmtp);
   const Configuration c = randomConfiguration(model_, rng_, 1.0);
   const std::vector<VecX> d = desiredNear(specs, c, 0.4);
   std::vector<VecX> errors;
   VecX zeta_r;
   updateKinematics(model_, ws_, c);
-  srmtp.compute(model_, ws_, c, d, {}, zeta_r, &errors);  // sizes zeta_r and errors
+  srmtp.compute(model_, ws_, work, c, d, {}, zeta_r, &errors);  // sizes zeta_r and errors
   const AllocationCounts counts =
-      countAllocations([&] { srmtp.compute(model_, ws_, c, d, {}, zeta_r, &errors); });
+      countAllocations([&] { srmtp.compute(model_, ws_, work, c, d, {}, zeta_r, &errors); });
   EXPECT_EQ(counts.total(), 0);
   EXPECT_GT(zeta_r.norm(), 1e-3);
 }
 
 // Set-points of the wrong size are rejected (not read out of bounds).
 TEST_F(SrmtpCaseStudy, DesiredOfTheWrongSizeIsRejected) {
-  Srmtp srmtp = make(caseStudy(2, 2), NullSpaceMode::kPerLevel, kCentre);
+  const Srmtp srmtp = make(caseStudy(2, 2), NullSpaceMode::kPerLevel, kCentre);
+  SrmtpWorkspace work(srmtp);
   const Configuration c = Configuration::zero(model_);
   updateKinematics(model_, ws_, c);
   VecX zeta_r;
   const std::vector<VecX> good = {VecX::Zero(6), VecX::Zero(2), VecX::Zero(2)};
-  EXPECT_NO_THROW(srmtp.compute(model_, ws_, c, good, {}, zeta_r));
-  EXPECT_THROW(srmtp.compute(model_, ws_, c, {VecX::Zero(6), VecX::Zero(2)}, {}, zeta_r),
+  EXPECT_NO_THROW(srmtp.compute(model_, ws_, work, c, good, {}, zeta_r));
+  EXPECT_THROW(srmtp.compute(model_, ws_, work, c, {VecX::Zero(6), VecX::Zero(2)}, {}, zeta_r),
                std::invalid_argument);
-  EXPECT_THROW(
-      srmtp.compute(model_, ws_, c, {VecX::Zero(6), VecX::Zero(3), VecX::Zero(2)}, {}, zeta_r),
-      std::invalid_argument);
+  EXPECT_THROW(srmtp.compute(model_, ws_, work, c, {VecX::Zero(6), VecX::Zero(3), VecX::Zero(2)},
+                             {}, zeta_r),
+               std::invalid_argument);
   SrmtpSettings ff;
   ff.coordinate_link = kCentre;
   ff.feedforward = true;
-  Srmtp with_ff = makeSrmtp(model_, caseStudy(2, 2), ff);
+  const Srmtp with_ff = makeSrmtp(model_, caseStudy(2, 2), ff);
+  SrmtpWorkspace ff_work(with_ff);
   // No rates (or an empty rate for a task) = zero rate; a rate of the wrong size is an error.
-  EXPECT_NO_THROW(with_ff.compute(model_, ws_, c, good, {}, zeta_r));
-  EXPECT_NO_THROW(
-      with_ff.compute(model_, ws_, c, good, {VecX::Zero(6), VecX(), VecX::Zero(2)}, zeta_r));
-  EXPECT_THROW(
-      with_ff.compute(model_, ws_, c, good, {VecX::Zero(6), VecX::Zero(1), VecX::Zero(2)}, zeta_r),
-      std::invalid_argument);
+  EXPECT_NO_THROW(with_ff.compute(model_, ws_, ff_work, c, good, {}, zeta_r));
+  EXPECT_NO_THROW(with_ff.compute(model_, ws_, ff_work, c, good,
+                                  {VecX::Zero(6), VecX(), VecX::Zero(2)}, zeta_r));
+  EXPECT_THROW(with_ff.compute(model_, ws_, ff_work, c, good,
+                               {VecX::Zero(6), VecX::Zero(1), VecX::Zero(2)}, zeta_r),
+               std::invalid_argument);
   SrmtpSettings bad;
   bad.coordinate_link = -2;
   EXPECT_THROW(makeSrmtp(model_, caseStudy(2, 2), bad), std::invalid_argument);

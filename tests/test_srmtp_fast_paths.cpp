@@ -334,14 +334,14 @@ class SrmtpFastPath : public ::testing::Test {
   }
 
   // Fast against explicit at c; returns |zeta_r|.
-  double expectFastEqualsExplicit(Srmtp& srmtp, const std::vector<TaskSpec>& specs,
-                                  const Configuration& c) {
+  double expectFastEqualsExplicit(const Srmtp& srmtp, SrmtpWorkspace& work,
+                                  const std::vector<TaskSpec>& specs, const Configuration& c) {
     const std::vector<VecX> d = desiredNear(specs, c);
     updateKinematics(model_, ws_, c);
     VecX fast, slow;
-    srmtp.compute(model_, ws_, c, d, {}, fast);
+    srmtp.compute(model_, ws_, work, c, d, {}, fast);
     SrmtpDiagnostics diag;
-    srmtp.compute(model_, ws_, c, d, {}, slow, nullptr, &diag);
+    srmtp.compute(model_, ws_, work, c, d, {}, slow, nullptr, &diag);
     EXPECT_MATRIX_NEAR(fast, slow, 1e-10 * std::max(1.0, slow.norm()));
     return slow.norm();
   }
@@ -365,21 +365,22 @@ TEST_F(SrmtpFastPath, ClosedFormJacobiansEqualTheModelJacobianTimesTInverse) {
       taskSpec("rpy", TaskType::kLinkOrientation, kCentre, {0, 1}, F::kLink, O::kAnalytic, 4),
       taskSpec("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink, O::kBodyRates, 5),
       jointTask({1, 6}, 6)};
-  Srmtp srmtp = make(specs, NullSpaceMode::kStacked, kCentre);
+  const Srmtp srmtp = make(specs, NullSpaceMode::kStacked, kCentre);
+  SrmtpWorkspace work(srmtp);
   MatX T, scratch(6, model_.numVelocities());
   for (int trial = 0; trial < 4; ++trial) {
     const Configuration c = randomConfiguration(model_, rng_, 1.0);
     const std::vector<VecX> d = desiredNear(specs, c);
     updateKinematics(model_, ws_, c);
     VecX zeta_r;
-    srmtp.compute(model_, ws_, c, d, {}, zeta_r);
+    srmtp.compute(model_, ws_, work, c, d, {}, zeta_r);
     srmtp.coordinateTransform(model_, ws_, T);
     const MatX T_inv = T.inverse();
     for (size_t i = 0; i < specs.size(); ++i) {
       const Task task(model_, specs[i]);
       MatX J_model(task.dimension(), model_.numVelocities());
       task.jacobian(model_, ws_, J_model, scratch);
-      EXPECT_MATRIX_NEAR(srmtp.lastJacobians()[i], MatX(J_model * T_inv), 1e-12)
+      EXPECT_MATRIX_NEAR(work.lastJacobians()[i], MatX(J_model * T_inv), 1e-12)
           << specs[i].name << " trial " << trial;
     }
   }
@@ -408,11 +409,12 @@ TEST_F(SrmtpFastPath, EqualsTheExplicitPathFromFullRankToRankDeficientStacks) {
             taskSpec("back", TaskType::kLinkPosition, kBack, {0, 2}, F::kInertial, O::kBodyRates,
                      per_level ? 2 : 4, Vec3(0.1, 0.0, 0.0)),
             jointTask({3, 7}, per_level ? 3 : 5)};
-        Srmtp srmtp = make(specs, mode, coordinate_link);
+        const Srmtp srmtp = make(specs, mode, coordinate_link);
+        SrmtpWorkspace work(srmtp);
         for (int trial = 0; trial < 3; ++trial) {
           const Configuration c = trial == 0 ? Configuration::zero(model_)
                                              : randomConfiguration(model_, rng_, 1.0);
-          EXPECT_GT(expectFastEqualsExplicit(srmtp, specs, c), 1e-3);
+          EXPECT_GT(expectFastEqualsExplicit(srmtp, work, specs, c), 1e-3);
         }
       }
   }
@@ -441,8 +443,9 @@ TEST_F(SrmtpFastPath, DampingAroundTheThresholdEqualsTheExplicitPath) {
     for (double ratio : {0.2, 0.7, 0.99, 1.0, 1.01, 1.5, 5.0}) {
       SCOPED_TRACE("eps / sigma_min " + std::to_string(ratio));
       for (double lambda_max : {0.1, 0.0}) {
-        Srmtp srmtp = make(specs, NullSpaceMode::kStacked, -1, ratio * sigma, lambda_max);
-        expectFastEqualsExplicit(srmtp, specs, c);
+        const Srmtp srmtp = make(specs, NullSpaceMode::kStacked, -1, ratio * sigma, lambda_max);
+        SrmtpWorkspace work(srmtp);
+        expectFastEqualsExplicit(srmtp, work, specs, c);
       }
     }
   }
@@ -469,11 +472,12 @@ TEST_F(SrmtpFastPath, SelectionTasksEqualTheExplicitPathUndampedAndDamped) {
                      O::kBodyRates, per_level ? 2 : 3),
             taskSpec("back", TaskType::kLinkOrientation, kBack, {1, 2}, F::kLink, O::kBodyRates,
                      per_level ? 2 : 4)};
-        Srmtp srmtp = make(specs, mode, coordinate_link, eps);
+        const Srmtp srmtp = make(specs, mode, coordinate_link, eps);
+        SrmtpWorkspace work(srmtp);
         for (int trial = 0; trial < 3; ++trial) {
           const Configuration c = trial == 0 ? Configuration::zero(model_)
                                              : randomConfiguration(model_, rng_, 1.0);
-          EXPECT_GT(expectFastEqualsExplicit(srmtp, specs, c), 1e-3);
+          EXPECT_GT(expectFastEqualsExplicit(srmtp, work, specs, c), 1e-3);
         }
       }
 }

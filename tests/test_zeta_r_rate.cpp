@@ -248,7 +248,8 @@ TEST_P(SrmtpRate, ExactRateMatchesAFourthOrderDifference) {
     settings.singular_threshold = 20.0;
     settings.damping_max = 0.0;
   }
-  Srmtp srmtp = makeSrmtp(model, specs, settings);
+  const Srmtp srmtp = makeSrmtp(model, specs, settings);
+  SrmtpWorkspace work(srmtp);
   std::mt19937 rng(7 + static_cast<unsigned>(c.stack));
   double worst = 0.0;
   for (int trial = 0; trial < 4; ++trial) {
@@ -275,18 +276,18 @@ TEST_P(SrmtpRate, ExactRateMatchesAFourthOrderDifference) {
       const Configuration cs = integrateConfiguration(c0, zeta, s);
       updateKinematics(model, ws, cs);
       VecX out;
-      srmtp.compute(model, ws, cs, shifted(desired, desired_dot, s), shifted(rate, rate_dot, s),
-                    out);
+      srmtp.compute(model, ws, work, cs, shifted(desired, desired_dot, s),
+                    shifted(rate, rate_dot, s), out);
       return MatX(out);
     };
     const MatX fd = checkedDifference(zeta_r);
     updateKinematics(model, ws, c0);
     VecX plain;
-    srmtp.compute(model, ws, c0, desired, rate, plain);
+    srmtp.compute(model, ws, work, c0, desired, rate, plain);
     updateKinematics(model, ws, c0);
     updateVelocities(model, ws, zeta);
     VecX exact_r, exact_dot;
-    srmtp.computeWithRate(model, ws, c0, zeta, desired, rate, desired_dot, rate_dot, exact_r,
+    srmtp.computeWithRate(model, ws, work, c0, zeta, desired, rate, desired_dot, rate_dot, exact_r,
                           exact_dot);
     EXPECT_EQ(exact_r, plain) << "zeta_r must be bit-identical to compute()'s";
     EXPECT_GT(fd.norm(), 1e-3);  // a real rate
@@ -340,13 +341,14 @@ TEST(SrmtpRateAtTheDampingThreshold, IsTheRightDerivative) {
     JJt.noalias() = J * J.transpose();
     settings.singular_threshold = std::sqrt(JJt(0, 0));
     settings.damping_max = 0.5;
-    Srmtp srmtp(model, {task}, settings);
+    const Srmtp srmtp(model, {task}, settings);
+    SrmtpWorkspace work(srmtp);
     const VecX moving = direction * zeta;
     const auto zeta_r = [&](double h) {
       const Configuration cs = integrateConfiguration(c0, moving, h);
       updateKinematics(model, ws, cs);
       VecX out;
-      srmtp.compute(model, ws, cs, desired, {}, out);
+      srmtp.compute(model, ws, work, cs, desired, {}, out);
       return out;
     };
     // Right derivative by a 2nd-order one-sided difference.
@@ -355,7 +357,7 @@ TEST(SrmtpRateAtTheDampingThreshold, IsTheRightDerivative) {
     updateKinematics(model, ws, c0);
     updateVelocities(model, ws, moving);
     VecX r, r_dot;
-    srmtp.computeWithRate(model, ws, c0, moving, desired, {}, desired_dot, {}, r, r_dot);
+    srmtp.computeWithRate(model, ws, work, c0, moving, desired, {}, desired_dot, {}, r, r_dot);
     EXPECT_LT(relativeDeviation(r_dot, right), 1e-6) << "direction " << direction;
     // The left derivative differs (the kink is real): the rate is one-sided.
     const VecX left = (3.0 * zeta_r(0.0) - 4.0 * zeta_r(-h) + zeta_r(-2.0 * h)) / (2.0 * h);

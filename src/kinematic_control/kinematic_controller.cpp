@@ -22,11 +22,12 @@ KinematicController::KinematicController(const RobotModel& controller_model,
                                          KinematicControlConfig config)
     : model_(controller_model),
       config_(std::move(config)),
-      srmtp_(controller_model, makeTasks(controller_model, config_.tasks), config_.srmtp) {
+      srmtp_(std::make_shared<const Srmtp>(
+          controller_model, makeTasks(controller_model, config_.tasks), config_.srmtp)) {
   if (config_.setpoints.size() != config_.tasks.size())
     throw std::invalid_argument("one set-point schedule per task");
-  for (int i = 0; i < srmtp_.numTasks(); ++i) {
-    const Task& task = srmtp_.tasks()[i];
+  for (int i = 0; i < srmtp_->numTasks(); ++i) {
+    const Task& task = srmtp_->tasks()[i];
     const TaskSetpoints& sp = config_.setpoints[i];
     if (sp.setpoint.dimension() != task.dimension())
       throw std::invalid_argument("task '" + task.name() + "': set-points of the wrong dimension");
@@ -44,9 +45,13 @@ KinematicController::KinematicController(const RobotModel& controller_model,
 }
 
 KinematicData KinematicController::makeData() const {
-  KinematicData data{DynamicsWorkspace(model_), srmtp_, SrmtpDiagnostics{},
-                     VecX::Zero(model_.numVelocities()), {}, {}};
-  for (const Task& task : srmtp_.tasks()) {
+  KinematicData data{DynamicsWorkspace(model_),
+                     SrmtpWorkspace(*srmtp_),
+                     SrmtpDiagnostics{},
+                     VecX::Zero(model_.numVelocities()),
+                     {},
+                     {}};
+  for (const Task& task : srmtp_->tasks()) {
     data.reference_dot.emplace_back(VecX::Zero(task.dimension()));
     data.reference_rate_dot.emplace_back(VecX::Zero(task.dimension()));
   }
@@ -56,7 +61,7 @@ KinematicData KinematicController::makeData() const {
 KinematicOutputs KinematicController::makeOutputs() const {
   KinematicOutputs out;
   out.zeta_r = VecX::Zero(model_.numVelocities());
-  for (const Task& task : srmtp_.tasks()) {
+  for (const Task& task : srmtp_->tasks()) {
     const int m = task.dimension();
     for (std::vector<VecX>* v :
          {&out.setpoint, &out.reference, &out.reference_rate, &out.value, &out.error})
@@ -71,10 +76,10 @@ void KinematicController::initialState(const PlantState& initial, Eigen::Ref<Vec
   DynamicsWorkspace ws(model_);
   updateKinematics(model_, ws, initial.config);
   VecX value;
-  for (int i = 0; i < srmtp_.numTasks(); ++i) {
+  for (int i = 0; i < srmtp_->numTasks(); ++i) {
     if (filters_[i].size() == 0) continue;
-    value.resize(srmtp_.tasks()[i].dimension());
-    srmtp_.tasks()[i].value(ws, initial.config, value);
+    value.resize(srmtp_->tasks()[i].dimension());
+    srmtp_->tasks()[i].value(ws, initial.config, value);
     filters_[i].initialState(value, xc.segment(state_offset_[i], filters_[i].stateSize()));
   }
 }
@@ -92,7 +97,8 @@ std::vector<double> KinematicController::eventTimes() const {
 void KinematicController::evaluateReferences(double t, const Eigen::Ref<const VecX>& xc,
                                              KinematicOutputs& out,
                                              Eigen::Ref<VecX> xc_dot) const {
-  for (int i = 0; i < srmtp_.numTasks(); ++i) {
+  const int num_tasks = srmtp_->numTasks();
+  for (int i = 0; i < num_tasks; ++i) {
     config_.setpoints[i].setpoint.evaluate(t, out.setpoint[i]);
     const ReferenceFilterBank& f = filters_[i];
     if (f.size() == 0) {
@@ -121,10 +127,11 @@ void KinematicController::evaluateWithKinematics(double t, const PlantState& mea
                                                  Eigen::Ref<VecX> xc_dot) const {
   evaluateReferences(t, xc, out, xc_dot);
   out.config = measured.config;  // sized alike: no reallocation
-  data.srmtp.compute(model_, ws, measured.config, out.reference, out.reference_rate,
-                     out.zeta_r, &out.error);
-  for (int i = 0; i < srmtp_.numTasks(); ++i)
-    out.value[i] = data.srmtp.lastValues()[i];
+  srmtp_->compute(model_, ws, data.srmtp_workspace, measured.config, out.reference,
+                  out.reference_rate, out.zeta_r, &out.error);
+  const std::vector<VecX>& values = data.srmtp_workspace.lastValues();
+  for (size_t i = 0; i < values.size(); ++i)
+    out.value[i] = values[i];
 }
 
 void KinematicController::evaluateWithRate(double t, const PlantState& measured,
@@ -140,7 +147,7 @@ void KinematicController::evaluateWithRateAndKinematics(
     KinematicData& data, KinematicOutputs& out, Eigen::Ref<VecX> xc_dot,
     VecX& zeta_r_dot) const {
   evaluateReferences(t, xc, out, xc_dot);
-  for (int i = 0; i < srmtp_.numTasks(); ++i) {
+  for (int i = 0; i < srmtp_->numTasks(); ++i) {
     const ReferenceFilterBank& f = filters_[i];
     if (f.size() == 0) {  // the raw schedule, with a zero rate as its feed-forward
       config_.setpoints[i].setpoint.rate(t, data.reference_dot[i]);
@@ -152,18 +159,19 @@ void KinematicController::evaluateWithRateAndKinematics(
   }
   updateVelocities(model_, ws, measured.zeta);  // the link twists the rates need
   out.config = measured.config;
-  data.srmtp.computeWithRate(model_, ws, measured.config, measured.zeta, out.reference,
-                             out.reference_rate, data.reference_dot, data.reference_rate_dot,
-                             out.zeta_r, zeta_r_dot, &out.error);
-  for (int i = 0; i < srmtp_.numTasks(); ++i)
-    out.value[i] = data.srmtp.lastValues()[i];
+  srmtp_->computeWithRate(model_, ws, data.srmtp_workspace, measured.config, measured.zeta,
+                          out.reference, out.reference_rate, data.reference_dot,
+                          data.reference_rate_dot, out.zeta_r, zeta_r_dot, &out.error);
+  const std::vector<VecX>& values = data.srmtp_workspace.lastValues();
+  for (size_t i = 0; i < values.size(); ++i)
+    out.value[i] = values[i];
 }
 
 KinematicChannels KinematicController::declareSignals(RecordSink& sink) const {
   KinematicChannels ch;
   const int nv = model_.numVelocities();
-  for (int i = 0; i < srmtp_.numTasks(); ++i) {
-    const Task& task = srmtp_.tasks()[i];
+  for (int i = 0; i < srmtp_->numTasks(); ++i) {
+    const Task& task = srmtp_->tasks()[i];
     const std::string base = "/tasks/" + task.name();
     const int m = task.dimension();
     KinematicChannels::Task c{};
@@ -184,7 +192,7 @@ KinematicChannels KinematicController::declareSignals(RecordSink& sink) const {
                     std::vector<double>(task.spec().gain.data(), task.spec().gain.data() + m), {m},
                     "1/s");
   }
-  const int k = srmtp_.numTasks();
+  const int k = srmtp_->numTasks();
   ch.zeta_ref = sink.declare("/control/zeta_ref", {nv}, "m/s, rad/s",
                              "reference velocity zeta_r of the SRMTP (model coordinates)");
   ch.sigma_min = sink.declare("/kinematics/task_sigma_min", {k}, "1",
@@ -203,9 +211,9 @@ void KinematicController::recordSignals(RecordSink& sink, const KinematicChannel
   // The explicit SRMTP path at out's configuration, for the diagnostics (its zeta_r equals
   // out.zeta_r to rounding; the recorded one is the hot path's).
   updateKinematics(model_, data.ws, out.config);
-  data.srmtp.compute(model_, data.ws, out.config, out.reference, out.reference_rate,
-                     data.zeta_r_explicit, nullptr, &data.diagnostics);
-  for (int i = 0; i < srmtp_.numTasks(); ++i) {
+  srmtp_->compute(model_, data.ws, data.srmtp_workspace, out.config, out.reference,
+                  out.reference_rate, data.zeta_r_explicit, nullptr, &data.diagnostics);
+  for (int i = 0; i < srmtp_->numTasks(); ++i) {
     const KinematicChannels::Task& c = ch.tasks[static_cast<size_t>(i)];
     sink.put(c.value, out.value[i]);
     sink.put(c.setpoint, out.setpoint[i]);

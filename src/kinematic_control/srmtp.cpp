@@ -101,28 +101,6 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
   num_levels_ = level;
   nv_ = model.numVelocities();
   const int nv = nv_;
-  for (const Task& t : tasks_) {
-    const int m = t.dimension();
-    J_.emplace_back(MatX::Zero(m, nv));
-    JJt_.emplace_back(MatX::Zero(m, m));
-    sigma_.emplace_back(VecX::Zero(m));
-    error_.emplace_back(VecX::Zero(m));
-    rhs_.emplace_back(VecX::Zero(m));
-    ff_.emplace_back(VecX::Zero(m));
-    y_.emplace_back(VecX::Zero(m));
-    // Computed once so that every member is initialised: a vector's reallocation (and a copy
-    // of the Srmtp) copies the solvers, and a never-computed one has an indeterminate `info`.
-    const MatX identity = MatX::Identity(m, m);
-    gram_eigen_.emplace_back(identity, Eigen::EigenvaluesOnly);
-    gram_factor_.emplace_back(identity);
-    J_dot_.emplace_back(MatX::Zero(m, nv));
-    gram_dot_.emplace_back(MatX::Zero(m, m));
-    error_dot_.emplace_back(VecX::Zero(m));
-    rhs_dot_.emplace_back(VecX::Zero(m));
-    ff_dot_.emplace_back(VecX::Zero(m));
-    y_dot_.emplace_back(VecX::Zero(m));
-    gram_eigenvectors_.emplace_back(identity, Eigen::ComputeEigenvectors);
-  }
   // Tasks whose Jacobian in centre-link coordinates is known in closed form.
   int max_rows = 0;
   for (const Task& t : tasks_) {
@@ -134,8 +112,6 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     X.leftCols<6>().setIdentity();
     X.block<3, 3>(0, 3) = -skew(t.spec().point_m);
     direct_point_jacobian_.push_back(X);
-    task_undamped_factor_.push_back(0);
-    task_inverse_frobenius_.push_back(-1.0);
     max_rows = std::max(max_rows, t.dimension());
   }
   zero_6xnv_ = MatX::Zero(6, nv);
@@ -145,34 +121,30 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     const Task& t = tasks_[i];
     const bool joint = t.spec().type == TaskType::kJointConfiguration;
     constant_.push_back((joint || direct_[i]) && t.rowsCopyPointJacobian() ? 1 : 0);
+    constant_jacobian_.emplace_back();
     selection_.emplace_back();
     if (!constant_[i]) continue;
-    t.jacobianFromPointJacobian(identity_ws, direct_point_jacobian_[i], J_[i]);
-    std::vector<int> columns = srmtp_detail::selectedColumns(J_[i]);
+    MatX& J = constant_jacobian_[i];
+    J = MatX::Zero(t.dimension(), nv);
+    t.jacobianFromPointJacobian(identity_ws, direct_point_jacobian_[i], J);
+    std::vector<int> columns = srmtp_detail::selectedColumns(J);
     const double s_min = selectionSigmaMin(t.dimension(), settings_.singular_threshold);
     if (columns.empty() || !(s_min >= settings_.singular_threshold) ||
         dampingSquared(s_min, settings_.singular_threshold, settings_.damping_max) != 0.0)
       continue;
-    // What computeFast's general path would leave: J J^T = I factored undamped.
-    selection_[i] = std::move(columns);
-    JJt_[i].setIdentity();
-    task_undamped_factor_[i] = 1;
-    task_inverse_frobenius_[i] = t.dimension() >= 3 ? t.dimension() : -1.0;
+    selection_[i] = std::move(columns);  // SrmtpWorkspace starts it as factored undamped, G = I
   }
   // Level L is projected by the stacked rows of levels 0..L-1.
   int rows_above = 0;
   for (int L = 0; L < num_levels_; ++L) {
     max_rows = std::max(max_rows, rows_above);
-    stacked_T_.emplace_back(MatX::Zero(nv, rows_above));
-    level_gram_.emplace_back(MatX::Identity(rows_above, rows_above));
+    level_rows_above_.push_back(rows_above);
     // The one task above level L, if the stack is a single task (level 1 under a lone task):
     // its own undamped Gram factor then projects.
     int single = -1;
     for (int i = 0; i < numTasks(); ++i)
       if (level_[i] < L) single = single == -1 && tasks_[i].dimension() == rows_above ? i : -2;
     level_single_task_.push_back(single >= 0 ? single : -1);
-    level_factor_task_.push_back(-1);
-    level_z_.emplace_back(VecX::Zero(rows_above));
     // Rows selecting distinct columns: G = I, and factorLevelGram's bound is rows^2.
     bool constant = true, selection = rows_above > 0 &&
         static_cast<double>(rows_above) * rows_above <= maxGramCondition(settings_.projector_tolerance);
@@ -188,17 +160,60 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) selection = false;
     level_constant_.push_back(constant ? 1 : 0);
     level_selection_.push_back(selection ? columns : std::vector<int>{});
-    stacked_qr_.emplace_back(nv, rows_above);
-    stacked_qr_.back().setThreshold(settings_.projector_tolerance);
-    stacked_T_dot_.emplace_back(MatX::Zero(nv, rows_above));
-    level_rows_.emplace_back(VecX::Zero(rows_above));
     for (int i = 0; i < numTasks(); ++i)
       if (level_[i] == L) rows_above += tasks_[i].dimension();
+  }
+  max_rows_ = max_rows;
+}
+
+SrmtpWorkspace::SrmtpWorkspace(const Srmtp& srmtp) {
+  const int nv = srmtp.nv_;
+  for (int i = 0; i < srmtp.numTasks(); ++i) {
+    const size_t k = static_cast<size_t>(i);
+    const int m = srmtp.tasks_[k].dimension();
+    J_.emplace_back(srmtp.constant_[k] ? srmtp.constant_jacobian_[k] : MatX::Zero(m, nv));
+    JJt_.emplace_back(MatX::Zero(m, m));
+    sigma_.emplace_back(VecX::Zero(m));
+    error_.emplace_back(VecX::Zero(m));
+    rhs_.emplace_back(VecX::Zero(m));
+    ff_.emplace_back(VecX::Zero(m));
+    y_.emplace_back(VecX::Zero(m));
+    // Computed once so that every member is initialised: a vector's reallocation (and a copy
+    // of the workspace) copies the solvers, and a never-computed one has an indeterminate `info`.
+    const MatX identity = MatX::Identity(m, m);
+    gram_eigen_.emplace_back(identity, Eigen::EigenvaluesOnly);
+    gram_factor_.emplace_back(identity);
+    task_undamped_factor_.push_back(0);
+    task_inverse_frobenius_.push_back(-1.0);
+    if (!srmtp.selection_[k].empty()) {
+      // Never inverted (scattered instead): what computeFast's general path would leave, the
+      // Gram J J^T = I factored undamped, for factorLevelGram's single-task stack.
+      JJt_[k].setIdentity();
+      task_undamped_factor_[k] = 1;
+      task_inverse_frobenius_[k] = m >= 3 ? m : -1.0;
+    }
+    J_dot_.emplace_back(MatX::Zero(m, nv));
+    gram_dot_.emplace_back(MatX::Zero(m, m));
+    error_dot_.emplace_back(VecX::Zero(m));
+    rhs_dot_.emplace_back(VecX::Zero(m));
+    ff_dot_.emplace_back(VecX::Zero(m));
+    y_dot_.emplace_back(VecX::Zero(m));
+    gram_eigenvectors_.emplace_back(identity, Eigen::ComputeEigenvectors);
+  }
+  for (const int rows_above : srmtp.level_rows_above_) {
+    stacked_T_.emplace_back(MatX::Zero(nv, rows_above));
+    level_gram_.emplace_back(MatX::Identity(rows_above, rows_above));
+    level_factor_task_.push_back(-1);
+    level_z_.emplace_back(VecX::Zero(rows_above));
+    stacked_qr_.emplace_back(nv, rows_above);
+    stacked_qr_.back().setThreshold(srmtp.settings_.projector_tolerance);
+    stacked_T_dot_.emplace_back(MatX::Zero(nv, rows_above));
+    level_rows_.emplace_back(VecX::Zero(rows_above));
   }
   scratch6_ = MatX::Zero(6, nv);
   base_rows_ = MatX::Zero(6, nv);
   base_rows_.leftCols<6>().setIdentity();
-  bound_scratch_ = VecX::Zero(max_rows);
+  bound_scratch_ = VecX::Zero(srmtp.max_rows_);
   zeta_c_ = VecX::Zero(nv);
   v_ = VecX::Zero(nv);
   scratch6_dot_ = MatX::Zero(6, nv);
@@ -214,9 +229,10 @@ void Srmtp::coordinateTransform(const RobotModel& model, const DynamicsWorkspace
   linkJacobian(model, ws, settings_.coordinate_link, T.topRows(6));
 }
 
-void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
-                          const Configuration& config, const std::vector<VecX>& desired,
-                          const std::vector<VecX>& desired_rate, bool with_rate) {
+void Srmtp::evaluateTasks(SrmtpWorkspace& work, const RobotModel& model,
+                          const DynamicsWorkspace& ws, const Configuration& config,
+                          const std::vector<VecX>& desired, const std::vector<VecX>& desired_rate,
+                          bool with_rate) const {
   if (static_cast<int>(desired.size()) != numTasks())
     throw std::invalid_argument("SRMTP: one desired value per task");
   for (int i = 0; i < numTasks(); ++i) {
@@ -239,68 +255,70 @@ void Srmtp::evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
   const bool change = settings_.coordinate_link >= 0;
   if (change)
     pointJacobianFromLink(model, ws, settings_.coordinate_link, model.baseLink(), Vec3::Zero(),
-                          base_rows_);
+                          work.base_rows_);
 
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
-    task.value(ws, config, sigma_[i]);
-    task.error(ws, desired[i], sigma_[i], error_[i]);
+    task.value(ws, config, work.sigma_[i]);
+    task.error(ws, desired[i], work.sigma_[i], work.error_[i]);
     if (constant_[i]) {
-      // J_ formed at construction, J_dot_ zero.
+      // J_ formed at the workspace's construction, J_dot_ zero.
     } else if (direct_[i]) {
       // J_model T^-1 in closed form: the coordinate link's own point Jacobian is [X_r 0] in
       // these coordinates (constant), a joint task's rows are unchanged.
       if (with_rate)
-        task.jacobianWithRateFromPointJacobian(ws, direct_point_jacobian_[i], zero_6xnv_, J_[i],
-                                               J_dot_[i]);
+        task.jacobianWithRateFromPointJacobian(ws, direct_point_jacobian_[i], zero_6xnv_,
+                                               work.J_[i], work.J_dot_[i]);
       else
-        task.jacobianFromPointJacobian(ws, direct_point_jacobian_[i], J_[i]);
+        task.jacobianFromPointJacobian(ws, direct_point_jacobian_[i], work.J_[i]);
     } else if (change) {
       // J_model T^-1 from the tree re-rooted at the coordinate link (its rate likewise): no
       // products with T^-1, and only the joints between the two links.
       const int root = settings_.coordinate_link;
       if (with_rate)
-        task.jacobianWithRateFromLink(model, ws, root, J_[i], J_dot_[i], scratch6_, scratch6_dot_);
+        task.jacobianWithRateFromLink(model, ws, root, work.J_[i], work.J_dot_[i], work.scratch6_,
+                                      work.scratch6_dot_);
       else
-        task.jacobianFromLink(model, ws, root, J_[i], scratch6_);
+        task.jacobianFromLink(model, ws, root, work.J_[i], work.scratch6_);
     } else if (with_rate) {
-      task.jacobianWithRate(model, ws, J_[i], J_dot_[i], scratch6_, scratch6_dot_);
+      task.jacobianWithRate(model, ws, work.J_[i], work.J_dot_[i], work.scratch6_,
+                            work.scratch6_dot_);
     } else {
-      task.jacobian(model, ws, J_[i], scratch6_);
+      task.jacobian(model, ws, work.J_[i], work.scratch6_);
     }
-    rhs_[i] = task.spec().gain.cwiseProduct(error_[i]);
+    work.rhs_[i] = task.spec().gain.cwiseProduct(work.error_[i]);
     if (settings_.feedforward && i < static_cast<int>(desired_rate.size()) &&
         desired_rate[i].size() == task.dimension()) {
       // In the rows of J_i (link-frame positions are body velocities, see Task::feedforward).
-      task.feedforward(ws, desired_rate[i], ff_[i]);
-      rhs_[i] += ff_[i];
+      task.feedforward(ws, desired_rate[i], work.ff_[i]);
+      work.rhs_[i] += work.ff_[i];
     }
   }
 }
 
-void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws,
+void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws, SrmtpWorkspace& work,
                     const Configuration& config, const std::vector<VecX>& desired,
                     const std::vector<VecX>& desired_rate, VecX& zeta_r,
-                    std::vector<VecX>* errors_out, SrmtpDiagnostics* diagnostics) {
-  evaluateTasks(model, ws, config, desired, desired_rate, false);
+                    std::vector<VecX>* errors_out, SrmtpDiagnostics* diagnostics) const {
+  evaluateTasks(work, model, ws, config, desired, desired_rate, false);
   if (diagnostics)
-    computeExplicit(zeta_r, *diagnostics);
+    computeExplicit(work, zeta_r, *diagnostics);
   else
-    computeFast(zeta_r);
+    computeFast(work, zeta_r);
   if (errors_out) {
-    errors_out->resize(error_.size());
-    for (size_t i = 0; i < error_.size(); ++i)
-      (*errors_out)[i] = error_[i];
+    errors_out->resize(work.error_.size());
+    for (size_t i = 0; i < work.error_.size(); ++i)
+      (*errors_out)[i] = work.error_[i];
   }
 }
 
 void Srmtp::computeWithRate(const RobotModel& model, const DynamicsWorkspace& ws,
-                            const Configuration& config, const Eigen::Ref<const VecX>& zeta,
-                            const std::vector<VecX>& desired,
+                            SrmtpWorkspace& work, const Configuration& config,
+                            const Eigen::Ref<const VecX>& zeta, const std::vector<VecX>& desired,
                             const std::vector<VecX>& desired_rate,
                             const std::vector<VecX>& desired_dot,
                             const std::vector<VecX>& desired_rate_dot, VecX& zeta_r,
-                            VecX& zeta_r_dot, std::vector<VecX>* errors_out) {
+                            VecX& zeta_r_dot, std::vector<VecX>* errors_out) const {
   if (zeta.size() != nv_) throw std::invalid_argument("SRMTP: zeta of the wrong size");
   if (static_cast<int>(desired_dot.size()) != numTasks())
     throw std::invalid_argument("SRMTP: one desired rate per task");
@@ -308,38 +326,38 @@ void Srmtp::computeWithRate(const RobotModel& model, const DynamicsWorkspace& ws
     if (desired_dot[i].size() != tasks_[i].dimension())
       throw std::invalid_argument("SRMTP: task '" + tasks_[i].name() +
                                   "': d/dt of its set-point has the wrong size");
-  evaluateTasks(model, ws, config, desired, desired_rate, true);
-  evaluateTaskRates(ws, zeta, desired_rate, desired_dot, desired_rate_dot);
-  computeFast(zeta_r, &zeta_r_dot);
+  evaluateTasks(work, model, ws, config, desired, desired_rate, true);
+  evaluateTaskRates(work, ws, zeta, desired_rate, desired_dot, desired_rate_dot);
+  computeFast(work, zeta_r, &zeta_r_dot);
   // zeta_r = T^-1 zeta_c: computeFast added T^-1 zeta_c_dot, here [J_b_dot zeta_c; 0].
   if (settings_.coordinate_link >= 0)
-    zeta_r_dot.head<6>() += pointJacobianFromLinkRateTimes(model, ws, settings_.coordinate_link,
-                                                           model.baseLink(), Vec3::Zero(), zeta_c_);
+    zeta_r_dot.head<6>() += pointJacobianFromLinkRateTimes(
+        model, ws, settings_.coordinate_link, model.baseLink(), Vec3::Zero(), work.zeta_c_);
   if (errors_out) {
-    errors_out->resize(error_.size());
-    for (size_t i = 0; i < error_.size(); ++i)
-      (*errors_out)[i] = error_[i];
+    errors_out->resize(work.error_.size());
+    for (size_t i = 0; i < work.error_.size(); ++i)
+      (*errors_out)[i] = work.error_[i];
   }
 }
 
-void Srmtp::evaluateTaskRates(const DynamicsWorkspace& ws,
+void Srmtp::evaluateTaskRates(SrmtpWorkspace& work, const DynamicsWorkspace& ws,
                               const Eigen::Ref<const VecX>& zeta,
                               const std::vector<VecX>& desired_rate,
                               const std::vector<VecX>& desired_dot,
-                              const std::vector<VecX>& desired_rate_dot) {
+                              const std::vector<VecX>& desired_rate_dot) const {
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
     const int m = task.dimension();
-    task.errorRate(ws, zeta, desired_dot[i], error_[i], error_dot_[i]);
-    rhs_dot_[i] = task.spec().gain.cwiseProduct(error_dot_[i]);
+    task.errorRate(ws, zeta, desired_dot[i], work.error_[i], work.error_dot_[i]);
+    work.rhs_dot_[i] = task.spec().gain.cwiseProduct(work.error_dot_[i]);
     if (settings_.feedforward && i < static_cast<int>(desired_rate.size()) &&
         desired_rate[i].size() == m) {
       const bool given = i < static_cast<int>(desired_rate_dot.size()) &&
                          desired_rate_dot[i].size() == m;
-      if (!given) y_dot_[i].setZero();  // scratch here: a zero second derivative
-      task.feedforwardRate(ws, desired_rate[i], given ? desired_rate_dot[i] : y_dot_[i],
-                           ff_dot_[i]);
-      rhs_dot_[i] += ff_dot_[i];
+      if (!given) work.y_dot_[i].setZero();  // scratch here: a zero second derivative
+      task.feedforwardRate(ws, desired_rate[i], given ? desired_rate_dot[i] : work.y_dot_[i],
+                           work.ff_dot_[i]);
+      work.rhs_dot_[i] += work.ff_dot_[i];
     }
   }
 }
@@ -396,66 +414,68 @@ double smallestEigenvalueRate(const MatX& gram, const MatX& gram_dot,
 
 }  // namespace
 
-void Srmtp::inverseRate(int i, double s_min, double lambda2, bool regular) {
-  const MatX& J = J_[i];
-  const MatX& J_dot = J_dot_[i];
+void Srmtp::inverseRate(SrmtpWorkspace& work, int i, double s_min, double lambda2,
+                        bool regular) const {
+  const MatX& J = work.J_[i];
+  const MatX& J_dot = work.J_dot_[i];
   const double eps = settings_.singular_threshold, lambda_max = settings_.damping_max;
   if (regular || lambda2 > 0.0) {
     // y = A^-1 rhs, A = J J^T + lambda^2 I, v = J^T y:
     // y_dot = A^-1 (rhs_dot - A_dot y), A_dot y = J_dot v + J (J_dot^T y) + (lambda^2)_dot y.
     double lambda2_dot = 0.0;
     if (lambda_max > 0.0 && s_min <= eps) {  // the damping may move
-      MatX& G_dot = gram_dot_[i];
+      MatX& G_dot = work.gram_dot_[i];
       G_dot.noalias() = J_dot.lazyProduct(J.transpose());
       for (Eigen::Index a = 0; a < G_dot.rows(); ++a)
         for (Eigen::Index b = a; b < G_dot.cols(); ++b)
           G_dot(a, b) = G_dot(b, a) = G_dot(a, b) + G_dot(b, a);
-      double rate = smallestEigenvalueRate(JJt_[i], G_dot, gram_eigenvectors_[i]);
+      double rate = smallestEigenvalueRate(work.JJt_[i], G_dot, work.gram_eigenvectors_[i]);
       if (s_min == 0.0) rate = std::max(0.0, rate);  // sigma^2 = max(0, lambda_min)
       lambda2_dot = dampingFractionRate(s_min, rate, eps) * lambda_max * lambda_max;
     }
     using srmtp_detail::Store;
     const bool moving = !constant_[static_cast<size_t>(i)];  // else J_dot = 0: its terms vanish
-    if (moving) srmtp_detail::wideTransposedProduct<Store::kSet>(J_dot, y_[i], u_);
-    VecX& y_dot = y_dot_[i];
-    y_dot = rhs_dot_[i];
+    if (moving) srmtp_detail::wideTransposedProduct<Store::kSet>(J_dot, work.y_[i], work.u_);
+    VecX& y_dot = work.y_dot_[i];
+    y_dot = work.rhs_dot_[i];
     if (moving) {
-      srmtp_detail::wideProduct<Store::kSubtract>(J_dot, v_, y_dot);
-      srmtp_detail::wideProduct<Store::kSubtract>(J, u_, y_dot);
+      srmtp_detail::wideProduct<Store::kSubtract>(J_dot, work.v_, y_dot);
+      srmtp_detail::wideProduct<Store::kSubtract>(J, work.u_, y_dot);
     }
-    y_dot -= lambda2_dot * y_[i];
+    y_dot -= lambda2_dot * work.y_[i];
     if (regular) {
-      choleskySolveInPlace(gram_factor_[i], y_dot);
+      choleskySolveInPlace(work.gram_factor_[i], y_dot);
     } else {  // Cholesky failed on a damped Gram (not expected): as the fallback of compute
-      y_dot = Eigen::LDLT<MatX>(JJt_[i]).solve(y_dot);
+      y_dot = Eigen::LDLT<MatX>(work.JJt_[i]).solve(y_dot);
     }
     if (moving) {
-      v_dot_ = u_;
-      srmtp_detail::wideTransposedProduct<Store::kAdd>(J, y_dot, v_dot_);
+      work.v_dot_ = work.u_;
+      srmtp_detail::wideTransposedProduct<Store::kAdd>(J, y_dot, work.v_dot_);
     } else {
-      srmtp_detail::wideTransposedProduct<Store::kSet>(J, y_dot, v_dot_);
+      srmtp_detail::wideTransposedProduct<Store::kSet>(J, y_dot, work.v_dot_);
     }
     return;
   }
   // Undamped and singular-ish: v = J^+ rhs (minimum norm). At constant rank (Golub & Pereyra)
   // d(J^+) = -J^+ J_dot J^+ + J^+ J^+T J_dot^T (I - J J^+) + (I - J^+ J) J_dot^T J^+T J^+.
   const MatX Jp = dampedPseudoInverse(J, 0.0, eps, nullptr, nullptr);
-  const VecX& b = rhs_[i];
+  const VecX& b = work.rhs_[i];
   const VecX x = Jp * b;
   const VecX residual = b - J * x;
   const VecX back = Jp.transpose() * x;
   const VecX along = J_dot.transpose() * back;
-  v_dot_ = Jp * (rhs_dot_[i] - J_dot * x + Jp.transpose() * (J_dot.transpose() * residual)) +
-           along - Jp * (J * along);
+  work.v_dot_ =
+      Jp * (work.rhs_dot_[i] - J_dot * x + Jp.transpose() * (J_dot.transpose() * residual)) +
+      along - Jp * (J * along);
 }
 
-void Srmtp::projectWithRate(int L, Eigen::Index rank) {
+void Srmtp::projectWithRate(SrmtpWorkspace& work, int L, Eigen::Index rank) const {
   // w = N v with N = I - B B^+, B = J_A^T = Q_r C Pi^T (column-pivoted QR, C = [R11 R12] of full
   // row rank r): w_dot = N (v_dot - B_dot B^+ v) - B^+T B_dot^T w, with B^+ v = Pi C^+ (Q^T v)_r
   // and B^+T = Q_r (C^+)^T Pi^T; C^+ = R^-1 at full column rank, C^T (C C^T)^-1 below it
   // (allocates). In Q's basis N x is [0; (Q^T x)_tail] and Q_r g is [g; 0], so w_dot is one
   // Q^T, Q pair; v's own projection (the same steps as projectOntoNullSpace) lends Q^T v.
-  const Eigen::ColPivHouseholderQR<MatX>& qr = stacked_qr_[static_cast<size_t>(L)];
+  const Eigen::ColPivHouseholderQR<MatX>& qr = work.stacked_qr_[static_cast<size_t>(L)];
   const Eigen::Index m = qr.cols();
   const auto& perm = qr.colsPermutation().indices();
   const bool full = rank == m;
@@ -464,41 +484,38 @@ void Srmtp::projectWithRate(int L, Eigen::Index rank) {
     C = qr.matrixQR().topRows(rank).triangularView<Eigen::Upper>();
     CCt = C * C.transpose();
   }
-  VecX& rows = level_rows_[static_cast<size_t>(L)];  // one entry per stacked row
-  applyQt(qr, v_);
+  VecX& rows = work.level_rows_[static_cast<size_t>(L)];  // one entry per stacked row
+  applyQt(qr, work.v_);
   // B^+ v into rows, from (Q^T v)_r.
   if (full) {
-    w_.head(m) = v_.head(m);
-    qr.matrixQR().topLeftCorner(m, m).triangularView<Eigen::Upper>().solveInPlace(w_.head(m));
+    work.w_.head(m) = work.v_.head(m);
+    qr.matrixQR().topLeftCorner(m, m).triangularView<Eigen::Upper>().solveInPlace(work.w_.head(m));
     for (Eigen::Index k = 0; k < m; ++k)
-      rows[perm[k]] = w_[k];
+      rows[perm[k]] = work.w_[k];
   } else {
-    const VecX z = C.transpose() * CCt.llt().solve(v_.head(rank));
+    const VecX z = C.transpose() * CCt.llt().solve(work.v_.head(rank));
     for (Eigen::Index k = 0; k < m; ++k)
       rows[perm[k]] = z[k];
   }
-  v_.head(rank).setZero();
-  applyQ(qr, v_);  // w, bit-identical to projectOntoNullSpace
-  v_dot_.noalias() -= stacked_T_dot_[static_cast<size_t>(L)] * rows;
-  applyQt(qr, v_dot_);
+  work.v_.head(rank).setZero();
+  applyQ(qr, work.v_);  // w, bit-identical to projectOntoNullSpace
+  work.v_dot_.noalias() -= work.stacked_T_dot_[static_cast<size_t>(L)] * rows;
+  applyQt(qr, work.v_dot_);
   // g = (C^+)^T Pi^T B_dot^T w into the head.
-  rows.noalias() = stacked_T_dot_[static_cast<size_t>(L)].transpose() * v_;
+  rows.noalias() = work.stacked_T_dot_[static_cast<size_t>(L)].transpose() * work.v_;
   if (full) {
     for (Eigen::Index k = 0; k < m; ++k)
-      w_[k] = rows[perm[k]];
-    qr.matrixQR()
-        .topLeftCorner(m, m)
-        .triangularView<Eigen::Upper>()
-        .transpose()
-        .solveInPlace(w_.head(m));
-    v_dot_.head(m) = -w_.head(m);
+      work.w_[k] = rows[perm[k]];
+    qr.matrixQR().topLeftCorner(m, m).triangularView<Eigen::Upper>().transpose().solveInPlace(
+        work.w_.head(m));
+    work.v_dot_.head(m) = -work.w_.head(m);
   } else {
     VecX x(m);
     for (Eigen::Index k = 0; k < m; ++k)
       x[k] = rows[perm[k]];
-    v_dot_.head(rank) = -CCt.llt().solve(C * x);
+    work.v_dot_.head(rank) = -CCt.llt().solve(C * x);
   }
-  applyQ(qr, v_dot_);
+  applyQ(qr, work.v_dot_);
 }
 
 namespace {
@@ -525,49 +542,49 @@ void projectThroughGram(const MatX& At, const MatX& gram_factor, VecX& z, VecX& 
 
 }  // namespace
 
-void Srmtp::projectThroughGramWithRate(int L) {
+void Srmtp::projectThroughGramWithRate(SrmtpWorkspace& work, int L) const {
   // w = N v, N = I - B B^+ with B = A^T of full column rank, B^+ = G^-1 A, G = A A^T:
   // w_dot = N (v_dot - B_dot B^+ v) - B^+T B_dot^T w = t - A^T G^-1 (A t + B_dot^T w) with
   // t = v_dot - B_dot B^+ v (the QR form of projectWithRate, through G's factor).
   const size_t l = static_cast<size_t>(L);
-  const MatX& At = stacked_T_[l];
-  const MatX& At_dot = stacked_T_dot_[l];
-  VecX& z = level_z_[l];
-  const MatX& factor = levelFactor(l);
-  projectThroughGram(At, factor, z, v_);  // bit-identical to computeFast's
+  const MatX& At = work.stacked_T_[l];
+  const MatX& At_dot = work.stacked_T_dot_[l];
+  VecX& z = work.level_z_[l];
+  const MatX& factor = work.levelFactor(l);
+  projectThroughGram(At, factor, z, work.v_);  // bit-identical to computeFast's
   using srmtp_detail::Store;
   const bool moving = !level_constant_[l];  // else B_dot = 0: its terms vanish
-  if (moving) srmtp_detail::tallProduct<Store::kSubtract>(At_dot, z, v_dot_);
-  VecX& h = level_rows_[l];
-  srmtp_detail::tallTransposedProduct<Store::kSet>(At, v_dot_, h);
-  if (moving) srmtp_detail::tallTransposedProduct<Store::kAdd>(At_dot, v_, h);
+  if (moving) srmtp_detail::tallProduct<Store::kSubtract>(At_dot, z, work.v_dot_);
+  VecX& h = work.level_rows_[l];
+  srmtp_detail::tallTransposedProduct<Store::kSet>(At, work.v_dot_, h);
+  if (moving) srmtp_detail::tallTransposedProduct<Store::kAdd>(At_dot, work.v_, h);
   choleskySolveInPlace(factor, h);
-  srmtp_detail::tallProduct<Store::kSubtract>(At, h, v_dot_);
+  srmtp_detail::tallProduct<Store::kSubtract>(At, h, work.v_dot_);
 }
 
-bool Srmtp::factorLevelGram(int L) {
+bool Srmtp::factorLevelGram(SrmtpWorkspace& work, int L) const {
   const size_t l = static_cast<size_t>(L);
   const double max_cond = maxGramCondition(settings_.projector_tolerance);
   const int single = level_single_task_[l];
-  level_factor_task_[l] = -1;
-  if (single >= 0 && task_undamped_factor_[static_cast<size_t>(single)]) {
+  work.level_factor_task_[l] = -1;
+  if (single >= 0 && work.task_undamped_factor_[static_cast<size_t>(single)]) {
     // The stack is that task's J: its Gram (no damping added) is factored already.
     const size_t i = static_cast<size_t>(single);
-    if (task_inverse_frobenius_[i] < 0.0)
-      task_inverse_frobenius_[i] =
-          srmtp_detail::inverseFrobeniusSquared(gram_factor_[i], bound_scratch_);
-    level_factor_task_[l] = single;
-    return JJt_[i].diagonal().sum() * task_inverse_frobenius_[i] <= max_cond;
+    if (work.task_inverse_frobenius_[i] < 0.0)
+      work.task_inverse_frobenius_[i] =
+          srmtp_detail::inverseFrobeniusSquared(work.gram_factor_[i], work.bound_scratch_);
+    work.level_factor_task_[l] = single;
+    return work.JJt_[i].diagonal().sum() * work.task_inverse_frobenius_[i] <= max_cond;
   }
-  MatX& G = level_gram_[l];
-  srmtp_detail::gramFromTransposed(stacked_T_[l], G);
+  MatX& G = work.level_gram_[l];
+  srmtp_detail::gramFromTransposed(work.stacked_T_[l], G);
   const double trace = G.diagonal().sum();  // >= lambda_max(G)
   if (!choleskyFactorInPlace(G)) return false;
   // cond(G) <= trace / lambda_min and 1 / lambda_min <= ||L^-1||_F^2.
-  return trace * srmtp_detail::inverseFrobeniusSquared(G, bound_scratch_) <= max_cond;
+  return trace * srmtp_detail::inverseFrobeniusSquared(G, work.bound_scratch_) <= max_cond;
 }
 
-void Srmtp::toModelCoordinates(const VecX& x_c, VecX& x) const {
+void Srmtp::toModelCoordinates(const SrmtpWorkspace& work, const VecX& x_c, VecX& x) const {
   // T^-1 = [[J_b]; [0, I]]: x = [J_b x_c; x_c,q].
   x.resize(nv_);
   if (settings_.coordinate_link < 0) {
@@ -575,11 +592,11 @@ void Srmtp::toModelCoordinates(const VecX& x_c, VecX& x) const {
     return;
   }
   const Eigen::Index n_joints = nv_ - 6;
-  x.head<6>().noalias() = base_rows_.lazyProduct(x_c);
+  x.head<6>().noalias() = work.base_rows_.lazyProduct(x_c);
   x.tail(n_joints) = x_c.tail(n_joints);
 }
 
-void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
+void Srmtp::computeFast(SrmtpWorkspace& work, VecX& zeta_r, VecX* zeta_r_dot) const {
   // Level by level: each task's own damped inverse J^T (J J^T + lambda^2 I)^-1 rhs, projected
   // onto the null space of the stacked Jacobian J_A of every higher level, N v = v - J_A^+ J_A v:
   // through the Cholesky factor of J_A J_A^T while that is well conditioned (factorLevelGram),
@@ -587,23 +604,24 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
   // Q (I - E_r) Q^T v so that Q is never formed.
   // With zeta_r_dot, every step is differentiated alongside (computeWithRate).
   const bool rate = zeta_r_dot != nullptr;
-  zeta_c_.setZero();
-  if (rate) zeta_c_dot_.setZero();
+  const int num_tasks = numTasks();  // hoisted: the stores below may alias tasks_ for the compiler
+  work.zeta_c_.setZero();
+  if (rate) work.zeta_c_dot_.setZero();
   for (int L = 0; L < num_levels_; ++L) {
     const size_t l = static_cast<size_t>(L);
-    MatX& AT = stacked_T_[l];
-    Eigen::ColPivHouseholderQR<MatX>& qr = stacked_qr_[l];
+    MatX& AT = work.stacked_T_[l];
+    Eigen::ColPivHouseholderQR<MatX>& qr = work.stacked_qr_[l];
     Eigen::Index rank = 0;  // of the QR path
     bool through_gram = false;
     const std::vector<int>& selected_above = level_selection_[l];  // N v zeroes these
     if (L > 0 && selected_above.empty()) {
       int row = 0;
-      for (int i = 0; i < numTasks(); ++i) {
+      for (int i = 0; i < num_tasks; ++i) {
         if (level_[i] >= L) continue;
-        AT.middleCols(row, tasks_[i].dimension()) = J_[i].transpose();
+        AT.middleCols(row, tasks_[i].dimension()) = work.J_[i].transpose();
         row += tasks_[i].dimension();
       }
-      through_gram = factorLevelGram(L);
+      through_gram = factorLevelGram(work, L);
       if (!through_gram) {
         qr.compute(AT);
         // Eigen's rank() counts |R_kk| > threshold * max |R_kk|; all zero rows give rank 0.
@@ -611,52 +629,52 @@ void Srmtp::computeFast(VecX& zeta_r, VecX* zeta_r_dot) {
       }
     }
     if (rate && !level_constant_[l] && (through_gram || rank > 0)) {
-      MatX& AT_dot = stacked_T_dot_[l];
+      MatX& AT_dot = work.stacked_T_dot_[l];
       int row = 0;
-      for (int i = 0; i < numTasks(); ++i) {
+      for (int i = 0; i < num_tasks; ++i) {
         if (level_[i] >= L) continue;
-        AT_dot.middleCols(row, tasks_[i].dimension()) = J_dot_[i].transpose();
+        AT_dot.middleCols(row, tasks_[i].dimension()) = work.J_dot_[i].transpose();
         row += tasks_[i].dimension();
       }
     }
-    for (int i = 0; i < numTasks(); ++i) {
+    for (int i = 0; i < num_tasks; ++i) {
       if (level_[i] != L) continue;
       if (!selection_[i].empty()) {
         // J selects columns, undamped: v = J^T rhs, and its rate J^T rhs_dot (J_dot = 0).
-        srmtp_detail::scatterRows(selection_[i], rhs_[i], v_);
-        if (rate) srmtp_detail::scatterRows(selection_[i], rhs_dot_[i], v_dot_);
+        srmtp_detail::scatterRows(selection_[i], work.rhs_[i], work.v_);
+        if (rate) srmtp_detail::scatterRows(selection_[i], work.rhs_dot_[i], work.v_dot_);
       } else {
-        invertTask(i, rate);
+        invertTask(work, i, rate);
       }
       if (!selected_above.empty()) {
-        srmtp_detail::zeroEntries(selected_above, v_);
-        if (rate) srmtp_detail::zeroEntries(selected_above, v_dot_);
+        srmtp_detail::zeroEntries(selected_above, work.v_);
+        if (rate) srmtp_detail::zeroEntries(selected_above, work.v_dot_);
       } else if (rate) {
         if (through_gram)
-          projectThroughGramWithRate(L);  // v_ and v_dot_ both
+          projectThroughGramWithRate(work, L);  // work.v_ and work.v_dot_ both
         else if (rank > 0)
-          projectWithRate(L, rank);
+          projectWithRate(work, L, rank);
       } else if (through_gram) {
-        projectThroughGram(AT, levelFactor(l), level_z_[l], v_);
+        projectThroughGram(AT, work.levelFactor(l), work.level_z_[l], work.v_);
       } else if (rank > 0) {
-        projectOntoNullSpace(qr, rank, v_);
+        projectOntoNullSpace(qr, rank, work.v_);
       }
-      if (rate) zeta_c_dot_ += v_dot_;
-      zeta_c_ += v_;
+      if (rate) work.zeta_c_dot_ += work.v_dot_;
+      work.zeta_c_ += work.v_;
     }
   }
-  toModelCoordinates(zeta_c_, zeta_r);
+  toModelCoordinates(work, work.zeta_c_, zeta_r);
   if (!rate) return;
   // zeta_r = T^-1 zeta_c: zeta_r_dot = T^-1 zeta_c_dot + [J_b_dot zeta_c; 0] (computeWithRate
   // adds the second term).
-  toModelCoordinates(zeta_c_dot_, *zeta_r_dot);
+  toModelCoordinates(work, work.zeta_c_dot_, *zeta_r_dot);
 }
 
-void Srmtp::invertTask(int i, bool rate) {
+void Srmtp::invertTask(SrmtpWorkspace& work, int i, bool rate) const {
   const double eps = settings_.singular_threshold;
-  const MatX& J = J_[i];
-  MatX& JJt = JJt_[i];
-  MatX& factor = gram_factor_[i];
+  const MatX& J = work.J_[i];
+  MatX& JJt = work.JJt_[i];
+  MatX& factor = work.gram_factor_[i];
   srmtp_detail::gramOfRows(J, JJt);
   // sigma_min decides the damping. Closed forms for one and two rows; beyond, the
   // undamped Gram's Cholesky factor bounds lambda_min from below, and only when that bound
@@ -664,17 +682,17 @@ void Srmtp::invertTask(int i, bool rate) {
   double s_min = 0.0, inverse_frobenius = -1.0;
   bool factored_undamped = false;
   if (J.rows() <= 2) {
-    s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
+    s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, work.gram_eigen_[i])));
   } else {
     factor = JJt;
     if (choleskyFactorInPlace(factor)) {
       factored_undamped = true;
-      inverse_frobenius = srmtp_detail::inverseFrobeniusSquared(factor, bound_scratch_);
+      inverse_frobenius = srmtp_detail::inverseFrobeniusSquared(factor, work.bound_scratch_);
       if (inverse_frobenius * eps * eps < 1.0)
         s_min = 1.0 / std::sqrt(inverse_frobenius);  // > eps
     }
     if (!(s_min > eps))
-      s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, gram_eigen_[i])));
+      s_min = std::sqrt(std::max(0.0, smallestEigenvalue(JJt, work.gram_eigen_[i])));
   }
   const double lambda2 = dampingSquared(s_min, eps, settings_.damping_max);
   JJt.diagonal().array() += lambda2;
@@ -690,23 +708,24 @@ void Srmtp::invertTask(int i, bool rate) {
     }
     cholesky = factored_undamped;
   }
-  task_undamped_factor_[static_cast<size_t>(i)] = cholesky && lambda2 == 0.0 ? 1 : 0;
-  task_inverse_frobenius_[static_cast<size_t>(i)] = inverse_frobenius;
+  work.task_undamped_factor_[static_cast<size_t>(i)] = cholesky && lambda2 == 0.0 ? 1 : 0;
+  work.task_inverse_frobenius_[static_cast<size_t>(i)] = inverse_frobenius;
   if (cholesky) {
-    y_[i] = rhs_[i];
-    choleskySolveInPlace(factor, y_[i]);
-    srmtp_detail::wideTransposedProduct<srmtp_detail::Store::kSet>(J, y_[i], v_);
+    work.y_[i] = work.rhs_[i];
+    choleskySolveInPlace(factor, work.y_[i]);
+    srmtp_detail::wideTransposedProduct<srmtp_detail::Store::kSet>(J, work.y_[i], work.v_);
   } else {
     // Singular without damping (damping_max = 0): the minimum-norm solution (allocates;
     // only for that configuration).
-    v_.noalias() = dampedPseudoInverse(J, settings_.damping_max, settings_.singular_threshold,
-                                       nullptr, nullptr) *
-                   rhs_[i];
+    work.v_.noalias() = dampedPseudoInverse(J, settings_.damping_max, settings_.singular_threshold,
+                                            nullptr, nullptr) *
+                        work.rhs_[i];
   }
-  if (rate) inverseRate(i, s_min, lambda2, cholesky);
+  if (rate) inverseRate(work, i, s_min, lambda2, cholesky);
 }
 
-void Srmtp::computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const {
+void Srmtp::computeExplicit(const SrmtpWorkspace& work, VecX& zeta_r,
+                            SrmtpDiagnostics& diagnostics) const {
   const int nv = nv_;
   VecX zeta_c = VecX::Zero(nv);
   std::vector<MatX> projector_of_level(static_cast<size_t>(num_levels_));
@@ -719,20 +738,20 @@ void Srmtp::computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const {
     for (int i = 0; i < numTasks(); ++i) {
       if (level_[i] != L) continue;
       double s_min = 0.0, lambda2 = 0.0;
-      pinv[i] = dampedPseudoInverse(J_[i], settings_.damping_max, settings_.singular_threshold,
+      pinv[i] = dampedPseudoInverse(work.J_[i], settings_.damping_max, settings_.singular_threshold,
                                     &s_min, &lambda2);
-      zeta_c += projector_of_level[L] * (pinv[i] * rhs_[i]);
+      zeta_c += projector_of_level[L] * (pinv[i] * work.rhs_[i]);
       diagnostics.task_sigma_min[i] = s_min;
       diagnostics.task_damping_squared[i] = lambda2;
     }
     for (int i = 0; i < numTasks(); ++i) {
       if (level_[i] != L) continue;
-      MatX grown(stacked.rows() + J_[i].rows(), nv);
-      grown << stacked, J_[i];
+      MatX grown(stacked.rows() + work.J_[i].rows(), nv);
+      grown << stacked, work.J_[i];
       stacked = std::move(grown);
     }
   }
-  toModelCoordinates(zeta_c, zeta_r);
+  toModelCoordinates(work, zeta_c, zeta_r);
 
   Eigen::JacobiSVD<MatX> svd(stacked);
   diagnostics.stacked_sigma_min =
@@ -750,7 +769,7 @@ void Srmtp::computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const {
   for (int i = 0; i < numTasks(); ++i)
     for (int j = 0; j < numTasks(); ++j)
       P.block(offset[i], offset[j], tasks_[i].dimension(), tasks_[j].dimension()) =
-          J_[i] * projector_of_level[level_[j]] * pinv[j] * tasks_[j].spec().gain.asDiagonal();
+          work.J_[i] * projector_of_level[level_[j]] * pinv[j] * tasks_[j].spec().gain.asDiagonal();
   const MatX S = 0.5 * (P + P.transpose());
   Eigen::SelfAdjointEigenSolver<MatX> eig(S, Eigen::EigenvaluesOnly);
   diagnostics.p_min_eigenvalue = eig.eigenvalues().minCoeff();

@@ -6,11 +6,13 @@
 // plant (paper Section 5.2.2).
 //
 // Model + data, as in the dynamics core: KinematicController is immutable once built (tasks,
-// schedules, filters); KinematicData is the scratch one user needs (workspace, SRMTP scratch);
+// schedules, filters, its Srmtp, shared by every KinematicData and copy of the controller);
+// KinematicData is the scratch one user needs (workspace, SrmtpWorkspace);
 // evaluate() writes everything one evaluation produces into a KinematicOutputs, and recording
 // reads such an outputs struct, so a caller that evaluates at several points (DynamicControl's
 // central-difference zeta_r_dot) records the point it chooses. evaluateWithRate also gives the
 // exact zeta_r_dot.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -48,7 +50,7 @@ struct KinematicOutputs {
 /// Scratch of one user of a KinematicController (not shared between threads or controllers).
 struct KinematicData {
   DynamicsWorkspace ws;
-  Srmtp srmtp;  ///< the SRMTP with its scratch (tasks as the controller's)
+  SrmtpWorkspace srmtp_workspace;  ///< scratch of the controller's Srmtp
   SrmtpDiagnostics diagnostics;
   VecX zeta_r_explicit;  ///< zeta_r of the explicit SRMTP path (diagnostics; not recorded)
   /// evaluateWithRate: d/dt of each task's reference and of its rate (the feed-forward).
@@ -69,7 +71,9 @@ class KinematicController {
   KinematicController(const RobotModel& controller_model, KinematicControlConfig config);
 
   int numStates() const { return n_states_; }
-  const std::vector<Task>& tasks() const { return srmtp_.tasks(); }
+  const std::vector<Task>& tasks() const { return srmtp_->tasks(); }
+  /// The SRMTP of the tasks (immutable, shared by every KinematicData of this controller).
+  const Srmtp& srmtp() const { return *srmtp_; }
   KinematicData makeData() const;
   KinematicOutputs makeOutputs() const;  ///< sized for this controller
 
@@ -120,7 +124,8 @@ class KinematicController {
 
   const RobotModel& model_;
   KinematicControlConfig config_;
-  Srmtp srmtp_;  ///< the tasks and settings; copied into each KinematicData for its scratch
+  /// The tasks and settings, immutable; each KinematicData holds an SrmtpWorkspace of it.
+  std::shared_ptr<const Srmtp> srmtp_;
   std::vector<ReferenceFilterBank> filters_;
   std::vector<int> state_offset_;
   int n_states_ = 0;

@@ -19,7 +19,7 @@
 // it works on the model's zeta directly.
 //
 // Two implementations of the same map: compute() without diagnostics is the hot path (called at
-// every right-hand side; no heap allocation after construction): the task inverses through
+// every right-hand side; no heap allocation once the workspace exists): the task inverses through
 // Cholesky (the damping decided by a bound from the factor, the eigenvalues only near the
 // threshold), projections through the Cholesky factor of each level's stacked Gram J_A J_A^T
 // while it is well conditioned, else through a rank-revealing QR of J_A^T; tasks and stacks
@@ -27,10 +27,13 @@
 // scatter and the zeroing those forms reduce to, exactly for finite operands. With
 // diagnostics it builds the explicit projectors and pseudo-inverses (SVDs, P of eq. 16), which
 // the recorder needs at output samples only; the tests check that both give the same zeta_r.
-#include <Eigen/Eigenvalues>
-#include <Eigen/QR>
+//
+// Plan and data (the Pinocchio Model/Data split, as RobotModel and DynamicsWorkspace): Srmtp
+// is what the tasks and settings fix, immutable; SrmtpWorkspace holds every evaluation's
+// scratch and results. Both paths are const functions of the Srmtp writing into a workspace.
 #include <vector>
 
+#include "aiauv/kinematic_control/srmtp_workspace.hpp"
 #include "aiauv/kinematic_control/task.hpp"
 
 namespace aiauv {
@@ -57,6 +60,11 @@ struct SrmtpDiagnostics {
   double p_min_eigenvalue = 0.0;   ///< lambda_min(sym(P)) of eq. 16 (Theorem 1: must be > 0)
 };
 
+/// The SRMTP of given tasks and settings: immutable once built (tasks, settings, priority levels
+/// and everything fixed by them: the constant Jacobians of constant tasks, which tasks and
+/// stacks select columns, which Jacobians are formed directly). Evaluations are const and write
+/// only into an SrmtpWorkspace (srmtp_workspace.hpp), so one Srmtp may be shared, by
+/// shared_ptr<const Srmtp> say, between controllers and threads, each with its own workspace.
 class Srmtp {
  public:
   /// Throws std::invalid_argument for no tasks, a coordinate link out of range, a damping_max
@@ -69,12 +77,16 @@ class Srmtp {
 
   /// zeta_r (model coordinates, dim nv) for the desired values and rates of each task (errors
   /// and Jacobians evaluated at the workspace's kinematics, updateKinematics for config).
+  /// work: an SrmtpWorkspace made from this Srmtp or a copy of it (not checked, as a
+  /// DynamicsWorkspace is not against its model); it holds the task values and Jacobians
+  /// afterwards (lastValues, lastJacobians).
   /// errors_out: per-task errors sigma_tilde (may be null; no allocation when its vectors are
   /// sized). Without diagnostics: the allocation-free path; with: the explicit one (above).
-  void compute(const RobotModel& model, const DynamicsWorkspace& ws, const Configuration& config,
-               const std::vector<VecX>& desired, const std::vector<VecX>& desired_rate,
-               VecX& zeta_r, std::vector<VecX>* errors_out = nullptr,
-               SrmtpDiagnostics* diagnostics = nullptr);
+  void compute(const RobotModel& model, const DynamicsWorkspace& ws, SrmtpWorkspace& work,
+               const Configuration& config, const std::vector<VecX>& desired,
+               const std::vector<VecX>& desired_rate, VecX& zeta_r,
+               std::vector<VecX>* errors_out = nullptr,
+               SrmtpDiagnostics* diagnostics = nullptr) const;
 
   /// compute() on the hot path together with the exact rate zeta_r_dot = d/dt zeta_r along the
   /// motion: the configuration moving with the model's zeta, desired and desired_rate with the
@@ -90,103 +102,78 @@ class Srmtp {
   /// change of the projectors'
   /// rank has no derivative and gives the rate at the current rank. No allocation, except in
   /// the rank-deficient projector and the undamped singular fallback (as compute()).
-  void computeWithRate(const RobotModel& model, const DynamicsWorkspace& ws,
+  void computeWithRate(const RobotModel& model, const DynamicsWorkspace& ws, SrmtpWorkspace& work,
                        const Configuration& config, const Eigen::Ref<const VecX>& zeta,
                        const std::vector<VecX>& desired, const std::vector<VecX>& desired_rate,
                        const std::vector<VecX>& desired_dot,
                        const std::vector<VecX>& desired_rate_dot, VecX& zeta_r, VecX& zeta_r_dot,
-                       std::vector<VecX>* errors_out = nullptr);
+                       std::vector<VecX>* errors_out = nullptr) const;
 
   /// The coordinate change zeta_c = T zeta (identity in model coordinates). Requires kinematics.
   /// Not used by compute (which applies T^-1 = [[J_b]; [0 I]] without T); for tests and tools.
   void coordinateTransform(const RobotModel& model, const DynamicsWorkspace& ws, MatX& T) const;
 
-  /// The task Jacobians in SRMTP coordinates from the last compute().
-  const std::vector<MatX>& lastJacobians() const { return J_; }
-  /// The task values sigma_i from the last compute().
-  const std::vector<VecX>& lastValues() const { return sigma_; }
-
  private:
+  friend class SrmtpWorkspace;  // sized from the levels below, seeded with the constant J
+
   /// J_i (SRMTP coordinates), errors and right-hand sides Lambda_i sigma_tilde_i (+ ff); with
   /// with_rate also the Jacobians' rates J_dot_ (the same coordinates).
-  void evaluateTasks(const RobotModel& model, const DynamicsWorkspace& ws,
+  void evaluateTasks(SrmtpWorkspace& work, const RobotModel& model, const DynamicsWorkspace& ws,
                      const Configuration& config, const std::vector<VecX>& desired,
-                     const std::vector<VecX>& desired_rate, bool with_rate);
+                     const std::vector<VecX>& desired_rate, bool with_rate) const;
   /// The rates rhs_dot_ of evaluateTasks' right-hand sides; after evaluateTasks(with_rate),
   /// which forms J_dot_.
-  void evaluateTaskRates(const DynamicsWorkspace& ws,
+  void evaluateTaskRates(SrmtpWorkspace& work, const DynamicsWorkspace& ws,
                          const Eigen::Ref<const VecX>& zeta, const std::vector<VecX>& desired_rate,
                          const std::vector<VecX>& desired_dot,
-                         const std::vector<VecX>& desired_rate_dot);
+                         const std::vector<VecX>& desired_rate_dot) const;
   /// zeta_r; with zeta_r_dot, also its rate (after evaluateTaskRates) but for the coordinate
   /// change's own rate, [J_b_dot zeta_c; 0], which computeWithRate adds.
-  void computeFast(VecX& zeta_r, VecX* zeta_r_dot = nullptr);
+  void computeFast(SrmtpWorkspace& work, VecX& zeta_r, VecX* zeta_r_dot = nullptr) const;
   /// Task i's damped inverse applied to its rhs into v_ (and with rate, inverseRate).
-  void invertTask(int i, bool rate);
+  void invertTask(SrmtpWorkspace& work, int i, bool rate) const;
   /// d/dt of task i's unprojected v = v_ into v_dot_: through the Cholesky factor when
   /// computeFast used it (regular), else the minimum-norm fallback's.
-  void inverseRate(int i, double s_min, double lambda2, bool regular);
+  void inverseRate(SrmtpWorkspace& work, int i, double s_min, double lambda2, bool regular) const;
   /// Projects v_ as computeFast does (N v, level L's QR) and v_dot_ into d/dt (N v).
-  void projectWithRate(int L, Eigen::Index rank);
+  void projectWithRate(SrmtpWorkspace& work, int L, Eigen::Index rank) const;
   /// The same through level L's factored stacked Gram (full rank, well conditioned).
-  void projectThroughGramWithRate(int L);
+  void projectThroughGramWithRate(SrmtpWorkspace& work, int L) const;
   /// Factors level L's stacked Gram (stacked_T_ filled); false if it is not well enough
   /// conditioned for the normal equations (the QR decides the rank then).
-  bool factorLevelGram(int L);
-  /// x = T^-1 x_c through its block structure (x_c itself in model coordinates).
-  void toModelCoordinates(const VecX& x_c, VecX& x) const;
-  void computeExplicit(VecX& zeta_r, SrmtpDiagnostics& diagnostics) const;
+  bool factorLevelGram(SrmtpWorkspace& work, int L) const;
+  /// x = T^-1 x_c through its block structure (x_c itself in model coordinates), T^-1's top
+  /// rows from work (evaluateTasks).
+  void toModelCoordinates(const SrmtpWorkspace& work, const VecX& x_c, VecX& x) const;
+  void computeExplicit(const SrmtpWorkspace& work, VecX& zeta_r,
+                       SrmtpDiagnostics& diagnostics) const;
 
   std::vector<Task> tasks_;
   SrmtpSettings settings_;
   std::vector<int> level_;  ///< priority level of each task, 0 = highest
   int num_levels_ = 0;
   int nv_ = 0;
-  // Per-task scratch, sized at construction.
-  std::vector<MatX> J_, JJt_;
-  std::vector<VecX> sigma_, error_, rhs_, ff_, y_;
-  std::vector<Eigen::SelfAdjointEigenSolver<MatX>> gram_eigen_;  ///< m >= 3, near eps only
-  std::vector<MatX> gram_factor_;  ///< Cholesky factor (lower) of J J^T + lambda^2 I
-  std::vector<char> task_undamped_factor_;      ///< gram_factor_ is of J J^T itself (no damping)
-  std::vector<double> task_inverse_frobenius_;  ///< ||gram_factor_^-1||_F^2, -1 if not formed
   /// J formed directly in the SRMTP's coordinates: a task on the coordinate link (its point
   /// Jacobian there is [X_r 0], constant: direct_point_jacobian_) or a joint task.
   std::vector<char> direct_;
   std::vector<MatX> direct_point_jacobian_;
   MatX zero_6xnv_;  ///< the rate of direct_point_jacobian_
-  /// J_ constant in these coordinates (formed at construction, J_dot_ zero): joint tasks and
-  /// direct tasks whose rows copy the point Jacobian (the case study's centre pose: [I 0]).
+  /// J constant in these coordinates (formed here into constant_jacobian_, J_dot zero): joint
+  /// tasks and direct tasks whose rows copy the point Jacobian (the case study's centre pose:
+  /// [I 0]). constant_jacobian_[i] is empty for the others.
   std::vector<char> constant_;
+  std::vector<MatX> constant_jacobian_;
   /// A constant J whose rows select distinct columns and that these settings leave undamped:
   /// its inverse J^T (J J^T)^-1 rhs = J^T rhs scatters rhs into those columns; else empty.
   std::vector<std::vector<int>> selection_;
-  // Per-level scratch: the transposed stacked Jacobian of every higher level, the Cholesky
-  // factor of its Gram and, when that is ill conditioned, its QR.
-  std::vector<MatX> stacked_T_, level_gram_;
+  // Per level (level L is projected by the stacked rows of levels 0..L-1).
+  std::vector<int> level_rows_above_;   ///< the number of those rows
   std::vector<int> level_single_task_;  ///< the one task above a level (its J is the stack), or -1
-  std::vector<int> level_factor_task_;  ///< this evaluation: that task's factor projects, or -1
-  const MatX& levelFactor(size_t l) const {
-    return level_factor_task_[l] >= 0 ? gram_factor_[static_cast<size_t>(level_factor_task_[l])]
-                                      : level_gram_[l];
-  }
-  std::vector<VecX> level_z_;
   /// Per level: the stack above is constant (B_dot = 0), and, if every row above selects a
   /// distinct column and the Gram path would be taken (G = I), those columns (N v zeroes them).
   std::vector<char> level_constant_;
   std::vector<std::vector<int>> level_selection_;
-  std::vector<Eigen::ColPivHouseholderQR<MatX>> stacked_qr_;
-  MatX scratch6_;
-  MatX base_rows_;  ///< T^-1's top rows: the base link's Jacobian with respect to zeta_c
-  VecX bound_scratch_;              ///< inverseFrobeniusSquared's, max(m, rows above)
-  VecX zeta_c_, v_;
-  // Scratch of the rate (computeWithRate), sized at construction like the above.
-  std::vector<MatX> J_dot_, gram_dot_;
-  std::vector<VecX> error_dot_, rhs_dot_, ff_dot_, y_dot_;
-  std::vector<Eigen::SelfAdjointEigenSolver<MatX>> gram_eigenvectors_;  ///< m >= 3, damped only
-  std::vector<MatX> stacked_T_dot_;  ///< per level: B_dot = d/dt J_A^T
-  std::vector<VecX> level_rows_;     ///< per level: scratch, one entry per stacked row
-  MatX scratch6_dot_;
-  VecX zeta_c_dot_, v_dot_, u_, w_;
+  int max_rows_ = 0;  ///< max(m, rows above): the size of the bound's scratch
 };
 
 /// Damped least-squares right inverse J^T (J J^T + lambda^2 I)^-1 with the variable damping
