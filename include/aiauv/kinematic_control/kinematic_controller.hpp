@@ -6,7 +6,7 @@
 // plant (paper Section 5.2.2).
 //
 // Model + data, as in the dynamics core: KinematicController is immutable once built (tasks,
-// schedules, filters, its Srmtp, shared by every KinematicData and copy of the controller);
+// schedules, filters, its Srmtp, which copies of the controller share);
 // KinematicData is the scratch one user needs (workspace, SrmtpWorkspace);
 // evaluate() writes everything one evaluation produces into a KinematicOutputs, and recording
 // reads such an outputs struct, so a caller that evaluates at several points (DynamicControl's
@@ -72,7 +72,7 @@ class KinematicController {
 
   int numStates() const { return n_states_; }
   const std::vector<Task>& tasks() const { return srmtp_->tasks(); }
-  /// The SRMTP of the tasks (immutable, shared by every KinematicData of this controller).
+  /// The SRMTP of the tasks (immutable; every KinematicData holds a workspace of it).
   const Srmtp& srmtp() const { return *srmtp_; }
   KinematicData makeData() const;
   KinematicOutputs makeOutputs() const;  ///< sized for this controller
