@@ -155,6 +155,39 @@ TEST_P(ArticulatedBody, RestoringAddedInPlaceEqualsTheRestoringLinkWrenches) {
   }
 }
 
+// ABA's forward pass forms each link's acceleration in registers from packet pairs (session 9,
+// second pass: no store-forwarding stalls). Replayed from the backward pass's results the
+// plain way (general twistToChild, the joint's term added in place), it gives the same link
+// accelerations and joint accelerations to the bit.
+TEST_P(ArticulatedBody, ForwardPassEqualsTheInPlaceRecursionBitForBit) {
+  const int nv = model_.numVelocities();
+  VecX tau(nv), zeta_dot(nv);
+  for (int n = 0; n < kSamples; ++n) {
+    sampleWithVelocities(n, tau);
+    articulatedBodyForwardDynamics(model_, ws_, tau, zeta_dot);
+    std::vector<Vec6> a(model_.numLinks(), Vec6::Zero());
+    a[model_.baseLink()] = ws_.link_accel[model_.baseLink()];
+    VecX expected(nv);
+    expected.head<6>() = zeta_dot.head<6>();
+    for (size_t k = 1; k < model_.tree().size(); ++k) {
+      const TreeEdge& e = model_.tree()[k];
+      Vec6& a_link = a[e.link];
+      a_link = twistToChild(ws_.T_parent_link[e.link], a[e.tree_parent]);
+      const double q_ddot = (ws_.articulated_u[e.joint] - ws_.articulated_U[e.joint].dot(a_link)) *
+                            ws_.articulated_D_inv[e.joint];
+      expected[6 + e.joint] = q_ddot;
+      if (e.has_post)
+        a_link += q_ddot * e.motion_subspace;
+      else
+        a_link.tail<3>() += q_ddot * e.motion_subspace.tail<3>();
+    }
+    for (int j = 0; j < nv; ++j) EXPECT_EQ(zeta_dot[j], expected[j]) << "sample " << n;
+    for (int i = 0; i < model_.numLinks(); ++i)
+      for (int r = 0; r < 6; ++r)
+        EXPECT_EQ(ws_.link_accel[i][r], a[i][r]) << "sample " << n << " link " << i;
+  }
+}
+
 // As CRBA + Cholesky does: M depends on the joint angles only, so a NaN angle must throw.
 TEST_P(ArticulatedBody, NonFiniteJointAngleThrows) {
   if (model_.numJoints() == 0) GTEST_SKIP() << "no joints";

@@ -134,5 +134,23 @@ TEST(SpatialShapedTransforms, EqualTheGeneralOnesBitForBit) {
   }
 }
 
+// The packet-pair helpers of the shaped transforms and ABA's forward pass (session 9, second
+// pass): the same entries and sums as the half-vector forms.
+TEST(SpatialPacketPairs, EqualTheHalfVectorFormsBitForBit) {
+  std::mt19937 rng(23u);
+  for (int k = 0; k < 20; ++k) {
+    const Vec6 x = randomVector(rng, 6, 3.0);
+    const Vec3 w = randomVector(rng, 3, 3.0);
+    Vec3 a, b;
+    spatial_detail::toHalves(x, a, b);
+    expectBitIdentical(a, Vec3(x.head<3>()), "toHalves head");
+    expectBitIdentical(b, Vec3(x.tail<3>()), "toHalves tail");
+    expectBitIdentical(spatial_detail::fromHalves(a, b), x, "fromHalves(toHalves)");
+    Vec6 in_place = x;
+    in_place.tail<3>() += w;
+    expectBitIdentical(spatial_detail::plusAngular(x, w), in_place, "plusAngular");
+  }
+}
+
 }  // namespace
 }  // namespace aiauv::test

@@ -5,6 +5,7 @@
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/math/small_spd.hpp"
+#include "aiauv/math/spatial.hpp"
 
 namespace aiauv {
 
@@ -78,15 +79,18 @@ void articulatedBodyForwardDynamicsWithBias(const RobotModel& model, DynamicsWor
   // Forward: each joint's acceleration from its parent's, then the link's.
   for (int k = 1; k < n_edges; ++k) {
     const TreeEdge& e = tree[k];
-    Vec6& a = ws.link_accel[e.link];
-    a = twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent], e.shape);
-    const double q_ddot = (ws.articulated_u[e.joint] - ws.articulated_U[e.joint].dot(a)) *
+    // The link's acceleration is formed in registers and stored once, as whole packets (an
+    // in-place a.tail<3>() += ... stalled on store forwarding, as does reading it back).
+    const Vec6 a_joint =
+        twistToChild(ws.T_parent_link[e.link], ws.link_accel[e.tree_parent], e.shape);
+    const double q_ddot = (ws.articulated_u[e.joint] - ws.articulated_U[e.joint].dot(a_joint)) *
                           ws.articulated_D_inv[e.joint];
     zeta_dot[6 + e.joint] = q_ddot;
+    const Vec6& S = e.motion_subspace;
     if (e.has_post)
-      a.noalias() += q_ddot * e.motion_subspace;
+      ws.link_accel[e.link] = a_joint + q_ddot * S;
     else
-      a.tail<3>() += q_ddot * e.motion_subspace.tail<3>();
+      ws.link_accel[e.link] = spatial_detail::plusAngular(a_joint, q_ddot * S.tail<3>());
   }
 }
 

@@ -90,10 +90,29 @@ inline Vec6 fromHalves(const Vec3& a, const Vec3& b) {
   return out;
 }
 
+/// The halves a, b of x = [a; b] read as x's three packets (the inverse of fromHalves). A Vec3
+/// copy of x.tail<3>() loads the (3, 4) pair across the (2, 3) and (4, 5) packets, which stalls
+/// when x was just stored as packets (the previous link's twist, perf, session 9, second pass).
+inline void toHalves(const Vec6& x, Vec3& a, Vec3& b) {
+  const Eigen::Vector2d x01 = x.segment<2>(0), x23 = x.segment<2>(2), x45 = x.segment<2>(4);
+  a = Vec3(x01[0], x01[1], x23[0]);
+  b = Vec3(x23[1], x45[0], x45[1]);
+}
+
+/// nu + [0; w] in packet pairs (nu.tail<3>() += w loads and stores across packets, as above);
+/// the same three sums.
+inline Vec6 plusAngular(const Vec6& nu, const Vec3& w) {
+  Vec6 out;
+  out.segment<2>(0) = nu.segment<2>(0);
+  out.segment<2>(2) = Eigen::Vector2d(nu[2], nu[3] + w[0]);
+  out.segment<2>(4) = nu.segment<2>(4) + Eigen::Vector2d(w[1], w[2]);
+  return out;
+}
+
 template <int A, bool AlongX>
 inline Vec6 twistToChildShaped(const Transform& T_AB, const Vec6& nu_A) {
-  const Vec3 w = nu_A.tail<3>();
-  Vec3 v = nu_A.head<3>();
+  Vec3 v, w;
+  toHalves(nu_A, v, w);
   if constexpr (AlongX) {  // w x (p_x, 0, 0) = (0, w_z p_x, -w_y p_x)
     v.y() += w.z() * T_AB.p.x();
     v.z() -= w.y() * T_AB.p.x();
@@ -105,8 +124,10 @@ inline Vec6 twistToChildShaped(const Transform& T_AB, const Vec6& nu_A) {
 
 template <int A, bool AlongX>
 inline Vec6 wrenchToParentShaped(const Transform& T_AB, const Vec6& f_B) {
-  const Vec3 F = planeRotate<A, false>(T_AB.R, f_B.head<3>());
-  Vec3 M = planeRotate<A, false>(T_AB.R, f_B.tail<3>());
+  Vec3 F_B, M_B;
+  toHalves(f_B, F_B, M_B);
+  const Vec3 F = planeRotate<A, false>(T_AB.R, F_B);
+  Vec3 M = planeRotate<A, false>(T_AB.R, M_B);
   if constexpr (AlongX) {  // (p_x, 0, 0) x F = (0, -p_x F_z, p_x F_y)
     M[1] -= T_AB.p.x() * F[2];
     M[2] += T_AB.p.x() * F[1];
