@@ -70,17 +70,19 @@ inline void addShiftedBlocks(const Vec3& p, const Mat3& A, const Mat3& B, const 
   const Mat3 top_right = B + SA.transpose();  // B - A S
   const Mat3 SB = crossColumns<kAlongX>(p, B);
   const Mat3 SAS = crossColumns<kAlongX>(p, SA.transpose());  // = -S A S
-  I_A.topLeftCorner<3, 3>() += A;
-  I_A.topRightCorner<3, 3>() += top_right;
-  I_A.bottomLeftCorner<3, 3>() += top_right.transpose();
+  Mat3 corner;
   if constexpr (kMirror) {
-    Mat3 corner;
     for (int c = 0; c < 3; ++c)
       for (int r = 0; r <= c; ++r)
         corner(r, c) = corner(c, r) = C(r, c) + SB(r, c) + SB(c, r) + SAS(r, c);
-    I_A.bottomRightCorner<3, 3>() += corner;
   } else {
-    I_A.bottomRightCorner<3, 3>() += C + SB + SB.transpose() + SAS;
+    corner = C + SB + SB.transpose() + SAS;
+  }
+  // Column by column in packet pairs (spatial_detail::fromHalves): added as four 3 x 3 blocks,
+  // each column's (2, 3) pair was loaded across two stores (store-forwarding stalls).
+  for (int c = 0; c < 3; ++c) {
+    I_A.col(c) += spatial_detail::fromHalves(A.col(c), top_right.row(c).transpose());
+    I_A.col(3 + c) += spatial_detail::fromHalves(top_right.col(c), corner.col(c));
   }
 }
 
