@@ -188,6 +188,39 @@ TEST_P(ArticulatedBody, ForwardPassEqualsTheInPlaceRecursionBitForBit) {
   }
 }
 
+// updateVelocities forms each link's twist and velocity-product acceleration as values in
+// packet pairs (session 9, second pass); the plain in-place recursion gives them to the bit.
+TEST_P(ArticulatedBody, VelocitiesEqualTheInPlaceRecursionBitForBit) {
+  VecX tau;
+  for (int n = 0; n < kSamples; ++n) {
+    const PlantState s = sampleWithVelocities(n, tau);
+    const int base = model_.baseLink();
+    std::vector<Vec6> nu(model_.numLinks(), Vec6::Zero()), bias(model_.numLinks(), Vec6::Zero());
+    nu[base] = s.zeta.head<6>();
+    for (size_t k = 1; k < model_.tree().size(); ++k) {
+      const TreeEdge& e = model_.tree()[k];
+      const Transform& T = ws_.T_parent_link[e.link];
+      nu[e.link] = twistToChild(T, nu[e.tree_parent]);
+      bias[e.link] = twistToChild(T, bias[e.tree_parent]);
+      const Vec6 joint_twist = e.motion_subspace * s.zeta[6 + e.joint];
+      if (e.has_post) {
+        nu[e.link] += joint_twist;
+        bias[e.link] += motionCross(nu[e.link], joint_twist);
+      } else {
+        const Vec3 w_joint = joint_twist.tail<3>();
+        nu[e.link].tail<3>() += w_joint;
+        bias[e.link].head<3>() += nu[e.link].head<3>().cross(w_joint);
+        bias[e.link].tail<3>() += nu[e.link].tail<3>().cross(w_joint);
+      }
+    }
+    for (int i = 0; i < model_.numLinks(); ++i)
+      for (int r = 0; r < 6; ++r) {
+        EXPECT_EQ(ws_.nu_link[i][r], nu[i][r]) << "sample " << n << " link " << i;
+        EXPECT_EQ(ws_.nu_dot_bias_link[i][r], bias[i][r]) << "sample " << n << " link " << i;
+      }
+  }
+}
+
 // As CRBA + Cholesky does: M depends on the joint angles only, so a NaN angle must throw.
 TEST_P(ArticulatedBody, NonFiniteJointAngleThrows) {
   if (model_.numJoints() == 0) GTEST_SKIP() << "no joints";

@@ -83,20 +83,25 @@ void updateVelocities(const RobotModel& model, DynamicsWorkspace& ws,
   for (size_t k = 1; k < tree.size(); ++k) {
     const TreeEdge& e = tree[k];
     const Transform& T = ws.T_parent_link[e.link];
-    Vec6& nu = ws.nu_link[e.link];
-    Vec6& nu_dot_bias = ws.nu_dot_bias_link[e.link];
-    nu = twistToChild(T, ws.nu_link[e.tree_parent], e.shape);
-    nu_dot_bias = twistToChild(T, ws.nu_dot_bias_link[e.tree_parent], e.shape);
+    // Both twists are formed as values and stored once, as whole packets: in-place updates of
+    // their halves stalled on store forwarding (perf, session 9, second pass); the same sums.
+    const Vec6 nu_carried = twistToChild(T, ws.nu_link[e.tree_parent], e.shape);
+    const Vec6 bias_carried = twistToChild(T, ws.nu_dot_bias_link[e.tree_parent], e.shape);
     if (e.has_post) {
       const Vec6 joint_twist = e.motion_subspace * zeta[6 + e.joint];
-      nu += joint_twist;
-      nu_dot_bias += motionCross(nu, joint_twist);
+      const Vec6 nu = nu_carried + joint_twist;
+      ws.nu_link[e.link] = nu;
+      ws.nu_dot_bias_link[e.link] = bias_carried + motionCross(nu, joint_twist);
     } else {
       // A joint at the link origin, S = [0; axis]: the zero half adds nothing (the same sums).
       const Vec3 w_joint = e.motion_subspace.tail<3>() * zeta[6 + e.joint];
-      nu.tail<3>() += w_joint;
-      nu_dot_bias.head<3>() += nu.head<3>().cross(w_joint);
-      nu_dot_bias.tail<3>() += nu.tail<3>().cross(w_joint);
+      const Vec6 nu = spatial_detail::plusAngular(nu_carried, w_joint);
+      ws.nu_link[e.link] = nu;
+      Vec3 v, w, bias_v, bias_w;
+      spatial_detail::toHalves(nu, v, w);
+      spatial_detail::toHalves(bias_carried, bias_v, bias_w);
+      ws.nu_dot_bias_link[e.link] =
+          spatial_detail::fromHalves(bias_v + v.cross(w_joint), bias_w + w.cross(w_joint));
     }
   }
   // Hydrodynamics sees the twist relative to the water: a constant, irrotational current only
