@@ -505,9 +505,13 @@ def plot_panel(ax, spec, entries, overlay):
         ax.text(0.01, 0.02, "; ".join(dict.fromkeys(remarks)), transform=ax.transAxes,
                 fontsize=8, color="0.4", style="italic")
     # The line styles (actual / reference / set-point) are explained once, under the title.
-    many = len(component_handles) > 6  # long joint names: fewer, smaller columns
+    # Long joint names: fewer, smaller columns. The panels' places are fixed (place_panels), so
+    # a legend must fit its own panel: about 75 characters of 8.5 pt labels in one row.
+    many = len(component_handles) > 6 or \
+        sum(len(h.get_label()) + 4 for h in component_handles) > 75
     ax.legend(handles=component_handles, loc="best", fontsize=6.5 if many else 8.5,
-              ncol=4 if many else len(component_handles), framealpha=0.85,
+              ncol=min(4, len(component_handles)) if many else len(component_handles),
+              framealpha=0.85,
               handlelength=2.4 if overlay else 1.6, columnspacing=1.2)
     widen_flat_axis(ax, 1.0 if unit in ("deg", "deg/s") else 0.1)
 
@@ -689,7 +693,9 @@ def make_figure(runs, args):
                    handlelength=2.8)
     title_lines = [max(flat[r * ncols + c].get_title().count("\n") + 1
                        for c in range(ncols) if r * ncols + c < count) for r in range(nrows)]
-    place_panels(fig, nrows, ncols, header_in=0.72 + 0.22 * title.count("\n"),
+    legend_rows = math.ceil(len(handles) / 8) if handles else 0
+    place_panels(fig, nrows, ncols,
+                 header_in=0.72 + 0.22 * title.count("\n") + 0.22 * max(0, legend_rows - 1),
                  title_lines=title_lines)
     return fig
 

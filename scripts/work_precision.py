@@ -58,6 +58,16 @@ def settings(a):
     return out
 
 
+def cpu_time(f, path):
+    """The run's cpu_time_s; a run file of a build before it was recorded gives its wall time,
+    with a warning (rerun it: delete the file)."""
+    if "cpu_time_s" in f.attrs:
+        return float(attr(f, "cpu_time_s"))
+    print(f"warning: {path} has no cpu_time_s (an older build): its wall time stands in",
+          file=sys.stderr)
+    return float(attr(f, "wall_time_s"))
+
+
 def file_label(label):
     return "".join(ch if ch.isalnum() or ch in "-." else "_" for ch in label)
 
@@ -142,8 +152,7 @@ def main():
                                  "wall_time_s": float(attr(f, "wall_time_s")),
                                  # CPU time: what a loaded machine does not inflate (runs of
                                  # builds before it was recorded fall back to the wall time)
-                                 "cpu_time_s": float(attr(f, "cpu_time_s") if "cpu_time_s" in f.attrs
-                                                     else attr(f, "wall_time_s")),
+                                 "cpu_time_s": cpu_time(f, path),
                                  "deviation": deviation(ref, f)})
     with open(os.path.join(a.out, "table.csv"), "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))

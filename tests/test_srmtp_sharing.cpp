@@ -312,5 +312,34 @@ TEST(KinematicControllerSharing, TwoUsersOfOneControllerEqualTwoControllers) {
   }
 }
 
+// A workspace sized from another Srmtp (even one of the same tasks and settings: its constant
+// Jacobians are its own) is refused by every evaluation; a copy's workspace is accepted.
+TEST_F(SrmtpSharing, AWorkspaceOfAnotherSrmtpIsRefused) {
+  const auto all = variants();
+  const auto& [specs, settings] = all.front();
+  const Srmtp plan = makeSrmtp(model_, specs, settings);
+  const Srmtp other = makeSrmtp(model_, specs, settings);
+  const Srmtp copy = plan;
+  SrmtpWorkspace of_other(other), of_copy(copy);
+  std::mt19937 rng(3);
+  const Point p = point(specs, rng, false);
+  DynamicsWorkspace ws(model_);
+  updateKinematics(model_, ws, p.config);
+  updateVelocities(model_, ws, p.zeta);
+  VecX zeta_r, zeta_r_dot;
+  SrmtpDiagnostics diagnostics;
+  EXPECT_THROW(plan.compute(model_, ws, of_other, p.config, p.desired, p.desired_rate, zeta_r),
+               std::invalid_argument);
+  EXPECT_THROW(plan.compute(model_, ws, of_other, p.config, p.desired, p.desired_rate, zeta_r,
+                            nullptr, &diagnostics),
+               std::invalid_argument);
+  EXPECT_THROW(plan.computeWithRate(model_, ws, of_other, p.config, p.zeta, p.desired,
+                                    p.desired_rate, p.desired_dot, p.desired_rate_dot, zeta_r,
+                                    zeta_r_dot),
+               std::invalid_argument);
+  EXPECT_NO_THROW(plan.compute(model_, ws, of_copy, p.config, p.desired, p.desired_rate, zeta_r));
+  EXPECT_NO_THROW(other.compute(model_, ws, of_other, p.config, p.desired, p.desired_rate, zeta_r));
+}
+
 }  // namespace
 }  // namespace aiauv::test

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -75,8 +76,15 @@ MatX nullSpaceProjector(const MatX& J, int n, double rel_tol) {
   return N;
 }
 
+namespace {
+std::uint64_t nextSrmtpId() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
 Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings settings)
-    : tasks_(std::move(tasks)), settings_(settings) {
+    : id_(nextSrmtpId()), tasks_(std::move(tasks)), settings_(settings) {
   if (tasks_.empty()) throw std::invalid_argument("the SRMTP needs at least one task");
   if (!(settings_.damping_max >= 0.0) || !std::isfinite(settings_.damping_max))
     throw std::invalid_argument("SRMTP: damping_max must be finite and >= 0");
@@ -166,7 +174,7 @@ Srmtp::Srmtp(const RobotModel& model, std::vector<Task> tasks, SrmtpSettings set
   max_rows_ = max_rows;
 }
 
-SrmtpWorkspace::SrmtpWorkspace(const Srmtp& srmtp) {
+SrmtpWorkspace::SrmtpWorkspace(const Srmtp& srmtp) : srmtp_id_(srmtp.id_) {
   const int nv = srmtp.nv_;
   for (int i = 0; i < srmtp.numTasks(); ++i) {
     const size_t k = static_cast<size_t>(i);
@@ -233,6 +241,8 @@ void Srmtp::evaluateTasks(SrmtpWorkspace& work, const RobotModel& model,
                           const DynamicsWorkspace& ws, const Configuration& config,
                           const std::vector<VecX>& desired, const std::vector<VecX>& desired_rate,
                           bool with_rate) const {
+  if (work.srmtp_id_ != id_)
+    throw std::invalid_argument("SRMTP: the workspace was made for another Srmtp");
   if (static_cast<int>(desired.size()) != numTasks())
     throw std::invalid_argument("SRMTP: one desired value per task");
   for (int i = 0; i < numTasks(); ++i) {
@@ -720,6 +730,9 @@ void Srmtp::invertTask(SrmtpWorkspace& work, int i, bool rate) const {
     work.v_.noalias() = dampedPseudoInverse(J, settings_.damping_max, settings_.singular_threshold,
                                             nullptr, nullptr) *
                         work.rhs_[i];
+    // The rate of a damped Gram whose Cholesky failed (not expected) reads y = A^-1 rhs: this
+    // evaluation's, not a stale one.
+    if (rate && lambda2 > 0.0) work.y_[i] = Eigen::LDLT<MatX>(JJt).solve(work.rhs_[i]);
   }
   if (rate) inverseRate(work, i, s_min, lambda2, cholesky);
 }

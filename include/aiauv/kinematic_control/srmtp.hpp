@@ -31,6 +31,7 @@
 // Plan and data (the Pinocchio Model/Data split, as RobotModel and DynamicsWorkspace): Srmtp
 // is what the tasks and settings fix, immutable; SrmtpWorkspace holds every evaluation's
 // scratch and results. Both paths are const functions of the Srmtp writing into a workspace.
+#include <cstdint>
 #include <vector>
 
 #include "aiauv/kinematic_control/srmtp_workspace.hpp"
@@ -77,9 +78,8 @@ class Srmtp {
 
   /// zeta_r (model coordinates, dim nv) for the desired values and rates of each task (errors
   /// and Jacobians evaluated at the workspace's kinematics, updateKinematics for config).
-  /// work: an SrmtpWorkspace made from this Srmtp or a copy of it (not checked, as a
-  /// DynamicsWorkspace is not against its model); it holds the task values and Jacobians
-  /// afterwards (lastValues, lastJacobians).
+  /// work: an SrmtpWorkspace made from this Srmtp or a copy of it (std::invalid_argument
+  /// otherwise); it holds the task values and Jacobians afterwards (lastValues, lastJacobians).
   /// errors_out: per-task errors sigma_tilde (may be null; no allocation when its vectors are
   /// sized). Without diagnostics: the allocation-free path; with: the explicit one (above).
   void compute(const RobotModel& model, const DynamicsWorkspace& ws, SrmtpWorkspace& work,
@@ -148,6 +148,10 @@ class Srmtp {
   void computeExplicit(const SrmtpWorkspace& work, VecX& zeta_r,
                        SrmtpDiagnostics& diagnostics) const;
 
+  /// Unique per construction and shared by copies: a workspace records the id of the Srmtp it
+  /// was sized from, and the evaluations refuse another's (whose sizes and constant Jacobians
+  /// would not be this one's).
+  std::uint64_t id_ = 0;
   std::vector<Task> tasks_;
   SrmtpSettings settings_;
   std::vector<int> level_;  ///< priority level of each task, 0 = highest

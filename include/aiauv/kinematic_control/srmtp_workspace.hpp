@@ -6,6 +6,7 @@
 // tasks and settings (a copy, say). Only the Srmtp's evaluations read or write its contents.
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <cstdint>
 #include <vector>
 
 #include "aiauv/math/types.hpp"
@@ -27,6 +28,8 @@ class SrmtpWorkspace {
 
  private:
   friend class Srmtp;  // the only reader and writer of the scratch below
+
+  std::uint64_t srmtp_id_ = 0;  ///< Srmtp::id_ of the Srmtp this workspace was sized from
 
   /// The level factor in use for level l this evaluation: its single task's Gram factor or its
   /// own stacked Gram's.
