@@ -51,7 +51,11 @@ if(AIAUV_WERROR)
 endif()
 if(AIAUV_NATIVE)
   # GCC 12 reports false maybe-uninitialized warnings inside its own AVX-512 intrinsics headers.
-  target_compile_options(aiauv_warnings INTERFACE -march=native -Wno-maybe-uninitialized)
+  # -ffp-contract=off: on FMA hardware GCC would fuse a * b + c differently in formulations the
+  # tests compare to the bit (a fast path against the general one), so keep the portable
+  # build's rounding of each product and sum; the vector width still comes from the machine.
+  target_compile_options(aiauv_warnings INTERFACE -march=native -Wno-maybe-uninitialized
+                                                  -ffp-contract=off)
 endif()
 
 # Version and git revision, for provenance in outputs and `aiauv-sim --version`.

@@ -47,16 +47,6 @@ static_assert(
 const std::string kTable1 = std::string(AIAUV_SOURCE_DIR) + "/configs/robots/eelume_table1.yaml";
 constexpr int kCentre = 4, kFront = 8, kBack = 0, kSeventh = 6;  // link5, link9, link1, link7
 
-// Pitch well inside +-90 deg (the analytic Euler rows' singularity) and moderately bent joints.
-Configuration moderateConfiguration(const RobotModel& model, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Configuration c = Configuration::zero(model);
-  c.p_world_base_m = randomVector(rng, 3, 2.0);
-  c.q_world_base = Quat(rotationFromEulerZYX(Vec3(0.4 * u(rng), 0.35 * u(rng), 2.5 * u(rng))));
-  c.joint_angles_rad = randomVector(rng, model.numJoints(), 0.5);
-  return c;
-}
-
 /// One evaluation's inputs: a state with its kinematics and twists, set-points and rates.
 struct Point {
   Configuration config;

@@ -71,16 +71,6 @@ double relativeDeviation(const MatX& exact, const MatX& fd) {
   return (exact - fd).lpNorm<Eigen::Infinity>() / std::max(1.0, fd.lpNorm<Eigen::Infinity>());
 }
 
-Configuration moderateConfiguration(const RobotModel& model, std::mt19937& rng) {
-  // Pitch well inside +-90 deg (the Euler-rate rows are singular there) and angles far from
-  // the wrap of the errors.
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Configuration c = Configuration::zero(model);
-  c.p_world_base_m = randomVector(rng, 3, 2.0);
-  c.q_world_base = Quat(rotationFromEulerZYX(Vec3(0.4 * u(rng), 0.35 * u(rng), 2.5 * u(rng))));
-  c.joint_angles_rad = randomVector(rng, model.numJoints(), 0.5);
-  return c;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Jacobian rates (dynamics layer).

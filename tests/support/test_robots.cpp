@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "aiauv/math/rotation.hpp"
+
 namespace aiauv::test {
 namespace {
 
@@ -372,6 +374,15 @@ VecX randomVector(std::mt19937& rng, int n, double scale) {
   for (int i = 0; i < n; ++i)
     v[i] = scale * u(rng);
   return v;
+}
+
+Configuration moderateConfiguration(const RobotModel& model, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Configuration c = Configuration::zero(model);
+  c.p_world_base_m = randomVector(rng, 3, 2.0);
+  c.q_world_base = Quat(rotationFromEulerZYX(Vec3(0.4 * u(rng), 0.35 * u(rng), 2.5 * u(rng))));
+  c.joint_angles_rad = randomVector(rng, model.numJoints(), 0.5);
+  return c;
 }
 
 Configuration randomConfiguration(const RobotModel& model, std::mt19937& rng,

@@ -85,6 +85,10 @@ VecX randomVector(std::mt19937& rng, int n, double scale = 1.0);
 /// uniform in [-joint_range, joint_range].
 Configuration randomConfiguration(const RobotModel& model, std::mt19937& rng,
                                   double joint_range_rad = 1.2);
+/// A moderate configuration for the kinematic layer's tests: base position in [-2, 2]^3, roll
+/// within 0.4, pitch within 0.35 rad (well inside the Euler rows' +-90 deg singularity), any
+/// yaw within 2.5, joint angles within 0.5 rad (far from the wrap of the orientation errors).
+Configuration moderateConfiguration(const RobotModel& model, std::mt19937& rng);
 /// Random zeta: base linear [-1,1] m/s, base angular [-0.8,0.8] rad/s, joint rates [-1,1].
 VecX randomZeta(const RobotModel& model, std::mt19937& rng, double scale = 1.0);
 PlantState randomState(const RobotModel& model, std::mt19937& rng, double scale = 1.0);
