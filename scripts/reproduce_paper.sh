@@ -3,7 +3,7 @@
 # six-panel figure (scripts/plot_run.py) and one summary table of metrics for all runs
 # (aiauv-sim summary), into one folder.
 #
-#   scripts/reproduce_paper.sh               # the fast variants (*_fast.yaml), ~15 s on 2 cores
+#   scripts/reproduce_paper.sh               # the fast variants (*_fast.yaml), ~10 s on 2 cores
 #   scripts/reproduce_paper.sh --reference   # fixed-step RK4 at 1e-4 s as in the paper, ~4 min on 2 cores
 #   scripts/reproduce_paper.sh --set paper_restoring   # the same study, CB above CG
 #   scripts/reproduce_paper.sh --only 'fig2*' --out /tmp/study
