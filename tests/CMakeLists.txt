@@ -23,7 +23,8 @@ target_include_directories(aiauv_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PRO
 target_link_libraries(aiauv_tests PRIVATE aiauv yaml-cpp HDF5::HDF5 GTest::gtest GTest::gtest_main aiauv_warnings)
 target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  AIAUV_CLI_PATH="$<TARGET_FILE:aiauv-sim>")
+  AIAUV_CLI_PATH="$<TARGET_FILE:aiauv-sim>"
+  AIAUV_NATIVE_BUILD=$<BOOL:${AIAUV_NATIVE}>)
 add_dependencies(aiauv_tests aiauv-sim)
 gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 

@@ -12,6 +12,7 @@
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/dynamics/mass_matrix.hpp"
+#include "support/same_bits.hpp"
 #include "support/test_robots.hpp"
 
 namespace aiauv::test {
@@ -247,10 +248,10 @@ TEST_P(ArticulatedBody, ShapedPosesEqualTheGeneralComposition) {
       const Vec3 axis = T_wp.R * (e.pre.R * e.axis);
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c)
-          EXPECT_EQ(ws_.T_world_link[e.link].R(r, c), T_wl.R(r, c)) << "link " << e.link;
-        EXPECT_EQ(ws_.T_world_link[e.link].p[r], T_wl.p[r]) << "link " << e.link;
-        EXPECT_EQ(ws_.joint_point_world[e.joint][r], point[r]) << "joint " << e.joint;
-        EXPECT_EQ(ws_.joint_axis_world[e.joint][r], axis[r]) << "joint " << e.joint;
+          EXPECT_TRUE(sameBits(ws_.T_world_link[e.link].R(r, c), T_wl.R(r, c))) << "link " << e.link;
+        EXPECT_TRUE(sameBits(ws_.T_world_link[e.link].p[r], T_wl.p[r])) << "link " << e.link;
+        EXPECT_TRUE(sameBits(ws_.joint_point_world[e.joint][r], point[r])) << "joint " << e.joint;
+        EXPECT_TRUE(sameBits(ws_.joint_axis_world[e.joint][r], axis[r])) << "joint " << e.joint;
       }
     }
   }

@@ -7,6 +7,7 @@
 
 #include "aiauv/math/rotation.hpp"
 #include "aiauv/math/spatial.hpp"
+#include "support/same_bits.hpp"
 #include "support/test_robots.hpp"
 
 namespace aiauv::test {
@@ -101,12 +102,13 @@ Mat3 planeRotation(int a, double q) {
   return R;
 }
 
-/// Entry by entry with ==, so that a difference in the last bit fails (+0 == -0 passes).
+/// Entry by entry with sameBits, so that a difference in the last bit fails (+0 == -0 passes;
+/// support/same_bits.hpp for native builds).
 template <typename A, typename B>
 void expectBitIdentical(const A& a, const B& b, const char* what) {
   ASSERT_EQ(a.size(), b.size());
   for (Eigen::Index k = 0; k < a.size(); ++k)
-    EXPECT_EQ(a.data()[k], b.data()[k]) << what << " entry " << k;
+    EXPECT_TRUE(sameBits(a.data()[k], b.data()[k])) << what << " entry " << k;
 }
 
 // The shaped transforms of the joints (plane rotation, offset along x) give the general
