@@ -2,8 +2,9 @@
 // The SRMTP's mutable data (the Pinocchio Model/Data split, as DynamicsWorkspace is to
 // RobotModel): everything one evaluation of an Srmtp writes, sized once from the Srmtp, so that
 // the Srmtp itself stays immutable and one instance may serve several workspaces, controllers
-// and threads. One workspace per concurrent user; it may be reused for any Srmtp of the same
-// tasks and settings (a copy, say). Only the Srmtp's evaluations read or write its contents.
+// and threads. One workspace per concurrent user; it serves the Srmtp it was sized from and that
+// Srmtp's copies (they share an id; any other Srmtp refuses it with std::invalid_argument). Only
+// the Srmtp's evaluations read or write its contents.
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <cstdint>
