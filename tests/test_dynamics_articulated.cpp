@@ -248,7 +248,8 @@ TEST_P(ArticulatedBody, ShapedPosesEqualTheGeneralComposition) {
       const Vec3 axis = T_wp.R * (e.pre.R * e.axis);
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c)
-          EXPECT_TRUE(sameBits(ws_.T_world_link[e.link].R(r, c), T_wl.R(r, c))) << "link " << e.link;
+          EXPECT_TRUE(sameBits(ws_.T_world_link[e.link].R(r, c), T_wl.R(r, c)))
+              << "link " << e.link;
         EXPECT_TRUE(sameBits(ws_.T_world_link[e.link].p[r], T_wl.p[r])) << "link " << e.link;
         EXPECT_TRUE(sameBits(ws_.joint_point_world[e.joint][r], point[r])) << "joint " << e.joint;
         EXPECT_TRUE(sameBits(ws_.joint_axis_world[e.joint][r], axis[r])) << "joint " << e.joint;

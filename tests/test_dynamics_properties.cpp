@@ -416,7 +416,8 @@ TEST(DynamicsModelNumbers, LinkDragPairsEqualTheScalarFormBitForBit) {
           const Vec6 nu = randomVector(rng, 6, 1.5);
           const Vec6 fast = linkDragWrench(c, nu), reference = scalarFormDrag(c, nu);
           for (int k = 0; k < 6; ++k)
-            EXPECT_EQ(fast[k], reference[k]) << "link " << i << " points " << points << " entry " << k;
+            EXPECT_EQ(fast[k], reference[k])
+                << "link " << i << " points " << points << " entry " << k;
         }
       }
 }

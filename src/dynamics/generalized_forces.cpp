@@ -10,7 +10,9 @@ namespace {
 // rigid body on absolute velocities and for the added mass on velocities relative to the
 // current. For a constant irrotational current u_c (link frame), d/dt of the relative twist
 // is a - a_c with a_c = [-w x u_c; 0] (Fossen 2011, section 8.3).
-__attribute__((always_inline)) inline Vec6 inertialWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i, const Vec6& a) {
+__attribute__((always_inline)) inline Vec6 inertialWrench(const RobotModel& model,
+                                                          const DynamicsWorkspace& ws, int i,
+                                                          const Vec6& a) {
   const LinkModel& link = model.link(i);
   const Vec6& nu = ws.nu_link[i];
   if (!model.hasCurrent()) return link.inertia * a + forceCross(nu, link.inertia * nu);
@@ -22,7 +24,8 @@ __attribute__((always_inline)) inline Vec6 inertialWrench(const RobotModel& mode
          forceCross(nu_r, link.added_mass * nu_r);
 }
 
-__attribute__((always_inline)) inline Vec6 dragWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
+__attribute__((always_inline)) inline Vec6 dragWrench(const RobotModel& model,
+                                                      const DynamicsWorkspace& ws, int i) {
   const LinkModel& link = model.link(i);
   switch (link.hydrodynamic_model) {
     case HydrodynamicModel::kCylinder:
@@ -37,7 +40,8 @@ __attribute__((always_inline)) inline Vec6 dragWrench(const RobotModel& model, c
 
 // linkRestoringWrench from the link's net mass and first moment (LinkModel), with gravity
 // along -z: g_l = R^T g is the third row of R times -g (the products with g's zeros dropped).
-__attribute__((always_inline)) inline Vec6 restoringWrench(const RobotModel& model, const DynamicsWorkspace& ws, int i) {
+__attribute__((always_inline)) inline Vec6 restoringWrench(const RobotModel& model,
+                                                           const DynamicsWorkspace& ws, int i) {
   const LinkModel& link = model.link(i);
   const Vec3 g_link = ws.T_world_link[i].R.row(2).transpose() * -model.fluid().gravity_m_s2;
   Vec6 out;
