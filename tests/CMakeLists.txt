@@ -99,3 +99,17 @@ add_test(NAME layering_check_detects_upward_include
 set_tests_properties(layering_check_detects_upward_include PROPERTIES
   PASS_REGULAR_EXPRESSION "include/aiauv/math/planted_upward.hpp:4: math includes app, a higher layer"
   FAIL_REGULAR_EXPRESSION "allowed.cpp")
+
+# Relative links of README.md and docs/*.md (tests/check_doc_links.py, Debian's python3): every
+# target file exists inside the repository and every #anchor is a heading of its target. On
+# tests/data/docs_links_fixture, with one planted missing file and one planted missing anchor
+# among good links, it must report exactly those two (proof that the check can fail).
+add_test(NAME docs_links
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.py --root ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_links_detects_broken
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.py
+                 --root ${CMAKE_CURRENT_SOURCE_DIR}/data/docs_links_fixture
+                 --expect-problem "no such file 'docs/no_such_file.md'"
+                 --expect-problem "no heading '#no-such-heading' in README.md")
+set_tests_properties(docs_links_detects_broken PROPERTIES
+  PASS_REGULAR_EXPRESSION "every expected problem found, no other")
