@@ -1,4 +1,4 @@
-// Thruster allocation of eq. (32) (control.md section 4).
+// Thruster allocation of eq. (32) (docs/control.md, "Thruster allocation").
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -2,7 +2,8 @@
 // Table 1 robot with the paper's gains (configs/controllers/): from a displaced centre-link
 // set-point every task converges and every thrust stays within the 100 N limit (first-order
 // SMC here; GSTA and PID follow once longer runs are affordable). Short runs (8 s) at RK4 h = 2e-4
-// s, inside RK4's stability limit for the SMC loop (control.md section 5), so the suite stays fast.
+// s, inside RK4's stability limit for the SMC loop (docs/control.md, 'Time'), so the suite stays
+// fast.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,7 +105,7 @@ TEST_P(CombinedClosedLoop, TasksConvergeWithFeasibleThrusts) {
 }
 
 // SMC converges in 8 s at RK4 h = 2e-4 s (inside RK4's stability limit of the SMC loop,
-// control.md section 5). GSTA (from k1(0) = 0.4) and PID (with its overshoot) are slower: 30 s,
+// docs/control.md, 'Time'). GSTA (from k1(0) = 0.4) and PID (with its overshoot) are slower: 30 s,
 // GSTA at RK4 5e-4 s (the step of its fast paper variant), PID with CVODE BDF (smooth law).
 INSTANTIATE_TEST_SUITE_P(
     PaperGains, CombinedClosedLoop,

@@ -1,4 +1,5 @@
-// Closed-form motions of a single neutrally buoyant cylinder (model.md sections 2-3).
+// Closed-form motions of a single neutrally buoyant cylinder (docs/model.md, "Added mass of a
+// cylinder", "Kirchhoff and Munk terms").
 #include <cmath>
 #include <random>
 

@@ -1,6 +1,6 @@
-// Structural properties of the equations of motion (model.md section 4, Remark 1), the
+// Structural properties of the equations of motion (docs/model.md, Remark 1), the
 // consistency of forward and inverse dynamics, library Jacobians against finite differences of
-// the library's own kinematics, and the per-link numbers of model.md sections 2, 3 and 6.
+// the library's own kinematics, and the per-link formulas and numbers of docs/model.md.
 #include <cmath>
 #include <random>
 
@@ -178,7 +178,8 @@ TEST(DynamicsModelNumbers, AddedMassOfTable1MatchesModelMdSection6) {
   ASSERT_EQ(model.numLinks(), 9);
   ASSERT_EQ(model.numJoints(), 8);
   ASSERT_EQ(model.numThrusters(), 7);
-  // Rows of model.md section 6: M_A(1,1), M_A(2,2), M_A(5,5), M_A(2,6) (1-based).
+  // The rows of docs/model.md, "Numbers for the Table 1 links": M_A(1,1), M_A(2,2), M_A(5,5),
+  // M_A(2,6) (1-based).
   const double table[9][4] = {{3.155, 15.777, 2.0216, 4.891}, {0.509, 2.545, 0.0085, 0.127},
                               {3.003, 15.014, 1.7421, 4.429}, {0.509, 2.545, 0.0085, 0.127},
                               {4.072, 20.358, 4.3429, 8.143}, {0.509, 2.545, 0.0085, 0.127},
@@ -257,7 +258,7 @@ TEST(DynamicsModelNumbers, JointAndThrusterDataFollowTheDescription) {
   }
 }
 
-// M_RB, M_A and the inertia sum of every default link against the formulas of model.md.
+// M_RB, M_A and the inertia sum of every default link against the formulas of docs/model.md.
 TEST(DynamicsModelNumbers, LinkInertiasFollowModelMdFormulas) {
   for (const RobotDescription& d : {eelumeTable1(), singleCylinder(), branchedTree()}) {
     const RobotModel model(d);
@@ -296,7 +297,7 @@ TEST(DynamicsModelNumbers, LinkInertiasFollowModelMdFormulas) {
   }
 }
 
-// linkDragWrench against a direct transcription of model.md section 3 (physical lever arm).
+// linkDragWrench against a direct transcription of docs/model.md, "Drag" (physical lever arm).
 TEST(DynamicsModelNumbers, LinkDragFollowsModelMdFormulas) {
   const RobotModel model(eelumeWithOffsets());
   std::mt19937 rng(8u);

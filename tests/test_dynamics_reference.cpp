@@ -1,5 +1,6 @@
-// The recursive algorithms of the library against the Jacobian-sum definitions of model.md
-// section 4 (tests/support/jacobian_sum_reference.*), and self-checks of that reference.
+// The recursive algorithms of the library against the Jacobian-sum definitions of docs/model.md,
+// "Equations of motion" (tests/support/jacobian_sum_reference.*), and self-checks of that
+// reference.
 #include <random>
 
 #include <gtest/gtest.h>

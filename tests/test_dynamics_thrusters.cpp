@@ -1,4 +1,4 @@
-// The actuation matrix B(q) of eq. (32) (model.md section 5).
+// The actuation matrix B(q) of eq. (32) (docs/model.md, "Actuators and B(q)").
 #include <random>
 
 #include <gtest/gtest.h>

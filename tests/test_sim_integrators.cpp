@@ -210,7 +210,7 @@ TEST(SimIntegrators, Rk4ShortensOnlyTheLastStep) {
   EXPECT_NEAR(rk4->stats().last_step_s, 0.1, 1e-15);
 }
 
-// ---- the cylinder of model.md under a constant surge force ---------------------------------
+// ---- the cylinder of docs/model.md under a constant surge force ----------------------------
 
 class SimCylinderSurge : public ::testing::TestWithParam<int> {};
 

@@ -1,7 +1,7 @@
 # Eelume-type articulated intervention AUV of the paper, link properties of its Table 1.
 # Source: I.-L. G. Borlaug, K. Y. Pettersen, J. T. Gravdahl, "Combined kinematic and dynamic
 # control of vehicle-manipulator systems", Section 5.1, Tables 1-3. Frames, joint axes and the
-# thruster layout follow the project's model reference (model.md), sections 2 and 5.
+# thruster layout follow docs/model.md ("The paper's robots").
 # Format: docs/robot-format.md.
 # Total length 3.37 m, mass 85.6 kg, neutrally buoyant.
 name: eelume_table1
@@ -22,8 +22,8 @@ hydrodynamics:
   linear_drag_surge: 0.1        # beta, linear surge drag parameter
   linear_drag_roll: 0.1         # gamma, linear roll drag parameter
 
-# Trapezoid rule on 10 stations as in the reference code; physical lever arm (model.md
-# section 3, Decision). Use lever_arm: normalised to mimic the original MATLAB code.
+# Trapezoid rule on 10 stations; physical lever arm (docs/model.md, "Drag", Decision). Use
+# lever_arm: normalised to mimic the original MATLAB code.
 crossflow:
   points: 10
   lever_arm: physical
@@ -90,7 +90,7 @@ links:
     joint: {name: joint8, axis: [0, 1, 0]}
 
 # Seven thrusters, +-100 N each (paper Table 1 "Thrusters" column; positions from
-# model.md section 5).
+# docs/model.md, "The paper's robots").
 thrusters:
   - name: thruster1
     link: link3

@@ -1,11 +1,11 @@
 # Eelume-type articulated intervention AUV of the paper, link properties of its Table 3.
 # Source: I.-L. G. Borlaug, K. Y. Pettersen, J. T. Gravdahl, "Combined kinematic and dynamic
 # control of vehicle-manipulator systems", Section 5.1, Tables 1-3. Frames, joint axes and the
-# thruster layout follow the project's model reference (model.md), sections 2 and 5.
+# thruster layout follow docs/model.md ("The paper's robots").
 # Format: docs/robot-format.md.
 # Table 3 is Table 1 with every link length x 0.8 (total 2.70 m, 68.4 kg), used in the
 # paper's Section 5.2.2 robustness study. The paper does not give the thruster positions
-# for it: here they are Table 1's scaled by 0.8 (model.md section 5, Decision).
+# for it: here they are Table 1's scaled by 0.8 (docs/model.md, "The paper's robots").
 name: eelume_table3
 
 fluid:
@@ -24,8 +24,8 @@ hydrodynamics:
   linear_drag_surge: 0.1        # beta, linear surge drag parameter
   linear_drag_roll: 0.1         # gamma, linear roll drag parameter
 
-# Trapezoid rule on 10 stations as in the reference code; physical lever arm (model.md
-# section 3, Decision). Use lever_arm: normalised to mimic the original MATLAB code.
+# Trapezoid rule on 10 stations; physical lever arm (docs/model.md, "Drag", Decision). Use
+# lever_arm: normalised to mimic the original MATLAB code.
 crossflow:
   points: 10
   lever_arm: physical
@@ -92,8 +92,8 @@ links:
     joint: {name: joint8, axis: [0, 1, 0]}
 
 # Seven thrusters, +-100 N each (paper Table 1 "Thrusters" column; positions from
-# model.md section 5; the positions along each link scale by 0.8 with the link lengths
-# (model.md Decision on Table 3); the lateral offset of the surge pair (+-0.15 m) stays, since
+# docs/model.md, "The paper's robots"; the positions along each link scale by 0.8 with the
+# link lengths (a decision there); the lateral offset of the surge pair (+-0.15 m) stays, since
 # the radius (0.09 m) is the same in Table 3).
 thrusters:
   - name: thruster1

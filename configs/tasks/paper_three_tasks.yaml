@@ -11,10 +11,10 @@
 # centre link's position (t = 10 s), then its pitch and yaw (t = 60 s), then the front and back
 # ends' pitch and yaw (t = 110 s; until then they hold 0, so the centre's turn at 60 s shows
 # the transient front/back deviations the paper describes), each through a third-order
-# reference filter (omega = 0.3 rad/s, critically damped; the paper gives no frequency,
-# control.md section 2). Values: metres
-# and radians, inertial frame (z up). The robot starts straight with link1 at the origin, so the
-# centre link's origin starts at x = 1.41 m.
+# reference filter (omega = 0.3 rad/s, critically damped; the paper gives no frequency:
+# docs/control.md, 'Set-points and reference filters'). Values: metres and radians, inertial
+# frame (z up). The robot starts straight with link1 at the origin, so the centre link's origin
+# starts at x = 1.41 m.
 coordinate_link: link5
 null_space: per_level
 feedforward: false

@@ -5,7 +5,7 @@
 # in configs/tasks/paper_three_tasks.yaml; the last set-point change is at 110 s, the run
 # ends 50 s later so that its final state shows whether the tasks are fulfilled.
 # Fast variant: CVODE BDF (variable order and step, Newton with a dense difference-quotient
-# Jacobian). The continuous velocity loop is stiff (fastest mode ~4200 1/s, control.md 5),
+# Jacobian). The continuous velocity loop is stiff (fastest mode ~4200 1/s, docs/control.md),
 # which BDF handles; rtol 1e-6 / atol 1e-8 keeps the task errors within ~1e-4 of the RK4
 # reference run (docs/paper-reproduction.md, 'Fast variants').
 name: fig5_fl_alloc_fast

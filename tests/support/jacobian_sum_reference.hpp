@@ -1,5 +1,5 @@
 #pragma once
-// Independent reference for the equations of motion of model.md section 4, written as the
+// Independent reference for the equations of motion of docs/model.md, written as the
 // Jacobian sums that define them:
 //
 //   M   = sum_i J_i^T M_i J_i

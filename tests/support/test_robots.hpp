@@ -17,8 +17,8 @@
 namespace aiauv::test {
 
 /// The Eelume of the paper's Table 1: links link1..link9 in a chain, joints 1,3,5,7 about z and
-/// 2,4,6,8 about y at the parent's end, radius 0.09 m, and the seven thrusters of model.md
-/// section 5 (limit 100 N). All defaults of model.md (CG = CB = (l/2,0,0), neutral buoyancy).
+/// 2,4,6,8 about y at the parent's end, radius 0.09 m, and the seven thrusters of docs/model.md
+/// (limit 100 N). All defaults of docs/model.md (CG = CB = (l/2,0,0), neutral buoyancy).
 RobotDescription eelumeTable1();
 
 /// One neutrally buoyant solid cylinder "body" (no joints, no thrusters), m = rho pi r^2 l.

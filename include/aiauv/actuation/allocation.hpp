@@ -1,5 +1,5 @@
 #pragma once
-// Thruster allocation of eq. (32) (control.md section 4): the commanded generalized force
+// Thruster allocation of eq. (32) (docs/control.md): the commanded generalized force
 // tau = [tau_b (6); tau_q (n)] becomes actuator inputs u = [f (k thrusts); u_q (n torques)] with
 //
 //   f   = T+ tau_b,   T+ = T^T (T T^T + lambda^2 I_6)^-1   (damped inverse, LDL^T of the 6x6)
@@ -8,8 +8,8 @@
 // for B(q) = [T 0; T_q I] (ws.actuation_matrix, see thruster_map.hpp), then |f_k| is saturated
 // at each thruster's max_thrust_n and |u_q,j| at each joint's torque_limit_nm where it is > 0
 // (saturateInputs, saturation.hpp). u_q uses the unsaturated f (eq. 32 as written); the gap this
-// leaves is in tau_applied. lambda^2 is the paper's q of Q = q I_6 (control.md section 4): the
-// option `damping` is that damping *squared*, unlike the SRMTP's damping_max (lambda itself).
+// leaves is in tau_applied. lambda^2 is q of T^T (T T^T + Q)^-1 with Q = q I_6: the option
+// `damping` is that damping *squared*, unlike the SRMTP's damping_max (lambda itself).
 //
 // "Ideal" actuation (the paper's Fig. 6: tau applied directly, no allocation, no saturation) is
 // not handled here: the caller skips the allocator and sets ActuatorCommand::ideal with the
@@ -24,8 +24,8 @@
 namespace aiauv {
 
 enum class AllocationDamping {
-  /// lambda^2 fixed at AllocationOptions::damping_squared (the paper group's code: 0.02). Note that
-  /// lambda^2 = 0 is allowed but then T must have full rank.
+  /// lambda^2 fixed at AllocationOptions::damping_squared (default 0.02). Note that lambda^2 = 0
+  /// is allowed but then T must have full rank.
   kConstant,
   /// The variable damping of math/damping.hpp (Nakamura-Hanafusa / Chiaverini 1997) with
   /// lambda_max^2 = damping_squared: lambda^2 = damping * (1 - (sigma_min / singular_threshold)^2)

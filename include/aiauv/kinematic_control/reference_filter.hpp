@@ -1,5 +1,5 @@
 #pragma once
-// Third-order reference filters for task set-points (control.md section 2, paper Remark 4).
+// Third-order reference filters for task set-points (docs/control.md, paper Remark 4).
 //
 // One independent filter per set-point component i, driven by the raw set-point r_i(t):
 //
@@ -46,7 +46,7 @@ namespace aiauv {
 
 /// Parameters of the filter of one set-point component.
 struct ReferenceFilterComponent {
-  /// w [rad/s], > 0. The paper gives none; 0.2-0.5 rad/s is typical (control.md section 2).
+  /// w [rad/s], > 0. The paper gives none; its scenarios here use 0.3 rad/s (docs/control.md).
   double natural_frequency_rad_s = 0.0;
   /// zeta of the second-order part, > 0 (1 = critically damped).
   double damping = 1.0;

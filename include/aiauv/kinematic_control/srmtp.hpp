@@ -1,6 +1,6 @@
 #pragma once
 // Singularity-robust multiple task-priority inverse kinematics (paper eq. 7 and eq. 34,
-// control.md section 1):
+// docs/control.md):
 //
 //   zeta_r = sum_i N_{A,i-1} J_i^+ (sigma_dot_{i,d} + Lambda_i sigma_tilde_i)
 //

@@ -1,7 +1,7 @@
 #pragma once
 // Kinematic tasks (paper Section 3, eq. 3-5): a task maps the configuration to a value sigma
 // (dimension m), has a Jacobian J with sigma_dot ~ J zeta (with respect to the model's zeta),
-// and an error against its set-point, sigma_tilde = sigma_d - sigma (control.md section 1).
+// and an error against its set-point, sigma_tilde = sigma_d - sigma (docs/control.md, "Tasks").
 //
 // Types:
 //   link_pose         position (x y z) and ZYX Euler angles (roll pitch yaw) of a link: the

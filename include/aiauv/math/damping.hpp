@@ -1,6 +1,6 @@
 #pragma once
 // The variable damping of a damped least-squares inverse A^T (A A^T + lambda^2 I)^-1
-// (Nakamura & Hanafusa 1986, Chiaverini 1997; control.md section 1). With sigma the smallest
+// (Nakamura & Hanafusa 1986, Chiaverini 1997; docs/control.md). With sigma the smallest
 // singular value of A, eps > 0 the threshold and lambda_max the largest damping factor,
 //
 //   lambda^2(sigma) = (1 - (sigma/eps)^2) lambda_max^2   for sigma < eps,

@@ -1,6 +1,6 @@
 #pragma once
 // Per-link physics as pure functions with explicit inputs: inertia of a solid cylinder,
-// strip-theory added mass and drag, gravity and buoyancy (model.md sections 2-3).
+// strip-theory added mass and drag, gravity and buoyancy (docs/model.md).
 #include "aiauv/math/types.hpp"
 #include "aiauv/model/robot_model.hpp"
 
@@ -16,7 +16,8 @@ Mat6 solidCylinderInertia(double mass_kg, double length_m, double radius_m);
 Mat6 solidCylinderInertia(double mass_kg, double length_m, double radius_m,
                           const Vec3& centroid_m);
 
-/// Strip-theory added mass of a cylinder along x in [0, l], about its end (model.md section 3).
+/// Strip-theory added mass of a cylinder along x in [0, l], about its end (docs/model.md,
+/// "Added mass of a cylinder").
 Mat6 cylinderAddedMass(double length_m, double radius_m, double density_kg_m3,
                        const HydroCoefficients& coefficients);
 

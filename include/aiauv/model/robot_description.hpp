@@ -22,7 +22,7 @@ struct HydroCoefficients {
   double linear_drag_roll = 0.1;        ///< gamma, linear roll drag parameter
 };
 
-/// Lever arm of the rotation rates in the cross-flow drag integrals (model.md section 3).
+/// Lever arm of the rotation rates in the cross-flow drag integrals (docs/model.md, "Drag").
 enum class CrossflowLeverArm {
   kPhysical,    ///< velocity at station s is v + s r (default)
   kNormalised,  ///< compatibility with the original MATLAB code: s/l in [0,1] replaces s
@@ -104,7 +104,8 @@ struct FluidDescription {
 /// Robot-wide restoring options (docs/robot-format.md, `restoring`).
 struct RestoringDescription {
   /// CB above CG along each link's z axis [m], for every link that gives neither cg_m nor its
-  /// own cb_above_cg_m; 0 keeps CG = CB (the paper's literal reading, model.md section 2).
+  /// own cb_above_cg_m; 0 keeps CG = CB (the paper's literal reading: docs/model.md,
+  /// "Restoring forces").
   double cb_above_cg_m = 0.0;
 };
 

@@ -27,7 +27,7 @@ class ModelError : public std::invalid_argument {
   std::string key_path_;
 };
 
-/// Per-link constants of the strip-theory drag model (model.md section 3).
+/// Per-link constants of the strip-theory drag model (docs/model.md, "Drag").
 struct LinkDragConstants {
   double length_m = 0.0;
   double surge_quadratic = 0.0;     ///< 1/2 rho pi r^2 C_d
