@@ -4,8 +4,8 @@
 Usage: check_doc_links.py [--root DIR] [FILE ...]
 
 Without FILE arguments it checks README.md and docs/*.md under the root (default: the
-repository this script sits in). For every inline link or image [text](target) and every link reference definition
-[label]: target outside code:
+repository this script sits in). For every inline link or image [text](target) and every link
+reference definition [label]: target outside code:
 
   - http(s), mailto and other URLs with a scheme are not fetched (skipped);
   - the target file or directory must exist and lie inside the root (a path starting with '/'
