@@ -92,7 +92,7 @@ class RunFileError(Exception):
     """A run file cannot be used at all (exit code 2)."""
 
 
-# --------------------------------------------------------------------------- reading helpers
+# --------------------------------------------------------------------------- reading
 
 
 def as_str(value):
@@ -400,7 +400,7 @@ class Run:
         self.joint_names = read_names(f, "/model/joint_names", n, "joint")
 
 
-# --------------------------------------------------------------------------- drawing helpers
+# --------------------------------------------------------------------------- drawing
 
 
 def note(ax, text):

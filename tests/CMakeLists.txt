@@ -13,7 +13,7 @@ function(aiauv_test_timeout test seconds)
   set_tests_properties(${test} PROPERTIES TIMEOUT ${scaled})
 endfunction()
 
-# Every tests/test_*.cpp is a unit or integration test; tests/support/ holds shared helpers
+# Every tests/test_*.cpp is a unit or integration test; tests/support/ holds shared test support
 # (reference implementations, test robots, matrix comparison).
 file(GLOB AIAUV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 file(GLOB AIAUV_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)

@@ -139,8 +139,8 @@ TEST_P(ArticulatedBody, ReusedLinkWrenchesGiveTheSameForwardDynamics) {
   }
 }
 
-// The bias pass adds each link's restoring wrench entry by entry from scalars (session 9: no
-// Vec6 temporary); computeRestoringForce forms it as a Vec6. Both give the same bias link
+// The bias pass adds each link's restoring wrench entry by entry from scalars (no Vec6
+// temporary); computeRestoringForce forms it as a Vec6. Both give the same bias link
 // wrenches, bit for bit.
 TEST_P(ArticulatedBody, RestoringAddedInPlaceEqualsTheRestoringLinkWrenches) {
   VecX tau(model_.numVelocities());
@@ -156,10 +156,10 @@ TEST_P(ArticulatedBody, RestoringAddedInPlaceEqualsTheRestoringLinkWrenches) {
   }
 }
 
-// ABA's forward pass forms each link's acceleration in registers from packet pairs (session 9,
-// second pass: no store-forwarding stalls). Replayed from the backward pass's results the
-// plain way (general twistToChild, the joint's term added in place), it gives the same link
-// accelerations and joint accelerations to the bit.
+// ABA's forward pass forms each link's acceleration in registers from packet pairs (no
+// store-forwarding stalls). Replayed from the backward pass's results the plain way (general
+// twistToChild, the joint's term added in place), it gives the same link accelerations and
+// joint accelerations to the bit.
 TEST_P(ArticulatedBody, ForwardPassEqualsTheInPlaceRecursionBitForBit) {
   const int nv = model_.numVelocities();
   VecX tau(nv), zeta_dot(nv);
@@ -190,7 +190,7 @@ TEST_P(ArticulatedBody, ForwardPassEqualsTheInPlaceRecursionBitForBit) {
 }
 
 // updateVelocities forms each link's twist and velocity-product acceleration as values in
-// packet pairs (session 9, second pass); the plain in-place recursion gives them to the bit.
+// packet pairs; the plain in-place recursion gives them to the bit.
 TEST_P(ArticulatedBody, VelocitiesEqualTheInPlaceRecursionBitForBit) {
   VecX tau;
   for (int n = 0; n < kSamples; ++n) {

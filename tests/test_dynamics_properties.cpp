@@ -338,7 +338,7 @@ TEST(DynamicsModelNumbers, LinkDragFollowsModelMdFormulas) {
   }
 }
 
-// linkDragWrench's closing sums in lane pairs (session 9) against the scalar form they replaced,
+// linkDragWrench's closing sums in lane pairs against the scalar form they replaced,
 // with the same trapezoid moments (stations in order, even and odd stations in two lanes):
 // bit for bit, for both lever arms and 7, 10 and 40 stations (the unrolled, runtime and
 // scalar station loops).

@@ -136,8 +136,8 @@ TEST(SpatialShapedTransforms, EqualTheGeneralOnesBitForBit) {
   }
 }
 
-// The packet-pair helpers of the shaped transforms and ABA's forward pass (session 9, second
-// pass): the same entries and sums as the half-vector forms.
+// The packet-pair functions of the shaped transforms and ABA's forward pass: the same entries
+// and sums as the half-vector forms.
 TEST(SpatialPacketPairs, EqualTheHalfVectorFormsBitForBit) {
   std::mt19937 rng(23u);
   for (int k = 0; k < 20; ++k) {

@@ -29,7 +29,7 @@ void expectRobotError(const std::string& text, const std::string& key_path, int 
                            key_path, line, message_part);
 }
 
-// SCOPED_TRACE makes a failure point at the test's line, not the helper's.
+// SCOPED_TRACE makes a failure point at the test's line, not the shared function's.
 #define EXPECT_ROBOT_ERROR(text, key_path, line, message_part) \
   do {                                                         \
     SCOPED_TRACE("robot error check");                         \

@@ -16,7 +16,7 @@
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/analysis/run_metrics.hpp"
 #include "support/sim_support.hpp"
-#include "support/text_helpers.hpp"
+#include "support/text_support.hpp"
 
 namespace aiauv::test {
 namespace {

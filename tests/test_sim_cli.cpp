@@ -18,7 +18,7 @@
 #include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "support/sim_support.hpp"
-#include "support/text_helpers.hpp"
+#include "support/text_support.hpp"
 
 namespace aiauv::test {
 namespace {

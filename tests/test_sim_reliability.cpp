@@ -27,7 +27,7 @@
 #include "aiauv/sim/run_loop.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/sim_support.hpp"
-#include "support/text_helpers.hpp"
+#include "support/text_support.hpp"
 #include "support/test_robots.hpp"
 
 namespace aiauv::test {

@@ -7,7 +7,7 @@
 
 #include "aiauv/analysis/summary_table.hpp"
 #include "support/sim_support.hpp"
-#include "support/text_helpers.hpp"
+#include "support/text_support.hpp"
 
 namespace aiauv::test {
 namespace {

@@ -52,7 +52,7 @@ __attribute__((always_inline)) inline Vec6 restoringWrench(const RobotModel& mod
 
 // f += restoringWrench(model, ws, i), entry by entry from scalars (the same products and sums).
 // Formed as a Vec6 temporary, GCC packs g_l's components into vectors through the stack: a
-// store-forwarding stall per link (perf: 6.5 % of the plant's time, session 9).
+// store-forwarding stall per link (perf: 6.5 % of the plant's time).
 __attribute__((always_inline)) inline void addRestoringWrench(const RobotModel& model,
                                                               const DynamicsWorkspace& ws, int i,
                                                               Vec6& f) {

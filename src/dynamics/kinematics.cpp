@@ -84,7 +84,7 @@ void updateVelocities(const RobotModel& model, DynamicsWorkspace& ws,
     const TreeEdge& e = tree[k];
     const Transform& T = ws.T_parent_link[e.link];
     // Both twists are formed as values and stored once, as whole packets: in-place updates of
-    // their halves stalled on store forwarding (perf, session 9, second pass); the same sums.
+    // their halves stalled on store forwarding (perf); the same sums.
     const Vec6 nu_carried = twistToChild(T, ws.nu_link[e.tree_parent], e.shape);
     const Vec6 bias_carried = twistToChild(T, ws.nu_dot_bias_link[e.tree_parent], e.shape);
     if (e.has_post) {

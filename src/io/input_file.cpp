@@ -41,7 +41,7 @@ std::string sizeText(std::size_t bytes) {
   return std::to_string(bytes >> 20) + " MiB";
 }
 
-/// Length of the UTF-8 sequence starting with lead byte c, 0 if c cannot start one.
+/// Length of the UTF-8 sequence starting with leading byte c, 0 if c cannot start one.
 int sequenceLength(unsigned char c) {
   if (c < 0x80) return 1;
   if (c >= 0xC2 && c <= 0xDF) return 2;

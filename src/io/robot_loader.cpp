@@ -324,7 +324,7 @@ RobotDescription readRobotDescription(const YamlNode& root) {
   const std::vector<YamlNode> link_nodes = links.elements();
   if (link_nodes.empty()) links.fail("must list at least one link");
 
-  // Pass 1: each link on its own. Whether a link is the root is known from its keys alone.
+  // First, each link on its own. Whether a link is the root is known from its keys alone.
   std::vector<LinkSource> sources;
   std::vector<std::string> names;
   std::unordered_map<std::string, int> link_index, link_name_line, joint_name_line;
@@ -424,7 +424,7 @@ RobotDescription readRobotDescription(const YamlNode& root) {
     sources.push_back(std::move(source));
   }
 
-  // Pass 2: parents by name or number.
+  // Then parents by name or number.
   const int n = static_cast<int>(sources.size());
   for (int i = 0; i < n; ++i) {
     if (!sources[i].parent) continue;
@@ -434,7 +434,7 @@ RobotDescription readRobotDescription(const YamlNode& root) {
     d.links[i].parent = names[p];
   }
 
-  // Pass 3: exactly one root, and no loops.
+  // Last, exactly one root, and no loops.
   std::vector<int> roots;
   for (int i = 0; i < n; ++i)
     if (!sources[i].parent) roots.push_back(i);

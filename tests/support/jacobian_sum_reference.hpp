@@ -16,7 +16,7 @@
 //
 // Nothing here calls the library's multibody algorithms (kinematics, Jacobians, CRBA, RNEA,
 // forward dynamics). It uses the RobotModel's data (links, joints, thrusters, inertias, drag
-// constants), the math helpers and the per-link functions linkDragWrench/hullDampingWrench/
+// constants), the math functions and the per-link functions linkDragWrench/hullDampingWrench/
 // linkRestoringWrench.
 // Forward kinematics walks the tree of JointModel::parent_link/child_link from
 // model.baseLink() in both directions; q keeps the description's sign (the child frame is

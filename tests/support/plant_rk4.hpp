@@ -1,6 +1,6 @@
 #pragma once
 // A classical fixed-step RK4 on the packed plant state, written for the invariant tests (so that
-// they do not depend on the simulator's integrators), and the pack/unpack helpers around it.
+// they do not depend on the simulator's integrators), and the pack/unpack functions around it.
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/plant_state.hpp"
 

@@ -1,5 +1,5 @@
 #include "support/sim_support.hpp"
-#include "support/text_helpers.hpp"
+#include "support/text_support.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

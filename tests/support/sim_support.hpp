@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for the simulator tests (tests/test_sim_*.cpp): temporary directories, files,
+// Support for the simulator tests (tests/test_sim_*.cpp): temporary directories, files,
 // running the aiauv-sim binary, and an in-memory RecordSink for in-process runs.
 #include <sys/types.h>
 

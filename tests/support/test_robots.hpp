@@ -1,6 +1,6 @@
 #pragma once
 // Robots built in C++ (no YAML) for the dynamics tests, seeded random states, and a matrix
-// comparison helper that prints both matrices on failure.
+// comparison function that prints both matrices on failure.
 #include <functional>
 #include <ostream>
 #include <random>

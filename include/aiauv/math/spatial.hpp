@@ -80,7 +80,7 @@ inline Vec3 planeRotate(const Mat3& R, const Vec3& v) {
 
 /// Vec6 [a; b] from its entries in pairs (0, 1), (2, 3), (4, 5), the layout of Eigen's
 /// 16-byte packets. Assigned as two Vec3 halves, the (2, 3) packet straddles two stores that a
-/// following packet load cannot forward from (a store-forwarding stall, perf, session 9); the
+/// following packet load cannot forward from (a store-forwarding stall, seen in perf); the
 /// values are the same.
 inline Vec6 fromHalves(const Vec3& a, const Vec3& b) {
   Vec6 out;
@@ -92,7 +92,7 @@ inline Vec6 fromHalves(const Vec3& a, const Vec3& b) {
 
 /// The halves a, b of x = [a; b] read as x's three packets (the inverse of fromHalves). A Vec3
 /// copy of x.tail<3>() loads the (3, 4) pair across the (2, 3) and (4, 5) packets, which stalls
-/// when x was just stored as packets (the previous link's twist, perf, session 9, second pass).
+/// when x was just stored as packets (the previous link's twist, seen in perf).
 inline void toHalves(const Vec6& x, Vec3& a, Vec3& b) {
   const Eigen::Vector2d x01 = x.segment<2>(0), x23 = x.segment<2>(2), x45 = x.segment<2>(4);
   a = Vec3(x01[0], x01[1], x23[0]);

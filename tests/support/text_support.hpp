@@ -1,5 +1,5 @@
 #pragma once
-// Small text helpers shared by tests (defined in sim_support.cpp).
+// Small text functions shared by tests (defined in sim_support.cpp).
 #include <string>
 #include <vector>
 
