@@ -99,3 +99,11 @@ add_test(NAME layering_check_detects_upward_include
 set_tests_properties(layering_check_detects_upward_include PROPERTIES
   PASS_REGULAR_EXPRESSION "include/aiauv/math/planted_upward.hpp:4: math includes app, a higher layer"
   FAIL_REGULAR_EXPRESSION "allowed.cpp")
+
+# No work-log words in the tree (tests/check_logbook_words.sh holds the list): every git-tracked
+# text file must pass; on tests/logbook_words/fixture, with one planted word among near misses
+# and a binary file, the check must report exactly that line and exit 1 (proof that it can fail).
+add_test(NAME no_logbook_words
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_logbook_words.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME no_logbook_words_detects_planted_word
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_check_logbook_words.sh)
