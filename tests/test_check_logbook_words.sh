@@ -16,7 +16,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 rc=0
 bash "$check" "$fixture" > "$work/out" 2> "$work/err" || rc=$?
 [ $rc -eq 1 ] || fail "the planted word gave exit $rc, expected 1 ($(cat "$work/out" "$work/err"))"
-expected='notes.md:3:This table was measured in Session 3 on a quiet machine.'
+expected="notes.md:3:$(sed -n 3p "$fixture/notes.md")"  # the planted line, not repeated here
 [ "$(cat "$work/out")" = "$expected" ] || fail "reported: '$(cat "$work/out")', expected: '$expected'"
 grep -q '1 line(s) with work-log words' "$work/err" || fail "no count on stderr: $(cat "$work/err")"
 
