@@ -13,7 +13,7 @@ function(aiauv_test_timeout test seconds)
   set_tests_properties(${test} PROPERTIES TIMEOUT ${scaled})
 endfunction()
 
-# Every tests/test_*.cpp is a unit or integration test; tests/support/ holds shared helpers
+# Every tests/test_*.cpp is a unit or integration test; tests/support/ holds shared test support
 # (reference implementations, test robots, matrix comparison).
 file(GLOB AIAUV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 file(GLOB AIAUV_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
@@ -113,3 +113,11 @@ add_test(NAME docs_links_detects_broken
                  --expect-problem "no heading '#no-such-heading' in README.md")
 set_tests_properties(docs_links_detects_broken PROPERTIES
   PASS_REGULAR_EXPRESSION "every expected problem found, no other")
+
+# No work-log words in the tree (tests/check_logbook_words.sh holds the list): every git-tracked
+# text file must pass; on tests/logbook_words/fixture, with one planted word among near misses
+# and a binary file, the check must report exactly that line and exit 1 (proof that it can fail).
+add_test(NAME no_logbook_words
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_logbook_words.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME no_logbook_words_detects_planted_word
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_check_logbook_words.sh)
