@@ -15,7 +15,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 "$root/scripts/reproduce_paper.sh" --only 'fig2_smc*' --out "$work/study" --bin "$bin" --no-plots \
   > "$work/log" 2>&1 || fail "exit $? (log: $(cat "$work/log"))"
 [ -s "$work/study/fig2_smc_fast.h5" ] || fail "no run file"
-grep -q '^| fig2_smc_fast | eelume_table1 | smc | completed |' "$work/study/summary.md" \
+grep -q '^| fig2_smc_fast | completed |' "$work/study/summary.md" \
   || fail "summary row missing: $(cat "$work/study/summary.md")"
 [ "$(wc -l < "$work/study/summary.csv")" -eq 2 ] || fail "CSV should hold a header and one row"
 

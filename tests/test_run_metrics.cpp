@@ -58,6 +58,7 @@ struct Actuators {
       f[i] = 1.0;
   };
   std::function<double(int k)> sigma_min = [](int) { return 0.5; };
+  std::string actuation = "allocation";  ///< the file's `actuation` attribute
 };
 
 /// Writes a run file like the recorder's, with the given tasks and actuator signals, a GSTA
@@ -123,7 +124,7 @@ void writeRun(const std::string& path, const std::vector<TaskSignal>& tasks,
   w.setAttribute("/", "status", status);
   w.setAttribute("/", "status_message", std::string(status == "completed" ? "" : "boom, at t"));
   w.setAttribute("/", "controller", std::string("gsta"));
-  w.setAttribute("/", "actuation", std::string("allocation"));
+  w.setAttribute("/", "actuation", act.actuation);
   w.setAttribute("/", "robot_source", std::string("/somewhere/robots/test_robot.yaml"));
   w.setAttribute("/", "scenario_name", std::string("synthetic"));
   w.setAttribute("/", "duration_s", kT);
@@ -356,11 +357,13 @@ TEST(RunMetrics, SquareWaveTotalVariationEffortSaturationAndAllocationGap) {
 }
 
 // Feasibility: thruster 1 (limit 150 N) needs 180 N for 2 <= t < 5 s, the others stay within
-// their limits; sigma_min(T) dips to 0.2 at t = 7 s.
+// their limits; sigma_min(T) dips to 0.2 at t = 7 s. With ideal actuation and a T that is well
+// conditioned throughout, every sample counts.
 TEST(RunMetrics, RequiredThrustPeakInfeasibleTimeAndSmallestSigma) {
   TempDir dir;
   const std::string path = dir.file("run.h5");
   Actuators act;
+  act.actuation = "ideal";
   act.thrust_required = [](int k, double* f) {
     const double t = timeAt(k);
     f[0] = -90.0;  // within its 100 N
@@ -373,6 +376,61 @@ TEST(RunMetrics, RequiredThrustPeakInfeasibleTimeAndSmallestSigma) {
   EXPECT_DOUBLE_EQ(m.peak_thrust_required_n, 180.0);
   EXPECT_NEAR(m.infeasible_s, 3.0, 1e-9);
   EXPECT_NEAR(m.sigma_min_min, 0.2, 1e-12);
+  EXPECT_NEAR(m.well_conditioned_s, kT, 1e-9);
+}
+
+// The same file with allocation: the applied thrusts are the measure, the exact T+ is not
+// asked (the GSTA run of the straight Eelume "needed" 4.5e8 N while its thrusts stayed < 3.3 N).
+TEST(RunMetrics, RequiredThrustIsHiddenInAllocationMode) {
+  TempDir dir;
+  const std::string path = dir.file("run.h5");
+  Actuators act;
+  act.thrust_required = [](int, double* f) {
+    f[0] = 4.5e8;
+    f[1] = f[2] = 0.0;
+  };
+  writeRun(path, {exponentialTask()}, act);
+  const RunMetrics m = computeRunMetrics(Hdf5Reader(path), MetricsOptions{});
+  EXPECT_TRUE(std::isnan(m.peak_thrust_required_n)) << m.peak_thrust_required_n;
+  EXPECT_TRUE(std::isnan(m.infeasible_s)) << m.infeasible_s;
+  EXPECT_NEAR(m.sigma_min_min, 0.5, 1e-12);  // sigma_min(T) is shown in every mode
+  EXPECT_NEAR(m.well_conditioned_s, kT, 1e-9);
+  // The table cells are empty, not huge numbers.
+  const SummaryTable t = summaryTable({m});
+  const std::vector<std::size_t> c = selectColumns(t, {"peak_thrust_required_n", "infeasible_s"});
+  EXPECT_EQ(csvCell(t.rows[0][c[0]]), "");
+  EXPECT_EQ(csvCell(t.rows[0][c[1]]), "");
+}
+
+// Ideal actuation where T is singular for t < 4 s (sigma_min = 0, the straight robot cannot
+// roll: 1e9 N "needed") and at the threshold itself for 4 <= t < 6 s: only the samples with
+// sigma_min above kWellConditionedSigmaMin count; never above it, nothing is shown.
+TEST(RunMetrics, RequiredThrustCountsOnlyWhereTIsWellConditioned) {
+  TempDir dir;
+  Actuators act;
+  act.actuation = "ideal";
+  act.thrust_required = [](int k, double* f) {
+    const double t = timeAt(k);
+    f[0] = t < 4.0 - 1e-9 ? 1e9 : t < 6.0 - 1e-9 ? 5e3 : 120.0;  // limit 100 N
+    f[1] = f[2] = 1.0;
+  };
+  act.sigma_min = [](int k) {
+    const double t = timeAt(k);
+    return t < 4.0 - 1e-9 ? 0.0 : t < 6.0 - 1e-9 ? kWellConditionedSigmaMin : 0.3;
+  };
+  writeRun(dir.file("a.h5"), {exponentialTask()}, act);
+  const RunMetrics m = computeRunMetrics(Hdf5Reader(dir.file("a.h5")), MetricsOptions{});
+  EXPECT_DOUBLE_EQ(m.peak_thrust_required_n, 120.0);
+  EXPECT_NEAR(m.infeasible_s, 4.0, 1e-9);  // 6 <= t <= 10, every sample over its limit
+  EXPECT_NEAR(m.well_conditioned_s, 4.0, 1e-9);
+  EXPECT_EQ(m.sigma_min_min, 0.0);
+
+  act.sigma_min = [](int) { return 0.0; };
+  writeRun(dir.file("b.h5"), {exponentialTask()}, act);
+  const RunMetrics never = computeRunMetrics(Hdf5Reader(dir.file("b.h5")), MetricsOptions{});
+  EXPECT_TRUE(std::isnan(never.peak_thrust_required_n)) << never.peak_thrust_required_n;
+  EXPECT_TRUE(std::isnan(never.infeasible_s)) << never.infeasible_s;
+  EXPECT_EQ(never.well_conditioned_s, 0.0);
 }
 
 TEST(RunMetrics, CsvHasAStableHeaderAndOneRowPerRun) {
@@ -387,13 +445,15 @@ TEST(RunMetrics, CsvHasAStableHeaderAndOneRowPerRun) {
   ASSERT_EQ(rows.size(), 3u);
   const std::vector<std::string> header = csvFields(rows[0]);
   const std::vector<std::string> fixed = {
-      "run", "file", "robot", "controller", "actuation", "scenario", "status", "status_message",
-      "end_time_s", "duration_s", "samples", "peak_thrust_n", "peak_thruster", "thrust_limit_n",
+      "run", "file", "robot", "controller", "actuation", "scenario", "run_name", "status",
+      "status_message", "end_time_s", "duration_s", "samples", "iae_m_s", "iae_rad_s",
+      "max_settling_s", "final_error_m", "final_error_rad", "peak_thrust_n", "peak_thruster",
+      "thrust_limit_n",
       "peak_thrust_ratio", "thrust_saturation_s", "saturation_fraction", "thrust_effort_n2s",
       "thrust_tv_n", "thrust_tv_rate_n_per_s", "peak_joint_torque_nm", "joint_saturation_s",
       "joint_effort_n2m2s", "joint_tv_nm", "joint_tv_rate_nm_per_s", "alloc_gap_max",
       "alloc_gap_time_s", "alloc_gap_rms", "gsta_k1_final_max", "gsta_k1_final_mean",
-      "peak_thrust_required_n", "infeasible_s", "sigma_min_min",
+      "peak_thrust_required_n", "infeasible_s", "well_conditioned_s", "sigma_min_min",
       // groups in the order of the task YAML (reach before pose), each then its segments
       "reach.iae", "reach.peak_error", "reach.final_error", "reach.max_steady_error",
       "reach.max_settling_s", "reach.segments", "reach.seg1.start_s", "reach.seg1.end_s",
@@ -401,23 +461,26 @@ TEST(RunMetrics, CsvHasAStableHeaderAndOneRowPerRun) {
       "reach.seg1.steady_error", "pose.position.iae"};
   ASSERT_GE(header.size(), fixed.size());
   EXPECT_EQ(std::vector<std::string>(header.begin(), header.begin() + fixed.size()), fixed);
-  // 33 run columns + 3 groups x (6 + 7 per segment) columns; reach has one segment, pose three.
-  EXPECT_EQ(header.size(), 33u + 2 * (6 + 3 * 7) + (6 + 7));
+  // 40 run columns + 3 groups x (6 + 7 per segment) columns; reach has one segment, pose three.
+  EXPECT_EQ(header.size(), 40u + 2 * (6 + 3 * 7) + (6 + 7));
   EXPECT_EQ(header.back(), "pose.orientation.seg3.steady_error");
   for (std::size_t r = 1; r < rows.size(); ++r)
     EXPECT_EQ(csvFields(rows[r]).size(), header.size()) << rows[r];
   const std::vector<std::string> second = csvFields(rows[2]);
   EXPECT_EQ(second[0], "b");
-  EXPECT_EQ(second[6], "failed");
-  EXPECT_EQ(second[7], "boom, at t");  // quoted in the file
-  EXPECT_EQ(second[33], "");           // b has no reach task: empty cells
+  EXPECT_EQ(second[6], "synthetic");  // run_name: the scenario's name in a file without one
+  EXPECT_EQ(second[7], "failed");
+  EXPECT_EQ(second[8], "boom, at t");  // quoted in the file
+  EXPECT_EQ(second[40], "");           // b has no reach task: empty cells
   EXPECT_NE(second.back(), "");
 
   const std::vector<std::string> md = splitLines(toMarkdown(runs, false));
   ASSERT_EQ(md.size(), 4u);  // header, separator, two rows
   EXPECT_NE(md[3].find("| b |"), std::string::npos);
   EXPECT_NE(md[3].find("| failed |"), std::string::npos);
-  EXPECT_NE(md[0].find("final ‖e‖ pose.orientation [rad]"), std::string::npos) << md[0];
+  // The default columns: the run-level tracking and cost metrics, by their CSV names.
+  EXPECT_EQ(md[0].rfind("| run | status |", 0), 0u) << md[0];
+  EXPECT_NE(md[0].find("| final_error_m | final_error_rad |"), std::string::npos) << md[0];
   const std::string detail = toMarkdown(runs, true);
   EXPECT_NE(detail.find("### a: set-point segments"), std::string::npos);
   EXPECT_NE(detail.find("| pose.position [m] | 2 | 2 | 5 | 5 | 0.1 |"), std::string::npos)
@@ -441,12 +504,11 @@ TEST(SummaryCli, RealRunsGiveOneRowEach) {
   ASSERT_EQ(md.exit_code, exit_code::kOk) << md.output;
   const std::vector<std::string> rows = splitLines(md.output);
   ASSERT_EQ(rows.size(), 4u) << md.output;
-  EXPECT_EQ(rows[2].rfind("| kin | eelume_table1 | kinematic_only | completed |", 0), 0u)
-      << rows[2];
-  EXPECT_EQ(rows[3].rfind("| smc | eelume_table1 | smc | completed |", 0), 0u) << rows[3];
-  for (const char* g : {"centre_pose.position [m]", "centre_pose.orientation [rad]",
-                        "front_orientation [rad]", "back_orientation [rad]"})
-    EXPECT_NE(rows[0].find(g), std::string::npos) << g;
+  EXPECT_EQ(rows[2].rfind("| kin |", 0), 0u) << rows[2];
+  EXPECT_NE(rows[2].find("| completed |"), std::string::npos) << rows[2];
+  EXPECT_EQ(rows[3].rfind("| smc |", 0), 0u) << rows[3];
+  for (const char* c : {"final_error_m", "final_error_rad", "iae_m_s", "iae_rad_s"})
+    EXPECT_NE(rows[0].find(std::string("| ") + c + " |"), std::string::npos) << c << rows[0];
   EXPECT_EQ(splitLines(readTextFile(dir.file("all.csv"))).size(), 3u);
 
   const CliResult csv = runCli({"summary", "smc.h5", "--format", "csv"}, dir.path());

@@ -2,6 +2,8 @@
 // and run's labelled progress lines (docs/cli.md, "Swept values").
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <regex>
 #include <sstream>
 
@@ -75,6 +77,7 @@ TEST_F(SummaryColumns, UnknownColumnIsAnErrorListingTheNames) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("set:output.rate_hz"), std::string::npos);
+  EXPECT_NE(r.output.find("summary --list-columns"), std::string::npos) << r.output;
 }
 
 TEST_F(SummaryColumns, DefaultTableFitsInAWideTerminal) {
@@ -92,7 +95,8 @@ TEST_F(SummaryColumns, DefaultTableFitsInAWideTerminal) {
             (std::vector<std::string>{"run", "set:duration_s", "set:output.rate_hz", "controller",
                                       "status"}));
   for (const std::string& l : rows) {
-    const auto columns = std::count_if(l.begin(), l.end(), [](char c) { return (c & 0xC0) != 0x80; });
+    const auto columns =
+        std::count_if(l.begin(), l.end(), [](char c) { return (c & 0xC0) != 0x80; });
     EXPECT_LE(columns, 120) << l;
   }
 }
@@ -101,10 +105,101 @@ TEST(SummaryTableUnit, DefaultColumnsDropWhatDoesNotFit) {
   SummaryTable t;
   t.names = {"run", "controller", "status", "peak_thrust_n"};
   t.rows = {{std::string(50, 'r'), std::string("smc"), std::string("completed"), 1.0}};
-  // 50 + 2 + 10 (controller) + 2 + 9 (status) = 73; peak_thrust_n (13) still fits in 90.
-  EXPECT_EQ(defaultTextColumns(t, 90), (std::vector<std::size_t>{0, 1, 2, 3}));
-  EXPECT_EQ(defaultTextColumns(t, 80), (std::vector<std::size_t>{0, 1, 2}));
-  EXPECT_EQ(defaultTextColumns(t, 60), (std::vector<std::size_t>{0}));
+  // Markdown widths ("| " + cell + " " each, "|" at the end): 1 + 53 (run) + 12 (status) = 66,
+  // + 16 (peak_thrust_n) = 82, + 13 (controller) = 95; taken by priority while they fit (a
+  // narrower column after one that did not fit still may), shown in CSV order.
+  EXPECT_EQ(defaultColumns(t, 95), (std::vector<std::size_t>{0, 1, 2, 3}));
+  EXPECT_EQ(defaultColumns(t, 90), (std::vector<std::size_t>{0, 2, 3}));
+  EXPECT_EQ(defaultColumns(t, 70), (std::vector<std::size_t>{0, 2}));
+  EXPECT_EQ(defaultColumns(t, 60), (std::vector<std::size_t>{0}));
+  // A thrust column without a value in any run is left out (kinematic-only, ideal actuation).
+  t.rows[0][3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(defaultColumns(t, 95), (std::vector<std::size_t>{0, 1, 2}));
+}
+
+// run_name joins the default columns (after run) where it says more than the scenario's name.
+TEST(SummaryTableUnit, DefaultColumnsShowTheRunNameWhereItDiffers) {
+  SummaryTable t;
+  t.names = {"run", "scenario", "run_name", "status"};
+  t.rows = {{std::string("a"), std::string("fig2_smc"), std::string("fig2_smc"),
+             std::string("completed")}};
+  EXPECT_EQ(defaultColumns(t), (std::vector<std::size_t>{0, 3}));
+  t.rows.push_back({std::string("b"), std::string("fig2_smc"),
+                    std::string("fig2_smc [controller=gsta]"), std::string("completed")});
+  EXPECT_EQ(defaultColumns(t), (std::vector<std::size_t>{0, 2, 3}));
+}
+
+/// Display columns of a line (UTF-8 continuation bytes take none).
+std::size_t displayColumns(const std::string& l) {
+  return static_cast<std::size_t>(
+      std::count_if(l.begin(), l.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+// One paper run (SMC with allocation, four task groups): the default table and markdown fit
+// 120 columns and show how well it tracked and at what cost.
+TEST(SummaryDefault, OnePaperRunFitsATerminalWithTrackingAndCost) {
+  TempDir dir;
+  const CliResult run = runCli({"run", sourcePath("scenarios/paper/fig2_smc_fast.yaml"), "--set",
+                                "duration_s=1", "--set", "output.links=false", "-q", "-o",
+                                "fig2_smc_fast.h5"},
+                               dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* format : {"table", "markdown"}) {
+    const CliResult r = runCli({"summary", "fig2_smc_fast.h5", "--format", format}, dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto rows = splitLines(r.output);
+    ASSERT_GE(rows.size(), 2u) << r.output;
+    for (const std::string& l : rows)
+      EXPECT_LE(displayColumns(l), 120u) << format << ": " << l;
+    for (const char* c : {"run", "status", "iae_m_s", "iae_rad_s", "max_settling_s",
+                          "final_error_m", "final_error_rad", "peak_thrust_n"})
+      EXPECT_NE(rows[0].find(c), std::string::npos) << format << ": " << c << "\n" << rows[0];
+    // Allocation mode: no required-thrust column, whatever T+ says.
+    EXPECT_EQ(r.output.find("required"), std::string::npos) << r.output;
+  }
+}
+
+TEST(SummaryDefault, ListColumnsNamesEveryColumnWithUnitAndMeaning) {
+  TempDir dir;
+  const CliResult r = runCli({"summary", "--list-columns"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto lines = splitLines(r.output);
+  const auto lineOf = [&](const std::string& name) -> std::string {
+    for (const std::string& l : lines)
+      if (l.rfind(name + " ", 0) == 0) return l;
+    return "";
+  };
+  const auto check = [&](const std::string& name, const std::string& unit,
+                         const std::string& meaning) {
+    const std::string l = lineOf(name);
+    ASSERT_FALSE(l.empty()) << name << " is not listed:\n" << r.output;
+    std::istringstream in(l.substr(name.size()));
+    std::string listed_unit;
+    in >> listed_unit;
+    EXPECT_EQ(listed_unit, unit.empty() ? "-" : unit.substr(0, unit.find(' '))) << l;
+    EXPECT_NE(l.find(meaning), std::string::npos) << l;
+    EXPECT_FALSE(meaning.empty()) << name;
+  };
+  std::size_t count = 0;
+  for (const RunColumn& c : runColumns()) {
+    check(c.name, c.unit, c.meaning);
+    ++count;
+  }
+  for (const GroupColumn& c : groupColumns()) {
+    check("<group>." + c.name, c.unit == "group" ? "m|rad" : c.unit == "group s" ? "m" : c.unit,
+          c.meaning);
+    ++count;
+  }
+  for (const SegmentColumn& c : segmentColumns()) {
+    check("<group>.seg<j>." + c.name,
+          c.unit == "group" ? "m|rad" : c.unit == "group s" ? "m" : c.unit, c.meaning);
+    ++count;
+  }
+  EXPECT_FALSE(lineOf("set:<key>").empty()) << r.output;
+  EXPECT_EQ(lines.size(), count + 2) << "one line of explanation, one per column, set:<key>";
+  // The required thrust's line states the threshold of sigma_min(T).
+  EXPECT_NE(lineOf("peak_thrust_required_n").find("sigma_min(T) > 0.01"), std::string::npos)
+      << lineOf("peak_thrust_required_n");
 }
 
 TEST(RunProgress, PlainLinesStartWithTheLabelAndAnIsoTime) {

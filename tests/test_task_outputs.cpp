@@ -358,8 +358,7 @@ TEST(SummaryTable, EveryColumnGivesOneHeaderAndOneFieldPerRow) {
   for (const RunColumn& c : runColumns()) {
     EXPECT_TRUE(seen.insert(c.name).second) << "duplicate column " << c.name;
     ASSERT_TRUE(c.value) << c.name;
-    EXPECT_EQ(c.markdown_place == MarkdownPlace::kNone, c.markdown_header.empty()) << c.name;
-    EXPECT_EQ(c.markdown_place == MarkdownPlace::kNone, !c.markdown) << c.name;
+    EXPECT_FALSE(c.meaning.empty()) << c.name;  // summary --list-columns explains every column
   }
   const RunMetrics run = sampleRun();
   RunMetrics other;  // no groups, every metric missing

@@ -90,8 +90,7 @@ Kind legacyKind(const std::string& type, int component) {
   return Kind::kUnknown;
 }
 
-bool isStringAttribute(const Hdf5Reader& file, const std::string& object,
-                       const std::string& name) {
+bool isStringAttribute(const Hdf5Reader& file, const std::string& object, const std::string& name) {
   return file.hasAttribute(object, name) &&
          file.attributeKind(object, name) == Hdf5ValueKind::kString;
 }
@@ -324,6 +323,28 @@ void computeTaskGroups(const Hdf5Reader& file, const MetricsOptions& opt,
   }
 }
 
+/// The run-level tracking columns from the groups: IAEs added up and final errors maximised
+/// per unit (m, rad), the longest settling time over all groups.
+void summariseGroups(RunMetrics& out) {
+  const auto add = [](double& sum, double v) { sum = std::isnan(sum) ? v : sum + v; };
+  const auto max = [](double& m, double v) { m = std::isnan(m) ? v : std::max(m, v); };
+  bool settled = !out.groups.empty();
+  for (const TaskGroupMetrics& g : out.groups) {
+    if (g.unit == "m") {
+      add(out.iae_m_s, g.iae);
+      max(out.final_error_m, g.final_error);
+    } else if (g.unit == "rad") {
+      add(out.iae_rad_s, g.iae);
+      max(out.final_error_rad, g.final_error);
+    }
+    if (std::isnan(g.max_settling_s))
+      settled = false;
+    else
+      max(out.max_settling_s, g.max_settling_s);
+  }
+  if (!settled) out.max_settling_s = kNoValue;
+}
+
 double columnPeak(const Matrix& m, std::int64_t c) {
   double peak = 0.0;
   for (std::int64_t r = 0; r < m.rows; ++r)
@@ -396,27 +417,38 @@ void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t
       if (s.cols > k) out.joint_saturation_s = heldTime(ts, s.data, s.cols, k, s.cols);
     }
   }
-  if (file.isDataset("/actuators/thrust_required")) {
+  // sigma_min(T) per sample; the required thrust counts only where T is well conditioned.
+  std::vector<double> conditioned;
+  if (file.isDataset("/actuators/allocation_sigma_min")) {
+    const Matrix sigma = readMatrix(file, "/actuators/allocation_sigma_min", n);
+    if (sigma.rows > 0 && sigma.cols == 1) {
+      out.sigma_min_min = *std::min_element(sigma.data.begin(), sigma.data.end());
+      for (double s : sigma.data)
+        conditioned.push_back(s > kWellConditionedSigmaMin ? 1.0 : 0.0);
+      out.well_conditioned_s =
+          heldTime(std::vector<double>(t.begin(), t.begin() + sigma.rows), conditioned, 1, 0, 1);
+    }
+  }
+  // With allocation the applied thrusts (limited, damped) are what counts: T+ is not asked.
+  if (ideal && file.isDataset("/actuators/thrust_required")) {
     const Matrix f = readMatrix(file, "/actuators/thrust_required", n);
     std::vector<double> limits;
     if (file.isDataset("/model/thrust_limits"))
       limits = file.readDoubles("/model/thrust_limits").data;
-    if (f.rows > 0 && f.cols > 0) {
-      std::vector<double> over(static_cast<std::size_t>(f.rows), 0.0);
-      out.peak_thrust_required_n = 0.0;
-      for (std::int64_t r = 0; r < f.rows; ++r)
-        for (std::int64_t c = 0; c < f.cols; ++c) {
-          const double v = std::abs(f(r, c));
-          out.peak_thrust_required_n = std::max(out.peak_thrust_required_n, v);
-          const auto i = static_cast<std::size_t>(c);
-          if (i < limits.size() && v > limits[i]) over[static_cast<std::size_t>(r)] = 1.0;
-        }
-      out.infeasible_s = heldTime(std::vector<double>(t.begin(), t.begin() + f.rows), over, 1, 0, 1);
+    const std::int64_t rows = std::min(f.rows, static_cast<std::int64_t>(conditioned.size()));
+    std::vector<double> over(static_cast<std::size_t>(rows), 0.0);
+    for (std::int64_t r = 0; r < rows; ++r) {
+      if (conditioned[static_cast<std::size_t>(r)] == 0.0) continue;
+      for (std::int64_t c = 0; c < f.cols; ++c) {
+        const double v = std::abs(f(r, c));
+        out.peak_thrust_required_n =
+            std::isnan(out.peak_thrust_required_n) ? v : std::max(out.peak_thrust_required_n, v);
+        const auto i = static_cast<std::size_t>(c);
+        if (i < limits.size() && v > limits[i]) over[static_cast<std::size_t>(r)] = 1.0;
+      }
     }
-  }
-  if (file.isDataset("/actuators/allocation_sigma_min")) {
-    const std::vector<double> sigma = file.readDoubles("/actuators/allocation_sigma_min").data;
-    if (!sigma.empty()) out.sigma_min_min = *std::min_element(sigma.begin(), sigma.end());
+    if (!std::isnan(out.peak_thrust_required_n))
+      out.infeasible_s = heldTime(std::vector<double>(t.begin(), t.begin() + rows), over, 1, 0, 1);
   }
   if (file.isDataset("/control/tau_error")) {
     const Matrix g = readMatrix(file, "/control/tau_error", n);
@@ -539,11 +571,13 @@ RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& optio
   out.controller = stringAttribute(file, "controller");
   out.actuation = stringAttribute(file, "actuation");
   out.scenario = stringAttribute(file, "scenario_name");
+  out.run_name = stringAttribute(file, "run_name");
+  if (out.run_name.empty()) out.run_name = out.scenario;
   const std::string robot_source = stringAttribute(file, "robot_source");
   // The robot's own name (a variant such as {file: ..., name: ...} renames it); older files
   // have only the source.
   const std::string robot_name = stringAttribute(file, "robot_name");
-  out.robot = !robot_name.empty() ? robot_name
+  out.robot = !robot_name.empty()                                ? robot_name
               : robot_source == "inline" || robot_source.empty() ? robot_source
                                                                  : stem(robot_source);
   out.duration_s = doubleAttribute(file, "duration_s");
@@ -567,6 +601,7 @@ RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& optio
     return out;
   }
   computeTaskGroups(file, options, t, out);
+  summariseGroups(out);
   // Kinematic-only runs record zero forces: there is nothing to measure.
   out.has_forces = out.controller != "kinematic_only" && file.isDataset("/actuators/thrust");
   if (out.has_forces) computeActuatorMetrics(file, t, out);

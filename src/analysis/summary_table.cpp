@@ -1,12 +1,13 @@
 #include "aiauv/analysis/summary_table.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 
 namespace aiauv {
 namespace {
@@ -40,116 +41,117 @@ std::string markdownText(const std::string& s) {
   return out.empty() ? "–" : out;
 }
 
-std::string controllerLabel(const RunMetrics& r) {
-  if (r.controller.empty()) return "–";
-  return r.actuation == "ideal" ? r.controller + " (ideal)" : r.controller;
-}
-
-/// "a (b)", or "–" when a is missing: the markdown cells that pair two metrics.
-std::string paired(double a, const std::string& rest) {
-  return std::isnan(a) ? "–" : number(a) + rest;
-}
-
-// Column builders: a text, number or count column, optionally in the markdown table.
+// Column builders: a text, number or count column with its meaning.
 using Metrics = const RunMetrics&;
 
-RunColumn column(std::string name, std::string unit,
+RunColumn column(std::string name, std::string unit, std::string meaning,
                  std::function<SummaryValue(const RunMetrics&)> value) {
-  RunColumn c;
-  c.name = std::move(name);
-  c.unit = std::move(unit);
-  c.value = std::move(value);
-  return c;
+  return {std::move(name), std::move(unit), std::move(meaning), std::move(value)};
 }
 
-RunColumn text(std::string name, std::string (*get)(Metrics)) {
-  return column(std::move(name), "", [get](Metrics r) { return SummaryValue(get(r)); });
-}
-
-RunColumn num(std::string name, std::string unit, double (*get)(Metrics)) {
-  return column(std::move(name), std::move(unit),
+RunColumn text(std::string name, std::string meaning, std::string (*get)(Metrics)) {
+  return column(std::move(name), "", std::move(meaning),
                 [get](Metrics r) { return SummaryValue(get(r)); });
 }
 
-RunColumn withMarkdown(RunColumn c, MarkdownPlace place, std::string header,
-                       std::function<std::string(Metrics)> cell) {
-  c.markdown_place = place;
-  c.markdown_header = std::move(header);
-  c.markdown = std::move(cell);
-  return c;
+RunColumn num(std::string name, std::string unit, std::string meaning, double (*get)(Metrics)) {
+  return column(std::move(name), std::move(unit), std::move(meaning),
+                [get](Metrics r) { return SummaryValue(get(r)); });
 }
 
-constexpr MarkdownPlace kBefore = MarkdownPlace::kBeforeGroups;
-constexpr MarkdownPlace kAfter = MarkdownPlace::kAfterGroups;
+std::string thresholdText() {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", kWellConditionedSigmaMin);
+  return buf;
+}
 
 std::vector<RunColumn> makeRunColumns() {
+  const std::string conditioned = "sigma_min(T) > " + thresholdText();
   return {
-      withMarkdown(text("run", [](Metrics r) { return r.run; }), kBefore, "run",
-                   [](Metrics r) { return markdownText(r.run); }),
-      text("file", [](Metrics r) { return r.file; }),
-      withMarkdown(text("robot", [](Metrics r) { return r.robot; }), kBefore, "robot",
-                   [](Metrics r) { return markdownText(r.robot); }),
-      withMarkdown(text("controller", [](Metrics r) { return r.controller; }), kBefore,
-                   "controller", [](Metrics r) { return markdownText(controllerLabel(r)); }),
-      text("actuation", [](Metrics r) { return r.actuation; }),
-      text("scenario", [](Metrics r) { return r.scenario; }),
-      withMarkdown(text("status", [](Metrics r) { return r.status; }), kBefore, "status",
-                   [](Metrics r) { return markdownText(r.status); }),
-      text("status_message", [](Metrics r) { return r.status_message; }),
-      withMarkdown(num("end_time_s", "s", [](Metrics r) { return r.end_time_s; }), kBefore,
-                   "t_end [s]", [](Metrics r) { return number(r.end_time_s, 4); }),
-      num("duration_s", "s", [](Metrics r) { return r.duration_s; }),
-      column("samples", "", [](Metrics r) { return SummaryValue(r.samples); }),
-      withMarkdown(num("peak_thrust_n", "N", [](Metrics r) { return r.peak_thrust_n; }), kAfter,
-                   "peak \\|f\\| (limit) [N]",
-                   [](Metrics r) {
-                     return paired(r.peak_thrust_n, " (" + number(r.thrust_limit_n) + ")");
-                   }),
-      text("peak_thruster", [](Metrics r) { return r.peak_thruster; }),
-      num("thrust_limit_n", "N", [](Metrics r) { return r.thrust_limit_n; }),
-      num("peak_thrust_ratio", "1", [](Metrics r) { return r.peak_thrust_ratio; }),
-      withMarkdown(
-          num("thrust_saturation_s", "s", [](Metrics r) { return r.thrust_saturation_s; }),
-          kAfter, "sat. [s]",
-          [](Metrics r) {
-            return paired(r.thrust_saturation_s,
-                          " (" + number(100.0 * r.saturation_fraction, 2) + " %)");
-          }),
-      num("saturation_fraction", "1", [](Metrics r) { return r.saturation_fraction; }),
-      num("thrust_effort_n2s", "N^2 s", [](Metrics r) { return r.thrust_effort; }),
-      num("thrust_tv_n", "N", [](Metrics r) { return r.thrust_tv; }),
-      withMarkdown(num("thrust_tv_rate_n_per_s", "N/s", [](Metrics r) { return r.thrust_tv_rate; }),
-                   kAfter, "TV f [N/s]", [](Metrics r) { return number(r.thrust_tv_rate); }),
-      num("peak_joint_torque_nm", "N m", [](Metrics r) { return r.peak_joint_torque_nm; }),
-      num("joint_saturation_s", "s", [](Metrics r) { return r.joint_saturation_s; }),
-      num("joint_effort_n2m2s", "N^2 m^2 s", [](Metrics r) { return r.joint_effort; }),
-      num("joint_tv_nm", "N m", [](Metrics r) { return r.joint_tv; }),
-      withMarkdown(
-          num("joint_tv_rate_nm_per_s", "N m/s", [](Metrics r) { return r.joint_tv_rate; }),
-          kAfter, "TV τ_q [N m/s]", [](Metrics r) { return number(r.joint_tv_rate); }),
-      withMarkdown(num("alloc_gap_max", "N, N m", [](Metrics r) { return r.alloc_gap_max; }),
-                   kAfter, "max ‖τ_err‖ (at) [N, N m]",
-                   [](Metrics r) {
-                     return paired(r.alloc_gap_max,
-                                   " (" + number(r.alloc_gap_time_s, 4) + " s)");
-                   }),
-      num("alloc_gap_time_s", "s", [](Metrics r) { return r.alloc_gap_time_s; }),
-      num("alloc_gap_rms", "N, N m", [](Metrics r) { return r.alloc_gap_rms; }),
-      withMarkdown(num("gsta_k1_final_max", "", [](Metrics r) { return r.k1_final_max; }),
-                   kAfter, "k1 final max / mean",
-                   [](Metrics r) {
-                     return paired(r.k1_final_max, " / " + number(r.k1_final_mean));
-                   }),
-      num("gsta_k1_final_mean", "", [](Metrics r) { return r.k1_final_mean; }),
-      withMarkdown(
-          num("peak_thrust_required_n", "N", [](Metrics r) { return r.peak_thrust_required_n; }),
-          kAfter, "peak \\|f_req\\| (infeasible) [N (s)]",
-          [](Metrics r) {
-            return paired(r.peak_thrust_required_n, " (" + number(r.infeasible_s) + " s)");
-          }),
-      num("infeasible_s", "s", [](Metrics r) { return r.infeasible_s; }),
-      withMarkdown(num("sigma_min_min", "N/N, N m/N", [](Metrics r) { return r.sigma_min_min; }),
-                   kAfter, "min σ(T)", [](Metrics r) { return number(r.sigma_min_min); }),
+      text("run", "the run file's name without directory and extension",
+           [](Metrics r) { return r.run; }),
+      text("file", "the run file as given", [](Metrics r) { return r.file; }),
+      text("robot", "the simulated robot's name", [](Metrics r) { return r.robot; }),
+      text("controller", "smc, gsta, pid, feedback_linearisation, kinematic_only or open_loop",
+           [](Metrics r) { return r.controller; }),
+      text("actuation", "allocation (thrusters) or ideal (tau applied directly); dynamic only",
+           [](Metrics r) { return r.actuation; }),
+      text("scenario", "the scenario's name", [](Metrics r) { return r.scenario; }),
+      text("run_name",
+           "the displayed name: --label, or the scenario's name with an overridden controller",
+           [](Metrics r) { return r.run_name; }),
+      text("status", "completed, failed or interrupted", [](Metrics r) { return r.status; }),
+      text("status_message", "why the run failed or stopped",
+           [](Metrics r) { return r.status_message; }),
+      num("end_time_s", "s", "time of the last sample", [](Metrics r) { return r.end_time_s; }),
+      num("duration_s", "s", "the scenario's duration", [](Metrics r) { return r.duration_s; }),
+      column("samples", "", "number of output samples",
+             [](Metrics r) { return SummaryValue(r.samples); }),
+      num("iae_m_s", "m s", "IAE of the position groups, added up",
+          [](Metrics r) { return r.iae_m_s; }),
+      num("iae_rad_s", "rad s", "IAE of the angle groups (orientations, joints), added up",
+          [](Metrics r) { return r.iae_rad_s; }),
+      num("max_settling_s", "s",
+          "longest settling time over the groups' segments; empty if one did not settle",
+          [](Metrics r) { return r.max_settling_s; }),
+      num("final_error_m", "m", "largest final tracking error of the position groups",
+          [](Metrics r) { return r.final_error_m; }),
+      num("final_error_rad", "rad", "largest final tracking error of the angle groups",
+          [](Metrics r) { return r.final_error_rad; }),
+      num("peak_thrust_n", "N", "largest |thrust| of any thruster (allocation only)",
+          [](Metrics r) { return r.peak_thrust_n; }),
+      text("peak_thruster", "the thruster of peak_thrust_n",
+           [](Metrics r) { return r.peak_thruster; }),
+      num("thrust_limit_n", "N", "max_thrust_n of that thruster",
+          [](Metrics r) { return r.thrust_limit_n; }),
+      num("peak_thrust_ratio", "1", "largest peak |thrust| / limit of any thruster",
+          [](Metrics r) { return r.peak_thrust_ratio; }),
+      num("thrust_saturation_s", "s", "time any thruster is saturated",
+          [](Metrics r) { return r.thrust_saturation_s; }),
+      num("saturation_fraction", "1", "thrust_saturation_s / the recorded time span",
+          [](Metrics r) { return r.saturation_fraction; }),
+      num("thrust_effort_n2s", "N^2 s", "control effort: integral of the sum of thrusts squared",
+          [](Metrics r) { return r.thrust_effort; }),
+      num("thrust_tv_n", "N", "total variation of the thrusts (chattering)",
+          [](Metrics r) { return r.thrust_tv; }),
+      num("thrust_tv_rate_n_per_s", "N/s", "thrust_tv_n per second",
+          [](Metrics r) { return r.thrust_tv_rate; }),
+      num("peak_joint_torque_nm", "N m", "largest |joint torque|",
+          [](Metrics r) { return r.peak_joint_torque_nm; }),
+      num("joint_saturation_s", "s", "time any joint torque is saturated",
+          [](Metrics r) { return r.joint_saturation_s; }),
+      num("joint_effort_n2m2s", "N^2 m^2 s", "integral of the sum of joint torques squared",
+          [](Metrics r) { return r.joint_effort; }),
+      num("joint_tv_nm", "N m", "total variation of the joint torques",
+          [](Metrics r) { return r.joint_tv; }),
+      num("joint_tv_rate_nm_per_s", "N m/s", "joint_tv_nm per second",
+          [](Metrics r) { return r.joint_tv_rate; }),
+      num("alloc_gap_max", "N, N m", "largest |tau_applied - tau_command| (allocation gap)",
+          [](Metrics r) { return r.alloc_gap_max; }),
+      num("alloc_gap_time_s", "s", "time of alloc_gap_max",
+          [](Metrics r) { return r.alloc_gap_time_s; }),
+      num("alloc_gap_rms", "N, N m", "RMS of the allocation gap over the run",
+          [](Metrics r) { return r.alloc_gap_rms; }),
+      num("gsta_k1_final_max", "", "GSTA: largest adaptive gain k1 at the last sample",
+          [](Metrics r) { return r.k1_final_max; }),
+      num("gsta_k1_final_mean", "", "GSTA: mean adaptive gain k1 at the last sample",
+          [](Metrics r) { return r.k1_final_mean; }),
+      num("peak_thrust_required_n", "N",
+          "ideal actuation only: largest thrust the commanded body wrench needs through the "
+          "exact T+, over the samples with " +
+              conditioned + "; empty otherwise",
+          [](Metrics r) { return r.peak_thrust_required_n; }),
+      num("infeasible_s", "s",
+          "ideal actuation only: time a required thrust exceeds its limit, over the samples "
+          "with " +
+              conditioned,
+          [](Metrics r) { return r.infeasible_s; }),
+      num("well_conditioned_s", "s", "time with " + conditioned,
+          [](Metrics r) { return r.well_conditioned_s; }),
+      num("sigma_min_min", "N/N, N m/N",
+          "smallest sigma_min(T) of the thruster block T: 0 where some base direction cannot "
+          "be actuated (a straight Eelume cannot roll)",
+          [](Metrics r) { return r.sigma_min_min; }),
   };
 }
 
@@ -158,34 +160,46 @@ using Segment = const SegmentMetrics&;
 
 std::vector<GroupColumn> makeGroupColumns() {
   return {
-      {"iae", "group s", [](Group g) { return SummaryValue(g.iae); }, ""},
-      {"peak_error", "group", [](Group g) { return SummaryValue(g.peak_error); }, ""},
-      {"final_error", "group", [](Group g) { return SummaryValue(g.final_error); },
-       "final ‖e‖"},
-      {"max_steady_error", "group", [](Group g) { return SummaryValue(g.max_steady_error); },
-       "max e_ss"},
-      {"max_settling_s", "s", [](Group g) { return SummaryValue(g.max_settling_s); }, ""},
-      {"segments", "",
-       [](Group g) { return SummaryValue(static_cast<std::int64_t>(g.segments.size())); }, ""},
+      {"iae", "group s", "IAE: integral of the tracking error's norm over the run",
+       [](Group g) { return SummaryValue(g.iae); }},
+      {"peak_error", "group", "largest tracking error",
+       [](Group g) { return SummaryValue(g.peak_error); }},
+      {"final_error", "group", "tracking error at the last sample",
+       [](Group g) { return SummaryValue(g.final_error); }},
+      {"max_steady_error", "group", "largest steady-state set-point error over the segments",
+       [](Group g) { return SummaryValue(g.max_steady_error); }},
+      {"max_settling_s", "s",
+       "longest settling time over the segments; empty if one did not settle",
+       [](Group g) { return SummaryValue(g.max_settling_s); }},
+      {"segments", "", "number of set-point segments",
+       [](Group g) { return SummaryValue(static_cast<std::int64_t>(g.segments.size())); }},
   };
 }
 
-SegmentColumn segmentNumber(std::string name, std::string unit, double SegmentMetrics::*field,
-                            std::string header, int digits = 3) {
-  return {std::move(name), std::move(unit),
-          [field](Segment s) { return SummaryValue(s.*field); }, std::move(header),
-          [field, digits](Segment s) { return number(s.*field, digits); }};
+SegmentColumn segmentNumber(std::string name, std::string unit, std::string meaning,
+                            double SegmentMetrics::*field, std::string header, int digits = 3) {
+  return {std::move(name),    std::move(unit),
+          std::move(meaning), [field](Segment s) { return SummaryValue(s.*field); },
+          std::move(header),  [field, digits](Segment s) { return number(s.*field, digits); }};
 }
 
 std::vector<SegmentColumn> makeSegmentColumns() {
   std::vector<SegmentColumn> c = {
-      segmentNumber("start_s", "s", &SegmentMetrics::start_s, "start [s]", 4),
-      segmentNumber("end_s", "s", &SegmentMetrics::end_s, "end [s]", 4),
-      segmentNumber("step", "group", &SegmentMetrics::step, "step"),
-      segmentNumber("band", "group", &SegmentMetrics::band, "band"),
-      segmentNumber("iae", "group s", &SegmentMetrics::iae, "IAE"),
-      segmentNumber("settling_s", "s", &SegmentMetrics::settling_s, "settling [s]"),
-      segmentNumber("steady_error", "group", &SegmentMetrics::steady_error, "e_ss"),
+      segmentNumber("start_s", "s", "time of the segment's first sample", &SegmentMetrics::start_s,
+                    "start [s]", 4),
+      segmentNumber("end_s", "s", "time of the next segment's first sample (or the last)",
+                    &SegmentMetrics::end_s, "end [s]", 4),
+      segmentNumber("step", "group", "size of the set-point step (first: from the value)",
+                    &SegmentMetrics::step, "step"),
+      segmentNumber("band", "group", "settling band: max(--settle-band x step, floor)",
+                    &SegmentMetrics::band, "band"),
+      segmentNumber("iae", "group s", "IAE over the segment", &SegmentMetrics::iae, "IAE"),
+      segmentNumber("settling_s", "s",
+                    "time from the segment's start after which the set-point error stays in the "
+                    "band; empty if it does not",
+                    &SegmentMetrics::settling_s, "settling [s]"),
+      segmentNumber("steady_error", "group", "mean set-point error over the end window",
+                    &SegmentMetrics::steady_error, "e_ss"),
   };
   c.back().markdown = [](Segment s) {
     return number(s.steady_error) + (s.short_segment ? " (short)" : "");
@@ -246,76 +260,9 @@ std::string csvCell(const SummaryValue& value) {
   return std::to_string(std::get<std::int64_t>(value));
 }
 
-std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
-  const auto groups = groupUnion(runs);
-  std::vector<const RunColumn*> before, after;
-  for (const RunColumn& c : runColumns()) {
-    if (c.markdown_place == MarkdownPlace::kBeforeGroups) before.push_back(&c);
-    if (c.markdown_place == MarkdownPlace::kAfterGroups) after.push_back(&c);
-  }
-  std::vector<const GroupColumn*> group_columns;
-  for (const GroupColumn& c : groupColumns())
-    if (!c.markdown_header.empty()) group_columns.push_back(&c);
-
-  std::vector<std::string> override_keys;
-  for (const RunMetrics& r : runs)
-    for (const auto& o : r.overrides)
-      if (std::find(override_keys.begin(), override_keys.end(), o.first) == override_keys.end())
-        override_keys.push_back(o.first);
-
-  std::vector<std::string> header;
-  for (const RunColumn* c : before)
-    header.push_back(c->markdown_header);
-  for (const std::string& k : override_keys)
-    header.push_back(markdownText(k));
-  for (const GroupColumn* c : group_columns)
-    for (const auto& [name, unit] : groups)
-      header.push_back(c->markdown_header + " " + name + " [" + unit + "]");
-  for (const RunColumn* c : after)
-    header.push_back(c->markdown_header);
-  std::ostringstream os;
-  markdownRow(os, header);
-  markdownRow(os, std::vector<std::string>(header.size(), "---"));
-  for (const RunMetrics& r : runs) {
-    std::vector<std::string> row;
-    for (const RunColumn* c : before)
-      row.push_back(c->markdown(r));
-    for (const std::string& k : override_keys) {
-      std::string v;
-      for (const auto& o : r.overrides)
-        if (o.first == k) v = o.second;
-      row.push_back(markdownText(v));
-    }
-    for (const GroupColumn* c : group_columns)
-      for (const auto& g : groups) {
-        const TaskGroupMetrics* m = findGroup(r, g.first);
-        row.push_back(m ? number(std::get<double>(c->value(*m))) : "–");
-      }
-    for (const RunColumn* c : after)
-      row.push_back(c->markdown(r));
-    markdownRow(os, row);
-  }
-  if (!segments) return os.str();
-  std::vector<std::string> segment_header = {"task", "segment"};
-  for (const SegmentColumn& c : segmentColumns())
-    segment_header.push_back(c.markdown_header);
-  for (const RunMetrics& r : runs) {
-    os << "\n### " << markdownText(r.run) << ": set-point segments\n\n";
-    markdownRow(os, segment_header);
-    markdownRow(os, std::vector<std::string>(segment_header.size(), "---"));
-    for (const TaskGroupMetrics& g : r.groups)
-      for (std::size_t j = 0; j < g.segments.size(); ++j) {
-        std::vector<std::string> row = {markdownText(g.name) + " [" + g.unit + "]",
-                                        std::to_string(j + 1)};
-        for (const SegmentColumn& c : segmentColumns())
-          row.push_back(c.markdown(g.segments[j]));
-        markdownRow(os, row);
-      }
-  }
-  return os.str();
+std::string overrideColumnName(const std::string& key_path) {
+  return "set:" + key_path;
 }
-
-std::string overrideColumnName(const std::string& key_path) { return "set:" + key_path; }
 
 SummaryTable summaryTable(const std::vector<RunMetrics>& runs) {
   const auto groups = groupUnion(runs);
@@ -376,7 +323,8 @@ std::vector<std::size_t> selectColumns(const SummaryTable& table,
       std::string all;
       for (const std::string& a : table.names)
         all += (all.empty() ? "" : ", ") + a;
-      throw std::invalid_argument("unknown column '" + n + "'; the columns are: " + all);
+      throw std::invalid_argument("unknown column '" + n + "'; the columns are: " + all +
+                                  " (summary --list-columns says what each is)");
     }
     out.push_back(static_cast<std::size_t>(it - table.names.begin()));
   }
@@ -409,43 +357,98 @@ bool startsWith(const std::string& s, const std::string& prefix) {
   return s.rfind(prefix, 0) == 0;
 }
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 }  // namespace
 
-std::vector<std::size_t> defaultTextColumns(const SummaryTable& table, std::size_t width) {
+std::vector<std::size_t> defaultColumns(const SummaryTable& table, std::size_t width) {
+  const auto find = [&](const std::string& name) {
+    const auto it = std::find(table.names.begin(), table.names.end(), name);
+    return it == table.names.end() ? std::string::npos
+                                   : static_cast<std::size_t>(it - table.names.begin());
+  };
+  // A column empty in every run says nothing: no task of that kind, no thrusters (kinematic-
+  // only runs), required thrust outside ideal actuation.
+  const auto hasValue = [&](std::size_t c) {
+    return std::any_of(table.rows.begin(), table.rows.end(), [&](const auto& row) {
+      const auto* d = std::get_if<double>(&row[c]);
+      return !d || !std::isnan(*d);
+    });
+  };
   // Candidates in order of importance; each is taken if it still fits.
   std::vector<std::size_t> wanted;
-  const auto add = [&](const std::string& name) {
-    for (std::size_t c = 0; c < table.names.size(); ++c)
-      if (table.names[c] == name) wanted.push_back(c);
+  const auto add = [&](const std::string& name, bool only_with_values) {
+    const std::size_t c = find(name);
+    if (c != std::string::npos && (!only_with_values || hasValue(c))) wanted.push_back(c);
   };
-  add("run");
+  add("run", false);
+  add("status", false);
+  const std::size_t wanted_before = wanted.size();
+  for (const char* name : {"final_error_m", "final_error_rad", "iae_m_s", "iae_rad_s"})
+    add(name, true);
+  // Empty settling is "not settled" (or no task at all: then no final error either).
+  if (wanted.size() > wanted_before) add("max_settling_s", false);
+  add("peak_thrust_n", true);
+  add("peak_thrust_required_n", true);
+  // The displayed name where it says more than the scenario's: a label, an overridden
+  // controller ("fig2_smc_fast [controller=gsta]").
+  const std::size_t scenario_col = find("scenario"), name_col = find("run_name");
+  if (scenario_col != std::string::npos && name_col != std::string::npos &&
+      std::any_of(table.rows.begin(), table.rows.end(), [&](const auto& row) {
+        return textCell(row[scenario_col]) != textCell(row[name_col]);
+      }))
+    wanted.push_back(name_col);
   for (std::size_t c = 0; c < table.names.size(); ++c)
     if (startsWith(table.names[c], "set:")) wanted.push_back(c);
-  add("controller");
-  add("status");
-  add("end_time_s");
-  for (std::size_t c = 0; c < table.names.size(); ++c)
-    if (endsWith(table.names[c], ".final_error") && table.names[c].find(".seg") == std::string::npos)
-      wanted.push_back(c);
-  add("peak_thrust_n");
-  add("thrust_saturation_s");
-  add("thrust_tv_rate_n_per_s");
-  for (std::size_t c = 0; c < table.names.size(); ++c)
-    if (endsWith(table.names[c], ".max_steady_error")) wanted.push_back(c);
+  add("controller", false);
+  add("end_time_s", false);
+  add("thrust_saturation_s", true);
 
+  // The widest markdown line: "| " + cell + " " per column and a closing "|"; the aligned
+  // text table is narrower (two spaces between columns).
   std::vector<std::size_t> out;
-  std::size_t used = 0;
+  std::size_t used = 1;
   for (std::size_t c : wanted) {
-    const std::size_t w = columnWidth(table, c) + (out.empty() ? 0 : 2);
+    const std::size_t w = columnWidth(table, c) + 3;
     if (used + w > width) continue;
     used += w;
     out.push_back(c);
   }
+  // The CSV's order, but the run's names first and the overrides (last in the CSV) after them.
+  std::sort(out.begin(), out.end());
+  std::stable_partition(out.begin(), out.end(), [&](std::size_t c) {
+    return table.names[c] == "run" || table.names[c] == "run_name" ||
+           startsWith(table.names[c], "set:");
+  });
   return out;
+}
+
+std::string columnList() {
+  std::vector<std::array<std::string, 3>> rows;
+  const auto unitText = [](const std::string& unit) {
+    if (unit.empty()) return std::string("-");
+    if (unit == "group") return std::string("m|rad");
+    if (unit == "group s") return std::string("m s|rad s");
+    return unit;
+  };
+  for (const RunColumn& c : runColumns())
+    rows.push_back({c.name, unitText(c.unit), c.meaning});
+  for (const GroupColumn& c : groupColumns())
+    rows.push_back({"<group>." + c.name, unitText(c.unit), c.meaning});
+  for (const SegmentColumn& c : segmentColumns())
+    rows.push_back({"<group>.seg<j>." + c.name, unitText(c.unit), c.meaning});
+  rows.push_back({overrideColumnName("<key>"), "-", "the value of --set <key>=VALUE as given"});
+  std::size_t w0 = 0, w1 = 0;
+  for (const auto& r : rows) {
+    w0 = std::max(w0, displayWidth(r[0]));
+    w1 = std::max(w1, displayWidth(r[1]));
+  }
+  std::ostringstream os;
+  os << "Columns of `summary` (--columns NAME,...; the CSV has all). <group> is a task group: "
+        "<task>, or <task>.position (m) and <task>.orientation (rad) of a link_pose task; "
+        "m|rad is the group's unit; <j> numbers a group's set-point segments from 1.\n";
+  for (const auto& r : rows)
+    os << r[0] << std::string(w0 - displayWidth(r[0]) + 2, ' ') << r[1]
+       << std::string(w1 - displayWidth(r[1]) + 2, ' ') << r[2] << "\n";
+  return os.str();
 }
 
 std::string toCsv(const SummaryTable& table, const std::vector<std::size_t>& columns) {
@@ -490,11 +493,12 @@ std::string toText(const SummaryTable& table, const std::vector<std::size_t>& co
       if (i) l += "  ";
       const std::string pad(widths[i] - displayWidth(cells[i]), ' ');
       // Text left, numbers right, as a reader scans them.
-      const bool numeric = !table.rows.empty() && !std::holds_alternative<std::string>(
-                                                      table.rows.front()[columns[i]]);
+      const bool numeric = !table.rows.empty() &&
+                           !std::holds_alternative<std::string>(table.rows.front()[columns[i]]);
       l += numeric ? pad + cells[i] : cells[i] + pad;
     }
-    while (!l.empty() && l.back() == ' ') l.pop_back();
+    while (!l.empty() && l.back() == ' ')
+      l.pop_back();
     os << l << "\n";
   };
   std::vector<std::string> cells;
@@ -513,8 +517,33 @@ std::string toText(const SummaryTable& table, const std::vector<std::size_t>& co
 std::string toCsv(const std::vector<RunMetrics>& runs) {
   const SummaryTable t = summaryTable(runs);
   std::vector<std::size_t> all(t.names.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    all[i] = i;
   return toCsv(t, all);
+}
+
+std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments) {
+  const SummaryTable table = summaryTable(runs);
+  std::ostringstream os;
+  os << toMarkdown(table, defaultColumns(table));
+  if (!segments) return os.str();
+  std::vector<std::string> segment_header = {"task", "segment"};
+  for (const SegmentColumn& c : segmentColumns())
+    segment_header.push_back(c.markdown_header);
+  for (const RunMetrics& r : runs) {
+    os << "\n### " << markdownText(r.run) << ": set-point segments\n\n";
+    markdownRow(os, segment_header);
+    markdownRow(os, std::vector<std::string>(segment_header.size(), "---"));
+    for (const TaskGroupMetrics& g : r.groups)
+      for (std::size_t j = 0; j < g.segments.size(); ++j) {
+        std::vector<std::string> row = {markdownText(g.name) + " [" + g.unit + "]",
+                                        std::to_string(j + 1)};
+        for (const SegmentColumn& c : segmentColumns())
+          row.push_back(c.markdown(g.segments[j]));
+        markdownRow(os, row);
+      }
+  }
+  return os.str();
 }
 
 }  // namespace aiauv

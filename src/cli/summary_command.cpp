@@ -5,10 +5,10 @@
 #include <iostream>
 #include <memory>
 
+#include "aiauv/analysis/run_metrics.hpp"
 #include "aiauv/analysis/summary_table.hpp"
 #include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
-#include "aiauv/analysis/run_metrics.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_guard.hpp"
 #include "cli/read_watchdog.hpp"
@@ -22,6 +22,7 @@ struct SummaryCliOptions {
   std::vector<std::string> columns;
   std::string csv_path;
   bool segments = false;
+  bool list_columns = false;
   MetricsOptions metrics;
   double read_timeout_s = kDefaultReadTimeoutS;
 };
@@ -38,14 +39,16 @@ std::string reasonWithoutFile(const std::string& what, const std::string& file) 
 void registerSummary(CLI::App& app, int& exit_status) {
   auto opts = std::make_shared<SummaryCliOptions>();
   CLI::App* cmd = app.add_subcommand("summary", "Tabulate performance metrics of run files");
-  cmd->add_option("runs", opts->files, "Run files (HDF5, docs/output.md)")->required();
+  cmd->add_option("runs", opts->files, "Run files (HDF5, docs/output.md)");
+  cmd->add_flag("--list-columns", opts->list_columns,
+                "Print every column's name, unit and meaning, and exit");
   cmd->add_option("--format", opts->format,
                   "Table on stdout: markdown, csv or table (aligned text); default: table on a "
                   "terminal, markdown otherwise")
       ->check(CLI::IsMember({"auto", "markdown", "csv", "table"}));
   cmd->add_option("--columns", opts->columns,
                   "Columns on stdout, comma-separated CSV names (e.g. run,set:controller.gains.K,"
-                  "status); an unknown name lists them all")
+                  "status); --list-columns lists them")
       ->delimiter(',');
   cmd->add_option("--csv", opts->csv_path, "Also write every metric as CSV to this file");
   cmd->add_flag("--segments", opts->segments, "Markdown: add the per-segment tables of each run");
@@ -70,6 +73,16 @@ void registerSummary(CLI::App& app, int& exit_status) {
                   "default 60)")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([opts, &exit_status]() {
+    if (opts->list_columns) {
+      std::cout << columnList();
+      exit_status = exit_code::kOk;
+      return;
+    }
+    if (opts->files.empty()) {
+      std::cerr << "error: summary: give one or more run files (or --list-columns)\n";
+      exit_status = exit_code::kUsage;
+      return;
+    }
     // Writing the CSV (or stdout) over a run file would destroy the input.
     if (const std::string clash = outputClash(opts->csv_path, opts->files); !clash.empty()) {
       std::cerr << "error: " << clash << "\n";
@@ -115,7 +128,7 @@ void registerSummary(CLI::App& app, int& exit_status) {
     const SummaryTable table = summaryTable(runs);
     std::vector<std::size_t> columns;
     try {
-      columns = opts->columns.empty() ? defaultTextColumns(table) : selectColumns(table, opts->columns);
+      columns = opts->columns.empty() ? defaultColumns(table) : selectColumns(table, opts->columns);
     } catch (const std::invalid_argument& e) {
       std::cerr << "error: --columns: " << e.what() << "\n";
       exit_status = exit_code::kUsage;

@@ -30,6 +30,12 @@ struct MetricsOptions {
 
 constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
+/// sigma_min(T) above which the thrusts through the exact T+ (/actuators/thrust_required) are a
+/// meaningful feasibility test (N/N, N m/N). At and below it T is singular or nearly so (the
+/// straight Eelume cannot roll: sigma_min = 0) and a small roll moment "needs" unbounded thrust.
+/// The same threshold as WELL_CONDITIONED in scripts/paper_claims.py.
+constexpr double kWellConditionedSigmaMin = 0.01;
+
 /// One maximal interval over which a task's raw set-point is constant.
 struct SegmentMetrics {
   double start_s = kNoValue;       ///< time of its first sample
@@ -59,12 +65,21 @@ struct TaskGroupMetrics {
 struct RunMetrics {
   std::string file, run;  ///< path as given, its stem
   std::string robot, controller, actuation, scenario, status, status_message;
+  /// The displayed name (the `run_name` attribute: --label, or the scenario's name with the
+  /// controller an override chose); the scenario's name in files written before it.
+  std::string run_name;
   double end_time_s = kNoValue, duration_s = kNoValue;
   std::int64_t samples = 0;
   /// The run's `--set` overrides (/provenance/overrides), key path and value, in order.
   std::vector<std::pair<std::string, std::string>> overrides;
   std::string note;  ///< why metrics are missing (e.g. a single sample); empty otherwise
   std::vector<TaskGroupMetrics> groups;
+  /// Over the task groups: the IAEs of the position (m) and of the angle (rad) groups added
+  /// up, the largest final error of each kind, and the longest settling time (NaN if a group
+  /// did not settle). NaN where the run has no group of the kind.
+  double iae_m_s = kNoValue, iae_rad_s = kNoValue;
+  double final_error_m = kNoValue, final_error_rad = kNoValue;
+  double max_settling_s = kNoValue;
 
   bool has_forces = false;  ///< false for kinematic-only and open-loop-free files
   double peak_thrust_n = kNoValue, thrust_limit_n = kNoValue;
@@ -78,10 +93,14 @@ struct RunMetrics {
   double peak_joint_torque_nm = kNoValue;
   double alloc_gap_max = kNoValue, alloc_gap_time_s = kNoValue, alloc_gap_rms = kNoValue;
   double k1_final_max = kNoValue, k1_final_mean = kNoValue;  ///< GSTA only
-  /// Feasibility (/actuators/thrust_required, /actuators/allocation_sigma_min): the largest
-  /// thrust the commanded body wrench needs through the exact T+, the time any of them exceeds
-  /// its limit, and the smallest sigma_min(T) of the run.
-  double peak_thrust_required_n = kNoValue, infeasible_s = kNoValue, sigma_min_min = kNoValue;
+  /// Feasibility (/actuators/thrust_required, /actuators/allocation_sigma_min), for ideal
+  /// actuation only (with allocation the applied thrusts are the measure) and over the samples
+  /// where sigma_min(T) > kWellConditionedSigmaMin: the largest thrust the commanded body
+  /// wrench needs through the exact T+ and the time any of them exceeds its limit; NaN when no
+  /// sample qualifies. In every mode: the time T is well conditioned and the smallest
+  /// sigma_min(T) of the run.
+  double peak_thrust_required_n = kNoValue, infeasible_s = kNoValue;
+  double well_conditioned_s = kNoValue, sigma_min_min = kNoValue;
 };
 
 /// Metrics of one file. Throws Hdf5Error for a file that is not a run output (no /time).

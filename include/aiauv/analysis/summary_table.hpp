@@ -1,8 +1,8 @@
 #pragma once
 // The tables of `aiauv-sim summary` (docs/cli.md), generated from one list of columns: each
-// column has a name (the CSV header), a unit, an accessor on the metrics and, when it is in
-// the markdown table, a markdown header and cell. The CSV header and rows, and the markdown
-// table, are all made from these lists, so that they cannot disagree.
+// column has a name (the CSV header), a unit, a meaning and an accessor on the metrics. The
+// CSV, the tables on stdout and `summary --list-columns` are all made from these lists, so
+// that they cannot disagree.
 //
 //   for (const RunColumn& c : runColumns()) std::cout << c.name << " [" << c.unit << "]\n";
 //   std::cout << toCsv(runs);
@@ -20,19 +20,12 @@ namespace aiauv {
 /// A cell: text, a number (NaN = no value: an empty CSV cell) or a count.
 using SummaryValue = std::variant<std::string, double, std::int64_t>;
 
-/// Where a column stands in the markdown table: not there, before the task-group columns (the
-/// run's identity) or after them (the actuator metrics).
-enum class MarkdownPlace { kNone, kBeforeGroups, kAfterGroups };
-
 /// A column with one value per run.
 struct RunColumn {
-  std::string name;  ///< CSV header ("peak_thrust_n")
-  std::string unit;  ///< of a number ("N", "s", "1"); "" for text, counts and the GSTA gains
+  std::string name;     ///< CSV header ("peak_thrust_n")
+  std::string unit;     ///< of a number ("N", "s", "1"); "" for text, counts and the GSTA gains
+  std::string meaning;  ///< one line for `summary --list-columns`
   std::function<SummaryValue(const RunMetrics&)> value;
-  MarkdownPlace markdown_place = MarkdownPlace::kNone;
-  std::string markdown_header;  ///< with its unit: "sat. [s]"
-  /// The markdown cell; some combine several metrics ("2.43 (100)" for peak (limit)).
-  std::function<std::string(const RunMetrics&)> markdown;
 };
 
 /// A column with one value per task group (positions or angles of a task), named
@@ -41,15 +34,15 @@ struct RunColumn {
 struct GroupColumn {
   std::string name;  ///< "final_error"
   std::string unit;  ///< "group" (the group's unit), "s", "" for counts
+  std::string meaning;
   std::function<SummaryValue(const TaskGroupMetrics&)> value;
-  /// Markdown: one column per group, "<header> <group> [<unit>]"; "" = CSV only.
-  std::string markdown_header;
 };
 
 /// A column with one value per set-point segment of a task group, "<group>.seg<j>.<name>".
 struct SegmentColumn {
   std::string name;  ///< "settling_s"
   std::string unit;
+  std::string meaning;
   std::function<SummaryValue(const SegmentMetrics&)> value;
   std::string markdown_header;  ///< of the per-run segment tables ("settling [s]")
   std::function<std::string(const SegmentMetrics&)> markdown;
@@ -80,9 +73,19 @@ SummaryTable summaryTable(const std::vector<RunMetrics>& runs);
 /// that is not a column, listing every name there is.
 std::vector<std::size_t> selectColumns(const SummaryTable& table,
                                        const std::vector<std::string>& names);
-/// The columns a terminal shows by default: the run, its overrides, controller, status, then
-/// the final task errors and actuator peaks, as many as fit in `width` characters.
-std::vector<std::size_t> defaultTextColumns(const SummaryTable& table, std::size_t width = 120);
+/// The columns `summary` shows without --columns (table and markdown): how well the run
+/// tracked and at what cost. Taken by priority while the markdown line of the widest cells
+/// stays within `width` characters: run, status, the final errors, the IAEs, the longest
+/// settling time, the peak thrust (or, for ideal actuation, the required thrust), run_name
+/// where it differs from the scenario's name, the --set overrides, then controller, end time
+/// and saturation time; columns without a value in any run are left out. Shown in the CSV's
+/// order, with run_name and the overrides after run.
+std::vector<std::size_t> defaultColumns(const SummaryTable& table, std::size_t width = 120);
+
+/// Every column with its unit and meaning, one per line, aligned: the run columns, then the
+/// task-group, segment and override columns as patterns ("<group>.iae"). `summary
+/// --list-columns`.
+std::string columnList();
 
 /// The selected columns as CSV (header and rows), as a markdown table, or as plain text
 /// aligned in columns (numbers with 4 significant digits, "–" for no value).
@@ -90,7 +93,8 @@ std::string toCsv(const SummaryTable& table, const std::vector<std::size_t>& col
 std::string toMarkdown(const SummaryTable& table, const std::vector<std::size_t>& columns);
 std::string toText(const SummaryTable& table, const std::vector<std::size_t>& columns);
 
-/// One markdown table, one row per run; with segments, a detail table per run follows.
+/// The default columns as a markdown table, one row per run; with segments, a table of every
+/// task group and set-point segment of each run follows.
 std::string toMarkdown(const std::vector<RunMetrics>& runs, bool segments);
 /// Header and one row per run: the run columns, then per task group (the union over the runs,
 /// in order of first appearance) its group columns and its segment columns for as many
