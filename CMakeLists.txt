@@ -133,6 +133,7 @@ target_link_libraries(aiauv INTERFACE aiauv_app)
 
 add_executable(aiauv-sim
   src/cli/main.cpp
+  src/cli/authoring.cpp
   src/cli/inspect_command.cpp
   src/cli/run_command.cpp
   src/cli/summary_command.cpp

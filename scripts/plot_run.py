@@ -571,7 +571,7 @@ def plot_actuator_panel(ax, entries, title, what, unit, limits=None, fit_to_data
 
 def build_title(run_path, f):
     parts = [Path(run_path).stem]
-    name = root_attr(f, "scenario_name")
+    name = root_attr(f, "run_name") or root_attr(f, "scenario_name")
     if name:
         parts.append(f"scenario {name}")
     controller = root_attr(f, "controller")

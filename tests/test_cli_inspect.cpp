@@ -7,11 +7,18 @@
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/dynamics/mass_matrix.hpp"
 #include "aiauv/app/exit_codes.hpp"
+#include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/kinematic_control/task.hpp"
+#include "aiauv/math/rotation.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/io/state_loader.hpp"
 #include "support/mini_json.hpp"
 #include "support/sim_support.hpp"
+#include "support/text_helpers.hpp"
+
+#include <map>
+#include <sstream>
 
 namespace aiauv::test {
 namespace {
@@ -19,6 +26,10 @@ namespace {
 const std::string kRobot = sourcePath("configs/robots/eelume_table1.yaml");
 const std::string kBent = sourcePath("configs/states/bent_moving.yaml");
 const std::string kStraight = sourcePath("configs/states/straight_rest.yaml");
+
+bool contains(const std::string& text, const std::string& fragment) {
+  return text.find(fragment) != std::string::npos;
+}
 
 double relErr(const MatX& a, const MatX& b) {
   return (a - b).norm() / std::max(1.0, b.norm());
@@ -80,6 +91,135 @@ TEST(CliInspect, StraightRobotHasRankFiveAndNoRestoringForce) {
     EXPECT_NEAR(j["links"][i]["position"].asVector()[0], x, 1e-12) << i;
     x += lengths[i];
   }
+}
+
+/// The rows of the text form's link-pose table: name, x y z [m], roll pitch yaw [deg], [rad].
+std::map<std::string, std::vector<double>> printedPoses(const std::string& text) {
+  std::map<std::string, std::vector<double>> poses;
+  bool in_table = false;
+  for (const std::string& line : splitLines(text)) {
+    if (line.rfind("link poses", 0) == 0) {
+      in_table = true;
+      continue;
+    }
+    if (!in_table || line.find("x [m]") != std::string::npos) continue;
+    if (line.empty()) break;
+    std::istringstream in(line);
+    std::string name;
+    in >> name;
+    std::vector<double> v(9);
+    for (double& x : v)
+      in >> x;
+    if (in) poses[name] = v;
+  }
+  return poses;
+}
+
+/// Checks the printed poses against the forward kinematics at `state`, to the printed digits.
+void expectPosesOfForwardKinematics(const std::string& text, const RobotModel& model,
+                                    const PlantState& state) {
+  DynamicsWorkspace ws(model);
+  updateKinematics(model, ws, state.config);
+  const auto poses = printedPoses(text);
+  ASSERT_EQ(poses.size(), static_cast<size_t>(model.numLinks())) << text;
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  for (int i = 0; i < model.numLinks(); ++i) {
+    const std::string& name = model.link(i).name;
+    ASSERT_EQ(poses.count(name), 1u) << name;
+    const std::vector<double>& p = poses.at(name);
+    const Vec3 e = eulerZYXFromRotation(ws.T_world_link[i].R);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(p[a], ws.T_world_link[i].p[a], 0.6e-4) << name << " position " << a;
+      EXPECT_NEAR(p[3 + a], e[a] * kDeg, 0.6e-3) << name << " degrees " << a;
+      EXPECT_NEAR(p[6 + a], e[a], 0.6e-5) << name << " radians " << a;
+    }
+  }
+}
+
+// Without --state a robot is inspected at its rest pose (PlantState::zero: straight, at the
+// origin, at rest), and the printed poses are the forward kinematics, in degrees and radians.
+TEST(CliInspect, DefaultStateIsTheRestPoseAndPosesAreTheForwardKinematics) {
+  TempDir dir;
+  const RobotModel model = loadRobotModel(kRobot);
+  const CliResult json = runCli({"inspect", kRobot, "--json"}, dir.path());
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const JsonValue j = parseJson(json.output);
+  EXPECT_EQ(j["state"].string, "the rest pose");
+  DynamicsWorkspace ws(model);
+  updateKinematics(model, ws, PlantState::zero(model).config);
+  for (int i = 0; i < model.numLinks(); ++i) {
+    EXPECT_EQ(j["links"][static_cast<size_t>(i)]["position"].asVector(), ws.T_world_link[i].p)
+        << i;
+    EXPECT_EQ(j["links"][static_cast<size_t>(i)]["rotation"].asMatrix(), ws.T_world_link[i].R)
+        << i;
+  }
+  EXPECT_EQ(static_cast<int>(j["rank_T"].number), 5);
+  ASSERT_EQ(j["unactuated"].array.size(), 1u);
+  EXPECT_EQ(j["unactuated"][0].string, "roll");
+
+  const CliResult rest = runCli({"inspect", kRobot}, dir.path());
+  ASSERT_EQ(rest.exit_code, 0) << rest.output;
+  EXPECT_TRUE(contains(rest.output, "state: the rest pose")) << rest.output;
+  EXPECT_TRUE(contains(rest.output, "rank T = 5 of 6: roll cannot be actuated")) << rest.output;
+  expectPosesOfForwardKinematics(rest.output, model, PlantState::zero(model));
+  // A bent, rolled state: every angle non-zero somewhere.
+  const std::string rolled = sourcePath("configs/states/bent_rolled.yaml");
+  const CliResult bent = runCli({"inspect", kRobot, "--state", rolled}, dir.path());
+  ASSERT_EQ(bent.exit_code, 0) << bent.output;
+  expectPosesOfForwardKinematics(bent.output, model, loadPlantState(rolled, model));
+}
+
+// A relative path is found as `run` finds a scenario's references: from a directory outside
+// the repository, in the build's configs/ (announced on stderr).
+TEST(CliInspect, FindsARobotAsRunFindsReferences) {
+  TempDir dir;
+  const CliResult r = runCli({"inspect", "robots/eelume_table1.yaml"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "note: 'robots/eelume_table1.yaml' found in the configs/ "
+                                 "directory of the build's source tree: " + kRobot))
+      << r.output;
+  EXPECT_TRUE(contains(r.output, "robot eelume_table1: 9 links")) << r.output;
+  const CliResult s = runCli({"inspect", kRobot, "--state", "states/bent_moving.yaml", "--json"},
+                             dir.path());
+  ASSERT_EQ(s.exit_code, 0) << s.output;  // a note first, then the JSON
+  EXPECT_TRUE(contains(s.output, "\"state\":\"states/bent_moving.yaml\"")) << s.output;
+}
+
+// A scenario: the plant at its initial state, and every task's value there as the controller
+// computes it (its own robot), with the set-point at t = 0 beside it.
+TEST(CliInspect, ScenarioGivesEachTaskValueAtTheInitialState) {
+  TempDir dir;
+  const std::string path = sourcePath("scenarios/paper/fig7_smc_table3.yaml");
+  const CliResult r = runCli({"inspect", path, "--json"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const JsonValue j = parseJson(r.output);
+  EXPECT_EQ(j["state"].string, "the scenario's initial state");
+  const Scenario sc = loadScenario(path);
+  ASSERT_TRUE(sc.kinematic_control.has_value());
+  const RobotModel controller(sc.controller_robot);
+  DynamicsWorkspace ws(controller);
+  updateKinematics(controller, ws, sc.initial_state.config);
+  const auto& tasks = sc.kinematic_control->tasks;
+  ASSERT_EQ(j["tasks"].array.size(), tasks.size());
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    const Task task(controller, tasks[i]);
+    VecX value = VecX::Zero(task.dimension());
+    task.value(ws, sc.initial_state.config, value);
+    const JsonValue& t = j["tasks"][i];
+    EXPECT_EQ(t["name"].string, task.name());
+    EXPECT_EQ(t["value"].asVector(), value) << task.name();
+    ASSERT_EQ(t["components"].array.size(), static_cast<size_t>(task.dimension()));
+    EXPECT_EQ(t["components"][0].string, task.componentName(0));
+    VecX sp = VecX::Zero(task.dimension());
+    sc.kinematic_control->setpoints[i].setpoint.evaluate(0.0, sp);
+    EXPECT_EQ(t["setpoint"].asVector(), sp) << task.name();
+  }
+  // The plant is the Table 3 robot, the tasks' values are the Table 1 model's.
+  EXPECT_EQ(j["robot"].string, sc.robot.name);
+  const CliResult text = runCli({"inspect", path}, dir.path());
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_TRUE(contains(text.output, "tasks at this state")) << text.output;
+  EXPECT_TRUE(contains(text.output, "centre_pose (link_pose, link")) << text.output;
 }
 
 TEST(CliInspect, TextOutputNamesEveryTerm) {
@@ -169,8 +309,16 @@ TEST(CliInspect, BadStateAndUsageErrors) {
   EXPECT_EQ(r.exit_code, exit_code::kInvalidInput) << r.output;
   EXPECT_NE(r.output.find("missing.yaml"), std::string::npos) << r.output;
 
-  r = runCli({"inspect", kRobot}, dir.path());  // --state is required
-  EXPECT_EQ(r.exit_code, exit_code::kUsage) << r.output;
+  r = runCli({"inspect", kStraight}, dir.path());  // a state file is not inspected alone
+  EXPECT_EQ(r.exit_code, exit_code::kInvalidInput) << r.output;
+  EXPECT_NE(r.output.find("give the state with --state"), std::string::npos) << r.output;
+  r = runCli({"inspect", kRobot, "--set", "duration_s=1"}, dir.path());
+  EXPECT_EQ(r.exit_code, exit_code::kInvalidInput) << r.output;
+  r = runCli({"inspect", "robots/no_such_robot.yaml"}, dir.path());
+  EXPECT_EQ(r.exit_code, exit_code::kInvalidInput) << r.output;
+  EXPECT_NE(r.output.find("robots/no_such_robot.yaml: robot or scenario file not found (searched: "),
+            std::string::npos)
+      << r.output;
   r = runCli({"no-such-command"}, dir.path());
   EXPECT_EQ(r.exit_code, exit_code::kUsage) << r.output;
 }

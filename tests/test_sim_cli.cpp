@@ -119,7 +119,7 @@ TEST(SimCli, ValidateAcceptsAGoodScenarioWithoutRunningIt) {
   dir.write("s.yaml", kScenario);
   const CliResult r = runCli({"validate", "s.yaml"}, dir.path());
   EXPECT_EQ(r.exit_code, exit_code::kOk) << r.output;
-  EXPECT_NE(r.output.find("valid (robot eelume_table1: 9 links, 8 joints, 7 thrusters"),
+  EXPECT_NE(r.output.find("valid scenario (robot eelume_table1: 9 links, 8 joints, 7 thrusters"),
             std::string::npos)
       << r.output;
   EXPECT_TRUE(outputsIn(dir).empty());

@@ -55,6 +55,7 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
   w.setAttribute("/", "build_type", buildType());
   w.setAttribute("/", "scenario", sc.resolved_yaml);
   w.setAttribute("/", "scenario_name", sc.name);
+  w.setAttribute("/", "run_name", opt.run_name.empty() ? sc.name : opt.run_name);
   w.setAttribute("/", "scenario_file", sc.source_file);
   w.setAttribute("/", "command_line", opt.command_line);
   // Only when there are any: a run without --set keeps exactly the datasets it had.

@@ -6,15 +6,21 @@
 #include <csignal>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "aiauv/app/exit_codes.hpp"
 #include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/app/scenario_runner.hpp"
+#include "aiauv/io/input_error.hpp"
+#include "aiauv/io/robot_loader.hpp"
+#include "aiauv/io/state_loader.hpp"
 #include "aiauv/model/robot_model.hpp"
+#include "cli/authoring.hpp"
 #include "cli/commands.hpp"
 #include "cli/timestamp.hpp"
+#include "io/input_file.hpp"
 
 namespace aiauv::cli {
 namespace {
@@ -55,7 +61,8 @@ struct RunCliOptions {
   std::string scenario;
   std::vector<std::string> sets;
   std::string output;
-  std::string label;            ///< run: the name in progress lines (default: the scenario's)
+  std::string label;            ///< run: the run's name (default: runName)
+  std::string robot;            ///< validate: the robot a state file is checked against
   bool quiet = false;           ///< run: no progress output
   bool print_resolved = false;  ///< validate --print: the resolved scenario on stdout
   double progress_interval_s = 10.0;
@@ -116,6 +123,37 @@ void announceFallbacks(const Scenario& sc) {
                    r.reference.c_str(), r.path.c_str());
 }
 
+/// The name a run is shown by (progress lines, the `run_name` attribute, summary tables, figure
+/// titles): the label if given, else the scenario's name with the controller an override
+/// chose, "fig2_smc_fast [controller=gsta]": a file reference by its stem, an inline map or
+/// `controller.type` by the controller's type.
+std::string runName(const Scenario& sc, const std::vector<ScenarioOverride>& overrides,
+                    const std::string& label) {
+  if (!label.empty()) return label;
+  std::string controller;
+  for (const ScenarioOverride& o : overrides) {
+    if (o.key_path == "controller") {
+      const std::string& v = o.value;
+      const bool file = !v.empty() && v.find_first_of("{}:\n") == std::string::npos;
+      controller = file ? std::filesystem::path(v).stem().string() : sc.controller_name;
+    } else if (o.key_path == "controller.type") {
+      controller = sc.controller_name;
+    }
+  }
+  return controller.empty() ? sc.name : sc.name + " [controller=" + controller + "]";
+}
+
+/// The rank of the plant's thrusters at the initial state, once per run or validate, when the
+/// scenario drives the plant through them: information, not an error (the straight Eelume of
+/// the paper cannot roll, and bends later).
+void warnThrusterRank(const Scenario& sc) {
+  if (!usesThrusters(sc)) return;
+  const RobotModel plant(sc.robot);
+  const std::string w =
+      thrusterRankWarning(plant, sc.initial_state.config, robotOrigin(sc), "the initial state");
+  if (!w.empty()) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
 std::string joinCommandLine(int argc, char** argv) {
   std::string s;
   for (int i = 0; i < argc; ++i)
@@ -135,23 +173,29 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
   cmd->add_option("-o,--output", opts->output, "Output file (overrides output.path)");
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress output");
   cmd->add_option("--label", opts->label,
-                  "Name at the start of progress lines in logs (default: the scenario's name)");
+                  "The run's name in progress lines, the output file (run_name) and summary "
+                  "(default: the scenario's name, with an overridden controller)");
   cmd->add_option("--progress-interval", opts->progress_interval_s,
                   "Seconds between progress lines when stderr is not a terminal")
       ->check(CLI::PositiveNumber);
   const std::string command_line = joinCommandLine(argc, argv);
   cmd->callback([opts, &exit_status, command_line]() {
-    const Scenario scenario = loadScenario(opts->scenario, parseOverrides(opts->sets));
-    if (!opts->quiet) announceFallbacks(scenario);
+    const std::vector<ScenarioOverride> overrides = parseOverrides(opts->sets);
+    const Scenario scenario = loadScenario(opts->scenario, overrides);
+    if (!opts->quiet) {
+      announceFallbacks(scenario);
+      warnThrusterRank(scenario);
+    }
+    const std::string name = runName(scenario, overrides, opts->label);
     RunOptions ro;
+    ro.run_name = name;
     ro.output_path = opts->output;
     ro.command_line = command_line;
     ro.overrides = opts->sets;
     ro.interrupt = &g_interrupted;
     ro.interrupt_signal = &g_signal;
-    auto printer = std::make_shared<ProgressPrinter>(
-        ::isatty(STDERR_FILENO) == 1, opts->progress_interval_s,
-        opts->label.empty() ? scenario.name : opts->label);
+    auto printer = std::make_shared<ProgressPrinter>(::isatty(STDERR_FILENO) == 1,
+                                                     opts->progress_interval_s, name);
     if (!opts->quiet) ro.progress = [printer](double t, double t_end) { (*printer)(t, t_end); };
     setStopHandlers(onStopSignal);
     const ScenarioRunResult r = runScenario(scenario, ro);
@@ -161,10 +205,8 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
       std::fprintf(stderr,
                    "%s: %s at t = %.4f s, %ld samples, %.2f s wall (%.2fx real time), "
                    "%.2f s CPU, %s: %ld steps, %ld RHS evaluations -> %s\n",
-                   (opts->label.empty() ? scenario.name : opts->label).c_str(), toString(run.status),
-                   run.end_time_s, run.samples,
-                   run.wall_time_s, run.wall_time_s > 0 ? run.end_time_s / run.wall_time_s : 0.0,
-                   run.cpu_time_s,
+                   name.c_str(), toString(run.status), run.end_time_s, run.samples, run.wall_time_s,
+                   run.wall_time_s > 0 ? run.end_time_s / run.wall_time_s : 0.0, run.cpu_time_s,
                    r.integrator.c_str(), r.stats.steps, r.stats.rhs_evaluations,
                    r.output_path.c_str());
       if (!run.message.empty()) std::fprintf(stderr, "  %s\n", run.message.c_str());
@@ -185,21 +227,70 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
 
 void registerValidate(CLI::App& app, int& exit_status) {
   auto opts = std::make_shared<RunCliOptions>();
-  CLI::App* cmd = app.add_subcommand("validate", "Check a scenario without running it");
-  cmd->add_option("scenario", opts->scenario, "Scenario file (YAML)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "Check a scenario, robot or state file without running anything");
+  cmd->add_option("file", opts->scenario,
+                  "Scenario, robot or state file (YAML; the kind is told by its keys)")
+      ->required();
   cmd->add_option("--set", opts->sets, "Override a scenario value (repeatable)")
       ->type_name("KEY=VALUE");
+  cmd->add_option("--robot", opts->robot, "State files: the robot to check the state against");
   cmd->add_flag("--print", opts->print_resolved, "Print the resolved scenario (after --set)");
   cmd->callback([opts, &exit_status]() {
+    // A scenario is read from the path as given, as `run` reads it; robot and state files are
+    // also found like a scenario's references, as `inspect` finds them.
+    ResolvedInput input{opts->scenario, kAsGiven, false};
+    if (!io::entryExists(opts->scenario)) {
+      const ConfigSearch found = searchConfigPath(opts->scenario, "");
+      if (!found.path.empty()) input = {found.path, found.origin, found.fallback};
+    }
+    const InputKind kind = inputKind(input.path);
+    if (kind != InputKind::kScenario && (!opts->sets.empty() || opts->print_resolved))
+      throw InputError(
+          opts->scenario, "", 0,
+          std::string("a ") + toString(kind) + " file: --set and --print apply to scenarios");
+    if (kind != InputKind::kState && !opts->robot.empty())
+      throw InputError(
+          opts->scenario, "", 0,
+          std::string("a ") + toString(kind) + " file: --robot applies to state files");
+    if (input.origin != kAsGiven)
+      std::fprintf(stderr, "note: '%s' found in %s: %s\n", opts->scenario.c_str(),
+                   input.origin.c_str(), input.path.c_str());
+    if (kind == InputKind::kRobot) {
+      const RobotModel model = loadRobotModel(input.path);
+      std::fprintf(stdout, "%s: valid robot (%s: %d links, %d joints, %d thrusters)\n",
+                   opts->scenario.c_str(), model.name().c_str(), model.numLinks(),
+                   model.numJoints(), model.numThrusters());
+      const std::string w =
+          thrusterRankWarning(model, PlantState::zero(model).config, input.path, "the rest pose");
+      if (!w.empty()) std::fprintf(stderr, "warning: %s\n", w.c_str());
+      exit_status = exit_code::kOk;
+      return;
+    }
+    if (kind == InputKind::kState) {
+      if (opts->robot.empty())
+        throw InputError(opts->scenario, "", 0,
+                         "a state file: its sizes depend on the robot, give it with --robot "
+                         "ROBOT.yaml");
+      const ResolvedInput robot = resolveInput(opts->robot, "robot");
+      const RobotModel model = loadRobotModel(robot.path);
+      loadPlantState(input.path, model);
+      std::fprintf(stdout, "%s: valid state (for robot %s: %d joints)\n", opts->scenario.c_str(),
+                   model.name().c_str(), model.numJoints());
+      exit_status = exit_code::kOk;
+      return;
+    }
     const Scenario sc = loadScenario(opts->scenario, parseOverrides(opts->sets));
     const RobotModel plant(sc.robot);
-    std::fprintf(stdout, "%s: valid (robot %s: %d links, %d joints, %d thrusters; %.3f s)\n",
+    std::fprintf(stdout,
+                 "%s: valid scenario (robot %s: %d links, %d joints, %d thrusters; %.3f s)\n",
                  opts->scenario.c_str(), plant.name().c_str(), plant.numLinks(), plant.numJoints(),
                  plant.numThrusters(), sc.duration_s);
     for (const ConfigResolution& r : sc.resolved_files)
       std::fprintf(stdout, "  %s: %s -> %s (%s)\n", r.key.c_str(), r.reference.c_str(),
                    r.path.c_str(), r.origin.c_str());
     announceFallbacks(sc);
+    warnThrusterRank(sc);
     if (opts->print_resolved) std::fputs(sc.resolved_yaml.c_str(), stdout);
     exit_status = exit_code::kOk;
   });

@@ -23,6 +23,9 @@ struct RunOptions {
   /// The `--set` overrides as given ("key.path=value"), stored as /provenance/overrides so that
   /// `summary` can show the swept values (docs/output.md).
   std::vector<std::string> overrides;
+  /// The run's displayed name, stored as the `run_name` attribute (docs/output.md); empty =
+  /// the scenario's name.
+  std::string run_name;
   const std::atomic<bool>* interrupt = nullptr;
   /// The signal that raised `interrupt` (0 = none), stored as `interrupt_signal`.
   const std::atomic<int>* interrupt_signal = nullptr;
