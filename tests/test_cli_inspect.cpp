@@ -3,16 +3,16 @@
 #include <gtest/gtest.h>
 
 #include "aiauv/actuation/thruster_map.hpp"
+#include "aiauv/app/exit_codes.hpp"
+#include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/dynamics/mass_matrix.hpp"
-#include "aiauv/app/exit_codes.hpp"
-#include "aiauv/app/scenario_loader.hpp"
-#include "aiauv/kinematic_control/task.hpp"
-#include "aiauv/math/rotation.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/io/state_loader.hpp"
+#include "aiauv/kinematic_control/task.hpp"
+#include "aiauv/math/rotation.hpp"
 #include "support/mini_json.hpp"
 #include "support/sim_support.hpp"
 #include "support/text_helpers.hpp"
@@ -148,10 +148,8 @@ TEST(CliInspect, DefaultStateIsTheRestPoseAndPosesAreTheForwardKinematics) {
   DynamicsWorkspace ws(model);
   updateKinematics(model, ws, PlantState::zero(model).config);
   for (int i = 0; i < model.numLinks(); ++i) {
-    EXPECT_EQ(j["links"][static_cast<size_t>(i)]["position"].asVector(), ws.T_world_link[i].p)
-        << i;
-    EXPECT_EQ(j["links"][static_cast<size_t>(i)]["rotation"].asMatrix(), ws.T_world_link[i].R)
-        << i;
+    EXPECT_EQ(j["links"][static_cast<size_t>(i)]["position"].asVector(), ws.T_world_link[i].p) << i;
+    EXPECT_EQ(j["links"][static_cast<size_t>(i)]["rotation"].asMatrix(), ws.T_world_link[i].R) << i;
   }
   EXPECT_EQ(static_cast<int>(j["rank_T"].number), 5);
   ASSERT_EQ(j["unactuated"].array.size(), 1u);
@@ -175,12 +173,14 @@ TEST(CliInspect, FindsARobotAsRunFindsReferences) {
   TempDir dir;
   const CliResult r = runCli({"inspect", "robots/eelume_table1.yaml"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "note: 'robots/eelume_table1.yaml' found in the configs/ "
-                                 "directory of the build's source tree: " + kRobot))
+  EXPECT_TRUE(contains(r.output,
+                       "note: 'robots/eelume_table1.yaml' found in the configs/ "
+                       "directory of the build's source tree: " +
+                           kRobot))
       << r.output;
   EXPECT_TRUE(contains(r.output, "robot eelume_table1: 9 links")) << r.output;
-  const CliResult s = runCli({"inspect", kRobot, "--state", "states/bent_moving.yaml", "--json"},
-                             dir.path());
+  const CliResult s =
+      runCli({"inspect", kRobot, "--state", "states/bent_moving.yaml", "--json"}, dir.path());
   ASSERT_EQ(s.exit_code, 0) << s.output;  // a note first, then the JSON
   EXPECT_TRUE(contains(s.output, "\"state\":\"states/bent_moving.yaml\"")) << s.output;
 }
@@ -316,8 +316,9 @@ TEST(CliInspect, BadStateAndUsageErrors) {
   EXPECT_EQ(r.exit_code, exit_code::kInvalidInput) << r.output;
   r = runCli({"inspect", "robots/no_such_robot.yaml"}, dir.path());
   EXPECT_EQ(r.exit_code, exit_code::kInvalidInput) << r.output;
-  EXPECT_NE(r.output.find("robots/no_such_robot.yaml: robot or scenario file not found (searched: "),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("robots/no_such_robot.yaml: robot or scenario file not found (searched: "),
+      std::string::npos)
       << r.output;
   r = runCli({"no-such-command"}, dir.path());
   EXPECT_EQ(r.exit_code, exit_code::kUsage) << r.output;

@@ -139,10 +139,10 @@ std::size_t displayColumns(const std::string& l) {
 // 120 columns and show how well it tracked and at what cost.
 TEST(SummaryDefault, OnePaperRunFitsATerminalWithTrackingAndCost) {
   TempDir dir;
-  const CliResult run = runCli({"run", sourcePath("scenarios/paper/fig2_smc_fast.yaml"), "--set",
-                                "duration_s=1", "--set", "output.links=false", "-q", "-o",
-                                "fig2_smc_fast.h5"},
-                               dir.path());
+  const CliResult run =
+      runCli({"run", sourcePath("scenarios/paper/fig2_smc_fast.yaml"), "--set", "duration_s=1",
+              "--set", "output.links=false", "-q", "-o", "fig2_smc_fast.h5"},
+             dir.path());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* format : {"table", "markdown"}) {
     const CliResult r = runCli({"summary", "fig2_smc_fast.h5", "--format", format}, dir.path());
@@ -186,13 +186,19 @@ TEST(SummaryDefault, ListColumnsNamesEveryColumnWithUnitAndMeaning) {
     ++count;
   }
   for (const GroupColumn& c : groupColumns()) {
-    check("<group>." + c.name, c.unit == "group" ? "m|rad" : c.unit == "group s" ? "m" : c.unit,
+    check("<group>." + c.name,
+          c.unit == "group"     ? "m|rad"
+          : c.unit == "group s" ? "m"
+                                : c.unit,
           c.meaning);
     ++count;
   }
   for (const SegmentColumn& c : segmentColumns()) {
     check("<group>.seg<j>." + c.name,
-          c.unit == "group" ? "m|rad" : c.unit == "group s" ? "m" : c.unit, c.meaning);
+          c.unit == "group"     ? "m|rad"
+          : c.unit == "group s" ? "m"
+                                : c.unit,
+          c.meaning);
     ++count;
   }
   EXPECT_FALSE(lineOf("set:<key>").empty()) << r.output;
