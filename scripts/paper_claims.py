@@ -1,23 +1,33 @@
 #!/usr/bin/env python3
-"""Numbers for the paper's claims (docs/paper-reproduction.md) from a folder of study runs.
+"""Numbers for the paper's claims (docs/paper-reproduction.md) from folders of study runs.
 
     /usr/bin/python3 scripts/paper_claims.py results/paper          # the RK4 reference set
     /usr/bin/python3 scripts/paper_claims.py results/paper/fast     # the fast set
+    /usr/bin/python3 scripts/paper_claims.py results/paper_restoring/fast --check
+    /usr/bin/python3 scripts/paper_claims.py results/paper/fast results/paper_restoring/fast \
+        --label 'nominal set' --label 'restoring set'                 # side by side
 
 Reads the runs written by scripts/reproduce_paper.sh (names of scenarios/paper/ or
-scenarios/paper_restoring/, with or without the _fast suffix), prints one markdown table per
-claim and, first, the verdict on each of the paper's eight claims of Section 5 with the
-criterion it was judged by (CLAIMS below). Needs h5py and numpy (Debian's /usr/bin/python3 has
-them). Exit code 2 when the folder holds none of the runs; 0 otherwise, whatever the verdicts
-(`--check` exits 1 unless every claim is reproduced).
+scenarios/paper_restoring/, with or without the _fast suffix). For one folder it prints, first,
+the verdict on each of the paper's eight claims of Section 5 with the criterion it was judged by
+(claims() below), then one markdown table per claim. For several folders it prints one table of
+the eight claims with a column per folder (verdict and key numbers; plain text for a terminal,
+or markdown with --markdown; --table asks for it also for one folder): scripts/reproduce_paper.sh prints the nominal and the restoring
+set this way. A claim whose runs are not in a folder is "not judged". Needs h5py and numpy
+(Debian's /usr/bin/python3 has them).
+
+Exit codes: 0 the tables are written (whatever the verdicts, without --check); 1 with --check,
+when a claim does not hold or is not judged in some folder (each such claim is named on
+stderr); 2 bad arguments, or a folder that holds none of the runs.
 
 Windows (set-point schedule of configs/tasks/paper_three_tasks.yaml): the centre link moves at
 10 s, turns (pitch, yaw) at 60 s, the ends turn at 110 s, the run ends at 160 s.
 """
-import glob
+import argparse
 import math
 import os
 import sys
+import textwrap
 
 import h5py
 import numpy as np
@@ -115,51 +125,64 @@ def final_front_back_deg(f):
     return float(max(np.abs(err(f, t)[-1]).max() for t in ("front_orientation", "back_orientation")) * DEG)
 
 
-def claims(runs):
-    """(claim, criterion, verdict, numbers) for the eight claims of the paper's Section 5."""
-    r = runs.get
-    out = []
+# The runs each claim is judged on (names without the _fast suffix).
+CLAIM_RUNS = (("fig2_smc", "fig3_gsta"), ("fig2_smc", "fig3_gsta"), ("fig2_smc", "fig3_gsta"),
+              ("fig4_pid", "fig2_smc"), ("fig5_fl_alloc",), ("fig6_fl_ideal",),
+              ("fig7_smc_table3", "fig8_gsta_table3"),
+              ("fl_table3_kp10", "fig9_fl_table3_kp200", "fl_table3_kp500"))
+CLAIM_TEXTS = (
+    "SMC and GSTA fulfil all tasks with inputs below 100 N (Figs. 2, 3)",
+    "SMC leaves a small steady centre pitch offset that GSTA removes",
+    "SMC and GSTA show transient front/back deviations when the centre turns at 60 s",
+    "PID converges, with larger transients than the SMC (Fig. 4)",
+    "FL with allocation tracks the position but does not follow the ends' set-points (Fig. 5)",
+    "FL without allocation fulfils all tasks (Fig. 6)",
+    "On the Table 3 plant SMC and GSTA still fulfil all tasks (Figs. 7, 8)",
+    "FL on Table 3: no stable result at k_p = 10, tasks 2-3 missed with infeasible inputs at "
+    "k_p = 200 (Fig. 9), all tasks at k_p = 500")
 
-    def add(text, criterion, ok, numbers):
-        out.append((text, criterion, ok, numbers))
+
+def claims(runs):
+    """(claim, criterion, verdict, numbers) for the eight claims of the paper's Section 5, in
+    order. verdict is True or False, or None when a run the claim needs is not in the folder
+    (numbers then name the missing runs)."""
+    r = runs.get
+    out = {}
+
+    def add(index, criterion, ok, numbers):
+        out[index] = (CLAIM_TEXTS[index], criterion, bool(ok), numbers)
 
     smc, gsta, pid = r("fig2_smc"), r("fig3_gsta"), r("fig4_pid")
     if smc and gsta:
         ok = all(fulfils_all(f) and peak_thrust(f) < 100.0 for f in (smc, gsta))
-        add("SMC and GSTA fulfil all tasks with inputs below 100 N (Figs. 2, 3)",
-            "completed; final centre error < 5 cm, every final angle error < 3 deg; peak thrust < 100 N",
+        add(0, "completed; final centre error < 5 cm, every final angle error < 3 deg; peak thrust < 100 N",
             ok, "final %s / %s deg, peak %s / %s N" % (fmt(final_errors(smc)[1]), fmt(final_errors(gsta)[1]),
                                                    fmt(peak_thrust(smc)), fmt(peak_thrust(gsta))))
         a, b = mean_abs_pitch_deg(smc, 150.0, 160.0), mean_abs_pitch_deg(gsta, 150.0, 160.0)
-        add("SMC leaves a small steady centre pitch offset that GSTA removes",
-            "mean \\|pitch error\\| over 150-160 s: SMC > 0.05 deg (visible at plot scale), GSTA < SMC / 10",
+        add(1, "mean \\|pitch error\\| over 150-160 s: SMC > 0.05 deg (visible at plot scale), GSTA < SMC / 10",
             a > 0.05 and b < a / 10.0, "SMC %s deg, GSTA %s deg" % (fmt(a), fmt(b)))
         d = [front_back_dev_deg(f, 60.0, 110.0) for f in (smc, gsta)]
-        add("SMC and GSTA show transient front/back deviations when the centre turns at 60 s",
-            "largest front/back error 60-110 s > 1 deg for both, and both fulfil all tasks",
+        add(2, "largest front/back error 60-110 s > 1 deg for both, and both fulfil all tasks",
             min(d) > 1.0 and fulfils_all(smc) and fulfils_all(gsta), "%s / %s deg" % (fmt(d[0]), fmt(d[1])))
     if pid and smc:
         p_pid, p_smc = mean_abs_pitch_deg(pid, 10.0, 60.0), mean_abs_pitch_deg(smc, 10.0, 60.0)
-        add("PID converges, with larger transients than the SMC (Fig. 4)",
-            "PID fulfils all tasks; its mean \\|centre pitch error\\| over 10-60 s exceeds the SMC's",
+        add(3, "PID fulfils all tasks; its mean \\|centre pitch error\\| over 10-60 s exceeds the SMC's",
             fulfils_all(pid) and p_pid > p_smc, "PID %s deg vs SMC %s deg" % (fmt(p_pid), fmt(p_smc)))
     fl5 = r("fig5_fl_alloc")
     if fl5:
         c = err(fl5, "centre_pose")
         pos = float(np.linalg.norm(c[-1, :3]))
         ends = final_front_back_deg(fl5)
-        add("FL with allocation tracks the position but does not follow the ends' set-points (Fig. 5)",
-            "completed; final centre position error < 1 cm; a final front/back error > 1 deg",
+        add(4, "completed; final centre position error < 1 cm; a final front/back error > 1 deg",
             attr(fl5, "status") == "completed" and pos < 0.01 and ends > 1.0,
             "%s; position %s m, front/back %s deg" % (attr(fl5, "status"), fmt(pos), fmt(ends)))
     fl6 = r("fig6_fl_ideal")
     if fl6:
-        add("FL without allocation fulfils all tasks (Fig. 6)", "completed; final errors < 5 cm / 3 deg",
+        add(5, "completed; final errors < 5 cm / 3 deg",
             fulfils_all(fl6), "final %s m / %s deg" % tuple(fmt(x) for x in final_errors(fl6)))
     t7, t8 = r("fig7_smc_table3"), r("fig8_gsta_table3")
     if t7 and t8:
-        add("On the Table 3 plant SMC and GSTA still fulfil all tasks (Figs. 7, 8)",
-            "both fulfil all tasks (controller's view) with peak thrust < 100 N",
+        add(6, "both fulfil all tasks (controller's view) with peak thrust < 100 N",
             all(fulfils_all(f) and peak_thrust(f) < 100.0 for f in (t7, t8)),
             "final %s / %s deg" % (fmt(final_errors(t7)[1]), fmt(final_errors(t8)[1])))
     k10, k200, k500 = r("fl_table3_kp10"), r("fig9_fl_table3_kp200"), r("fl_table3_kp500")
@@ -168,9 +191,7 @@ def claims(runs):
         ends200, req200, req500 = final_front_back_deg(k200), peak_required(k200), peak_required(k500)
         miss200 = attr(k200, "status") == "completed" and ends200 > 0.5 and req200 > 100.0
         ok500 = fulfils_all(k500) and final_front_back_deg(k500) < 0.5 and req500 <= 100.0
-        add("FL on Table 3: no stable result at k_p = 10, tasks 2-3 missed with infeasible inputs at "
-            "k_p = 200 (Fig. 9), all tasks at k_p = 500",
-            "k_p = 10 failed or a final error > 10 deg; k_p = 200 completed with a final front/back "
+        add(7, "k_p = 10 failed or a final error > 10 deg; k_p = 200 completed with a final front/back "
             "error > 0.5 deg and a required thrust (exact T+, where sigma_min(T) > %g) > 100 N; "
             "k_p = 500 fulfils all tasks, front/back < 0.5 deg, required thrust <= 100 N" % WELL_CONDITIONED,
             fails10 and miss200 and ok500,
@@ -178,30 +199,127 @@ def claims(runs):
             "k_p = 500: front/back %s deg, required thrust %s N"
             % (attr(k10, "status"), fmt(float(attr(k10, "end_time_s")), 4), fmt(ends200), fmt(req200),
                fmt(final_front_back_deg(k500)), fmt(req500)))
-    return out
+    result = []
+    for index, text in enumerate(CLAIM_TEXTS):
+        if index in out:
+            result.append(out[index])
+        else:
+            missing = [n for n in CLAIM_RUNS[index] if runs.get(n) is None]
+            result.append((text, "", None, "no run " + ", ".join(missing)))
+    return result
 
 
-def main():
-    args = [a for a in sys.argv[1:] if a != "--check"]
-    check = "--check" in sys.argv[1:]
-    if len(args) != 1:
-        print(__doc__)
-        return 2
-    folder = args[0]
-    names = ["fig2_smc", "fig3_gsta", "fig4_pid", "fig5_fl_alloc", "fig6_fl_ideal",
+def verdict_word(ok):
+    return {True: "yes", False: "no", None: "not judged"}[ok]
+
+
+def wrap_cell(text, width):
+    return textwrap.wrap(text, width) or [""]
+
+
+def side_by_side(columns, labels, markdown):
+    """One table of the eight claims with a column per folder: verdict and key numbers."""
+    lines = []
+    if markdown:
+        lines.append("| claim | " + " | ".join(labels) + " |")
+        lines.append("|---" * (len(labels) + 1) + "|")
+        for i, text in enumerate(CLAIM_TEXTS):
+            cells = ["**%s**: %s" % (verdict_word(col[i][2]), col[i][3]) for col in columns]
+            lines.append(f"| {i + 1}. {text} | " + " | ".join(cells) + " |")
+        return "\n".join(lines)
+    # A plain-text table for a terminal: about 100 characters wide, cells wrapped.
+    claim_w = 34
+    cell_w = max(24, (100 - claim_w - 3 * len(labels)) // len(labels))
+    rule = "-" * claim_w + "".join("-+-" + "-" * cell_w for _ in labels)
+    lines.append((f"{'claim':<{claim_w}}" + "".join(f" | {lab:<{cell_w}}" for lab in labels)).rstrip())
+    lines.append(rule)
+    for i, text in enumerate(CLAIM_TEXTS):
+        cells = [wrap_cell(f"{i + 1}. {text}", claim_w)]
+        cells += [wrap_cell("%s: %s" % (verdict_word(col[i][2]).upper(), col[i][3]), cell_w)
+                  for col in columns]
+        for row in range(max(len(c) for c in cells)):
+            parts = [c[row] if row < len(c) else "" for c in cells]
+            lines.append(f"{parts[0]:<{claim_w}}" +
+                         "".join(f" | {p:<{cell_w}}" for p in parts[1:]).rstrip())
+        lines.append(rule)
+    held = ["%s: %d of %d hold" % (lab, sum(c[2] is True for c in col), len(col))
+            for lab, col in zip(labels, columns)]
+    lines.append("; ".join(held))
+    return "\n".join(lines)
+
+
+RUN_NAMES = ("fig2_smc", "fig3_gsta", "fig4_pid", "fig5_fl_alloc", "fig6_fl_ideal",
              "fig7_smc_table3", "fig8_gsta_table3", "fig9_fl_table3_kp200",
-             "fl_table3_kp10", "fl_table3_kp500"]
-    runs = {n: load(folder, n) for n in names}
-    if not any(runs.values()):
-        print(f"paper_claims.py: no study runs in {folder}", file=sys.stderr)
-        return 2
+             "fl_table3_kp10", "fl_table3_kp500")
 
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(
+        prog="paper_claims.py",
+        description="The paper's eight claims of Section 5 judged on folders of study runs "
+                    "(scripts/reproduce_paper.sh). One folder: the claims table and the "
+                    "per-run tables. Several folders: one table of the claims with a column "
+                    "per folder (verdict and key numbers).",
+        epilog="Exit codes: 0 written (with --check: and every claim holds in every folder); "
+               "1 with --check: a claim does not hold or cannot be judged (a run it needs is "
+               "missing); 2 bad arguments or a folder without any study run.")
+    parser.add_argument("folders", metavar="FOLDER", nargs="+",
+                        help="a folder of study runs (results/paper/fast, ...)")
+    parser.add_argument("--label", action="append", metavar="NAME",
+                        help="column heading of a folder in the side-by-side table, once per "
+                             "folder in order (default: the folder names)")
+    parser.add_argument("--table", action="store_true",
+                        help="only the side-by-side table, also for one folder (the default "
+                             "for several)")
+    parser.add_argument("--markdown", action="store_true",
+                        help="the side-by-side table as markdown instead of plain text")
+    parser.add_argument("--check", action="store_true",
+                        help="exit 1 unless every claim holds in every folder")
+    args = parser.parse_args(argv)
+    if args.label is not None and len(args.label) != len(args.folders):
+        parser.error(f"--label given {len(args.label)} times for {len(args.folders)} folders "
+                     "(one per folder, in order)")
+    return args
+
+
+def load_folder(folder):
+    """The study runs of a folder by name, or None when it holds none of them."""
+    runs = {n: load(folder, n) for n in RUN_NAMES}
+    return runs if any(runs.values()) else None
+
+
+def check_status(verdicts, label):
+    """0 when every claim holds, else 1 with the claims that do not on stderr."""
+    failing = [(i, v) for i, v in enumerate(verdicts) if v[2] is not True]
+    for i, (text, _, ok, numbers) in failing:
+        print(f"paper_claims.py: {label}: claim {i + 1} {verdict_word(ok)}: {text} ({numbers})",
+              file=sys.stderr)
+    return 1 if failing else 0
+
+
+def main(argv=None):
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    loaded = []
+    for folder in args.folders:
+        runs = load_folder(folder)
+        if runs is None:
+            print(f"paper_claims.py: no study runs in {folder}", file=sys.stderr)
+            return 2
+        loaded.append(runs)
+    labels = args.label or list(args.folders)
+    if len(loaded) > 1 or args.table:
+        columns = [claims(runs) for runs in loaded]
+        print(side_by_side(columns, labels, args.markdown))
+        if not args.check:
+            return 0
+        return max(check_status(col, lab) for col, lab in zip(columns, labels))
+    runs = loaded[0]
     verdicts = claims(runs)
     print("### The paper's claims\n")
     print("| claim | criterion | reproduced? | numbers |")
     print("|---|---|---|---|")
     for text, criterion, ok, numbers in verdicts:
-        print(f"| {text} | {criterion} | {'**yes**' if ok else '**no**'} | {numbers} |")
+        print(f"| {text} | {criterion} | **{verdict_word(ok)}** | {numbers} |")
     print()
 
     print("### Per run\n")
@@ -278,7 +396,7 @@ def main():
         sp = f["/tasks/centre_pose/setpoint"][-1]
         print(f"| {n} | {fmt(p[0], 4)}, {fmt(p[1], 4)}, {fmt(p[2], 4)} "
               f"| {fmt(float(np.linalg.norm(p[:3] - sp[:3])))} |")
-    return 0
+    return check_status(verdicts, labels[0]) if args.check else 0
 
 
 if __name__ == "__main__":
