@@ -1,35 +1,54 @@
 #!/usr/bin/env bash
-# Reruns the simulation study of the paper's Section 5 (scenarios/paper/): every run, its
-# six-panel figure (scripts/plot_run.py) and one summary table of metrics for all runs
-# (aiauv-sim summary), into one folder.
+# Reruns the simulation study of the paper's Section 5 on both scenario sets, scenarios/paper/
+# (the nominal set: CG = CB, the literal reading of Table 1) and scenarios/paper_restoring/ (the
+# restoring set: CB 6 cm above CG): every run, its six-panel figure (scripts/plot_run.py), one
+# summary table of metrics per set (aiauv-sim summary) and the verdicts on the paper's eight
+# claims (scripts/paper_claims.py).
 #
-#   scripts/reproduce_paper.sh               # the fast variants (*_fast.yaml), ~10 s on 2 cores
-#   scripts/reproduce_paper.sh --reference   # fixed-step RK4 at 1e-4 s as in the paper, ~4 min on 2 cores
-#   scripts/reproduce_paper.sh --set paper_restoring   # the same study, CB above CG
+#   scripts/reproduce_paper.sh               # both sets, fast variants (*_fast.yaml), ~20 s on 2 cores
+#   scripts/reproduce_paper.sh --reference   # both sets, fixed-step RK4 at 1e-4 s as in the paper, ~7 min
+#   scripts/reproduce_paper.sh --set paper_restoring   # one set
 #   scripts/reproduce_paper.sh --only 'fig2*' --out /tmp/study
 #
 # Options:
 #   --reference     the RK4 1e-4 s scenarios instead of the fast ones
-#   --set NAME      the scenario set: paper (default, scenarios/paper/: CG = CB, the literal
-#                   reading) or paper_restoring (scenarios/paper_restoring/: CB above CG)
-#   --out DIR       output folder (default results/NAME; the fast set goes to DIR/fast)
+#   --set NAME      only one set: paper (scenarios/paper/) or paper_restoring
+#                   (scenarios/paper_restoring/); without it both sets run, in one pool of jobs
+#   --out DIR       output folder; relative to the current directory. With --set: the set's
+#                   runs go into DIR itself; without: into DIR/paper and DIR/paper_restoring.
+#                   Default: results/NAME/fast for the fast variants, results/NAME for
+#                   --reference, under the current directory (not the repository)
 #   --jobs N        runs in parallel (default: the number of cores)
 #   --only GLOB     only the scenarios whose name matches (e.g. 'fig[2-4]*')
-#   --bin PATH      the aiauv-sim binary (default build/aiauv-sim)
-#   --no-plots      skip the figures (no Python needed)
+#   --bin PATH      the aiauv-sim binary, relative to the current directory or a command name
+#                   on PATH (default: build/aiauv-sim of this repository)
+#   --no-plots      skip the figures
 #
-# A run that ends as `failed` (a controller that goes unstable, which the paper reports for
-# feedback linearisation at k_p = 10 on the Table 3 plant) is a result, not an error: its file,
-# figure and summary row are written like the others. The script exits 1 only when a run could
-# not produce a file at all (bad input, output error) or a figure or the summary failed.
+# What it prints: a progress line per run; the total time; the paper's eight claims in one table
+# with a column per set (claim | nominal set | restoring set), each cell the verdict (YES or NO,
+# "not judged" when --only left out a run the claim needs) and the claim's key numbers; then
+# where each set's runs (*.h5), figures (*.png), per-run summary (summary.md, summary.csv) and
+# claims report with every table of scripts/paper_claims.py (claims.md) are. With --set, the
+# set's summary table follows. On the nominal set three claims do not hold (SMC pitch offset,
+# FL with allocation, FL on Table 3; docs/paper-reproduction.md), on the restoring set all eight
+# do. The claims need h5py and numpy in /usr/bin/python3, the figures matplotlib as well
+# (bash scripts/setup.sh installs them); without them both are skipped with a note.
+#
+# Exit codes: 0 every run produced its file (and the figures, summaries and claims were written):
+# a claim that does not hold, or a run that ends as `failed` (a controller that goes unstable,
+# as feedback linearisation with allocation does on the nominal set), is a result, not an error;
+# its file, figure and summary row are written like the others. 1 a run could not produce a file
+# at all (bad input, output error: its log is printed) or a figure, a summary or the claims
+# failed. 2 bad options, an unknown set, no scenario matching --only, or no simulator.
 set -euo pipefail
 export LC_ALL=C  # printf's %f and awk's numbers agree on the decimal point
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-cd "$root"
+caller=$PWD  # --out, --bin and the default results/ are relative to where the user stands
 
 set_kind=fast
-set_name=paper
+sets=(paper paper_restoring)
+one_set=""
 out=""
 jobs=$(nproc 2>/dev/null || echo 2)
 only="*"
@@ -37,108 +56,205 @@ bin="$root/build/aiauv-sim"
 plots=1
 python=/usr/bin/python3  # Debian's, with h5py, numpy and matplotlib (scripts/setup.sh)
 
+usage_error() { echo "reproduce_paper.sh: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --reference) set_kind=reference ;;
-    --set) set_name=$2; shift ;;
-    --out) out=$2; shift ;;
-    --jobs) jobs=$2; shift ;;
-    --only) only=$2; shift ;;
-    --bin) bin=$2; shift ;;
+    --set|--out|--jobs|--only|--bin)
+      [ $# -ge 2 ] || usage_error "$1 needs a value (see --help)"
+      case "$1" in
+        --set) one_set=$2 ;;
+        --out) out=$2 ;;
+        --jobs) jobs=$2 ;;
+        --only) only=$2 ;;
+        --bin) bin=$2 ;;
+      esac
+      shift ;;
     --no-plots) plots=0 ;;
-    -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "reproduce_paper.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) usage_error "unknown option '$1' (see --help)" ;;
   esac
   shift
 done
 
-case "$set_name" in
-  paper|paper_restoring) ;;
-  *) echo "reproduce_paper.sh: unknown set '$set_name' (paper or paper_restoring)" >&2; exit 2 ;;
-esac
-[ -x "$bin" ] || { echo "reproduce_paper.sh: no simulator at $bin (build it first: cmake --build build -j2)" >&2; exit 2; }
-if [ -z "$out" ]; then
-  out=results/$set_name
-  [ "$set_kind" = fast ] && out=results/$set_name/fast
+if [ -n "$one_set" ]; then
+  case "$one_set" in
+    paper|paper_restoring) sets=("$one_set") ;;
+    *) usage_error "unknown set '$one_set' (paper or paper_restoring)" ;;
+  esac
 fi
-mkdir -p "$out"
-out=$(cd "$out" && pwd)
-rm -f "$out/summary.md" "$out/summary.csv"  # never show an earlier study's table
+[[ $jobs =~ ^[1-9][0-9]*$ ]] || usage_error "--jobs needs a positive whole number, not '$jobs'"
+# A relative --bin is the caller's; a bare name is looked up on PATH.
+case "$bin" in
+  /*) ;;
+  */*) bin="$caller/$bin" ;;
+  *) bin=$(command -v "$bin" || echo "$bin") ;;
+esac
+[ -x "$bin" ] || usage_error "no simulator at $bin (build it first: cmake --build build -j2)"
+case "$out" in
+  "") ;;
+  /*) ;;
+  *) out="$caller/$out" ;;
+esac
 
-scenarios=()
-for f in scenarios/"$set_name"/*.yaml; do
-  name=$(basename "$f" .yaml)
-  case "$name" in *_fast) is_fast=1 ;; *) is_fast=0 ;; esac
-  if { [ "$set_kind" = fast ] && [ $is_fast = 1 ]; } || { [ "$set_kind" = reference ] && [ $is_fast = 0 ]; }; then
-    # shellcheck disable=SC2053
-    [[ $name == $only ]] && scenarios+=("$f")
+# The output folder of each set (index as in sets).
+dirs=()
+for s in "${sets[@]}"; do
+  if [ -n "$out" ] && [ -n "$one_set" ]; then
+    d=$out
+  elif [ -n "$out" ]; then
+    d=$out/$s
+  else
+    d=$caller/results/$s
+    [ "$set_kind" = fast ] && d=$d/fast
   fi
+  mkdir -p "$d/logs"
+  d=$(cd "$d" && pwd)
+  rm -f "$d/summary.md" "$d/summary.csv" "$d/claims.md"  # never show an earlier study's tables
+  dirs+=("$d")
 done
-[ ${#scenarios[@]} -gt 0 ] || { echo "reproduce_paper.sh: no scenario matches '$only'" >&2; exit 2; }
+# A path as the user would type it: relative when it lies under the current directory.
+shown() { case "$1" in "$caller"/*) echo "${1#"$caller"/}" ;; *) echo "$1" ;; esac; }
+label_of() { case "$1" in paper) echo "nominal set" ;; paper_restoring) echo "restoring set" ;; esac; }
 
-echo "$set_name study ($set_kind set): ${#scenarios[@]} runs, $jobs at a time, into $out"
-start=$(date +%s)
+cd "$root"
+# The scenarios of each set as "set index, scenario file" pairs.
+pairs=()
+count=0
+for i in "${!sets[@]}"; do
+  for f in scenarios/"${sets[$i]}"/*.yaml; do
+    name=$(basename "$f" .yaml)
+    case "$name" in *_fast) is_fast=1 ;; *) is_fast=0 ;; esac
+    if { [ "$set_kind" = fast ] && [ $is_fast = 1 ]; } || { [ "$set_kind" = reference ] && [ $is_fast = 0 ]; }; then
+      # shellcheck disable=SC2053
+      if [[ $name == $only ]]; then pairs+=("$i" "$f"); count=$((count + 1)); fi
+    fi
+  done
+done
+[ $count -gt 0 ] || usage_error "no scenario matches '$only'"
 
-# One run: its output file, its log, its exit code in $out/logs.
-mkdir -p "$out/logs"
+echo "paper study ($set_kind variants), ${sets[*]}: $count runs, $jobs at a time"
+for i in "${!sets[@]}"; do echo "  ${sets[$i]} into $(shown "${dirs[$i]}")"; done
+start=$(date +%s.%N)
+
+# One run: its output file, its log and its exit code in the set's folder.
 run_one() {
-  local f=$1 bin=$2 out=$3 name
+  local f=$1 out=$2 set=$3 name t0 rc
   name=$(basename "$f" .yaml)
-  local t0 rc
   t0=$(date +%s.%N)
   # No file of an earlier study may stand in for this run's (a run that exits 3 or 4 writes none).
   rm -f "$out/$name.h5" "$out/$name.png"
   set +e
-  "$bin" run "$f" -o "$out/$name.h5" -q > "$out/logs/$name.log" 2>&1
+  "$AIAUV_STUDY_BIN" run "$f" -o "$out/$name.h5" -q > "$out/logs/$name.log" 2>&1
   rc=$?
   set -e
   echo "$rc" > "$out/logs/$name.rc"
-  printf '  %-28s exit %d  %6.1f s wall\n' "$name" "$rc" "$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')"
+  printf '  %-44s exit %d  %6.1f s wall\n' "$set/$name" "$rc" \
+    "$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')"
 }
 export -f run_one
+export AIAUV_STUDY_BIN=$bin
 # Longest first, so that no long run starts last: the fixed-step RK4 runs (the GSTA's in the
-# fast set) before the CVODE ones; the summary keeps the alphabetical order.
-run_order=()
-for f in "${scenarios[@]}"; do grep -q 'method: *rk4' "$f" && run_order+=("$f"); done
-for f in "${scenarios[@]}"; do grep -q 'method: *rk4' "$f" || run_order+=("$f"); done
-printf '%s\n' "${run_order[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one "$@"' _ {} "$bin" "$out" || true
+# fast set) before the CVODE ones, of both sets in one pool; the summaries keep the
+# alphabetical order.
+order=()
+for pass in rk4 other; do
+  for ((k = 0; k < ${#pairs[@]}; k += 2)); do
+    i=${pairs[k]} f=${pairs[k + 1]}
+    if grep -q 'method: *rk4' "$f"; then is_rk4=1; else is_rk4=0; fi
+    if { [ $pass = rk4 ] && [ $is_rk4 = 1 ]; } || { [ $pass = other ] && [ $is_rk4 = 0 ]; }; then
+      order+=("$f" "${dirs[$i]}" "${sets[$i]}")
+    fi
+  done
+done
+printf '%s\n' "${order[@]}" | xargs -P "$jobs" -n 3 -d '\n' bash -c 'run_one "$@"' _ || true
 
 status=0
-files=()
-for f in "${scenarios[@]}"; do
-  name=$(basename "$f" .yaml)
-  rc=$(cat "$out/logs/$name.rc" 2>/dev/null || echo none)
-  # 0 completed, 1 failed (the controller went unstable), 130 interrupted: each leaves a file.
-  if { [ "$rc" = 0 ] || [ "$rc" = 1 ] || [ "$rc" = 130 ]; } && [ -f "$out/$name.h5" ]; then
-    files+=("$out/$name.h5")
-    [ "$rc" = 0 ] || echo "  note: $name ended with exit code $rc (see $out/logs/$name.log)"
-  else
-    echo "  error: $name produced no output (exit $rc):" >&2
-    sed 's/^/    /' "$out/logs/$name.log" >&2
-    status=1
-  fi
+all_files=()
+set_files=()  # per set: its files, one line each
+for i in "${!sets[@]}"; do
+  files=""
+  for ((k = 0; k < ${#pairs[@]}; k += 2)); do
+    [ "${pairs[k]}" = "$i" ] || continue
+    d=${dirs[$i]} name=$(basename "${pairs[k + 1]}" .yaml)
+    rc=$(cat "$d/logs/$name.rc" 2>/dev/null || echo none)
+    # 0 completed, 1 failed (the controller went unstable), 130 interrupted: each leaves a file.
+    if { [ "$rc" = 0 ] || [ "$rc" = 1 ] || [ "$rc" = 130 ]; } && [ -f "$d/$name.h5" ]; then
+      all_files+=("$d/$name.h5")
+      files+="$d/$name.h5"$'\n'
+      [ "$rc" = 0 ] || echo "  note: ${sets[$i]}/$name ended with exit code $rc (see $(shown "$d/logs/$name.log"))"
+    else
+      echo "  error: ${sets[$i]}/$name produced no output (exit $rc):" >&2
+      sed 's/^/    /' "$d/logs/$name.log" >&2
+      status=1
+    fi
+  done
+  set_files+=("$files")
 done
 
-if [ $plots = 1 ] && [ ${#files[@]} -gt 0 ]; then
-  if "$python" -c 'import h5py, numpy, matplotlib' 2>/dev/null; then
+have_python=0
+"$python" -c 'import h5py, numpy' 2>/dev/null && have_python=1
+drew=0
+if [ $plots = 1 ] && [ ${#all_files[@]} -gt 0 ]; then
+  if [ $have_python = 1 ] && "$python" -c 'import matplotlib' 2>/dev/null; then
     # One plotting process per job, each drawing its share (matplotlib's import costs about as
     # much as a figure).
-    per_job=$(( (${#files[@]} + jobs - 1) / jobs ))
-    printf '%s\n' "${files[@]}" | xargs -P "$jobs" -n "$per_job" -d '\n' \
+    per_job=$(( (${#all_files[@]} + jobs - 1) / jobs ))
+    printf '%s\n' "${all_files[@]}" | xargs -P "$jobs" -n "$per_job" -d '\n' \
       "$python" scripts/plot_run.py --each > /dev/null || status=1
+    drew=1
   else
     echo "  figures skipped: $python lacks h5py, numpy or matplotlib (bash scripts/setup.sh installs them)" >&2
   fi
 fi
 
-if [ ${#files[@]} -gt 0 ]; then
-  "$bin" summary "${files[@]}" --csv "$out/summary.csv" > "$out/summary.md" || status=1
+# Per set: the summary table and the full claims report (in the background, in parallel).
+judged=()   # the folders with runs, for the claims table
+labels=()
+pids=()
+for i in "${!sets[@]}"; do
+  [ -n "${set_files[$i]}" ] || continue
+  d=${dirs[$i]}
+  mapfile -t files < <(printf '%s' "${set_files[$i]}")
+  "$bin" summary "${files[@]}" --csv "$d/summary.csv" > "$d/summary.md" 2> "$d/logs/summary.err" &
+  pids+=($!)
+  if [ $have_python = 1 ]; then
+    "$python" scripts/paper_claims.py "$d" > "$d/claims.md" 2> "$d/logs/claims.err" &
+    pids+=($!)
+    judged+=("$d")
+    labels+=(--label "$(label_of "${sets[$i]}")")
+  fi
+done
+claims_table=""
+if [ ${#judged[@]} -gt 0 ]; then
+  claims_table=$("$python" scripts/paper_claims.py --table "${judged[@]}" "${labels[@]}") || status=1
+elif [ ${#all_files[@]} -gt 0 ]; then
+  echo "  claims skipped: $python lacks h5py or numpy (bash scripts/setup.sh installs them)" >&2
 fi
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+for d in "${dirs[@]}"; do
+  for what in summary claims; do
+    if [ -s "$d/logs/$what.err" ]; then sed 's/^/  /' "$d/logs/$what.err" >&2; fi
+  done
+done
 
 echo
-echo "done in $(( $(date +%s) - start )) s:"
-echo "  runs     $out/*.h5"
-[ $plots = 1 ] && echo "  figures  $out/*.png"
-echo "  summary  $out/summary.md  (markdown)  and  $out/summary.csv"
-[ -f "$out/summary.md" ] && { echo; cat "$out/summary.md"; }
+echo "done in $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s (${#all_files[@]} of $count runs wrote their file)"
+if [ -n "$claims_table" ]; then
+  echo
+  echo "The paper's claims (scripts/paper_claims.py; criteria and every table in each set's claims.md):"
+  echo
+  echo "$claims_table"
+fi
+echo
+echo "Per-run summaries (summary.md: markdown, summary.csv), claims reports, runs and figures:"
+for i in "${!sets[@]}"; do
+  [ -n "${set_files[$i]}" ] || continue
+  printf '  %-14s %s/  summary.md  summary.csv  claims.md  *.h5%s\n' "$(label_of "${sets[$i]}")" \
+    "$(shown "${dirs[$i]}")" "$([ $drew = 1 ] && echo '  *.png')"
+done
+if [ -n "$one_set" ] && [ -f "${dirs[0]}/summary.md" ]; then
+  echo
+  cat "${dirs[0]}/summary.md"
+fi
 exit $status

@@ -75,16 +75,18 @@ foreach(scenario ${AIAUV_VMS_SCENARIOS})
   aiauv_test_timeout(vms_regression_${name} 600)
 endforeach()
 
-# The restoring set reproduces all eight claims (fast variants, ~1 min on 2 cores).
+# The paper's claims both ways on one run of the main job (both fast sets, ~20 s on 2 cores):
+# paper_claims.py --check exits 0 on the restoring set, 1 on the nominal set.
 add_test(NAME paper_restoring_claims
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restoring_claims.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_restoring_claims PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(paper_restoring_claims 900)
 
-# The paper-study script itself (scripts/reproduce_paper.sh), on one fast run.
+# The paper-study script itself (scripts/reproduce_paper.sh), on the fast fig2_smc run of each
+# set, from another working directory.
 add_test(NAME reproduce_paper_script
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_paper.sh $<TARGET_FILE:aiauv-sim>
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_paper.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 aiauv_test_timeout(reproduce_paper_script 300)
 
