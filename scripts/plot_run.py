@@ -8,7 +8,7 @@ the order of the controller's stack. For the paper's stack this is the layout of
 
     (a) centre_pose x, y, z               (b) centre_pose roll, pitch, yaw
     (c) front_orientation pitch, yaw      (d) back_orientation pitch, yaw
-    (e) thruster forces, with +-limits    (f) joint torques
+    (e) thruster forces                   (f) joint torques
 
 A task panel shows the task value /tasks/<name>/value (solid) against the filtered reference
 /tasks/<name>/reference (dashed) and the raw set-point /tasks/<name>/setpoint (thin dotted),
@@ -18,7 +18,15 @@ docs/output.md); files written before those attributes existed fall back to the 
 as provenance. A run without tasks (open loop) shows the base position and orientation and the
 base's linear and angular velocity instead. The thrust panel of an ideal-actuation run (nothing
 allocated, /actuators/thrust is zero) draws /actuators/thrust_required, the thrusts the
-commanded force would need. Angles are stored in rad and drawn in degrees.
+commanded force would need. Angles are stored in rad and drawn in degrees; orientation angles
+(every radian component of a task but a joint_configuration, and the base's Euler angles) are
+unwrapped, so that a run that rolls over draws a continuous curve instead of a bar between
++-180 deg (continuous_angles; the stored error stays wrapped, as the controller sees it).
+
+The thrust panel is scaled to the data. A limit (/model/thrust_limits) within or near the data
+(at most LIMIT_NEAR = 1.5 times the peak) is drawn dashed at +-limit and named in the legend; a
+limit far above the data is named "off scale" in the panel's corner. --thrust-scale limits
+scales the axis to hold the limits instead.
 
 Several runs are overlaid in one figure: each run one colour, each component one line style;
 the value of every run and the set-point of the first. The legend names the runs by their file
@@ -26,7 +34,8 @@ names, or by --label (one per run, in order).
 
 Usage:
     /usr/bin/python3 scripts/plot_run.py RUN.h5 [RUN2.h5 ...] [-o FIG.png] [--label NAME ...]
-                                         [--tmin S] [--tmax S] [--dpi N] [--fit-thrust]
+                                         [--tmin S] [--tmax S] [--dpi N]
+                                         [--thrust-scale data|limits]
     /usr/bin/python3 scripts/plot_run.py --each RUN.h5 [RUN2.h5 ...]   # RUN.png beside each
 
 --each draws one figure per run instead of overlaying them, each next to its run file, in one
@@ -296,6 +305,54 @@ def display_unit(unit):
     return unit, 1.0
 
 
+def unwrap(column):
+    """An angle series [rad] made continuous: np.unwrap over its finite samples (a jump of more
+    than pi between two samples is taken as a wrap at +-pi, not as motion)."""
+    out = np.array(column, dtype=float)
+    finite = np.isfinite(out)
+    if finite.sum() > 1:
+        out[finite] = np.unwrap(out[finite])
+    return out
+
+
+def first_finite(column):
+    finite = np.flatnonzero(np.isfinite(column))
+    return column[finite[0]] if finite.size else None
+
+
+def continuous_angles(series, columns):
+    """Orientation angles of a Series drawn without the jumps of +-pi wrapping, in place.
+
+    The task value and value_plant are Euler angles of a rotation, stored in [-pi, pi]: a run
+    that rolls over would draw a solid bar between +-180 deg. Each of value, value_plant,
+    reference and set-point is unwrapped (the reference filter and the task error take the short
+    way across +-pi, so an unwrapped set-point step is the step the controller follows), then
+    moved by whole turns onto the branch of the reference (else the set-point, else the value)
+    at its first sample, so that the curves of one component start together. The stored error
+    (/tasks/<name>/error) stays wrapped: it is the error the controller acts on."""
+    names = ("reference", "setpoint", "value", "value_plant")
+    for c in columns:
+        present = [n for n in names
+                   if getattr(series, n) is not None and c < getattr(series, n).shape[1]]
+        for n in present:
+            getattr(series, n)[:, c] = unwrap(getattr(series, n)[:, c])
+        anchor = next((first_finite(getattr(series, n)[:, c]) for n in present
+                       if first_finite(getattr(series, n)[:, c]) is not None), None)
+        if anchor is None:
+            continue
+        for n in present:
+            start = first_finite(getattr(series, n)[:, c])
+            if start is not None:
+                turns = round((anchor - start) / (2.0 * math.pi))
+                getattr(series, n)[:, c] += 2.0 * math.pi * turns
+
+
+def is_orientation(task_type, unit):
+    """Whether a task component is an orientation angle (wrapped): a radian component of any
+    task but joint_configuration (joint angles are not wrapped), as aiauv-sim summary reads it."""
+    return unit == "rad" and task_type != "joint_configuration"
+
+
 class Run:
     """One run file read for plotting: its task panels (or the base's), its actuators."""
 
@@ -360,6 +417,8 @@ class Run:
                 take = lambda d: None if d is None else d[:, cols]  # noqa: E731
                 series = Series(take(data["value"]), take(data["reference"]),
                                 take(data["setpoint"]), take(data["value_plant"]))
+                if is_orientation(task_type, unit):
+                    continuous_angles(series, range(len(cols)))
                 spec = PanelSpec(("task", name, unit), title, [names[c] for c in cols], unit)
                 self.panels.append((spec, series, guessed))
         return bool(tasks)
@@ -378,8 +437,10 @@ class Run:
                  "rad/s", None if velocity is None else velocity[:, 3:6])):
             if data is not None and data.shape[1] != len(names):
                 data = None
-            self.panels.append((PanelSpec((key,), title, list(names), unit), Series(data),
-                                False))
+            series = Series(data)
+            if key == "base_orientation" and data is not None:
+                continuous_angles(series, range(data.shape[1]))
+            self.panels.append((PanelSpec((key,), title, list(names), unit), series, False))
 
     def read_actuators(self, f, window):
         required = window.cut(read_array(f, "/actuators/thrust_required"))
@@ -516,20 +577,29 @@ def plot_panel(ax, spec, entries, overlay):
     widen_flat_axis(ax, 1.0 if unit in ("deg", "deg/s") else 0.1)
 
 
-def plot_actuator_panel(ax, entries, title, what, unit, limits=None, fit_to_data=False,
+# A limit is drawn when it is within or near the data: at most LIMIT_NEAR times the peak.
+LIMIT_NEAR = 1.5
+# Room above the data for the panel's legend, as a factor of the axis' span.
+HEADROOM = 1.3
+
+
+def plot_actuator_panel(ax, entries, title, what, unit, limits=None, scale_to_limits=False,
                         missing_what="", overlay=False):
-    """entries: (run, data N x k or None, channel names, colour) per run."""
+    """entries: (run, data N x k or None, channel names, colour) per run. The axis is scaled to
+    the data, with the +-limits dashed where they are within or near it and named in a note
+    where they are off scale (scale_to_limits: the axis holds every limit). Returns whether a
+    limit line was drawn."""
     ax.set_title(f"{title} [{unit}]")
     ax.set_ylabel(f"{what} [{unit}]")
     present = [(run, data, names, colour) for run, data, names, colour in entries
                if data is not None]
     if not present:
         note(ax, f"{missing_what} not in this run")
-        return
+        return False
     if all(data.shape[1] == 0 for _, data, _, _ in present):
         note(ax, f"no {missing_what.split('/')[-1].replace('_', ' ')} channels in this robot")
-        return
-    peak = 0.0
+        return False
+    peak, low, high = 0.0, 0.0, 0.0
     for run, data, names, colour in present:
         if overlay:
             for column in range(data.shape[1]):
@@ -540,39 +610,59 @@ def plot_actuator_panel(ax, entries, title, what, unit, limits=None, fit_to_data
         finite = data[np.isfinite(data)]
         if finite.size:
             peak = max(peak, float(np.max(np.abs(finite))))
+            low, high = min(low, float(finite.min())), max(high, float(finite.max()))
+    levels = np.array([])
     if limits is not None and limits.size:
         levels = np.unique(np.abs(limits[np.isfinite(limits) & (limits > 0)]))
-        off_scale = bool(fit_to_data and levels.size and peak < float(levels.max()))
-        for level in levels:
-            suffix = " (off scale)" if off_scale and level > peak * 1.15 else ""
-            ax.axhline(level, color="crimson", linestyle="--", linewidth=1.1,
-                       label=f"±{level:g} {unit} limit{suffix}")
-            ax.axhline(-level, color="crimson", linestyle="--", linewidth=1.1)
-        if levels.size:
-            top = float(levels.max())
-            if fit_to_data and peak < top:
-                span = peak * 1.15 if peak > 0 else 1.0
-                ax.set_ylim(-span, span)
-            else:
-                span = max(top, peak) * 1.4  # headroom for the legend above the limit
-                ax.set_ylim(-span, span)
-    else:
+    near = [float(x) for x in levels if scale_to_limits or x <= LIMIT_NEAR * peak]
+    far = [float(x) for x in levels if float(x) not in near]
+    for level in near:
+        ax.axhline(level, color="crimson", linestyle="--", linewidth=1.1,
+                   label=f"±{level:g} {unit} limit")
+        ax.axhline(-level, color="crimson", linestyle="--", linewidth=1.1)
+    if far:  # top left, in the room kept above the data; the legend goes top right
+        shown = ", ".join(f"±{x:g}" for x in far)
+        ax.text(0.01, 0.97, f"{shown} {unit} limit{'s' if len(far) > 1 else ''} off scale",
+                transform=ax.transAxes, ha="left", va="top", fontsize=8.5, color="crimson",
+                bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.5))
+    if levels.size == 0:  # nothing to compare with (joint torques): matplotlib's scale
         widen_flat_axis(ax, 1.0)
+    elif peak > 0 or near:
+        # From zero to the data on each side, and to a drawn limit on a side the data reach
+        # (the whole +-limit when the axis is to hold the limits); room above for the legend.
+        top = max(near, default=0.0)
+        if scale_to_limits:
+            low, high = min(low, -top), max(high, top)
+        elif top > 0:
+            low = -top if low < 0 else low
+            high = top if high > 0 else high
+        span = high - low
+        ax.set_ylim(low - 0.08 * span, high + (HEADROOM - 1.0) * span)
+    else:
+        ax.set_ylim(-1.0, 1.0)
     if peak == 0.0:
         ax.text(0.5, 0.3, "all zero in this run", transform=ax.transAxes, ha="center",
                 fontsize=10, color="0.35", style="italic")
     if ax.get_legend_handles_labels()[0]:
-        ax.legend(loc="best", fontsize=7.5, ncol=4, framealpha=0.85, handlelength=1.5,
-                  columnspacing=1.0)
+        ax.legend(loc="upper right" if levels.size else "best", fontsize=7.5, ncol=4,
+                  framealpha=0.85, handlelength=1.5, columnspacing=1.0)
+    return bool(near)
 
 
 # --------------------------------------------------------------------------- the figure
 
 
+# The longest status message a title shows (about two lines of the figure's width).
+MESSAGE_CHARS = 240
+# The figure title's line width in characters and the height of one of its lines [in].
+TITLE_CHARS = 140
+TITLE_LINE_IN = 0.22
+
+
 def build_title(run_path, f):
     parts = [Path(run_path).stem]
     name = root_attr(f, "scenario_name")
-    if name:
+    if name and name != parts[0]:
         parts.append(f"scenario {name}")
     controller = root_attr(f, "controller")
     if controller:
@@ -589,10 +679,11 @@ def build_title(run_path, f):
                 except (TypeError, ValueError):
                     pass
             if message:
-                # Solver messages can be long (CVODE repeats its warnings): the first clause.
-                message = message.split(";")[0]
-                if len(message) > 90:
-                    message = message[:87] + "..."
+                # Solver messages can be long (CVODE repeats its warnings): the first clause,
+                # whole (the title wraps); only a clause beyond three lines is shortened.
+                message = message.split(";")[0].strip()
+                if len(message) > MESSAGE_CHARS:
+                    message = message[:MESSAGE_CHARS - 3].rsplit(" ", 1)[0] + " ..."
                 text += f" ({message})"
         parts.append(text)
     return "  |  ".join(parts), (status not in (None, "completed"))
@@ -642,11 +733,11 @@ def make_figure(runs, args):
                     else f"{forces} (ideal runs: required)" if any_required
                     else forces)
     limits = next((r.limits for r in runs if r.limits is not None), None)
-    plot_actuator_panel(flat[len(specs)],
-                        [(r, r.thrust, r.thruster_names, c) for r, c in zip(runs, colours)],
-                        lettered(len(specs), thrust_title), what, units, limits=limits,
-                        fit_to_data=args.fit_thrust, missing_what=runs[0].thrust_source,
-                        overlay=overlay)
+    with_limits = plot_actuator_panel(
+        flat[len(specs)], [(r, r.thrust, r.thruster_names, c) for r, c in zip(runs, colours)],
+        lettered(len(specs), thrust_title), what, units, limits=limits,
+        scale_to_limits=args.thrust_scale == "limits", missing_what=runs[0].thrust_source,
+        overlay=overlay)
     plot_actuator_panel(flat[len(specs) + 1],
                         [(r, r.torque, r.joint_names, c) for r, c in zip(runs, colours)],
                         lettered(len(specs) + 1, "Joint torques"), "torque", "N m",
@@ -671,11 +762,12 @@ def make_figure(runs, args):
         abnormal = any(r.abnormal for r in runs)
     else:
         title, abnormal = runs[0].title, runs[0].abnormal
-    title = textwrap.fill(title, width=140)  # a long status message must not run off the page
+    # A long status message must not run off the page: the title wraps, and the legend and
+    # the panels move down by its extra lines.
+    title = textwrap.fill(title, width=TITLE_CHARS, break_on_hyphens=False)
     fig.suptitle(title, fontsize=13 if not overlay else 11,
                  color="crimson" if abnormal else "black", y=0.995)
-    with_limits = limits is not None and any(r.thrust is not None for r in runs) and \
-        bool(np.any(limits > 0))
+    height_in = fig.get_size_inches()[1]
     any_task = any(r.has_tasks for r in runs)
     if overlay:
         handles = [Line2D([], [], color=c, linewidth=2.5, label=r.label)
@@ -688,14 +780,16 @@ def make_figure(runs, args):
         with_truth = any(s.value_plant is not None for _, s, _ in runs[0].panels)
         handles = style_legend_handles(with_limits, with_truth, with_reference=any_task)
     if handles:
+        legend_top_in = 0.13 + TITLE_LINE_IN * (title.count("\n") + 1)
         fig.legend(handles=handles, loc="upper center", ncol=min(len(handles), 8),
-                   fontsize=9.5, frameon=False, bbox_to_anchor=(0.5, 1 - 0.035 * 3 / nrows),
-                   handlelength=2.8)
+                   fontsize=9.5, frameon=False,
+                   bbox_to_anchor=(0.5, 1 - legend_top_in / height_in), handlelength=2.8)
     title_lines = [max(flat[r * ncols + c].get_title().count("\n") + 1
                        for c in range(ncols) if r * ncols + c < count) for r in range(nrows)]
     legend_rows = math.ceil(len(handles) / 8) if handles else 0
     place_panels(fig, nrows, ncols,
-                 header_in=0.72 + 0.22 * title.count("\n") + 0.22 * max(0, legend_rows - 1),
+                 header_in=(0.72 + TITLE_LINE_IN * title.count("\n")
+                            + 0.22 * max(0, legend_rows - 1)),
                  title_lines=title_lines)
     return fig
 
@@ -743,8 +837,12 @@ def parse_args(argv):
     parser.add_argument("--tmin", type=float, metavar="S", help="start of the time window [s]")
     parser.add_argument("--tmax", type=float, metavar="S", help="end of the time window [s]")
     parser.add_argument("--dpi", type=float, default=120.0, help="resolution (default 120)")
-    parser.add_argument("--fit-thrust", action="store_true",
-                        help="scale the thrust panel to the thrusts rather than to the ±limits")
+    parser.add_argument("--thrust-scale", choices=("data", "limits"), default="data",
+                        help="the thrust panel's axis: scaled to the thrusts, with the ±limits "
+                             "dashed where they are within or near them and named off scale "
+                             "otherwise (data, the default), or holding the ±limits (limits)")
+    parser.add_argument("--fit-thrust", dest="thrust_scale", action="store_const",
+                        const="data", help="the same as --thrust-scale data")
     parser.add_argument("--each", action="store_true",
                         help="one figure per run, RUN.png next to each, instead of an overlay")
     args = parser.parse_args(argv)

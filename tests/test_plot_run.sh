@@ -1,7 +1,8 @@
 #!/bin/sh
 # Test of scripts/plot_run.py: it plots a small run file (exit 0, a non-empty PNG), an open-loop
 # run (no tasks), an overlay of two runs with --label, and exits 2 on a missing file, on a file
-# that is not HDF5 and on bad overlay arguments.
+# that is not HDF5 and on bad overlay arguments; angles that cross +-pi are unwrapped and the
+# thrust axis follows the data (tests/test_plot_run_angles.py).
 #
 # Usage: tests/test_plot_run.sh [AIAUV_SIM [PYTHON]]
 #   AIAUV_SIM  the aiauv-sim binary that writes the run file (default: $AIAUV_SIM, else
@@ -144,6 +145,23 @@ is_png "$work/open.png" || fail "--each: no open.png after the missing file"
 "$python" "$script" --each "$work/run.h5" -o "$work/x.png" >"$work/out.txt" 2>&1
 rc=$?
 [ "$rc" -eq 2 ] || fail "--each with -o: exit code $rc, expected 2"
+
+# 11. Angles unwrapped across +-pi (orientation tasks only, not joint angles), the thrust axis
+#     scaled to the data with the limit drawn or named off scale, a long status message whole
+#     in the title: tests/test_plot_run_angles.py on synthetic data.
+"$python" "$here/test_plot_run_angles.py" "$work" >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || { fail "test_plot_run_angles.py exited $rc"; cat "$work/out.txt"; }
+
+# 12. --thrust-scale: the axis holding the limits on request; a wrong value is a usage error.
+"$python" "$script" "$work/run.h5" -o "$work/limits.png" --thrust-scale limits \
+    >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || { fail "--thrust-scale limits: exit $rc"; cat "$work/out.txt"; }
+is_png "$work/limits.png" || fail "--thrust-scale limits: no PNG"
+"$python" "$script" "$work/run.h5" -o "$work/bad.png" --thrust-scale wide >"$work/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || fail "--thrust-scale wide: exit code $rc, expected 2"
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures check(s) failed"
