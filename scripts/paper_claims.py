@@ -12,9 +12,9 @@ scenarios/paper_restoring/, with or without the _fast suffix). For one folder it
 the verdict on each of the paper's eight claims of Section 5 with the criterion it was judged by
 (claims() below), then one markdown table per claim. For several folders it prints one table of
 the eight claims with a column per folder (verdict and key numbers; plain text for a terminal,
-or markdown with --markdown; --table asks for it also for one folder): scripts/reproduce_paper.sh prints the nominal and the restoring
-set this way. A claim whose runs are not in a folder is "not judged". Needs h5py and numpy
-(Debian's /usr/bin/python3 has them).
+or markdown with --markdown; --table asks for it also for one folder):
+scripts/reproduce_paper.sh prints the nominal and the restoring set this way. A claim whose runs
+are not in a folder is "not judged". Needs h5py and numpy (Debian's /usr/bin/python3 has them).
 
 Exit codes: 0 the tables are written (whatever the verdicts, without --check); 1 with --check,
 when a claim does not hold or is not judged in some folder (each such claim is named on
@@ -231,7 +231,8 @@ def side_by_side(columns, labels, markdown):
     claim_w = 34
     cell_w = max(24, (100 - claim_w - 3 * len(labels)) // len(labels))
     rule = "-" * claim_w + "".join("-+-" + "-" * cell_w for _ in labels)
-    lines.append((f"{'claim':<{claim_w}}" + "".join(f" | {lab:<{cell_w}}" for lab in labels)).rstrip())
+    heading = f"{'claim':<{claim_w}}" + "".join(f" | {lab:<{cell_w}}" for lab in labels)
+    lines.append(heading.rstrip())
     lines.append(rule)
     for i, text in enumerate(CLAIM_TEXTS):
         cells = [wrap_cell(f"{i + 1}. {text}", claim_w)]
