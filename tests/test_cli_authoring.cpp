@@ -9,7 +9,7 @@
 #include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/hdf5_reader.hpp"
 #include "support/sim_support.hpp"
-#include "support/text_helpers.hpp"
+#include "support/text_support.hpp"
 
 namespace aiauv::test {
 namespace {

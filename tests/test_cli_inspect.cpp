@@ -15,7 +15,7 @@
 #include "aiauv/math/rotation.hpp"
 #include "support/mini_json.hpp"
 #include "support/sim_support.hpp"
-#include "support/text_helpers.hpp"
+#include "support/text_support.hpp"
 
 #include <map>
 #include <sstream>
