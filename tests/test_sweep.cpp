@@ -1,6 +1,8 @@
 // Studies and sweeps (docs/sweeps.md): expansion (counts, ranges, zip, draws), the controller's
-// model pinned under plant draws, --jobs 1 and 2 bit-identical, resume after a kill, failing
-// cases, --plan run by GNU parallel and --collect, the Slurm array script.
+// model pinned under plant draws, model-error axes (a mass error at fixed volume is a weight
+// error, volume axes, one common factor, the factors in the manifest), --jobs 1 and 2
+// bit-identical, resume after a kill, failing cases, --plan run by GNU parallel and --collect,
+// the Slurm array script.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -12,8 +14,14 @@
 #include <sstream>
 #include <thread>
 
+#include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/app/study.hpp"
+#include "aiauv/dynamics/generalized_forces.hpp"
+#include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/dynamics/plant_state.hpp"
+#include "aiauv/dynamics/workspace.hpp"
 #include "aiauv/io/input_error.hpp"
+#include "aiauv/math/rotation.hpp"
 #include "support/sim_support.hpp"
 
 namespace aiauv::test {
@@ -191,6 +199,255 @@ TEST(StudyExpansion, TheRepositorysStudiesExpandToValidCases) {
     ++studies;
   }
   EXPECT_GE(studies, 3);
+}
+
+// ---- model-error axes ------------------------------------------------------------------------
+
+/// A configuration with every restoring term at work: the base rolled, pitched and yawed, every
+/// joint bent.
+Configuration bentConfiguration(const RobotModel& model) {
+  Configuration c = Configuration::zero(model);
+  c.p_world_base_m = Vec3(0.3, -0.2, -1.5);
+  c.q_world_base = Quat(rotationFromEulerZYX(Vec3(0.3, -0.2, 0.7)));
+  for (int j = 0; j < model.numJoints(); ++j)
+    c.joint_angles_rad[j] = 0.1 * (j + 1) * (j % 2 ? -1.0 : 1.0);
+  return c;
+}
+
+/// g(q, R) of the model at the configuration, by the dynamics code.
+VecX restoring(const RobotModel& model, const Configuration& config) {
+  DynamicsWorkspace ws(model);
+  updateKinematics(model, ws, config);
+  computeRestoringForce(model, ws);
+  return ws.restoring_force;
+}
+
+/// Closed form of the restoring term of extra weights dm_i g at the links' CGs (a chain: joint j
+/// carries links j + 1 ... n - 1): the upward force dm_i g at c_i, as g sits on the left of the
+/// equations of motion; base components in the base frame about its origin, joint components
+/// a_j . sum (c_i - p_j) x f_i.
+VecX weightRestoring(const RobotModel& model, const Configuration& config,
+                     const std::vector<double>& dm_kg) {
+  DynamicsWorkspace ws(model);
+  updateKinematics(model, ws, config);
+  const double g = model.fluid().gravity_m_s2;
+  std::vector<Vec3> cg(dm_kg.size()), f(dm_kg.size());
+  for (std::size_t i = 0; i < dm_kg.size(); ++i) {
+    cg[i] = ws.T_world_link[i].apply(model.link(static_cast<int>(i)).cg_m);
+    f[i] = Vec3(0.0, 0.0, dm_kg[i] * g);
+  }
+  VecX out = VecX::Zero(model.numVelocities());
+  const Transform& base = ws.T_world_link[0];
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    force += f[i];
+    moment += (cg[i] - base.p).cross(f[i]);
+  }
+  out.head<3>() = base.R.transpose() * force;
+  out.segment<3>(3) = base.R.transpose() * moment;
+  for (int j = 0; j < model.numJoints(); ++j) {
+    Vec3 m = Vec3::Zero();
+    for (std::size_t i = static_cast<std::size_t>(j) + 1; i < f.size(); ++i)
+      m += (cg[i] - ws.joint_point_world[j]).cross(f[i]);
+    out[6 + j] = ws.joint_axis_world[j].dot(m);
+  }
+  return out;
+}
+
+/// The plant's and the (nominal) controller's robot of a planned case.
+struct CaseModels {
+  RobotModel plant, nominal;
+};
+CaseModels caseModels(const PlannedCase& c) {
+  const Scenario sc = loadScenario(c.scenario_file);
+  return {RobotModel(sc.robot), RobotModel(sc.controller_robot)};
+}
+
+TEST(StudyModelError, AMassErrorAtFixedVolumeIsAWeightErrorOfDeltaMG) {
+  TempDir dir;
+  const std::string fixed =
+      "  - {key: 'links[*].mass_kg', target: plant, relative: true, fixed_volume: true, "
+      "values: [-0.2, 0.1, 0.3]}\n";
+  const StudyPlan p = planStudy(loadStudy(dir.write("s.yaml", study(fixed))), dir.file("p"), "x");
+  ASSERT_EQ(p.cases.size(), 3u);
+  const std::vector<double> x = {-0.2, 0.1, 0.3};
+  for (std::size_t c = 0; c < p.cases.size(); ++c) {
+    SCOPED_TRACE(p.cases[c].spec.name);
+    const CaseModels m = caseModels(p.cases[c]);
+    ASSERT_EQ(m.plant.numLinks(), 9);
+    ASSERT_EQ(m.plant.numJoints(), m.plant.numLinks() - 1);  // a chain, as weightRestoring needs
+    std::vector<double> dm(9);
+    double total_dm = 0.0;
+    for (int i = 0; i < 9; ++i) {
+      dm[i] = m.plant.link(i).mass_kg - m.nominal.link(i).mass_kg;
+      EXPECT_NEAR(dm[i], x[c] * m.nominal.link(i).mass_kg, 1e-12);
+      // The volume stays the nominal one (mass / density), not the drawn mass's.
+      EXPECT_EQ(m.plant.link(i).displaced_volume_m3, m.nominal.link(i).displaced_volume_m3);
+      total_dm += dm[i];
+    }
+    const Configuration q = bentConfiguration(m.plant);
+    const VecX dg = restoring(m.plant, q) - restoring(m.nominal, q);
+    const VecX expected = weightRestoring(m.plant, q, dm);
+    EXPECT_LT((dg - expected).cwiseAbs().maxCoeff(), 1e-9) << dg.transpose() << "\n"
+                                                           << expected.transpose();
+    // |force| = |sum dm| g: 85.6 kg x the factor's excess, in whatever base orientation.
+    EXPECT_NEAR(dg.head<3>().norm(), std::abs(total_dm) * m.plant.fluid().gravity_m_s2, 1e-9);
+    EXPECT_NEAR(total_dm, x[c] * 85.6, 1e-9);
+    // The case file says what was held, and the manifest gives the factors.
+    EXPECT_NE(readTextFile(p.cases[c].scenario_file)
+                  .find("robot.links[3].displaced_volume_m3 = 0.0025 (held at its nominal value"),
+              std::string::npos);
+  }
+  // Without fixed_volume the volume follows the mass: the robot stays neutrally buoyant, and the
+  // same mass error changes no restoring force (the documented default).
+  const std::string follows =
+      "  - {key: 'links[*].mass_kg', target: plant, relative: true, values: [0.3]}\n";
+  const StudyPlan n = planStudy(loadStudy(dir.write("n.yaml", study(follows))), dir.file("n"), "x");
+  const CaseModels m = caseModels(n.cases[0]);
+  EXPECT_NEAR(m.plant.link(4).mass_kg, 1.3 * 20.4, 1e-12);
+  const Configuration q = bentConfiguration(m.plant);
+  EXPECT_LT(restoring(m.plant, q).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(restoring(m.nominal, q).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(StudyModelError, AVolumeAxisScalesTheDerivedVolumeAsBuoyancyDeltaRhoVG) {
+  // The robot gives no displaced_volume_m3: the nominal of a relative axis is the model's
+  // mass / density.
+  TempDir dir;
+  const StudyPlan p =
+      planStudy(loadStudy(dir.write(
+                    "s.yaml", study("  - {key: 'links[*].displaced_volume_m3', target: plant, "
+                                    "relative: true, values: [-0.1]}\n"))),
+                dir.file("p"), "x");
+  const CaseModels m = caseModels(p.cases[0]);
+  std::vector<double> dm(9);
+  for (int i = 0; i < 9; ++i) {
+    const double rho = m.plant.fluid().density_kg_m3;
+    EXPECT_NEAR(m.plant.link(i).displaced_volume_m3, 0.9 * m.nominal.link(i).mass_kg / rho, 1e-15);
+    dm[i] = -rho * (m.plant.link(i).displaced_volume_m3 - m.nominal.link(i).displaced_volume_m3);
+  }
+  const Configuration q = bentConfiguration(m.plant);
+  const VecX dg = restoring(m.plant, q) - restoring(m.nominal, q);
+  // Less buoyancy at the CB = extra weight at the CG here (CB = CG in Table 1's links).
+  EXPECT_LT((dg - weightRestoring(m.plant, q, dm)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(dg.head<3>().norm(), 0.1 * 85.6 * m.plant.fluid().gravity_m_s2, 1e-9);
+}
+
+TEST(StudyModelError, ACommonFactorIsTheSameDrawForEveryElement) {
+  TempDir dir;
+  const auto plan = [&](const std::string& name, const std::string& common) {
+    return planStudy(
+        loadStudy(dir.write(name + ".yaml",
+                            study("  - {key: 'links[*].mass_kg', target: plant, relative: true, " +
+                                      common + "fixed_volume: true, uniform: [-0.2, 0.2]}\n",
+                                  "seed: 4\nsamples: 3\n"))),
+        dir.file(name), "x");
+  };
+  const StudyPlan common = plan("c", "common: true, ");
+  const StudyPlan each = plan("e", "");
+  ASSERT_EQ(common.cases.size(), 3u);
+  const auto factors = [](const StudyCase& c) {
+    std::vector<std::string> out;
+    for (const StudyValue& v : c.values)
+      out.push_back(v.factor);
+    return out;
+  };
+  std::vector<std::string> first;
+  for (const PlannedCase& c : common.cases) {
+    SCOPED_TRACE(c.spec.name);
+    const std::vector<std::string> f = factors(c.spec);
+    ASSERT_EQ(f.size(), 9u);
+    for (const std::string& v : f)
+      EXPECT_EQ(v, f[0]);
+    const double factor = std::stod(f[0]);
+    EXPECT_GE(factor, 0.8);
+    EXPECT_LE(factor, 1.2);
+    // The absolute values are the nominal masses times that factor, and the robot's total
+    // weight excess is (factor - 1) M g.
+    const CaseModels m = caseModels(c);
+    for (int i = 0; i < 9; ++i)
+      EXPECT_NEAR(m.plant.link(i).mass_kg, factor * m.nominal.link(i).mass_kg, 1e-12);
+    const Configuration q = bentConfiguration(m.plant);
+    const VecX dg = restoring(m.plant, q) - restoring(m.nominal, q);
+    EXPECT_NEAR(dg.head<3>().norm(), std::abs(factor - 1.0) * 85.6 * m.plant.fluid().gravity_m_s2,
+                1e-9);
+    first.push_back(f[0]);
+  }
+  EXPECT_NE(first[0], first[1]);  // a new draw per sample
+  // Without common, each link has its own draw.
+  const std::vector<std::string> f = factors(each.cases[0].spec);
+  EXPECT_NE(f[0], f[1]);
+  EXPECT_NE(f[1], f[2]);
+}
+
+TEST(StudyModelError, TheManifestHasEachFactorBesideItsValue) {
+  TempDir dir;
+  dir.write("s.yaml",
+            study("  - {key: 'links[*].length_m', target: plant, relative: true, common: true, "
+                  "uniform: [-0.1, 0.1]}\n"
+                  "  - {key: output.rate_hz, values: [10]}\n",
+                  "samples: 2\n"));
+  const CliResult r = runCli({"sweep", "s.yaml", "--plan", "p"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto manifest = csvLines(dir.file("p/manifest.csv"));
+  ASSERT_EQ(manifest.size(), 3u);
+  EXPECT_EQ(manifest[0].rfind("case,set:robot.links[0].length_m,factor:robot.links[0].length_m,"
+                              "set:robot.links[1].length_m,factor:robot.links[1].length_m,",
+                              0),
+            0u)
+      << manifest[0];
+  EXPECT_NE(manifest[0].find(",factor:robot.links[8].length_m,set:output.rate_hz,output,"),
+            std::string::npos)
+      << manifest[0];
+  const Scenario nominal = loadScenario(exampleScenarioPath());
+  for (std::size_t row = 1; row < manifest.size(); ++row) {
+    std::vector<std::string> cells;
+    std::istringstream in(manifest[row]);
+    for (std::string cell; std::getline(in, cell, ',');)
+      cells.push_back(cell);
+    ASSERT_GE(cells.size(), 19u);
+    for (std::size_t i = 0; i < 9; ++i) {
+      const double value = std::stod(cells[1 + 2 * i]), factor = std::stod(cells[2 + 2 * i]);
+      EXPECT_EQ(cells[2 + 2 * i], cells[2]);  // common: one factor
+      EXPECT_NEAR(value, factor * nominal.robot.links[i].length_m, 1e-12);
+    }
+  }
+}
+
+TEST(StudyModelError, MisplacedOptionsAreErrorsWithTheLine) {
+  TempDir dir;
+  const auto error = [&](const std::string& axes) {
+    try {
+      loadStudy(dir.write("bad.yaml", study(axes)));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string grid =
+      error("  - {key: 'links[*].mass_kg', target: plant, common: true, values: [1]}\n");
+  EXPECT_NE(grid.find("bad.yaml:5: axes[0].common: common: true shares one random draw"),
+            std::string::npos)
+      << grid;
+  EXPECT_NE(error("  - {key: 'links[0].mass_kg', target: plant, common: true, uniform: [1, 2]}\n")
+                .find("has no [*]"),
+            std::string::npos);
+  const std::string length =
+      error("  - {key: 'links[*].length_m', target: plant, fixed_volume: true, values: [1]}\n");
+  EXPECT_NE(length.find("bad.yaml:5: axes[0].fixed_volume: fixed_volume: true holds a link's "
+                        "displaced volume"),
+            std::string::npos)
+      << length;
+  // A scenario key that is no link's mass (here the fluid's) is refused when planned.
+  const Study s = loadStudy(dir.write(
+      "s.yaml", study("  - {key: robot.fluid.mass_kg, fixed_volume: true, values: [1]}\n")));
+  try {
+    planStudy(s, dir.file("p"), "x");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not the mass_kg of a link"), std::string::npos)
+        << e.what();
+  }
 }
 
 const char* kSixCases =

@@ -6,9 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "aiauv/app/scenario_runner.hpp"
+#include "aiauv/model/robot_model.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace aiauv {
@@ -58,8 +61,8 @@ std::vector<double> rangeTriple(const YamlNode& n, const std::string& what) {
 
 StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
   n.expectMap("an axis: a map with key and values, linspace, logspace, uniform, normal or lognormal");
-  n.checkKeys({"key", "target", "relative", "values", "linspace", "logspace", "uniform", "normal",
-               "lognormal"});
+  n.checkKeys({"key", "target", "relative", "common", "fixed_volume", "values", "linspace",
+               "logspace", "uniform", "normal", "lognormal"});
   StudyAxisKey a;
   a.line = n.line();
   a.key = n.required("key").asNonEmptyString();
@@ -102,6 +105,27 @@ StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
       if (d != Distribution::kUniform && a.p2 < 0.0)
         v->fail(k + " needs a non-negative deviation, got " + numberText(a.p2));
     }
+  if (auto c = n.find("common")) {
+    a.common = c->asBool();
+    if (a.common && a.distribution == Distribution::kNone)
+      c->fail(
+          "common: true shares one random draw among the elements of [*]; a grid value is "
+          "the same for every element already");
+    if (a.common && a.key.find("[*]") == std::string::npos)
+      c->fail("common: true shares one draw among the elements of [*], and '" + a.key +
+              "' has no [*]");
+  }
+  if (auto f = n.find("fixed_volume")) {
+    a.fixed_volume = f->asBool();
+    const std::string leaf = ".mass_kg";
+    const bool mass = a.key.size() > leaf.size() &&
+                      a.key.compare(a.key.size() - leaf.size(), leaf.size(), leaf) == 0;
+    if (a.fixed_volume && !mass)
+      f->fail(
+          "fixed_volume: true holds a link's displaced volume while its mass changes: the key "
+          "must be a link's mass_kg (links[...].mass_kg), got '" +
+          a.key + "'");
+  }
   if (a.relative && !a.values.empty())
     for (std::size_t i = 0; i < a.values.size(); ++i) {
       char* end = nullptr;
@@ -224,12 +248,82 @@ InputError axisError(const Study& study, const StudyAxisKey& a, const std::strin
   return InputError(study.file, "axes: " + a.key, a.line, message);
 }
 
+/// The link a scenario key of the form SECTION.links[i].LEAF names (SECTION robot or
+/// controller_robot); nullopt for any other key.
+struct LinkKey {
+  std::string section;
+  std::size_t index = 0;
+};
+std::optional<LinkKey> linkKey(const std::string& scenario_key, const std::string& leaf) {
+  for (const std::string section : {"robot", "controller_robot"}) {
+    const std::string head = section + ".links[";
+    if (scenario_key.rfind(head, 0) != 0) continue;
+    const std::size_t close = scenario_key.find(']', head.size());
+    if (close == std::string::npos || scenario_key.substr(close + 1) != "." + leaf) return {};
+    const std::string digits = scenario_key.substr(head.size(), close - head.size());
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return {};
+    return LinkKey{section, static_cast<std::size_t>(std::stoul(digits))};
+  }
+  return {};
+}
+
+/// The nominal robots (the base scenario with the study's `set:`) as models, built on first
+/// use: the values a robot file may leave to the model's defaults (the displaced volume).
+class NominalModels {
+ public:
+  NominalModels(const Study& study, std::string base_file)
+      : study_(study), base_file_(std::move(base_file)) {}
+
+  const RobotModel& model(const std::string& section) {
+    if (!scenario_) {
+      try {
+        scenario_ = loadScenario(base_file_, study_.fixed);
+      } catch (const InputError& e) {
+        std::string why = e.what();
+        if (why.rfind(base_file_ + ": ", 0) == 0) why.erase(0, base_file_.size() + 2);
+        throw InputError(study_.file, "scenario", 0,
+                         "the nominal values of the robot need the base scenario with `set:` "
+                         "to be valid on its own: " +
+                             why);
+      }
+    }
+    std::unique_ptr<RobotModel>& m = section == "robot" ? plant_ : controller_;
+    if (!m)
+      m = std::make_unique<RobotModel>(section == "robot" ? scenario_->robot
+                                                          : scenario_->controller_robot);
+    return *m;
+  }
+
+  /// The displaced volume [m^3] the model gives link k of section (explicit or mass / density).
+  double volume(const LinkKey& k) {
+    const RobotModel& m = model(k.section);
+    return m.link(static_cast<int>(k.index)).displaced_volume_m3;
+  }
+  bool displaces(const LinkKey& k) {
+    const RobotModel& m = model(k.section);
+    return m.link(static_cast<int>(k.index)).hydrodynamic_model != HydrodynamicModel::kNone;
+  }
+  bool hasLink(const LinkKey& k) { return static_cast<int>(k.index) < model(k.section).numLinks(); }
+
+ private:
+  const Study& study_;
+  std::string base_file_;
+  std::optional<Scenario> scenario_;
+  std::unique_ptr<RobotModel> plant_, controller_;
+};
+
 /// The value text of axis key a at grid value x (or random draw x) for the concrete path.
 std::string valueText(const Study& study, const StudyAxisKey& a, const YAML::Node& tree,
-                      const std::string& full_key, const std::string& x_text) {
+                      const std::string& full_key, const std::string& x_text,
+                      NominalModels& nominal_models) {
   if (!a.relative) return x_text;
   const double x = std::strtod(x_text.c_str(), nullptr);
-  const YAML::Node nominal = nodeAt(tree, full_key);
+  YAML::Node nominal = nodeAt(tree, full_key);
+  // A link's volume left to the model's default (mass / density) has that default as nominal.
+  if (!nominal.IsDefined() || nominal.IsNull())
+    if (const std::optional<LinkKey> k = linkKey(full_key, "displaced_volume_m3");
+        k && nominal_models.hasLink(*k) && nominal_models.displaces(*k))
+      nominal = YAML::Node(nominal_models.volume(*k));
   const auto scaled = [&](const YAML::Node& n) {
     try {
       return numberText(n.as<double>() * (1.0 + x));
@@ -367,6 +461,10 @@ double studyDraw(const StudyAxisKey& a, std::uint64_t seed, std::uint64_t sample
   return a.distribution == Distribution::kLognormal ? std::exp(n) : n;
 }
 
+std::string factorColumnName(const std::string& key_path) {
+  return "factor:" + key_path;
+}
+
 std::size_t studyCaseCount(const Study& study) {
   std::size_t n = static_cast<std::size_t>(study.samples);
   for (const StudyAxis& a : study.axes)
@@ -436,6 +534,32 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
       }
     }
 
+  // fixed_volume: every link whose mass an axis changes keeps its nominal displaced volume,
+  // written out explicitly (before the axes' values, so that an axis on the volume itself wins).
+  NominalModels nominal_models(study, base_file);
+  std::vector<ScenarioOverride> held;
+  for (std::size_t i = 0; i < study.axes.size(); ++i)
+    for (const Concrete& k : concrete[i]) {
+      if (!k.axis->fixed_volume) continue;
+      for (const std::string& key : k.scenario_keys) {
+        const std::optional<LinkKey> link = linkKey(key, "mass_kg");
+        if (!link)
+          throw axisError(study, *k.axis,
+                          "fixed_volume: '" + key +
+                              "' is not the mass_kg of a link of robot or "
+                              "controller_robot");
+        if (!nominal_models.hasLink(*link))
+          throw axisError(study, *k.axis, "fixed_volume: '" + key + "' names no link of the robot");
+        // A link out of the fluid displaces nothing: its mass is all weight already.
+        if (!nominal_models.displaces(*link)) continue;
+        const std::string volume_key =
+            link->section + ".links[" + std::to_string(link->index) + "].displaced_volume_m3";
+        if (std::none_of(held.begin(), held.end(),
+                         [&](const ScenarioOverride& o) { return o.key_path == volume_key; }))
+          held.push_back({volume_key, numberText(nominal_models.volume(*link))});
+      }
+    }
+
   const std::size_t samples = static_cast<std::size_t>(study.samples);
   for (std::size_t c = 0; c < count; ++c) {
     PlannedCase pc;
@@ -443,6 +567,8 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
     pc.spec.name = caseName(pc.spec.number);
     pc.spec.sample = static_cast<int>(c % samples);
     pc.spec.overrides = study.fixed;
+    pc.spec.held = held;
+    pc.spec.overrides.insert(pc.spec.overrides.end(), held.begin(), held.end());
     // Grid indices: the last grid axis varies fastest, samples fastest of all.
     std::vector<std::size_t> index(study.axes.size(), 0);
     std::size_t g = c / samples;
@@ -454,19 +580,22 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
     for (std::size_t i = 0; i < study.axes.size(); ++i)
       for (const Concrete& k : concrete[i]) {
         const StudyAxisKey& a = *k.axis;
-        const std::string x = a.distribution == Distribution::kNone
-                                  ? a.values[index[i]]
-                                  : numberText(studyDraw(a, study.seed,
-                                                         static_cast<std::uint64_t>(pc.spec.sample),
-                                                         k.model_key));
+        // A common draw is keyed by the pattern: every element of [*] gets the same x.
+        const std::string x =
+            a.distribution == Distribution::kNone
+                ? a.values[index[i]]
+                : numberText(studyDraw(a, study.seed, static_cast<std::uint64_t>(pc.spec.sample),
+                                       a.common ? a.key : k.model_key));
         std::string shown;
         for (const std::string& key : k.scenario_keys) {
-          std::string v = valueText(study, a, tree, key, x);
+          std::string v = valueText(study, a, tree, key, x, nominal_models);
           if (shown.empty()) shown = v;
           v = inlineReference(study, a, key, v);
           pc.spec.overrides.push_back({key, v});
         }
-        pc.spec.values.push_back({k.scenario_keys.front(), shown});
+        const std::string factor =
+            a.relative ? numberText(1.0 + std::strtod(x.c_str(), nullptr)) : std::string();
+        pc.spec.values.push_back({k.scenario_keys.front(), shown, factor});
       }
     pc.scenario_file = plan.dir + "/cases/" + pc.spec.name + ".yaml";
     pc.output_file = plan.dir + "/runs/" + pc.spec.name + ".h5";
@@ -485,6 +614,9 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
     std::string text = "# " + pc.spec.name + " of the study " + study.name + " (" + study.file + ")";
     for (const StudyValue& v : pc.spec.values)
       text += "\n#   " + v.key + " = " + v.shown;
+    for (const ScenarioOverride& h : pc.spec.held)
+      text +=
+          "\n#   " + h.key_path + " = " + h.value + " (held at its nominal value: fixed_volume)";
     text += "\n" + sc.resolved_yaml;
     if (fs::exists(pc.scenario_file) && readTextFile(pc.scenario_file) != text) {
       // Another study (or an edited one) planned this case before: its output is stale.
@@ -493,10 +625,14 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
     }
     if (!fs::exists(pc.scenario_file) || readTextFile(pc.scenario_file) != text)
       writeFileAtomically(pc.scenario_file, text);
-    for (const StudyValue& v : pc.spec.values)
+    for (const StudyValue& v : pc.spec.values) {
       if (std::find(plan.value_columns.begin(), plan.value_columns.end(), v.key) ==
           plan.value_columns.end())
         plan.value_columns.push_back(v.key);
+      if (!v.factor.empty() && std::find(plan.factor_columns.begin(), plan.factor_columns.end(),
+                                         v.key) == plan.factor_columns.end())
+        plan.factor_columns.push_back(v.key);
+    }
     plan.cases.push_back(std::move(pc));
   }
 

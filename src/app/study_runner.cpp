@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
@@ -137,17 +138,28 @@ CaseStatus readCaseStatus(const std::string& output_file) {
 void writeManifest(const StudyPlan& plan, const std::vector<CaseStatus>& cases) {
   std::ostringstream os;
   os << "case";
-  for (const std::string& k : plan.value_columns)
+  // A relative value's factor (1 + x) stands beside its absolute value.
+  const auto hasFactor = [&](const std::string& k) {
+    return std::find(plan.factor_columns.begin(), plan.factor_columns.end(), k) !=
+           plan.factor_columns.end();
+  };
+  for (const std::string& k : plan.value_columns) {
     os << "," << csvField(overrideColumnName(k));
+    if (hasFactor(k)) os << "," << csvField(factorColumnName(k));
+  }
   os << ",output,status,wall_time_s,message\n";
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
     const PlannedCase& c = plan.cases[i];
     os << c.spec.name;
     for (const std::string& k : plan.value_columns) {
-      std::string v;
+      std::string v, factor;
       for (const StudyValue& sv : c.spec.values)
-        if (sv.key == k) v = sv.shown;
+        if (sv.key == k) {
+          v = sv.shown;
+          factor = sv.factor;
+        }
       os << "," << csvField(v);
+      if (hasFactor(k)) os << "," << csvField(factor);
     }
     char wall[32];
     std::snprintf(wall, sizeof wall, "%.3f", cases[i].wall_time_s);

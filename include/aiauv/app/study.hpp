@@ -25,6 +25,12 @@ struct StudyAxisKey {
   std::string key;  ///< as written; robot-relative when target is a model; may hold "[*]"
   StudyTarget target = StudyTarget::kScenario;
   bool relative = false;  ///< value = nominal * (1 + x)
+  /// Random axis over [*]: one draw per sample for every element (keyed by the pattern, not by
+  /// the concrete path), so that every element gets the same x.
+  bool common = false;
+  /// On links[...].mass_kg: the link's displaced volume is held at its nominal value (explicit
+  /// or derived, mass / density), so a mass change is a weight change of dm g.
+  bool fixed_volume = false;
   std::vector<std::string> values;  ///< grid values, YAML text (empty for a random axis)
   Distribution distribution = Distribution::kNone;
   double p1 = 0.0, p2 = 0.0;  ///< uniform: low, high; normal: mean, std; lognormal: mu, sigma
@@ -62,7 +68,11 @@ double studyDraw(const StudyAxisKey& axis, std::uint64_t seed, std::uint64_t sam
 struct StudyValue {
   std::string key;    ///< full scenario key path ("robot.links[2].length_m")
   std::string shown;  ///< as in the study (a file reference stays a name)
+  std::string factor;  ///< relative axes: 1 + x, the factor on the nominal; empty otherwise
 };
+
+/// The manifest's column of a value's factor (beside its "set:KEY" column).
+std::string factorColumnName(const std::string& key_path);
 
 struct StudyCase {
   int number = 0;       ///< 1-based
@@ -70,6 +80,8 @@ struct StudyCase {
   int sample = 0;       ///< Monte Carlo sample number (0 without random axes)
   std::vector<ScenarioOverride> overrides;  ///< applied to the inlined base scenario
   std::vector<StudyValue> values;
+  /// Keys the study holds at their nominal value in this case (fixed_volume: the volumes).
+  std::vector<ScenarioOverride> held;
 };
 
 /// Number of cases: the product of the grid sizes, times samples.
@@ -87,6 +99,7 @@ struct StudyPlan {
   std::string dir;  ///< absolute
   std::string name;
   std::vector<std::string> value_columns;  ///< the union of the cases' value keys, in order
+  std::vector<std::string> factor_columns;  ///< the value keys with a factor (relative axes)
   std::vector<PlannedCase> cases;
 };
 
