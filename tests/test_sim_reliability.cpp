@@ -1,9 +1,12 @@
 // Runs that can be trusted unattended (docs/reliability.md): every failure the run command
 // handles, end to end through the aiauv-sim binary where the user sees it (exit code, message,
 // what is on disk), and in process where a failure has to be injected.
+#include <linux/capability.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -350,21 +353,41 @@ TEST(Reliability, OutputAtAFifoOrDeviceIsRefused) {
   EXPECT_TRUE(S_ISCHR(st.st_mode));
 }
 
+/// Gives up CAP_DAC_OVERRIDE, the capability that lets root write into any directory, for
+/// this process and what it executes (no_new_privs keeps execve from granting it back to uid
+/// 0). Root stays root, so the binary and the robot files stay reachable wherever the clone
+/// lives (root's home, a mktemp -d folder of mode 700), which a switch to an unprivileged user
+/// would lose. False if the kernel refuses.
+bool dropDirectoryWriteOverride() {
+  if (::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0) return false;
+  __user_cap_header_struct header{_LINUX_CAPABILITY_VERSION_3, 0};
+  __user_cap_data_struct data[_LINUX_CAPABILITY_U32S_3] = {};
+  if (::syscall(SYS_capget, &header, data) != 0) return false;
+  const unsigned word = CAP_DAC_OVERRIDE / 32, bit = 1u << (CAP_DAC_OVERRIDE % 32);
+  data[word].effective &= ~bit;
+  data[word].permitted &= ~bit;
+  data[word].inheritable &= ~bit;
+  return ::syscall(SYS_capset, &header, data) == 0;
+}
+
 TEST(Reliability, OutputInAnUnwritableDirectoryIsRefused) {
-  // Root may write anywhere: as root, the child drops to nobody (uid and gid 65534) first.
+  // Root may write anywhere: as root, the child first gives up that override and stays root.
   const bool root = ::geteuid() == 0;
   TempDir dir;
   dir.write("s.yaml", kShort);
   ASSERT_EQ(::mkdir(dir.file("ro").c_str(), 0555), 0);
-  ASSERT_EQ(::chmod(dir.path().c_str(), 0777), 0);  // nobody's child log and chdir
   const pid_t pid = spawnAiauvSim(dir.path(), {"run", "s.yaml", "-q", "-o", "ro/x.h5"}, [root] {
-    if (root && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(125);
+    if (root && !dropDirectoryWriteOverride()) ::_exit(125);
+    // A binary whose only execute bits are another user's is out of reach without the override.
+    if (root && ::access(AIAUV_CLI_PATH, X_OK) != 0) ::_exit(124);
   });
   const int status = waitForExit(pid, std::chrono::seconds(60));
   const std::string log = readTextFile(dir.file("child.log"));
   ::chmod(dir.file("ro").c_str(), 0755);
   ASSERT_TRUE(WIFEXITED(status)) << log;
-  if (WEXITSTATUS(status) == 125) GTEST_SKIP() << "cannot switch to an unprivileged user";
+  if (WEXITSTATUS(status) == 125) GTEST_SKIP() << "cannot give up root's write override";
+  if (WEXITSTATUS(status) == 124)
+    GTEST_SKIP() << "the binary is executable by root only through its override";
   EXPECT_EQ(WEXITSTATUS(status), exit_code::kOutputError) << log;
   EXPECT_TRUE(contains(log, "cannot write to the output directory ro: Permission denied")) << log;
   EXPECT_TRUE(dir.entries("ro").empty());
