@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/app/study.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
@@ -68,6 +69,40 @@ TEST(StudyExpansion, GridCountsValuesAndOrder) {
   EXPECT_EQ(dir.entries("plan/cases").size(), 6u);
   EXPECT_EQ(csvLines(dir.file("plan/jobs.txt")).size(), 6u);
   EXPECT_NE(readTextFile(p.cases[4].scenario_file).find("rate_hz: 15"), std::string::npos);
+}
+
+// A case is labelled with the controller its axis chose, as `run --set controller=...` names a
+// run (the label becomes the run file's run_name, the name summary tables show).
+TEST(StudyExpansion, ACaseIsLabelledWithTheControllerItsAxisChose) {
+  TempDir dir;
+  const Study s = loadStudy(dir.write("s.yaml",
+      "name: t\nscenario: " + std::string(AIAUV_SOURCE_DIR) +
+      "/scenarios/paper/fig2_smc.yaml\nset: {duration_s: 0.01}\naxes:\n"
+      "  - {key: controller, values: [controllers/smc.yaml, controllers/gsta.yaml]}\n"
+      "  - {key: output.rate_hz, values: [10, 20]}\n"));
+  const StudyPlan p = planStudy(s, dir.file("plan"), "aiauv-sim");
+  ASSERT_EQ(p.cases.size(), 4u);
+  const auto label = [&](std::size_t i) {
+    const std::vector<std::string> cmd = caseCommand(p.cases[i], "aiauv-sim");
+    const auto it = std::find(cmd.begin(), cmd.end(), "--label");
+    return it == cmd.end() || it + 1 == cmd.end() ? std::string("<none>") : *(it + 1);
+  };
+  EXPECT_EQ(label(0), "case_0001 [controller=smc]");
+  EXPECT_EQ(label(3), "case_0004 [controller=gsta]");
+  // jobs.txt quotes the label for the shell.
+  EXPECT_NE(readTextFile(dir.file("plan/jobs.txt")).find("'case_0004 [controller=gsta]'"),
+            std::string::npos);
+}
+
+TEST(RunNames, AnOverriddenControllerIsNamedBesideTheScenario) {
+  EXPECT_EQ(nameWithControllerOverride("fig2", {{"controller", "controllers/gsta.yaml"}}, "gsta"),
+            "fig2 [controller=gsta]");
+  EXPECT_EQ(nameWithControllerOverride("fig2", {{"controller", "{type: pid, gains: {}}"}}, "pid"),
+            "fig2 [controller=pid]");
+  EXPECT_EQ(nameWithControllerOverride("fig2", {{"controller.type", "smc"}}, "smc"),
+            "fig2 [controller=smc]");
+  EXPECT_EQ(nameWithControllerOverride("fig2", {{"controller.gains.phi", "0.1"}}, "smc"), "fig2");
+  EXPECT_EQ(nameWithControllerOverride("fig2", {}, "smc"), "fig2");
 }
 
 TEST(StudyExpansion, LogRangeAndZippedAxes) {

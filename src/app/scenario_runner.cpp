@@ -149,6 +149,23 @@ std::vector<std::pair<std::string, std::string>> inputFiles(const Scenario& sc) 
 
 }  // namespace
 
+std::string nameWithControllerOverride(const std::string& name,
+                                       const std::vector<ScenarioOverride>& overrides,
+                                       const std::string& type_name) {
+  std::string controller;
+  for (const ScenarioOverride& o : overrides) {
+    if (o.key_path == "controller") {
+      const std::string& v = o.value;
+      const bool file = !v.empty() && v.find_first_of("{}:\n") == std::string::npos;
+      controller = file ? fs::path(v).stem().string() : type_name;
+    } else if (o.key_path == "controller.type") {
+      controller = type_name;
+    }
+  }
+  return controller.empty() ? name : name + " [controller=" + controller + "]";
+}
+
+
 void prepareOutputPath(const Scenario& sc, const std::string& path) {
   if (path.empty()) throw OutputError("the output path is empty");
   struct stat out {};

@@ -472,8 +472,19 @@ std::size_t studyCaseCount(const Study& study) {
   return n;
 }
 
+/// A case's displayed name (its `--label`, so the run's `run_name`): the case name with the
+/// controller an axis chose, as `run --set` shows one ("case_0002 [controller=gsta]").
+std::string caseLabel(const StudyCase& c) {
+  std::vector<ScenarioOverride> chosen;
+  for (const StudyValue& v : c.values) chosen.push_back({v.key, v.shown});
+  const auto type = std::find_if(c.values.begin(), c.values.end(), [](const StudyValue& v) {
+    return v.key == "controller.type";
+  });
+  return nameWithControllerOverride(c.name, chosen, type == c.values.end() ? "inline" : type->shown);
+}
+
 std::vector<std::string> caseCommand(const PlannedCase& c, const std::string& executable) {
-  return {executable, "run", c.scenario_file, "-o", c.output_file, "-q", "--label", c.spec.name};
+  return {executable, "run", c.scenario_file, "-o", c.output_file, "-q", "--label", caseLabel(c.spec)};
 }
 
 StudyPlan planStudy(const Study& study, const std::string& dir, const std::string& executable) {

@@ -123,24 +123,12 @@ void announceFallbacks(const Scenario& sc) {
                    r.reference.c_str(), r.path.c_str());
 }
 
-/// The name a run is shown by (progress lines, the `run_name` attribute, summary tables, figure
-/// titles): the label if given, else the scenario's name with the controller an override
-/// chose, "fig2_smc_fast [controller=gsta]": a file reference by its stem, an inline map or
-/// `controller.type` by the controller's type.
+/// The name a run is shown by: the label if given, else the scenario's name with the
+/// controller an override chose (nameWithControllerOverride).
 std::string runName(const Scenario& sc, const std::vector<ScenarioOverride>& overrides,
                     const std::string& label) {
   if (!label.empty()) return label;
-  std::string controller;
-  for (const ScenarioOverride& o : overrides) {
-    if (o.key_path == "controller") {
-      const std::string& v = o.value;
-      const bool file = !v.empty() && v.find_first_of("{}:\n") == std::string::npos;
-      controller = file ? std::filesystem::path(v).stem().string() : sc.controller_name;
-    } else if (o.key_path == "controller.type") {
-      controller = sc.controller_name;
-    }
-  }
-  return controller.empty() ? sc.name : sc.name + " [controller=" + controller + "]";
+  return nameWithControllerOverride(sc.name, overrides, sc.controller_name);
 }
 
 /// The rank of the plant's thrusters at the initial state, once per run or validate, when the

@@ -8,6 +8,7 @@
 
 #include "aiauv/sim/run_loop.hpp"
 #include "aiauv/app/scenario.hpp"
+#include "aiauv/app/scenario_loader.hpp"
 
 namespace aiauv {
 
@@ -31,6 +32,15 @@ struct RunOptions {
   const std::atomic<int>* interrupt_signal = nullptr;
   ProgressCallback progress;
 };
+
+/// The name a run is shown by (progress lines, the `run_name` attribute, summary tables, figure
+/// titles) when overrides chose its controller: `name` with "[controller=C]", e.g.
+/// "fig2_smc_fast [controller=gsta]" (C: a file reference's stem, else `type_name`, the
+/// controller's type, for an inline map or a `controller.type` override); `name` when no
+/// override touches the controller. `run --set` and a study's axes both name runs by it.
+std::string nameWithControllerOverride(const std::string& name,
+                                       const std::vector<ScenarioOverride>& overrides,
+                                       const std::string& type_name);
 
 struct ScenarioRunResult {
   RunResult run;
