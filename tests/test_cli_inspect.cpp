@@ -201,8 +201,8 @@ thrusters:
   - {name: t, link: a, position_m: [1e3, 1e3, 1e3], direction: [1e6, 0, 0], max_thrust_n: 1e9}
 )");
   dir.write("state.yaml", R"(position: [1e6, -1e6, 1e6]
-euler: [1e3, -1e3, 1e3]
-joint_angles: [1e3]
+euler: [6.28, -6.28, 6.28]
+joint_angles: [6.28]
 velocity: [1e3, -1e3, 1e3, -1e3, 1e3, -1e3, 1e3]
 )");
   const CliResult r = runCli({"inspect", "robot.yaml", "--state", "state.yaml", "--json"},

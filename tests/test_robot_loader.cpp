@@ -851,9 +851,10 @@ TEST_F(StateLoader, RejectsAnUnnormalisedQuaternion) {
 
 TEST_F(StateLoader, RejectsWrongLengths) {
   EXPECT_STATE_ERROR("joint_angles: [0, 0, 0, 0, 0, 0, 0]\n", "joint_angles", 1,
-                     "expected 8 values, got 7");
+                     "expected 8 values (one per joint), got 7");
   EXPECT_STATE_ERROR("velocity: [0, 0, 0, 0, 0, 0, 0, 0]\n", "velocity", 1,
-                     "expected 14 values, got 8");
+                     "expected 14 values (6 + n = 6 + 8: one per component of ζ, the base "
+                     "twist then the joint rates), got 8");
   EXPECT_STATE_ERROR("position: [0, 0]\n", "position", 1, "expected 3 values, got 2");
   EXPECT_STATE_ERROR("quaternion: [1, 0, 0]\n", "quaternion", 1, "expected 4 values, got 3");
   EXPECT_STATE_ERROR("euler: 0.5\n", "euler", 1, "expected a list of 3 numbers, got '0.5'");

@@ -269,13 +269,14 @@ TEST_F(SimScenarioLoader, WrongTypes) {
 
 TEST_F(SimScenarioLoader, WrongVectorLengths) {
   expectError(withLine(5, "  joint_angles: [0, 0, 0, 0, 0, 0, 0]"), "initial_state.joint_angles", 5,
-              "expected 8 values, got 7");
+              "expected 8 values (one per joint), got 7");
   expectError(withLine(11, "    - {time_s: 0, value: [0, 0, 0, 20, 20, 0]}"),
               "open_loop.thrust_n[0].value", 11, "expected 7 values (one per thruster)");
   expectError(withLine(11, "    - {time_s: 0, value: 20}"), "open_loop.thrust_n[0].value", 11,
               "expected 7 values (one per thruster), got '20'");
   expectError(withLine(5, "  velocity: [0, 0, 0]"), "initial_state.velocity", 5,
-              "expected 14 values, got 3");
+              "expected 14 values (6 + n = 6 + 8: one per component of ζ, the base twist then "
+              "the joint rates), got 3");
 }
 
 TEST_F(SimScenarioLoader, OutOfRangeValues) {
@@ -406,7 +407,7 @@ TEST_F(SimScenarioLoader, SetValuesGetTheFileChecks) {
   EXPECT_NE(m1.find("--set duration_s=-1"), std::string::npos) << m1;
   expectError(kBase, "output.compression", 0, "must be in [0, 9]",
               {parseOverride("output.compression=12")});
-  expectError(kBase, "initial_state.joint_angles", 0, "expected 8 values, got 7",
+  expectError(kBase, "initial_state.joint_angles", 0, "expected 8 values (one per joint), got 7",
               {parseOverride("initial_state.joint_angles=[0, 0, 0, 0, 0, 0, 0]")});
   expectError(kBase, "duration_s", 0, "expected a number", {parseOverride("duration_s=abc")});
 }

@@ -73,7 +73,6 @@ constexpr double kMinLength_m = 1e-4, kMaxLength_m = 1e3;
 constexpr double kMinMass_kg = 1e-6, kMaxMass_kg = 1e7;
 constexpr double kMaxVolume_m3 = 1e5;
 constexpr double kMaxOffset_m = 1e3;  // centres, joint origins, thruster positions
-constexpr double kMaxAngle_rad = 1e3;
 constexpr double kMaxDirection = 1e6;  // axes and directions are normalised on load
 constexpr double kMaxInertiaEntry = 1e15;  // also hull added mass
 constexpr double kMaxDampingEntry = 1e12;  // hull D_l, D_q entries
@@ -223,7 +222,7 @@ JointDescription readJoint(const YamlNode& node, int joint_number) {
   }
   joint.axis = readDirection(node.required("axis"));
   if (auto v = node.find("origin_m")) joint.origin_m = v->asVec3Bounded(kMaxOffset_m);
-  if (auto v = node.find("rpy_rad")) joint.rpy_rad = v->asVec3Bounded(kMaxAngle_rad);
+  if (auto v = node.find("rpy_rad")) joint.rpy_rad = v->asAngleList({"roll", "pitch", "yaw"});
   if (auto v = node.find("torque_limit_nm"))
     joint.torque_limit_nm = v->asPositiveDoubleAtMost(kMaxForce_n);
   return joint;

@@ -15,6 +15,10 @@ RobotDescription readRobotDescription(const YamlNode& node);
 /// `restoring`) replace the description's (docs/scenario.md, `robot`).
 void applyRobotVariant(const YamlNode& node, RobotDescription& description);
 
+/// "angle of joint '<name>'" for each joint of model, in joint order: the names of the
+/// elements of a joint-angle list in messages.
+std::vector<std::string> jointAngleNames(const RobotModel& model);
+
 /// Reads a plant state for `model` from a map node (docs/robot-format.md, "State files").
 PlantState readPlantState(const YamlNode& node, const RobotModel& model);
 

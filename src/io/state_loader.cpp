@@ -10,10 +10,36 @@
 namespace aiauv {
 namespace io {
 
-// Plausibility ranges of state components (docs/robot-format.md, "Plausibility ranges").
+// Plausibility ranges of state components (docs/robot-format.md, "Plausibility ranges");
+// angles: YamlNode::kMaxAngle_rad.
 constexpr double kMaxPosition_m = 1e6;
-constexpr double kMaxAngle_rad = 1e3;
 constexpr double kMaxVelocity = 1e3;  // m/s and rad/s
+
+std::vector<std::string> jointAngleNames(const RobotModel& model) {
+  std::vector<std::string> names;
+  for (const JointModel& joint : model.joints())
+    names.push_back("angle of joint '" + joint.name + "'");
+  return names;
+}
+
+namespace {
+
+/// zeta = [u v w, p q r, joint rates]: the first three in m/s, the others angular rates (a
+/// number in rad/s or {deg_s: x}).
+VecX readVelocity(const YamlNode& node, const RobotModel& model) {
+  const int nv = model.numVelocities();
+  if (!node.isSequence() || static_cast<int>(node.size()) != nv)
+    node.asVecXBounded(nv, kMaxVelocity, zetaCount(model.numJoints()));  // the length error
+  const std::vector<YamlNode> items = node.elements();
+  VecX zeta(nv);
+  for (int i = 0; i < nv; ++i) {
+    const YamlNode& item = items[static_cast<std::size_t>(i)];
+    zeta[i] = i < 3 ? item.asPlausibleDouble(kMaxVelocity) : item.asAngularRate(kMaxVelocity);
+  }
+  return zeta;
+}
+
+}  // namespace
 
 PlantState readPlantState(const YamlNode& node, const RobotModel& model) {
   node.checkKeys({"position", "quaternion", "euler", "joint_angles", "velocity"});
@@ -42,14 +68,13 @@ PlantState readPlantState(const YamlNode& node, const RobotModel& model) {
   }
   if (euler) {
     state.config.q_world_base =
-        Quat(rotationFromEulerZYX(euler->asVec3Bounded(kMaxAngle_rad))).normalized();
+        Quat(rotationFromEulerZYX(euler->asAngleList({"roll", "pitch", "yaw"}))).normalized();
   }
 
   if (auto v = node.find("joint_angles")) {
-    state.config.joint_angles_rad = v->asVecXBounded(model.numJoints(), kMaxAngle_rad);
+    state.config.joint_angles_rad = v->asAngleList(jointAngleNames(model), "one per joint");
   }
-  if (auto v = node.find("velocity"))
-    state.zeta = v->asVecXBounded(model.numVelocities(), kMaxVelocity);
+  if (auto v = node.find("velocity")) state.zeta = readVelocity(*v, model);
   return state;
 }
 

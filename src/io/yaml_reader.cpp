@@ -7,6 +7,8 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -448,16 +450,28 @@ std::size_t YamlNode::asChoice(const std::vector<std::string>& choices) const {
 
 // ---- numeric lists ---------------------------------------------------------------------
 
-VecX YamlNode::numberList(Eigen::Index length, double bound) const {
-  const std::size_t expected = static_cast<std::size_t>(length);
-  if (!isSequence()) {
-    fail("expected a list of " + plural(expected, "number", "numbers") + ", got " + describe());
+namespace {
+
+/// The elements of a list of `expected` numbers, or an error that says what the count is.
+std::vector<YamlNode> listOfNumbers(const YamlNode& node, std::size_t expected,
+                                    const std::string& count) {
+  const std::string why = count.empty() ? "" : " (" + count + ")";
+  if (!node.isSequence()) {
+    node.fail("expected a list of " + plural(expected, "number", "numbers") + why + ", got " +
+              node.describe());
   }
-  const std::vector<YamlNode> items = elements();
+  std::vector<YamlNode> items = node.elements();
   if (items.size() != expected) {
-    fail("expected " + plural(expected, "value", "values") + ", got " +
-         std::to_string(items.size()));
+    node.fail("expected " + plural(expected, "value", "values") + why + ", got " +
+              std::to_string(items.size()));
   }
+  return items;
+}
+
+}  // namespace
+
+VecX YamlNode::numberList(Eigen::Index length, double bound, const std::string& count) const {
+  const std::vector<YamlNode> items = listOfNumbers(*this, static_cast<std::size_t>(length), count);
   VecX out(length);
   for (Eigen::Index i = 0; i < length; ++i) {
     const YamlNode& item = items[static_cast<std::size_t>(i)];
@@ -501,6 +515,100 @@ Vec3 YamlNode::asVec3Bounded(double bound) const {
 
 VecX YamlNode::asVecXBounded(Eigen::Index length, double bound) const {
   return numberList(length, bound);
+}
+
+VecX YamlNode::asVecXBounded(Eigen::Index length, double bound, const std::string& count) const {
+  return numberList(length, bound, count);
+}
+
+// ---- angles ----------------------------------------------------------------------------
+
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+
+/// The bound of an angle as the messages write it: "2π" / "360°" for one turn.
+std::string turnText(double max_rad, bool degrees) {
+  if (max_rad == YamlNode::kMaxAngle_rad) return degrees ? "360°" : "2π";
+  std::ostringstream text;
+  text << (degrees ? max_rad * (180.0 / kPi) : max_rad) << (degrees ? "°" : " rad");
+  return text.str();
+}
+
+double maxDegrees(double max_rad) {
+  return max_rad == YamlNode::kMaxAngle_rad ? 360.0 : max_rad * (180.0 / kPi);
+}
+
+/// A number in degrees, checked against the bound, in radians.
+double degreesToRadians(const YamlNode& number, const std::string& what, double max_rad) {
+  const double degrees = number.asDouble();
+  if (!(std::abs(degrees) <= maxDegrees(max_rad))) {
+    number.fail(number.asString() + "° is not a plausible " + what + " (|angle| > " +
+                turnText(max_rad, true) + ")");
+  }
+  return degrees * (kPi / 180.0);
+}
+
+}  // namespace
+
+bool YamlNode::isDegreeForm() const {
+  return isMap() && has("deg");
+}
+
+YamlNode YamlNode::degreeValue(const char* key) const {
+  checkKeys({key});
+  return required(key);
+}
+
+double YamlNode::asAngle(const std::string& what, double max_rad) const {
+  if (isMap()) return degreesToRadians(degreeValue("deg"), what, max_rad);
+  double value = 0.0;
+  if (!isPlainScalar() || !YAML::convert<double>::decode(node_, value))
+    fail("expected a number (radians) or {deg: x}, got " + describe());
+  if (!std::isfinite(value)) fail("expected a finite number, got " + describe());
+  if (!(std::abs(value) <= max_rad)) {
+    const std::string text = node_.Scalar();
+    std::string message =
+        text + " rad is not a plausible " + what + " (|angle| > " + turnText(max_rad, false) + ")";
+    // Suggest degrees only where the number would be a plausible angle in degrees.
+    if (std::abs(value) <= maxDegrees(max_rad))
+      message += "; write {deg: " + text + "} for degrees";
+    fail(message);
+  }
+  return value;
+}
+
+VecX YamlNode::asAngleList(const std::vector<std::string>& names, const std::string& count,
+                           double max_rad) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(names.size());
+  VecX out(n);
+  if (isMap()) {  // {deg: [a, b, c]}: the whole list in degrees
+    const std::vector<YamlNode> items = listOfNumbers(degreeValue("deg"), names.size(), count);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      out[i] = degreesToRadians(items[k], names[k], max_rad);
+    }
+    return out;
+  }
+  const std::vector<YamlNode> items = listOfNumbers(*this, names.size(), count);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    out[i] = items[k].asAngle(names[k], max_rad);
+  }
+  return out;
+}
+
+double YamlNode::asAngularRate(double bound_rad_s) const {
+  if (!isMap()) return asPlausibleDouble(bound_rad_s);
+  const YamlNode number = degreeValue("deg_s");
+  const double value = number.asDouble() * (kPi / 180.0);
+  if (!(std::abs(value) <= bound_rad_s)) {
+    std::ostringstream range;
+    range << "outside the plausible range [" << -bound_rad_s << ", " << bound_rad_s
+          << "] rad/s, got " << number.asString() << " deg/s";
+    number.fail(range.str());
+  }
+  return value;
 }
 
 Mat6 YamlNode::asMat6Bounded(double bound) const {
@@ -572,6 +680,20 @@ YamlNode parseString(const std::string& text, const std::string& source_name) {
 
 YamlNode loadFile(const std::string& path) {
   return parseString(readRegularFile(path, kMaxYamlFileBytes, "a YAML file"), path);
+}
+
+std::string zetaCount(int num_joints) {
+  return "6 + n = 6 + " + std::to_string(num_joints) +
+         ": one per component of ζ, the base twist then the joint rates";
+}
+
+std::string roundTripText(double x) {
+  char text[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    if (std::strtod(text, nullptr) == x) break;
+  }
+  return text;
 }
 
 std::optional<std::string> closestMatch(const std::string& word,

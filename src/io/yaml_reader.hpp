@@ -121,6 +121,30 @@ class YamlNode {
   VecX asVecXBounded(Eigen::Index length, double bound) const;
   Mat6 asMat6Bounded(double bound) const;
 
+  /// asVecXBounded whose length error says what the count is: "expected 14 values (6 + n =
+  /// 6 + 8: ...), got 3" for count "6 + n = 6 + 8: ...".
+  VecX asVecXBounded(Eigen::Index length, double bound, const std::string& count) const;
+
+  // ---- angles (docs/scenario.md, "Angles") -----------------------------------------------
+  /// True for the degree form of an angle, a map {deg: ...}.
+  bool isDegreeForm() const;
+  /// An angle in radians: a plain number (radians) or the degree form {deg: x}. Either form
+  /// must lie within max_rad (360 degrees for 2 pi); a plain number beyond it is refused as
+  /// implausible radians with the degree form suggested: "45 rad is not a plausible yaw
+  /// (|angle| > 2π); write {deg: 45} for degrees". what names the angle ("yaw").
+  double asAngle(const std::string& what, double max_rad = kMaxAngle_rad) const;
+  /// A list of names.size() angles, names[i] naming element i: each element a number or
+  /// {deg: x}, or the whole list in degrees, {deg: [a, b, c]}. count says what the length is
+  /// in the length error ("one per joint").
+  VecX asAngleList(const std::vector<std::string>& names, const std::string& count = "",
+                   double max_rad = kMaxAngle_rad) const;
+  /// An angular rate in rad/s: a plain number or {deg_s: x}, |rate| <= bound_rad_s.
+  double asAngularRate(double bound_rad_s) const;
+
+  /// The plausibility bound of an angle in radians: one full turn. Degrees written as plain
+  /// numbers (30, 45, 90) lie beyond it.
+  static constexpr double kMaxAngle_rad = 6.283185307179586;
+
   // ---- typed shortcuts on maps -----------------------------------------------------------
   template <typename T>
   T as() const;
@@ -141,8 +165,10 @@ class YamlNode {
 
  private:
   YamlNode element(std::size_t i, const YAML::Node& value) const;
-  VecX numberList(Eigen::Index length,
-                  double bound = std::numeric_limits<double>::infinity()) const;
+  VecX numberList(Eigen::Index length, double bound = std::numeric_limits<double>::infinity(),
+                  const std::string& count = "") const;
+  /// The number of a degree form {key: x} (key "deg" or "deg_s"), after checking the map.
+  YamlNode degreeValue(const char* key) const;
 
   YAML::Node node_{YAML::NodeType::Undefined};
   std::shared_ptr<const std::string> file_;
@@ -202,6 +228,14 @@ auto rethrowYamlErrors(const std::string& file, F&& read) {
     throw InputError(file, "", e.mark.is_null() ? 0 : e.mark.line + 1, e.msg);
   }
 }
+
+/// What the 6 + n components of zeta are, for count messages: "6 + n = 6 + 8: one per
+/// component of ζ, the base twist then the joint rates" (num_joints = n).
+std::string zetaCount(int num_joints);
+
+/// The shortest decimal text of x that reads back to the same double ("0.1", not
+/// "0.10000000000000001"), for values the loaders write into a resolved scenario.
+std::string roundTripText(double x);
 
 /// The candidate closest to word (edit distance, case-insensitive, or a word missing its
 /// unit suffix such as "mass" for "mass_kg"), if one is close enough to be a likely typo.
