@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/io/robot_loader.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "app/controller_registry.hpp"
@@ -292,8 +293,10 @@ IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
   return c;
 }
 
-std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension, const std::string& what,
-                                       double bound) {
+/// The knots of a schedule: strictly increasing times, each value read by
+/// read_value(value node, knot node).
+template <typename ReadValue>
+std::vector<ScheduleKnot> readKnots(const YamlNode& node, ReadValue read_value) {
   std::vector<ScheduleKnot> knots;
   for (const YamlNode& knot : node.elements()) {
     knot.checkKeys({"time_s", "value"});
@@ -303,14 +306,20 @@ std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension, cons
     if (!knots.empty() && !(k.time_s > knots.back().time_s))
       time.fail("times must increase strictly (previous entry: " +
                 std::to_string(knots.back().time_s) + " s)");
-    const YamlNode value = knot.required("value");
-    if (!value.isSequence() || static_cast<int>(value.size()) != dimension)
-      value.fail("expected " + std::to_string(dimension) + " values (" + what + "), got " +
-                 value.describe());
-    k.value = value.asVecXBounded(dimension, bound);
+    k.value = read_value(knot.required("value"), knot);
     knots.push_back(std::move(k));
   }
   return knots;
+}
+
+std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension, const std::string& what,
+                                       double bound) {
+  return readKnots(node, [&](const YamlNode& value, const YamlNode&) {
+    if (!value.isSequence() || static_cast<int>(value.size()) != dimension)
+      value.fail("expected " + std::to_string(dimension) + " values (" + what + "), got " +
+                 value.describe());
+    return VecX(value.asVecXBounded(dimension, bound));
+  });
 }
 
 OpenLoopScheduleConfig readOpenLoop(const YamlNode& node, const RobotModel& model) {
@@ -326,7 +335,7 @@ OpenLoopScheduleConfig readOpenLoop(const YamlNode& node, const RobotModel& mode
     if (!c.thrust_n.empty() || !c.joint_torque_nm.empty())
       v->fail("give either generalized_force (applied directly) or thrust_n/joint_torque_nm");
     c.generalized_force =
-        readSchedule(*v, model.numVelocities(), "one per entry of zeta", kMaxInput);
+        readSchedule(*v, model.numVelocities(), io::zetaCount(model.numJoints()), kMaxInput);
   }
   return c;
 }
@@ -345,11 +354,15 @@ double readRate(const YamlNode& node, double duration_s, double max_samples, con
   return rate_hz;
 }
 
-/// One limit of the divergence guard: a positive number, or `none` for no limit.
-double readLimit(const YamlNode& node) {
+/// One limit of the divergence guard: a positive number, or `none` for no limit; an angular
+/// rate limit also {deg_s: x}.
+double readLimit(const YamlNode& node, bool angular_rate) {
   if (node.isPlainScalar() && node.asString() == "none")
     return std::numeric_limits<double>::infinity();
-  return node.asPositiveDouble();
+  if (!angular_rate || !node.isMap()) return node.asPositiveDouble();
+  const double rate = node.asAngularRate(std::numeric_limits<double>::infinity());
+  if (!(rate > 0.0)) node.fail("must be positive");
+  return rate;
 }
 
 DivergenceLimits readDivergenceGuard(const YamlNode& node) {
@@ -365,7 +378,9 @@ DivergenceLimits readDivergenceGuard(const YamlNode& node) {
       {"max_thrust_command_n", &g.max_thrust_command_n},
       {"max_sliding_variable", &g.max_sliding_variable}};
   for (const auto& [key, value] : limits)
-    if (auto v = node.find(key)) *value = readLimit(*v);
+    if (auto v = node.find(key))
+      *value =
+          readLimit(*v, value == &g.max_angular_speed_rad_s || value == &g.max_joint_rate_rad_s);
   return g;
 }
 
@@ -385,9 +400,163 @@ OutputConfig readOutput(const std::optional<YamlNode>& section, const std::strin
   return c;
 }
 
-KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotModel& model) {
+/// What a task's components are, for count messages: "one per component of task 'centre': x
+/// y z roll pitch yaw".
+std::string taskCount(const TaskSpec& spec, const std::vector<std::string>& all_names) {
+  std::string out = "one per component of task '" + spec.name + "':";
+  if (spec.components.empty())
+    for (const std::string& name : all_names)
+      out += " " + name;
+  for (int c : spec.components)
+    out += " " + all_names.at(static_cast<size_t>(c));
+  return out;
+}
+
+/// Reads the values of one task's set-points (docs/scenario.md, "Set-points"): per component
+/// a number ({deg: x} for an angle), `hold` (the task's value at the initial state) or
+/// {relative: x} (that value plus x); for the whole vector `hold`, {relative: [...]}, or
+/// {deg: [...]} when every component is an angle.
+class SetpointReader {
+ public:
+  SetpointReader(const Task& task, std::string count, const DynamicsWorkspace& initial_ws,
+                 const Configuration& initial_config)
+      : task_(task), count_(std::move(count)), m_(task.dimension()), initial_(m_) {
+    task.value(initial_ws, initial_config, initial_);
+  }
+
+  /// The value in the task's units (m, rad). A value that uses the initial one sets `written`
+  /// to the numbers it resolves to (the others as written), for the resolved scenario.
+  VecX read(const YamlNode& value, std::optional<YAML::Node>& written) const {
+    if (value.isMap()) value.checkKeys({"relative", "deg"});
+    if (isHold(value)) {
+      written = numbers(initial_);
+      return initial_;
+    }
+    if (value.isMap() && value.has("relative")) {
+      value.checkKeys({"relative"});
+      const YamlNode offsets = value.required("relative");
+      const VecX offset = components(offsets, nullptr);
+      VecX out(m_);
+      for (int i = 0; i < m_; ++i)
+        out[i] = relative(offsets.isSequence() ? offsets.at(static_cast<size_t>(i)) : offsets, i,
+                          offset[i]);
+      written = numbers(out);
+      return out;
+    }
+    YAML::Node copy(YAML::NodeType::Sequence);
+    bool resolved = false;
+    const VecX out = components(value, &copy, &resolved);
+    if (resolved) written = copy;
+    return out;
+  }
+
+  /// A component of filter.max_velocity: m/s for a position, rad/s or {deg_s: x} for an angle.
+  double maxVelocity(const YamlNode& e, int i) const {
+    if (!isAngle(i)) {
+      if (e.isMap())
+        e.fail("component '" + task_.componentName(i) +
+               "' is a position: its max_velocity is in m/s ({deg_s: x} is for angles)");
+      return e.asPositiveDoubleAtMost(kMaxSetpoint);
+    }
+    const double rate = e.asAngularRate(kMaxSetpoint);
+    if (!(rate > 0.0)) e.fail("must be positive, got " + std::to_string(rate) + " rad/s");
+    return rate;
+  }
+
+ private:
+  static bool isHold(const YamlNode& e) { return e.isPlainScalar() && e.asString() == "hold"; }
+  bool isAngle(int i) const { return std::string(task_.componentUnit(i)) == "rad"; }
+  /// The angle's name in messages: "yaw", "angle of joint 'joint3'".
+  std::string angleName(int i) const {
+    return task_.isAngular(i) ? task_.componentName(i)
+                              : "angle of joint '" + task_.componentName(i) + "'";
+  }
+  /// Component i as written: a number, or an angle in either form.
+  double component(const YamlNode& e, int i) const {
+    if (isAngle(i)) return e.asAngle(angleName(i));
+    if (e.isMap())
+      e.fail("component '" + task_.componentName(i) +
+             "' is a position in m; the degree form {deg: x} is for angles");
+    return e.asPlausibleDouble(kMaxSetpoint);
+  }
+  /// The initial value of component i plus offset, within the component's plausible range.
+  double relative(const YamlNode& e, int i, double offset) const {
+    const double value = initial_[i] + offset;
+    const double bound = isAngle(i) ? YamlNode::kMaxAngle_rad : kMaxSetpoint;
+    if (!(std::abs(value) <= bound)) {
+      std::ostringstream message;
+      message << "the initial " << task_.componentName(i) << " " << initial_[i] << " plus "
+              << offset << " is " << value << " " << task_.componentUnit(i)
+              << ", beyond the plausible range (|x| <= " << (isAngle(i) ? "2π" : "1e+06") << ")";
+      e.fail(message.str());
+    }
+    return value;
+  }
+  /// The m components of a list (each as written, `hold` or {relative: x} where copy is given)
+  /// or of {deg: [...]}. copy receives the list with the resolved numbers.
+  VecX components(const YamlNode& value, YAML::Node* copy, bool* resolved = nullptr) const {
+    VecX out(m_);
+    if (value.isDegreeForm()) {
+      std::vector<std::string> names;
+      for (int i = 0; i < m_; ++i) {
+        if (!isAngle(i))
+          value.fail("{deg: [...]} gives every component in degrees, but component '" +
+                     task_.componentName(i) + "' is a position: write {deg: x} for each angle");
+        names.push_back(angleName(i));
+      }
+      return value.asAngleList(names, count_);
+    }
+    if (!value.isSequence() || static_cast<int>(value.size()) != m_)
+      value.fail("expected " + std::to_string(m_) + " values (" + count_ + "), got " +
+                 value.describe() + (copy ? "; or hold, or {relative: [...]}" : ""));
+    const std::vector<YamlNode> items = value.elements();
+    for (int i = 0; i < m_; ++i) {
+      const YamlNode& e = items[static_cast<size_t>(i)];
+      if (copy && e.isMap()) e.checkKeys({"deg", "relative"});
+      const bool uses_initial = copy && (isHold(e) || (e.isMap() && e.has("relative")));
+      if (!uses_initial) {
+        out[i] = component(e, i);
+        if (copy) copy->push_back(e.raw());
+        continue;
+      }
+      if (isHold(e)) {
+        out[i] = initial_[i];
+      } else {
+        e.checkKeys({"relative"});
+        const YamlNode offset = e.required("relative");
+        out[i] = relative(offset, i, component(offset, i));
+      }
+      copy->push_back(io::roundTripText(out[i]));
+      *resolved = true;
+    }
+    if (copy) copy->SetStyle(YAML::EmitterStyle::Flow);
+    return out;
+  }
+  /// A flow list of the numbers (for a whole-vector hold or relative).
+  static YAML::Node numbers(const VecX& v) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      list.push_back(io::roundTripText(v[i]));
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    return list;
+  }
+
+  const Task& task_;
+  std::string count_;
+  int m_;
+  VecX initial_;  ///< the task's value at the initial state
+};
+
+/// The kinematic_control section, with its set-points resolved against the task values at
+/// `initial` (hold, relative). A set-point that used the initial value is rewritten in the YAML
+/// tree of node as the numbers it resolved to, and sets resolved_from_initial.
+KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotModel& model,
+                                            const PlantState& initial,
+                                            bool& resolved_from_initial) {
   node.checkKeys(kKinematicKeys);
   KinematicControlConfig kc;
+  DynamicsWorkspace initial_ws(model);
+  updateKinematics(model, initial_ws, initial.config);
   if (auto v = node.find("coordinate_link")) kc.srmtp.coordinate_link = linkIndex(*v, model);
   if (auto v = node.find("null_space"))
     kc.srmtp.null_space =
@@ -418,10 +587,10 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     type.read(t, model, spec);
     int m = static_cast<int>(spec.components.size());
     if (m == 0) m = static_cast<int>(type.component_names(model).size());
+    const std::string count = taskCount(spec, type.component_names(model));
     const YamlNode gain = t.required("gain");
     if (!gain.isSequence() || static_cast<int>(gain.size()) != m)
-      gain.fail("expected " + std::to_string(m) + " gains (one per task component), got " +
-                gain.describe());
+      gain.fail("expected " + std::to_string(m) + " gains (" + count + "), got " + gain.describe());
     spec.gain = VecX(m);
     for (int i = 0; i < m; ++i)
       spec.gain[i] = gain.at(static_cast<size_t>(i)).asPositiveDoubleAtMost(kMaxGain);
@@ -435,30 +604,49 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
                         "); the stacked null-space mode needs one task "
                         "per priority (use null_space: per_level for eq. 34)");
     priorities.emplace_back(spec.priority, priority.line());
+    // The task library's remaining checks; the set-points below need the task's components.
+    std::optional<Task> checked;
+    try {
+      checked.emplace(model, spec);
+    } catch (const std::invalid_argument& e) {
+      t.fail(e.what());
+    }
 
     TaskSetpoints sp;
     Interpolation interpolation = Interpolation::kStep;
     if (auto v = t.find("interpolation"))
       interpolation = static_cast<Interpolation>(v->asChoice(kInterpolations));
     const YamlNode setpoints = t.required("setpoints");
+    const SetpointReader reader{*checked, count, initial_ws, initial.config};
     std::vector<ScheduleKnot> knots =
-        readSchedule(setpoints, m, "one per task component", kMaxSetpoint);
+        readKnots(setpoints, [&](const YamlNode& value, const YamlNode& knot) {
+          std::optional<YAML::Node> written;
+          VecX v = reader.read(value, written);
+          if (written) {
+            YAML::Node knot_tree = knot.raw();  // shares the tree: the resolved scenario
+            knot_tree["value"] = *written;
+            resolved_from_initial = true;
+          }
+          return v;
+        });
     if (knots.empty()) setpoints.fail("expected at least one set-point");
     sp.setpoint = Schedule(std::move(knots), interpolation, m);
     if (auto f = t.find("filter")) {
       if (!(f->isScalar() && f->asString() == "none")) {
         f->checkKeys(kFilterKeys);
         const std::vector<double> w = scalarOrList(
-            f->required("natural_frequency_rad_s"), m,
-            [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxFilterFrequency_rad_s); });
+            f->required("natural_frequency_rad_s"), m, count, [](const YamlNode& e, int) {
+              return e.asPositiveDoubleAtMost(kMaxFilterFrequency_rad_s);
+            });
         std::vector<double> zeta(static_cast<size_t>(m), 1.0);
         if (auto d = f->find("damping"))
-          zeta = scalarOrList(
-              *d, m, [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxDamping); });
+          zeta = scalarOrList(*d, m, count, [](const YamlNode& e, int) {
+            return e.asPositiveDoubleAtMost(kMaxDamping);
+          });
         std::vector<double> vmax(static_cast<size_t>(m), std::numeric_limits<double>::infinity());
         if (auto d = f->find("max_velocity"))
-          vmax = scalarOrList(
-              *d, m, [](const YamlNode& e) { return e.asPositiveDoubleAtMost(kMaxSetpoint); });
+          vmax = scalarOrList(*d, m, count,
+                              [&](const YamlNode& e, int i) { return reader.maxVelocity(e, i); });
         for (int i = 0; i < m; ++i) {
           ReferenceFilterComponent c;
           c.natural_frequency_rad_s = w[static_cast<size_t>(i)];
@@ -467,11 +655,6 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
           sp.filter.push_back(c);
         }
       }
-    }
-    try {
-      Task check(model, spec);  // remaining consistency checks of the task library
-    } catch (const std::invalid_argument& e) {
-      t.fail(e.what());
     }
     kc.tasks.push_back(std::move(spec));
     kc.setpoints.push_back(std::move(sp));
@@ -556,7 +739,7 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
     const YamlNode tc = v->required("thruster_time_constant_s");
     const int k = plant.numThrusters();
     VecX values = tc.isSequence()
-                      ? tc.asVecXBounded(k, kMaxTimeConstant_s)
+                      ? tc.asVecXBounded(k, kMaxTimeConstant_s, "one per thruster")
                       : VecX::Constant(k, tc.asNonNegativeDoubleAtMost(kMaxTimeConstant_s));
     if (!(values.array() >= 0.0).all()) tc.fail("time constants must be >= 0");
     sc.plant_options.thruster_time_constant_s = values;
@@ -564,15 +747,25 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
   if (auto v = root.find("measurement_noise")) {
     v->checkKeys(kNoiseKeys);
     MeasurementNoiseConfig& n = sc.plant_options.noise;
-    const auto non_negative = [&](const char* key, double& out) {
-      if (auto e = v->find(key)) out = e->asNonNegativeDoubleAtMost(kMaxNoise);
+    // Deviations of angles take {deg: x}, of angular rates {deg_s: x}, as angles and rates do.
+    enum class Unit { kOther, kAngle, kAngularRate };
+    const auto non_negative = [&](const char* key, double& out, Unit unit) {
+      const std::optional<YamlNode> e = v->find(key);
+      if (!e) return;
+      if (unit == Unit::kOther || (unit == Unit::kAngularRate && !e->isMap())) {
+        out = e->asNonNegativeDoubleAtMost(kMaxNoise);
+        return;
+      }
+      out = unit == Unit::kAngle ? e->asAngle("angle deviation") : e->asAngularRate(kMaxNoise);
+      if (out < 0.0)
+        e->fail(e->isMap() ? "must not be negative" : "must not be negative, got " + e->asString());
     };
-    non_negative("position_m", n.position_m);
-    non_negative("orientation_rad", n.orientation_rad);
-    non_negative("joint_angle_rad", n.joint_angle_rad);
-    non_negative("linear_velocity_m_s", n.linear_velocity_m_s);
-    non_negative("angular_velocity_rad_s", n.angular_velocity_rad_s);
-    non_negative("joint_rate_rad_s", n.joint_rate_rad_s);
+    non_negative("position_m", n.position_m, Unit::kOther);
+    non_negative("orientation_rad", n.orientation_rad, Unit::kAngle);
+    non_negative("joint_angle_rad", n.joint_angle_rad, Unit::kAngle);
+    non_negative("linear_velocity_m_s", n.linear_velocity_m_s, Unit::kOther);
+    non_negative("angular_velocity_rad_s", n.angular_velocity_rad_s, Unit::kAngularRate);
+    non_negative("joint_rate_rad_s", n.joint_rate_rad_s, Unit::kAngularRate);
     if (auto e = v->find("seed")) n.seed = static_cast<std::uint64_t>(e->asIntAtLeast(0));
     if (n.enabled() && !sc.control_timing.sampled)
       v->fail("measurement noise needs control_timing.mode: sampled (one draw per control "
@@ -586,10 +779,20 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
       // A file holding the section (a ready task stack, e.g. configs/tasks/...).
       const std::string file = resolveReference(*v, "kinematic-control", dir, sc.resolved_files);
       sc.kinematic_control_source = file;
-      sc.kinematic_control = readKinematicControl(io::loadFile(file), controller_model);
+      const YamlNode file_root = io::loadFile(file);
+      bool resolved = false;
+      sc.kinematic_control =
+          readKinematicControl(file_root, controller_model, sc.initial_state, resolved);
+      // Set-points that hold or are relative to the initial value: the resolved scenario
+      // holds the section, with the numbers they resolved to.
+      if (resolved) {
+        YAML::Node tree = root.raw();
+        tree["kinematic_control"] = file_root.raw();
+      }
     } else {
       sc.kinematic_control_source = "inline";
-      sc.kinematic_control = readKinematicControl(*v, controller_model);
+      bool resolved = false;
+      sc.kinematic_control = readKinematicControl(*v, controller_model, sc.initial_state, resolved);
     }
   }
   if (auto v = section(root, "controller", inlined)) {

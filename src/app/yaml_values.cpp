@@ -4,9 +4,11 @@ namespace aiauv::app {
 
 VecX readGain(const io::YamlNode& gains, const std::string& key, int nv, bool positive) {
   const io::YamlNode node = gains.required(key);
-  const std::vector<double> values = scalarOrList(node, nv, [&](const io::YamlNode& e) {
-    return positive ? e.asPositiveDoubleAtMost(kMaxGain) : e.asNonNegativeDoubleAtMost(kMaxGain);
-  });
+  const std::vector<double> values =
+      scalarOrList(node, nv, io::zetaCount(nv - 6), [&](const io::YamlNode& e, int) {
+        return positive ? e.asPositiveDoubleAtMost(kMaxGain)
+                        : e.asNonNegativeDoubleAtMost(kMaxGain);
+      });
   return Eigen::Map<const VecX>(values.data(), nv);
 }
 

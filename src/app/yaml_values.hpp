@@ -13,18 +13,23 @@ constexpr double kMaxGain = 1e9;
 constexpr double kMaxDamping = 1e3;
 constexpr double kMaxOffset_m = 1e3;
 
-/// A scalar (applied to every component) or a list of `size` numbers, each checked by `check`.
+/// A scalar (applied to every component) or a list of `size` numbers, each checked by
+/// `check(element, component index)`. count says what the size is in the length error ("6 + n
+/// = 6 + 2: one per component of ζ, ...").
 template <typename Check>
-std::vector<double> scalarOrList(const io::YamlNode& node, int size, Check check) {
+std::vector<double> scalarOrList(const io::YamlNode& node, int size, const std::string& count,
+                                 Check check) {
   std::vector<double> out;
   if (node.isSequence()) {
     if (static_cast<int>(node.size()) != size)
-      node.fail("expected " + std::to_string(size) + " values (one per task component), got " +
+      node.fail("expected " + std::to_string(size) + " values (" + count + "), got " +
                 node.describe());
+    int i = 0;
     for (const io::YamlNode& e : node.elements())
-      out.push_back(check(e));
+      out.push_back(check(e, i++));
   } else {
-    out.assign(static_cast<size_t>(size), check(node));
+    for (int i = 0; i < size; ++i)
+      out.push_back(check(node, i));
   }
   return out;
 }
