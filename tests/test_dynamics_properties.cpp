@@ -173,7 +173,7 @@ INSTANTIATE_TEST_SUITE_P(Dynamics, DynamicsProperties, ::testing::ValuesIn(allRo
 // ---------------------------------------------------------------------------------------------
 // Per-link constants.
 
-TEST(DynamicsModelNumbers, AddedMassOfTable1MatchesModelMdSection6) {
+TEST(DynamicsModelNumbers, AddedMassOfTable1MatchesTheStripTheoryFormulas) {
   const RobotModel model(eelumeTable1());
   ASSERT_EQ(model.numLinks(), 9);
   ASSERT_EQ(model.numJoints(), 8);

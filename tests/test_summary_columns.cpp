@@ -112,9 +112,27 @@ TEST(SummaryTableUnit, DefaultColumnsDropWhatDoesNotFit) {
   EXPECT_EQ(defaultColumns(t, 90), (std::vector<std::size_t>{0, 2, 3}));
   EXPECT_EQ(defaultColumns(t, 70), (std::vector<std::size_t>{0, 2}));
   EXPECT_EQ(defaultColumns(t, 60), (std::vector<std::size_t>{0}));
+  // The aligned text table (cells two spaces apart) is narrower: 52 + 11 + 15 + 12 = 90.
+  EXPECT_EQ(defaultColumns(t, 90, false), (std::vector<std::size_t>{0, 1, 2, 3}));
+  EXPECT_EQ(defaultColumns(t, 89, false), (std::vector<std::size_t>{0, 2, 3}));
   // A thrust column without a value in any run is left out (kinematic-only, ideal actuation).
   t.rows[0][3] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(defaultColumns(t, 95), (std::vector<std::size_t>{0, 1, 2}));
+}
+
+// A study of the paper's runs (names of 25 characters, every metric filled): the cost, the
+// peak thrust, is among the columns that fit, ahead of the IAEs and the settling time.
+TEST(SummaryTableUnit, DefaultColumnsOfLongRunNamesKeepThePeakThrust) {
+  SummaryTable t;
+  t.names = {"run",     "status",    "final_error_m", "final_error_rad", "iae_m_s",
+             "iae_rad_s", "max_settling_s", "peak_thrust_n"};
+  for (int i = 0; i < 10; ++i)
+    t.rows.push_back({std::string("fig9_fl_table3_kp200_fast"), std::string("completed"),
+                      0.0123456, 0.0234567, 1.23456, 12.3456, 123.456, 3.12345});
+  const std::vector<std::size_t> c = defaultColumns(t);
+  EXPECT_NE(std::find(c.begin(), c.end(), 7u), c.end()) << "peak_thrust_n left out";
+  EXPECT_NE(std::find(c.begin(), c.end(), 2u), c.end());
+  EXPECT_NE(std::find(c.begin(), c.end(), 3u), c.end());
 }
 
 // run_name joins the default columns (after run) where it says more than the scenario's name.

@@ -78,10 +78,12 @@ TEST(StudyExpansion, ACaseIsLabelledWithTheControllerItsAxisChose) {
   const Study s = loadStudy(dir.write("s.yaml",
       "name: t\nscenario: " + std::string(AIAUV_SOURCE_DIR) +
       "/scenarios/paper/fig2_smc.yaml\nset: {duration_s: 0.01}\naxes:\n"
-      "  - {key: controller, values: [controllers/smc.yaml, controllers/gsta.yaml]}\n"
+      "  - key: controller\n"
+      "    values: [controllers/smc.yaml, controllers/gsta.yaml, {type: pid, gains: {k_p: 250, "
+      "k_i: 10, k_d: 80}}]\n"
       "  - {key: output.rate_hz, values: [10, 20]}\n"));
   const StudyPlan p = planStudy(s, dir.file("plan"), "aiauv-sim");
-  ASSERT_EQ(p.cases.size(), 4u);
+  ASSERT_EQ(p.cases.size(), 6u);
   const auto label = [&](std::size_t i) {
     const std::vector<std::string> cmd = caseCommand(p.cases[i], "aiauv-sim");
     const auto it = std::find(cmd.begin(), cmd.end(), "--label");
@@ -89,6 +91,7 @@ TEST(StudyExpansion, ACaseIsLabelledWithTheControllerItsAxisChose) {
   };
   EXPECT_EQ(label(0), "case_0001 [controller=smc]");
   EXPECT_EQ(label(3), "case_0004 [controller=gsta]");
+  EXPECT_EQ(label(5), "case_0006 [controller=pid]");  // an inline map by its type
   // jobs.txt quotes the label for the shell.
   EXPECT_NE(readTextFile(dir.file("plan/jobs.txt")).find("'case_0004 [controller=gsta]'"),
             std::string::npos);

@@ -359,7 +359,8 @@ bool startsWith(const std::string& s, const std::string& prefix) {
 
 }  // namespace
 
-std::vector<std::size_t> defaultColumns(const SummaryTable& table, std::size_t width) {
+std::vector<std::size_t> defaultColumns(const SummaryTable& table, std::size_t width,
+                                        bool markdown) {
   const auto find = [&](const std::string& name) {
     const auto it = std::find(table.names.begin(), table.names.end(), name);
     return it == table.names.end() ? std::string::npos
@@ -382,12 +383,16 @@ std::vector<std::size_t> defaultColumns(const SummaryTable& table, std::size_t w
   add("run", false);
   add("status", false);
   const std::size_t wanted_before = wanted.size();
-  for (const char* name : {"final_error_m", "final_error_rad", "iae_m_s", "iae_rad_s"})
+  // How well it tracked and at what cost: the final errors and the peak thrust before the
+  // IAEs and the settling time, so that the cost is shown for a study's long run names too.
+  for (const char* name : {"final_error_m", "final_error_rad"})
+    add(name, true);
+  add("peak_thrust_n", true);
+  add("peak_thrust_required_n", true);
+  for (const char* name : {"iae_m_s", "iae_rad_s"})
     add(name, true);
   // Empty settling is "not settled" (or no task at all: then no final error either).
   if (wanted.size() > wanted_before) add("max_settling_s", false);
-  add("peak_thrust_n", true);
-  add("peak_thrust_required_n", true);
   // The displayed name where it says more than the scenario's: a label, an overridden
   // controller ("fig2_smc_fast [controller=gsta]").
   const std::size_t scenario_col = find("scenario"), name_col = find("run_name");
@@ -403,11 +408,11 @@ std::vector<std::size_t> defaultColumns(const SummaryTable& table, std::size_t w
   add("thrust_saturation_s", true);
 
   // The widest markdown line: "| " + cell + " " per column and a closing "|"; the aligned
-  // text table is narrower (two spaces between columns).
+  // text table: cells two spaces apart.
   std::vector<std::size_t> out;
-  std::size_t used = 1;
+  std::size_t used = markdown ? 1 : 0;
   for (std::size_t c : wanted) {
-    const std::size_t w = columnWidth(table, c) + 3;
+    const std::size_t w = columnWidth(table, c) + (markdown ? 3 : 2);
     if (used + w > width) continue;
     used += w;
     out.push_back(c);

@@ -825,6 +825,8 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
 
 }  // namespace
 
+const std::vector<std::string>& scenarioFileKeys() { return kScenarioKeys; }
+
 ScenarioOverride parseOverride(const std::string& argument) {
   const size_t eq = argument.find('=');
   if (eq == std::string::npos || eq == 0)

@@ -476,11 +476,16 @@ std::size_t studyCaseCount(const Study& study) {
 /// controller an axis chose, as `run --set` shows one ("case_0002 [controller=gsta]").
 std::string caseLabel(const StudyCase& c) {
   std::vector<ScenarioOverride> chosen;
-  for (const StudyValue& v : c.values) chosen.push_back({v.key, v.shown});
-  const auto type = std::find_if(c.values.begin(), c.values.end(), [](const StudyValue& v) {
-    return v.key == "controller.type";
-  });
-  return nameWithControllerOverride(c.name, chosen, type == c.values.end() ? "inline" : type->shown);
+  std::string type;  // of an inline controller map or a controller.type axis
+  for (const StudyValue& v : c.values) {
+    chosen.push_back({v.key, v.shown});
+    if (v.key == "controller.type") type = v.shown;
+    if (v.key == "controller" && v.shown.find('{') != std::string::npos) {
+      const io::YamlNode map = io::parseString(v.shown, "controller");
+      if (map.isMap() && map.has("type")) type = map.required("type").asString();
+    }
+  }
+  return nameWithControllerOverride(c.name, chosen, type);
 }
 
 std::vector<std::string> caseCommand(const PlannedCase& c, const std::string& executable) {

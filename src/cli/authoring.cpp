@@ -10,28 +10,37 @@
 #include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/io/input_error.hpp"
+#include "aiauv/io/robot_loader.hpp"
+#include "aiauv/io/state_loader.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace aiauv::cli {
 namespace {
 
-// Top-level keys that only one kind of file has (docs/cli.md, `validate`): a scenario needs
-// `robot` and `duration_s`, a robot `links`; a state file has only keys of its own. `name` is
-// in scenarios and robots alike and decides nothing.
+// Top-level keys that only one kind of file has (docs/cli.md, `validate`), from the loaders'
+// own key lists: a key of two kinds (`name`, in scenarios and robots alike) decides nothing.
 struct KindKeys {
   InputKind kind;
   std::vector<std::string> keys;
 };
 const std::vector<KindKeys>& kindKeys() {
-  static const std::vector<KindKeys> keys = {
-      {InputKind::kScenario,
-       {"robot", "duration_s", "controller", "controller_robot", "kinematic_control",
-        "initial_state", "integrator", "open_loop", "output", "control_timing", "actuator_dynamics",
-        "measurement_noise", "divergence_guard", "description"}},
-      {InputKind::kRobot,
-       {"links", "thrusters", "fluid", "hydrodynamics", "crossflow", "restoring", "base_link"}},
-      {InputKind::kState, {"position", "quaternion", "euler", "joint_angles", "velocity"}},
-  };
+  static const std::vector<KindKeys> keys = [] {
+    const std::vector<KindKeys> all = {{InputKind::kScenario, scenarioFileKeys()},
+                                       {InputKind::kRobot, robotFileKeys()},
+                                       {InputKind::kState, stateFileKeys()}};
+    std::vector<KindKeys> own;
+    for (const KindKeys& k : all) {
+      KindKeys mine{k.kind, {}};
+      for (const std::string& key : k.keys) {
+        const auto holds = [&](const KindKeys& o) {
+          return std::find(o.keys.begin(), o.keys.end(), key) != o.keys.end();
+        };
+        if (std::count_if(all.begin(), all.end(), holds) == 1) mine.keys.push_back(key);
+      }
+      own.push_back(std::move(mine));
+    }
+    return own;
+  }();
   return keys;
 }
 
@@ -108,6 +117,32 @@ InputKind inputKind(const std::string& path) {
   throw InputError(path, "", 0,
                    "the top-level keys are those of " + joined(parts, " and of ") +
                        ": one file is one scenario, robot or state (docs/cli.md, validate)");
+}
+
+InputPeek peekInput(const std::string& path) {
+  InputPeek peek;
+  try {
+    const io::YamlNode root = io::rethrowYamlErrors(path, [&] { return io::loadFile(path); });
+    if (!root.isMap()) return peek;
+    for (const io::YamlEntry& e : root.entries())
+      peek.keys.push_back(e.key);
+    std::vector<InputKind> kinds;
+    for (const KindKeys& k : kindKeys())
+      if (std::any_of(peek.keys.begin(), peek.keys.end(), [&](const std::string& key) {
+            return std::find(k.keys.begin(), k.keys.end(), key) != k.keys.end();
+          }))
+        kinds.push_back(k.kind);
+    if (kinds.size() == 1) peek.kind = kinds.front();
+  } catch (const InputError&) {
+    // Missing, unreadable or not YAML: the command's loader says so at the right place.
+  }
+  return peek;
+}
+
+void expectKind(const std::string& path, InputKind expected, const std::string& usage) {
+  const InputPeek peek = peekInput(path);
+  if (peek.kind && *peek.kind != expected)
+    throw InputError(path, "", 0, std::string("a ") + toString(*peek.kind) + " file: " + usage);
 }
 
 ResolvedInput resolveInput(const std::string& given, const std::string& what) {

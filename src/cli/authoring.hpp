@@ -2,6 +2,7 @@
 // What `validate` and `inspect` share for writing robots and scenarios (docs/cli.md): the kind
 // of an input file told by its top-level keys, command-line paths resolved as a scenario's
 // references are, and the warning about base directions the thrusters cannot actuate.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,20 @@ const char* toString(InputKind kind);
 /// The kind of a YAML input by its top-level keys (docs/cli.md, `validate`). Throws InputError
 /// naming the file for a file that is not a map, whose keys belong to no kind, or to several.
 InputKind inputKind(const std::string& path);
+
+/// What a YAML input plainly is, without throwing: its top-level keys, and its kind when they
+/// belong to exactly one kind (else none: missing, unreadable, not a map, no kind or several,
+/// which the command's own loader then reports). `run` and `sweep` refuse a file of another
+/// kind with this before their loaders would say "unknown key".
+struct InputPeek {
+  std::optional<InputKind> kind;
+  std::vector<std::string> keys;
+};
+InputPeek peekInput(const std::string& path);
+
+/// Throws InputError "a robot file: `run` takes a scenario ..." when `path` is plainly a file of
+/// another kind than `expected`; `usage` says what the command takes and where to look.
+void expectKind(const std::string& path, InputKind expected, const std::string& usage);
 
 /// A file named on the command line, looked up like a scenario's file reference
 /// (searchConfigPath with the working directory as the scenario's directory,

@@ -277,7 +277,7 @@ void registerInspect(CLI::App& app, int& exit_status) {
                        "a state file: inspect takes a robot or a scenario, give the state with "
                        "--state");
     if (kind == InputKind::kRobot && !opts->sets.empty())
-      throw InputError("--set", "", 0, "--set applies to a scenario, not to a robot file");
+      throw InputError("--set", "", 0, "applies to a scenario, not to a robot file");
     std::optional<Scenario> scenario;
     if (kind == InputKind::kScenario) {
       std::vector<ScenarioOverride> overrides;

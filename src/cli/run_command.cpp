@@ -168,6 +168,9 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   const std::string command_line = joinCommandLine(argc, argv);
   cmd->callback([opts, &exit_status, command_line]() {
+    expectKind(opts->scenario, InputKind::kScenario,
+               "`run` takes a scenario (docs/scenario.md); `validate` checks robot and state "
+               "files, `inspect` shows a robot");
     const std::vector<ScenarioOverride> overrides = parseOverrides(opts->sets);
     const Scenario scenario = loadScenario(opts->scenario, overrides);
     if (!opts->quiet) {
@@ -233,6 +236,10 @@ void registerValidate(CLI::App& app, int& exit_status) {
       if (!found.path.empty()) input = {found.path, found.origin, found.fallback};
     }
     const InputKind kind = inputKind(input.path);
+    if (kind == InputKind::kScenario && input.origin != kAsGiven)
+      throw InputError(opts->scenario, "", 0,
+                       "file not found (a scenario is read from the path as given, as `run` "
+                       "reads it; there is one at " + input.path + ")");
     if (kind != InputKind::kScenario && (!opts->sets.empty() || opts->print_resolved))
       throw InputError(
           opts->scenario, "", 0,

@@ -128,7 +128,8 @@ void registerSummary(CLI::App& app, int& exit_status) {
     const SummaryTable table = summaryTable(runs);
     std::vector<std::size_t> columns;
     try {
-      columns = opts->columns.empty() ? defaultColumns(table) : selectColumns(table, opts->columns);
+      columns = opts->columns.empty() ? defaultColumns(table, 120, format != "table")
+                                    : selectColumns(table, opts->columns);
     } catch (const std::invalid_argument& e) {
       std::cerr << "error: --columns: " << e.what() << "\n";
       exit_status = exit_code::kUsage;

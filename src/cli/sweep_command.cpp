@@ -15,6 +15,7 @@
 #include "aiauv/app/exit_codes.hpp"
 #include "aiauv/app/study.hpp"
 #include "aiauv/app/study_runner.hpp"
+#include "cli/authoring.hpp"
 #include "cli/commands.hpp"
 #include "cli/timestamp.hpp"
 
@@ -119,6 +120,13 @@ void registerSweep(CLI::App& app, int& exit_status) {
       exit_status = exit_code::kUsage;
       return;
     }
+    // A study has `axes`; a scenario, robot or state file given instead is named as what it is.
+    if (const InputPeek peek = peekInput(opts->study);
+        peek.kind && std::find(peek.keys.begin(), peek.keys.end(), "axes") == peek.keys.end())
+      throw InputError(opts->study, "", 0,
+                       std::string("a ") + toString(*peek.kind) +
+                           " file: `sweep` takes a study (a base scenario and axes, "
+                           "docs/sweeps.md); `run` runs a scenario");
     Study study = loadStudy(opts->study);
     if (opts->samples > 0) {
       const bool random = std::any_of(study.axes.begin(), study.axes.end(),

@@ -524,6 +524,8 @@ RobotModel loadRobotModel(const std::string& path) {
   return buildModel(loadRobotDescription(path), path);
 }
 
+const std::vector<std::string>& robotFileKeys() { return io::kRobotKeys; }
+
 RobotModel parseRobotModel(const std::string& yaml_text, const std::string& source_name) {
   return buildModel(parseRobotDescription(yaml_text, source_name), source_name);
 }

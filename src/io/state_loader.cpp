@@ -42,7 +42,7 @@ VecX readVelocity(const YamlNode& node, const RobotModel& model) {
 }  // namespace
 
 PlantState readPlantState(const YamlNode& node, const RobotModel& model) {
-  node.checkKeys({"position", "quaternion", "euler", "joint_angles", "velocity"});
+  node.checkKeys(stateFileKeys());
   PlantState state = PlantState::zero(model);
 
   if (auto v = node.find("position"))
@@ -85,6 +85,12 @@ PlantState parsePlantState(const std::string& yaml_text, const std::string& sour
   return io::rethrowYamlErrors(source_name, [&] {
     return io::readPlantState(io::parseString(yaml_text, source_name), model);
   });
+}
+
+const std::vector<std::string>& stateFileKeys() {
+  static const std::vector<std::string> keys = {"position", "quaternion", "euler", "joint_angles",
+                                                "velocity"};
+  return keys;
 }
 
 PlantState loadPlantState(const std::string& path, const RobotModel& model) {

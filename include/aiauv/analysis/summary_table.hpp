@@ -75,12 +75,14 @@ std::vector<std::size_t> selectColumns(const SummaryTable& table,
                                        const std::vector<std::string>& names);
 /// The columns `summary` shows without --columns (table and markdown): how well the run
 /// tracked and at what cost. Taken by priority while the markdown line of the widest cells
-/// stays within `width` characters: run, status, the final errors, the IAEs, the longest
-/// settling time, the peak thrust (or, for ideal actuation, the required thrust), run_name
+/// stays within `width` characters: run, status, the final errors, the peak thrust (or, for
+/// ideal actuation, the required thrust), the IAEs, the longest settling time, run_name
 /// where it differs from the scenario's name, the --set overrides, then controller, end time
 /// and saturation time; columns without a value in any run are left out. Shown in the CSV's
 /// order, with run_name and the overrides after run.
-std::vector<std::size_t> defaultColumns(const SummaryTable& table, std::size_t width = 120);
+/// `markdown` false measures the aligned text table instead (two spaces between columns).
+std::vector<std::size_t> defaultColumns(const SummaryTable& table, std::size_t width = 120,
+                                        bool markdown = true);
 
 /// Every column with its unit and meaning, one per line, aligned: the run columns, then the
 /// task-group, segment and override columns as patterns ("<group>.iae"). `summary

@@ -19,6 +19,10 @@ struct ScenarioOverride {
 /// Splits "key.path=value"; throws InputError (file "--set") for a malformed argument.
 ScenarioOverride parseOverride(const std::string& argument);
 
+/// The top-level keys of a scenario file (the loader's key check; `validate` tells a scenario by
+/// them).
+const std::vector<std::string>& scenarioFileKeys();
+
 /// Loads and validates a scenario file, with overrides applied in order.
 Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
 

@@ -16,7 +16,7 @@ void pointJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int
                        const Vec3& r_link_m, Eigen::Ref<MatX> J_dot);
 
 /// d/dt of linkJacobian(model, ws, link): pointJacobianRate at the link's origin. Not on the
-/// right-hand side since the SRMTP no longer forms T_dot; kept for callers and tests.
+/// right-hand side (the SRMTP does not form T_dot); for callers and tests.
 void linkJacobianRate(const RobotModel& model, const DynamicsWorkspace& ws, int link,
                       Eigen::Ref<MatX> J_dot);
 

@@ -2,6 +2,7 @@
 // Loading an initial plant state (configuration and velocity) from YAML; format in
 // docs/robot-format.md, section "State files". Problems are reported as InputError.
 #include <string>
+#include <vector>
 
 #include "aiauv/dynamics/plant_state.hpp"
 #include "aiauv/io/input_error.hpp"
@@ -14,6 +15,10 @@ namespace aiauv {
 /// velocity.
 PlantState parsePlantState(const std::string& yaml_text, const std::string& source_name,
                            const RobotModel& model);
+
+/// The top-level keys of a state file (the loader's key check; `validate` tells a state file by
+/// them).
+const std::vector<std::string>& stateFileKeys();
 
 /// Reads and parses a state file for `model`.
 PlantState loadPlantState(const std::string& path, const RobotModel& model);
