@@ -75,9 +75,14 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.
 # below it, so a symbol of a higher layer cannot be used, and cmake/check_layers.cmake (run on
 # every build and by ctest) refuses an #include of a higher layer. A module's sources are every
 # src/<module>/*.cpp: a new file in a module needs no CMake change.
+# Include directories and the warnings are build-tree properties ($<BUILD_INTERFACE:...>): the
+# installed package (below) points at the installed headers and carries no warning flags.
+include(GNUInstallDirs)
+set(AIAUV_PUBLIC_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(aiauv_version STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
-target_include_directories(aiauv_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(aiauv_version PRIVATE aiauv_warnings)
+target_include_directories(aiauv_version PUBLIC ${AIAUV_PUBLIC_INCLUDE})
+target_link_libraries(aiauv_version PRIVATE $<BUILD_INTERFACE:aiauv_warnings>)
 
 # aiauv_add_module(NAME [DEPENDS module...] [PRIVATE_LIBS target...])
 function(aiauv_add_module name)
@@ -85,11 +90,11 @@ function(aiauv_add_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(aiauv_${name} STATIC ${sources})
   add_library(aiauv::${name} ALIAS aiauv_${name})
-  target_include_directories(aiauv_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  target_include_directories(aiauv_${name} PUBLIC ${AIAUV_PUBLIC_INCLUDE}
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   list(TRANSFORM ARG_DEPENDS PREPEND aiauv_)
   target_link_libraries(aiauv_${name} PUBLIC Eigen3::Eigen ${ARG_DEPENDS}
-                                      PRIVATE ${ARG_PRIVATE_LIBS} aiauv_warnings)
+                                      PRIVATE ${ARG_PRIVATE_LIBS} $<BUILD_INTERFACE:aiauv_warnings>)
   add_dependencies(aiauv_${name} aiauv_check_layers)
 endfunction()
 
@@ -122,14 +127,25 @@ aiauv_add_module(sim DEPENDS kinematic_control actuation system
                               SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
 aiauv_add_module(io DEPENDS system PRIVATE_LIBS yaml-cpp HDF5::HDF5)
 aiauv_add_module(analysis DEPENDS io PRIVATE_LIBS yaml-cpp)
-aiauv_add_module(app DEPENDS control sim io analysis version PRIVATE_LIBS yaml-cpp)
+# dlopen for velocity-law plug-ins (src/app/velocity_law_plugin.cpp).
+aiauv_add_module(app DEPENDS control sim io analysis version PRIVATE_LIBS yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(aiauv_app PRIVATE
   AIAUV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   AIAUV_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 
-# Everything below the command line, for the tests, benchmarks and fuzz targets.
+# Everything below the command line, for the tests, benchmarks and fuzz targets, and installed
+# as aiauv::aiauv: every layer library, highest first (the order a static link needs).
+set(AIAUV_LAYER_LIBRARIES aiauv_app aiauv_analysis aiauv_io aiauv_sim aiauv_control
+    aiauv_kinematic_control aiauv_system aiauv_actuation aiauv_dynamics aiauv_model aiauv_math
+    aiauv_version)
 add_library(aiauv INTERFACE)
-target_link_libraries(aiauv INTERFACE aiauv_app)
+target_link_libraries(aiauv INTERFACE ${AIAUV_LAYER_LIBRARIES})
+# The public headers and Eigen, nothing to link: what a velocity-law plug-in builds against
+# (installed as aiauv::headers, docs/extending.md).
+add_library(aiauv_headers INTERFACE)
+add_library(aiauv::headers ALIAS aiauv_headers)
+target_include_directories(aiauv_headers INTERFACE ${AIAUV_PUBLIC_INCLUDE})
+target_link_libraries(aiauv_headers INTERFACE Eigen3::Eigen)
 
 add_executable(aiauv-sim
   src/cli/main.cpp
@@ -146,6 +162,30 @@ add_executable(aiauv-sim
 target_include_directories(aiauv-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aiauv-sim PRIVATE aiauv CLI11::CLI11 aiauv_warnings)
 set_target_properties(aiauv-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The installed SDK (docs/architecture.md, "Install layout"): the binary, the public headers,
+# the layer libraries, configs/ and scenarios/ under share/aiauv/, and the CMake package
+# (find_package(aiauv CONFIG) -> aiauv::aiauv, aiauv::headers).
+set(AIAUV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aiauv)
+set_target_properties(aiauv PROPERTIES EXPORT_NAME aiauv)
+set_target_properties(aiauv_headers PROPERTIES EXPORT_NAME headers)
+install(TARGETS aiauv-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${AIAUV_LAYER_LIBRARIES} aiauv aiauv_headers EXPORT aiauvTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/aiauv DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY configs scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/aiauv)
+install(EXPORT aiauvTargets NAMESPACE aiauv:: DESTINATION ${AIAUV_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/aiauvConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/aiauvConfig.cmake
+                              INSTALL_DESTINATION ${AIAUV_CMAKE_DIR}
+                              PATH_VARS CMAKE_INSTALL_BINDIR CMAKE_INSTALL_DATADIR)
+# Before 1.0 a minor version may change the API: only the same major.minor is compatible.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/aiauvConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aiauvConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/aiauvConfigVersion.cmake
+        DESTINATION ${AIAUV_CMAKE_DIR})
 
 if(AIAUV_BUILD_TESTS)
   enable_testing()

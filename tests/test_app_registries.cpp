@@ -76,6 +76,8 @@ const std::map<std::string, std::string>& lawSnippets() {
        "alpha_m: 0.005, k1_0: 0.4}\n"},
       {"pid", "  gains: {k_p: 250, k_i: 10, k_d: 80}\n"},
       {"feedback_linearisation", "  gains: {k_p: 10}\n"},
+      // A plug-in law (tests/plugins/smc_plugin.cpp, built beside the tests).
+      {"plugin", "  library: " AIAUV_TEST_SMC_PLUGIN "\n  gains: {k: 50, k_d: 30, phi: 0.07}\n"},
   };
   return snippets;
 }
@@ -108,7 +110,7 @@ class AppRegistries : public ::testing::Test {
 
 TEST_F(AppRegistries, EveryVelocityLawBuildsFromYaml) {
   const auto& laws = app::velocityLawRegistry();
-  ASSERT_EQ(laws.entries().size(), lawSnippets().size());
+  ASSERT_EQ(laws.entries().size() + 1, lawSnippets().size());  // + the plug-in snippet
   for (const std::string& name : laws.names()) {
     ASSERT_TRUE(lawSnippets().count(name)) << "no YAML snippet for the law '" << name << "'";
     const Scenario sc = load(scenario(controllerSection(name)));
@@ -134,17 +136,20 @@ TEST_F(AppRegistries, EveryControllerTypeBuildsFromYaml) {
     const auto* dynamic = dynamic_cast<const DynamicControl*>(control.get());
     EXPECT_EQ(dynamic != nullptr, entry.type == ControllerType::kDynamic) << entry.name;
     if (dynamic) {
-      EXPECT_EQ(std::string(dynamic->law().name()), entry.name);
+      EXPECT_EQ(std::string(dynamic->law().name()),
+                entry.name == "plugin" ? "smc_plugin" : entry.name);
     }
     EXPECT_EQ(dynamic_cast<const KinematicOnlyControl*>(control.get()) != nullptr,
               entry.type == ControllerType::kKinematicOnly)
         << entry.name;
   }
   EXPECT_EQ(types.size(), 3u);  // open loop, kinematic only, dynamic
-  // The controller types are the two without a law, then the laws in their registry's order.
+  // The controller types are the two without a law, then the laws in their registry's order,
+  // then the plug-in law.
   std::vector<std::string> expected = {"open_loop", "kinematic_only"};
   for (const std::string& law : app::velocityLawRegistry().names())
     expected.push_back(law);
+  expected.push_back("plugin");
   EXPECT_EQ(app::controllerRegistry().names(), expected);
 }
 

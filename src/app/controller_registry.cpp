@@ -3,6 +3,7 @@
 #include "aiauv/control/dynamic_control.hpp"
 #include "aiauv/kinematic_control/kinematic_controller.hpp"
 #include "aiauv/sim/open_loop_control.hpp"
+#include "app/velocity_law_plugin.hpp"
 #include "app/velocity_law_registry.hpp"
 #include "app/yaml_values.hpp"
 
@@ -24,6 +25,8 @@ double readRestoringScale(const io::YamlNode& node) {
 
 /// open_loop and kinematic_only: nothing but the type.
 void readWithoutLaw(const io::YamlNode& node, const RobotModel& /*model*/, Scenario& /*sc*/) {
+  if (node.has("library"))
+    node.required("library").fail("only controller type plugin loads a library");
   if (node.has("gains")) node.required("gains").fail("this controller type has no gains");
   if (node.has("allocation"))
     node.required("allocation").fail("this controller type has no allocation");
@@ -33,11 +36,9 @@ void readWithoutLaw(const io::YamlNode& node, const RobotModel& /*model*/, Scena
     node.required("zeta_r_dot").fail("this controller type has no velocity law to use zeta_r_dot");
 }
 
-/// A dynamic controller: the law's gains, the allocation and the restoring assumption.
-void readDynamic(const VelocityLawEntry& law, const io::YamlNode& node, const RobotModel& model,
-                 Scenario& sc) {
+/// A dynamic controller's settings besides its law: the allocation and the restoring assumption.
+void readDynamicSettings(const io::YamlNode& node, Scenario& sc) {
   DynamicControlConfig& dc = sc.dynamic_control;
-  dc.law = law.build(node.required("gains"), model.numVelocities());
   if (auto a = node.find("allocation")) {
     a->checkKeys({"mode", "damping", "singular_threshold"});
     if (auto m = a->find("mode")) {
@@ -56,6 +57,23 @@ void readDynamic(const VelocityLawEntry& law, const io::YamlNode& node, const Ro
     dc.zeta_r_dot = z->asChoice({"exact", "central_difference"}) == 0
                         ? ZetaRDotMethod::kExact
                         : ZetaRDotMethod::kCentralDifference;
+}
+
+/// A dynamic controller with a built-in law: its gains, then the settings.
+void readDynamic(const VelocityLawEntry& law, const io::YamlNode& node, const RobotModel& model,
+                 Scenario& sc) {
+  if (node.has("library"))
+    node.required("library").fail("only controller type plugin loads a library");
+  sc.dynamic_control.law = law.build(node.required("gains"), model.numVelocities());
+  readDynamicSettings(node, sc);
+}
+
+/// A dynamic controller whose law comes from a plug-in library (docs/extending.md).
+void readPlugin(const io::YamlNode& node, const RobotModel& model, Scenario& sc) {
+  LoadedVelocityLawPlugin loaded = loadVelocityLawPlugin(node, model.numVelocities());
+  sc.dynamic_control.law = std::move(loaded.law);
+  sc.velocity_law_plugin = std::move(loaded.record);
+  readDynamicSettings(node, sc);
 }
 
 /// Scheduled actuation on the plant's own dimensions.
@@ -92,6 +110,7 @@ std::vector<ControllerEntry> entries() {
                      readDynamic(law, node, model, sc);
                    },
                    &makeDynamic});
+  out.push_back({"plugin", ControllerType::kDynamic, &readPlugin, &makeDynamic});
   return out;
 }
 

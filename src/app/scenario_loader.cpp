@@ -481,7 +481,8 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
 
 /// The controller section: its type's registry entry reads the rest (gains, allocation, ...).
 void readController(const YamlNode& node, const RobotModel& model, Scenario& sc) {
-  node.checkKeys({"type", "gains", "allocation", "restoring_compensation", "zeta_r_dot"});
+  node.checkKeys(
+      {"type", "library", "gains", "allocation", "restoring_compensation", "zeta_r_dot"});
   const app::ControllerEntry& entry = app::lookup(app::controllerRegistry(), node.required("type"));
   sc.controller = entry.type;
   sc.controller_name = entry.name;
@@ -643,6 +644,16 @@ fs::path enclosingConfigs(const fs::path& dir) {
   return {};
 }
 
+/// share/aiauv/configs of the installation the running binary belongs to (<prefix>/bin/
+/// aiauv-sim -> <prefix>/share/aiauv/configs), or empty when there is none (a build tree).
+fs::path installedConfigs() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || exe.empty()) return {};
+  const fs::path dir = exe.parent_path().parent_path() / "share" / "aiauv" / "configs";
+  return fs::is_directory(dir, ec) ? dir.lexically_normal() : fs::path();
+}
+
 bool sameDirectory(const fs::path& a, const fs::path& b) {
   std::error_code ec;
   return !a.empty() && !b.empty() && fs::equivalent(a, b, ec);
@@ -676,6 +687,10 @@ ConfigSearch searchConfigPath(const std::string& reference, const std::string& s
   }
   const fs::path project = enclosingConfigs(here);
   if (!project.empty() && found(project / ref, "the enclosing configs/ directory")) return out;
+  static const fs::path installed = installedConfigs();
+  if (!installed.empty() && !sameDirectory(installed, project) &&
+      found(installed / ref, "the installation's share/aiauv/configs/ directory"))
+    return out;
   const fs::path builtin(AIAUV_CONFIG_DIR);
   if (!builtin.empty() && !sameDirectory(builtin, project) &&
       found(builtin / ref, "the configs/ directory of the build's source tree"))

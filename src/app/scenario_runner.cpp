@@ -81,6 +81,13 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
     if (sc.controller_source != "inline")
       w.writeStrings("/provenance/controller_file", {readText(sc.controller_source)});
   }
+  if (const auto& p = sc.velocity_law_plugin) {
+    w.setAttribute("/", "plugin_name", p->name);
+    w.setAttribute("/", "plugin_library", p->library);
+    w.setAttribute("/", "plugin_library_fnv1a64", p->fnv1a64);
+    w.setAttribute("/", "plugin_interface_version", static_cast<std::int64_t>(p->interface_version));
+    w.setAttribute("/", "plugin_compiler", p->compiler);
+  }
   if (sc.kinematic_control) {
     w.setAttribute("/", "kinematic_control_source", sc.kinematic_control_source);
     if (sc.kinematic_control_source != "inline")

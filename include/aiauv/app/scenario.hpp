@@ -60,6 +60,17 @@ struct ConfigResolution {
   bool fallback = false;  ///< found only in the build's own configs/ (announced by the CLI)
 };
 
+/// The velocity-law plug-in a `type: plugin` controller loaded (docs/extending.md), recorded in
+/// the run file (docs/output.md).
+struct VelocityLawPluginRecord {
+  std::string reference;  ///< `library` as written
+  std::string library;    ///< the absolute path loaded
+  std::string fnv1a64;    ///< FNV-1a 64 of the library file's bytes, 16 hex digits
+  std::string name;       ///< the plug-in's name
+  int interface_version = 0;
+  std::string compiler;  ///< the compiler it was built with (__VERSION__)
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -87,6 +98,8 @@ struct Scenario {
   /// The velocity-control law, its gains and the allocation (controller type kDynamic).
   DynamicControlConfig dynamic_control;
   std::string controller_source;  ///< "inline" or the resolved file
+  /// Set for controller type plugin: the library the law came from.
+  std::optional<VelocityLawPluginRecord> velocity_law_plugin;
   /// First-order thruster dynamics and measurement noise (both off by default).
   ClosedLoopOptions plant_options;
   OutputConfig output;

@@ -33,9 +33,10 @@ struct ConfigSearch {
 /// Looks a reference up: an absolute path as is; a relative one in the scenario's directory,
 /// then each directory of $AIAUV_CONFIG_PATH (colon-separated), then the configs/ directory of
 /// the nearest enclosing directory of the scenario that has one (a checkout or copy of the
-/// repository), then the configs/ directory of the source tree the binary was built from. The
-/// first candidate that exists as a directory entry of any kind wins (so that the reader can
-/// say what it is when it is not a regular file).
+/// repository), then share/aiauv/configs/ of the installation the running binary belongs to
+/// (<prefix>/bin/.. when installed), then the configs/ directory of the source tree the binary
+/// was built from. The first candidate that exists as a directory entry of any kind wins (so
+/// that the reader can say what it is when it is not a regular file).
 ConfigSearch searchConfigPath(const std::string& reference, const std::string& scenario_dir);
 
 /// searchConfigPath(...).path.
