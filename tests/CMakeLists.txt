@@ -95,6 +95,12 @@ foreach(scenario ${AIAUV_VMS_SCENARIOS})
   aiauv_test_timeout(vms_regression_${name} 600)
 endforeach()
 
+# The installed SDK (tests/sdk_example.sh): install into a temporary prefix, build
+# examples/custom_law/ against it with find_package(aiauv), run its two scenarios.
+add_test(NAME sdk_example
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_example.sh ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER})
+aiauv_test_timeout(sdk_example 300)
+
 # The paper's claims both ways on one run of the main job (both fast sets, ~20 s on 2 cores):
 # paper_claims.py --check exits 0 on the restoring set, 1 on the nominal set.
 add_test(NAME paper_restoring_claims
