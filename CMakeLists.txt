@@ -147,6 +147,9 @@ target_include_directories(aiauv-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aiauv-sim PRIVATE aiauv CLI11::CLI11 aiauv_warnings)
 set_target_properties(aiauv-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# The Python package aiauv (python/CMakeLists.txt, docs/python.md); skipped without pybind11.
+add_subdirectory(python)
+
 if(AIAUV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -11,7 +11,9 @@ times), where it occurs, and the integrator of each. Exit code 1 when a pair dif
 Two runs that both fail (an unstable controller) are compared over the samples both have: their
 failure times may differ (an unstable state reaches a singularity or overflows at a time that
 depends on the integrator), which the table shows.
-Needs h5py and numpy (Debian's /usr/bin/python3).
+A file that cannot be read is named on stderr, exit code 2. Reads the runs with the package
+aiauv (docs/python.md; found as scripts/find_aiauv.py says) and needs numpy (Debian's
+/usr/bin/python3).
 """
 import argparse
 import glob
@@ -19,33 +21,29 @@ import math
 import os
 import sys
 
-import h5py
 import numpy as np
 
-
-def attr(f, key):
-    v = f.attrs.get(key)
-    return v.decode() if isinstance(v, bytes) else v
+from find_aiauv import aiauv
 
 
 def integrator(f):
-    m = attr(f, "integrator")
+    m = f.attrs.get("integrator")
     if m == "rk4":
-        return f"rk4 h={float(attr(f, 'integrator_step_s')):g}"
-    return f"{m} rtol={float(attr(f, 'integrator_rtol')):g}"
+        return f"rk4 h={float(f.attrs['integrator_step_s']):g}"
+    return f"{m} rtol={float(f.attrs['integrator_rtol']):g}"
 
 
 def deviation(ref, fast):
-    n = min(ref["/time"].shape[0], fast["/time"].shape[0])
-    if not np.allclose(ref["/time"][:n], fast["/time"][:n], rtol=0, atol=1e-9):
+    n = min(ref.time.shape[0], fast.time.shape[0])
+    if not np.allclose(ref.time[:n], fast.time[:n], rtol=0, atol=1e-9):
         raise ValueError("the runs have different output times")
     worst, where, at = 0.0, "", float("nan")
-    for task in ref["/tasks"]:
-        a, b = ref[f"/tasks/{task}/error"][:n], fast[f"/tasks/{task}/error"][:n]
+    for task in sorted(ref.tasks):  # by name, as HDF5 lists the groups
+        a, b = ref[f"/tasks/{task}/error"].data[:n], fast[f"/tasks/{task}/error"].data[:n]
         d = np.abs(a - b)  # the recorded errors are wrapped already
         k = np.unravel_index(np.argmax(d), d.shape)
         if d[k] > worst:
-            worst, where, at = float(d[k]), f"{task}[{k[1]}]", float(ref["/time"][k[0]])
+            worst, where, at = float(d[k]), f"{task}[{k[1]}]", float(ref.time[k[0]])
     return worst, where, at, n
 
 
@@ -62,16 +60,20 @@ def main():
         fast_path = os.path.join(fast_dir, name + "_fast.h5")
         if name.endswith("_fast") or not os.path.exists(fast_path):
             continue
-        with h5py.File(ref_path, "r") as ref, h5py.File(fast_path, "r") as fast:
-            worst, where, at, n = deviation(ref, fast)
-            ends = (float(attr(ref, "end_time_s")), float(attr(fast, "end_time_s")))
-            same_end = math.isclose(ends[0], ends[1], abs_tol=0.1)
-            both_failed = attr(ref, "status") != "completed" and attr(fast, "status") != "completed"
-            ok = worst <= a.tol and (same_end or both_failed)
-            bad |= not ok
-            rows.append(f"| {name} | {integrator(ref)} | {integrator(fast)} | {attr(ref, 'status')} {ends[0]:g} s "
-                        f"| {attr(fast, 'status')} {ends[1]:g} s | {worst:.3g} | {where} at {at:g} s "
-                        f"| {'yes' if ok else '**no**'} |")
+        try:
+            ref, fast = aiauv.read_run(ref_path), aiauv.read_run(fast_path)
+        except aiauv.RunFileError as e:
+            print(f"fast_vs_reference.py: {e}", file=sys.stderr)
+            return 2
+        worst, where, at, n = deviation(ref, fast)
+        ends = (float(ref.attrs["end_time_s"]), float(fast.attrs["end_time_s"]))
+        same_end = math.isclose(ends[0], ends[1], abs_tol=0.1)
+        both_failed = ref.status != "completed" and fast.status != "completed"
+        ok = worst <= a.tol and (same_end or both_failed)
+        bad |= not ok
+        rows.append(f"| {name} | {integrator(ref)} | {integrator(fast)} | {ref.status} {ends[0]:g} s "
+                    f"| {fast.status} {ends[1]:g} s | {worst:.3g} | {where} at {at:g} s "
+                    f"| {'yes' if ok else '**no**'} |")
     if not rows:
         print(f"fast_vs_reference.py: no reference/fast pairs in {a.ref} and {fast_dir}", file=sys.stderr)
         return 2

@@ -14,11 +14,15 @@ the verdict on each of the paper's eight claims of Section 5 with the criterion 
 the eight claims with a column per folder (verdict and key numbers; plain text for a terminal,
 or markdown with --markdown; --table asks for it also for one folder):
 scripts/reproduce_paper.sh prints the nominal and the restoring set this way. A claim whose runs
-are not in a folder is "not judged". Needs h5py and numpy (Debian's /usr/bin/python3 has them).
+are not in a folder is "not judged". Reads the runs with the package aiauv (docs/python.md:
+aiauv.read_run, and aiauv.summary for the final centre position error and the peak thrust, the
+numbers of `aiauv-sim summary`), found in the build tree of the checkout or of AIAUV_SIM, or
+installed (scripts/find_aiauv.py); numpy as well (Debian's /usr/bin/python3 has it).
 
 Exit codes: 0 the tables are written (whatever the verdicts, without --check); 1 with --check,
 when a claim does not hold or is not judged in some folder (each such claim is named on
-stderr); 2 bad arguments, or a folder that holds none of the runs.
+stderr); 2 bad arguments, a folder that holds none of the runs, an unreadable run file (named
+on stderr), or no package aiauv.
 
 Windows (set-point schedule of configs/tasks/paper_three_tasks.yaml): the centre link moves at
 10 s, turns (pitch, yaw) at 60 s, the ends turn at 110 s, the run ends at 160 s.
@@ -29,43 +33,39 @@ import os
 import sys
 import textwrap
 
-import h5py
 import numpy as np
+
+from find_aiauv import aiauv
 
 DEG = 180.0 / math.pi
 
 
 def load(folder, name):
+    """The run NAME (or NAME_fast) of a folder with its `summary` metrics, or None."""
     for candidate in (name, name + "_fast"):
         path = os.path.join(folder, candidate + ".h5")
         if os.path.exists(path):
-            return h5py.File(path, "r")
+            run = aiauv.read_run(path)
+            run.metrics = aiauv.summary(path)
+            return run
     return None
 
 
-def attr(f, key):
-    v = f.attrs.get(key)
-    if isinstance(v, bytes):
-        v = v.decode()
-    return v
-
-
 def window(f, t0, t1):
-    t = f["/time"][:]
-    return (t >= t0) & (t < t1)
+    return (f.time >= t0) & (f.time < t1)
 
 
 def err(f, task):
-    return f[f"/tasks/{task}/error"][:]
+    return f[f"/tasks/{task}/error"].data
 
 
 def peak_thrust(f):
-    thrust = f["/actuators/thrust"][:]
-    return float(np.abs(thrust).max()) if thrust.size else 0.0
+    """Largest |thrust| of any thruster [N] (summary's peak_thrust_n; allocation runs)."""
+    return f.metrics["peak_thrust_n"]
 
 
 def peak_tau(f):
-    return float(np.abs(f["/control/tau_applied"][:]).max())
+    return float(np.abs(f["/control/tau_applied"].data).max())
 
 
 def fmt(x, digits=3):
@@ -79,7 +79,12 @@ def final_errors(f):
     c = err(f, "centre_pose")
     ang = max(np.abs(c[-1, 3:]).max(), np.abs(err(f, "front_orientation")[-1]).max(),
               np.abs(err(f, "back_orientation")[-1]).max())
-    return float(np.linalg.norm(c[-1, :3])), float(ang * DEG)
+    return final_centre_position(f), float(ang * DEG)
+
+
+def final_centre_position(f):
+    """||centre position error|| at the last sample [m] (summary's final_error of the group)."""
+    return f.metrics["centre_pose.position.final_error"]
 
 
 # "Fulfils a task": the final error small against the set-point steps (2 m / 2.45 m of position,
@@ -94,7 +99,7 @@ WELL_CONDITIONED = 0.01
 
 
 def fulfils_all(f, pos_m=FULFIL_POS_M, ang_deg=FULFIL_ANG_DEG):
-    if f is None or attr(f, "status") != "completed":
+    if f is None or f.status != "completed":
         return False
     p, a = final_errors(f)
     return p < pos_m and a < ang_deg
@@ -115,10 +120,10 @@ def peak_required(f):
     conditioned (sigma_min > WELL_CONDITIONED); nan if not recorded or never well conditioned."""
     if "/actuators/thrust_required" not in f:
         return float("nan")
-    ok = f["/actuators/allocation_sigma_min"][:] > WELL_CONDITIONED
+    ok = f["/actuators/allocation_sigma_min"].data > WELL_CONDITIONED
     if not ok.any():
         return float("nan")
-    return float(np.abs(f["/actuators/thrust_required"][:][ok]).max())
+    return float(np.abs(f["/actuators/thrust_required"].data[ok]).max())
 
 
 def final_front_back_deg(f):
@@ -170,12 +175,11 @@ def claims(runs):
             fulfils_all(pid) and p_pid > p_smc, "PID %s deg vs SMC %s deg" % (fmt(p_pid), fmt(p_smc)))
     fl5 = r("fig5_fl_alloc")
     if fl5:
-        c = err(fl5, "centre_pose")
-        pos = float(np.linalg.norm(c[-1, :3]))
+        pos = final_centre_position(fl5)
         ends = final_front_back_deg(fl5)
         add(4, "completed; final centre position error < 1 cm; a final front/back error > 1 deg",
-            attr(fl5, "status") == "completed" and pos < 0.01 and ends > 1.0,
-            "%s; position %s m, front/back %s deg" % (attr(fl5, "status"), fmt(pos), fmt(ends)))
+            fl5.status == "completed" and pos < 0.01 and ends > 1.0,
+            "%s; position %s m, front/back %s deg" % (fl5.status, fmt(pos), fmt(ends)))
     fl6 = r("fig6_fl_ideal")
     if fl6:
         add(5, "completed; final errors < 5 cm / 3 deg",
@@ -187,9 +191,9 @@ def claims(runs):
             "final %s / %s deg" % (fmt(final_errors(t7)[1]), fmt(final_errors(t8)[1])))
     k10, k200, k500 = r("fl_table3_kp10"), r("fig9_fl_table3_kp200"), r("fl_table3_kp500")
     if k10 and k200 and k500:
-        fails10 = attr(k10, "status") != "completed" or final_errors(k10)[1] > 10.0
+        fails10 = k10.status != "completed" or final_errors(k10)[1] > 10.0
         ends200, req200, req500 = final_front_back_deg(k200), peak_required(k200), peak_required(k500)
-        miss200 = attr(k200, "status") == "completed" and ends200 > 0.5 and req200 > 100.0
+        miss200 = k200.status == "completed" and ends200 > 0.5 and req200 > 100.0
         ok500 = fulfils_all(k500) and final_front_back_deg(k500) < 0.5 and req500 <= 100.0
         add(7, "k_p = 10 failed or a final error > 10 deg; k_p = 200 completed with a final front/back "
             "error > 0.5 deg and a required thrust (exact T+, where sigma_min(T) > %g) > 100 N; "
@@ -197,7 +201,7 @@ def claims(runs):
             fails10 and miss200 and ok500,
             "k_p = 10: %s (end %s s); k_p = 200: front/back %s deg, required thrust %s N; "
             "k_p = 500: front/back %s deg, required thrust %s N"
-            % (attr(k10, "status"), fmt(float(attr(k10, "end_time_s")), 4), fmt(ends200), fmt(req200),
+            % (k10.status, fmt(float(k10.attrs["end_time_s"]), 4), fmt(ends200), fmt(req200),
                fmt(final_front_back_deg(k500)), fmt(req500)))
     result = []
     for index, text in enumerate(CLAIM_TEXTS):
@@ -302,7 +306,11 @@ def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
     loaded = []
     for folder in args.folders:
-        runs = load_folder(folder)
+        try:
+            runs = load_folder(folder)
+        except aiauv.RunFileError as e:
+            print(f"paper_claims.py: {e}", file=sys.stderr)
+            return 2
         if runs is None:
             print(f"paper_claims.py: no study runs in {folder}", file=sys.stderr)
             return 2
@@ -336,12 +344,12 @@ def main(argv=None):
         last = -1
         w = window(f, 60.0, 110.0)
         dev = max(np.abs(fr[w]).max(), np.abs(bk[w]).max()) * DEG if w.any() else float("nan")
-        joint = float(np.abs(f["/actuators/joint_torque"][:]).max())
-        gap = float(np.linalg.norm(f["/control/tau_error"][:], axis=1).max())
-        ideal = attr(f, "actuation") == "ideal"
-        print(f"| {n} | {attr(f, 'status')} | {fmt(float(attr(f, 'end_time_s')), 4)} "
+        joint = float(np.abs(f["/actuators/joint_torque"].data).max())
+        gap = float(np.linalg.norm(f["/control/tau_error"].data, axis=1).max())
+        ideal = f.attrs.get("actuation") == "ideal"
+        print(f"| {n} | {f.status} | {fmt(float(f.attrs['end_time_s']), 4)} "
               f"| {'ideal: ' + fmt(peak_tau(f)) + ' (τ)' if ideal else fmt(peak_thrust(f))} "
-              f"| {fmt(joint)} | {fmt(float(np.linalg.norm(c[last, :3])))} "
+              f"| {fmt(joint)} | {fmt(final_centre_position(f))} "
               f"| {fmt(c[last, 3] * DEG)} / {fmt(c[last, 4] * DEG)} / {fmt(c[last, 5] * DEG)} "
               f"| {fmt(max(np.abs(fr[last]).max(), np.abs(bk[last]).max()) * DEG)} "
               f"| {fmt(dev)} | {fmt(gap)} |")
@@ -366,9 +374,9 @@ def main(argv=None):
         if f is None:
             continue
         w = window(f, 10.0, 60.0)
-        x = f["/tasks/centre_pose/value"][:, 0][w]
+        x = f["/tasks/centre_pose/value"].data[:, 0][w]
         e = np.linalg.norm(err(f, "centre_pose")[w, :3], axis=1)
-        dt = float(np.diff(f["/time"][:2])[0])
+        dt = float(np.diff(f.time[:2])[0])
         print(f"| {n} | {fmt(x.max() - 3.41)} | {fmt(e.max())} | {fmt(e.sum() * dt)} |")
 
     print("\n### Table 3 plant vs Table 1 (same controller): largest difference of the task values\n")
@@ -379,10 +387,11 @@ def main(argv=None):
         fa, fb = runs.get(a), runs.get(b)
         if fa is None or fb is None:
             continue
-        n = min(fa["/time"].shape[0], fb["/time"].shape[0])
-        va = fa["/tasks/centre_pose/value"][:n]
-        vb = fb["/tasks/centre_pose/value"][:n]
-        ang = [np.abs(np.angle(np.exp(1j * (fa[f"/tasks/{t}/value"][:n] - fb[f"/tasks/{t}/value"][:n])))).max()
+        n = min(fa.time.shape[0], fb.time.shape[0])
+        va = fa["/tasks/centre_pose/value"].data[:n]
+        vb = fb["/tasks/centre_pose/value"].data[:n]
+        ang = [np.abs(np.angle(np.exp(1j * (fa[f"/tasks/{t}/value"].data[:n] -
+                                            fb[f"/tasks/{t}/value"].data[:n])))).max()
                for t in ("front_orientation", "back_orientation")]
         ang.append(np.abs(np.angle(np.exp(1j * (va[:, 3:] - vb[:, 3:])))).max())
         print(f"| {a} vs {b} | {fmt(float(np.abs(va[:, :3] - vb[:, :3]).max()))} | {fmt(max(ang) * DEG)} |")
@@ -393,8 +402,8 @@ def main(argv=None):
     for n, f in runs.items():
         if f is None or "/tasks/centre_pose/value_plant" not in f:
             continue
-        p = f["/tasks/centre_pose/value_plant"][-1]
-        sp = f["/tasks/centre_pose/setpoint"][-1]
+        p = f["/tasks/centre_pose/value_plant"].data[-1]
+        sp = f["/tasks/centre_pose/setpoint"].data[-1]
         print(f"| {n} | {fmt(p[0], 4)}, {fmt(p[1], 4)}, {fmt(p[2], 4)} "
               f"| {fmt(float(np.linalg.norm(p[:3] - sp[:3])))} |")
     return check_status(verdicts, labels[0]) if args.check else 0

@@ -154,6 +154,9 @@ run_one() {
 }
 export -f run_one
 export AIAUV_STUDY_BIN=$bin
+# paper_claims.py reads the runs with the package aiauv of the simulator's build tree
+# (scripts/find_aiauv.py).
+export AIAUV_SIM=$bin
 # Longest first, so that no long run starts last: the fixed-step RK4 runs (the GSTA's in the
 # fast set) before the CVODE ones, of both sets in one pool; the summaries keep the
 # alphabetical order.

@@ -36,6 +36,25 @@ add_test(NAME plot_run_script
 set_tests_properties(plot_run_script PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(plot_run_script 300)
 
+# The Python package (python/, docs/python.md): the pytest suite of tests/python with the build
+# tree's package and simulator; needs pytest and h5py (python3-pytest, python3-h5py).
+if(AIAUV_PYTHON_MODULE)
+  execute_process(COMMAND ${AIAUV_PYTHON_EXECUTABLE} -c "import pytest, h5py, numpy"
+                  RESULT_VARIABLE _pytest_rc OUTPUT_QUIET ERROR_QUIET)
+  if(_pytest_rc EQUAL 0)
+    add_test(NAME python_package
+             COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                     AIAUV_SIM=$<TARGET_FILE:aiauv-sim>
+                     ${AIAUV_PYTHON_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/python -q
+                     -p no:cacheprovider
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    aiauv_test_timeout(python_package 600)
+  else()
+    message(STATUS "${AIAUV_PYTHON_EXECUTABLE} lacks pytest, h5py or numpy "
+                   "(python3-pytest, python3-h5py): the test python_package is not added")
+  endif()
+endif()
+
 # Regression of the paper study: the short version of every scenario of scenarios/paper/ and
 # scenarios/paper_restoring/ (and of its fast variant) against the references in
 # tests/data/SET_short/ (tests/paper_regression.sh; scripts/update_references.sh regenerates

@@ -45,6 +45,8 @@ class SimHdf5Reader : public ::testing::Test {
     w.setAttribute("/", "big", std::int64_t{1} << 53);
     w.setAttribute("/a", "note", std::string("on a group"));
     w.setAttribute("/time", "offset", 0.5);
+    w.setAttributeStrings("/a", "one_name", {"x"});
+    w.setAttributeStrings("/a", "names", {"x", "pitch"});
     w.setAttribute("/", "title", std::string("overwritten title"));
     w.close();
   }
@@ -162,6 +164,16 @@ TEST_F(SimHdf5Reader, AttributesOfEveryType) {
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"big", "count", "pi", "title"}));
   EXPECT_EQ(r.attributeNames("/fixed").size(), 0u);
+}
+
+TEST_F(SimHdf5Reader, AttributeShapeTellsAStringFromAListOfOne) {
+  const Hdf5Reader r(path_);
+  EXPECT_EQ(r.attributeShape("/", "title"), Shape{});
+  EXPECT_EQ(r.attributeShape("/", "pi"), Shape{});
+  EXPECT_EQ(r.attributeShape("/a", "one_name"), (Shape{1}));
+  EXPECT_EQ(r.attributeShape("/a", "names"), (Shape{2}));
+  EXPECT_EQ(r.readStringsAttribute("/a", "names"), (std::vector<std::string>{"x", "pitch"}));
+  EXPECT_THROW(r.attributeShape("/a", "nope"), Hdf5Error);
 }
 
 TEST_F(SimHdf5Reader, ErrorsNameTheFileAndTheObject) {

@@ -466,6 +466,11 @@ std::vector<std::string> Hdf5Reader::readStringsAttribute(const std::string& obj
   return impl_->readText(impl_->attributeSource(object, name));
 }
 
+std::vector<std::int64_t> Hdf5Reader::attributeShape(const std::string& object,
+                                                     const std::string& name) const {
+  return impl_->dims(impl_->attributeSource(object, name));
+}
+
 double Hdf5Reader::readDoubleAttribute(const std::string& object, const std::string& name) const {
   const ValueSource src = impl_->attributeSource(object, name);
   return impl_->single(impl_->readNumeric(src).data, src);

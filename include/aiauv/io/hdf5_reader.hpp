@@ -83,6 +83,9 @@ class Hdf5Reader {
   /// A string attribute of any rank (a scalar gives one string), flattened row-major.
   std::vector<std::string> readStringsAttribute(const std::string& object,
                                                 const std::string& name) const;
+  /// Dimensions of an attribute ({} for a scalar), to tell a string from a list of one.
+  std::vector<std::int64_t> attributeShape(const std::string& object,
+                                           const std::string& name) const;
   /// A numeric attribute holding one value (float or integer, converted).
   double readDoubleAttribute(const std::string& object, const std::string& name) const;
   /// An integer attribute holding one value. A float attribute is an error (no rounding).

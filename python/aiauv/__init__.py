@@ -1,0 +1,260 @@
+"""aiauv: reading aiauv-sim's run files from Python (docs/python.md).
+
+    import aiauv
+    run = aiauv.read_run("results/paper/fast/fig2_smc_fast.h5")
+    run.status, run.time[-1]                      # 'completed', 160.0
+    e = run["/tasks/centre_pose/error"]           # a Dataset: .data (N x 6), .units, ...
+    e.component_names                             # ['x', 'y', 'z', 'roll', 'pitch', 'yaw']
+    aiauv.summary("run.h5")["peak_thrust_n"]      # the metrics of `aiauv-sim summary`
+
+The file is read by the project's C++ reader (the extension aiauv._core), the same code as
+`aiauv-sim summary` and `compare`.
+"""
+import os
+
+import numpy as np
+
+from . import _core
+
+__version__ = _core.__version__
+__all__ = ["Dataset", "Run", "RunFileError", "MissingRunFileError", "NotHdf5Error",
+           "NotARunError", "read_run", "summary"]
+
+
+class RunFileError(Exception):
+    """A run file that cannot be read; `path` is the file, the message names it."""
+
+    def __init__(self, path, reason):
+        super().__init__(f"{path}: {reason}")
+        self.path = path
+        self.reason = reason
+
+
+class MissingRunFileError(RunFileError, FileNotFoundError):
+    """No such file."""
+
+
+class NotHdf5Error(RunFileError):
+    """The file exists but is not an HDF5 file (or not a regular file)."""
+
+
+class NotARunError(RunFileError):
+    """An HDF5 file that is not a run of aiauv-sim (no /time dataset or no status attribute)."""
+
+
+def _reason(message, path):
+    """The C++ reader's message ("HDF5: PATH: OBJECT: what") without the prefix and the path."""
+    if message.startswith("HDF5: "):
+        message = message[len("HDF5: "):]
+    if message.startswith(path + ": "):
+        message = message[len(path) + 2:]
+    return message
+
+
+def _call(function, path, *args, **kwargs):
+    try:
+        return function(path, *args, **kwargs)
+    except _core.OpenError as e:
+        if not os.path.lexists(path):
+            raise MissingRunFileError(path, "no such file") from None
+        raise NotHdf5Error(path, _reason(str(e), path)) from None
+    except _core.Hdf5Error as e:
+        raise RunFileError(path, _reason(str(e), path)) from None
+
+
+# Names of the components of vectors in zeta order (docs/output.md, "Arrays"): the body twist
+# u v w p q r, or the body force and moment in SNAME notation X Y Z K M N, then one per joint;
+# their units come from the dataset's "linear, angular" units string.
+_TWIST = ["u", "v", "w", "p", "q", "r"]
+_WRENCH = ["X", "Y", "Z", "K", "M", "N"]
+_ZETA_DATASETS = {
+    "/velocity": _TWIST, "/control/zeta_ref": _TWIST, "/control/s": _TWIST,
+    "/control/zeta_ref_rate": _TWIST, "/control/pid_integral": _TWIST,
+    "/control/tau_command": _WRENCH, "/control/tau_applied": _WRENCH,
+    "/control/tau_error": _WRENCH,
+}
+_FIXED_COMPONENTS = {
+    "/base/position": ["x", "y", "z"], "/base/euler": ["roll", "pitch", "yaw"],
+    "/base/quaternion": ["w", "x", "y", "z"], "/links/position": ["x", "y", "z"],
+    "/links/euler": ["roll", "pitch", "yaw"], "/links/quaternion": ["w", "x", "y", "z"],
+}
+_JOINT_DATASETS = ("/joints/angle", "/joints/rate", "/actuators/joint_torque",
+                   "/actuators/joint_torque_command")
+_THRUSTER_DATASETS = ("/actuators/thrust", "/actuators/thrust_command",
+                      "/actuators/thrust_required")
+
+
+class Dataset:
+    """One dataset of a run file.
+
+    data             numpy array: float64 as stored, int64 for integer datasets, an object
+                     array of str for string datasets
+    attrs            its attributes (str, float, int, or a list of str)
+    units            its `units` attribute ("m, rad", "N"), or None
+    description      its `description` attribute, or None
+    component_names  the names of the columns (the last axis) of a time series: a task's
+                     components, the thrusters, the joints, x y z, u v w p q r + joints, ...;
+                     None where the file does not say (docs/python.md lists the rules)
+    component_units  the unit of each column, or None where the file does not say
+    """
+
+    def __init__(self, path, data, attrs, component_names=None, component_units=None):
+        self.path = path
+        self.name = path.rsplit("/", 1)[-1]
+        self.data = data
+        self.attrs = attrs
+        self.units = attrs.get("units")
+        self.description = attrs.get("description")
+        self.component_names = component_names
+        self.component_units = component_units
+
+    @property
+    def shape(self):
+        return self.data.shape
+
+    def __array__(self, dtype=None):
+        return self.data if dtype is None else self.data.astype(dtype)
+
+    def __repr__(self):
+        return f"Dataset({self.path!r}, shape={self.data.shape}, units={self.units!r})"
+
+
+class Run:
+    """Everything in one run file (docs/output.md).
+
+    path        the file as given
+    attrs       the root attributes: status, provenance, integrator counters, ...
+    status      attrs["status"]: completed, failed, interrupted (running while it runs)
+    status_message
+    time        /time (s)
+    datasets    {absolute path: Dataset}, every dataset of the file, sorted by path
+    groups      {absolute path: attributes} of every group but the root (the tasks' type,
+                component_names, units, ...)
+    tasks       the task names in the controller's stack order (stack_index), else by name
+    provenance  the provenance root attributes and the /provenance datasets as str
+
+    run["/tasks/centre_pose/error"] is a Dataset; "/x" in run says whether it has one.
+    """
+
+    PROVENANCE_ATTRS = ("version", "git_revision", "build_type", "scenario", "scenario_name",
+                        "run_name", "scenario_file", "command_line", "created_utc", "libraries",
+                        "robot_source", "controller_robot_source")
+
+    def __init__(self, path, content):
+        self.path = path
+        self.attrs = content["attrs"]
+        self.groups = content["groups"]
+        self.datasets = {}
+        for p, (data, attrs) in content["datasets"].items():
+            names, units = _components(p, data, attrs, content)
+            self.datasets[p] = Dataset(p, data, attrs, names, units)
+        self.status = self.attrs.get("status")
+        self.status_message = self.attrs.get("status_message")
+        self.time = self.datasets["/time"].data
+        self.provenance = {k: self.attrs[k] for k in self.PROVENANCE_ATTRS if k in self.attrs}
+        for p, d in self.datasets.items():
+            if p.startswith("/provenance/"):
+                values = list(d.data.reshape(-1))
+                self.provenance[d.name] = values[0] if d.name.endswith("_file") and values else values
+        self.tasks = _task_order(content)
+
+    def __getitem__(self, path):
+        try:
+            return self.datasets[path if path.startswith("/") else "/" + path]
+        except KeyError:
+            raise KeyError(f"{self.path}: no dataset {path}") from None
+
+    def __contains__(self, path):
+        return (path if path.startswith("/") else "/" + path) in self.datasets
+
+    def get(self, path, default=None):
+        return self[path] if path in self else default
+
+    def __repr__(self):
+        return f"Run({self.path!r}, status={self.status!r}, samples={self.time.shape[0]})"
+
+
+def _strings(content, path):
+    entry = content["datasets"].get(path)
+    return None if entry is None else [str(s) for s in entry[0].reshape(-1)]
+
+
+def _per_block(units, count, split):
+    """Column units from a units string: one unit for all, or "first, rest" for zeta order."""
+    if not isinstance(units, str) or count is None:
+        return None
+    blocks = [u.strip() for u in units.split(",")]
+    if len(blocks) == 1:
+        return blocks * count
+    if split is not None and len(blocks) == 2 and count >= split:
+        return [blocks[0]] * split + [blocks[1]] * (count - split)
+    return None
+
+
+def _components(path, data, attrs, content):
+    """Names and units of the last axis of a time series (docs/python.md, "Components")."""
+    if data is None or data.ndim < 2 or path.startswith(("/model/", "/provenance/")):
+        return None, _per_block(attrs.get("units"), None, None)
+    count = data.shape[-1]
+    units = attrs.get("units")
+    names = None
+    split = None
+    parts = path.split("/")
+    if len(parts) == 4 and parts[1] == "tasks":
+        group = content["groups"].get(f"/tasks/{parts[2]}", {})
+        names = group.get("component_names")
+        column_units = group.get("rate_units" if parts[3] == "reference_rate" else "units")
+        if isinstance(column_units, list) and len(column_units) == count:
+            return _checked(names, count), column_units
+    elif path in _ZETA_DATASETS:
+        names = _ZETA_DATASETS[path] + (_strings(content, "/model/joint_names") or [])
+        split = 3
+    elif path in ("/kinematics/task_sigma_min", "/kinematics/task_damping"):
+        names = _task_order(content)
+    elif path in _FIXED_COMPONENTS:
+        names = _FIXED_COMPONENTS[path]
+    elif path in _JOINT_DATASETS:
+        names = _strings(content, "/model/joint_names")
+    elif path in _THRUSTER_DATASETS:
+        names = _strings(content, "/model/thruster_names")
+        if isinstance(attrs.get("component_units"), list) and len(attrs["component_units"]) == count:
+            return _checked(names, count), attrs["component_units"]
+    elif path == "/actuators/saturated":
+        names = (_strings(content, "/model/thruster_names") or []) + \
+                (_strings(content, "/model/joint_names") or [])
+    return _checked(names, count), _per_block(units, count, split)
+
+
+def _task_order(content):
+    """The task names in the controller's stack order (stack_index), else by name."""
+    groups = content["groups"]
+    tasks = [p.split("/")[2] for p in groups if p.count("/") == 2 and p.startswith("/tasks/")]
+    return sorted(tasks, key=lambda t: (groups[f"/tasks/{t}"].get("stack_index", 0), t))
+
+
+def _checked(names, count):
+    return list(names) if names is not None and len(names) == count else None
+
+
+def read_run(path):
+    """Every dataset, attribute and group of the run file `path` as a Run.
+
+    Raises MissingRunFileError (no such file), NotHdf5Error (not an HDF5 file), NotARunError
+    (no /time dataset or no status attribute) or RunFileError (a dataset or attribute that
+    cannot be read, e.g. a truncated file); every one is a RunFileError naming the file."""
+    path = os.fspath(path)
+    content = _call(_core.read, path)
+    if "/time" not in content["datasets"]:
+        raise NotARunError(path, "not a run file of aiauv-sim (no /time dataset)")
+    if "status" not in content["attrs"]:
+        raise NotARunError(path, "not a run file of aiauv-sim (no status attribute)")
+    return Run(path, content)
+
+
+def summary(path, **options):
+    """The run metrics of `aiauv-sim summary` (docs/cli.md) as {column: value}, in the order
+    of `summary --format csv`: str for text, int for counts, float for numbers (nan where the
+    CSV cell is empty). Options as summary's: settle_band, settle_floor_m, settle_floor_rad,
+    steady_window_s, min_segment_s. Raises a RunFileError as read_run does."""
+    path = os.fspath(path)
+    return _call(_core.summary, path, **options)

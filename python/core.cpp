@@ -1,0 +1,247 @@
+// aiauv._core: the compiled part of the Python package (docs/python.md). Reads run files through
+// the project's one reader (io/hdf5_reader.hpp, with its size checks) and computes the run
+// metrics of `aiauv-sim summary` (analysis/run_metrics.hpp, summary_table.hpp), so that Python
+// scripts and the command line read and measure a run the same way. The file is read with the
+// GIL released; Python objects are made afterwards.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "aiauv/analysis/run_metrics.hpp"
+#include "aiauv/analysis/summary_table.hpp"
+#include "aiauv/io/hdf5_error.hpp"
+#include "aiauv/io/hdf5_reader.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+/// The file could not be opened (missing, not a regular file, not HDF5): raised as
+/// _core.OpenError so that Python can tell it from an error inside a file it opened.
+class OpenError : public aiauv::Hdf5Error {
+ public:
+  using aiauv::Hdf5Error::Hdf5Error;
+};
+
+aiauv::Hdf5Reader openFile(const std::string& path) {
+  try {
+    return aiauv::Hdf5Reader(path);
+  } catch (const aiauv::Hdf5Error& e) {
+    throw OpenError(e.what());
+  }
+}
+
+struct Attribute {
+  std::string name;
+  aiauv::Hdf5ValueKind kind = aiauv::Hdf5ValueKind::kOther;
+  bool scalar = true;
+  std::vector<std::string> strings;
+  double number = 0.0;
+  std::int64_t integer = 0;
+};
+
+struct Dataset {
+  std::string path;
+  aiauv::Hdf5ValueKind kind = aiauv::Hdf5ValueKind::kOther;
+  std::vector<std::int64_t> shape;
+  std::vector<double> numbers;
+  std::vector<std::string> strings;
+  std::vector<Attribute> attrs;
+};
+
+struct Group {
+  std::string path;
+  std::vector<Attribute> attrs;
+};
+
+struct FileContent {
+  std::vector<Attribute> root;
+  std::vector<Group> groups;  // every group but the root, in depth-first order of names
+  std::vector<Dataset> datasets;
+};
+
+std::vector<Attribute> readAttributes(const aiauv::Hdf5Reader& file, const std::string& object) {
+  std::vector<Attribute> out;
+  for (const std::string& name : file.attributeNames(object)) {
+    Attribute a;
+    a.name = name;
+    a.kind = file.attributeKind(object, name);
+    a.scalar = file.attributeShape(object, name).empty();
+    switch (a.kind) {
+      case aiauv::Hdf5ValueKind::kString:
+        a.strings = file.readStringsAttribute(object, name);
+        break;
+      case aiauv::Hdf5ValueKind::kFloat:
+        a.number = file.readDoubleAttribute(object, name);
+        break;
+      case aiauv::Hdf5ValueKind::kInteger:
+        a.integer = file.readIntAttribute(object, name);
+        break;
+      case aiauv::Hdf5ValueKind::kOther:
+        break;
+    }
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+void collectGroups(const aiauv::Hdf5Reader& file, const std::string& group,
+                   std::vector<Group>& out) {
+  for (const std::string& member : file.groupMembers(group)) {
+    const std::string path = (group == "/" ? "/" : group + "/") + member;
+    if (!file.isGroup(path)) continue;
+    out.push_back(Group{path, readAttributes(file, path)});
+    collectGroups(file, path, out);
+  }
+}
+
+FileContent readFile(const std::string& path) {
+  const aiauv::Hdf5Reader file = openFile(path);
+  FileContent content;
+  content.root = readAttributes(file, "/");
+  collectGroups(file, "/", content.groups);
+  for (const std::string& p : file.datasetPaths()) {
+    Dataset d;
+    d.path = p;
+    d.kind = file.valueKind(p);
+    d.shape = file.shape(p);
+    if (d.kind == aiauv::Hdf5ValueKind::kFloat || d.kind == aiauv::Hdf5ValueKind::kInteger) {
+      d.numbers = file.readDoubles(p).data;
+    } else if (d.kind == aiauv::Hdf5ValueKind::kString) {
+      d.strings = file.readStrings(p);
+    }
+    d.attrs = readAttributes(file, p);
+    content.datasets.push_back(std::move(d));
+  }
+  return content;
+}
+
+py::object attributeValue(const Attribute& a) {
+  switch (a.kind) {
+    case aiauv::Hdf5ValueKind::kString:
+      if (a.scalar && a.strings.size() == 1) return py::str(a.strings.front());
+      return py::cast(a.strings);
+    case aiauv::Hdf5ValueKind::kFloat:
+      return py::float_(a.number);
+    case aiauv::Hdf5ValueKind::kInteger:
+      return py::int_(a.integer);
+    case aiauv::Hdf5ValueKind::kOther:
+      break;
+  }
+  return py::none();
+}
+
+py::dict attributeDict(const std::vector<Attribute>& attrs) {
+  py::dict out;
+  for (const Attribute& a : attrs)
+    out[py::str(a.name)] = attributeValue(a);
+  return out;
+}
+
+std::vector<py::ssize_t> dims(const std::vector<std::int64_t>& shape) {
+  return std::vector<py::ssize_t>(shape.begin(), shape.end());
+}
+
+/// Float datasets as float64 (the file's doubles, unchanged); integer datasets as int64,
+/// exact for |value| <= 2^53 (indices and counts); strings as an object array of str.
+py::object datasetValue(const Dataset& d) {
+  switch (d.kind) {
+    case aiauv::Hdf5ValueKind::kFloat: {
+      py::array_t<double> a(dims(d.shape));
+      std::copy(d.numbers.begin(), d.numbers.end(), a.mutable_data());
+      return std::move(a);
+    }
+    case aiauv::Hdf5ValueKind::kInteger: {
+      py::array_t<std::int64_t> a(dims(d.shape));
+      std::int64_t* out = a.mutable_data();
+      for (std::size_t i = 0; i < d.numbers.size(); ++i)
+        out[i] = static_cast<std::int64_t>(d.numbers[i]);
+      return std::move(a);
+    }
+    case aiauv::Hdf5ValueKind::kString: {
+      py::list values = py::cast(d.strings);
+      py::module_ np = py::module_::import("numpy");
+      py::object a = np.attr("empty")(py::len(values), py::arg("dtype") = "object");
+      for (std::size_t i = 0; i < d.strings.size(); ++i)
+        a[py::int_(i)] = values[i];
+      return a.attr("reshape")(py::tuple(py::cast(dims(d.shape))));
+    }
+    case aiauv::Hdf5ValueKind::kOther:
+      break;
+  }
+  return py::none();
+}
+
+py::dict readRun(const std::string& path) {
+  FileContent content;
+  {
+    py::gil_scoped_release release;
+    content = readFile(path);
+  }
+  py::dict groups;
+  for (const Group& g : content.groups)
+    groups[py::str(g.path)] = attributeDict(g.attrs);
+  py::dict datasets;
+  for (const Dataset& d : content.datasets)
+    datasets[py::str(d.path)] = py::make_tuple(datasetValue(d), attributeDict(d.attrs));
+  py::dict out;
+  out["attrs"] = attributeDict(content.root);
+  out["groups"] = groups;
+  out["datasets"] = datasets;
+  return out;
+}
+
+/// The columns of `aiauv-sim summary --format csv` for one run, in its order: text as str,
+/// counts as int, numbers as float (NaN where the CSV cell is empty).
+py::dict summary(const std::string& path, const aiauv::MetricsOptions& options) {
+  aiauv::SummaryTable table;
+  {
+    py::gil_scoped_release release;
+    const aiauv::Hdf5Reader file = openFile(path);
+    table = aiauv::summaryTable({aiauv::computeRunMetrics(file, options)});
+  }
+  py::dict out;
+  const std::vector<aiauv::SummaryValue>& row = table.rows.front();
+  for (std::size_t i = 0; i < table.names.size(); ++i) {
+    out[py::str(table.names[i])] =
+        std::visit([](const auto& v) -> py::object { return py::cast(v); }, row[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "aiauv-sim's run-file reader and run metrics (docs/python.md)";
+  // pybind11 tries the translators last registered first: the derived OpenError goes last.
+  py::register_exception<aiauv::Hdf5Error>(m, "Hdf5Error", PyExc_RuntimeError);
+  py::register_exception<OpenError>(m, "OpenError", PyExc_OSError);
+  m.def("read", &readRun, py::arg("path"),
+        "Every attribute, group and dataset of an HDF5 file: {'attrs', 'groups', 'datasets'}");
+  m.def(
+      "summary",
+      [](const std::string& path, double settle_band, double settle_floor_m,
+         double settle_floor_rad, double steady_window_s, double min_segment_s) {
+        aiauv::MetricsOptions options;
+        options.settle_band = settle_band;
+        options.settle_floor_m = settle_floor_m;
+        options.settle_floor_rad = settle_floor_rad;
+        options.steady_window_s = steady_window_s;
+        options.min_segment_s = min_segment_s;
+        return summary(path, options);
+      },
+      py::arg("path"), py::arg("settle_band") = aiauv::MetricsOptions{}.settle_band,
+      py::arg("settle_floor_m") = aiauv::MetricsOptions{}.settle_floor_m,
+      py::arg("settle_floor_rad") = aiauv::MetricsOptions{}.settle_floor_rad,
+      py::arg("steady_window_s") = aiauv::MetricsOptions{}.steady_window_s,
+      py::arg("min_segment_s") = aiauv::MetricsOptions{}.min_segment_s,
+      "The run metrics of `aiauv-sim summary` as {column: value}, in the CSV's order");
+  m.attr("__version__") = AIAUV_VERSION;
+}

@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""How far each fast run is from its RK4 reference run (docs/paper-reproduction.md, Fast variants).
+
+    /usr/bin/python3 scripts/fast_vs_reference.py results/paper            # fast in results/paper/fast
+    /usr/bin/python3 scripts/fast_vs_reference.py REF_DIR FAST_DIR [--tol 1e-3]
+
+For every NAME.h5 in REF_DIR with a NAME_fast.h5 in FAST_DIR: the largest difference of the task
+errors (/tasks/*/error, m and rad) over the samples both runs have (same output
+times), where it occurs, and the integrator of each. Exit code 1 when a pair differs by more than
+--tol (default 1e-3), or when one run completed and the other did not; 2 when no pair is found.
+Two runs that both fail (an unstable controller) are compared over the samples both have: their
+failure times may differ (an unstable state reaches a singularity or overflows at a time that
+depends on the integrator), which the table shows.
+Needs h5py and numpy (Debian's /usr/bin/python3).
+"""
+import argparse
+import glob
+import math
+import os
+import sys
+
+import h5py
+import numpy as np
+
+
+def attr(f, key):
+    v = f.attrs.get(key)
+    return v.decode() if isinstance(v, bytes) else v
+
+
+def integrator(f):
+    m = attr(f, "integrator")
+    if m == "rk4":
+        return f"rk4 h={float(attr(f, 'integrator_step_s')):g}"
+    return f"{m} rtol={float(attr(f, 'integrator_rtol')):g}"
+
+
+def deviation(ref, fast):
+    n = min(ref["/time"].shape[0], fast["/time"].shape[0])
+    if not np.allclose(ref["/time"][:n], fast["/time"][:n], rtol=0, atol=1e-9):
+        raise ValueError("the runs have different output times")
+    worst, where, at = 0.0, "", float("nan")
+    for task in ref["/tasks"]:
+        a, b = ref[f"/tasks/{task}/error"][:n], fast[f"/tasks/{task}/error"][:n]
+        d = np.abs(a - b)  # the recorded errors are wrapped already
+        k = np.unravel_index(np.argmax(d), d.shape)
+        if d[k] > worst:
+            worst, where, at = float(d[k]), f"{task}[{k[1]}]", float(ref["/time"][k[0]])
+    return worst, where, at, n
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("ref")
+    p.add_argument("fast", nargs="?")
+    p.add_argument("--tol", type=float, default=1e-3)
+    a = p.parse_args()
+    fast_dir = a.fast or os.path.join(a.ref, "fast")
+    rows, bad = [], False
+    for ref_path in sorted(glob.glob(os.path.join(a.ref, "*.h5"))):
+        name = os.path.basename(ref_path)[:-3]
+        fast_path = os.path.join(fast_dir, name + "_fast.h5")
+        if name.endswith("_fast") or not os.path.exists(fast_path):
+            continue
+        with h5py.File(ref_path, "r") as ref, h5py.File(fast_path, "r") as fast:
+            worst, where, at, n = deviation(ref, fast)
+            ends = (float(attr(ref, "end_time_s")), float(attr(fast, "end_time_s")))
+            same_end = math.isclose(ends[0], ends[1], abs_tol=0.1)
+            both_failed = attr(ref, "status") != "completed" and attr(fast, "status") != "completed"
+            ok = worst <= a.tol and (same_end or both_failed)
+            bad |= not ok
+            rows.append(f"| {name} | {integrator(ref)} | {integrator(fast)} | {attr(ref, 'status')} {ends[0]:g} s "
+                        f"| {attr(fast, 'status')} {ends[1]:g} s | {worst:.3g} | {where} at {at:g} s "
+                        f"| {'yes' if ok else '**no**'} |")
+    if not rows:
+        print(f"fast_vs_reference.py: no reference/fast pairs in {a.ref} and {fast_dir}", file=sys.stderr)
+        return 2
+    print(f"| run | reference | fast | reference end | fast end | max \\|Δ task error\\| [m, rad] | where | within {a.tol:g} |")
+    print("|---|---|---|---|---|---|---|---|")
+    print("\n".join(rows))
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
