@@ -31,8 +31,9 @@
 # claims report with every table of scripts/paper_claims.py (claims.md) are. With --set, the
 # set's summary table follows. On the nominal set three claims do not hold (SMC pitch offset,
 # FL with allocation, FL on Table 3; docs/paper-reproduction.md), on the restoring set all eight
-# do. The claims need h5py and numpy in /usr/bin/python3, the figures matplotlib as well
-# (bash scripts/setup.sh installs them); without them both are skipped with a note.
+# do. The claims need numpy in /usr/bin/python3 and the package aiauv built next to --bin
+# (docs/python.md), the figures h5py, numpy and matplotlib (bash scripts/setup.sh installs
+# them); without them they are skipped.
 #
 # Exit codes: 0 every run produced its file (and the figures, summaries and claims were written):
 # a claim that does not hold, or a run that ends as `failed` (a controller that goes unstable,
@@ -197,6 +198,10 @@ done
 
 have_python=0
 "$python" -c 'import h5py, numpy' 2>/dev/null && have_python=1
+# The claims read the runs through the package aiauv of the simulator's build tree.
+have_claims=0
+"$python" -c "import sys; sys.path.insert(0, 'scripts'); import find_aiauv, numpy" 2>/dev/null \
+  && have_claims=1
 drew=0
 if [ $plots = 1 ] && [ ${#all_files[@]} -gt 0 ]; then
   if [ $have_python = 1 ] && "$python" -c 'import matplotlib' 2>/dev/null; then
@@ -221,7 +226,7 @@ for i in "${!sets[@]}"; do
   mapfile -t files < <(printf '%s' "${set_files[$i]}")
   "$bin" summary "${files[@]}" --csv "$d/summary.csv" > "$d/summary.md" 2> "$d/logs/summary.err" &
   pids+=($!)
-  if [ $have_python = 1 ]; then
+  if [ $have_claims = 1 ]; then
     "$python" scripts/paper_claims.py "$d" > "$d/claims.md" 2> "$d/logs/claims.err" &
     pids+=($!)
     judged+=("$d")

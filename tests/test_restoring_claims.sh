@@ -6,7 +6,7 @@
 # (a claim that does not hold is a result) and prints the combined table with its count per set.
 # Usage errors: an unknown --set (exit 2), a folder without study runs (exit 2). The
 # fast-vs-reference check needs the 25-minute reference set and is recorded in
-# docs/paper-reproduction.md. Skipped (77) without h5py/numpy.
+# docs/paper-reproduction.md. Skipped (77) without h5py/numpy or the package aiauv.
 #
 #   tests/test_restoring_claims.sh BIN PYTHON
 set -euo pipefail
@@ -15,6 +15,10 @@ bin=$1 python=$2
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 claims=$root/scripts/paper_claims.py
 "$python" -c 'import h5py, numpy' 2>/dev/null || { echo "skipped: $python lacks h5py or numpy"; exit 77; }
+# paper_claims.py reads through the package aiauv next to the simulator (docs/python.md).
+export AIAUV_SIM=$bin
+"$python" -c "import sys; sys.path.insert(0, '$root/scripts'); import find_aiauv" 2>/dev/null \
+  || { echo "skipped: no Python package aiauv for $bin (docs/python.md)"; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
