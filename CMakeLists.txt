@@ -187,6 +187,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aiauvConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/aiauvConfigVersion.cmake
         DESTINATION ${AIAUV_CMAKE_DIR})
 
+# The Python package aiauv (python/CMakeLists.txt, docs/python.md); skipped without pybind11.
+add_subdirectory(python)
+
 if(AIAUV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
