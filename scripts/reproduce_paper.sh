@@ -237,7 +237,7 @@ claims_table=""
 if [ ${#judged[@]} -gt 0 ]; then
   claims_table=$("$python" scripts/paper_claims.py --table "${judged[@]}" "${labels[@]}") || status=1
 elif [ ${#all_files[@]} -gt 0 ]; then
-  echo "  claims skipped: $python lacks h5py or numpy (bash scripts/setup.sh installs them)" >&2
+  echo "  claims skipped: $python cannot import numpy or the package aiauv next to the simulator (bash scripts/setup.sh and the build make both)" >&2
 fi
 for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 for d in "${dirs[@]}"; do

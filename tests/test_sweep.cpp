@@ -97,6 +97,32 @@ TEST(StudyExpansion, ACaseIsLabelledWithTheControllerItsAxisChose) {
             std::string::npos);
 }
 
+// A plug-in's library is relative to the file that names it; a case file written into the study
+// directory must still find it (an absolute path in the case), whether the controller comes from
+// a controller file an axis names or from an inline map in the study.
+TEST(StudyExpansion, APluginLibraryKeepsItsPlaceInTheCases) {
+  TempDir dir;
+  fs::create_directories(dir.file("lib"));
+  fs::create_directories(dir.file("controllers"));
+  fs::copy_file(AIAUV_TEST_SMC_PLUGIN, dir.file("lib/libsmc.so"));
+  const std::string gains =
+      "{k: [50, 50, 50, 50, 50, 50, 75, 75, 75, 75, 75, 75, 75, 75], phi: 0.07, "
+      "k_d: [30, 30, 30, 30, 30, 30, 45, 45, 45, 45, 45, 45, 45, 45]}";
+  dir.write("controllers/smc_plugin.yaml",
+            "type: plugin\nlibrary: ../lib/libsmc.so\ngains: " + gains + "\n");
+  const Study s = loadStudy(dir.write("s.yaml",
+      "name: t\nscenario: " + std::string(AIAUV_SOURCE_DIR) +
+      "/scenarios/paper/fig2_smc.yaml\nset: {duration_s: 0.01}\naxes:\n"
+      "  - key: controller\n"
+      "    values: [controllers/smc_plugin.yaml, {type: plugin, library: lib/libsmc.so, gains: " +
+      gains + "}]\n"));
+  const StudyPlan p = planStudy(s, dir.file("plan"), "aiauv-sim");  // validates every case
+  ASSERT_EQ(p.cases.size(), 2u);
+  const std::string library = fs::path(dir.file("lib/libsmc.so")).lexically_normal().string();
+  for (const PlannedCase& c : p.cases)
+    EXPECT_NE(readTextFile(c.scenario_file).find(library), std::string::npos) << c.scenario_file;
+}
+
 TEST(RunNames, AnOverriddenControllerIsNamedBesideTheScenario) {
   EXPECT_EQ(nameWithControllerOverride("fig2", {{"controller", "controllers/gsta.yaml"}}, "gsta"),
             "fig2 [controller=gsta]");

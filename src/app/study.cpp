@@ -214,10 +214,36 @@ std::string modelSection(StudyTarget t) {
 }
 
 /// The base scenario with every file reference inlined, so that cases are self-contained.
+/// A plug-in's `library` is relative to the file that holds it (docs/extending.md): inlined into
+/// a case file elsewhere, it keeps pointing at the same library by an absolute path. Returns
+/// whether a path changed.
+bool anchorLibraries(YAML::Node node, const fs::path& dir) {
+  bool changed = false;
+  if (node.IsMap()) {
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (it->first.IsScalar() && it->first.as<std::string>() == "library" &&
+          it->second.IsScalar()) {
+        const fs::path p(it->second.as<std::string>());
+        if (!p.empty() && p.is_relative()) {
+          it->second = (dir / p).lexically_normal().string();
+          changed = true;
+        }
+      } else {
+        changed = anchorLibraries(it->second, dir) || changed;
+      }
+    }
+  } else if (node.IsSequence()) {
+    for (YAML::Node child : node)
+      changed = anchorLibraries(child, dir) || changed;
+  }
+  return changed;
+}
+
 YAML::Node inlinedBase(const Study& study, const std::string& base_dir) {
   const YamlNode root = io::loadFile(study.scenario_path);
   if (!root.isMap()) root.fail("a scenario must be a map of keys");
   YAML::Node tree = YAML::Clone(root.raw());
+  anchorLibraries(tree, base_dir);
   for (const std::string& key : kFileSections) {
     const std::optional<YamlNode> node = root.find(key);
     if (!node) continue;
@@ -227,8 +253,10 @@ YAML::Node inlinedBase(const Study& study, const std::string& base_dir) {
     const ConfigSearch found = searchConfigPath(file_node->asNonEmptyString(), base_dir);
     if (found.path.empty())
       file_node->fail("file '" + file_node->asString() + "' not found");
-    if (node->isScalar())
+    if (node->isScalar()) {
       tree[key] = YAML::Clone(io::loadFile(found.path).raw());
+      anchorLibraries(tree[key], fs::path(found.path).parent_path());
+    }
     else
       tree[key]["file"] = found.path;  // a robot variant: kept, by absolute path
   }
@@ -346,13 +374,15 @@ std::string inlineReference(const Study& study, const StudyAxisKey& a, const std
                             const std::string& value) {
   if (std::find(kFileSections.begin(), kFileSections.end(), key) == kFileSections.end())
     return value;
-  const YAML::Node v = YAML::Load(value);
-  if (!v.IsScalar()) return value;
+  YAML::Node v = YAML::Load(value);
   const std::string dir = fs::path(study.file).parent_path().string();
+  if (!v.IsScalar()) return anchorLibraries(v, dir) ? flowText(v) : value;
   const ConfigSearch found = searchConfigPath(v.as<std::string>(), dir);
   if (found.path.empty())
     throw axisError(study, a, "file '" + value + "' not found");
-  return flowText(io::loadFile(found.path).raw());
+  YAML::Node inlined = YAML::Clone(io::loadFile(found.path).raw());
+  anchorLibraries(inlined, fs::path(found.path).parent_path());
+  return flowText(inlined);
 }
 
 /// An argument as /bin/sh reads it: quoted unless it is plain.
