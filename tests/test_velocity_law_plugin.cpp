@@ -159,6 +159,13 @@ TEST(VelocityLawPlugin, LoadErrorsAreInputErrorsAtTheirKeyAndLeaveNoOutput) {
       {"factory throws", faulty, "{k: 1, fail_in: 1}",
        {"controller.gains", "plug-in 'faulty' refused its parameters: the faulty factory "
                             "refuses to build"}},
+      {"signals throw", faulty, "{k: 1, fail_in: 3}",
+       {"controller.gains", "plug-in 'faulty' failed to describe its law: the faulty law forgot "
+                            "its signals"}},
+      {"signal at a built-in dataset", faulty, "{k: 1, fail_in: 4}",
+       {"controller.gains", "declares the signal '/time' of size 14"}},
+      {"broken parameter list", AIAUV_TEST_FAULTY_PLUGIN_BAD_LIST, "{k: 1}",
+       {"controller.library", "declares its parameter 2 'k_i' with a default outside its range"}},
   };
   for (const ErrorCase& c : cases) {
     SCOPED_TRACE(c.name);
@@ -191,6 +198,19 @@ TEST(VelocityLawPlugin, LibraryKeyBelongsToThePluginTypeOnly) {
   EXPECT_EQ(r.exit_code, exit_code::kInvalidInput) << r.output;
   EXPECT_TRUE(contains(r.output, "controller.library")) << r.output;
   EXPECT_TRUE(contains(r.output, "only controller type plugin loads a library")) << r.output;
+}
+
+// A signal of another size than declared ends the run as the plug-in's failure, never as a
+// silently cut dataset.
+TEST(VelocityLawPlugin, ASignalOfTheWrongSizeFailsTheRun) {
+  TempDir dir;
+  dir.write("s.yaml", faultyScenario(AIAUV_TEST_FAULTY_PLUGIN, "{k: 1, fail_in: 5}"));
+  const CliResult r = runCli({"run", "s.yaml", "-o", "out.h5"}, dir.path());
+  EXPECT_EQ(r.exit_code, exit_code::kRunFailed) << r.output;
+  EXPECT_TRUE(contains(r.output, "gave 15 values for its signal /control/faulty_integral, which it "
+                                 "declares with 14"))
+      << r.output;
+  EXPECT_FALSE(contains(r.output, "internal error")) << r.output;
 }
 
 TEST(VelocityLawPlugin, ExceptionInEvaluateFailsTheRunWithThePluginsMessage) {

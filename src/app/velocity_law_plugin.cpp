@@ -2,6 +2,8 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -37,6 +39,17 @@ std::string currentExceptionText() {
   }
 }
 
+/// What a law says of itself, asked once at load (where a throw is an input error) and kept, so
+/// that the run never calls plug-in code for it.
+struct PluginLawTraits {
+  std::string name;
+  int dim = 0;
+  int num_states = 0;
+  VelocityLawNeeds needs;
+  double default_restoring_scale = 0.0;
+  std::vector<VelocityLawSignal> signals;
+};
+
 /// The plug-in's law, with the library it lives in: the law is destroyed before the library is
 /// closed (members are destroyed in reverse order). Calls forward to the law; what it throws
 /// becomes a VelocityLawPluginError naming the plug-in. The forwarding costs one more virtual
@@ -44,12 +57,15 @@ std::string currentExceptionText() {
 class PluginVelocityLaw final : public VelocityLaw {
  public:
   PluginVelocityLaw(std::shared_ptr<void> library, std::unique_ptr<VelocityLaw> law,
-                    std::string plugin)
-      : library_(std::move(library)), law_(std::move(law)), plugin_(std::move(plugin)) {}
+                    std::string plugin, PluginLawTraits traits)
+      : library_(std::move(library)),
+        law_(std::move(law)),
+        plugin_(std::move(plugin)),
+        traits_(std::move(traits)) {}
 
-  const char* name() const override { return law_->name(); }
-  int dim() const override { return law_->dim(); }
-  int numStates() const override { return law_->numStates(); }
+  const char* name() const override { return traits_.name.c_str(); }
+  int dim() const override { return traits_.dim; }
+  int numStates() const override { return traits_.num_states; }
   void initialState(Eigen::Ref<VecX> state) const override {
     try {
       law_->initialState(state);
@@ -57,8 +73,8 @@ class PluginVelocityLaw final : public VelocityLaw {
       fail("initialState");
     }
   }
-  VelocityLawNeeds needs() const override { return law_->needs(); }
-  double defaultRestoringScale() const override { return law_->defaultRestoringScale(); }
+  VelocityLawNeeds needs() const override { return traits_.needs; }
+  double defaultRestoringScale() const override { return traits_.default_restoring_scale; }
   void evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
                 Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const override {
     try {
@@ -67,13 +83,19 @@ class PluginVelocityLaw final : public VelocityLaw {
       fail("evaluate");
     }
   }
-  std::vector<VelocityLawSignal> signals() const override { return law_->signals(); }
+  std::vector<VelocityLawSignal> signals() const override { return traits_.signals; }
   void signalValue(int signal, const Eigen::Ref<const VecX>& state, VecX& out) const override {
     try {
       law_->signalValue(signal, state, out);
     } catch (...) {
       fail("signalValue");
     }
+    const VelocityLawSignal& s = traits_.signals[static_cast<std::size_t>(signal)];
+    if (out.size() != s.size)
+      throw VelocityLawPluginError("velocity-law plug-in '" + plugin_ + "' gave " +
+                                   std::to_string(out.size()) + " values for its signal " +
+                                   s.path + ", which it declares with " +
+                                   std::to_string(s.size));
   }
 
  private:
@@ -85,7 +107,59 @@ class PluginVelocityLaw final : public VelocityLaw {
   std::shared_ptr<void> library_;
   std::unique_ptr<VelocityLaw> law_;
   std::string plugin_;
+  PluginLawTraits traits_;
 };
+
+/// The declared parameters are the plug-in author's, checked before any is read: a broken list
+/// is the plug-in's fault and said so, not the scenario's.
+void checkParameterList(const VelocityLawPlugin& plugin, const std::string& library,
+                        const io::YamlNode& at) {
+  std::vector<std::string> seen;
+  for (int i = 0; i < plugin.num_parameters; ++i) {
+    const PluginParameter& p = plugin.parameters[i];
+    const std::string which = "parameter " + std::to_string(i + 1) +
+                              (p.name ? std::string(" '") + p.name + "'" : std::string());
+    const auto bad = [&](const std::string& what) {
+      at.fail("plug-in '" + std::string(plugin.name) + "' (" + library + ") declares its " +
+              which + " " + what);
+    };
+    if (!p.name || !*p.name) bad("without a name");
+    if (std::find(seen.begin(), seen.end(), p.name) != seen.end()) bad("twice");
+    seen.emplace_back(p.name);
+    if (p.size != PluginParameterSize::kScalar && p.size != PluginParameterSize::kPerComponent)
+      bad("with an unknown size kind " + std::to_string(static_cast<int>(p.size)));
+    if (!(p.min <= p.max)) bad("with an empty range [min, max]");
+    if (!p.required && !(std::isfinite(p.default_value) && p.default_value >= p.min &&
+                         p.default_value <= p.max))
+      bad("with a default outside its range");
+  }
+}
+
+/// Asks the law what it is, once; a throw or an unusable signal is an input error of the plug-in.
+PluginLawTraits lawTraits(const VelocityLaw& law, const std::string& plugin,
+                          const io::YamlNode& at) {
+  PluginLawTraits t;
+  try {
+    t.name = law.name() ? law.name() : "";
+    t.dim = law.dim();
+    t.num_states = law.numStates();
+    t.needs = law.needs();
+    t.default_restoring_scale = law.defaultRestoringScale();
+    t.signals = law.signals();
+  } catch (...) {
+    at.fail("plug-in '" + plugin + "' failed to describe its law: " + currentExceptionText());
+  }
+  std::vector<std::string> paths;
+  for (const VelocityLawSignal& s : t.signals) {
+    if (s.path.rfind("/control/", 0) != 0 || s.path.size() <= 9 || s.size <= 0 ||
+        std::find(paths.begin(), paths.end(), s.path) != paths.end())
+      at.fail("plug-in '" + plugin + "' declares the signal '" + s.path + "' of size " +
+              std::to_string(s.size) +
+              ": a law's signals are distinct datasets /control/NAME of at least one value");
+    paths.push_back(s.path);
+  }
+  return t;
+}
 
 std::string buildText(const PluginBuildInfo& b) {
   std::ostringstream out;
@@ -198,6 +272,7 @@ LoadedVelocityLawPlugin loadVelocityLawPlugin(const io::YamlNode& controller, in
     library_node.fail("plug-in '" + std::string(plugin->name) + "' (" + rec.library +
                       ") was built with " + buildText(built) + "; this aiauv-sim with " +
                       buildText(ours) + " (the interface is C++: rebuild it with the same)");
+  checkParameterList(*plugin, rec.library, library_node);
   rec.name = plugin->name;
   rec.interface_version = built.interface_version;
   rec.compiler = built.compiler ? built.compiler : "";
@@ -228,12 +303,14 @@ LoadedVelocityLawPlugin loadVelocityLawPlugin(const io::YamlNode& controller, in
     at.fail("plug-in '" + rec.name + "' refused its parameters: " + currentExceptionText());
   }
   if (!law) at.fail("plug-in '" + rec.name + "' built no law (create returned null)");
-  if (law->dim() != nv)
-    at.fail("plug-in '" + rec.name + "' built a law of dimension " + std::to_string(law->dim()) +
+  PluginLawTraits traits = lawTraits(*law, rec.name, at);
+  if (traits.dim != nv)
+    at.fail("plug-in '" + rec.name + "' built a law of dimension " + std::to_string(traits.dim) +
             " for N = " + std::to_string(nv));
-  if (law->numStates() < 0)
+  if (traits.num_states < 0)
     at.fail("plug-in '" + rec.name + "' declares a negative number of states");
-  out.law = std::make_shared<const PluginVelocityLaw>(std::move(library), std::move(law), rec.name);
+  out.law = std::make_shared<const PluginVelocityLaw>(std::move(library), std::move(law), rec.name,
+                                                      std::move(traits));
   return out;
 }
 

@@ -1,8 +1,10 @@
 // A velocity-law plug-in for the loader's error paths and for states and signals through the
 // plug-in interface: tau = -k s - k_i z with z' = s (one state per component, recorded as
 // /control/faulty_integral). `fail_in` selects a failure: 1 the factory throws, 2 evaluate
-// throws from its (fail_after_calls + 1)-th call on. Built a second time with
-// AIAUV_TEST_PLUGIN_INTERFACE_VERSION to claim another interface version.
+// throws from its (fail_after_calls + 1)-th call on, 3 signals() throws, 4 a signal is declared
+// at /time, 5 signalValue gives one value too many. Built again with
+// AIAUV_TEST_PLUGIN_INTERFACE_VERSION to claim another interface version, and with
+// AIAUV_TEST_PLUGIN_BAD_LIST to declare a default outside its range.
 #include <atomic>
 #include <stdexcept>
 
@@ -14,8 +16,9 @@ using aiauv::VecX;
 
 class FaultyLaw final : public aiauv::VelocityLaw {
  public:
-  FaultyLaw(int dim, VecX k, VecX k_i, bool fail, long fail_after)
-      : dim_(dim), k_(std::move(k)), k_i_(std::move(k_i)), fail_(fail), fail_after_(fail_after) {}
+  FaultyLaw(int dim, VecX k, VecX k_i, int fail_in, long fail_after)
+      : dim_(dim), k_(std::move(k)), k_i_(std::move(k_i)), fail_in_(fail_in),
+        fail_after_(fail_after) {}
 
   const char* name() const override { return "faulty"; }
   int dim() const override { return dim_; }
@@ -25,31 +28,38 @@ class FaultyLaw final : public aiauv::VelocityLaw {
   double defaultRestoringScale() const override { return 0.0; }
   void evaluate(const aiauv::VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
                 Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const override {
-    if (fail_ && calls_.fetch_add(1) >= fail_after_)
+    if (fail_in_ == 2 && calls_.fetch_add(1) >= fail_after_)
       throw std::runtime_error("the faulty law gives up");
     tau = -k_.cwiseProduct(*in.s) - k_i_.cwiseProduct(state);
     state_dot = *in.s;
   }
   std::vector<aiauv::VelocityLawSignal> signals() const override {
-    return {{"/control/faulty_integral", dim_, "m, rad", "integral of s"}};
+    if (fail_in_ == 3) throw std::runtime_error("the faulty law forgot its signals");
+    return {{fail_in_ == 4 ? "/time" : "/control/faulty_integral", dim_, "m, rad",
+             "integral of s"}};
   }
   void signalValue(int /*signal*/, const Eigen::Ref<const VecX>& state, VecX& out) const override {
     out = state;
+    if (fail_in_ == 5) out.conservativeResize(state.size() + 1);
   }
 
  private:
   int dim_;
   VecX k_, k_i_;
-  bool fail_;
+  int fail_in_;
   long fail_after_;
   mutable std::atomic<long> calls_{0};
 };
 
 const aiauv::PluginParameter kParameters[] = {
     {"k", aiauv::PluginParameterSize::kPerComponent, true, 0.0, 0.0, 100.0, "gain [N s/m]"},
+#ifdef AIAUV_TEST_PLUGIN_BAD_LIST
+    {"k_i", aiauv::PluginParameterSize::kPerComponent, false, 1e6, 0.0, 100.0, "integral gain"},
+#else
     {"k_i", aiauv::PluginParameterSize::kPerComponent, false, 0.0, 0.0, 100.0, "integral gain"},
-    {"fail_in", aiauv::PluginParameterSize::kScalar, false, 0.0, 0.0, 2.0,
-     "0 none, 1 the factory, 2 evaluate"},
+#endif
+    {"fail_in", aiauv::PluginParameterSize::kScalar, false, 0.0, 0.0, 5.0,
+     "0 none, 1 the factory, 2 evaluate, 3 signals, 4 a signal at /time, 5 a signal's size"},
     {"fail_after_calls", aiauv::PluginParameterSize::kScalar, false, 0.0, 0.0, 1e9,
      "evaluations before evaluate fails"},
 };
@@ -57,7 +67,7 @@ const aiauv::PluginParameter kParameters[] = {
 aiauv::VelocityLaw* create(int dim, const aiauv::PluginParameters& p) {
   const double fail_in = p.scalar("fail_in");
   if (fail_in == 1.0) throw std::invalid_argument("the faulty factory refuses to build");
-  return new FaultyLaw(dim, p.values("k"), p.values("k_i"), fail_in == 2.0,
+  return new FaultyLaw(dim, p.values("k"), p.values("k_i"), static_cast<int>(fail_in),
                        static_cast<long>(p.scalar("fail_after_calls")));
 }
 
