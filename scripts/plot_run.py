@@ -42,13 +42,15 @@ Usage:
 process (matplotlib is imported once: scripts/reproduce_paper.sh uses it); an unusable run file
 is reported and skipped, and the exit code is then 2.
 
-Needs only h5py, numpy and matplotlib (Agg backend, no display). On the development machine
-the Debian interpreter /usr/bin/python3 has them (python3-h5py, python3-numpy,
+Reads the run files through the Python package aiauv (aiauv.read_run, docs/python.md; found
+by scripts/find_aiauv.py) and needs numpy and matplotlib (Agg backend, no display). On the
+development machine the Debian interpreter /usr/bin/python3 has them (python3-numpy,
 python3-matplotlib); the pyenv `python3` first in PATH does not, so run the script with
 /usr/bin/python3 explicitly there.
 
-Exit codes: 0 figure written; 1 the figure could not be written; 2 bad arguments, or a run
-file is missing, unreadable, not HDF5 or has no usable /time.
+Exit codes: 0 figure written; 1 the figure could not be written; 2 bad arguments, the package
+aiauv not found, or a run file is missing, unreadable, not HDF5, not a run of aiauv-sim (no
+/time or no status attribute) or has no usable /time.
 """
 
 import argparse
@@ -64,7 +66,6 @@ os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
 
 try:
     import numpy as np
-    import h5py
     import matplotlib
 
     matplotlib.use("Agg")
@@ -73,9 +74,11 @@ try:
 except ImportError as exc:  # pragma: no cover - depends on the interpreter
     sys.stderr.write(
         f"plot_run.py: {exc}\n"
-        "plot_run.py needs h5py, numpy and matplotlib; on this machine run it with "
+        "plot_run.py needs numpy and matplotlib; on this machine run it with "
         "/usr/bin/python3\n")
     sys.exit(2)
+
+from find_aiauv import aiauv  # noqa: E402  (exit code 2 and how to build it when missing)
 
 
 # One colour per component axis, shared by all panels: x / roll / u / p blue, and so on.
@@ -105,57 +108,47 @@ class RunFileError(Exception):
 
 
 def as_str(value):
-    """An attribute or string-dataset element as str (h5py gives bytes or str)."""
-    if isinstance(value, np.ndarray):
-        if value.size == 0:
-            return ""
-        value = value.reshape(-1)[0]
-    if isinstance(value, (bytes, np.bytes_)):
-        return value.decode("utf-8", errors="replace")
+    """An attribute (str, number, or a list of str for a string array) as str: a string
+    array's first element."""
+    if isinstance(value, (list, tuple)):
+        return str(value[0]) if value else ""
     return str(value)
 
 
 def as_str_list(value):
-    """A string-array attribute as a list of str."""
-    return [as_str(v) for v in np.asarray(value).reshape(-1)]
+    """A string-array attribute as a list of str (a scalar string: one element)."""
+    return [str(v) for v in value] if isinstance(value, (list, tuple)) else [str(value)]
 
 
-def attr(obj, name, convert=as_str):
-    """An attribute of a group or dataset through `convert`, or None when absent or unusable."""
-    try:
-        if name not in obj.attrs:
-            return None
-        return convert(obj.attrs[name])
-    except Exception:  # an attribute of an unexpected type: as if absent
-        return None
-
-
-def root_attr(f, name):
-    """A root attribute as str, or None."""
-    return attr(f, name)
-
-
-def read_array(f, path):
-    """A dataset as a float array, or None when it is absent or not numeric."""
-    obj = f.get(path)
-    if not isinstance(obj, h5py.Dataset):
+def attr(attrs, name, convert=as_str):
+    """An attribute of the dict `attrs` (aiauv's attributes of the root, a group or a dataset)
+    through `convert`, or None when absent or unusable."""
+    value = attrs.get(name)
+    if value is None:  # absent, or of a type the reader does not convert
         return None
     try:
-        data = obj[()]
-        return np.asarray(data, dtype=float)
-    except (TypeError, ValueError, OSError):
+        return convert(value)
+    except (TypeError, ValueError, IndexError):  # an attribute of an unexpected type
         return None
 
 
-def read_names(f, path, count, fallback):
+def root_attr(run, name):
+    """A root attribute of an aiauv.Run as str, or None."""
+    return attr(run.attrs, name)
+
+
+def read_array(run, path):
+    """A dataset of an aiauv.Run as a float array, or None when it is absent or not numeric."""
+    dataset = run.get(path)
+    if dataset is None or dataset.data.dtype == object:  # absent, or a string dataset
+        return None
+    return np.asarray(dataset.data, dtype=float)
+
+
+def read_names(run, path, count, fallback):
     """String dataset as a list of str, padded / cut to count, numbered fallback names."""
-    names = []
-    obj = f.get(path)
-    if isinstance(obj, h5py.Dataset):
-        try:
-            names = [as_str(v) for v in np.asarray(obj[()]).reshape(-1)]
-        except Exception:
-            names = []
+    dataset = run.get(path)
+    names = [str(v) for v in dataset.data.reshape(-1)] if dataset is not None else []
     names = names[:count]
     names += [f"{fallback}{i + 1}" for i in range(len(names), count)]
     return names
@@ -194,16 +187,13 @@ LEGACY_DEFAULT_TYPES = {"centre_pose": "link_pose", "front_orientation": "link_o
                         "back_orientation": "link_orientation"}
 
 
-def text_sources(f):
+def text_sources(run):
     """Texts that may hold the task definitions: the kinematic-control file and the scenario."""
     texts = []
-    obj = f.get("/provenance/kinematic_control_file")
-    if isinstance(obj, h5py.Dataset):
-        try:
-            texts += [as_str(v) for v in np.asarray(obj[()]).reshape(-1)]
-        except Exception:
-            pass
-    scenario = root_attr(f, "scenario")
+    dataset = run.get("/provenance/kinematic_control_file")
+    if dataset is not None:
+        texts += [str(v) for v in dataset.data.reshape(-1)]
+    scenario = root_attr(run, "scenario")
     if scenario:
         texts.append(scenario)
     return texts
@@ -245,9 +235,9 @@ def task_from_text(texts, task):
     return None, None, None
 
 
-def legacy_description(f, name, width, texts):
+def legacy_description(run, name, width, texts):
     """(type, component names, units, order, guessed) of a task from an old file."""
-    raw = read_array(f, f"/tasks/{name}/components")
+    raw = read_array(run, f"/tasks/{name}/components")
     indices = [int(round(c)) for c in raw.reshape(-1)] if raw is not None else None
     task_type, text_indices, position = task_from_text(texts, name)
     if indices is None or len(indices) != width:
@@ -259,7 +249,7 @@ def legacy_description(f, name, width, texts):
     if task_type is None:
         task_type = LEGACY_DEFAULT_TYPES.get(name, "link_pose" if width == 6 else None)
     if task_type == "joint_configuration":
-        joints = read_names(f, "/model/joint_names", max(indices, default=-1) + 1, "joint")
+        joints = read_names(run, "/model/joint_names", max(indices, default=-1) + 1, "joint")
         components = [(joints[i], "rad") for i in indices]
     elif task_type in LEGACY_COMPONENTS and all(0 <= i < len(LEGACY_COMPONENTS[task_type])
                                                 for i in indices):
@@ -354,7 +344,8 @@ def is_orientation(task_type, unit):
 
 
 class Run:
-    """One run file read for plotting: its task panels (or the base's), its actuators."""
+    """One run file read for plotting (f: its aiauv.Run): its task panels (or the base's), its
+    actuators."""
 
     def __init__(self, path, label, f, tmin, tmax):
         self.path = path
@@ -379,15 +370,12 @@ class Run:
         self.read_actuators(f, window)
 
     def read_tasks(self, f, window):
-        group = f.get("/tasks")
-        if not isinstance(group, h5py.Group):
-            return False
         texts = None
         tasks = []
-        for name in group:
-            g = group[name]
-            if not isinstance(g, h5py.Group):
-                continue
+        # The groups /tasks/<name> by name (as HDF5 lists them); sorted by stack_index below.
+        for name in sorted(p.split("/")[2] for p in f.groups
+                           if p.startswith("/tasks/") and p.count("/") == 2):
+            g = f.groups[f"/tasks/{name}"]
             data = {s: window.cut(read_array(f, f"/tasks/{name}/{s}"))
                     for s in ("value", "reference", "setpoint", "value_plant")}
             width = next((d.shape[1] for d in data.values() if d is not None), 0)
@@ -455,7 +443,7 @@ class Run:
         self.limits = read_array(f, "/model/thrust_limits")
         # Thrusters and rotors give newtons, torque sources (reaction wheels) newton metres: the
         # dataset's units say which ("N", "N m", or "N, N m" for a mix).
-        self.thrust_units = (attr(f[self.thrust_source], "units") or "N") if k else "N"
+        self.thrust_units = (attr(f[self.thrust_source].attrs, "units") or "N") if k else "N"
         self.torque = window.cut(read_array(f, "/actuators/joint_torque"))
         n = self.torque.shape[1] if self.torque is not None else 0
         self.joint_names = read_names(f, "/model/joint_names", n, "joint")
@@ -670,12 +658,12 @@ def build_title(run_path, f):
     status = root_attr(f, "status")
     if status:
         text = f"status {status}"
-        end = f.attrs.get("end_time_s") if "end_time_s" in f.attrs else None
+        end = f.attrs.get("end_time_s")
         if status != "completed":
             message = root_attr(f, "status_message")
             if end is not None:
                 try:
-                    text += f" at t = {float(np.asarray(end).reshape(-1)[0]):g} s"
+                    text += f" at t = {float(end):g} s"
                 except (TypeError, ValueError):
                     pass
             if message:
@@ -821,8 +809,8 @@ def parse_args(argv):
         description="Plot aiauv-sim run files (HDF5, docs/output.md): one panel per task and "
                     "unit (the paper's six panels for its stack; the base's trajectory and "
                     "velocities for open-loop runs), the thrusts and the joint torques. Several "
-                    "runs are overlaid. Needs h5py, numpy and matplotlib: on this machine run "
-                    "it with /usr/bin/python3.",
+                    "runs are overlaid. Needs the package aiauv, numpy and matplotlib: on this "
+                    "machine run it with /usr/bin/python3.",
         epilog="Exit codes: 0 written, 1 could not write the figure, 2 bad arguments or an "
                "unusable run file.")
     parser.add_argument("runs", metavar="RUN.h5", nargs="+",
@@ -867,16 +855,15 @@ def read_run(path, label, args):
     if not path.is_file():
         return 2, f"{path}: not a regular file"
     try:
-        f = h5py.File(path, "r")
-    except OSError as exc:
-        return 2, f"{path}: cannot read as HDF5: {exc}"
+        f = aiauv.read_run(path)
+    except aiauv.NotHdf5Error as exc:
+        return 2, f"{path}: cannot read as HDF5: {exc.reason}"
+    except aiauv.RunFileError as exc:  # not a run, or a truncated or corrupt file
+        return 2, f"{path}: cannot read: {exc.reason}"
     try:
-        with f:
-            return Run(path, label, f, args.tmin, args.tmax)
+        return Run(path, label, f, args.tmin, args.tmax)
     except RunFileError as exc:
         return 2, f"{path}: {exc}"
-    except OSError as exc:  # a truncated or corrupt file surfaces while reading datasets
-        return 2, f"{path}: cannot read: {exc}"
 
 
 def write_figure(runs, output, args):

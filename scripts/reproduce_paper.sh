@@ -31,9 +31,9 @@
 # claims report with every table of scripts/paper_claims.py (claims.md) are. With --set, the
 # set's summary table follows. On the nominal set three claims do not hold (SMC pitch offset,
 # FL with allocation, FL on Table 3; docs/paper-reproduction.md), on the restoring set all eight
-# do. The claims need numpy in /usr/bin/python3 and the package aiauv built next to --bin
-# (docs/python.md), the figures h5py, numpy and matplotlib (bash scripts/setup.sh installs
-# them); without them they are skipped.
+# do. The claims and the figures read the runs through the package aiauv built next to --bin
+# (docs/python.md) and need numpy in /usr/bin/python3, the figures matplotlib as well (bash
+# scripts/setup.sh installs them); without them they are skipped.
 #
 # Exit codes: 0 every run produced its file (and the figures, summaries and claims were written):
 # a claim that does not hold, or a run that ends as `failed` (a controller that goes unstable,
@@ -55,7 +55,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 only="*"
 bin="$root/build/aiauv-sim"
 plots=1
-python=/usr/bin/python3  # Debian's, with h5py, numpy and matplotlib (scripts/setup.sh)
+python=/usr/bin/python3  # Debian's, with numpy and matplotlib (scripts/setup.sh)
 
 usage_error() { echo "reproduce_paper.sh: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -196,15 +196,14 @@ for i in "${!sets[@]}"; do
   set_files+=("$files")
 done
 
-have_python=0
-"$python" -c 'import h5py, numpy' 2>/dev/null && have_python=1
-# The claims read the runs through the package aiauv of the simulator's build tree.
+# The claims and the figures read the runs through the package aiauv of the simulator's build
+# tree.
 have_claims=0
 "$python" -c "import sys; sys.path.insert(0, 'scripts'); import find_aiauv, numpy" 2>/dev/null \
   && have_claims=1
 drew=0
 if [ $plots = 1 ] && [ ${#all_files[@]} -gt 0 ]; then
-  if [ $have_python = 1 ] && "$python" -c 'import matplotlib' 2>/dev/null; then
+  if [ $have_claims = 1 ] && "$python" -c 'import matplotlib' 2>/dev/null; then
     # One plotting process per job, each drawing its share (matplotlib's import costs about as
     # much as a figure).
     per_job=$(( (${#all_files[@]} + jobs - 1) / jobs ))
@@ -212,7 +211,7 @@ if [ $plots = 1 ] && [ ${#all_files[@]} -gt 0 ]; then
       "$python" scripts/plot_run.py --each > /dev/null || status=1
     drew=1
   else
-    echo "  figures skipped: $python lacks h5py, numpy or matplotlib (bash scripts/setup.sh installs them)" >&2
+    echo "  figures skipped: $python lacks numpy or matplotlib, or no package aiauv next to $bin (bash scripts/setup.sh installs them; docs/python.md)" >&2
   fi
 fi
 
@@ -237,7 +236,7 @@ claims_table=""
 if [ ${#judged[@]} -gt 0 ]; then
   claims_table=$("$python" scripts/paper_claims.py --table "${judged[@]}" "${labels[@]}") || status=1
 elif [ ${#all_files[@]} -gt 0 ]; then
-  echo "  claims skipped: $python lacks h5py or numpy (bash scripts/setup.sh installs them)" >&2
+  echo "  claims skipped: $python lacks numpy, or no package aiauv next to $bin (bash scripts/setup.sh installs them; docs/python.md)" >&2
 fi
 for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 for d in "${dirs[@]}"; do

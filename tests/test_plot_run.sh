@@ -7,8 +7,10 @@
 # Usage: tests/test_plot_run.sh [AIAUV_SIM [PYTHON]]
 #   AIAUV_SIM  the aiauv-sim binary that writes the run file (default: $AIAUV_SIM, else
 #              build/aiauv-sim of this source tree); for ctest: $<TARGET_FILE:aiauv-sim>
-#   PYTHON     interpreter with h5py, numpy and matplotlib (default: $PLOT_PYTHON, else
-#              /usr/bin/python3, which has them on the development machine)
+#   PYTHON     interpreter with numpy, matplotlib and (for the synthetic file of
+#              test_plot_run_angles.py) h5py (default: $PLOT_PYTHON, else /usr/bin/python3,
+#              which has them on the development machine)
+# plot_run.py reads the runs through the package aiauv built next to AIAUV_SIM (docs/python.md).
 # Exit code 77 (ctest SKIP_RETURN_CODE) when the interpreter lacks one of the three packages.
 
 set -u
@@ -26,6 +28,7 @@ if [ ! -x "$sim" ]; then
     echo "FAIL: no aiauv-sim binary at $sim"
     exit 1
 fi
+export AIAUV_SIM=$sim  # scripts/find_aiauv.py: the package aiauv of the simulator's build tree
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/test_plot_run.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT INT TERM

@@ -4,13 +4,15 @@
 - unwrap() and continuous_angles(): a yaw that turns through +-pi several times comes out as
   the straight line it is, its set-point and reference on the value's branch; a series that
   starts on the other side of +-pi is moved by a whole turn onto the reference's branch.
-- Run() on a small synthetic run file: the orientation panel is continuous, the joint task
+- Run() on a small synthetic run file (written with h5py, read as plot_run.py reads it, with
+  aiauv.read_run): the orientation panel is continuous, the joint task
   (joint angles are not wrapped) keeps its set-point step of more than pi.
 - plot_actuator_panel(): the axis follows the thrusts; a limit far above them is named off
   scale and not drawn, a limit near them is drawn.
 - build_title(): a long status message is shown whole.
 
-    /usr/bin/python3 tests/test_plot_run_angles.py WORKDIR    (exit 0 pass, 1 fail)
+    AIAUV_SIM=build/aiauv-sim /usr/bin/python3 tests/test_plot_run_angles.py WORKDIR
+                                                              (exit 0 pass, 1 fail)
 """
 import importlib.util
 import math
@@ -22,6 +24,7 @@ import numpy as np
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))  # plot_run.py imports find_aiauv from there
 spec = importlib.util.spec_from_file_location("plot_run", ROOT / "scripts" / "plot_run.py")
 plot_run = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(plot_run)
@@ -106,9 +109,9 @@ with h5py.File(path, "w") as f:
     d.attrs["units"] = "N"
     f["/model/thrust_limits"] = np.array([100.0, 100.0])
     f["/actuators/joint_torque"] = np.zeros((t.size, 1))
-with h5py.File(path, "r") as f:
-    run = plot_run.Run(path, "angles", f, None, None)
-    title, abnormal = plot_run.build_title(path, f)
+f = plot_run.aiauv.read_run(path)
+run = plot_run.Run(path, "angles", f, None, None)
+title, abnormal = plot_run.build_title(path, f)
 panels = {spec.key[1]: s for spec, s, _ in run.panels}
 check(np.allclose(panels["heading"].value[:, 0], yaw, atol=1e-12),
       "Run(): the orientation task's value is unwrapped")
