@@ -17,7 +17,8 @@ the separation D cm, ideal actuation) for each k_p and prints whether the roll c
 to the stiffness bound k_p > (m_hat - m) g d / (Lambda_roll M_hat_roll) of
 docs/paper-reproduction.md.
 
-Needs h5py and numpy (Debian's /usr/bin/python3).
+Reads the runs with the package aiauv (aiauv.read_run, docs/python.md; found as
+scripts/find_aiauv.py says) and needs numpy (Debian's /usr/bin/python3).
 """
 import argparse
 import concurrent.futures
@@ -26,8 +27,9 @@ import os
 import subprocess
 import sys
 
-import h5py
 import numpy as np
+
+from find_aiauv import aiauv
 
 DEG = 180.0 / math.pi
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -54,26 +56,25 @@ def run(binary, out, name, d_m, mode):
 
 
 def numbers(path):
-    with h5py.File(path, "r") as f:
-        t = f["/time"][:]
-        c = f["/tasks/centre_pose/error"][:]
-        fb = np.maximum(np.abs(f["/tasks/front_orientation/error"][:]).max(axis=1),
-                        np.abs(f["/tasks/back_orientation/error"][:]).max(axis=1))
-        late = t >= 150.0
-        status = f.attrs["status"]
-        status = status.decode() if isinstance(status, bytes) else str(status)
-        end = float(f.attrs["end_time_s"])
-        req = np.abs(f["/actuators/thrust_required"][:]).max(axis=1)
-        bent = t >= 120.0
-        return {
-            "status": status if status == "completed" else f"{status} {end:.0f} s",
-            "pitch_late": float(np.abs(c[late, 4]).mean() * DEG) if late.any() else float("nan"),
-            "roll_max": float(np.abs(c[:, 3]).max() * DEG),
-            "fb_final": float(fb[-1] * DEG),
-            "fb_late": float(fb[late].max() * DEG) if late.any() else float("nan"),
-            "pos_final": float(np.linalg.norm(c[-1, :3])),
-            "req_bent": float(req[bent].max()) if bent.any() else float("nan"),
-        }
+    f = aiauv.read_run(path)
+    t = f.time
+    c = f["/tasks/centre_pose/error"].data
+    fb = np.maximum(np.abs(f["/tasks/front_orientation/error"].data).max(axis=1),
+                    np.abs(f["/tasks/back_orientation/error"].data).max(axis=1))
+    late = t >= 150.0
+    status = f.status
+    end = float(f.attrs["end_time_s"])
+    req = np.abs(f["/actuators/thrust_required"].data).max(axis=1)
+    bent = t >= 120.0
+    return {
+        "status": status if status == "completed" else f"{status} {end:.0f} s",
+        "pitch_late": float(np.abs(c[late, 4]).mean() * DEG) if late.any() else float("nan"),
+        "roll_max": float(np.abs(c[:, 3]).max() * DEG),
+        "fb_final": float(fb[-1] * DEG),
+        "fb_late": float(fb[late].max() * DEG) if late.any() else float("nan"),
+        "pos_final": float(np.linalg.norm(c[-1, :3])),
+        "req_bent": float(req[bent].max()) if bent.any() else float("nan"),
+    }
 
 
 def robot_mass_and_roll_inertia(path, d_m):
@@ -104,16 +105,15 @@ def kp_scan(a, d_cm, gains):
                "-o", path, "--set", f"robot.restoring.cb_above_cg_m={d:g}", "--set", f"controller_robot={model}",
                "--set", f"controller.gains.k_p={kp:g}"]
         subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        with h5py.File(path, "r") as f:
-            t = f["/time"][:]
-            c = f["/tasks/centre_pose/error"][:]
-            fb = max(np.abs(f["/tasks/front_orientation/error"][-1]).max(),
-                     np.abs(f["/tasks/back_orientation/error"][-1]).max())
-            st = f.attrs["status"]
-            st = st.decode() if isinstance(st, bytes) else str(st)
-            late = t >= 120.0
-            return (kp, st if st == "completed" else f"{st} at {float(f.attrs['end_time_s']):.0f} s",
-                    abs(c[-1, 3]) * DEG, np.abs(c[late, 3]).max() * DEG if late.any() else float("nan"), fb * DEG)
+        f = aiauv.read_run(path)
+        t = f.time
+        c = f["/tasks/centre_pose/error"].data
+        fb = max(np.abs(f["/tasks/front_orientation/error"].data[-1]).max(),
+                 np.abs(f["/tasks/back_orientation/error"].data[-1]).max())
+        st = f.status
+        late = t >= 120.0
+        return (kp, st if st == "completed" else f"{st} at {float(f.attrs['end_time_s']):.0f} s",
+                abs(c[-1, 3]) * DEG, np.abs(c[late, 3]).max() * DEG if late.any() else float("nan"), fb * DEG)
 
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         for kp, st, roll, roll_late, fb in pool.map(one, gains):

@@ -19,7 +19,9 @@ needs matplotlib) and keeps every run's HDF5 file in OUT/runs/, so a rerun only 
 whose file is missing (delete OUT/runs to start again). Runs one at a time by default: CPU
 times hold up when other work shares the machine better than wall times do, but runs sharing
 a core's caches still slow each other a little (--jobs N trades that for speed).
-Needs h5py and numpy (Debian's /usr/bin/python3); aiauv-sim from --bin (default build/).
+Reads the runs with the package aiauv (aiauv.read_run, docs/python.md; found as
+scripts/find_aiauv.py says) and needs numpy (Debian's /usr/bin/python3); aiauv-sim from --bin
+(default build/).
 """
 import argparse
 import concurrent.futures
@@ -28,8 +30,9 @@ import os
 import subprocess
 import sys
 
-import h5py
 import numpy as np
+
+from find_aiauv import aiauv
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PAPER = ["fig2_smc", "fig3_gsta", "fig4_pid", "fig5_fl_alloc", "fig6_fl_ideal",
@@ -62,10 +65,10 @@ def cpu_time(f, path):
     """The run's cpu_time_s; a run file of a build before it was recorded gives its wall time,
     with a warning (rerun it: delete the file)."""
     if "cpu_time_s" in f.attrs:
-        return float(attr(f, "cpu_time_s"))
+        return float(f.attrs["cpu_time_s"])
     print(f"warning: {path} has no cpu_time_s (an older build): its wall time stands in",
           file=sys.stderr)
-    return float(attr(f, "wall_time_s"))
+    return float(f.attrs["wall_time_s"])
 
 
 def file_label(label):
@@ -75,9 +78,8 @@ def file_label(label):
 def finished(path):
     """A run file that completed or failed (an interrupted one, e.g. by Ctrl-C, is redone)."""
     try:
-        with h5py.File(path, "r") as f:
-            return attr(f, "status") in ("completed", "failed")
-    except (OSError, KeyError):
+        return aiauv.read_run(path).status in ("completed", "failed")
+    except aiauv.RunFileError:  # missing, unreadable or not a run: run it (again)
         return False
 
 
@@ -93,18 +95,13 @@ def run(a, name, label, args, path):
     return path
 
 
-def attr(f, key):
-    v = f.attrs.get(key)
-    return v.decode() if isinstance(v, bytes) else v
-
-
 def deviation(ref, other):
-    n = min(ref["/time"].shape[0], other["/time"].shape[0])
-    if not np.allclose(ref["/time"][:n], other["/time"][:n], rtol=0, atol=1e-9):
+    n = min(ref.time.shape[0], other.time.shape[0])
+    if not np.allclose(ref.time[:n], other.time[:n], rtol=0, atol=1e-9):
         raise ValueError("different output times")
     worst = 0.0
-    for task in ref["/tasks"]:
-        d = np.abs(ref[f"/tasks/{task}/error"][:n] - other[f"/tasks/{task}/error"][:n])
+    for task in ref.tasks:
+        d = np.abs(ref[f"/tasks/{task}/error"].data[:n] - other[f"/tasks/{task}/error"].data[:n])
         worst = max(worst, float(np.max(d)) if d.size else 0.0)
     return worst
 
@@ -140,20 +137,20 @@ def main():
     rows = []
     for n in names:
         ref_path = todo[[t[0] for t in todo].index(n)][3]
-        with h5py.File(ref_path, "r") as ref:
-            if attr(ref, "status") != "completed":
-                print(f"warning: the reference run of {n} did not complete ({attr(ref, 'status')})", file=sys.stderr)
-            for (name, label, _, path) in todo:
-                if name != n or label == "reference":
-                    continue
-                with h5py.File(path, "r") as f:
-                    rows.append({"scenario": n, "setting": label, "status": attr(f, "status"),
-                                 "end_time_s": float(attr(f, "end_time_s")),
-                                 "wall_time_s": float(attr(f, "wall_time_s")),
-                                 # CPU time: what a loaded machine does not inflate (runs of
-                                 # builds before it was recorded fall back to the wall time)
-                                 "cpu_time_s": cpu_time(f, path),
-                                 "deviation": deviation(ref, f)})
+        ref = aiauv.read_run(ref_path)
+        if ref.status != "completed":
+            print(f"warning: the reference run of {n} did not complete ({ref.status})", file=sys.stderr)
+        for (name, label, _, path) in todo:
+            if name != n or label == "reference":
+                continue
+            f = aiauv.read_run(path)
+            rows.append({"scenario": n, "setting": label, "status": f.status,
+                         "end_time_s": float(f.attrs["end_time_s"]),
+                         "wall_time_s": float(f.attrs["wall_time_s"]),
+                         # CPU time: what a loaded machine does not inflate (runs of
+                         # builds before it was recorded fall back to the wall time)
+                         "cpu_time_s": cpu_time(f, path),
+                         "deviation": deviation(ref, f)})
     with open(os.path.join(a.out, "table.csv"), "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
         w.writeheader()
