@@ -41,11 +41,13 @@ aiauv_test_plugin(aiauv_test_faulty_plugin faulty_plugin.cpp)
 aiauv_test_plugin(aiauv_test_faulty_plugin_v99 faulty_plugin.cpp)
 target_compile_definitions(aiauv_test_faulty_plugin_v99 PRIVATE AIAUV_TEST_PLUGIN_INTERFACE_VERSION=99)
 aiauv_test_plugin(aiauv_test_no_entry_point no_entry_point.cpp)
+aiauv_test_plugin(aiauv_test_joint_task_plugin joint_task_plugin.cpp)
 target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_TEST_SMC_PLUGIN="$<TARGET_FILE:aiauv_test_smc_plugin>"
   AIAUV_TEST_FAULTY_PLUGIN="$<TARGET_FILE:aiauv_test_faulty_plugin>"
   AIAUV_TEST_FAULTY_PLUGIN_V99="$<TARGET_FILE:aiauv_test_faulty_plugin_v99>"
-  AIAUV_TEST_NO_ENTRY_POINT="$<TARGET_FILE:aiauv_test_no_entry_point>")
+  AIAUV_TEST_NO_ENTRY_POINT="$<TARGET_FILE:aiauv_test_no_entry_point>"
+  AIAUV_TEST_JOINT_TASK_PLUGIN="$<TARGET_FILE:aiauv_test_joint_task_plugin>")
 gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The figure script (scripts/plot_run.py) on a short run: Debian's python3 with h5py, numpy and

@@ -181,8 +181,10 @@ TEST_F(AppRegistries, EveryTaskTypeBuildsFromYaml) {
   std::set<TaskType> seen;
   for (const TaskSpec& t : sc.kinematic_control->tasks)
     seen.insert(t.type);
-  EXPECT_EQ(seen.size(), app::taskTypeRegistry().entries().size());
+  // Every built-in type; a plugin task needs a library (tests/test_task_plugin.cpp).
+  EXPECT_EQ(seen.size(), app::taskTypeRegistry().entries().size() - 1);
   for (const app::TaskTypeEntry& entry : app::taskTypeRegistry().entries()) {
+    if (entry.type == TaskType::kPlugin) continue;
     EXPECT_TRUE(seen.count(entry.type)) << entry.name;
     if (entry.type == TaskType::kJointConfiguration) continue;  // has no link: not first
     const Scenario one =

@@ -81,6 +81,8 @@ std::vector<Expected> expectedComponents(const TaskSpec& s, int num_joints) {
       case TaskType::kJointConfiguration:
         out.push_back({2, c});
         break;
+      case TaskType::kPlugin:  // not among the built-in specs of this test
+        break;
     }
   }
   return out;

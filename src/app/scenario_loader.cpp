@@ -9,6 +9,7 @@
 
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/io/robot_loader.hpp"
+#include "aiauv/kinematic_control/task_function.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "app/controller_registry.hpp"
 #include "app/integrator_registry.hpp"
@@ -46,6 +47,8 @@ const std::vector<std::string> kTaskKeys = {"name",
                                             "components",
                                             "position_frame",
                                             "orientation_jacobian",
+                                            "library",
+                                            "params",
                                             "gain",
                                             "priority",
                                             "setpoints",
@@ -585,9 +588,14 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     const app::TaskTypeEntry& type = app::lookup(app::taskTypeRegistry(), t.required("type"));
     spec.type = type.type;
     type.read(t, model, spec);
+    // A plug-in task names its own components.
+    std::vector<std::string> all_names = type.component_names(model);
+    if (spec.plugin)
+      for (int i = 0; i < spec.plugin->dimension(); ++i)
+        all_names.emplace_back(spec.plugin->componentName(i));
     int m = static_cast<int>(spec.components.size());
-    if (m == 0) m = static_cast<int>(type.component_names(model).size());
-    const std::string count = taskCount(spec, type.component_names(model));
+    if (m == 0) m = static_cast<int>(all_names.size());
+    const std::string count = taskCount(spec, all_names);
     const YamlNode gain = t.required("gain");
     if (!gain.isSequence() || static_cast<int>(gain.size()) != m)
       gain.fail("expected " + std::to_string(m) + " gains (" + count + "), got " + gain.describe());
@@ -670,6 +678,16 @@ void readController(const YamlNode& node, const RobotModel& model, Scenario& sc)
   sc.controller = entry.type;
   sc.controller_name = entry.name;
   entry.read(node, model, sc);
+  // The exact zeta_r_dot differentiates every task: a plug-in task without rates cannot.
+  const DynamicControlConfig& dc = sc.dynamic_control;
+  if (sc.controller == ControllerType::kDynamic && sc.kinematic_control && dc.law &&
+      dc.law->needs().zeta_r_dot && dc.zeta_r_dot == ZetaRDotMethod::kExact)
+    for (const TaskSpec& t : sc.kinematic_control->tasks)
+      if (t.plugin && !t.plugin->hasRates())
+        (node.has("zeta_r_dot") ? node.required("zeta_r_dot") : node.required("type"))
+            .fail("the law needs the exact zeta_r_dot, and plug-in task '" + t.name +
+                  "' gives no rates (jacobianRate, errorRate): implement them, or set "
+                  "controller.zeta_r_dot: central_difference");
 }
 
 Scenario readScenario(const YamlNode& root, const std::string& path,

@@ -18,6 +18,7 @@
 #include "aiauv/version.hpp"
 #include "app/controller_registry.hpp"
 #include "app/integrator_registry.hpp"
+#include "app/task_plugin.hpp"
 
 #ifndef AIAUV_YAML_CPP_VERSION
 #define AIAUV_YAML_CPP_VERSION "unknown"
@@ -100,6 +101,22 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
   w.setAttribute("/", "control_timing", sc.control_timing.sampled ? "sampled" : "continuous");
   if (sc.control_timing.sampled) w.setAttribute("/", "control_rate_hz", sc.control_timing.rate_hz);
   w.setAttribute("/", "output_rate_hz", sc.output.rate_hz);
+}
+
+/// Each plug-in task's library, on its group next to its type and components (the groups exist
+/// once the recorder has declared its datasets).
+void writeTaskPluginProvenance(Hdf5Writer& w, const Scenario& sc) {
+  if (sc.kinematic_control)
+    for (const TaskSpec& t : sc.kinematic_control->tasks)
+      if (const VelocityLawPluginRecord* p = app::taskPluginRecord(t)) {
+        const std::string group = "/tasks/" + t.name;
+        w.setAttribute(group, "plugin_name", p->name);
+        w.setAttribute(group, "plugin_library", p->library);
+        w.setAttribute(group, "plugin_library_fnv1a64", p->fnv1a64);
+        w.setAttribute(group, "plugin_interface_version",
+                       static_cast<std::int64_t>(p->interface_version));
+        w.setAttribute(group, "plugin_compiler", p->compiler);
+      }
 }
 
 std::string signalName(int signo) {
@@ -241,6 +258,7 @@ ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
       recorder_options.plant_tasks = sc.kinematic_control->tasks;
     Recorder recorder(plant, *control, writer, recorder_options);
     recorder.declare();
+    writeTaskPluginProvenance(writer, sc);
     writer.flush();  // a readable temporary file from the start (a killed run leaves one)
 
     RunSettings rs;

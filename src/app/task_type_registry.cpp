@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app/task_plugin.hpp"
 #include "app/yaml_values.hpp"
 
 namespace aiauv::app {
@@ -41,13 +42,27 @@ void readCommonKeys(const io::YamlNode& t, const std::vector<std::string>& compo
 
 template <TaskType Type>
 void readLinkTask(const io::YamlNode& t, const RobotModel& model, TaskSpec& spec) {
+  for (const char* key : {"library", "params"})
+    if (auto v = t.find(key)) v->fail(std::string("only a plugin task has ") + key);
   spec.link = linkIndex(t.required("link"), model);
   readCommonKeys(t, taskComponentNames(Type, model), spec);
 }
 
 void readJointTask(const io::YamlNode& t, const RobotModel& model, TaskSpec& spec) {
   if (auto v = t.find("link")) v->fail("a joint_configuration task has no link");
+  for (const char* key : {"library", "params"})
+    if (auto v = t.find(key)) v->fail(std::string("only a plugin task has ") + key);
   readCommonKeys(t, taskComponentNames(TaskType::kJointConfiguration, model), spec);
+}
+
+/// A task from a shared library: `library` and `params` (docs/extending.md); the keys of the
+/// built-in types do not apply.
+void readPluginTask(const io::YamlNode& t, const RobotModel& model, TaskSpec& spec) {
+  for (const char* key : {"link", "point_m", "components", "position_frame",
+                          "orientation_jacobian"})
+    if (auto v = t.find(key))
+      v->fail(std::string("a plugin task has no ") + key + " (its params choose what it is)");
+  spec.plugin = loadTaskPlugin(t, model);
 }
 
 template <TaskType Type>
@@ -65,6 +80,7 @@ const Registry<TaskTypeEntry>& taskTypeRegistry() {
           entry<TaskType::kLinkPosition>(&readLinkTask<TaskType::kLinkPosition>),
           entry<TaskType::kLinkOrientation>(&readLinkTask<TaskType::kLinkOrientation>),
           entry<TaskType::kJointConfiguration>(&readJointTask),
+          entry<TaskType::kPlugin>(&readPluginTask),
       });
   return registry;
 }

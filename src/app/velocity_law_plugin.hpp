@@ -9,6 +9,7 @@
 
 #include "aiauv/app/scenario.hpp"
 #include "aiauv/control/velocity_law.hpp"
+#include "app/plugin_library.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace aiauv::app {
@@ -21,8 +22,5 @@ struct LoadedVelocityLawPlugin {
 /// The plug-in the controller section names: `library` (a path; a relative one is relative to
 /// the directory of the file that holds the key) and its `gains` map, for N = nv velocities.
 LoadedVelocityLawPlugin loadVelocityLawPlugin(const io::YamlNode& controller, int nv);
-
-/// FNV-1a 64 of a file's bytes, as 16 lowercase hex digits; empty if the file cannot be read.
-std::string fnv1a64File(const std::string& path);
 
 }  // namespace aiauv::app

@@ -201,6 +201,9 @@ SrmtpWorkspace::SrmtpWorkspace(const Srmtp& srmtp) : srmtp_id_(srmtp.id_) {
       task_inverse_frobenius_[k] = m >= 3 ? m : -1.0;
     }
     J_dot_.emplace_back(MatX::Zero(m, nv));
+    const bool plugin_change = srmtp.tasks_[k].plugin() && srmtp.settings_.coordinate_link >= 0;
+    plugin_J_model_.emplace_back(plugin_change ? MatX::Zero(m, nv) : MatX());
+    plugin_J_model_dot_.emplace_back(plugin_change ? MatX::Zero(m, nv) : MatX());
     gram_dot_.emplace_back(MatX::Zero(m, m));
     error_dot_.emplace_back(VecX::Zero(m));
     rhs_dot_.emplace_back(VecX::Zero(m));
@@ -225,6 +228,7 @@ SrmtpWorkspace::SrmtpWorkspace(const Srmtp& srmtp) : srmtp_id_(srmtp.id_) {
   zeta_c_ = VecX::Zero(nv);
   v_ = VecX::Zero(nv);
   scratch6_dot_ = MatX::Zero(6, nv);
+  base_rows_dot_ = MatX::Zero(6, nv);
   zeta_c_dot_ = v_dot_ = u_ = w_ = VecX::Zero(nv);
 }
 
@@ -267,12 +271,15 @@ void Srmtp::evaluateTasks(SrmtpWorkspace& work, const RobotModel& model,
     pointJacobianFromLink(model, ws, settings_.coordinate_link, model.baseLink(), Vec3::Zero(),
                           work.base_rows_);
 
+  bool base_rate_formed = false;
   for (int i = 0; i < numTasks(); ++i) {
     const Task& task = tasks_[i];
     task.value(ws, config, work.sigma_[i]);
     task.error(ws, desired[i], work.sigma_[i], work.error_[i]);
     if (constant_[i]) {
       // J_ formed at the workspace's construction, J_dot_ zero.
+    } else if (task.plugin()) {
+      pluginJacobian(work, model, ws, i, with_rate, base_rate_formed);
     } else if (direct_[i]) {
       // J_model T^-1 in closed form: the coordinate link's own point Jacobian is [X_r 0] in
       // these coordinates (constant), a joint task's rows are unchanged.
@@ -304,6 +311,39 @@ void Srmtp::evaluateTasks(SrmtpWorkspace& work, const RobotModel& model,
       work.rhs_[i] += work.ff_[i];
     }
   }
+}
+
+void Srmtp::pluginJacobian(SrmtpWorkspace& work, const RobotModel& model,
+                           const DynamicsWorkspace& ws, int i, bool with_rate,
+                           bool& base_rate_formed) const {
+  const Task& task = tasks_[i];
+  MatX& J = work.J_[i];
+  if (settings_.coordinate_link < 0) {  // model coordinates: the plug-in's J as it is
+    if (with_rate)
+      task.jacobianWithRate(model, ws, J, work.J_dot_[i], work.scratch6_, work.scratch6_dot_);
+    else
+      task.jacobian(model, ws, J, work.scratch6_);
+    return;
+  }
+  MatX& J_model = work.plugin_J_model_[i];
+  MatX& J_model_dot = work.plugin_J_model_dot_[i];
+  if (with_rate)
+    task.jacobianWithRate(model, ws, J_model, J_model_dot, work.scratch6_, work.scratch6_dot_);
+  else
+    task.jacobian(model, ws, J_model, work.scratch6_);
+  const Eigen::Index n = nv_ - 6;
+  J.noalias() = J_model.leftCols<6>() * work.base_rows_;
+  J.rightCols(n) += J_model.rightCols(n);
+  if (!with_rate) return;
+  if (!base_rate_formed) {
+    pointJacobianFromLinkRate(model, ws, settings_.coordinate_link, model.baseLink(),
+                              Vec3::Zero(), work.base_rows_dot_);
+    base_rate_formed = true;
+  }
+  MatX& J_dot = work.J_dot_[i];
+  J_dot.noalias() = J_model_dot.leftCols<6>() * work.base_rows_;
+  J_dot.noalias() += J_model.leftCols<6>() * work.base_rows_dot_;
+  J_dot.rightCols(n) += J_model_dot.rightCols(n);
 }
 
 void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws, SrmtpWorkspace& work,

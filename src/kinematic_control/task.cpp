@@ -5,12 +5,13 @@
 
 #include "aiauv/dynamics/jacobian_rates.hpp"
 #include "aiauv/dynamics/jacobians.hpp"
+#include "aiauv/kinematic_control/task_function.hpp"
 #include "aiauv/math/rotation.hpp"
 #include "kinematic_control/euler_rates.hpp"
 
 namespace aiauv {
 namespace {
-constexpr int kPosition = 0, kOrientation = 1, kJoint = 2;
+constexpr int kPosition = 0, kOrientation = 1, kJoint = 2, kPluginComponent = 3;
 
 // d/dt of eulerRateMatrix(Theta) (dTheta/dt = E omega_body) for the Euler rates Theta_dot.
 Mat3 eulerRateMatrixRate(const Vec3& rpy, const Vec3& rpy_dot) {
@@ -50,7 +51,8 @@ Vec3 bodyOmega(const DynamicsWorkspace& ws, int link) { return ws.nu_link[link].
 
 const std::vector<std::string>& taskTypeNames() {
   static const std::vector<std::string> names = {"link_pose", "link_position",
-                                                 "link_orientation", "joint_configuration"};
+                                                 "link_orientation", "joint_configuration",
+                                                 "plugin"};
   return names;
 }
 
@@ -68,6 +70,8 @@ std::vector<std::string> taskComponentNames(TaskType type, const RobotModel& mod
       return {"roll", "pitch", "yaw"};
     case TaskType::kJointConfiguration:
       break;
+    case TaskType::kPlugin:
+      return {};
   }
   std::vector<std::string> joints;
   for (const JointModel& j : model.joints())
@@ -79,6 +83,11 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
   const auto bad = [&](const std::string& why) {
     throw std::invalid_argument("task '" + spec_.name + "': " + why);
   };
+  if (spec_.type == TaskType::kPlugin) {
+    initPlugin(model);
+    return;
+  }
+  if (spec_.plugin) bad("only a task of type plugin has a plug-in");
   const bool link_task = spec_.type != TaskType::kJointConfiguration;
   if (link_task && (spec_.link < 0 || spec_.link >= model.numLinks())) bad("unknown link");
   int available = 0;
@@ -92,6 +101,8 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
       break;
     case TaskType::kJointConfiguration:
       available = model.numJoints();
+      break;
+    case TaskType::kPlugin:
       break;
   }
   std::vector<int> selection = spec_.components;
@@ -116,6 +127,8 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
       case TaskType::kJointConfiguration:
         components_.push_back({kJoint, c});
         break;
+      case TaskType::kPlugin:
+        break;
     }
   }
   spec_.components = selection;
@@ -137,6 +150,13 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
       position_components != 3)
     bad("a link-frame position error needs all three position components (x y z); select "
         "them all or use the inertial error frame");
+  checkGainAndPriority();
+}
+
+void Task::checkGainAndPriority() const {
+  const auto bad = [&](const std::string& why) {
+    throw std::invalid_argument("task '" + spec_.name + "': " + why);
+  };
   if (spec_.gain.size() != dimension())
     bad("gain has " + std::to_string(spec_.gain.size()) + " entries, the task " +
         std::to_string(dimension()) + " components");
@@ -144,7 +164,36 @@ Task::Task(const RobotModel& model, TaskSpec spec) : spec_(std::move(spec)) {
   if (spec_.priority < 1) bad("priority must be at least 1");
 }
 
+void Task::initPlugin(const RobotModel& model) {
+  const auto bad = [&](const std::string& why) {
+    throw std::invalid_argument("task '" + spec_.name + "': " + why);
+  };
+  if (!spec_.plugin) bad("a task of type plugin needs its plug-in");
+  if (spec_.link != -1) bad("a plug-in task has no link");
+  const int m = spec_.plugin->dimension();
+  if (m < 1) bad("the plug-in declares " + std::to_string(m) + " components");
+  // All of the plug-in's components, in its order (recorded as the selection, as built-in
+  // tasks record theirs); a spec copied from a Task already holds them.
+  std::vector<int> all(static_cast<size_t>(m));
+  for (int i = 0; i < m; ++i)
+    all[static_cast<size_t>(i)] = i;
+  if (!spec_.components.empty() && spec_.components != all)
+    bad("a plug-in task selects no components (its parameters choose them)");
+  spec_.components = all;
+  for (int i = 0; i < m; ++i) {
+    components_.push_back({kPluginComponent, i});
+    const char* name = spec_.plugin->componentName(i);
+    if (!name || !*name) bad("the plug-in's component " + std::to_string(i) + " has no name");
+    component_names_.emplace_back(name);
+  }
+  (void)model;
+  checkGainAndPriority();
+}
+
+bool Task::hasRates() const { return !spec_.plugin || spec_.plugin->hasRates(); }
+
 bool Task::rowsCopyPointJacobian() const {
+  if (spec_.plugin) return false;
   // The rows jacobianFromPointJacobian combines: inertial positions and analytic Euler rates.
   for (const Component& c : components_) {
     if (c.kind == kPosition && spec_.position_frame == PositionErrorFrame::kInertial) return false;
@@ -156,19 +205,25 @@ bool Task::rowsCopyPointJacobian() const {
 
 bool Task::isAngular(int i) const {
   // Joint angles are not wrapped: a joint with limits cannot take the short way through +-pi.
+  if (spec_.plugin) return spec_.plugin->isWrapped(components_.at(static_cast<size_t>(i)).index);
   return components_.at(static_cast<size_t>(i)).kind == kOrientation;
 }
 
 const char* Task::componentUnit(int i) const {
+  if (spec_.plugin)
+    return spec_.plugin->isAngle(components_.at(static_cast<size_t>(i)).index) ? "rad" : "m";
   return components_.at(static_cast<size_t>(i)).kind == kPosition ? "m" : "rad";
 }
 
 const char* Task::componentRateUnit(int i) const {
+  if (spec_.plugin)
+    return spec_.plugin->isAngle(components_.at(static_cast<size_t>(i)).index) ? "rad/s" : "m/s";
   return components_.at(static_cast<size_t>(i)).kind == kPosition ? "m/s" : "rad/s";
 }
 
 void Task::value(const DynamicsWorkspace& ws, const Configuration& config,
                  Eigen::Ref<VecX> sigma) const {
+  if (spec_.plugin) return spec_.plugin->value(ws, config, sigma);
   Vec3 p = Vec3::Zero(), euler = Vec3::Zero();
   if (spec_.type != TaskType::kJointConfiguration) {
     const Transform& T = ws.T_world_link[spec_.link];
@@ -185,6 +240,7 @@ void Task::value(const DynamicsWorkspace& ws, const Configuration& config,
 
 void Task::error(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired,
                  const Eigen::Ref<const VecX>& sigma, Eigen::Ref<VecX> err) const {
+  if (spec_.plugin) return spec_.plugin->error(ws, desired, sigma, err);
   // Position components need all three to rotate into the link frame (the constructor requires
   // all three for a link-frame error): rebuild the inertial difference from the selected ones.
   Vec3 dp = Vec3::Zero();
@@ -205,6 +261,10 @@ void Task::error(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desi
 
 void Task::feedforward(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired_rate,
                        Eigen::Ref<VecX> out) const {
+  if (spec_.plugin) {  // J's rows are d/dt sigma: the set-point rate as given
+    out = desired_rate;
+    return;
+  }
   Vec3 p_dot = Vec3::Zero(), euler_dot = Vec3::Zero();
   int orientation_components = 0;
   for (int i = 0; i < dimension(); ++i) {
@@ -243,6 +303,7 @@ void Task::feedforward(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>
 
 void Task::jacobian(const RobotModel& model, const DynamicsWorkspace& ws, Eigen::Ref<MatX> J,
                     Eigen::Ref<MatX> scratch) const {
+  if (spec_.plugin) return spec_.plugin->jacobian(model, ws, J);
   if (spec_.type != TaskType::kJointConfiguration)
     pointJacobian(model, ws, spec_.link, spec_.point_m, scratch);  // body frame of the link
   jacobianFromPointJacobian(ws, scratch, J);
@@ -315,6 +376,7 @@ namespace aiauv {
 void Task::errorRate(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& zeta,
                      const Eigen::Ref<const VecX>& desired_dot, const Eigen::Ref<const VecX>& error,
                      Eigen::Ref<VecX> error_dot) const {
+  if (spec_.plugin) return spec_.plugin->errorRate(ws, zeta, desired_dot, error, error_dot);
   Vec3 p_dot = Vec3::Zero(), euler_dot = Vec3::Zero(), omega = Vec3::Zero();
   Mat3 R = Mat3::Identity();
   if (spec_.type != TaskType::kJointConfiguration) {
@@ -348,6 +410,10 @@ void Task::errorRate(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& 
 void Task::feedforwardRate(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired_rate,
                            const Eigen::Ref<const VecX>& desired_rate_dot,
                            Eigen::Ref<VecX> out) const {
+  if (spec_.plugin) {
+    out = desired_rate_dot;
+    return;
+  }
   Vec3 p_dot = Vec3::Zero(), p_ddot = Vec3::Zero(), euler_dot = Vec3::Zero(),
        euler_ddot = Vec3::Zero();
   int orientation_components = 0;
@@ -390,6 +456,11 @@ void Task::feedforwardRate(const DynamicsWorkspace& ws, const Eigen::Ref<const V
 void Task::jacobianWithRate(const RobotModel& model, const DynamicsWorkspace& ws,
                             Eigen::Ref<MatX> J, Eigen::Ref<MatX> J_dot, Eigen::Ref<MatX> scratch,
                             Eigen::Ref<MatX> scratch_dot) const {
+  if (spec_.plugin) {
+    spec_.plugin->jacobian(model, ws, J);
+    spec_.plugin->jacobianRate(model, ws, J_dot);
+    return;
+  }
   jacobian(model, ws, J, scratch);  // scratch: the point Jacobian (link tasks)
   if (spec_.type != TaskType::kJointConfiguration)
     pointJacobianRate(model, ws, spec_.link, spec_.point_m, scratch_dot);

@@ -30,7 +30,7 @@ void writeTaskAttributes(RecordSink& sink, const RobotModel& model, const Task& 
   sink.setAttributeStrings(group, "component_names", names);
   sink.setAttributeStrings(group, "units", units);
   sink.setAttributeStrings(group, "rate_units", rate_units);
-  if (task.spec().type != TaskType::kJointConfiguration)
+  if (task.spec().type != TaskType::kJointConfiguration && task.spec().type != TaskType::kPlugin)
     sink.setAttribute(group, "link", model.links().at(static_cast<size_t>(task.spec().link)).name);
   sink.setAttribute(group, "priority", static_cast<std::int64_t>(task.spec().priority));
   sink.setAttribute(group, "stack_index", static_cast<std::int64_t>(stack_index));

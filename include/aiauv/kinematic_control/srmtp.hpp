@@ -123,6 +123,10 @@ class Srmtp {
                      const std::vector<VecX>& desired_rate, bool with_rate) const;
   /// The rates rhs_dot_ of evaluateTasks' right-hand sides; after evaluateTasks(with_rate),
   /// which forms J_dot_.
+  /// A plug-in task's J (and J_dot) in the SRMTP's coordinates from its model-coordinate ones:
+  /// J_model T^-1 with T^-1 = [[J_b]; [0 I]] (base_rows_), d/dt adds J_model [[J_b_dot]; [0]].
+  void pluginJacobian(SrmtpWorkspace& work, const RobotModel& model, const DynamicsWorkspace& ws,
+                      int i, bool with_rate, bool& base_rate_formed) const;
   void evaluateTaskRates(SrmtpWorkspace& work, const DynamicsWorkspace& ws,
                          const Eigen::Ref<const VecX>& zeta, const std::vector<VecX>& desired_rate,
                          const std::vector<VecX>& desired_dot,

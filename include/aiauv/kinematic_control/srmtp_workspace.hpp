@@ -63,6 +63,10 @@ class SrmtpWorkspace {
   std::vector<MatX> stacked_T_dot_;  ///< per level: B_dot = d/dt J_A^T
   std::vector<VecX> level_rows_;     ///< per level: scratch, one entry per stacked row
   MatX scratch6_dot_;
+  /// Plug-in tasks with a coordinate link: their J and J_dot in model coordinates (m x nv;
+  /// empty for the other tasks), and the rate of base_rows_.
+  std::vector<MatX> plugin_J_model_, plugin_J_model_dot_;
+  MatX base_rows_dot_;
   VecX zeta_c_dot_, v_dot_, u_, w_;
 };
 

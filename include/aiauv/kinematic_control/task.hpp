@@ -9,11 +9,14 @@
 //   link_position     some components of a link point's position
 //   link_orientation  some ZYX Euler components of a link (tasks 2 and 3: pitch and yaw)
 //   joint_configuration  some joint angles
+//   plugin            a task from a shared library (control/task_plugin.hpp): its TaskFunction (task_function.hpp) gives
+//                     the value, error and Jacobian (and, optionally, their rates)
 // Position errors are expressed in the inertial frame or in the link's frame (the paper's
 // task 1: p_tilde = R^T (p_d - p), with the body-velocity Jacobian rows; the link frame needs
 // all three position components selected). Orientation rows are
 // the link's body angular rates (the paper's form, "rows 5-6 of the body Jacobian") or the
 // analytic Euler-rate rows T(Theta) J_omega; the error is ssa(Theta_d - Theta) either way.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,17 +25,24 @@
 
 namespace aiauv {
 
-enum class TaskType { kLinkPose, kLinkPosition, kLinkOrientation, kJointConfiguration };
+enum class TaskType {
+  kLinkPose,
+  kLinkPosition,
+  kLinkOrientation,
+  kJointConfiguration,
+  kPlugin
+};
+class TaskFunction;
 enum class PositionErrorFrame { kInertial, kLink };
 enum class OrientationJacobian { kBodyRates, kAnalytic };
 
 /// The scenario YAML's names of the task types, in the order of TaskType: "link_pose",
-/// "link_position", "link_orientation", "joint_configuration".
+/// "link_position", "link_orientation", "joint_configuration", "plugin".
 const std::vector<std::string>& taskTypeNames();
 const std::string& toString(TaskType type);
 /// The components a task of `type` can select, by component index: x y z roll pitch yaw
 /// (link_pose), x y z (link_position), roll pitch yaw (link_orientation), the model's joint
-/// names (joint_configuration).
+/// names (joint_configuration); none for plugin (its TaskFunction names them).
 std::vector<std::string> taskComponentNames(TaskType type, const RobotModel& model);
 
 struct TaskSpec {
@@ -47,6 +57,8 @@ struct TaskSpec {
   std::vector<int> components;
   VecX gain;         ///< diagonal of Lambda_i, one positive entry per selected component
   int priority = 1;  ///< 1 is the highest
+  /// plugin: the task (type kPlugin; link, point_m, frames and components do not apply).
+  std::shared_ptr<const TaskFunction> plugin;
 };
 
 class Task {
@@ -57,6 +69,11 @@ class Task {
   const TaskSpec& spec() const { return spec_; }
   const std::string& name() const { return spec_.name; }
   int dimension() const { return static_cast<int>(components_.size()); }
+  /// The plug-in's task (type plugin), else null.
+  const TaskFunction* plugin() const { return spec_.plugin.get(); }
+  /// Whether errorRate, feedforwardRate and jacobianWithRate are available (the exact
+  /// zeta_r_dot): always for the built-in types, for a plug-in when it implements its rates.
+  bool hasRates() const;
   /// Whether component i is an angle (errors wrapped, reference filters take the short way).
   bool isAngular(int i) const;
   /// Selected component i by name ("x", "pitch", a joint's name) and unit of its value and
@@ -127,11 +144,13 @@ class Task {
                                          Eigen::Ref<MatX> J, Eigen::Ref<MatX> J_dot) const;
 
  private:
-  // Each selected component as (kind, axis): 0 position, 1 orientation, 2 joint.
+  // Each selected component as (kind, axis): 0 position, 1 orientation, 2 joint, 3 plug-in.
   struct Component {
     int kind;
     int index;
   };
+  void initPlugin(const RobotModel& model);
+  void checkGainAndPriority() const;
   /// J_dot's rows from the point Jacobian and its rate (jacobianWithRate's second half).
   void jacobianRateRows(const DynamicsWorkspace& ws, const Eigen::Ref<const MatX>& J_point,
                         const Eigen::Ref<const MatX>& J_point_dot,

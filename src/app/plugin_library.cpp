@@ -1,0 +1,157 @@
+#include "app/plugin_library.hpp"
+
+#include <dlfcn.h>
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "io/input_file.hpp"
+
+namespace aiauv::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string buildText(const PluginBuildInfo& b) {
+  std::ostringstream out;
+  out << (b.compiler_id == 1 ? "GCC " : b.compiler_id == 2 ? "Clang " : "compiler ")
+      << b.compiler_major << ", libstdc++ cxx11 ABI " << b.cxx11_abi << ", Eigen "
+      << b.eigen_version / 10000 << "." << b.eigen_version / 100 % 100 << "."
+      << b.eigen_version % 100;
+  return out.str();
+}
+
+/// The library's path: absolute as is, relative to the directory of the file holding the key.
+std::string resolveLibrary(const io::YamlNode& node) {
+  const std::string ref = node.asNonEmptyString();
+  fs::path path(ref);
+  if (path.is_relative()) path = fs::path(node.file()).parent_path() / path;
+  std::error_code ec;
+  const std::string abs = fs::absolute(path, ec).lexically_normal().string();
+  if (!io::entryExists(abs))
+    node.fail("plug-in library '" + ref + "' not found (searched: " + abs + ")");
+  if (!fs::is_regular_file(abs, ec))
+    node.fail("plug-in library '" + ref + "' is not a regular file: " + abs);
+  return abs;
+}
+
+std::string valueCountText(int nv) {
+  return std::to_string(nv) + " values (6 + n = 6 + " + std::to_string(nv - 6) + ")";
+}
+
+/// The values of one declared parameter, from its node (or its default).
+VecX readParameter(const PluginParameter& p, const std::optional<io::YamlNode>& node, int nv) {
+  const int size = p.size == PluginParameterSize::kPerComponent ? nv : 1;
+  if (!node) return VecX::Constant(size, p.default_value);
+  if (node->isSequence()) {
+    if (p.size == PluginParameterSize::kScalar)
+      node->fail("expected one number, got " + node->describe());
+    if (static_cast<int>(node->size()) != nv)
+      node->fail("expected a number or " + valueCountText(nv) + ", got " + node->describe());
+    VecX out(nv);
+    for (int i = 0; i < nv; ++i)
+      out[i] = node->at(static_cast<size_t>(i)).asDoubleInRange(p.min, p.max);
+    return out;
+  }
+  return VecX::Constant(size, node->asDoubleInRange(p.min, p.max));
+}
+
+}  // namespace
+
+std::string currentExceptionText() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "an exception that is not a std::exception";
+  }
+}
+
+OpenedPluginLibrary openPluginLibrary(const io::YamlNode& library_node, const char* symbol,
+                                      const char* header, VelocityLawPluginRecord& rec) {
+  rec.reference = library_node.asNonEmptyString();
+  rec.library = resolveLibrary(library_node);
+  // RTLD_NOW: an unresolved symbol is an error here, not a crash during the run. RTLD_LOCAL:
+  // the plug-in's symbols stay its own.
+  ::dlerror();
+  void* handle = ::dlopen(rec.library.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* why = ::dlerror();
+    library_node.fail("cannot load plug-in library " + rec.library + ": " +
+                      (why ? why : "unknown dlopen error"));
+  }
+  OpenedPluginLibrary out;
+  out.library = std::shared_ptr<void>(handle, [](void* h) { ::dlclose(h); });
+  ::dlerror();
+  out.entry = ::dlsym(handle, symbol);
+  if (!out.entry)
+    library_node.fail("plug-in library " + rec.library + " does not export " + symbol +
+                      " (extern \"C\", " + header + ")");
+  return out;
+}
+
+void checkPluginBuild(const io::YamlNode& library_node, const char* name,
+                      const PluginBuildInfo& built, const PluginBuildInfo& ours, const char* kind,
+                      VelocityLawPluginRecord& rec) {
+  if (built.interface_version != ours.interface_version)
+    library_node.fail("plug-in '" + std::string(name) + "' (" + rec.library + ") implements " +
+                      kind + " plug-in interface version " +
+                      std::to_string(built.interface_version) + "; this aiauv-sim implements " +
+                      std::to_string(ours.interface_version) + " (rebuild it against this SDK)");
+  if (built.compiler_id != ours.compiler_id || built.compiler_major != ours.compiler_major ||
+      built.cxx11_abi != ours.cxx11_abi || built.eigen_version != ours.eigen_version)
+    library_node.fail("plug-in '" + std::string(name) + "' (" + rec.library +
+                      ") was built with " + buildText(built) + "; this aiauv-sim with " +
+                      buildText(ours) + " (the interface is C++: rebuild it with the same)");
+  rec.name = name;
+  rec.interface_version = built.interface_version;
+  rec.compiler = built.compiler ? built.compiler : "";
+  rec.fnv1a64 = fnv1a64File(rec.library);
+}
+
+PluginParameters readPluginParameters(const io::YamlNode& owner, const char* key,
+                                      const PluginParameter* parameters, int num_parameters,
+                                      int nv) {
+  std::vector<std::string> names;
+  for (int i = 0; i < num_parameters; ++i)
+    names.push_back(parameters[i].name);
+  const std::optional<io::YamlNode> given = owner.find(key);
+  bool any_required = false;
+  for (int i = 0; i < num_parameters; ++i)
+    any_required = any_required || parameters[i].required;
+  if (!given && any_required) owner.required(key);
+  if (given) given->checkKeys(names);
+  std::vector<std::pair<std::string, VecX>> values;
+  for (int i = 0; i < num_parameters; ++i) {
+    const PluginParameter& p = parameters[i];
+    std::optional<io::YamlNode> node = given ? given->find(p.name) : std::nullopt;
+    if (!node && p.required) given->required(p.name);
+    values.emplace_back(p.name, readParameter(p, node, nv));
+  }
+  return PluginParameters(nv, std::move(values));
+}
+
+std::string fnv1a64File(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buffer[i]);
+      h *= 0x100000001b3ULL;  // FNV-1a 64 prime
+    }
+    if (in.eof()) break;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+}  // namespace aiauv::app
