@@ -57,7 +57,9 @@ Strings units(const Task& t, bool rates = false) {
 TEST(TaskLibrary, NamesTheTypesAndComponentsOfEveryTaskType) {
   const RobotModel model = loadRobotModel(kTable1);
   EXPECT_EQ(taskTypeNames(),
-            (Strings{"link_pose", "link_position", "link_orientation", "joint_configuration"}));
+            (Strings{"link_pose", "link_position", "link_orientation", "joint_configuration",
+                     "plugin"}));
+  EXPECT_TRUE(taskComponentNames(TaskType::kPlugin, model).empty());  // the plug-in names them
   EXPECT_EQ(toString(TaskType::kLinkOrientation), "link_orientation");
   EXPECT_EQ(taskComponentNames(TaskType::kLinkPose, model),
             (Strings{"x", "y", "z", "roll", "pitch", "yaw"}));
