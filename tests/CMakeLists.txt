@@ -44,12 +44,14 @@ target_compile_definitions(aiauv_test_faulty_plugin_v99 PRIVATE AIAUV_TEST_PLUGI
 aiauv_test_plugin(aiauv_test_faulty_plugin_bad_list faulty_plugin.cpp)
 target_compile_definitions(aiauv_test_faulty_plugin_bad_list PRIVATE AIAUV_TEST_PLUGIN_BAD_LIST=1)
 aiauv_test_plugin(aiauv_test_no_entry_point no_entry_point.cpp)
+aiauv_test_plugin(aiauv_test_joint_task_plugin joint_task_plugin.cpp)
 target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_TEST_SMC_PLUGIN="$<TARGET_FILE:aiauv_test_smc_plugin>"
   AIAUV_TEST_FAULTY_PLUGIN="$<TARGET_FILE:aiauv_test_faulty_plugin>"
   AIAUV_TEST_FAULTY_PLUGIN_V99="$<TARGET_FILE:aiauv_test_faulty_plugin_v99>"
   AIAUV_TEST_FAULTY_PLUGIN_BAD_LIST="$<TARGET_FILE:aiauv_test_faulty_plugin_bad_list>"
-  AIAUV_TEST_NO_ENTRY_POINT="$<TARGET_FILE:aiauv_test_no_entry_point>")
+  AIAUV_TEST_NO_ENTRY_POINT="$<TARGET_FILE:aiauv_test_no_entry_point>"
+  AIAUV_TEST_JOINT_TASK_PLUGIN="$<TARGET_FILE:aiauv_test_joint_task_plugin>")
 gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The figure script (scripts/plot_run.py) on a short run: Debian's python3 with h5py, numpy and
