@@ -146,6 +146,9 @@ TEST(VelocityLawPlugin, LoadErrorsAreInputErrorsAtTheirKeyAndLeaveNoOutput) {
        {"controller.library", "does not export aiauv_velocity_law_plugin_v1"}},
       {"interface version", AIAUV_TEST_FAULTY_PLUGIN_V99, "{k: 1}",
        {"controller.library", "interface version 99; this aiauv-sim implements 1"}},
+      {"another version's entry point", AIAUV_TEST_FAULTY_PLUGIN_V2, "{k: 1}",
+       {"controller.library", "exports aiauv_velocity_law_plugin_v2: it implements interface "
+                              "version 2, this aiauv-sim 1"}},
       {"unknown key", faulty, "{k: 1, k_ii: 2}",
        {"s.yaml:10:", "controller.gains.k_ii", "did you mean 'k_i'"}},
       {"wrong size", faulty, "{k: [1, 2, 3]}",

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/fnv1a.hpp"
 #include "io/input_file.hpp"
 
 namespace aiauv::app {
@@ -92,9 +93,22 @@ OpenedPluginLibrary openPluginLibrary(const io::YamlNode& library_node, const ch
   out.library = std::shared_ptr<void>(handle, [](void* h) { ::dlclose(h); });
   ::dlerror();
   out.entry = ::dlsym(handle, symbol);
-  if (!out.entry)
+  if (!out.entry) {
+    // A plug-in of another interface version exports the entry point of that version
+    // ("..._v2"): name the version rather than only the missing symbol.
+    const std::string ours(symbol);
+    const std::string stem = ours.substr(0, ours.rfind("_v") + 2);
+    for (int version = 1; version <= 99; ++version) {
+      const std::string other = stem + std::to_string(version);
+      if (other != ours && ::dlsym(handle, other.c_str()))
+        library_node.fail("plug-in library " + rec.library + " exports " + other +
+                          ": it implements interface version " + std::to_string(version) +
+                          ", this aiauv-sim " + ours.substr(stem.size()) +
+                          " (rebuild it against this SDK)");
+    }
     library_node.fail("plug-in library " + rec.library + " does not export " + symbol +
                       " (extern \"C\", " + header + ")");
+  }
   return out;
 }
 
@@ -165,17 +179,14 @@ PluginParameters readPluginParameters(const io::YamlNode& owner, const char* key
 std::string fnv1a64File(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "";
-  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis
+  Fnv1a64 h;
   char buffer[65536];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buffer[i]);
-      h *= 0x100000001b3ULL;  // FNV-1a 64 prime
-    }
+    h.update(buffer, static_cast<std::size_t>(in.gcount()));
     if (in.eof()) break;
   }
   char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h.value()));
   return text;
 }
 

@@ -1,4 +1,5 @@
 #include "aiauv/app/study.hpp"
+#include "app/fnv1a.hpp"
 #include "app/text_file.hpp"
 
 #include <algorithm>
@@ -467,10 +468,9 @@ std::uint64_t splitmix64(std::uint64_t x) {
 }
 
 std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : s)
-    h = (h ^ c) * 0x100000001b3ULL;
-  return h;
+  app::Fnv1a64 h;
+  h.update(s.data(), s.size());
+  return h.value();
 }
 }  // namespace
 
