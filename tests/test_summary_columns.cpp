@@ -179,6 +179,10 @@ TEST(SummaryDefault, OnePaperRunFitsATerminalWithTrackingAndCost) {
 
 TEST(SummaryDefault, ListColumnsNamesEveryColumnWithUnitAndMeaning) {
   TempDir dir;
+  // Run files beside it are refused, not ignored.
+  const CliResult with_file = runCli({"summary", "--list-columns", "x.h5"}, dir.path());
+  EXPECT_EQ(with_file.exit_code, 2) << with_file.output;
+  EXPECT_NE(with_file.output.find("--list-columns takes no run files"), std::string::npos);
   const CliResult r = runCli({"summary", "--list-columns"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto lines = splitLines(r.output);

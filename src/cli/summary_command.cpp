@@ -74,6 +74,12 @@ void registerSummary(CLI::App& app, int& exit_status) {
       ->check(CLI::NonNegativeNumber);
   cmd->callback([opts, &exit_status]() {
     if (opts->list_columns) {
+      if (!opts->files.empty()) {  // not silently ignored: the user meant something by them
+        std::cerr << "error: summary: --list-columns takes no run files (it lists the columns "
+                     "of every run)\n";
+        exit_status = exit_code::kUsage;
+        return;
+      }
       std::cout << columnList();
       exit_status = exit_code::kOk;
       return;
