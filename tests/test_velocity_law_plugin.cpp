@@ -146,6 +146,9 @@ TEST(VelocityLawPlugin, LoadErrorsAreInputErrorsAtTheirKeyAndLeaveNoOutput) {
        {"controller.library", "does not export aiauv_velocity_law_plugin_v1"}},
       {"interface version", AIAUV_TEST_FAULTY_PLUGIN_V99, "{k: 1}",
        {"controller.library", "interface version 99; this aiauv-sim implements 1"}},
+      {"another Eigen alignment", AIAUV_TEST_FAULTY_PLUGIN_ALIGN32, "{k: 1}",
+       {"controller.library", "aligned to 32 bytes; this aiauv-sim with libstdc++ (cxx11 ABI 1), "
+                              "Eigen 3.4.0 aligned to 16 bytes"}},
       {"another version's entry point", AIAUV_TEST_FAULTY_PLUGIN_V2, "{k: 1}",
        {"controller.library", "exports aiauv_velocity_law_plugin_v2: it implements interface "
                               "version 2, this aiauv-sim 1"}},

@@ -22,10 +22,11 @@ namespace {
 
 std::string buildText(const PluginBuildInfo& b) {
   std::ostringstream out;
-  out << (b.compiler_id == 1 ? "GCC " : b.compiler_id == 2 ? "Clang " : "compiler ")
-      << b.compiler_major << ", libstdc++ cxx11 ABI " << b.cxx11_abi << ", Eigen "
-      << b.eigen_version / 10000 << "." << b.eigen_version / 100 % 100 << "."
-      << b.eigen_version % 100;
+  out << (b.standard_library == 1   ? "libstdc++ (cxx11 ABI " + std::to_string(b.cxx11_abi) + ")"
+          : b.standard_library == 2 ? std::string("libc++")
+                                    : std::string("another standard library"))
+      << ", Eigen " << b.eigen_version / 10000 << "." << b.eigen_version / 100 % 100 << "."
+      << b.eigen_version % 100 << " aligned to " << b.eigen_max_align_bytes << " bytes";
   return out.str();
 }
 
@@ -120,8 +121,10 @@ void checkPluginBuild(const io::YamlNode& library_node, const char* name,
                       kind + " plug-in interface version " +
                       std::to_string(built.interface_version) + "; this aiauv-sim implements " +
                       std::to_string(ours.interface_version) + " (rebuild it against this SDK)");
-  if (built.compiler_id != ours.compiler_id || built.compiler_major != ours.compiler_major ||
-      built.cxx11_abi != ours.cxx11_abi || built.eigen_version != ours.eigen_version)
+  // What the interface's layout depends on; the compiler may differ (it is recorded).
+  if (built.standard_library != ours.standard_library || built.cxx11_abi != ours.cxx11_abi ||
+      built.eigen_version != ours.eigen_version ||
+      built.eigen_max_align_bytes != ours.eigen_max_align_bytes)
     library_node.fail("plug-in '" + std::string(name) + "' (" + rec.library +
                       ") was built with " + buildText(built) + "; this aiauv-sim with " +
                       buildText(ours) + " (the interface is C++: rebuild it with the same)");

@@ -25,13 +25,7 @@ constexpr int kTaskPluginInterfaceVersion = 1;
 #define AIAUV_TASK_PLUGIN_SYMBOL "aiauv_task_plugin_v1"
 
 /// The PluginBuildInfo of the translation unit that expands it, with this interface's version.
-#define AIAUV_TASK_PLUGIN_BUILD                                                                 \
-  ::aiauv::PluginBuildInfo {                                                                    \
-    ::aiauv::kTaskPluginInterfaceVersion, AIAUV_PLUGIN_COMPILER_ID, AIAUV_PLUGIN_COMPILER_MAJOR, \
-        AIAUV_PLUGIN_CXX11_ABI,                                                                 \
-        EIGEN_WORLD_VERSION * 10000 + EIGEN_MAJOR_VERSION * 100 + EIGEN_MINOR_VERSION,          \
-        AIAUV_PLUGIN_COMPILER_STRING                                                            \
-  }
+#define AIAUV_TASK_PLUGIN_BUILD AIAUV_PLUGIN_BUILD_INFO(::aiauv::kTaskPluginInterfaceVersion)
 
 /// The description the entry point returns (static storage).
 struct TaskPlugin {

@@ -48,13 +48,18 @@ struct PluginParameter {
   const char* description;  ///< with units
 };
 
-/// What the library was built with; compared with aiauv-sim's own when it is loaded.
+/// What the library was built with; compared with aiauv-sim's own when it is loaded. What the
+/// C++ interface's layout depends on must agree: the standard library and its std::string ABI,
+/// Eigen's version and alignment (a VecX allocated on one side is freed on the other). The
+/// compiler itself may differ (a Clang plug-in on GCC's libstdc++ works); it is recorded.
 struct PluginBuildInfo {
   int interface_version;  ///< kVelocityLawPluginInterfaceVersion as the plug-in saw it
-  int compiler_id;        ///< 1 GCC, 2 Clang, 0 other
-  int compiler_major;
+  int compiler_id;        ///< 1 GCC, 2 Clang, 0 other (recorded, not compared)
+  int compiler_major;     ///< recorded, not compared
+  int standard_library;   ///< 1 libstdc++, 2 libc++, 0 other
   int cxx11_abi;  ///< _GLIBCXX_USE_CXX11_ABI (std::string's layout), -1 without libstdc++
   int eigen_version;          ///< EIGEN_WORLD_VERSION * 10000 + MAJOR * 100 + MINOR
+  int eigen_max_align_bytes;  ///< EIGEN_MAX_ALIGN_BYTES (16 by default, 32 or 64 with AVX)
   const char* compiler;       ///< __VERSION__, recorded in run files
 };
 
@@ -68,6 +73,13 @@ struct PluginBuildInfo {
 #define AIAUV_PLUGIN_COMPILER_ID 0
 #define AIAUV_PLUGIN_COMPILER_MAJOR 0
 #endif
+#if defined(_LIBCPP_VERSION)
+#define AIAUV_PLUGIN_STANDARD_LIBRARY 2
+#elif defined(__GLIBCXX__)
+#define AIAUV_PLUGIN_STANDARD_LIBRARY 1
+#else
+#define AIAUV_PLUGIN_STANDARD_LIBRARY 0
+#endif
 #if defined(_GLIBCXX_USE_CXX11_ABI)
 #define AIAUV_PLUGIN_CXX11_ABI _GLIBCXX_USE_CXX11_ABI
 #else
@@ -79,15 +91,18 @@ struct PluginBuildInfo {
 #define AIAUV_PLUGIN_COMPILER_STRING "unknown"
 #endif
 
-/// The PluginBuildInfo of the translation unit that expands it (a macro, not a function, so
-/// that it is evaluated by the plug-in's compiler and never shared between libraries).
-#define AIAUV_VELOCITY_LAW_PLUGIN_BUILD                                                         \
+/// The PluginBuildInfo of the translation unit that expands it, for an interface `version` (a
+/// macro, not a function, so that it is evaluated by the plug-in's compiler and never shared
+/// between libraries).
+#define AIAUV_PLUGIN_BUILD_INFO(version)                                                        \
   ::aiauv::PluginBuildInfo {                                                                    \
-    ::aiauv::kVelocityLawPluginInterfaceVersion, AIAUV_PLUGIN_COMPILER_ID,                      \
-        AIAUV_PLUGIN_COMPILER_MAJOR, AIAUV_PLUGIN_CXX11_ABI,                                    \
+    (version), AIAUV_PLUGIN_COMPILER_ID, AIAUV_PLUGIN_COMPILER_MAJOR,                           \
+        AIAUV_PLUGIN_STANDARD_LIBRARY, AIAUV_PLUGIN_CXX11_ABI,                                  \
         EIGEN_WORLD_VERSION * 10000 + EIGEN_MAJOR_VERSION * 100 + EIGEN_MINOR_VERSION,          \
-        AIAUV_PLUGIN_COMPILER_STRING                                                            \
+        EIGEN_MAX_ALIGN_BYTES, AIAUV_PLUGIN_COMPILER_STRING                                     \
   }
+#define AIAUV_VELOCITY_LAW_PLUGIN_BUILD \
+  AIAUV_PLUGIN_BUILD_INFO(::aiauv::kVelocityLawPluginInterfaceVersion)
 
 /// The checked values of the declared parameters, in declaration order: one value for a
 /// scalar, dim() values for a per-component parameter (a scalar in the scenario is repeated).
