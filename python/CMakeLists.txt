@@ -23,11 +23,17 @@ message(STATUS "Python package aiauv: ${Python3_EXECUTABLE} ${Python3_VERSION}, 
 set(AIAUV_PYTHON_MODULE ON PARENT_SCOPE)
 set(AIAUV_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)
 
-# The reader and the run metrics compiled once more as position-independent code for the
-# shared extension; the simulator's own static libraries stay as they are (no -fPIC on its
-# hot paths). A static archive: only the objects the extension uses are linked in.
+# The reader, the run metrics and the robot model (its loader, dynamics and thruster map)
+# compiled once more as position-independent code for the shared extension; the simulator's
+# own static libraries stay as they are (no -fPIC on its hot paths). A static archive: only
+# the objects the extension uses are linked in.
 file(GLOB reader_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/math/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp ${PROJECT_SOURCE_DIR}/src/model/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/dynamics/*.cpp ${PROJECT_SOURCE_DIR}/src/actuation/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/system/*.cpp)
+# The simulator's flag for the strip drag (CMakeLists.txt): source properties are per directory.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/model/link_physics.cpp PROPERTIES
+                            COMPILE_OPTIONS -fno-math-errno)
 add_library(aiauv_python_reader STATIC EXCLUDE_FROM_ALL ${reader_sources})
 target_include_directories(aiauv_python_reader PUBLIC ${PROJECT_SOURCE_DIR}/include
                                                PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -38,7 +44,7 @@ add_dependencies(aiauv_python_reader aiauv_check_layers)
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/aiauv)
 # NO_EXTRAS: no link-time optimisation (it would recompile the reader at every link).
-pybind11_add_module(aiauv_python_core MODULE NO_EXTRAS core.cpp)
+pybind11_add_module(aiauv_python_core MODULE NO_EXTRAS core.cpp robot.cpp)
 target_link_libraries(aiauv_python_core PRIVATE aiauv_python_reader yaml-cpp HDF5::HDF5
                                                 aiauv_warnings)
 target_compile_definitions(aiauv_python_core PRIVATE AIAUV_VERSION="${PROJECT_VERSION}")

@@ -21,6 +21,8 @@
 
 namespace py = pybind11;
 
+void registerRobot(py::module_& m);  // robot.cpp: aiauv._core.Robot
+
 namespace {
 
 /// The file could not be opened (missing, not a regular file, not HDF5): raised as
@@ -219,7 +221,7 @@ py::dict summary(const std::string& path, const aiauv::MetricsOptions& options) 
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "aiauv-sim's run-file reader and run metrics (docs/python.md)";
+  m.doc() = "aiauv-sim's run-file reader, run metrics and robot model (docs/python.md)";
   // pybind11 tries the translators last registered first: the derived OpenError goes last.
   py::register_exception<aiauv::Hdf5Error>(m, "Hdf5Error", PyExc_RuntimeError);
   py::register_exception<OpenError>(m, "OpenError", PyExc_OSError);
@@ -243,5 +245,6 @@ PYBIND11_MODULE(_core, m) {
       py::arg("steady_window_s") = aiauv::MetricsOptions{}.steady_window_s,
       py::arg("min_segment_s") = aiauv::MetricsOptions{}.min_segment_s,
       "The run metrics of `aiauv-sim summary` as {column: value}, in the CSV's order");
+  registerRobot(m);
   m.attr("__version__") = AIAUV_VERSION;
 }

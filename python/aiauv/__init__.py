@@ -6,6 +6,8 @@
     e = run["/tasks/centre_pose/error"]           # a Dataset: .data (N x 6), .units, ...
     e.component_names                             # ['x', 'y', 'z', 'roll', 'pitch', 'yaw']
     aiauv.summary("run.h5")["peak_thrust_n"]      # the metrics of `aiauv-sim summary`
+    robot = aiauv.Robot("configs/robots/eelume_table1.yaml")
+    robot.mass_matrix(robot.state(joint_angles=[0.1] * 8))   # M(q), and bias, drag, B, ...
 
 The file is read by the project's C++ reader (the extension aiauv._core), the same code as
 `aiauv-sim summary` and `compare`.
@@ -15,10 +17,12 @@ import os
 import numpy as np
 
 from . import _core
+from .robot import InputError, LinkPose, NumericalError, Robot, load_robot
 
 __version__ = _core.__version__
 __all__ = ["Dataset", "Run", "RunFileError", "MissingRunFileError", "NotHdf5Error",
-           "NotARunError", "read_run", "summary"]
+           "NotARunError", "read_run", "summary", "Robot", "load_robot", "LinkPose", "InputError",
+           "NumericalError"]
 
 
 class RunFileError(Exception):
