@@ -3,10 +3,12 @@
 // metrics of `aiauv-sim summary` (analysis/run_metrics.hpp, summary_table.hpp), so that Python
 // scripts and the command line read and measure a run the same way. The file is read with the
 // GIL released; Python objects are made afterwards.
+#include <hdf5.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -30,10 +32,19 @@ class OpenError : public aiauv::Hdf5Error {
   using aiauv::Hdf5Error::Hdf5Error;
 };
 
+/// The file starts as an HDF5 file (its signature is there) but HDF5 cannot open it: a
+/// truncated or corrupt file, raised as _core.CorruptError.
+class CorruptError : public aiauv::Hdf5Error {
+ public:
+  using aiauv::Hdf5Error::Hdf5Error;
+};
+
 aiauv::Hdf5Reader openFile(const std::string& path) {
   try {
     return aiauv::Hdf5Reader(path);
   } catch (const aiauv::Hdf5Error& e) {
+    // The reader has checked that it is a regular file; H5Fis_hdf5 only reads the signature.
+    if (H5Fis_hdf5(path.c_str()) > 0) throw CorruptError(e.what());
     throw OpenError(e.what());
   }
 }
@@ -41,10 +52,10 @@ aiauv::Hdf5Reader openFile(const std::string& path) {
 struct Attribute {
   std::string name;
   aiauv::Hdf5ValueKind kind = aiauv::Hdf5ValueKind::kOther;
-  bool scalar = true;
+  std::vector<std::int64_t> shape;  // {} for a scalar
   std::vector<std::string> strings;
-  double number = 0.0;
-  std::int64_t integer = 0;
+  std::vector<double> numbers;         // a float attribute, row-major
+  std::vector<std::int64_t> integers;  // an integer attribute, row-major
 };
 
 struct Dataset {
@@ -73,16 +84,16 @@ std::vector<Attribute> readAttributes(const aiauv::Hdf5Reader& file, const std::
     Attribute a;
     a.name = name;
     a.kind = file.attributeKind(object, name);
-    a.scalar = file.attributeShape(object, name).empty();
+    a.shape = file.attributeShape(object, name);
     switch (a.kind) {
       case aiauv::Hdf5ValueKind::kString:
         a.strings = file.readStringsAttribute(object, name);
         break;
       case aiauv::Hdf5ValueKind::kFloat:
-        a.number = file.readDoubleAttribute(object, name);
+        a.numbers = file.readDoublesAttribute(object, name).data;
         break;
       case aiauv::Hdf5ValueKind::kInteger:
-        a.integer = file.readIntAttribute(object, name);
+        a.integers = file.readIntsAttribute(object, name);
         break;
       case aiauv::Hdf5ValueKind::kOther:
         break;
@@ -123,15 +134,31 @@ FileContent readFile(const std::string& path) {
   return content;
 }
 
+std::vector<py::ssize_t> dims(const std::vector<std::int64_t>& shape) {
+  return std::vector<py::ssize_t>(shape.begin(), shape.end());
+}
+
+template <typename T>
+py::array_t<T> numpyArray(const std::vector<std::int64_t>& shape, const std::vector<T>& values) {
+  py::array_t<T> a(dims(shape));
+  std::copy(values.begin(), values.end(), a.mutable_data());
+  return a;
+}
+
+/// A scalar attribute as str, float or int; an array of numbers (any rank, as h5py reads it)
+/// as a float64 or int64 numpy array of its shape; an array of strings as a list of str.
 py::object attributeValue(const Attribute& a) {
+  const bool scalar = a.shape.empty();
   switch (a.kind) {
     case aiauv::Hdf5ValueKind::kString:
-      if (a.scalar && a.strings.size() == 1) return py::str(a.strings.front());
+      if (scalar && a.strings.size() == 1) return py::str(a.strings.front());
       return py::cast(a.strings);
     case aiauv::Hdf5ValueKind::kFloat:
-      return py::float_(a.number);
+      if (scalar && a.numbers.size() == 1) return py::float_(a.numbers.front());
+      return numpyArray(a.shape, a.numbers);
     case aiauv::Hdf5ValueKind::kInteger:
-      return py::int_(a.integer);
+      if (scalar && a.integers.size() == 1) return py::int_(a.integers.front());
+      return numpyArray(a.shape, a.integers);
     case aiauv::Hdf5ValueKind::kOther:
       break;
   }
@@ -145,19 +172,12 @@ py::dict attributeDict(const std::vector<Attribute>& attrs) {
   return out;
 }
 
-std::vector<py::ssize_t> dims(const std::vector<std::int64_t>& shape) {
-  return std::vector<py::ssize_t>(shape.begin(), shape.end());
-}
-
 /// Float datasets as float64 (the file's doubles, unchanged); integer datasets as int64,
 /// exact for |value| <= 2^53 (indices and counts); strings as an object array of str.
 py::object datasetValue(const Dataset& d) {
   switch (d.kind) {
-    case aiauv::Hdf5ValueKind::kFloat: {
-      py::array_t<double> a(dims(d.shape));
-      std::copy(d.numbers.begin(), d.numbers.end(), a.mutable_data());
-      return std::move(a);
-    }
+    case aiauv::Hdf5ValueKind::kFloat:
+      return numpyArray(d.shape, d.numbers);
     case aiauv::Hdf5ValueKind::kInteger: {
       py::array_t<std::int64_t> a(dims(d.shape));
       std::int64_t* out = a.mutable_data();
@@ -223,6 +243,7 @@ PYBIND11_MODULE(_core, m) {
   // pybind11 tries the translators last registered first: the derived OpenError goes last.
   py::register_exception<aiauv::Hdf5Error>(m, "Hdf5Error", PyExc_RuntimeError);
   py::register_exception<OpenError>(m, "OpenError", PyExc_OSError);
+  py::register_exception<CorruptError>(m, "CorruptError", PyExc_OSError);
   m.def("read", &readRun, py::arg("path"),
         "Every attribute, group and dataset of an HDF5 file: {'attrs', 'groups', 'datasets'}");
   m.def(

@@ -18,7 +18,7 @@ from . import _core
 
 __version__ = _core.__version__
 __all__ = ["Dataset", "Run", "RunFileError", "MissingRunFileError", "NotHdf5Error",
-           "NotARunError", "read_run", "summary"]
+           "CorruptHdf5Error", "NotARunError", "read_run", "summary"]
 
 
 class RunFileError(Exception):
@@ -36,6 +36,11 @@ class MissingRunFileError(RunFileError, FileNotFoundError):
 
 class NotHdf5Error(RunFileError):
     """The file exists but is not an HDF5 file (or not a regular file)."""
+
+
+class CorruptHdf5Error(RunFileError):
+    """The file starts as an HDF5 file but HDF5 cannot open it: truncated (a copy cut short,
+    a run killed before its superblock was written) or corrupt."""
 
 
 class NotARunError(RunFileError):
@@ -58,6 +63,9 @@ def _call(function, path, *args, **kwargs):
         if not os.path.lexists(path):
             raise MissingRunFileError(path, "no such file") from None
         raise NotHdf5Error(path, _reason(str(e), path)) from None
+    except _core.CorruptError as e:
+        raise CorruptHdf5Error(
+            path, f"a truncated or corrupt HDF5 file ({_reason(str(e), path)})") from None
     except _core.Hdf5Error as e:
         raise RunFileError(path, _reason(str(e), path)) from None
 
@@ -134,6 +142,7 @@ class Run:
     provenance  the provenance root attributes and the /provenance datasets as str
 
     run["/tasks/centre_pose/error"] is a Dataset; "/x" in run says whether it has one.
+    run.provenance_yaml("scenario") is a provenance text parsed as YAML.
     """
 
     PROVENANCE_ATTRS = ("version", "git_revision", "build_type", "scenario", "scenario_name",
@@ -157,6 +166,19 @@ class Run:
                 values = list(d.data.reshape(-1))
                 self.provenance[d.name] = values[0] if d.name.endswith("_file") and values else values
         self.tasks = _task_order(content)
+        self._parsed = {}
+
+    def provenance_yaml(self, name):
+        """The provenance text `name` ("scenario", "robot_file", "kinematic_control_file", ...)
+        parsed with PyYAML's safe_load, once per run; None where the file does not hold it.
+        Needs PyYAML (Debian: python3-yaml); a text that is not YAML raises yaml.YAMLError."""
+        if name not in self._parsed:
+            text = self.provenance.get(name)
+            if text is not None and not isinstance(text, str):
+                raise TypeError(f"{self.path}: provenance {name} is not one text")
+            import yaml  # only here: reading a run needs numpy alone
+            self._parsed[name] = None if text is None else yaml.safe_load(text)
+        return self._parsed[name]
 
     def __getitem__(self, path):
         try:
@@ -239,9 +261,10 @@ def _checked(names, count):
 def read_run(path):
     """Every dataset, attribute and group of the run file `path` as a Run.
 
-    Raises MissingRunFileError (no such file), NotHdf5Error (not an HDF5 file), NotARunError
+    Raises MissingRunFileError (no such file), NotHdf5Error (not an HDF5 file),
+    CorruptHdf5Error (an HDF5 file that cannot be opened: truncated or corrupt), NotARunError
     (no /time dataset or no status attribute) or RunFileError (a dataset or attribute that
-    cannot be read, e.g. a truncated file); every one is a RunFileError naming the file."""
+    cannot be read); every one is a RunFileError naming the file."""
     path = os.fspath(path)
     content = _call(_core.read, path)
     if "/time" not in content["datasets"]:

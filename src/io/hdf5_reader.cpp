@@ -482,4 +482,14 @@ std::int64_t Hdf5Reader::readIntAttribute(const std::string& object,
   return impl_->single(impl_->readIntegers(src), src);
 }
 
+Hdf5Array Hdf5Reader::readDoublesAttribute(const std::string& object,
+                                           const std::string& name) const {
+  return impl_->readNumeric(impl_->attributeSource(object, name));
+}
+
+std::vector<std::int64_t> Hdf5Reader::readIntsAttribute(const std::string& object,
+                                                        const std::string& name) const {
+  return impl_->readIntegers(impl_->attributeSource(object, name));
+}
+
 }  // namespace aiauv

@@ -1,5 +1,6 @@
 """aiauv.read_run against h5py's reading of the same file, and its errors."""
 import os
+import shutil
 
 import h5py
 import numpy as np
@@ -118,9 +119,50 @@ def test_an_hdf5_file_that_is_not_a_run(tmp_path):
         aiauv.read_run(path)
 
 
-def test_a_truncated_run_is_a_run_file_error(smc_run, tmp_path):
+def test_a_truncated_run_is_a_corrupt_hdf5_file(smc_run, tmp_path):
     path = tmp_path / "cut.h5"
     data = open(smc_run, "rb").read()
     path.write_bytes(data[: len(data) // 2])
-    with pytest.raises(aiauv.RunFileError, match=str(path)):
+    want = f"^{path}: a truncated or corrupt HDF5 file \\(cannot open for reading\\)$"
+    with pytest.raises(aiauv.CorruptHdf5Error, match=want) as e:
         aiauv.read_run(path)
+    assert type(e.value) is aiauv.CorruptHdf5Error and e.value.path == str(path)
+    assert not isinstance(e.value, aiauv.NotHdf5Error)
+    with pytest.raises(aiauv.CorruptHdf5Error):
+        aiauv.summary(path)
+
+
+def test_numeric_array_attributes_are_numpy_arrays(smc_run, tmp_path):
+    path = str(tmp_path / "arrays.h5")
+    shutil.copyfile(smc_run, path)
+    gains = np.array([0.5, 0.25, -1.0 / 3.0])
+    with h5py.File(path, "a") as f:
+        f.attrs["gains"] = gains
+        f.attrs["counts"] = np.array([[1, 2], [3, -4]], dtype=np.int32)
+        f.attrs["one_value"] = np.array([7.5])
+        f["/tasks/centre_pose"].attrs["weights"] = np.arange(6.0)
+        f["/time"].attrs["window_s"] = np.array([0.0, 2.0])
+    run = aiauv.read_run(path)
+    got = run.attrs["gains"]
+    assert isinstance(got, np.ndarray) and got.dtype == np.float64 and got.shape == (3,)
+    assert np.array_equal(got.view(np.uint64), gains.view(np.uint64))
+    counts = run.attrs["counts"]
+    assert counts.dtype == np.int64 and counts.tolist() == [[1, 2], [3, -4]]
+    assert run.attrs["one_value"].shape == (1,) and run.attrs["one_value"][0] == 7.5
+    assert run.groups["/tasks/centre_pose"]["weights"].tolist() == [0, 1, 2, 3, 4, 5]
+    assert run["/time"].attrs["window_s"].tolist() == [0.0, 2.0]
+    assert isinstance(run.attrs["rhs_evaluations"], int)  # scalars stay Python numbers
+    assert aiauv.summary(path)["peak_thrust_n"] == aiauv.summary(smc_run)["peak_thrust_n"]
+
+
+def test_provenance_yaml(smc_run):
+    run = aiauv.read_run(smc_run)
+    scenario = run.provenance_yaml("scenario")
+    assert scenario["name"] == "fig2_smc" and scenario["duration_s"] == 2
+    tasks = run.provenance_yaml("kinematic_control_file")["tasks"]
+    assert [t["name"] for t in tasks] == run.tasks
+    assert tasks[1]["components"] == ["pitch", "yaw"]
+    assert run.provenance_yaml("scenario") is scenario  # parsed once
+    assert run.provenance_yaml("no_such_text") is None
+    with pytest.raises(TypeError, match="overrides"):
+        run.provenance_yaml("overrides")  # a list, not one text

@@ -3,6 +3,8 @@ import csv
 import io
 import math
 
+import numpy as np
+
 import aiauv
 from conftest import run_sim
 
@@ -49,3 +51,28 @@ def test_options_reach_the_metrics(smc_run):
 def test_a_failed_run(failed_run):
     got = check_same(failed_run)
     assert got["status"] == "failed" and got["status_message"].startswith("divergence guard")
+
+
+def test_metrics_recomputed_from_the_arrays(smc_run):
+    """A few metrics recomputed with numpy from read_run's arrays (docs/cli.md, "Run metrics",
+    "Task metrics"), so that a binding that mixed up columns or values would show."""
+    got = aiauv.summary(smc_run)
+    run = aiauv.read_run(smc_run)
+    thrust = np.abs(run["/actuators/thrust"].data)
+    k, i = np.unravel_index(np.argmax(thrust), thrust.shape)
+    assert got["peak_thrust_n"] == thrust[k, i]
+    assert got["peak_thruster"] == run["/actuators/thrust"].component_names[i]
+    assert got["thrust_limit_n"] == run["/model/thrust_limits"].data.reshape(-1)[i]
+    e = run["/tasks/centre_pose/error"].data[-1]
+    assert math.isclose(got["centre_pose.position.final_error"], np.linalg.norm(e[:3]),
+                        rel_tol=1e-12)
+    assert math.isclose(got["centre_pose.orientation.final_error"], np.linalg.norm(e[3:]),
+                        rel_tol=1e-12)
+    for task in ("front_orientation", "back_orientation"):
+        last = run[f"/tasks/{task}/error"].data[-1]
+        assert math.isclose(got[f"{task}.final_error"], np.linalg.norm(last), rel_tol=1e-12)
+    assert math.isclose(got["final_error_m"], np.linalg.norm(e[:3]), rel_tol=1e-12)
+    angles = [np.linalg.norm(e[3:])] + [np.linalg.norm(run[f"/tasks/{t}/error"].data[-1])
+                                        for t in ("front_orientation", "back_orientation")]
+    assert math.isclose(got["final_error_rad"], max(angles), rel_tol=1e-12)
+    assert got["samples"] == run.time.shape[0]

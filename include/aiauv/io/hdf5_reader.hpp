@@ -90,6 +90,11 @@ class Hdf5Reader {
   double readDoubleAttribute(const std::string& object, const std::string& name) const;
   /// An integer attribute holding one value. A float attribute is an error (no rounding).
   std::int64_t readIntAttribute(const std::string& object, const std::string& name) const;
+  /// A numeric attribute of any rank (float or integer, converted), row-major with its shape.
+  Hdf5Array readDoublesAttribute(const std::string& object, const std::string& name) const;
+  /// An integer attribute of any rank, flattened row-major. A float attribute is an error.
+  std::vector<std::int64_t> readIntsAttribute(const std::string& object,
+                                              const std::string& name) const;
 
  private:
   struct Impl;
