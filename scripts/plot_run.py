@@ -43,9 +43,9 @@ process (matplotlib is imported once: scripts/reproduce_paper.sh uses it); an un
 is reported and skipped, and the exit code is then 2.
 
 Reads the run files through the Python package aiauv (aiauv.read_run, docs/python.md; found
-by scripts/find_aiauv.py) and needs numpy and matplotlib (Agg backend, no display). On the
-development machine the Debian interpreter /usr/bin/python3 has them (python3-numpy,
-python3-matplotlib); the pyenv `python3` first in PATH does not, so run the script with
+by scripts/find_aiauv.py) and needs numpy and matplotlib (Agg backend, no display), and PyYAML
+for old files without task attributes. On the development machine the Debian interpreter
+/usr/bin/python3 has them (python3-numpy, python3-matplotlib, python3-yaml); the pyenv `python3` first in PATH does not, so run the script with
 /usr/bin/python3 explicitly there.
 
 Exit codes: 0 figure written; 1 the figure could not be written; 2 bad arguments, the package
@@ -56,7 +56,6 @@ aiauv not found, or a run file is missing, unreadable, not HDF5, not a run of ai
 import argparse
 import math
 import os
-import re
 import sys
 import textwrap
 from pathlib import Path
@@ -187,59 +186,70 @@ LEGACY_DEFAULT_TYPES = {"centre_pose": "link_pose", "front_orientation": "link_o
                         "back_orientation": "link_orientation"}
 
 
-def text_sources(run):
-    """Texts that may hold the task definitions: the kinematic-control file and the scenario."""
-    texts = []
-    dataset = run.get("/provenance/kinematic_control_file")
-    if dataset is not None:
-        texts += [str(v) for v in dataset.data.reshape(-1)]
-    scenario = root_attr(run, "scenario")
-    if scenario:
-        texts.append(scenario)
-    return texts
+def task_sources(run):
+    """The parsed texts that may hold the task definitions: the kinematic-control file and the
+    scenario (aiauv.Run.provenance_yaml); a text that is missing or not YAML is left out."""
+    import yaml  # only old files need it
+    trees = []
+    for name in ("kinematic_control_file", "scenario"):
+        try:
+            tree = run.provenance_yaml(name)
+        except (yaml.YAMLError, TypeError):
+            continue
+        if tree is not None:
+            trees.append(tree)
+    return trees
 
 
-def task_from_text(texts, task):
-    """(type, component indices, position in the text) of the task named `task` as written in
-    a YAML text; None for what is not found."""
+def named_mappings(tree):
+    """Every mapping with a `name` key in a parsed YAML tree, in document order."""
+    if isinstance(tree, dict):
+        if "name" in tree:
+            yield tree
+        children = tree.values()
+    elif isinstance(tree, list):
+        children = tree
+    else:
+        return
+    for child in children:
+        yield from named_mappings(child)
+
+
+def task_from_yaml(trees, task):
+    """(type, component indices, position) of the task named `task` in parsed YAML texts: the
+    first mapping named so, its position the number of named mappings before it (the order of
+    the stack as written); None for what is not found."""
     types = tuple(LEGACY_COMPONENTS) + ("joint_configuration",)
-    name_re = re.compile(r"name:\s*['\"]?" + re.escape(task) + r"['\"]?\s*(?:[,}\n#]|$)")
-    type_re = re.compile(r"\btype:\s*['\"]?(" + "|".join(types) + r")\b")
-    comp_re = re.compile(r"\bcomponents:\s*\[([^\]]*)\]")
-    for text in texts:
-        for match in name_re.finditer(text):
-            # The task's entry: from the list dash before `name` to the next `name:` (the next
-            # task), so that `type` and `components` may come before or after `name`.
-            start = text.rfind("- ", 0, match.start())
-            start = max(start, text.rfind("name:", 0, match.start()) + 1, 0)
-            following = re.search(r"\bname:", text[match.end():])
-            end = match.end() + following.start() if following else len(text)
-            entry = text[start:end]
-            found = type_re.search(entry)
-            task_type = found.group(1) if found else None
+    position = 0
+    for tree in trees:
+        for entry in named_mappings(tree):
+            if str(entry["name"]) != task:
+                position += 1
+                continue
+            task_type = entry.get("type") if entry.get("type") in types else None
             indices = None
-            comps = comp_re.search(entry)
-            if comps:
+            comps = entry.get("components")
+            if isinstance(comps, list):
                 names = [n for n, _ in LEGACY_COMPONENTS.get(task_type or "", ())]
                 indices = []
-                for item in comps.group(1).split(","):
-                    item = item.strip().strip("'\"")
-                    if re.fullmatch(r"\d+", item):
+                for item in comps:
+                    item = str(item).strip()
+                    if item.isdigit():
                         indices.append(int(item))
                     elif item in names:
                         indices.append(names.index(item))
                     elif item:
                         indices = None
                         break
-            return task_type, indices, match.start()
+            return task_type, indices, position
     return None, None, None
 
 
-def legacy_description(run, name, width, texts):
+def legacy_description(run, name, width, trees):
     """(type, component names, units, order, guessed) of a task from an old file."""
     raw = read_array(run, f"/tasks/{name}/components")
     indices = [int(round(c)) for c in raw.reshape(-1)] if raw is not None else None
-    task_type, text_indices, position = task_from_text(texts, name)
+    task_type, text_indices, position = task_from_yaml(trees, name)
     if indices is None or len(indices) != width:
         indices = text_indices
     guessed = False
@@ -370,7 +380,7 @@ class Run:
         self.read_actuators(f, window)
 
     def read_tasks(self, f, window):
-        texts = None
+        trees = None
         tasks = []
         # The groups /tasks/<name> by name (as HDF5 lists them); sorted by stack_index below.
         for name in sorted(p.split("/")[2] for p in f.groups
@@ -387,10 +397,10 @@ class Run:
             order = attr(g, "stack_index", lambda v: float(np.asarray(v).reshape(-1)[0]))
             guessed = False
             if names is None or units is None or len(names) != width or len(units) != width:
-                if texts is None:
-                    texts = text_sources(f)
+                if trees is None:
+                    trees = task_sources(f)
                 task_type, names, units, legacy_order, guessed = legacy_description(
-                    f, name, width, texts)
+                    f, name, width, trees)
                 order = legacy_order if order is None else order
             tasks.append((math.inf if order is None else order, name, task_type,
                           attr(g, "link"), names, units, data, guessed))

@@ -18,7 +18,7 @@ to the stiffness bound k_p > (m_hat - m) g d / (Lambda_roll M_hat_roll) of
 docs/paper-reproduction.md.
 
 Reads the runs with the package aiauv (aiauv.read_run, docs/python.md; found as
-scripts/find_aiauv.py says) and needs numpy (Debian's /usr/bin/python3).
+scripts/find_aiauv.py says) and needs numpy and PyYAML (Debian's /usr/bin/python3).
 """
 import argparse
 import concurrent.futures
@@ -28,6 +28,7 @@ import subprocess
 import sys
 
 import numpy as np
+import yaml
 
 from find_aiauv import aiauv
 
@@ -78,11 +79,12 @@ def numbers(path):
 
 
 def robot_mass_and_roll_inertia(path, d_m):
-    """Total mass [kg] and roll inertia sum m_i (r_i^2 / 2 + d^2) [kg m^2] of a straight robot file."""
-    import re
-    text = open(path).read()
-    masses = [float(x) for x in re.findall(r"^\s*mass_kg:\s*([0-9.eE+-]+)", text, re.M)]
-    radii = [float(x) for x in re.findall(r"^\s*radius_m:\s*([0-9.eE+-]+)", text, re.M)]
+    """Total mass [kg] and roll inertia sum m_i (r_i^2 / 2 + d^2) [kg m^2] of a straight robot
+    file (docs/robot-format.md): every link a solid cylinder of its radius_m."""
+    with open(path) as f:
+        links = yaml.safe_load(f)["links"]
+    masses = [float(link["mass_kg"]) for link in links]
+    radii = [float(link["radius_m"]) for link in links]
     return sum(masses), sum(m * (r * r / 2.0 + d_m * d_m) for m, r in zip(masses, radii))
 
 
