@@ -175,8 +175,9 @@ set_tests_properties(docs_links_detects_broken PROPERTIES
   PASS_REGULAR_EXPRESSION "every expected problem found, no other")
 
 # No work-log words in the tree (tests/check_logbook_words.sh holds the list): every git-tracked
-# text file must pass; on tests/logbook_words/fixture, with one planted word among near misses
-# and a binary file, the check must report exactly that line and exit 1 (proof that it can fail).
+# text file must pass; on a copy of tests/logbook_words/fixture (near misses and a binary file)
+# with one word planted at run time, the check must report exactly that line and exit 1 (proof
+# that it can fail).
 add_test(NAME no_logbook_words
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_logbook_words.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME no_logbook_words_detects_planted_word

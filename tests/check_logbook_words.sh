@@ -26,11 +26,6 @@ PATTERNS=(
   '\bpass [0-9]+\b'
   '\brounds? [0-9]+\b'
 )
-# Paths (relative to DIR) that are not scanned: the fixture with the planted word that proves the
-# check can fail (tests/test_check_logbook_words.sh).
-EXCLUDED=(
-  'tests/logbook_words/fixture/'
-)
 
 if [[ $# -gt 1 ]]; then
   echo "usage: $0 [DIR]" >&2
@@ -60,9 +55,6 @@ for p in "${PATTERNS[@]}"; do grep_args+=(-e "$p"); done
 hits=0
 errors=0
 while IFS= read -r -d '' file; do
-  for excluded in "${EXCLUDED[@]}"; do
-    [[ $file == "$excluded"* ]] && continue 2
-  done
   [[ -f $root/$file ]] || continue  # tracked but deleted in the work tree
   # -I skips binary files; -H names the file even when it is the only one.
   out=$(cd "$root" && grep "${grep_args[@]}" -- "$file")
