@@ -56,22 +56,7 @@ for name in paper_pd uvms_pd; do
   echo "== $name"
   "$sim" run "$name.yaml" -q
   "$sim" summary "$name.h5" --format csv > "$work/$name.csv"
-  awk -F, -v tol=1e-3 '
-    NR == 1 { for (i = 1; i <= NF; ++i) col[i] = $i; n = NF; next }
-    NR == 2 {
-      for (i = 1; i <= n; ++i) {
-        if (col[i] == "status") status = $i
-        if (col[i] !~ /\.final_error$/ || col[i] ~ /^joint_centre\./) continue
-        checked++
-        bad = ($i == "" || $i + 0 > tol)
-        printf "  %-40s %-12s %s\n", col[i], $i, bad ? "> " tol " FAIL" : "ok"
-        if (bad) failed++
-      }
-    }
-    END {
-      if (status != "completed") { print "  status " status " FAIL"; exit 1 }
-      if (checked == 0) { print "  no task final errors FAIL"; exit 1 }
-      exit failed > 0
-    }' "$work/$name.csv" || failed=1
+  awk -F, -v tol=1e-3 -v skip='^joint_centre\.' -f "$root/tests/support/final_errors_within.awk" \
+    "$work/$name.csv" || failed=1
 done
 exit $failed

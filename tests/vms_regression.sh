@@ -27,20 +27,5 @@ echo "== $name against its reference"
 
 echo "== $name: final task errors"
 "$bin" summary "$work/$name.h5" --format csv > "$work/summary.csv"
-awk -F, -v tol=1e-3 '
-  NR == 1 { for (i = 1; i <= NF; ++i) col[i] = $i; n = NF; next }
-  NR == 2 {
-    for (i = 1; i <= n; ++i) {
-      if (col[i] == "status") status = $i
-      if (col[i] !~ /\.final_error$/ || col[i] ~ /^(joint_centre|base_pose\.position)\./) continue
-      checked++
-      bad = ($i == "" || $i + 0 > tol)
-      printf "  %-40s %-12s %s\n", col[i], $i, bad ? "> " tol " FAIL" : "ok"
-      if (bad) failed++
-    }
-  }
-  END {
-    if (status != "completed") { print "  status " status " (expected completed)"; exit 1 }
-    if (checked == 0) { print "  no task errors in the summary"; exit 1 }
-    exit failed > 0
-  }' "$work/summary.csv"
+awk -F, -v tol=1e-3 -v skip='^(joint_centre|base_pose\.position)\.' \
+  -f "$root/tests/support/final_errors_within.awk" "$work/summary.csv"
