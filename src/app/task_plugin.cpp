@@ -32,51 +32,37 @@ class LoadedTaskFunction final : public TaskFunction {
   bool isWrapped(int i) const override { return task_->isWrapped(i); }
   void value(const DynamicsWorkspace& ws, const Configuration& config,
              Eigen::Ref<VecX> sigma) const override {
-    try {
-      task_->value(ws, config, sigma);
-    } catch (...) {
-      fail("value");
-    }
+    guarded("value", [&] { task_->value(ws, config, sigma); });
   }
   void error(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& desired,
              const Eigen::Ref<const VecX>& sigma, Eigen::Ref<VecX> err) const override {
-    try {
-      task_->error(ws, desired, sigma, err);
-    } catch (...) {
-      fail("error");
-    }
+    guarded("error", [&] { task_->error(ws, desired, sigma, err); });
   }
   void jacobian(const RobotModel& model, const DynamicsWorkspace& ws,
                 Eigen::Ref<MatX> J) const override {
-    try {
-      task_->jacobian(model, ws, J);
-    } catch (...) {
-      fail("jacobian");
-    }
+    guarded("jacobian", [&] { task_->jacobian(model, ws, J); });
   }
   bool hasRates() const override { return task_->hasRates(); }
   void jacobianRate(const RobotModel& model, const DynamicsWorkspace& ws,
                     Eigen::Ref<MatX> J_dot) const override {
-    try {
-      task_->jacobianRate(model, ws, J_dot);
-    } catch (...) {
-      fail("jacobianRate");
-    }
+    guarded("jacobianRate", [&] { task_->jacobianRate(model, ws, J_dot); });
   }
   void errorRate(const DynamicsWorkspace& ws, const Eigen::Ref<const VecX>& zeta,
                  const Eigen::Ref<const VecX>& desired_dot, const Eigen::Ref<const VecX>& err,
                  Eigen::Ref<VecX> error_dot) const override {
-    try {
-      task_->errorRate(ws, zeta, desired_dot, err, error_dot);
-    } catch (...) {
-      fail("errorRate");
-    }
+    guarded("errorRate", [&] { task_->errorRate(ws, zeta, desired_dot, err, error_dot); });
   }
 
  private:
-  [[noreturn]] void fail(const char* where) const {
-    throw TaskPluginError("task plug-in '" + record_.name + "' failed in " + where + ": " +
-                          currentExceptionText());
+  /// Runs plug-in code; what it throws becomes a TaskPluginError naming the plug-in and `where`.
+  template <class Call>
+  void guarded(const char* where, Call&& call) const {
+    try {
+      call();
+    } catch (...) {
+      throw TaskPluginError("task plug-in '" + record_.name + "' failed in " + where + ": " +
+                            currentExceptionText());
+    }
   }
 
   std::shared_ptr<void> library_;

@@ -47,29 +47,17 @@ class PluginVelocityLaw final : public VelocityLaw {
   int dim() const override { return traits_.dim; }
   int numStates() const override { return traits_.num_states; }
   void initialState(Eigen::Ref<VecX> state) const override {
-    try {
-      law_->initialState(state);
-    } catch (...) {
-      fail("initialState");
-    }
+    guarded("initialState", [&] { law_->initialState(state); });
   }
   VelocityLawNeeds needs() const override { return traits_.needs; }
   double defaultRestoringScale() const override { return traits_.default_restoring_scale; }
   void evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
                 Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const override {
-    try {
-      law_->evaluate(in, state, tau, state_dot);
-    } catch (...) {
-      fail("evaluate");
-    }
+    guarded("evaluate", [&] { law_->evaluate(in, state, tau, state_dot); });
   }
   std::vector<VelocityLawSignal> signals() const override { return traits_.signals; }
   void signalValue(int signal, const Eigen::Ref<const VecX>& state, VecX& out) const override {
-    try {
-      law_->signalValue(signal, state, out);
-    } catch (...) {
-      fail("signalValue");
-    }
+    guarded("signalValue", [&] { law_->signalValue(signal, state, out); });
     const VelocityLawSignal& s = traits_.signals[static_cast<std::size_t>(signal)];
     if (out.size() != s.size)
       throw VelocityLawPluginError("velocity-law plug-in '" + plugin_ + "' gave " +
@@ -79,9 +67,16 @@ class PluginVelocityLaw final : public VelocityLaw {
   }
 
  private:
-  [[noreturn]] void fail(const char* where) const {
-    throw VelocityLawPluginError("velocity-law plug-in '" + plugin_ + "' failed in " + where +
-                                 ": " + currentExceptionText());
+  /// Runs plug-in code; what it throws becomes a VelocityLawPluginError naming the plug-in and
+  /// `where`.
+  template <class Call>
+  void guarded(const char* where, Call&& call) const {
+    try {
+      call();
+    } catch (...) {
+      throw VelocityLawPluginError("velocity-law plug-in '" + plugin_ + "' failed in " + where +
+                                   ": " + currentExceptionText());
+    }
   }
 
   std::shared_ptr<void> library_;
