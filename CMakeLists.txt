@@ -80,7 +80,16 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.
 include(GNUInstallDirs)
 set(AIAUV_PUBLIC_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Every layer library is position-independent code, so that the same objects link into the
+# executable and into shared objects: the Python extension (python/CMakeLists.txt), a user's
+# own shared library built against the installed SDK. -fno-semantic-interposition keeps the
+# code what -fPIE makes of it (calls inside a library stay direct and inlinable; nothing here is
+# meant to be interposed); docs/performance.md measures it.
+add_library(aiauv_pic INTERFACE)
+target_compile_options(aiauv_pic INTERFACE -fno-semantic-interposition)
 add_library(aiauv_version STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+set_target_properties(aiauv_version PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(aiauv_version PRIVATE $<BUILD_INTERFACE:aiauv_pic>)
 target_include_directories(aiauv_version PUBLIC ${AIAUV_PUBLIC_INCLUDE})
 target_link_libraries(aiauv_version PRIVATE $<BUILD_INTERFACE:aiauv_warnings>)
 
@@ -94,7 +103,9 @@ function(aiauv_add_module name)
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   list(TRANSFORM ARG_DEPENDS PREPEND aiauv_)
   target_link_libraries(aiauv_${name} PUBLIC Eigen3::Eigen ${ARG_DEPENDS}
-                                      PRIVATE ${ARG_PRIVATE_LIBS} $<BUILD_INTERFACE:aiauv_warnings>)
+                                      PRIVATE ${ARG_PRIVATE_LIBS} $<BUILD_INTERFACE:aiauv_warnings>
+                                              $<BUILD_INTERFACE:aiauv_pic>)
+  set_target_properties(aiauv_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_dependencies(aiauv_${name} aiauv_check_layers)
 endfunction()
 

@@ -24,6 +24,18 @@ void benchClosedLoopRhs(benchmark::State& bench, const char* scenario,
 
 BENCHMARK_CAPTURE(benchClosedLoopRhs, SMC, "scenarios/paper/fig2_smc_fast.yaml")
     ->Name("BM_ClosedLoopRhs/SMC");
+#ifdef AIAUV_BENCH_SMC_PLUGIN
+// The same SMC as a plug-in (tests/plugins/smc_plugin.cpp, built as a user builds one): the
+// target is BM_ClosedLoopRhs/SMC within 5 % (docs/extending.md, "What each way costs").
+const std::vector<aiauv::ScenarioOverride> kSmcPlugin = {
+    {"controller",
+     "{type: plugin, library: " AIAUV_BENCH_SMC_PLUGIN ", gains: {k: [50, 50, 50, 50, 50, 50, "
+     "75, 75, 75, 75, 75, 75, 75, 75], k_d: [30, 30, 30, 30, 30, 30, 45, 45, 45, 45, 45, 45, 45, "
+     "45], phi: 0.07}, allocation: {mode: damped, damping: 0.02}}"}};
+BENCHMARK_CAPTURE(benchClosedLoopRhs, SMC_plugin, "scenarios/paper/fig2_smc_fast.yaml",
+                  kSmcPlugin)
+    ->Name("BM_ClosedLoopRhs/SMC_plugin");
+#endif
 BENCHMARK_CAPTURE(benchClosedLoopRhs, GSTA, "scenarios/paper/fig3_gsta_fast.yaml")
     ->Name("BM_ClosedLoopRhs/GSTA");
 BENCHMARK_CAPTURE(benchClosedLoopRhs, PID, "scenarios/paper/fig4_pid_fast.yaml")

@@ -4,6 +4,7 @@
 // (fast-variant) integrator advanced to t = 12 s, 2 s after the first set-point change, where
 // the tasks move and every term of the law is active. Shared by the per-RHS benchmarks and the
 // MuJoCo comparison (bench/mujoco/).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,11 +26,14 @@ struct PaperClosedLoop {
   VecX x, x_dot;
 
   /// relative_path: a scenario under the source tree, with `overrides` as --set would apply
-  /// them; t_state_s: where the state is taken.
+  /// them; t_state_s: where the state is taken; `edit` changes the loaded scenario before the
+  /// control system is built (a law put in place of the scenario's).
   explicit PaperClosedLoop(const std::string& relative_path,
                            const std::vector<ScenarioOverride>& overrides = {},
-                           double t_state_s = 12.0)
+                           double t_state_s = 12.0,
+                           const std::function<void(Scenario&)>& edit = {})
       : scenario(loadScenario(std::string(AIAUV_SOURCE_DIR) + "/" + relative_path, overrides)) {
+    if (edit) edit(scenario);
     plant = std::make_unique<RobotModel>(scenario.robot);
     controller_model = std::make_unique<RobotModel>(scenario.controller_robot);
     control = app::controllerRegistry()

@@ -23,30 +23,17 @@ message(STATUS "Python package aiauv: ${Python3_EXECUTABLE} ${Python3_VERSION}, 
 set(AIAUV_PYTHON_MODULE ON PARENT_SCOPE)
 set(AIAUV_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)
 
-# The reader, the run metrics and the robot model (its loader, dynamics and thruster map)
-# compiled once more as position-independent code for the shared extension; the simulator's
-# own static libraries stay as they are (no -fPIC on its hot paths). A static archive: only
-# the objects the extension uses are linked in.
-file(GLOB reader_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/math/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp ${PROJECT_SOURCE_DIR}/src/model/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/dynamics/*.cpp ${PROJECT_SOURCE_DIR}/src/actuation/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/system/*.cpp)
-# The simulator's flag for the strip drag (CMakeLists.txt): source properties are per directory.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/src/model/link_physics.cpp PROPERTIES
-                            COMPILE_OPTIONS -fno-math-errno)
-add_library(aiauv_python_reader STATIC EXCLUDE_FROM_ALL ${reader_sources})
-target_include_directories(aiauv_python_reader PUBLIC ${PROJECT_SOURCE_DIR}/include
-                                               PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(aiauv_python_reader PUBLIC Eigen3::Eigen
-                                          PRIVATE yaml-cpp HDF5::HDF5 aiauv_warnings)
-set_target_properties(aiauv_python_reader PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_dependencies(aiauv_python_reader aiauv_check_layers)
-
 set(package_dir ${CMAKE_BINARY_DIR}/python/aiauv)
 # NO_EXTRAS: no link-time optimisation (it would recompile the reader at every link).
-pybind11_add_module(aiauv_python_core MODULE NO_EXTRAS core.cpp robot.cpp)
-target_link_libraries(aiauv_python_core PRIVATE aiauv_python_reader yaml-cpp HDF5::HDF5
+# The extension links the simulator's own layer libraries (position-independent, CMakeLists.txt):
+# a run from Python executes the objects `aiauv-sim run` executes. --exclude-libs keeps their
+# symbols out of the extension's dynamic symbol table.
+pybind11_add_module(aiauv_python_core MODULE NO_EXTRAS core.cpp robot.cpp run.cpp
+                    python_velocity_law.cpp)
+target_include_directories(aiauv_python_core PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(aiauv_python_core PRIVATE ${AIAUV_LAYER_LIBRARIES} yaml-cpp HDF5::HDF5
                                                 aiauv_warnings)
+target_link_options(aiauv_python_core PRIVATE -Wl,--exclude-libs,ALL)
 target_compile_definitions(aiauv_python_core PRIVATE AIAUV_VERSION="${PROJECT_VERSION}")
 set_target_properties(aiauv_python_core PROPERTIES OUTPUT_NAME _core CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${package_dir})

@@ -24,6 +24,10 @@
 namespace py = pybind11;
 
 void registerRobot(py::module_& m);  // robot.cpp: aiauv._core.Robot
+void registerRun(py::module_& m);    // run.cpp: aiauv._core.Scenario, aiauv._core.run
+namespace aiauv::python {
+void registerLawInputs(py::module_& m);  // python_velocity_law.cpp: aiauv._core.LawInputs
+}
 
 namespace {
 
@@ -241,7 +245,8 @@ py::dict summary(const std::string& path, const aiauv::MetricsOptions& options) 
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "aiauv-sim's run-file reader, run metrics and robot model (docs/python.md)";
+  m.doc() = "aiauv-sim's run-file reader, run metrics, robot model and in-process runs "
+            "(docs/python.md)";
   // pybind11 tries the translators last registered first: the derived OpenError goes last.
   py::register_exception<aiauv::Hdf5Error>(m, "Hdf5Error", PyExc_RuntimeError);
   py::register_exception<OpenError>(m, "OpenError", PyExc_OSError);
@@ -267,5 +272,7 @@ PYBIND11_MODULE(_core, m) {
       py::arg("min_segment_s") = aiauv::MetricsOptions{}.min_segment_s,
       "The run metrics of `aiauv-sim summary` as {column: value}, in the CSV's order");
   registerRobot(m);
+  aiauv::python::registerLawInputs(m);
+  registerRun(m);
   m.attr("__version__") = AIAUV_VERSION;
 }

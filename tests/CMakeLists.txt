@@ -82,6 +82,15 @@ if(AIAUV_PYTHON_MODULE)
                      -p no:cacheprovider
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     aiauv_test_timeout(python_package 600)
+    # In-process runs and velocity laws written in Python (tests/python_run/): a test of its
+    # own, so that ctest -j runs it beside the reader's suite.
+    add_test(NAME python_in_process
+             COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                     AIAUV_SIM=$<TARGET_FILE:aiauv-sim>
+                     ${AIAUV_PYTHON_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/python_run
+                     -q -p no:cacheprovider
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    aiauv_test_timeout(python_in_process 600)
   else()
     message(STATUS "${AIAUV_PYTHON_EXECUTABLE} lacks pytest, h5py or numpy "
                    "(python3-pytest, python3-h5py): the test python_package is not added")

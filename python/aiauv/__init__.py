@@ -1,4 +1,4 @@
-"""aiauv: reading aiauv-sim's run files from Python (docs/python.md).
+"""aiauv: aiauv-sim from Python: run files, runs in-process, laws, the model (docs/python.md).
 
     import aiauv
     run = aiauv.read_run("results/paper/fast/fig2_smc_fast.h5")
@@ -8,6 +8,7 @@
     aiauv.summary("run.h5")["peak_thrust_n"]      # the metrics of `aiauv-sim summary`
     robot = aiauv.Robot("configs/robots/eelume_table1.yaml")
     robot.mass_matrix(robot.state(joint_angles=[0.1] * 8))   # M(q), and bias, drag, B, ...
+    run = aiauv.run("scenarios/paper/fig2_smc_fast.yaml", set={"duration_s": 10})
 
 The file is read by the project's C++ reader (the extension aiauv._core), the same code as
 `aiauv-sim summary` and `compare`.
@@ -18,11 +19,14 @@ import numpy as np
 
 from . import _core
 from .robot import InputError, LinkPose, NumericalError, Robot, load_robot
+from .simulation import (INTERFACE_VERSION, LawInputs, OutputError, Signal, VelocityLaw,
+                         load_scenario, run, run_many)
 
 __version__ = _core.__version__
 __all__ = ["Dataset", "Run", "RunFileError", "MissingRunFileError", "NotHdf5Error",
            "CorruptHdf5Error", "NotARunError", "read_run", "summary", "Robot", "load_robot",
-           "LinkPose", "InputError", "NumericalError"]
+           "LinkPose", "InputError", "NumericalError", "run", "run_many", "load_scenario",
+           "VelocityLaw", "Signal", "LawInputs", "OutputError", "INTERFACE_VERSION"]
 
 
 class RunFileError(Exception):

@@ -76,6 +76,34 @@ void readPlugin(const io::YamlNode& node, const RobotModel& model, Scenario& sc)
   readDynamicSettings(node, sc);
 }
 
+/// Largest magnitude of a `type: python` gain: a typo such as 1e300 is refused at load.
+constexpr double kMaxPythonGain = 1e12;
+
+/// A dynamic controller whose law is written in Python (docs/python.md, "Velocity laws in
+/// Python"): its gains are a free map of numbers and lists of numbers, handed to the law's
+/// factory; the law is set by the Python package's in-process run.
+void readPython(const io::YamlNode& node, const RobotModel& /*model*/, Scenario& sc) {
+  if (node.has("library"))
+    node.required("library").fail("only controller type plugin loads a library");
+  if (auto g = node.find("gains")) {
+    g->expectMap("a map of gain names to numbers or lists of numbers");
+    for (const io::YamlEntry& e : g->entries()) {
+      PythonLawParameter p;
+      p.name = e.key;
+      if (e.value.isSequence()) {
+        p.scalar = false;
+        if (e.value.size() == 0) e.value.fail("expected a number or a non-empty list of numbers");
+        for (const io::YamlNode& x : e.value.elements())
+          p.values.push_back(x.asPlausibleDouble(kMaxPythonGain));
+      } else {
+        p.values.push_back(e.value.asPlausibleDouble(kMaxPythonGain));
+      }
+      sc.python_law_gains.push_back(std::move(p));
+    }
+  }
+  readDynamicSettings(node, sc);
+}
+
 /// Scheduled actuation on the plant's own dimensions.
 std::unique_ptr<ControlSystem> makeOpenLoop(const Scenario& sc, const RobotModel& plant,
                                             const RobotModel& /*controller_model*/) {
@@ -111,6 +139,7 @@ std::vector<ControllerEntry> entries() {
                    },
                    &makeDynamic});
   out.push_back({"plugin", ControllerType::kDynamic, &readPlugin, &makeDynamic});
+  out.push_back({"python", ControllerType::kDynamic, &readPython, &makeDynamic});
   return out;
 }
 

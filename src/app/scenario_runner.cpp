@@ -83,6 +83,7 @@ void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
       w.writeStrings("/provenance/controller_file", {readText(sc.controller_source)});
   }
   if (const auto& p = sc.velocity_law_plugin) {
+    w.setAttribute("/", "plugin_kind", p->kind);
     w.setAttribute("/", "plugin_name", p->name);
     w.setAttribute("/", "plugin_library", p->library);
     w.setAttribute("/", "plugin_library_fnv1a64", p->fnv1a64);
@@ -230,6 +231,11 @@ void prepareOutputPath(const Scenario& sc, const std::string& path) {
 
 ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   ScenarioRunResult out;
+  if (sc.controller == ControllerType::kDynamic && !sc.dynamic_control.law)
+    throw InputError(sc.source_file, "controller.type", 0,
+                     "controller type python: the law is written in Python and runs in-process "
+                     "from the Python package, aiauv.run(scenario, velocity_law=...) "
+                     "(docs/python.md); aiauv-sim cannot run it");
   out.output_path = opt.output_path.empty() ? sc.output.path : opt.output_path;
   prepareOutputPath(sc, out.output_path);  // before any work: refused outputs cost nothing
 

@@ -3,6 +3,7 @@
 // and default). Loaded and validated by app/scenario_loader.hpp; the robots are already parsed.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "aiauv/control/dynamic_control.hpp"
 #include "aiauv/dynamics/plant_state.hpp"
@@ -63,12 +64,23 @@ struct ConfigResolution {
 /// The velocity-law plug-in a `type: plugin` controller loaded (docs/extending.md), recorded in
 /// the run file (docs/output.md).
 struct VelocityLawPluginRecord {
+  /// "library" (a shared library, `type: plugin`) or "python" (a law written in Python,
+  /// docs/python.md, "Velocity laws in Python": `library` is then the class's source file).
+  std::string kind = "library";
   std::string reference;  ///< `library` as written
   std::string library;    ///< the absolute path loaded
   std::string fnv1a64;    ///< FNV-1a 64 of the library file's bytes, 16 hex digits
   std::string name;       ///< the plug-in's name
   int interface_version = 0;
   std::string compiler;  ///< the compiler it was built with (__VERSION__)
+};
+
+/// One entry of a `type: python` controller's `gains` map, handed to the Python law's factory
+/// as a float (`scalar`) or a list of floats.
+struct PythonLawParameter {
+  std::string name;
+  std::vector<double> values;
+  bool scalar = true;
 };
 
 struct Scenario {
@@ -100,6 +112,10 @@ struct Scenario {
   std::string controller_source;  ///< "inline" or the resolved file
   /// Set for controller type plugin: the library the law came from.
   std::optional<VelocityLawPluginRecord> velocity_law_plugin;
+  /// Controller type python: the gains for the Python law's factory, in file order. The law
+  /// itself (dynamic_control.law) stays unset: only the Python package's in-process run sets
+  /// it (docs/python.md); runScenario refuses the scenario without it.
+  std::vector<PythonLawParameter> python_law_gains;
   /// First-order thruster dynamics and measurement noise (both off by default).
   ClosedLoopOptions plant_options;
   OutputConfig output;
