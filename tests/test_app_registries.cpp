@@ -78,6 +78,8 @@ const std::map<std::string, std::string>& lawSnippets() {
       {"feedback_linearisation", "  gains: {k_p: 10}\n"},
       // A plug-in law (tests/plugins/smc_plugin.cpp, built beside the tests).
       {"plugin", "  library: " AIAUV_TEST_SMC_PLUGIN "\n  gains: {k: 50, k_d: 30, phi: 0.07}\n"},
+      // A law written in Python: free gains, the law set only by the Python package.
+      {"python", "  gains: {k: 50, k_d: [1, 2], phi: 0.07}\n"},
   };
   return snippets;
 }
@@ -110,7 +112,7 @@ class AppRegistries : public ::testing::Test {
 
 TEST_F(AppRegistries, EveryVelocityLawBuildsFromYaml) {
   const auto& laws = app::velocityLawRegistry();
-  ASSERT_EQ(laws.entries().size() + 1, lawSnippets().size());  // + the plug-in snippet
+  ASSERT_EQ(laws.entries().size() + 2, lawSnippets().size());  // + the plug-in and Python ones
   for (const std::string& name : laws.names()) {
     ASSERT_TRUE(lawSnippets().count(name)) << "no YAML snippet for the law '" << name << "'";
     const Scenario sc = load(scenario(controllerSection(name)));
@@ -129,8 +131,18 @@ TEST_F(AppRegistries, EveryControllerTypeBuildsFromYaml) {
     EXPECT_EQ(sc.controller, entry.type) << entry.name;
     EXPECT_EQ(sc.controller_name, entry.name);
     types.insert(entry.type);
-    // What the runner builds from it.
     const RobotModel plant(sc.robot), controller_model(sc.controller_robot);
+    if (entry.name == "python") {
+      // The gains as written, for the Python law's factory; no law until Python gives one.
+      ASSERT_EQ(sc.python_law_gains.size(), 3u);
+      EXPECT_EQ(sc.python_law_gains[1].name, "k_d");
+      EXPECT_FALSE(sc.python_law_gains[1].scalar);
+      EXPECT_EQ(sc.python_law_gains[1].values, (std::vector<double>{1.0, 2.0}));
+      EXPECT_TRUE(sc.python_law_gains[2].scalar);
+      EXPECT_FALSE(sc.dynamic_control.law);
+      continue;
+    }
+    // What the runner builds from it.
     const std::unique_ptr<ControlSystem> control = entry.make(sc, plant, controller_model);
     ASSERT_TRUE(control) << entry.name;
     const auto* dynamic = dynamic_cast<const DynamicControl*>(control.get());
@@ -145,11 +157,12 @@ TEST_F(AppRegistries, EveryControllerTypeBuildsFromYaml) {
   }
   EXPECT_EQ(types.size(), 3u);  // open loop, kinematic only, dynamic
   // The controller types are the two without a law, then the laws in their registry's order,
-  // then the plug-in law.
+  // then the plug-in law and the Python law.
   std::vector<std::string> expected = {"open_loop", "kinematic_only"};
   for (const std::string& law : app::velocityLawRegistry().names())
     expected.push_back(law);
   expected.push_back("plugin");
+  expected.push_back("python");
   EXPECT_EQ(app::controllerRegistry().names(), expected);
 }
 
