@@ -127,6 +127,31 @@ aiauv_add_module(sim DEPENDS kinematic_control actuation system
                               SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
 aiauv_add_module(io DEPENDS system PRIVATE_LIBS yaml-cpp HDF5::HDF5)
 aiauv_add_module(analysis DEPENDS io PRIVATE_LIBS yaml-cpp)
+# Replays of run files (`aiauv-sim view`, docs/replay.md). The HTML page embeds three.js, read
+# at build time from Debian's libjs-three (scripts/setup.sh installs it); without it the module
+# builds and `view` refuses HTML output only.
+aiauv_add_module(replay DEPENDS io PRIVATE_LIBS yaml-cpp)
+find_file(AIAUV_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
+          DOC "three.js for the replay page (Debian's libjs-three)")
+set(_three "${AIAUV_THREE_JS}")
+if(NOT _three)
+  set(_three "")
+  message(STATUS "three.js not found (apt-get install libjs-three, or scripts/setup.sh): "
+                 "`aiauv-sim view` cannot write HTML replays")
+endif()
+set(AIAUV_REPLAY_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/generated/replay_assets.cpp)
+add_custom_command(
+  OUTPUT ${AIAUV_REPLAY_ASSETS}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${AIAUV_REPLAY_ASSETS}
+          -DHTML=${CMAKE_CURRENT_SOURCE_DIR}/src/replay/viewer/viewer.html
+          -DJS=${CMAKE_CURRENT_SOURCE_DIR}/src/replay/viewer/viewer.js -DTHREE=${_three}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_replay_assets.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/replay/viewer/viewer.html
+          ${CMAKE_CURRENT_SOURCE_DIR}/src/replay/viewer/viewer.js ${_three}
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_replay_assets.cmake
+  COMMENT "Embedding the replay page's assets"
+  VERBATIM)
+target_sources(aiauv_replay PRIVATE ${AIAUV_REPLAY_ASSETS})
 # dlopen for velocity-law plug-ins (src/app/velocity_law_plugin.cpp).
 aiauv_add_module(app DEPENDS control sim io analysis version PRIVATE_LIBS yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(aiauv_app PRIVATE
@@ -135,7 +160,7 @@ target_compile_definitions(aiauv_app PRIVATE
 
 # Everything below the command line, for the tests, benchmarks and fuzz targets, and installed
 # as aiauv::aiauv: every layer library, highest first (the order a static link needs).
-set(AIAUV_LAYER_LIBRARIES aiauv_app aiauv_analysis aiauv_io aiauv_sim aiauv_control
+set(AIAUV_LAYER_LIBRARIES aiauv_app aiauv_replay aiauv_analysis aiauv_io aiauv_sim aiauv_control
     aiauv_kinematic_control aiauv_system aiauv_actuation aiauv_dynamics aiauv_model aiauv_math
     aiauv_version)
 add_library(aiauv INTERFACE)
@@ -155,6 +180,7 @@ add_executable(aiauv-sim
   src/cli/summary_command.cpp
   src/cli/compare_command.cpp
   src/cli/sweep_command.cpp
+  src/cli/view_command.cpp
   src/cli/json_writer.cpp
   src/cli/output_guard.cpp
   src/cli/read_watchdog.cpp

@@ -8,7 +8,7 @@
 cmake_minimum_required(VERSION 3.20)
 
 # Lowest first. `aiauv/version.hpp` (no module) is below everything.
-set(LAYERS math model dynamics actuation system kinematic_control control sim io analysis app cli)
+set(LAYERS math model dynamics actuation system kinematic_control control sim io analysis replay app cli)
 
 if(NOT DEFINED ROOT)
   message(FATAL_ERROR "check_layers: pass -DROOT=<source dir>")

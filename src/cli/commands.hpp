@@ -19,4 +19,7 @@ void registerCompare(CLI::App& app, int& exit_status);
 /// `aiauv-sim sweep STUDY.yaml [-o DIR] [--jobs N] [--plan DIR]`, `sweep --collect DIR`
 void registerSweep(CLI::App& app, int& exit_status);
 
+/// `aiauv-sim view RUN.h5... [-o OUT.html|.glb|.gif|.mp4]` (docs/replay.md)
+void registerView(CLI::App& app, int& exit_status);
+
 }  // namespace aiauv::cli

@@ -1,0 +1,488 @@
+// The replay page of `aiauv-sim view` (docs/replay.md). The scene (src/replay/replay_scene.cpp,
+// written as JSON by src/replay/replay_html.cpp) holds per run the link bodies, the actuators,
+// the tasks and, per frame, every link's pose, the thrusts and the task signals. This script
+// builds a three.js scene of it and plays it back. Page parameters after '#', joined by '&':
+// t=SECONDS (start time), play (start playing), speed=X, follow, size=WxH (a fixed canvas size),
+// probe (write the camera and state as JSON into #aiauv-probe after every redraw, for tests),
+// bench=SECONDS (play that long and write the frame times into #aiauv-probe).
+(function () {
+  'use strict';
+  var scene = JSON.parse(document.getElementById('aiauv-scene').textContent);
+  var COLOURS = [0xe8782a, 0x2b8cd6, 0x3bb273, 0xc04fd0, 0xd6b12b, 0x20b8b0, 0xd64560, 0x8a8f98];
+  var THRUST_COLOUR = 0xffd23a, TORQUE_COLOUR = 0xb070ff, SATURATED_COLOUR = 0xff2a2a;
+
+  // ---- page parameters --------------------------------------------------------------------
+  var params = {};
+  location.hash.replace(/^#/, '').split('&').forEach(function (kv) {
+    if (!kv) return;
+    var i = kv.indexOf('=');
+    params[decodeURIComponent(i < 0 ? kv : kv.slice(0, i))] = i < 0 ? '' : decodeURIComponent(kv.slice(i + 1));
+  });
+
+  // ---- decoding ---------------------------------------------------------------------------
+  function bytes(b64) {
+    var s = atob(b64), a = new Uint8Array(s.length);
+    for (var i = 0; i < s.length; ++i) a[i] = s.charCodeAt(i);
+    return a;
+  }
+  function f32(b64) { return new Float32Array(bytes(b64).buffer); }
+  function f64(b64) { return new Float64Array(bytes(b64).buffer); }
+
+  var runs = scene.runs.map(function (r, index) {
+    r.index = index;
+    r.colour = COLOURS[index % COLOURS.length];
+    r.t = f64(r.time);
+    r.pos = f32(r.position);
+    r.quat = f32(r.quaternion);
+    r.thr = f32(r.thrust);
+    r.sat = bytes(r.saturated);
+    r.tasks.forEach(function (task) {
+      ['value', 'setpoint', 'reference', 'error'].forEach(function (k) { task[k] = f32(task[k]); });
+    });
+    return r;
+  });
+  var tStart = Math.min.apply(null, runs.map(function (r) { return r.t[0]; }));
+  var tEnd = Math.max.apply(null, runs.map(function (r) { return r.t[r.t.length - 1]; }));
+
+  // ---- renderer, camera, lights -------------------------------------------------------------
+  var container = document.getElementById('view');
+  // size=WxH fixes the canvas (tests: the probe's camera then matches the screenshot).
+  var fixed = /^(\d+)x(\d+)$/.exec(params.size || '');
+  function viewWidth() { return fixed ? Number(fixed[1]) : window.innerWidth; }
+  function viewHeight() { return fixed ? Number(fixed[2]) : window.innerHeight; }
+  var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(fixed ? 1 : window.devicePixelRatio || 1);
+  renderer.setSize(viewWidth(), viewHeight());
+  container.appendChild(renderer.domElement);
+  var world = new THREE.Scene();
+  world.background = new THREE.Color(0x10202c);
+  var camera = new THREE.PerspectiveCamera(40, viewWidth() / viewHeight(), 0.01, 1e5);
+  camera.up.set(0, 0, 1);
+  world.add(new THREE.HemisphereLight(0xffffff, 0x303a44, 0.75));
+  var sun = new THREE.DirectionalLight(0xffffff, 0.55);
+  sun.position.set(0.4, -0.6, 1.0);
+  world.add(sun);
+
+  // ---- bounds of everything that moves ------------------------------------------------------
+  var lo = new THREE.Vector3(Infinity, Infinity, Infinity), hi = lo.clone().negate();
+  var reach = 0.1;  // the largest link extent, m
+  runs.forEach(function (r) {
+    for (var i = 0; i < r.pos.length; i += 3) {
+      lo.x = Math.min(lo.x, r.pos[i]); hi.x = Math.max(hi.x, r.pos[i]);
+      lo.y = Math.min(lo.y, r.pos[i + 1]); hi.y = Math.max(hi.y, r.pos[i + 1]);
+      lo.z = Math.min(lo.z, r.pos[i + 2]); hi.z = Math.max(hi.z, r.pos[i + 2]);
+    }
+    r.links.forEach(function (l) { reach = Math.max(reach, l.length, 2 * l.radius); });
+  });
+  lo.subScalar(reach); hi.addScalar(reach);
+  var centre = lo.clone().add(hi).multiplyScalar(0.5);
+  var radius = Math.max(hi.clone().sub(lo).length() * 0.5, 0.5);
+  var size = 0;  // a robot's own size: scales arrows, markers and frames
+  runs.forEach(function (r) {
+    var s = 0;
+    r.links.forEach(function (l) { s += Math.max(l.length, 2 * l.radius); });
+    size = Math.max(size, s);
+  });
+  size = Math.max(size, 0.2);
+
+  // Arrow lengths: the largest |input| of all runs (forces and torques apart) is 35 % of size.
+  var peak = { force: 1e-12, torque: 1e-12 };
+  runs.forEach(function (r) {
+    var K = r.actuators.length;
+    for (var i = 0; i < r.thr.length; ++i) {
+      var kind = r.actuators[i % K].type === 'torque' ? 'torque' : 'force';
+      peak[kind] = Math.max(peak[kind], Math.abs(r.thr[i]));
+    }
+  });
+
+  // ---- ground grid and water surface --------------------------------------------------------
+  // 24 cells of a round size (1, 2 or 5 times a power of ten) about a sixth of the runs' extent.
+  var step = Math.pow(10, Math.floor(Math.log10(radius / 3)));
+  step *= radius / 3 / step >= 5 ? 5 : radius / 3 / step >= 2 ? 2 : 1;
+  var span = 24 * step;
+  var grid = new THREE.GridHelper(span, 24, 0x4a6070, 0x2a3c48);
+  grid.rotation.x = Math.PI / 2;
+  grid.position.set(Math.round(centre.x / step) * step, Math.round(centre.y / step) * step,
+                    lo.z - 0.1 * radius);
+  world.add(grid);
+  if (runs.some(function (r) { return r.liquid; })) {
+    var surface = new THREE.Mesh(new THREE.PlaneBufferGeometry(span, span),
+      new THREE.MeshBasicMaterial({ color: 0x3a8fc0, transparent: true, opacity: 0.12,
+                                    side: THREE.DoubleSide, depthWrite: false }));
+    // No free surface is modelled: the plane marks z = 0, or lies just above a run that rises
+    // higher, as a cue of where up is.
+    surface.position.set(grid.position.x, grid.position.y, Math.max(0, hi.z));
+    world.add(surface);
+  }
+
+  // ---- per run: links, joints, actuators, trail, task ghosts --------------------------------
+  function linkGeometry(l) {
+    if (l.shape === 'sphere' || l.length < 1e-6) {
+      return new THREE.SphereBufferGeometry(Math.max(l.radius, 0.01), 20, 14);
+    }
+    if (l.shape === 'box') {
+      var g = new THREE.BoxBufferGeometry(l.length, 2 * l.radius, 2 * l.radius);
+      g.translate(l.centre[0], l.centre[1], l.centre[2]);
+      return g;
+    }
+    var c = new THREE.CylinderBufferGeometry(l.radius, l.radius, l.length, 28, 1);
+    c.rotateZ(-Math.PI / 2);  // three's cylinders lie along y; ours along the link's x
+    c.translate(l.length / 2, 0, 0);
+    return c;
+  }
+  function axes(length, opacity) {
+    var g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(
+      [0, 0, 0, length, 0, 0, 0, 0, 0, 0, length, 0, 0, 0, 0, 0, 0, length], 3));
+    g.setAttribute('color', new THREE.Float32BufferAttribute(
+      [1, .25, .25, 1, .25, .25, .3, 1, .3, .3, 1, .3, .35, .55, 1, .35, .55, 1], 3));
+    return new THREE.LineSegments(g, new THREE.LineBasicMaterial({
+      vertexColors: THREE.VertexColors, transparent: opacity < 1, opacity: opacity,
+      depthTest: opacity >= 1 }));
+  }
+
+  runs.forEach(function (r) {
+    var colour = new THREE.Color(r.colour);
+    var dry = colour.clone().lerp(new THREE.Color(0xffffff), 0.45);
+    r.linkObjects = r.links.map(function (l) {
+      var group = new THREE.Group();
+      var mesh = new THREE.Mesh(linkGeometry(l), new THREE.MeshLambertMaterial({
+        color: l.in_fluid ? colour : dry }));
+      group.add(mesh);
+      if (!l.in_fluid) {  // out of the fluid: a lighter body with its edges drawn
+        group.add(new THREE.LineSegments(new THREE.EdgesGeometry(mesh.geometry, 30),
+                                         new THREE.LineBasicMaterial({ color: 0x202020 })));
+      }
+      world.add(group);
+      return group;
+    });
+    r.jointObjects = [];
+    r.links.forEach(function (l, i) {
+      if (l.parent < 0) return;
+      var rj = 0.75 * Math.max(Math.min(l.radius, r.links[l.parent].radius), 0.004);
+      var m = new THREE.Mesh(new THREE.SphereBufferGeometry(rj, 16, 10),
+                             new THREE.MeshLambertMaterial({ color: 0x2b2f33 }));
+      r.linkObjects[i].add(m);  // at the child link's origin, the joint's point
+    });
+    r.arrows = r.actuators.map(function (a) {
+      var arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1,
+                                        a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR);
+      world.add(arrow);
+      return arrow;
+    });
+    // The base link's path: the whole of it faint, the part up to now bright.
+    var n = r.t.length, path = new Float32Array(3 * n), L = r.links.length;
+    for (var k = 0; k < n; ++k) {
+      for (var c = 0; c < 3; ++c) path[3 * k + c] = r.pos[(k * L + r.base_link) * 3 + c];
+    }
+    var full = new THREE.BufferGeometry();
+    full.setAttribute('position', new THREE.BufferAttribute(path, 3));
+    r.trailAll = new THREE.Line(full, new THREE.LineBasicMaterial({ color: r.colour, transparent: true,
+                                                                    opacity: 0.25 }));
+    var done = new THREE.BufferGeometry();
+    done.setAttribute('position', new THREE.BufferAttribute(path, 3));
+    r.trailDone = new THREE.Line(done, new THREE.LineBasicMaterial({ color: r.colour }));
+    world.add(r.trailAll); world.add(r.trailDone);
+    // Link tasks: the filtered reference as a ghost frame, the raw set-point as a marker,
+    // the link's own frame beside them.
+    r.tasks.forEach(function (task) {
+      if (task.link < 0) return;
+      task.pos = [-1, -1, -1]; task.ang = [-1, -1, -1];
+      task.components.forEach(function (name, i) {
+        var p = ['x', 'y', 'z'].indexOf(name), a = ['roll', 'pitch', 'yaw'].indexOf(name);
+        if (p >= 0) task.pos[p] = i;
+        if (a >= 0) task.ang[a] = i;
+      });
+      task.ghost = axes(0.3 * size, 0.55);
+      task.own = axes(0.22 * size, 1);
+      world.add(task.ghost); world.add(task.own);
+      if (task.pos.some(function (i) { return i >= 0; })) {
+        task.marker = new THREE.Mesh(new THREE.SphereBufferGeometry(0.02 * size, 12, 8),
+          new THREE.MeshBasicMaterial({ color: 0xffffff, wireframe: true }));
+        world.add(task.marker);
+      }
+    });
+  });
+
+  // ---- state at a time --------------------------------------------------------------------
+  function frameAt(r, t) {  // the sample at or before t and the fraction to the next
+    var t0 = r.t, n = t0.length;
+    if (t <= t0[0]) return { k: 0, f: 0 };
+    if (t >= t0[n - 1]) return { k: n - 1, f: 0 };
+    var a = 0, b = n - 1;
+    while (b - a > 1) { var m = (a + b) >> 1; if (t0[m] <= t) a = m; else b = m; }
+    return { k: a, f: (t - t0[a]) / (t0[b] - t0[a]) };
+  }
+  var qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
+  function linkPose(r, at, i, position, quaternion) {
+    var L = r.links.length, k = at.k, k1 = Math.min(k + 1, r.t.length - 1), f = at.f;
+    var p = r.pos, q = r.quat, i0 = (k * L + i) * 3, i1 = (k1 * L + i) * 3;
+    position.set(p[i0] + f * (p[i1] - p[i0]), p[i0 + 1] + f * (p[i1 + 1] - p[i0 + 1]),
+                 p[i0 + 2] + f * (p[i1 + 2] - p[i0 + 2]));
+    var j0 = (k * L + i) * 4, j1 = (k1 * L + i) * 4;
+    qa.set(q[j0 + 1], q[j0 + 2], q[j0 + 3], q[j0]);
+    qb.set(q[j1 + 1], q[j1 + 2], q[j1 + 3], q[j1]);
+    THREE.Quaternion.slerp(qa.normalize(), qb.normalize(), quaternion, f);
+  }
+  function sample(array, width, at, c) {
+    var k1 = Math.min(at.k + 1, array.length / width - 1);
+    var a = array[at.k * width + c], b = array[k1 * width + c];
+    return a + at.f * (b - a);
+  }
+
+  var now = tStart;
+  var show = { trail: true, thrust: true, ghosts: true };
+  var tmpP = new THREE.Vector3(), tmpQ = new THREE.Quaternion(), euler = new THREE.Euler(0, 0, 0, 'ZYX');
+  function update() {
+    runs.forEach(function (r) {
+      var at = frameAt(r, now);
+      r.at = at;
+      r.linkObjects.forEach(function (g, i) { linkPose(r, at, i, g.position, g.quaternion); });
+      r.actuators.forEach(function (a, j) {
+        var arrow = r.arrows[j], link = r.linkObjects[a.link], K = r.actuators.length;
+        var u = sample(r.thr, K, at, j);
+        var mag = Math.abs(u) / peak[a.type === 'torque' ? 'torque' : 'force'];
+        arrow.visible = show.thrust && mag > 1e-3;
+        if (!arrow.visible) return;
+        var dir = new THREE.Vector3().fromArray(a.direction).applyQuaternion(link.quaternion);
+        if (u < 0) dir.negate();
+        var origin = new THREE.Vector3().fromArray(a.position).applyQuaternion(link.quaternion)
+          .add(link.position);
+        var len = 0.35 * size * mag;
+        arrow.position.copy(origin);
+        arrow.setDirection(dir);
+        arrow.setLength(Math.max(len, 1e-4), Math.min(0.25 * len, 0.06 * size), Math.min(0.12 * len, 0.03 * size));
+        arrow.setColor(new THREE.Color(r.sat[at.k * K + j] ? SATURATED_COLOUR
+                                       : a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR));
+      });
+      r.trailAll.visible = r.trailDone.visible = show.trail;
+      r.trailDone.geometry.setDrawRange(0, at.k + 1);
+      r.tasks.forEach(function (task) {
+        if (!task.ghost) return;
+        var link = r.linkObjects[task.link], m = task.components.length;
+        task.own.position.copy(link.position); task.own.quaternion.copy(link.quaternion);
+        euler.setFromQuaternion(link.quaternion, 'ZYX');
+        var ref = [link.position.x, link.position.y, link.position.z, euler.x, euler.y, euler.z];
+        var set = [link.position.x, link.position.y, link.position.z];
+        for (var c = 0; c < 3; ++c) {
+          if (task.pos[c] >= 0) {
+            ref[c] = sample(task.reference, m, at, task.pos[c]);
+            set[c] = sample(task.setpoint, m, at, task.pos[c]);
+          }
+          if (task.ang[c] >= 0) ref[3 + c] = sample(task.reference, m, at, task.ang[c]);
+        }
+        task.ghost.position.set(ref[0], ref[1], ref[2]);
+        task.ghost.quaternion.setFromEuler(new THREE.Euler(ref[3], ref[4], ref[5], 'ZYX'));
+        task.ghost.visible = task.own.visible = show.ghosts;
+        if (task.marker) {
+          task.marker.position.set(set[0], set[1], set[2]);
+          task.marker.visible = show.ghosts && isFinite(set[0] + set[1] + set[2]);
+        }
+      });
+    });
+    if (follow.checked) {
+      var r0 = runs[0], b = r0.linkObjects[r0.base_link].position;
+      orbit.target.copy(b);
+    }
+    placeCamera();
+    hud();
+  }
+
+  // ---- camera: orbit about a target, follow -------------------------------------------------
+  var orbit = { target: centre.clone(), distance: 1, azimuth: -1.05, elevation: 0.42 };
+  function home() {
+    orbit.target.copy(centre);
+    orbit.distance = 0.95 * radius / Math.tan(THREE.Math.degToRad(camera.fov / 2)) *
+                     Math.max(1, 1 / camera.aspect);
+    orbit.azimuth = -1.05; orbit.elevation = 0.42;
+  }
+  function placeCamera() {
+    var ce = Math.cos(orbit.elevation);
+    camera.position.set(orbit.target.x + orbit.distance * ce * Math.cos(orbit.azimuth),
+                        orbit.target.y + orbit.distance * ce * Math.sin(orbit.azimuth),
+                        orbit.target.z + orbit.distance * Math.sin(orbit.elevation));
+    camera.near = Math.max(orbit.distance / 1000, 1e-3);
+    camera.far = orbit.distance * 20 + span * 2;
+    camera.updateProjectionMatrix();
+    camera.lookAt(orbit.target);
+    camera.updateMatrixWorld();
+  }
+  home();
+  var drag = null;
+  renderer.domElement.addEventListener('pointerdown', function (e) {
+    drag = { x: e.clientX, y: e.clientY, pan: e.button !== 0 || e.shiftKey };
+    renderer.domElement.setPointerCapture(e.pointerId);
+  });
+  renderer.domElement.addEventListener('pointerup', function () { drag = null; });
+  renderer.domElement.addEventListener('contextmenu', function (e) { e.preventDefault(); });
+  renderer.domElement.addEventListener('pointermove', function (e) {
+    if (!drag) return;
+    var dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+    drag.x = e.clientX; drag.y = e.clientY;
+    if (drag.pan) {
+      var s = orbit.distance * 2 * Math.tan(THREE.Math.degToRad(camera.fov / 2)) / window.innerHeight;
+      var right = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 0);
+      var up = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 1);
+      orbit.target.addScaledVector(right, -dx * s).addScaledVector(up, dy * s);
+    } else {
+      orbit.azimuth -= dx * 0.008;
+      orbit.elevation = Math.max(-1.5, Math.min(1.5, orbit.elevation + dy * 0.008));
+    }
+    redraw();
+  });
+  renderer.domElement.addEventListener('wheel', function (e) {
+    e.preventDefault();
+    orbit.distance *= Math.exp(e.deltaY * 0.001);
+    redraw();
+  }, { passive: false });
+
+  // ---- text ---------------------------------------------------------------------------------
+  function esc(s) {
+    return String(s).replace(/[&<>"]/g, function (c) {
+      return { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c];
+    });
+  }
+  function hex(c) { return '#' + ('000000' + c.toString(16)).slice(-6); }
+  function fmt(v, unit) {
+    if (!isFinite(v)) return '–';
+    if (unit === 'rad') return (v * 180 / Math.PI).toFixed(2) + '°';
+    return v.toFixed(unit === 'm' ? 3 : 3) + (unit ? ' ' + unit : '');
+  }
+  function statusLine(r) {
+    if (r.status === 'completed') return 'completed, ' + r.end_time.toFixed(2) + ' s';
+    return '<span class="bad">' + esc(r.status) + ' at t = ' + r.end_time.toFixed(3) + ' s' +
+           (r.message ? ': ' + esc(r.message) : '') + '</span>';
+  }
+  var hudEl = document.getElementById('hud'), clockEl = document.getElementById('clock');
+  var endedEl = document.getElementById('ended');
+  document.getElementById('legend').innerHTML =
+    (runs.some(function (r) { return r.tasks.some(function (t) { return t.link >= 0; }); })
+      ? 'frames: link (solid) and filtered reference (faint); sphere: raw set-point<br>' : '') +
+    (runs.some(function (r) { return r.actuators.length; })
+      ? 'arrows: thrust, the largest ' + peak.force.toPrecision(3) + ' N (<span style="color:' + hex(SATURATED_COLOUR) + '">saturated</span>' +
+        (runs.some(function (r) { return r.actuators.some(function (a) { return a.type === 'torque'; }); })
+          ? ', <span style="color:' + hex(TORQUE_COLOUR) + '">torque source</span>' : '') + ')<br>' : '') +
+    (runs.some(function (r) { return r.links.some(function (l) { return !l.in_fluid; }); })
+      ? 'light, edged links: out of the fluid<br>' : '') +
+    'line: base link path' + (runs.some(function (r) { return r.liquid; }) ? '; plane: the water surface' : '');
+  function hud() {
+    var html = '';
+    runs.forEach(function (r) {
+      html += '<div class="run"><span class="swatch" style="background:' + hex(r.colour) + '"></span>' +
+              esc(r.name) + '</div><div>' + esc(r.robot || '') + (r.controller ? ', ' + esc(r.controller) : ', open loop') +
+              '; ' + statusLine(r) + '</div>';
+      var rows = '';
+      r.tasks.forEach(function (task) {
+        var m = task.components.length, cells = '';
+        for (var c = 0; c < m; ++c) {
+          cells += '<td>' + esc(task.components[c]) + ' ' + fmt(sample(task.error, m, r.at, c), task.units[c]) + '</td>';
+        }
+        rows += '<tr><td>' + esc(task.name) + ' error</td>' + cells + '</tr>';
+      });
+      if (rows) html += '<table>' + rows + '</table>';
+      r.notes.forEach(function (n) { html += '<div class="note">' + esc(n) + '</div>'; });
+    });
+    hudEl.innerHTML = html;
+    clockEl.textContent = 't = ' + now.toFixed(2) + ' s / ' + tEnd.toFixed(2) + ' s';
+    var ended = runs.filter(function (r) { return now >= r.t[r.t.length - 1] && r.status !== 'completed'; });
+    endedEl.style.display = ended.length ? 'block' : 'none';
+    endedEl.innerHTML = ended.map(function (r) {
+      return esc(r.name) + ' ended here: ' + esc(r.status) + (r.message ? ' (' + esc(r.message) + ')' : '');
+    }).join('<br>');
+  }
+
+  // ---- controls and playback ----------------------------------------------------------------
+  var slider = document.getElementById('slider'), playButton = document.getElementById('play');
+  var speed = document.getElementById('speed'), follow = document.getElementById('follow');
+  var playing = false, last = null;
+  function setTime(t, fromSlider) {
+    now = Math.max(tStart, Math.min(tEnd, t));
+    if (!fromSlider) slider.value = String(Math.round((now - tStart) / Math.max(tEnd - tStart, 1e-9) * 100000));
+    redraw();
+  }
+  function redraw() {
+    update();
+    renderer.render(world, camera);
+    if (params.probe !== undefined) probe({});
+  }
+  slider.addEventListener('input', function () {
+    setTime(tStart + Number(slider.value) / 100000 * (tEnd - tStart), true);
+  });
+  function setPlaying(p) {
+    playing = p; last = null;
+    playButton.textContent = p ? 'pause' : 'play';
+    if (p && now >= tEnd) setTime(tStart);
+    if (p) requestAnimationFrame(tick);
+  }
+  playButton.addEventListener('click', function () { setPlaying(!playing); });
+  speed.addEventListener('change', function () { last = null; });
+  ['trail', 'thrust', 'ghosts'].forEach(function (id) {
+    document.getElementById(id).addEventListener('change', function (e) { show[id] = e.target.checked; redraw(); });
+  });
+  follow.addEventListener('change', redraw);
+  document.getElementById('reset').addEventListener('click', function () { follow.checked = false; home(); redraw(); });
+  window.addEventListener('keydown', function (e) {
+    if (e.target.tagName === 'SELECT') return;
+    if (e.key === ' ') { e.preventDefault(); setPlaying(!playing); }
+    var r0 = runs[0];
+    if (e.key === 'ArrowRight') setTime(r0.t[Math.min(frameAt(r0, now).k + 1, r0.t.length - 1)]);
+    if (e.key === 'ArrowLeft') setTime(r0.t[Math.max(frameAt(r0, now + 1e-9).k - 1, 0)]);
+  });
+  window.addEventListener('resize', function () {
+    camera.aspect = viewWidth() / viewHeight();
+    renderer.setSize(viewWidth(), viewHeight());
+    redraw();
+  });
+
+  var bench = null;
+  function tick(ts) {
+    if (!playing) return;
+    if (last !== null) {
+      var t = now + (ts - last) / 1000 * Number(speed.value);
+      if (t >= tEnd) { t = bench ? tStart + (t - tEnd) : tEnd; }
+      setTime(t);
+      if (bench) bench.frames.push(ts - last);
+      if (!bench && now >= tEnd) { setPlaying(false); return; }
+    }
+    last = ts;
+    if (bench && bench.frames.length && ts - bench.start >= bench.duration_ms) { finishBench(); return; }
+    if (bench && bench.start === null) bench.start = ts;
+    requestAnimationFrame(tick);
+  }
+  function finishBench() {
+    playing = false;
+    var f = bench.frames.slice().sort(function (a, b) { return a - b; });
+    var mean = bench.frames.reduce(function (s, x) { return s + x; }, 0) / f.length;
+    probe({ bench: { frames: f.length, mean_ms: mean, fps: 1000 / mean,
+                     median_ms: f[Math.floor(f.length / 2)], p95_ms: f[Math.floor(f.length * 0.95)],
+                     max_ms: f[f.length - 1] } });
+  }
+
+  // ---- test hooks -----------------------------------------------------------------------------
+  function probe(extra) {
+    var out = { ready: true, time: now, t_start: tStart, t_end: tEnd,
+                width: renderer.domElement.width, height: renderer.domElement.height,
+                view: camera.matrixWorldInverse.elements.slice(),
+                projection: camera.projectionMatrix.elements.slice(),
+                colours: runs.map(function (r) { return hex(r.colour); }),
+                frames: runs.map(function (r) { return r.at.k; }),
+                errors: window.aiauvErrors.slice(),
+                revision: THREE.REVISION };
+    for (var k in extra) out[k] = extra[k];
+    var el = document.getElementById('aiauv-probe');
+    if (!el) { el = document.createElement('pre'); el.id = 'aiauv-probe'; el.style.display = 'none'; document.body.appendChild(el); }
+    el.textContent = JSON.stringify(out);
+    document.title = 'probe ready';
+  }
+  window.aiauvReplay = { setTime: setTime, probe: probe, runs: runs };
+
+  if (params.speed) speed.value = params.speed;
+  if (params.follow !== undefined) follow.checked = true;
+  setTime(params.t !== undefined ? Number(params.t) : tStart);
+  if (params.bench !== undefined) {
+    bench = { duration_ms: 1000 * (Number(params.bench) || 3), frames: [], start: null };
+    setPlaying(true);
+  } else if (params.play !== undefined) {
+    setPlaying(true);
+  }
+})();
