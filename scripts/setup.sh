@@ -14,6 +14,7 @@ packages=(
   python3 python3-h5py python3-numpy python3-matplotlib python3-yaml
   python3-dev pybind11-dev python3-pytest
   parallel
+  libjs-three chromium python3-pil ffmpeg
 )
 
 root_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -148,6 +148,25 @@ add_test(NAME reproduce_paper_script
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 aiauv_test_timeout(reproduce_paper_script 300)
 
+# Replays (`aiauv-sim view`, docs/replay.md). replay_browser opens the HTML page in headless
+# Chromium (Debian's chromium, scripts/setup.sh) with the network off and checks the drawing
+# against the run file; replay_files reads the glTF export back, checks the bad-input errors,
+# every robot of configs/robots/, open-loop, failed, interrupted and decimated runs and the
+# videos. Both need Debian's python3 with h5py, numpy, PIL and yaml; a missing chromium or
+# module skips (77) with the reason.
+add_test(NAME replay_browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_browser.py
+                 $<TARGET_FILE:aiauv-sim> ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(replay_browser PROPERTIES SKIP_RETURN_CODE 77)
+aiauv_test_timeout(replay_browser 600)
+add_test(NAME replay_files
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_files.py
+                 $<TARGET_FILE:aiauv-sim> ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(replay_files PROPERTIES SKIP_RETURN_CODE 77)
+aiauv_test_timeout(replay_files 600)
+
 # The layering rule (cmake/check_layers.cmake, also run on every build): on the real tree it must
 # pass; on tests/layering/fixture, with one planted upward include among allowed ones, it must
 # report exactly that include (proof that the check can fail).
