@@ -156,6 +156,12 @@ void registerView(CLI::App& app, int& exit_status) {
       }
       opts->output = std::filesystem::path(opts->files[0]).replace_extension(".html").string();
     }
+    // Writing over a run file would destroy the input.
+    if (const std::string clash = outputClash(opts->output, opts->files); !clash.empty()) {
+      std::cerr << "error: " << clash << "\n";
+      exit_status = exit_code::kUsage;
+      return;
+    }
     Format format = Format::kHtml;
     if (!formatOf(opts->output, format)) {
       std::cerr << "error: view: " << opts->output
@@ -171,11 +177,6 @@ void registerView(CLI::App& app, int& exit_status) {
     if (!opts->camera.empty() && !parseCamera(opts->camera, opts->video)) {
       std::cerr << "error: view: --camera " << opts->camera
                 << ": expected AZ,EL in degrees with -89 <= EL <= 89 (e.g. -60,24)\n";
-      exit_status = exit_code::kUsage;
-      return;
-    }
-    if (const std::string clash = outputClash(opts->output, opts->files); !clash.empty()) {
-      std::cerr << "error: " << clash << "\n";
       exit_status = exit_code::kUsage;
       return;
     }
