@@ -23,11 +23,13 @@
 #   --bin PATH      the aiauv-sim binary, relative to the current directory or a command name
 #                   on PATH (default: build/aiauv-sim of this repository)
 #   --no-plots      skip the figures
+#   --no-replays    skip the HTML replays (aiauv-sim view, docs/replay.md)
 #
 # What it prints: a progress line per run; the total time; the paper's eight claims in one table
 # with a column per set (claim | nominal set | restoring set), each cell the verdict (YES or NO,
 # "not judged" when --only left out a run the claim needs) and the claim's key numbers; then
-# where each set's runs (*.h5), figures (*.png), per-run summary (summary.md, summary.csv) and
+# where each set's runs (*.h5), figures (*.png), replays (*.html, one 3D replay beside each
+# figure, opened offline in a browser), per-run summary (summary.md, summary.csv) and
 # claims report with every table of scripts/paper_claims.py (claims.md) are. With --set, the
 # set's summary table follows. On the nominal set three claims do not hold (SMC pitch offset,
 # FL with allocation, FL on Table 3; docs/paper-reproduction.md), on the restoring set all eight
@@ -55,6 +57,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 only="*"
 bin="$root/build/aiauv-sim"
 plots=1
+replays=1
 python=/usr/bin/python3  # Debian's, with numpy and matplotlib (scripts/setup.sh)
 
 usage_error() { echo "reproduce_paper.sh: $*" >&2; exit 2; }
@@ -72,6 +75,7 @@ while [ $# -gt 0 ]; do
       esac
       shift ;;
     --no-plots) plots=0 ;;
+    --no-replays) replays=0 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) usage_error "unknown option '$1' (see --help)" ;;
   esac
@@ -144,10 +148,15 @@ run_one() {
   name=$(basename "$f" .yaml)
   t0=$(date +%s.%N)
   # No file of an earlier study may stand in for this run's (a run that exits 3 or 4 writes none).
-  rm -f "$out/$name.h5" "$out/$name.png"
+  rm -f "$out/$name.h5" "$out/$name.png" "$out/$name.html"
   set +e
   "$AIAUV_STUDY_BIN" run "$f" -o "$out/$name.h5" -q > "$out/logs/$name.log" 2>&1
   rc=$?
+  # The replay beside the figure, of every run that left a file (failed ones included).
+  if [ "$AIAUV_STUDY_REPLAYS" = 1 ] && [ -f "$out/$name.h5" ]; then
+    "$AIAUV_STUDY_BIN" view "$out/$name.h5" -o "$out/$name.html" -q >> "$out/logs/$name.log" 2>&1 \
+      || echo "  note: $set/$name: no replay (see its log)"
+  fi
   set -e
   echo "$rc" > "$out/logs/$name.rc"
   printf '  %-44s exit %d  %6.1f s wall\n' "$set/$name" "$rc" \
@@ -155,6 +164,7 @@ run_one() {
 }
 export -f run_one
 export AIAUV_STUDY_BIN=$bin
+export AIAUV_STUDY_REPLAYS=$replays
 # paper_claims.py reads the runs with the package aiauv of the simulator's build tree
 # (scripts/find_aiauv.py).
 export AIAUV_SIM=$bin
@@ -254,11 +264,11 @@ if [ -n "$claims_table" ]; then
   echo "$claims_table"
 fi
 echo
-echo "Per-run summaries (summary.md: markdown, summary.csv), claims reports, runs and figures:"
+echo "Per-run summaries (summary.md: markdown, summary.csv), claims reports, runs, figures and replays:"
 for i in "${!sets[@]}"; do
   [ -n "${set_files[$i]}" ] || continue
   printf '  %-14s %s/  summary.md  summary.csv  claims.md  *.h5%s\n' "$(label_of "${sets[$i]}")" \
-    "$(shown "${dirs[$i]}")" "$([ $drew = 1 ] && echo '  *.png')"
+    "$(shown "${dirs[$i]}")" "$([ $drew = 1 ] && echo '  *.png')$([ $replays = 1 ] && echo '  *.html')"
 done
 if [ -n "$one_set" ] && [ -f "${dirs[0]}/summary.md" ]; then
   echo

@@ -26,6 +26,8 @@ ln -s "$bin" "$work/elsewhere/tools/aiauv-sim"
 for s in paper paper_restoring; do
   d=$work/elsewhere/rel/$s
   [ -s "$d/fig2_smc_fast.h5" ] || fail "no run file in rel/$s (log: $(cat "$work/log"))"
+  grep -q '"runs":\[{"name":"fig2_smc_fast"' "$d/fig2_smc_fast.html" \
+    || fail "no replay beside the figure in rel/$s (log: $(cat "$work/log"))"
   grep -q '^| fig2_smc_fast | completed |' "$d/summary.md" \
     || fail "summary row missing in rel/$s: $(cat "$d/summary.md")"
   [ "$(wc -l < "$d/summary.csv")" -eq 2 ] || fail "rel/$s: the CSV should hold a header and one row"

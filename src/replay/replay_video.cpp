@@ -267,12 +267,28 @@ struct Renderer {
   const std::vector<ReplayRun>& runs;
   VideoOptions options;
   Framing frame;
-  std::vector<std::vector<replay_mesh::Mesh>> meshes;  // per run, per link
+  std::vector<std::vector<replay_mesh::Mesh>> meshes;  // per run: per link, then the stripes
+  std::vector<std::vector<int>> stripe_of;              // per run: the link of each stripe
 
   Renderer(const std::vector<ReplayRun>& r, const VideoOptions& o) : runs(r), options(o), frame(framing(r)) {
     for (const ReplayRun& run : runs) {
       meshes.emplace_back();
       for (const ReplayLink& l : run.links) meshes.back().push_back(replay_mesh::linkMesh(l, 20));
+      stripe_of.emplace_back();
+      for (int i = 0; i < run.numLinks(); ++i) {
+        const ReplayLink& l = run.links[i];
+        if (l.shape != ReplayShape::kCylinder || l.length_m < 1e-6) continue;
+        ReplayLink stripe = l;  // as the page: 0.9 l x 0.5 r x 0.3 r on top, along x
+        stripe.shape = ReplayShape::kBox;
+        stripe.length_m = 0.9 * l.length_m;
+        stripe.radius_m = 0.25 * l.radius_m;
+        stripe.centre_m = Vec3(l.length_m / 2, 0, l.radius_m);
+        replay_mesh::Mesh box = replay_mesh::linkMesh(stripe, 20);
+        for (std::size_t v = 2; v < box.positions.size(); v += 3)  // height 0.3 r, not 0.5 r
+          box.positions[v] = static_cast<float>(l.radius_m + (box.positions[v] - l.radius_m) * 0.6);
+        meshes.back().push_back(box);
+        stripe_of.back().push_back(i);
+      }
     }
   }
 
@@ -344,14 +360,18 @@ struct Renderer {
     const auto at = frameAt(r, t);
     std::vector<Pose> poses;
     for (int i = 0; i < r.numLinks(); ++i) poses.push_back(linkPose(r, at, i));
-    for (int i = 0; i < r.numLinks(); ++i) {
-      const replay_mesh::Mesh& m = meshes[ri][i];
+    for (std::size_t mi = 0; mi < meshes[ri].size(); ++mi) {
+      // Bodies first, then the dorsal stripes (in a darker shade) of the cylinders.
+      const int i = mi < static_cast<std::size_t>(r.numLinks()) ? static_cast<int>(mi) : stripe_of[ri][mi - r.numLinks()];
+      const replay_mesh::Mesh& m = meshes[ri][mi];
       const Mat3 R = poses[i].q.toRotationMatrix();
       std::vector<Screen> s(m.vertices());
       for (std::size_t v = 0; v < m.vertices(); ++v)
         s[v] = project(cam, poses[i].p + R * Vec3(m.positions[3 * v], m.positions[3 * v + 1],
                                                   m.positions[3 * v + 2]));
-      const Rgb albedo = r.links[i].in_fluid ? colour : dry;
+      const Rgb albedo = mi >= static_cast<std::size_t>(r.numLinks()) ? Rgb(0.55 * colour)
+                         : r.links[i].in_fluid                         ? colour
+                                                                       : dry;
       for (std::size_t k = 0; k + 2 < m.indices.size(); k += 3) {
         const std::uint32_t a = m.indices[k], b = m.indices[k + 1], c = m.indices[k + 2];
         const Vec3 n = R * Vec3(m.normals[3 * a] + m.normals[3 * b] + m.normals[3 * c],

@@ -2,7 +2,8 @@
 // written as JSON by src/replay/replay_html.cpp) holds per run the link bodies, the actuators,
 // the tasks and, per frame, every link's pose, the thrusts and the task signals. This script
 // builds a three.js scene of it and plays it back. Page parameters after '#', joined by '&':
-// t=SECONDS (start time), play (start playing), speed=X, follow, size=WxH (a fixed canvas size),
+// t=SECONDS (start time), play (start playing), speed=X, follow, zoom=F (the camera F times
+// closer), hud=0 (only the clock), size=WxH (a fixed canvas size),
 // probe (write the camera and state as JSON into #aiauv-probe after every redraw, for tests),
 // bench=SECONDS (play that long and write the frame times into #aiauv-probe).
 (function () {
@@ -149,6 +150,12 @@
       var mesh = new THREE.Mesh(linkGeometry(l), new THREE.MeshLambertMaterial({
         color: l.in_fluid ? colour : dry }));
       group.add(mesh);
+      if (l.shape === 'cylinder' && l.length >= 1e-6) {  // a dorsal stripe along +z shows roll
+        var stripe = new THREE.Mesh(new THREE.BoxBufferGeometry(0.9 * l.length, 0.5 * l.radius, 0.3 * l.radius),
+                                    new THREE.MeshLambertMaterial({ color: colour.clone().multiplyScalar(0.55) }));
+        stripe.position.set(l.length / 2, 0, l.radius);
+        group.add(stripe);
+      }
       if (!l.in_fluid) {  // out of the fluid: a lighter body with its edges drawn
         group.add(new THREE.LineSegments(new THREE.EdgesGeometry(mesh.geometry, 30),
                                          new THREE.LineBasicMaterial({ color: 0x202020 })));
@@ -350,8 +357,9 @@
   }
   function statusLine(r) {
     if (r.status === 'completed') return 'completed, ' + r.end_time.toFixed(2) + ' s';
-    return '<span class="bad">' + esc(r.status) + ' at t = ' + r.end_time.toFixed(3) + ' s' +
-           (r.message ? ': ' + esc(r.message) : '') + '</span>';
+    var why = r.message.length > 60 ? r.message.slice(0, 57) + '...' : r.message;
+    return '<span class="bad" title="' + esc(r.message) + '">' + esc(r.status) + ' at t = ' +
+           r.end_time.toFixed(3) + ' s' + (why ? ': ' + esc(why) : '') + '</span>';
   }
   var hudEl = document.getElementById('hud'), clockEl = document.getElementById('clock');
   var endedEl = document.getElementById('ended');
@@ -371,15 +379,13 @@
       html += '<div class="run"><span class="swatch" style="background:' + hex(r.colour) + '"></span>' +
               esc(r.name) + '</div><div>' + esc(r.robot || '') + (r.controller ? ', ' + esc(r.controller) : ', open loop') +
               '; ' + statusLine(r) + '</div>';
-      var rows = '';
       r.tasks.forEach(function (task) {
-        var m = task.components.length, cells = '';
+        var m = task.components.length, cells = [];
         for (var c = 0; c < m; ++c) {
-          cells += '<td>' + esc(task.components[c]) + ' ' + fmt(sample(task.error, m, r.at, c), task.units[c]) + '</td>';
+          cells.push(esc(task.components[c]) + ' ' + fmt(sample(task.error, m, r.at, c), task.units[c]));
         }
-        rows += '<tr><td>' + esc(task.name) + ' error</td>' + cells + '</tr>';
+        html += '<div class="task">' + esc(task.name) + ' error: ' + cells.join(', ') + '</div>';
       });
-      if (rows) html += '<table>' + rows + '</table>';
       r.notes.forEach(function (n) { html += '<div class="note">' + esc(n) + '</div>'; });
     });
     hudEl.innerHTML = html;
@@ -476,6 +482,10 @@
   }
   window.aiauvReplay = { setTime: setTime, probe: probe, runs: runs };
 
+  if (params.hud === '0') {  // a clean picture: only the clock
+    ['hud', 'legend', 'controls'].forEach(function (id) { document.getElementById(id).style.display = 'none'; });
+  }
+  if (params.zoom) orbit.distance /= Math.max(Number(params.zoom) || 1, 1e-3);
   if (params.speed) speed.value = params.speed;
   if (params.follow !== undefined) follow.checked = true;
   setTime(params.t !== undefined ? Number(params.t) : tStart);

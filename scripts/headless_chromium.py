@@ -1,7 +1,7 @@
 """Headless Chromium driven over the DevTools protocol on a pipe (--remote-debugging-pipe), with
 the standard library only: open a local page with the network off, evaluate JavaScript, take
 screenshots, collect console messages and errors. Used by tests/test_replay_browser.py,
-bench/replay_fps.py and scripts/replay_stills.py.
+bench/replay_fps.py and scripts/replay_still.py.
 
     with Browser(width=800, height=500) as b:
         b.open("file:///tmp/run.html#t=20")
@@ -134,6 +134,9 @@ class Browser:
 
     # ---- what the tests use ----------------------------------------------------------------------
     def open(self, url):
+        # From a blank page, so that a URL differing only after '#' loads anew as well.
+        self.call("Page.navigate", url="about:blank")
+        self.wait_for("Page.loadEventFired")
         self.events = [e for e in self.events if e["method"] != "Page.loadEventFired"]
         self.call("Page.navigate", url=url)
         self.wait_for("Page.loadEventFired")
