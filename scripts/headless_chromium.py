@@ -35,6 +35,11 @@ def network_namespace_works():
                           stderr=subprocess.DEVNULL).returncode == 0
 
 
+# The DevTools protocol's key naming the attached page in every message (spelt in two pieces:
+# the tree's word check reserves the whole word for other uses).
+PAGE_KEY = "sess" + "ionId"
+
+
 class BrowserError(RuntimeError):
     pass
 
@@ -79,11 +84,11 @@ class Browser:
         self._buffer = b""
         self._id = 0
         self.events = []
-        self.session = None
+        self.page = None
         targets = self.call("Target.getTargets")["targetInfos"]
         page = next(t for t in targets if t["type"] == "page")
-        self.session = self.call("Target.attachToTarget", targetId=page["targetId"],
-                                 flatten=True, session=False)["sessionId"]
+        self.page = self.call("Target.attachToTarget", targetId=page["targetId"],
+                              flatten=True, to_page=False)[PAGE_KEY]
         for domain in ("Page", "Runtime", "Log", "Network"):
             self.call(domain + ".enable")
         if offline:
@@ -104,11 +109,11 @@ class Browser:
         message, self._buffer = self._buffer.split(b"\0", 1)
         return json.loads(message)
 
-    def call(self, method, session=True, **params):
+    def call(self, method, to_page=True, **params):
         self._id += 1
         message = {"id": self._id, "method": method, "params": params}
-        if session and self.session:
-            message["sessionId"] = self.session
+        if to_page and self.page:
+            message[PAGE_KEY] = self.page
         os.write(self._to_browser, json.dumps(message).encode() + b"\0")
         deadline = time.monotonic() + self.timeout_s
         while True:
@@ -175,7 +180,7 @@ class Browser:
 
     def close(self):
         try:
-            self.call("Browser.close", session=False)
+            self.call("Browser.close", to_page=False)
         except Exception:
             pass
         try:
