@@ -45,7 +45,7 @@ struct PaperClosedLoop {
     };
     auto integrator = app::integratorRegistry()
                           .at(scenario.integrator.method)
-                          .make(scenario.integrator, std::move(rhs), loop->stateSize());
+                          .make(scenario.integrator, std::move(rhs), loop->stateSize(), l);
     // Stop (and restart) at the set-point steps, as the run loop does.
     std::vector<double> stops = control->eventTimes();
     stops.push_back(t_state_s);

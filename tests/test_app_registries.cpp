@@ -162,7 +162,7 @@ TEST_F(AppRegistries, EveryIntegratorBuildsFromYamlAndIntegrates) {
     const OdeRhs rhs = [](double, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> xd) {
       xd = -x;
     };
-    std::unique_ptr<Integrator> integrator = entry.make(sc.integrator, rhs, 1);
+    std::unique_ptr<Integrator> integrator = entry.make(sc.integrator, rhs, 1, nullptr);
     VecX x = VecX::Ones(1);
     integrator->reset(0.0, x);
     integrator->advanceTo(1.0, x);

@@ -7,7 +7,8 @@ namespace {
 
 void configureRk4(const io::YamlNode& /*section*/, IntegratorConfig& /*config*/) {}
 
-std::unique_ptr<Integrator> makeRk4(const IntegratorConfig& c, OdeRhs rhs, int size) {
+std::unique_ptr<Integrator> makeRk4(const IntegratorConfig& c, OdeRhs rhs, int size,
+                                    ClosedLoop* /*loop*/) {
   return makeRk4Integrator(std::move(rhs), size, c.step_s);
 }
 
@@ -26,7 +27,8 @@ void configureAdams(const io::YamlNode& /*section*/, IntegratorConfig& c) {
   c.cvode.method = CvodeMethod::kAdams;
 }
 
-std::unique_ptr<Integrator> makeCvode(const IntegratorConfig& c, OdeRhs rhs, int size) {
+std::unique_ptr<Integrator> makeCvode(const IntegratorConfig& c, OdeRhs rhs, int size,
+                                      ClosedLoop* /*loop*/) {
   return makeCvodeIntegrator(std::move(rhs), size, c.cvode);
 }
 
@@ -38,6 +40,25 @@ std::vector<std::pair<std::string, double>> cvodeAttributes(const IntegratorConf
           {"integrator_mean_step_window", static_cast<double>(c.cvode.mean_step_window)}};
 }
 
+// ---- sliding_mode (docs/integrators.md) -----------------------------------------------------
+
+void configureSlidingMode(const io::YamlNode& /*section*/, IntegratorConfig& c) {
+  c.sliding_mode.step_s = c.step_s;
+}
+
+std::unique_ptr<Integrator> makeSlidingMode(const IntegratorConfig& c, OdeRhs rhs, int size,
+                                            ClosedLoop* loop) {
+  SlidingModeSettings s = c.sliding_mode;
+  s.step_s = c.step_s;
+  return makeSlidingModeIntegrator(std::move(rhs), size, s, loop);
+}
+
+std::vector<std::pair<std::string, double>> slidingModeAttributes(const IntegratorConfig& c) {
+  return {{"integrator_step_s", c.step_s},
+          {"integrator_gain_interval_s", c.sliding_mode.gain_interval_s},
+          {"integrator_newton_tolerance", c.sliding_mode.newton_tolerance}};
+}
+
 }  // namespace
 
 const Registry<IntegratorEntry>& integratorRegistry() {
@@ -47,6 +68,8 @@ const Registry<IntegratorEntry>& integratorRegistry() {
                         {"cvode_bdf", false, 1e-6, &configureBdf, &makeCvode, &cvodeAttributes},
                         {"cvode_adams", false, 1e-6, &configureAdams, &makeCvode,
                          &cvodeAttributes},
+                        {"sliding_mode", true, 1e-9, &configureSlidingMode, &makeSlidingMode,
+                         &slidingModeAttributes},
                     });
   return registry;
 }

@@ -23,8 +23,9 @@ struct IntegratorEntry {
   double default_quaternion_tolerance = 0.0;
   /// Method-specific settings and checks after the section is read (errors at its keys).
   void (*configure)(const io::YamlNode& section, IntegratorConfig& config) = nullptr;
-  std::unique_ptr<Integrator> (*make)(const IntegratorConfig& config, OdeRhs rhs,
-                                      int size) = nullptr;
+  /// rhs is loop->rhs when loop is set (the runner); a method may use the loop's structure.
+  std::unique_ptr<Integrator> (*make)(const IntegratorConfig& config, OdeRhs rhs, int size,
+                                      ClosedLoop* loop) = nullptr;
   /// Root attributes of the output file describing the settings in use, in order.
   std::vector<std::pair<std::string, double>> (*attributes)(const IntegratorConfig& config) =
       nullptr;

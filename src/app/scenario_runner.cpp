@@ -33,7 +33,7 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, ClosedLoop
   OdeRhs rhs = [&loop](double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {
     loop.rhs(t, x, x_dot);
   };
-  return app::integratorRegistry().at(c.method).make(c, std::move(rhs), loop.stateSize());
+  return app::integratorRegistry().at(c.method).make(c, std::move(rhs), loop.stateSize(), &loop);
 }
 
 std::string readText(const std::string& path) {

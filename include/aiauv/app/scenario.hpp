@@ -12,14 +12,18 @@
 #include "aiauv/sim/divergence_guard.hpp"
 #include "aiauv/sim/integrator.hpp"
 #include "aiauv/sim/open_loop_control.hpp"
+#include "aiauv/sim/sliding_mode_integrator.hpp"
 
 namespace aiauv {
 
 struct IntegratorConfig {
-  /// A registered integrator (src/app/integrator_registry.cpp): rk4, cvode_bdf, cvode_adams.
+  /// A registered integrator (src/app/integrator_registry.cpp): rk4, cvode_bdf, cvode_adams,
+  /// sliding_mode.
   std::string method = "rk4";
-  double step_s = 1e-4;  ///< RK4 step (the paper's fixed step)
+  double step_s = 1e-4;  ///< the fixed step of rk4 and sliding_mode (the paper's for RK4)
   CvodeSettings cvode;   ///< CVODE tolerances and limits (method set from `method`)
+  /// sliding_mode's own settings (its step is step_s).
+  SlidingModeSettings sliding_mode;
   /// Base-quaternion renormalisation threshold; 0 = method default (1e-9 RK4, 1e-6 CVODE).
   double quaternion_tolerance = 0.0;
 };

@@ -1,0 +1,59 @@
+#pragma once
+// The generalised equation of one implicit (Moreau-type) step of a sliding-mode law,
+//
+//     s + W Psi(s)  contains  r,      Psi_i(s) = c_i Sgn(s) + a_i |s|^1/2 sgn(s) + b_i s,
+//
+// with Sgn the set-valued sign (Sgn(0) = [-1, 1]), c, a >= 0, b > 0 per component and W the
+// step's gain from the law's output to s (h/2 times M^-1 B A for the closed loop). Psi is the
+// subdifferential of a separable convex function, so its inverse is single-valued, monotone and
+// Lipschitz, and C1 when a > 0 (slope 0 on both sides of |mu| = c). The solver works on
+// mu = Psi(s): H(mu) = Psi^-1(mu) + W mu - r = 0 by Newton's method from the componentwise
+// resolvents, so that a sliding component comes out with s_i = 0 exactly and its multiplier
+// sigma_i = (mu_i - ...)/c_i in [-1, 1].
+#include <vector>
+
+#include "aiauv/math/types.hpp"
+
+namespace aiauv {
+
+/// The scalar law of one component.
+struct SetValuedLaw {
+  double c = 0.0;  ///< relay gain (>= 0)
+  double a = 0.0;  ///< gain of |s|^1/2 sgn(s) (>= 0)
+  double b = 0.0;  ///< linear gain (> 0 for the vector solver; >= 0 for the resolvent)
+};
+
+/// Psi^-1(mu) of one component (b > 0 or a > 0 beyond |mu| > c): 0 on |mu| <= c.
+double inverseSetValuedLaw(const SetValuedLaw& law, double mu);
+/// Its derivative (>= 0; 0 on |mu| <= c).
+double inverseSetValuedLawSlope(const SetValuedLaw& law, double mu);
+/// The exact solution s of the scalar s + w Psi(s) contains r (w >= 0), and mu = (r - s)/w
+/// (the law's value at s, a selection of Psi(s); 0 when w = 0).
+void resolveSetValuedLaw(const SetValuedLaw& law, double w, double r, double& s, double& mu);
+
+struct SetValuedStepResult {
+  int iterations = 0;
+  bool converged = false;
+  double residual = 0.0;  ///< max |H(mu)| at the end [units of s]
+};
+
+/// Solves s + W Psi(s) contains r for mu (mu holds the starting guess on entry, e.g. the
+/// previous step's) and s = Psi^-1(mu) (exactly 0 on the sliding components). Allocation-free
+/// once sized.
+class SetValuedStepSolver {
+ public:
+  explicit SetValuedStepSolver(int dim = 0);
+  void resize(int dim);
+  /// tolerance: on max |H| [units of s]; max_iterations of Newton.
+  SetValuedStepResult solve(const MatX& w, const std::vector<SetValuedLaw>& laws,
+                            const VecX& r, VecX& mu, VecX& s, double tolerance,
+                            int max_iterations);
+
+ private:
+  void residual(const MatX& w, const std::vector<SetValuedLaw>& laws, const VecX& r,
+                const VecX& mu, VecX& s, VecX& h) const;
+  MatX jac_;
+  VecX h_, dmu_, trial_mu_, trial_s_, trial_h_;
+};
+
+}  // namespace aiauv
