@@ -128,4 +128,80 @@ SetValuedStepResult SetValuedStepSolver::solve(const MatX& w,
   return out;
 }
 
+double fractionAbove(double a, double b, double alpha) {
+  auto above = [](double p, double q, double level) {  // measure of {p + th (q - p) > level}
+    const bool pa = p > level, qa = q > level;
+    if (pa && qa) return 1.0;
+    if (!pa && !qa) return 0.0;
+    const double th = (level - p) / (q - p);
+    return pa ? th : 1.0 - th;
+  };
+  return above(a, b, alpha) + above(-a, -b, alpha);
+}
+
+// The least authority of a component in the step equation [(m/s)/N per step]: a component
+// without any (the straight robot's roll) then reads an s at rounding level as s = 0 and
+// Sgn(0)'s selection near 0, instead of winding z up by sgn(s) of that rounding.
+constexpr double kMinAuthority = 1e-12;
+
+GstaImplicitStep::GstaImplicitStep(const GstaGains& gains, int dim)
+    : gains_(gains), dim_(dim), solver_(dim) {
+  rate_ = (gains_.omega1.array() * (0.5 * gains_.gamma1.array()).sqrt()).matrix();
+  psi0_ = tau0_ = r_ = mu_ = frac_ = VecX::Zero(dim);
+  w_ = MatX::Zero(dim, dim);
+  laws_.assign(static_cast<size_t>(dim), SetValuedLaw{});
+}
+
+void GstaImplicitStep::torque(const VecX& s, const Eigen::Ref<const VecX>& z,
+                              const Eigen::Ref<const VecX>& k1, VecX& tau) const {
+  for (int i = 0; i < dim_; ++i) tau[i] = z[i] - k1[i] * AdaptiveGsta::phi1(s[i], gains_.beta[i]);
+}
+
+GstaImplicitStep::Result GstaImplicitStep::step(double h, const MatX& g, const VecX& s_free,
+                                                const VecX& s0, const VecX& z0,
+                                                const VecX& k10, VecX& s1, VecX& z1,
+                                                VecX& k11, double tolerance,
+                                                int max_iterations) {
+  Result out;
+  torque(s0, z0, k10, tau0_);
+  for (int i = 0; i < dim_; ++i) {
+    const double beta = gains_.beta[i];
+    const double root = std::sqrt(std::abs(s0[i])) * signOf(s0[i]);
+    psi0_[i] = AdaptiveGsta::k2(k10[i], gains_.epsilon[i], gains_.lambda[i]) *
+               (1.5 * beta * root + beta * beta * s0[i]);
+  }
+  tau0_ += z0 - 0.5 * h * psi0_;
+  r_.noalias() = (0.5 * h) * (g * tau0_);
+  r_ += s_free;
+  w_ = (0.5 * h) * g;
+  w_.diagonal().array() += kMinAuthority;
+  // k1 at the step's end from the located part of the step above the dead band, starting
+  // from s+ = s; at most three solves while the parts change.
+  s1 = s0;
+  k11.resize(dim_);
+  for (int round = 0; round < 3; ++round) {
+    bool changed = false;
+    for (int i = 0; i < dim_; ++i) {
+      const double frac = fractionAbove(s0[i], s1[i], gains_.alpha_m[i]);
+      if (round == 0 || frac != frac_[i]) changed = true;
+      frac_[i] = frac;
+      k11[i] = k10[i] + rate_[i] * h * frac;
+      const double k2 = AdaptiveGsta::k2(k11[i], gains_.epsilon[i], gains_.lambda[i]);
+      const double beta = gains_.beta[i];
+      SetValuedLaw& law = laws_[static_cast<size_t>(i)];
+      law.c = 0.5 * h * k2;
+      law.a = k11[i] + 0.5 * h * k2 * 1.5 * beta;
+      law.b = k11[i] * beta + 0.5 * h * k2 * beta * beta;
+    }
+    if (!changed) break;
+    const SetValuedStepResult res = solver_.solve(w_, laws_, r_, mu_, s1, tolerance, max_iterations);
+    out.newton_iterations += res.iterations;
+    out.converged = out.converged && res.converged;
+  }
+  z1.resize(dim_);
+  for (int i = 0; i < dim_; ++i)
+    z1[i] = z0[i] - 0.5 * h * psi0_[i] - (mu_[i] - k11[i] * AdaptiveGsta::phi1(s1[i], gains_.beta[i]));
+  return out;
+}
+
 }  // namespace aiauv

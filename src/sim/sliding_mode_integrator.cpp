@@ -15,20 +15,6 @@
 namespace aiauv {
 namespace {
 
-double signedRoot(double s) { return std::sqrt(std::abs(s)) * (s > 0.0 ? 1.0 : (s < 0.0 ? -1.0 : 0.0)); }
-
-/// The part of [0, 1] in which |A + theta (B - A)| > alpha.
-double fractionAbove(double a, double b, double alpha) {
-  auto above = [](double p, double q, double level) {  // measure of {p + th (q - p) > level}
-    const bool pa = p > level, qa = q > level;
-    if (pa && qa) return 1.0;
-    if (!pa && !qa) return 0.0;
-    const double th = (level - p) / (q - p);
-    return pa ? th : 1.0 - th;
-  };
-  return above(a, b, alpha) + above(-a, -b, alpha);
-}
-
 class SlidingModeIntegrator final : public Integrator {
  public:
   SlidingModeIntegrator(OdeRhs rhs, int size, const SlidingModeSettings& settings,
@@ -86,16 +72,11 @@ class SlidingModeIntegrator final : public Integrator {
     n_plant_ = loop.plantStateSize();
     n_config_ = n_plant_ - nv_;
     law_ = n_plant_ + control->numStates() - gsta_->numStates();
-    n_kin_ = law_ - n_plant_;
     g_ = MatX::Zero(nv_, nv_);
-    w_ = MatX::Zero(nv_, nv_);
-    laws_.assign(static_cast<size_t>(nv_), SetValuedLaw{});
-    s0_ = sp_ = s1_ = mu_ = r_ = tau0_ = taup_ = a0_ = ap_ = zeta_r_ = psi0_ = VecX::Zero(nv_);
-    k1_ = k1_prev_ = frac_ = VecX::Zero(nv_);
+    s0_ = sp_ = s1_ = tau0_ = taup_ = a0_ = ap_ = zeta_r_ = s_free_ = z0_ = k10_ = z1_ = k11_ =
+        VecX::Zero(nv_);
     qdot_ = VecX::Zero(n_config_);
-    solver_.resize(nv_);
-    const GstaGains& g = gsta_->gains();
-    rate_ = (g.omega1.array() * (0.5 * g.gamma1.array()).sqrt()).matrix();
+    gsta_step_ = std::make_unique<GstaImplicitStep>(gsta_->gains(), nv_);
   }
 
   void eval(double t, const VecX& x, VecX& f) {
@@ -109,9 +90,7 @@ class SlidingModeIntegrator final : public Integrator {
 
   /// The law's torque (without g_hat, which stays in the drift) at s and the law state of x.
   void lawTorque(const VecX& s, const VecX& x, VecX& tau) const {
-    const GstaGains& g = gsta_->gains();
-    for (int i = 0; i < nv_; ++i)
-      tau[i] = x[law_ + i] - x[law_ + nv_ + i] * AdaptiveGsta::phi1(s[i], g.beta[i]);
+    gsta_step_->torque(s, x.segment(law_, nv_), x.segment(law_ + nv_, nv_), tau);
   }
 
   /// G = d zeta_dot / d tau at x, whose f = f_x: zeta_dot is affine in the law's z.
@@ -151,55 +130,23 @@ class SlidingModeIntegrator final : public Integrator {
     ap_ = fp_.segment(n_config_, nv_) - g_ * taup_;
     zeta_r_ = xp_.segment(n_config_, nv_) - sp_;
 
-    const GstaGains& gn = gsta_->gains();
-    const auto z0 = x0_.segment(law_, nv_);
-    const auto k10 = x0_.segment(law_ + nv_, nv_);
-    for (int i = 0; i < nv_; ++i) {
-      const double beta = gn.beta[i];
-      psi0_[i] = AdaptiveGsta::k2(k10[i], gn.epsilon[i], gn.lambda[i]) *
-                 (1.5 * beta * signedRoot(s0_[i]) + beta * beta * s0_[i]);
-    }
-    r_ = x0_.segment(n_config_, nv_) - zeta_r_ + 0.5 * h * (a0_ + ap_) +
-         (0.5 * h) * (g_ * (tau0_ + z0 - 0.5 * h * psi0_));
-    w_ = (0.5 * h) * g_;
-    // k1 at the step's end from the part of the step above the dead band; s_+ from the last
-    // solution (first: s), at most three rounds while the located fractions change.
-    s1_ = s0_;
-    for (int round = 0; round < 3; ++round) {
-      bool changed = false;
-      for (int i = 0; i < nv_; ++i) {
-        const double frac = fractionAbove(s0_[i], s1_[i], gn.alpha_m[i]);
-        if (round == 0 || frac != frac_[i]) changed = true;
-        frac_[i] = frac;
-        k1_[i] = k10[i] + rate_[i] * h * frac;
-        const double k2 = AdaptiveGsta::k2(k1_[i], gn.epsilon[i], gn.lambda[i]);
-        const double beta = gn.beta[i];
-        SetValuedLaw& law = laws_[static_cast<size_t>(i)];
-        law.c = 0.5 * h * k2;
-        law.a = k1_[i] + 0.5 * h * k2 * 1.5 * beta;
-        law.b = k1_[i] * beta + 0.5 * h * k2 * beta * beta;
-      }
-      if (!changed) break;
-      const SetValuedStepResult res =
-          solver_.solve(w_, laws_, r_, mu_, s1_, set_.newton_tolerance, set_.max_newton_iterations);
-      stats_.nonlinear_iterations += res.iterations;
-      if (!res.converged) ++stats_.nonlinear_convergence_failures;
-    }
-    // The new state.
-    auto x1 = x_;  // reuse storage: x_ := x0 + h/2 (f0 + fp) for the smooth states first
-    x1 = x0_ + (0.5 * h) * (f0_ + fp_);
-    auto zeta1 = x1.segment(n_config_, nv_);
+    s_free_ = x0_.segment(n_config_, nv_) - zeta_r_ + 0.5 * h * (a0_ + ap_);
+    z0_ = x0_.segment(law_, nv_);
+    k10_ = x0_.segment(law_ + nv_, nv_);
+    const GstaImplicitStep::Result res = gsta_step_->step(
+        h, g_, s_free_, s0_, z0_, k10_, s1_, z1_, k11_, set_.newton_tolerance,
+        set_.max_newton_iterations);
+    stats_.nonlinear_iterations += res.newton_iterations;
+    if (!res.converged) ++stats_.nonlinear_convergence_failures;
+    // The new state: the smooth states (filters) by the trapezoidal rule, then the rest.
+    x_ = x0_ + (0.5 * h) * (f0_ + fp_);
+    auto zeta1 = x_.segment(n_config_, nv_);
     zeta1 = zeta_r_ + s1_;
     // Configuration: trapezoidal with the new velocity at the predicted configuration.
     configurationRate(loop_->plant(), xp_.head(n_plant_), zeta1, qdot_);
-    x1.head(n_config_) = x0_.head(n_config_) + (0.5 * h) * (f0_.head(n_config_) + qdot_);
-    for (int i = 0; i < nv_; ++i) {
-      const double phi1 = AdaptiveGsta::phi1(s1_[i], gn.beta[i]);
-      x1[law_ + i] = z0[i] - 0.5 * h * psi0_[i] - (mu_[i] - k1_[i] * phi1);
-      x1[law_ + nv_ + i] = k1_[i];
-    }
-    (void)n_kin_;
-    x_ = x1;
+    x_.head(n_config_) = x0_.head(n_config_) + (0.5 * h) * (f0_.head(n_config_) + qdot_);
+    x_.segment(law_, nv_) = z1_;
+    x_.segment(law_ + nv_, nv_) = k11_;
     ++stats_.steps;
     stats_.last_step_s = h;
     if (!x_.allFinite()) throw IntegrationError("state became non-finite", t + h);
@@ -225,14 +172,12 @@ class SlidingModeIntegrator final : public Integrator {
   const AdaptiveGsta* gsta_ = nullptr;
   ClosedLoop* loop_ = nullptr;
   DynamicControl* control_ = nullptr;
-  int nv_ = 0, n_plant_ = 0, n_config_ = 0, law_ = 0, n_kin_ = 0;
-  MatX g_, w_;
+  int nv_ = 0, n_plant_ = 0, n_config_ = 0, law_ = 0;
+  MatX g_;
   bool have_gain_ = false;
   double gain_time_ = 0.0;
-  std::vector<SetValuedLaw> laws_;
-  SetValuedStepSolver solver_;
-  VecX s0_, sp_, s1_, mu_, r_, tau0_, taup_, a0_, ap_, zeta_r_, psi0_, k1_, k1_prev_, frac_,
-      qdot_, rate_;
+  std::unique_ptr<GstaImplicitStep> gsta_step_;
+  VecX s0_, sp_, s1_, tau0_, taup_, a0_, ap_, zeta_r_, s_free_, z0_, k10_, z1_, k11_, qdot_;
 };
 
 }  // namespace

@@ -12,6 +12,7 @@
 // sigma_i = (mu_i - ...)/c_i in [-1, 1].
 #include <vector>
 
+#include "aiauv/control/velocity_controllers.hpp"
 #include "aiauv/math/types.hpp"
 
 namespace aiauv {
@@ -55,5 +56,43 @@ class SetValuedStepSolver {
   MatX jac_;
   VecX h_, dmu_, trial_mu_, trial_s_, trial_h_;
 };
+
+/// One step of the exact adaptive GSTA (eqs. 27-28, 35) on a loop whose s moves as
+/// ds/dt = (drift) + G tau, G = d s_dot / d tau (M^-1 B A for the closed loop):
+///     s+ = s_free + h/2 G (tau + tau+),      tau = z - k1 phi1(s),
+///     z+ = z - h/2 k2 psi(s) - h/2 k2 psi(s+) - h k2 Sgn(s+) / 2,  psi(s) = 3/2 beta |s|^1/2 sgn(s) + beta^2 s,
+/// s_free = s + the drift's trapezoidal increment (the caller's). The trapezoidal rule on all but
+/// sgn, which is implicit Euler: exact while sgn keeps its value, and a sliding component stays at
+/// s = 0 exactly. k1 grows at omega1 sqrt(gamma1 / 2) over the part of the step in which
+/// |s_i| > alpha_m on the line from s to s+ (located, re-solved while that part changes).
+class GstaImplicitStep {
+ public:
+  GstaImplicitStep(const GstaGains& gains, int dim);
+  struct Result {
+    int newton_iterations = 0;
+    bool converged = true;
+  };
+  Result step(double h, const MatX& g, const VecX& s_free, const VecX& s0, const VecX& z0,
+              const VecX& k10, VecX& s1, VecX& z1, VecX& k11, double tolerance,
+              int max_iterations);
+  /// The law's tau (without g_hat) at s for the states z, k1.
+  void torque(const VecX& s, const Eigen::Ref<const VecX>& z, const Eigen::Ref<const VecX>& k1,
+              VecX& tau) const;
+  /// Of the last step: per component the part of it in which |s_i| > alpha_m.
+  const VecX& adaptingFraction() const { return frac_; }
+  /// Of the last step: mu = the implicit law value (the multiplier of Sgn is in it).
+  const VecX& multiplier() const { return mu_; }
+
+ private:
+  GstaGains gains_;
+  int dim_;
+  VecX rate_, psi0_, tau0_, r_, mu_, frac_;
+  MatX w_;
+  std::vector<SetValuedLaw> laws_;
+  SetValuedStepSolver solver_;
+};
+
+/// The part of [0, 1] in which |a + theta (b - a)| > alpha (alpha >= 0).
+double fractionAbove(double a, double b, double alpha);
 
 }  // namespace aiauv
