@@ -1,0 +1,191 @@
+#include "aiauv/sim/sliding_mode_integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "aiauv/control/dynamic_control.hpp"
+#include "aiauv/control/velocity_controllers.hpp"
+#include "aiauv/dynamics/forward_dynamics.hpp"
+#include "aiauv/dynamics/plant_state.hpp"
+#include "aiauv/sim/closed_loop.hpp"
+#include "aiauv/sim/set_valued_step.hpp"
+
+namespace aiauv {
+namespace {
+
+class SlidingModeIntegrator final : public Integrator {
+ public:
+  SlidingModeIntegrator(OdeRhs rhs, int size, const SlidingModeSettings& settings,
+                        ClosedLoop* loop)
+      : rhs_(std::move(rhs)), set_(settings), n_(size) {
+    if (!(set_.step_s > 0.0)) throw std::invalid_argument("the step must be positive");
+    if (!(set_.gain_interval_s > 0.0))
+      throw std::invalid_argument("gain_interval_s must be positive");
+    x_ = x0_ = xp_ = f0_ = fp_ = xg_ = fg_ = VecX::Zero(n_);
+    if (loop != nullptr) bind(*loop);
+  }
+
+  void reset(double t0, const VecX& x0) override {
+    t_ = t0;
+    x_ = x0;
+    if (started_) ++stats_.reinitialisations;
+    started_ = true;
+  }
+
+  void advanceTo(double t_end, VecX& x) override {
+    const double t0 = t_;
+    const double span = t_end - t0;
+    const long n_full = static_cast<long>(std::floor(span / set_.step_s * (1.0 + 1e-12)));
+    for (long k = 0; k < n_full; ++k) {
+      if ((k & 255) == 255 && interruptRequested()) throw IntegrationInterrupted();
+      step(t0 + static_cast<double>(k) * set_.step_s, set_.step_s);
+    }
+    const double t_grid = t0 + static_cast<double>(n_full) * set_.step_s;
+    const double rest = t_end - t_grid;
+    if (rest > 1e-12 * std::max(1.0, std::abs(t_end))) step(t_grid, rest);
+    t_ = t_end;
+    x = x_;
+  }
+
+  double time() const override { return t_; }
+  const IntegratorStats& stats() const override { return stats_; }
+  std::string name() const override { return "sliding_mode"; }
+
+ private:
+  void bind(ClosedLoop& loop) {
+    auto* control = dynamic_cast<DynamicControl*>(&loop.control());
+    if (control == nullptr) return;
+    gsta_ = dynamic_cast<const AdaptiveGsta*>(&control->law());
+    if (gsta_ == nullptr || gsta_->gains().sign != GstaSign::kExact) {
+      gsta_ = nullptr;
+      return;
+    }
+    if (loop.stateSize() != loop.plantStateSize() + control->numStates() || loop.sampled()) {
+      gsta_ = nullptr;  // thrust lags or sampled control: not this method's structure
+      return;
+    }
+    loop_ = &loop;
+    control_ = control;
+    nv_ = loop.plant().numVelocities();
+    n_plant_ = loop.plantStateSize();
+    n_config_ = n_plant_ - nv_;
+    law_ = n_plant_ + control->numStates() - gsta_->numStates();
+    g_ = MatX::Zero(nv_, nv_);
+    s0_ = sp_ = s1_ = tau0_ = taup_ = a0_ = ap_ = zeta_r_ = s_free_ = z0_ = k10_ = z1_ = k11_ =
+        VecX::Zero(nv_);
+    qdot_ = VecX::Zero(n_config_);
+    gsta_step_ = std::make_unique<GstaImplicitStep>(gsta_->gains(), nv_);
+  }
+
+  void eval(double t, const VecX& x, VecX& f) {
+    try {
+      rhs_(t, x, f);
+    } catch (const NumericalError& e) {
+      throw IntegrationError(e.what(), t);
+    }
+    ++stats_.rhs_evaluations;
+  }
+
+  /// The law's torque (without g_hat, which stays in the drift) at s and the law state of x.
+  void lawTorque(const VecX& s, const VecX& x, VecX& tau) const {
+    gsta_step_->torque(s, x.segment(law_, nv_), x.segment(law_ + nv_, nv_), tau);
+  }
+
+  /// G = d zeta_dot / d tau at x, whose f = f_x: zeta_dot is affine in the law's z.
+  void formGain(double t, const VecX& x, const VecX& f_x) {
+    constexpr double kDelta = 1e-3;  // [N, N m]; exact up to rounding (affine)
+    for (int j = 0; j < nv_; ++j) {
+      xg_ = x;
+      xg_[law_ + j] += kDelta;
+      eval(t, xg_, fg_);
+      g_.col(j) = (fg_.segment(n_config_, nv_) - f_x.segment(n_config_, nv_)) / kDelta;
+    }
+    ++stats_.jacobian_evaluations;
+    gain_time_ = t;
+    have_gain_ = true;
+  }
+
+  void step(double t, double h) {
+    x0_ = x_;
+    eval(t, x0_, f0_);
+    if (!gsta_) {
+      heun(t, h);
+      return;
+    }
+    s0_ = *control_->slidingVariable();
+    if (!have_gain_ || t - gain_time_ >= set_.gain_interval_s || t < gain_time_) {
+      formGain(t, x0_, f0_);
+      eval(t, x0_, f0_);  // leaves the control system at x0 again
+      s0_ = *control_->slidingVariable();
+    }
+    lawTorque(s0_, x0_, tau0_);
+    a0_ = f0_.segment(n_config_, nv_) - g_ * tau0_;
+    // The prediction: explicit Euler; only its configuration, filter states and drift are used.
+    xp_ = x0_ + h * f0_;
+    eval(t + h, xp_, fp_);
+    sp_ = *control_->slidingVariable();
+    lawTorque(sp_, xp_, taup_);
+    ap_ = fp_.segment(n_config_, nv_) - g_ * taup_;
+    zeta_r_ = xp_.segment(n_config_, nv_) - sp_;
+
+    s_free_ = x0_.segment(n_config_, nv_) - zeta_r_ + 0.5 * h * (a0_ + ap_);
+    z0_ = x0_.segment(law_, nv_);
+    k10_ = x0_.segment(law_ + nv_, nv_);
+    const GstaImplicitStep::Result res = gsta_step_->step(
+        h, g_, s_free_, s0_, z0_, k10_, s1_, z1_, k11_, set_.newton_tolerance,
+        set_.max_newton_iterations);
+    stats_.nonlinear_iterations += res.newton_iterations;
+    if (!res.converged) ++stats_.nonlinear_convergence_failures;
+    // The new state: the smooth states (filters) by the trapezoidal rule, then the rest.
+    x_ = x0_ + (0.5 * h) * (f0_ + fp_);
+    auto zeta1 = x_.segment(n_config_, nv_);
+    zeta1 = zeta_r_ + s1_;
+    // Configuration: trapezoidal with the new velocity at the predicted configuration.
+    configurationRate(loop_->plant(), xp_.head(n_plant_), zeta1, qdot_);
+    x_.head(n_config_) = x0_.head(n_config_) + (0.5 * h) * (f0_.head(n_config_) + qdot_);
+    x_.segment(law_, nv_) = z1_;
+    x_.segment(law_ + nv_, nv_) = k11_;
+    ++stats_.steps;
+    stats_.last_step_s = h;
+    if (!x_.allFinite()) throw IntegrationError("state became non-finite", t + h);
+  }
+
+  void heun(double t, double h) {
+    xp_ = x0_ + h * f0_;
+    eval(t + h, xp_, fp_);
+    x_ = x0_ + (0.5 * h) * (f0_ + fp_);
+    ++stats_.steps;
+    stats_.last_step_s = h;
+    if (!x_.allFinite()) throw IntegrationError("state became non-finite", t + h);
+  }
+
+  OdeRhs rhs_;
+  SlidingModeSettings set_;
+  int n_;
+  double t_ = 0.0;
+  bool started_ = false;
+  IntegratorStats stats_;
+  VecX x_, x0_, xp_, f0_, fp_, xg_, fg_;
+  // The GSTA structure (null: Heun).
+  const AdaptiveGsta* gsta_ = nullptr;
+  ClosedLoop* loop_ = nullptr;
+  DynamicControl* control_ = nullptr;
+  int nv_ = 0, n_plant_ = 0, n_config_ = 0, law_ = 0;
+  MatX g_;
+  bool have_gain_ = false;
+  double gain_time_ = 0.0;
+  std::unique_ptr<GstaImplicitStep> gsta_step_;
+  VecX s0_, sp_, s1_, tau0_, taup_, a0_, ap_, zeta_r_, s_free_, z0_, k10_, z1_, k11_, qdot_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> makeSlidingModeIntegrator(OdeRhs rhs, int size,
+                                                      const SlidingModeSettings& settings,
+                                                      ClosedLoop* loop) {
+  return std::make_unique<SlidingModeIntegrator>(std::move(rhs), size, settings, loop);
+}
+
+}  // namespace aiauv
