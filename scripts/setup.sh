@@ -7,13 +7,15 @@
 # Environment: AIAUV_SKIP_APT=1 skips the package step (e.g. on a machine you do not own).
 set -euo pipefail
 
+# munge and slurm-wlm: tests/slurm/real_slurm_test.sh starts its own private munged, slurmctld
+# and slurmd (the packages' system services are not used).
 packages=(
   g++ make cmake git pkg-config ca-certificates
   libeigen3-dev libsundials-dev libyaml-cpp-dev libhdf5-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-yaml
   python3-dev pybind11-dev python3-pytest
-  parallel
+  parallel munge slurm-wlm
 )
 
 root_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -148,6 +148,15 @@ add_test(NAME reproduce_paper_script
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 aiauv_test_timeout(reproduce_paper_script 300)
 
+# A study through scripts/slurm_sweep.sbatch on a real single-node Slurm that the test starts and
+# stops itself (tests/slurm/real_slurm_test.sh, docs/sweeps.md): sbatch --wait --array, scancel of
+# a task mid-case, resubmission, --collect against a --jobs 2 run. Needs root and the packages
+# munge and slurm-wlm (scripts/setup.sh); skipped (77) otherwise.
+add_test(NAME real_slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/real_slurm_test.sh $<TARGET_FILE:aiauv-sim>)
+set_tests_properties(real_slurm PROPERTIES SKIP_RETURN_CODE 77)
+aiauv_test_timeout(real_slurm 300)
+
 # The layering rule (cmake/check_layers.cmake, also run on every build): on the real tree it must
 # pass; on tests/layering/fixture, with one planted upward include among allowed ones, it must
 # report exactly that include (proof that the check can fail).
