@@ -16,13 +16,20 @@ option(AIAUV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instru
 option(AIAUV_NATIVE "Optimise for the build machine (-march=native); off keeps binaries portable across cluster nodes" OFF)
 option(AIAUV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
+# Optimisation and debug information of the sanitizer build. -O1 with line tables only (-g1:
+# file and line in every report) compiles about three times faster than -O3 -g, whose full debug
+# information of the instrumented, inlined Eigen code dominates the build (docs/reliability.md,
+# "Sanitizers"); -O1 is also the level the sanitizers' documentation recommends.
+set(AIAUV_SANITIZE_OPT_FLAGS "-O1 -g1" CACHE STRING
+    "Optimisation and debug-info flags of the AIAUV_SANITIZE build (they override the build type's -O)")
 if(AIAUV_SANITIZE)
   # Every target, the tests included: a sanitizer runtime needs the whole binary instrumented.
   # UB aborts at the first report so that a test fails instead of printing and passing.
   # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (<regex>'s std::function)
   # when sanitizers instrument it; -Werror would turn them into errors.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g -Wno-maybe-uninitialized)
+  separate_arguments(_aiauv_sanitize_opt UNIX_COMMAND "${AIAUV_SANITIZE_OPT_FLAGS}")
+  add_compile_options(${_aiauv_sanitize_opt} -fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -59,7 +59,9 @@ target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_TEST_FAULTY_PLUGIN_ALIGN32="$<TARGET_FILE:aiauv_test_faulty_plugin_align32>"
   AIAUV_TEST_NO_ENTRY_POINT="$<TARGET_FILE:aiauv_test_no_entry_point>"
   AIAUV_TEST_JOINT_TASK_PLUGIN="$<TARGET_FILE:aiauv_test_joint_task_plugin>")
-gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# Labelled "unit": the set scripts/sanitize.sh --unit (and so .ci/run) runs under the sanitizers.
+gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS unit)
 
 # The figure script (scripts/plot_run.py) on a short run: Debian's python3 with h5py, numpy and
 # matplotlib (scripts/setup.sh installs them); skipped (77) where they are missing.
