@@ -17,7 +17,7 @@ option(AIAUV_NATIVE "Optimise for the build machine (-march=native); off keeps b
 option(AIAUV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
 # Optimisation and debug information of the sanitizer build. -O1 with line tables only (-g1:
-# file and line in every report) compiles about three times faster than -O3 -g, whose full debug
+# file and line in every report) compiles two to four times faster than -O3 -g, whose full debug
 # information of the instrumented, inlined Eigen code dominates the build (docs/reliability.md,
 # "Sanitizers"); -O1 is also the level the sanitizers' documentation recommends.
 set(AIAUV_SANITIZE_OPT_FLAGS "-O1 -g1" CACHE STRING

@@ -21,9 +21,9 @@ if [ "${1:-}" = --unit ]; then
   shift
 fi
 
-# The optimisation level is AIAUV_SANITIZE_OPT_FLAGS (CMakeLists.txt, default -O1 -g1); it does
-# not change floating-point results (no reassociation without -ffast-math, no FMA without -march),
-# so the paper regressions hold against the references of the -O3 Release build.
+# The optimisation level is AIAUV_SANITIZE_OPT_FLAGS (CMakeLists.txt, default -O1 -g1): without
+# -ffast-math and -march it should not change floating-point results, so the paper regressions
+# are compared with the references of the -O3 Release build as they are.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DAIAUV_SANITIZE=ON \
   -DAIAUV_BUILD_BENCHMARKS=OFF >/dev/null
 if [ $unit = 1 ]; then
