@@ -59,7 +59,9 @@ target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_TEST_FAULTY_PLUGIN_ALIGN32="$<TARGET_FILE:aiauv_test_faulty_plugin_align32>"
   AIAUV_TEST_NO_ENTRY_POINT="$<TARGET_FILE:aiauv_test_no_entry_point>"
   AIAUV_TEST_JOINT_TASK_PLUGIN="$<TARGET_FILE:aiauv_test_joint_task_plugin>")
-gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# Labelled "unit": the set scripts/sanitize.sh --unit (and so .ci/run) runs under the sanitizers.
+gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS unit)
 
 # The figure script (scripts/plot_run.py) on a short run: Debian's python3 with h5py, numpy and
 # matplotlib (scripts/setup.sh installs them); skipped (77) where they are missing.
@@ -175,6 +177,14 @@ add_test(NAME replay_files
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(replay_files PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(replay_files 600)
+# A study through scripts/slurm_sweep.sbatch on a real single-node Slurm that the test starts and
+# stops itself (tests/slurm/real_slurm_test.sh, docs/sweeps.md): sbatch --wait --array, scancel of
+# a task mid-case, resubmission, --collect against a --jobs 2 run. Needs root and the packages
+# munge and slurm-wlm (scripts/setup.sh); skipped (77) otherwise.
+add_test(NAME real_slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/real_slurm_test.sh $<TARGET_FILE:aiauv-sim>)
+set_tests_properties(real_slurm PROPERTIES SKIP_RETURN_CODE 77)
+aiauv_test_timeout(real_slurm 300)
 
 # The layering rule (cmake/check_layers.cmake, also run on every build): on the real tree it must
 # pass; on tests/layering/fixture, with one planted upward include among allowed ones, it must
