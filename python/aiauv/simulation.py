@@ -174,7 +174,13 @@ def run(scenario, set=None, output=None, velocity_law=None, label=None, progress
     else:
         path = os.fspath(output)
     try:
-        stats = _core.run(scenario, law, path, label or "", progress, command)
+        try:
+            stats = _core.run(scenario, law, path, label or "", progress, command)
+        except BaseException as e:
+            if temporary is not None and hasattr(e, "add_note"):
+                e.add_note("aiauv.run: that file was temporary and is removed; give output= "
+                           "to keep it")
+            raise
         result = read_run(path)
     finally:
         if temporary is not None:
