@@ -4,10 +4,12 @@
 // z = -d, second order where smooth) and the adaptation switch at a known time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
 
+#include "aiauv/control/velocity_controllers.hpp"
 #include "aiauv/sim/set_valued_step.hpp"
 
 namespace aiauv::test {
@@ -195,6 +197,62 @@ TEST(GstaImplicitStep, AdaptationSwitchIsLocatedOnTheStep) {
     const double expected = 1.5 + std::sqrt(0.018) + (run.t.back() - std::sqrt(0.022));
     EXPECT_NEAR(run.k1.back(), expected, 1.2 * h * h) << h;
   }
+}
+
+// The paper's base gains (beta 80, lambda 0.1, k1 0.4) on a component of little authority
+// (g = 0.02, like the base surge): its lightly damped mode keeps s oscillating through 0 (25
+// crossings in 20 s) instead of sliding. Implicit Euler on sgn at a crossing costs a z error
+// of up to h k2, always on the same side of the crossing, which makes the scheme first order
+// (max |s - s_fine| 1.1e-5, 6.5e-6, 3.0e-6 at the three steps); with the relay's mean over the
+// chord at the located crossing it is second order (6.5e-6, 1.7e-6, 4.1e-7).
+TEST(GstaImplicitStep, CrossingsOfZeroAreLocatedOnTheStep) {
+  GstaGains gains;
+  gains.beta = VecX::Constant(1, 80.0);
+  gains.epsilon = VecX::Constant(1, 1e-5);
+  gains.lambda = VecX::Constant(1, 0.1);
+  gains.gamma1 = VecX::Constant(1, 1.0);
+  gains.omega1 = VecX::Constant(1, 1.0);
+  gains.alpha_m = VecX::Constant(1, 1.0);  // no adaptation here
+  gains.k1_0 = VecX::Constant(1, 0.4);
+  auto d = [](double t) { return 3e-3 * std::sin(4.0 * t); };
+  const double t_end = 20.0;
+  const long n_fine = 160000;
+  const ScalarRun fine = runScalar(gains, 0.02, d, 0.0, t_end / static_cast<double>(n_fine), t_end);
+  int crossings = 0;
+  for (size_t k = 1; k < fine.s.size(); ++k)
+    crossings += fine.s[k] * fine.s[k - 1] < 0.0;
+  ASSERT_GE(crossings, 20);
+  std::vector<double> err;
+  for (long n : {2000L, 4000L, 8000L}) {
+    const ScalarRun r = runScalar(gains, 0.02, d, 0.0, t_end / static_cast<double>(n), t_end);
+    double worst = 0.0;
+    for (size_t k = 0; k < r.s.size(); ++k)
+      worst = std::max(worst, std::abs(r.s[k] - fine.s[k * static_cast<size_t>(n_fine / n)]));
+    err.push_back(worst);
+  }
+  for (size_t i = 1; i < err.size(); ++i) {
+    const double order = std::log2(err[i - 1] / err[i]);
+    EXPECT_GT(order, 1.6) << err[i - 1] << " -> " << err[i];
+  }
+  EXPECT_LT(err.back(), 1e-6);
+}
+
+// A component the law cannot move (g = 0) with s = 0 at rest (the straight robot's base roll):
+// the inclusion leaves Sgn(0) free, and the step takes the law's sgn(0) = +1, so z integrates
+// -k2 / 2 as the law evaluated on that motion does (an s within the tolerance reads as 0).
+TEST(GstaImplicitStep, UnactuatedComponentFollowsTheLawsSignAtZero) {
+  const GstaGains gains = scalarGains();
+  const double k2 = AdaptiveGsta::k2(gains.k1_0[0], gains.epsilon[0], gains.lambda[0]);
+  for (double s0 : {0.0, 1e-16, -1e-16}) {
+    const ScalarRun run = runScalar(
+        gains, 0.0, [](double) { return 0.0; }, s0, 0.01, 2.0);
+    EXPECT_EQ(run.s.back(), s0);
+    EXPECT_NEAR(run.z.back(), -0.5 * k2 * 2.0, 1e-6) << s0;  // the root term: 2.4e-7
+  }
+  // Clearly negative: the law's sgn is -1.
+  const ScalarRun neg = runScalar(
+      gains, 0.0, [](double) { return 0.0; }, -1e-9, 0.01, 2.0);
+  EXPECT_GT(neg.z.back(), 0.5 * k2 * 2.0);
 }
 
 }  // namespace

@@ -56,6 +56,7 @@ SetValuedStepSolver::SetValuedStepSolver(int dim) { resize(dim); }
 
 void SetValuedStepSolver::resize(int dim) {
   jac_.setZero(dim, dim);
+  lu_ = Eigen::PartialPivLU<MatX>(dim);
   h_.setZero(dim);
   dmu_.setZero(dim);
   trial_mu_.setZero(dim);
@@ -104,7 +105,8 @@ SetValuedStepResult SetValuedStepSolver::solve(const MatX& w,
     jac_ = w;
     for (Eigen::Index i = 0; i < n; ++i)
       jac_(i, i) += std::max(inverseSetValuedLawSlope(laws[static_cast<size_t>(i)], mu[i]), floor);
-    dmu_ = jac_.partialPivLu().solve(h_);
+    lu_.compute(jac_);
+    dmu_ = lu_.solve(h_);
     double step = 1.0;
     bool accepted = false;
     for (int k = 0; k < 30; ++k) {
@@ -128,6 +130,11 @@ SetValuedStepResult SetValuedStepSolver::solve(const MatX& w,
   return out;
 }
 
+double crossingRelay(double s0, double s1) {
+  if (!(s0 * s1 < 0.0)) return kSetValued;
+  return (std::abs(s1) - std::abs(s0)) / (s1 - s0);
+}
+
 double fractionAbove(double a, double b, double alpha) {
   auto above = [](double p, double q, double level) {  // measure of {p + th (q - p) > level}
     const bool pa = p > level, qa = q > level;
@@ -147,7 +154,8 @@ constexpr double kMinAuthority = 1e-12;
 GstaImplicitStep::GstaImplicitStep(const GstaGains& gains, int dim)
     : gains_(gains), dim_(dim), solver_(dim) {
   rate_ = (gains_.omega1.array() * (0.5 * gains_.gamma1.array()).sqrt()).matrix();
-  psi0_ = tau0_ = r_ = mu_ = frac_ = VecX::Zero(dim);
+  psi0_ = tau0_ = r_ = mu_ = frac_ = relay_ = fixed_ = r_fixed_ = VecX::Zero(dim);
+  unactuated_.assign(static_cast<size_t>(dim), false);
   w_ = MatX::Zero(dim, dim);
   laws_.assign(static_cast<size_t>(dim), SetValuedLaw{});
 }
@@ -175,32 +183,71 @@ GstaImplicitStep::Result GstaImplicitStep::step(double h, const MatX& g, const V
   r_ += s_free;
   w_ = (0.5 * h) * g;
   w_.diagonal().array() += kMinAuthority;
+  // A component that the law cannot move (authority in W below the least authority: the
+  // straight robot's base roll) leaves the inclusion's selection of Sgn(0) free; it takes the
+  // law's own sgn, with sgn(0) = +1 and an s within the step equation's tolerance read as 0.
+  for (int i = 0; i < dim_; ++i) {
+    const double authority =
+        std::max(g.row(i).cwiseAbs().maxCoeff(), g.col(i).cwiseAbs().maxCoeff());
+    unactuated_[static_cast<size_t>(i)] = 0.5 * h * authority <= kMinAuthority;
+  }
+  auto lawSign = [tolerance](double s) { return std::abs(s) <= tolerance ? 1.0 : signPlus(s); };
   // k1 at the step's end from the located part of the step above the dead band, starting
-  // from s+ = s; at most three solves while the parts change.
+  // from s+ = s; on a component whose s crosses 0 inside the step (s and s+ of opposite signs:
+  // not sliding), the relay's mean over the step at the located crossing instead of Sgn(s+).
+  // At most kRounds solves while either changes.
   s1 = s0;
   k11.resize(dim_);
-  for (int round = 0; round < 3; ++round) {
-    bool changed = false;
+  for (int round = 0; round < kRounds; ++round) {
+    bool changed = round == 0;
     for (int i = 0; i < dim_; ++i) {
       const double frac = fractionAbove(s0[i], s1[i], gains_.alpha_m[i]);
-      if (round == 0 || frac != frac_[i]) changed = true;
+      if (frac != frac_[i]) changed = true;
       frac_[i] = frac;
-      k11[i] = k10[i] + rate_[i] * h * frac;
+      double relay = round == 0 ? kSetValued : crossingRelay(s0[i], s1[i]);
+      if (unactuated_[static_cast<size_t>(i)]) {
+        const double a = std::abs(s0[i]) <= tolerance ? 0.0 : s0[i];
+        const double b = round == 0 ? r_[i] : (std::abs(s1[i]) <= tolerance ? 0.0 : s1[i]);
+        relay = round == 0 || !(a * b < 0.0) ? lawSign(b) : crossingRelay(a, b);
+      }
+      if (!(relay == relay_[i] || (std::isnan(relay) && std::isnan(relay_[i])))) changed = true;
+      relay_[i] = relay;
+    }
+    if (!changed) break;
+    for (int i = 0; i < dim_; ++i) {
+      k11[i] = k10[i] + rate_[i] * h * frac_[i];
       const double k2 = AdaptiveGsta::k2(k11[i], gains_.epsilon[i], gains_.lambda[i]);
       const double beta = gains_.beta[i];
       SetValuedLaw& law = laws_[static_cast<size_t>(i)];
-      law.c = 0.5 * h * k2;
+      const double relay_gain = 0.5 * h * k2;
+      const bool set_valued = std::isnan(relay_[i]);
+      law.c = set_valued ? relay_gain : 0.0;
       law.a = k11[i] + 0.5 * h * k2 * 1.5 * beta;
       law.b = k11[i] * beta + 0.5 * h * k2 * beta * beta;
+      fixed_[i] = set_valued ? 0.0 : relay_gain * relay_[i];
     }
-    if (!changed) break;
-    const SetValuedStepResult res = solver_.solve(w_, laws_, r_, mu_, s1, tolerance, max_iterations);
+    // A relay of known value is a known part of mu: mu = fixed + (the rest of the law).
+    r_fixed_ = r_;
+    r_fixed_.noalias() -= w_ * fixed_;
+    mu_ -= fixed_;
+    const SetValuedStepResult res =
+        solver_.solve(w_, laws_, r_fixed_, mu_, s1, tolerance, max_iterations);
+    mu_ += fixed_;
+    // Without authority s+ is the drift's and the law is explicit in it (mu from the solve
+    // would be (r - s) / w, rounding divided by the least authority).
+    for (int i = 0; i < dim_; ++i) {
+      if (!unactuated_[static_cast<size_t>(i)]) continue;
+      const SetValuedLaw& law = laws_[static_cast<size_t>(i)];
+      s1[i] = r_[i];
+      mu_[i] = fixed_[i] + law.a * std::sqrt(std::abs(s1[i])) * signOf(s1[i]) + law.b * s1[i];
+    }
     out.newton_iterations += res.iterations;
     out.converged = out.converged && res.converged;
   }
   z1.resize(dim_);
   for (int i = 0; i < dim_; ++i)
-    z1[i] = z0[i] - 0.5 * h * psi0_[i] - (mu_[i] - k11[i] * AdaptiveGsta::phi1(s1[i], gains_.beta[i]));
+    z1[i] =
+        z0[i] - 0.5 * h * psi0_[i] - (mu_[i] - k11[i] * AdaptiveGsta::phi1(s1[i], gains_.beta[i]));
   return out;
 }
 

@@ -10,6 +10,8 @@
 // mu = Psi(s): H(mu) = Psi^-1(mu) + W mu - r = 0 by Newton's method from the componentwise
 // resolvents, so that a sliding component comes out with s_i = 0 exactly and its multiplier
 // sigma_i = (mu_i - ...)/c_i in [-1, 1].
+#include <Eigen/LU>
+#include <limits>
 #include <vector>
 
 #include "aiauv/control/velocity_controllers.hpp"
@@ -54,6 +56,7 @@ class SetValuedStepSolver {
   void residual(const MatX& w, const std::vector<SetValuedLaw>& laws, const VecX& r,
                 const VecX& mu, VecX& s, VecX& h) const;
   MatX jac_;
+  Eigen::PartialPivLU<MatX> lu_;  // sized once: no allocation per iteration
   VecX h_, dmu_, trial_mu_, trial_s_, trial_h_;
 };
 
@@ -86,11 +89,22 @@ class GstaImplicitStep {
  private:
   GstaGains gains_;
   int dim_;
+  static constexpr int kRounds = 4;
   VecX rate_, psi0_, tau0_, r_, mu_, frac_;
+  // Per component: the relay's mean value over the step where s crosses 0 inside it
+  // (kSetValued: Sgn(s+), implicit Euler) and the resulting known part of mu.
+  VecX relay_, fixed_, r_fixed_;
+  std::vector<bool> unactuated_;
   MatX w_;
   std::vector<SetValuedLaw> laws_;
   SetValuedStepSolver solver_;
 };
+
+/// Marks a relay that is the set-valued Sgn(s+) of the step's end.
+constexpr double kSetValued = std::numeric_limits<double>::quiet_NaN();
+/// The mean of sgn over the chord from s0 to s1 when it crosses 0 inside (s0 s1 < 0):
+/// (|s1| - |s0|) / (s1 - s0); kSetValued otherwise (same signs, or an end at 0).
+double crossingRelay(double s0, double s1);
 
 /// The part of [0, 1] in which |a + theta (b - a)| > alpha (alpha >= 0).
 double fractionAbove(double a, double b, double alpha);
