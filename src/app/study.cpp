@@ -7,9 +7,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <unordered_map>
 #include <memory>
 #include <optional>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/model/robot_model.hpp"
@@ -60,13 +67,125 @@ std::vector<double> rangeTriple(const YamlNode& n, const std::string& what) {
   return out;
 }
 
+// ---- key paths with [*] on the base scenario ------------------------------------------------
+
+struct Segment {
+  std::string key;  // empty: list index
+  long index = -1;  // -1 with empty key: [*]
+};
+
+/// The segments of an axis key path. An index is digits or `*` and nothing else: `links[-1]`,
+/// `links[x]` or `links[1x]` name no link (read loosely they became [*], [0] and [1]). Throws
+/// std::invalid_argument saying what is wrong.
+std::vector<Segment> splitKey(const std::string& path) {
+  std::vector<Segment> out;
+  std::size_t i = 0;
+  const auto bad = [&](const std::string& why) {
+    return std::invalid_argument("malformed key path '" + path + "': " + why);
+  };
+  while (i < path.size()) {
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos) throw bad("missing ']'");
+      const std::string inner = path.substr(i + 1, close - i - 1);
+      if (inner == "*") {
+        out.push_back({"", -1});
+      } else {
+        if (inner.empty() || inner.find_first_not_of("0123456789") != std::string::npos)
+          throw bad("list index '" + inner + "' is neither a non-negative integer nor *");
+        if (inner.size() > 9) throw bad("list index '" + inner + "' is too large");
+        out.push_back({"", std::stol(inner)});
+      }
+      i = close + 1;
+      if (i < path.size() && path[i] != '.' && path[i] != '[')
+        throw bad("expected '.' or '[' after ']'");
+      if (i < path.size() && path[i] == '.' && ++i == path.size()) throw bad("empty key");
+      continue;
+    }
+    const std::size_t end = path.find_first_of(".[]", i);
+    if (end != std::string::npos && path[end] == ']') throw bad("']' without '['");
+    const std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+    if (key.empty()) throw bad("empty key");
+    out.push_back({key, 0});
+    if (end == std::string::npos) break;
+    i = path[end] == '.' ? end + 1 : end;
+    if (i == path.size()) throw bad("empty key");
+  }
+  if (out.empty()) throw bad("empty");
+  return out;
+}
+
+/// The text of the first n segments ("robot.links[2]").
+std::string pathText(const std::vector<Segment>& segs, std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n && i < segs.size(); ++i)
+    if (!segs[i].key.empty())
+      out += (out.empty() ? "" : ".") + segs[i].key;
+    else
+      out += "[" + (segs[i].index < 0 ? std::string("*") : std::to_string(segs[i].index)) + "]";
+  return out;
+}
+
+/// Every concrete path of pattern under node, [*] expanded over the list found there.
+void expandPaths(const YAML::Node& node, const std::vector<Segment>& segs, std::size_t i,
+                 const std::string& prefix, std::vector<std::string>& out) {
+  if (i == segs.size()) {
+    out.push_back(prefix);
+    return;
+  }
+  const Segment& s = segs[i];
+  if (!s.key.empty()) {
+    // A key that is not there yet (an override may create it): a null node, never yaml-cpp's
+    // invalid one, which throws on any use.
+    const YAML::Node child = node.IsMap() && node[s.key] ? node[s.key] : YAML::Node();
+    expandPaths(child, segs, i + 1, prefix.empty() ? s.key : prefix + "." + s.key, out);
+    return;
+  }
+  if (s.index >= 0) {
+    const YAML::Node child =
+        node.IsSequence() && static_cast<std::size_t>(s.index) < node.size()
+            ? node[static_cast<std::size_t>(s.index)]
+            : YAML::Node();
+    expandPaths(child, segs, i + 1, prefix + "[" + std::to_string(s.index) + "]", out);
+    return;
+  }
+  if (!node.IsSequence()) return;  // nothing to expand: reported by the caller
+  for (std::size_t k = 0; k < node.size(); ++k)
+    expandPaths(node[k], segs, i + 1, prefix + "[" + std::to_string(k) + "]", out);
+}
+
+/// The node at segments [from, end) below node, or a null node. Walks by reference: no copy of
+/// the tree per key (that made planning quadratic in the number of links).
+YAML::Node descend(const YAML::Node& node, const std::vector<Segment>& segs, std::size_t from) {
+  YAML::Node cur = node;  // shares the tree; reset() below rebinds, never assigns into it
+  for (std::size_t i = from; i < segs.size(); ++i) {
+    const YAML::Node& c = cur;
+    if (!segs[i].key.empty() ? !c.IsMap()
+                             : !c.IsSequence() || segs[i].index < 0 ||
+                                   static_cast<std::size_t>(segs[i].index) >= c.size())
+      return YAML::Node();
+    // Const lookups: a missing key gives an undefined node instead of inserting one.
+    const YAML::Node child =
+        !segs[i].key.empty() ? c[segs[i].key] : c[static_cast<std::size_t>(segs[i].index)];
+    if (!child.IsDefined()) return YAML::Node();
+    cur.reset(child);
+  }
+  return cur;
+}
+
 StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
   n.expectMap("an axis: a map with key and values, linspace, logspace, uniform, normal or lognormal");
   n.checkKeys({"key", "target", "relative", "common", "fixed_volume", "values", "linspace",
                "logspace", "uniform", "normal", "lognormal"});
   StudyAxisKey a;
   a.line = n.line();
-  a.key = n.required("key").asNonEmptyString();
+  const YamlNode key_node = n.required("key");
+  a.key = key_node.asNonEmptyString();
+  try {
+    splitKey(a.key);
+  } catch (const std::invalid_argument& e) {
+    key_node.fail(e.what());
+  }
   if (auto t = n.find("target"))
     a.target = static_cast<StudyTarget>(
         1 + t->asChoice({"plant", "controller", "both"}));
@@ -127,6 +246,21 @@ StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
           "must be a link's mass_kg (links[...].mass_kg), got '" +
           a.key + "'");
   }
+  // Each case writes its own output (DIR/runs/case_NNNN.h5): an axis on the path would be
+  // overridden by it, yet listed in the manifest as if it had been used.
+  if (a.target == StudyTarget::kScenario) {
+    const std::vector<Segment> segs = splitKey(a.key);
+    bool path = segs.size() >= 2 && segs[0].key == "output" && segs[1].key == "path";
+    if (segs.size() == 1 && segs[0].key == "output")
+      for (const std::string& v : a.values) {
+        const YAML::Node value = YAML::Load(v);
+        path = path || (value.IsMap() && value["path"]);
+      }
+    if (path)
+      key_node.fail(
+          "output.path cannot be swept: every case writes its own output, DIR/runs/"
+          "case_NNNN.h5 (sweep -o DIR chooses the directory)");
+  }
   if (a.relative && !a.values.empty())
     for (std::size_t i = 0; i < a.values.size(); ++i) {
       char* end = nullptr;
@@ -136,78 +270,6 @@ StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
                a.values[i] + "'");
     }
   return a;
-}
-
-// ---- key paths with [*] on the base scenario ------------------------------------------------
-
-struct Segment {
-  std::string key;  // empty: list index
-  long index = -1;  // -1 with empty key: [*]
-};
-
-std::vector<Segment> splitKey(const std::string& path) {
-  std::vector<Segment> out;
-  std::size_t i = 0;
-  while (i < path.size()) {
-    if (path[i] == '.') {
-      ++i;
-      continue;
-    }
-    if (path[i] == '[') {
-      const std::size_t close = path.find(']', i);
-      if (close == std::string::npos) return {};
-      const std::string inner = path.substr(i + 1, close - i - 1);
-      out.push_back({"", inner == "*" ? -1 : std::atol(inner.c_str())});
-      i = close + 1;
-      continue;
-    }
-    const std::size_t end = path.find_first_of(".[", i);
-    out.push_back({path.substr(i, end == std::string::npos ? std::string::npos : end - i), 0});
-    i = end == std::string::npos ? path.size() : end;
-  }
-  return out;
-}
-
-/// Every concrete path of pattern under node, [*] expanded over the list found there.
-void expandPaths(const YAML::Node& node, const std::vector<Segment>& segs, std::size_t i,
-                 const std::string& prefix, std::vector<std::string>& out) {
-  if (i == segs.size()) {
-    out.push_back(prefix);
-    return;
-  }
-  const Segment& s = segs[i];
-  if (!s.key.empty()) {
-    // A key that is not there yet (an override may create it): a null node, never yaml-cpp's
-    // invalid one, which throws on any use.
-    const YAML::Node child = node.IsMap() && node[s.key] ? node[s.key] : YAML::Node();
-    expandPaths(child, segs, i + 1, prefix.empty() ? s.key : prefix + "." + s.key, out);
-    return;
-  }
-  if (s.index >= 0) {
-    const YAML::Node child =
-        node.IsSequence() && static_cast<std::size_t>(s.index) < node.size()
-            ? node[static_cast<std::size_t>(s.index)]
-            : YAML::Node();
-    expandPaths(child, segs, i + 1, prefix + "[" + std::to_string(s.index) + "]", out);
-    return;
-  }
-  if (!node.IsSequence()) return;  // nothing to expand: reported by the caller
-  for (std::size_t k = 0; k < node.size(); ++k)
-    expandPaths(node[k], segs, i + 1, prefix + "[" + std::to_string(k) + "]", out);
-}
-
-YAML::Node nodeAt(const YAML::Node& root, const std::string& path) {
-  YAML::Node cur = YAML::Clone(root);
-  for (const Segment& s : splitKey(path)) {
-    if (!s.key.empty()) {
-      if (!cur.IsMap() || !cur[s.key]) return YAML::Node();
-      cur = YAML::Clone(cur[s.key]);
-    } else {
-      if (!cur.IsSequence() || static_cast<std::size_t>(s.index) >= cur.size()) return YAML::Node();
-      cur = YAML::Clone(cur[static_cast<std::size_t>(s.index)]);
-    }
-  }
-  return cur;
 }
 
 std::string modelSection(StudyTarget t) {
@@ -240,7 +302,7 @@ bool anchorLibraries(YAML::Node node, const fs::path& dir) {
   return changed;
 }
 
-YAML::Node inlinedBase(const Study& study, const std::string& base_dir) {
+YAML::Node inlinedBase(const Study& study, const std::string& base_dir, bool& pinned) {
   const YamlNode root = io::loadFile(study.scenario_path);
   if (!root.isMap()) root.fail("a scenario must be a map of keys");
   YAML::Node tree = YAML::Clone(root.raw());
@@ -269,7 +331,8 @@ YAML::Node inlinedBase(const Study& study, const std::string& base_dir) {
       });
   // A plant draw the controller must not see: its model stays the nominal robot (otherwise
   // controller_robot defaults to a copy of the drawn robot).
-  if (one_model && !tree["controller_robot"]) tree["controller_robot"] = YAML::Clone(tree["robot"]);
+  pinned = one_model && !tree["controller_robot"];
+  if (pinned) tree["controller_robot"] = YAML::Clone(tree["robot"]);
   return tree;
 }
 
@@ -341,23 +404,75 @@ class NominalModels {
   std::unique_ptr<RobotModel> plant_, controller_;
 };
 
-/// The value text of axis key a at grid value x (or random draw x) for the concrete path.
-std::string valueText(const Study& study, const StudyAxisKey& a, const YAML::Node& tree,
-                      const std::string& full_key, const std::string& x_text,
-                      NominalModels& nominal_models) {
-  if (!a.relative) return x_text;
+/// A case's scenario while its overrides are chosen: the base tree under the overrides chosen
+/// so far, as the loader applies them (a section-replacing key before the keys inside it, so
+/// the deepest overridden prefix of a path holds its value). Nominal values of relative axes
+/// and the lists [*] expands over are read here, so they come from the robot or controller the
+/// case really uses, not from the base scenario's.
+class CaseTree {
+ public:
+  explicit CaseTree(const YAML::Node& base) : base_(base) {}
+
+  void set(const std::string& key, const std::string& value) {
+    const std::string k = pathText(splitKey(key), std::string::npos);
+    values_[k] = value;
+    parsed_.erase(k);
+  }
+
+  struct Found {
+    YAML::Node node;
+    std::string via;  ///< the override whose value holds the path; "" for the base scenario
+  };
+  Found at(const std::string& path) {
+    const std::vector<Segment> segs = splitKey(path);
+    for (std::size_t n = segs.size(); n > 0; --n) {
+      const auto it = values_.find(pathText(segs, n));
+      if (it == values_.end()) continue;
+      auto p = parsed_.find(it->first);
+      if (p == parsed_.end()) {
+        YAML::Node v;
+        try {
+          v = YAML::Load(it->second);
+        } catch (const YAML::Exception&) {
+          v = YAML::Node(it->second);
+        }
+        p = parsed_.emplace(it->first, v).first;
+      }
+      return {descend(p->second, segs, n), it->first};
+    }
+    return {descend(base_, segs, 0), ""};
+  }
+
+ private:
+  YAML::Node base_;
+  std::map<std::string, std::string> values_;
+  std::map<std::string, YAML::Node> parsed_;
+};
+
+/// The value text of relative axis key a at x (grid value or draw) for the concrete scenario
+/// path: nominal * (1 + x), the nominal from the case's own scenario.
+std::string relativeValue(const Study& study, const StudyAxisKey& a, CaseTree& view,
+                          const std::string& full_key, const std::string& x_text,
+                          NominalModels& nominal_models) {
   const double x = std::strtod(x_text.c_str(), nullptr);
-  YAML::Node nominal = nodeAt(tree, full_key);
-  // A link's volume left to the model's default (mass / density) has that default as nominal.
-  if (!nominal.IsDefined() || nominal.IsNull())
+  const CaseTree::Found found = view.at(full_key);
+  YAML::Node nominal = found.node;
+  const std::string where =
+      found.via.empty() ? std::string("the base scenario") : "the case's " + found.via;
+  // A link's volume left to the model's default (mass / density) has that default as nominal
+  // (the base scenario's robot only: the model of a swept robot is not built here).
+  if (!nominal.IsDefined() || nominal.IsNull()) {
+    if (!found.via.empty())
+      throw axisError(study, a, "relative: " + full_key + " has no nominal value in " + where);
     if (const std::optional<LinkKey> k = linkKey(full_key, "displaced_volume_m3");
         k && nominal_models.hasLink(*k) && nominal_models.displaces(*k))
       nominal = YAML::Node(nominal_models.volume(*k));
+  }
   const auto scaled = [&](const YAML::Node& n) {
     try {
       return numberText(n.as<double>() * (1.0 + x));
     } catch (const YAML::Exception&) {
-      throw axisError(study, a, "relative: " + full_key + " is not a number in the base scenario");
+      throw axisError(study, a, "relative: " + full_key + " is not a number in " + where);
     }
   };
   if (nominal.IsScalar()) return scaled(nominal);
@@ -367,7 +482,7 @@ std::string valueText(const Study& study, const StudyAxisKey& a, const YAML::Nod
       out += (i ? ", " : "") + scaled(nominal[i]);
     return out + "]";
   }
-  throw axisError(study, a, "relative: " + full_key + " has no nominal value in the base scenario");
+  throw axisError(study, a, "relative: " + full_key + " has no nominal value in " + where);
 }
 
 /// A file reference given as an axis value of a file section is inlined too.
@@ -397,6 +512,21 @@ std::string shellWord(const std::string& s) {
   return q + "'";
 }
 
+/// Why name cannot be a study's name ("" when it can).
+std::string studyNameProblem(const std::string& name) {
+  const std::string allowed =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._+-";
+  if (name.empty()) return "a study name must not be empty";
+  if (name.size() > 200) return "a study name has at most 200 characters";
+  if (std::any_of(name.begin(), name.end(), [](char c) { return c >= 0 && c < 0x20; }))
+    return "a study name must not contain control characters (a line break, a tab)";
+  if (name == "." || name == ".." || name.find_first_not_of(allowed) != std::string::npos)
+    return "a study name is a plain file name (letters, digits, '.', '_', '+', '-'; not '.' "
+           "or '..'), got '" +
+           (name.size() > 60 ? name.substr(0, 57) + "..." : name) + "'";
+  return "";
+}
+
 std::string caseName(int number) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "case_%04d", number);
@@ -413,6 +543,13 @@ Study loadStudy(const std::string& path) {
     Study s;
     s.file = path;
     s.name = root.getOr<std::string>("name", fs::path(path).stem().string());
+    // The name is the default directory (results/NAME) and goes into generated files: a plain
+    // file name, so that it neither leaves results/ nor breaks a YAML comment.
+    if (const std::string why = studyNameProblem(s.name); !why.empty()) {
+      if (auto n = root.find("name")) n->fail(why);
+      throw InputError(path, "name", 0, why + " (the study's name defaults to the file's stem; "
+                                              "give a name: key)");
+    }
     const YamlNode scenario = root.required("scenario");
     const fs::path ref(scenario.asNonEmptyString());
     s.scenario_path = ref.is_absolute() ? ref.string()
@@ -423,6 +560,11 @@ Study loadStudy(const std::string& path) {
       set->expectMap("a map of key paths to values");
       for (const io::YamlEntry& e : set->entries()) {
         const ScenarioOverride o = parseOverride(e.key + "=" + flowText(e.value.raw()));
+        if (o.key_path == "output.path" || o.key_path.rfind("output.path.", 0) == 0 ||
+            (o.key_path == "output" && e.value.isMap() && e.value.has("path")))
+          e.value.fail(
+              "output.path cannot be set for a study: every case writes its own output, "
+              "DIR/runs/case_NNNN.h5 (sweep -o DIR chooses the directory)");
         s.fixed.push_back(o);
       }
     }
@@ -496,9 +638,15 @@ std::string factorColumnName(const std::string& key_path) {
 }
 
 std::size_t studyCaseCount(const Study& study) {
+  // Saturating: four axes of 65536 values are 2^64 cases, which must not wrap to 0 (or to the
+  // first few hundred points of the last axis) and be planned as a small study.
+  constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max();
   std::size_t n = static_cast<std::size_t>(study.samples);
   for (const StudyAxis& a : study.axes)
-    if (!a.random()) n *= a.size();
+    if (!a.random()) {
+      if (a.size() != 0 && n > kMax / a.size()) return kMax;
+      n *= a.size();
+    }
   return n;
 }
 
@@ -522,18 +670,90 @@ std::vector<std::string> caseCommand(const PlannedCase& c, const std::string& ex
   return {executable, "run", c.scenario_file, "-o", c.output_file, "-q", "--label", caseLabel(c.spec)};
 }
 
-StudyPlan planStudy(const Study& study, const std::string& dir, const std::string& executable) {
+namespace {
+
+/// The output samples of a completed run of duration_s at rate_hz: the run loop's grid
+/// (src/sim/run_loop.cpp: a sample at 0, at every k / rate within the run, and at the end),
+/// counted the same way, so that resume can tell a complete output from a cut one.
+long expectedOutputSamples(double duration_s, double rate_hz) {
+  const double t_end = duration_s;
+  const double eps = 1e-9 * std::max(1.0, std::abs(t_end));
+  long samples = 1, k = 1;
+  double t = 0.0;
+  while (t < t_end - eps) {
+    t = std::min(static_cast<double>(k) / rate_hz, t_end);
+    ++samples;
+    const double estimate = std::floor((t + eps) * rate_hz) - 1.0;
+    if (estimate > static_cast<double>(k) && estimate < 9.0e18 &&
+        static_cast<double>(static_cast<long>(estimate)) / rate_hz <= t + eps)
+      k = static_cast<long>(estimate);
+    while (static_cast<double>(k) / rate_hz <= t + eps)
+      ++k;
+  }
+  return samples;
+}
+
+bool isFileSection(const std::string& key) {
+  return std::find(kFileSections.begin(), kFileSections.end(), key) != kFileSections.end();
+}
+
+/// The job list, written line by line under a temporary name and renamed when complete.
+class JobList {
+ public:
+  explicit JobList(std::string path)
+      : path_(std::move(path)), tmp_(path_ + ".tmp-" + std::to_string(::getpid())) {
+    out_.open(tmp_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw OutputError(path_ + ": cannot write");
+  }
+  ~JobList() {
+    if (!done_) {
+      out_.close();
+      std::error_code ignored;
+      fs::remove(tmp_, ignored);
+    }
+  }
+  void add(const std::string& line) { out_ << line << '\n'; }
+  void finish() {
+    out_.close();
+    if (!out_) throw OutputError(path_ + ": cannot write");
+    std::error_code ec;
+    fs::rename(tmp_, path_, ec);
+    if (ec) throw OutputError(path_ + ": cannot write: " + ec.message());
+    done_ = true;
+  }
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+  bool done_ = false;
+};
+
+}  // namespace
+
+StudyPlan planStudy(const Study& study, const std::string& dir, const std::string& executable,
+                    const std::atomic<int>* stop_signal) {
   const std::size_t count = studyCaseCount(study);
-  if (count > 1000000)
+  if (count > kMaxStudyCases) {
+    // The exact product when it fits, else its size (it saturated).
+    double product = static_cast<double>(study.samples);
+    for (const StudyAxis& a : study.axes)
+      if (!a.random()) product *= static_cast<double>(a.size());
+    char approx[32];
+    std::snprintf(approx, sizeof approx, "%.4g", product);
     throw InputError(study.file, "axes", 0,
-                     "the study expands to " + std::to_string(count) + " cases, more than 1000000");
+                     "the study expands to " +
+                         (count == std::numeric_limits<std::size_t>::max() ? std::string(approx)
+                                                                            : std::to_string(count)) +
+                         " cases, more than " + std::to_string(kMaxStudyCases));
+  }
   StudyPlan plan;
   plan.name = study.name;
   std::error_code ec;
   plan.dir = fs::absolute(dir, ec).lexically_normal().string();
-  // A study that fails planning (an invalid case) must not leave a new, half-planned study
-  // directory behind; a directory that existed (a resumed study) is left as it was found,
-  // apart from case files already rewritten.
+  // A study that fails planning (an invalid case, a signal) must not leave a new, half-planned
+  // study directory behind; a directory that existed (a resumed study) is left as it was
+  // found, apart from case files already rewritten. Anything at the path, a dangling symbolic
+  // link included, existed: it is the user's, never removed.
   struct RemoveIfNew {
     std::string dir;
     bool armed;
@@ -541,80 +761,119 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
       std::error_code ignored;
       if (armed) fs::remove_all(dir, ignored);
     }
-  } cleanup{plan.dir, !fs::exists(plan.dir, ec)};
+  } cleanup{plan.dir, fs::symlink_status(plan.dir, ec).type() == fs::file_type::not_found};
   for (const char* sub : {"cases", "runs", "logs"}) {
     fs::create_directories(fs::path(plan.dir) / sub, ec);
     if (ec) throw OutputError(plan.dir + "/" + sub + ": cannot create the directory: " + ec.message());
   }
+  const auto checkStop = [&] {
+    if (stop_signal && stop_signal->load() != 0) throw StudyInterrupted(stop_signal->load());
+  };
   const std::string base_dir = fs::path(study.scenario_path).parent_path().string();
-  const YAML::Node tree = io::rethrowYamlErrors(study.scenario_path, [&] { return inlinedBase(study, base_dir); });
+  bool pinned = false;
+  const YAML::Node tree = io::rethrowYamlErrors(
+      study.scenario_path, [&] { return inlinedBase(study, base_dir, pinned); });
   const std::string base_file = plan.dir + "/base.yaml";
   YAML::Emitter emitted;
   emitted << tree;
   writeFileAtomically(base_file, "# " + study.name + ": the base scenario of the study " + study.file +
                            ", file references inlined\n" + emitted.c_str() + "\n");
 
-  // Each axis key, expanded over [*] on the base scenario once.
-  struct Concrete {
-    const StudyAxisKey* axis;
-    std::string model_key;  // robot-relative (targets) or scenario key
-    std::vector<std::string> scenario_keys;
+  const auto scenarioKeys = [](const StudyAxisKey& a, const std::string& p) {
+    std::vector<std::string> keys;
+    const std::string sep = !p.empty() && p[0] == '[' ? "" : ".";
+    if (a.target == StudyTarget::kScenario) keys = {p};
+    if (a.target == StudyTarget::kPlant || a.target == StudyTarget::kBoth)
+      keys.push_back("robot" + sep + p);
+    if (a.target == StudyTarget::kController || a.target == StudyTarget::kBoth)
+      keys.push_back("controller_robot" + sep + p);
+    return keys;
   };
-  std::vector<std::vector<Concrete>> concrete(study.axes.size());
-  for (std::size_t i = 0; i < study.axes.size(); ++i)
-    for (const StudyAxisKey& a : study.axes[i].keys) {
-      const std::vector<Segment> segs = splitKey(a.key);
-      if (segs.empty()) throw axisError(study, a, "malformed key path '" + a.key + "'");
-      const YAML::Node scope = a.target == StudyTarget::kScenario ? tree : tree[modelSection(a.target)];
-      std::vector<std::string> paths;
-      expandPaths(scope, segs, 0, "", paths);
-      if (paths.empty()) throw axisError(study, a, "'" + a.key + "': [*] matches no list in the base scenario");
-      for (const std::string& p : paths) {
-        Concrete c{&a, p, {}};
-        if (a.target == StudyTarget::kScenario) c.scenario_keys = {p};
-        if (a.target == StudyTarget::kPlant || a.target == StudyTarget::kBoth)
-          c.scenario_keys.push_back("robot." + p);
-        if (a.target == StudyTarget::kController || a.target == StudyTarget::kBoth)
-          c.scenario_keys.push_back("controller_robot." + p);
-        concrete[i].push_back(std::move(c));
-      }
-    }
+  // The concrete paths of an axis key: [*] expanded over the list the case's scenario has there.
+  const auto expand = [&](const StudyAxisKey& a, CaseTree& view) {
+    const std::vector<Segment> segs = splitKey(a.key);
+    std::size_t star = 0;
+    while (star < segs.size() && !(segs[star].key.empty() && segs[star].index < 0))
+      ++star;
+    if (star == segs.size()) return std::vector<std::string>{a.key};
+    const std::string scope = pathText(segs, star);
+    const std::string section = a.target == StudyTarget::kScenario ? "" : modelSection(a.target);
+    const std::string full =
+        section.empty() ? scope
+        : scope.empty() ? section
+                        : section + (scope[0] == '[' ? "" : ".") + scope;
+    const CaseTree::Found found = full.empty() ? CaseTree::Found{tree, ""} : view.at(full);
+    std::vector<std::string> paths;
+    expandPaths(found.node, segs, star, scope, paths);
+    if (paths.empty())
+      throw axisError(study, a,
+                      "'" + a.key + "': [*] matches no list in " +
+                          (found.via.empty() ? std::string("the base scenario")
+                                             : "the case's " + found.via));
+    return paths;
+  };
 
   // fixed_volume: every link whose mass an axis changes keeps its nominal displaced volume,
   // written out explicitly (before the axes' values, so that an axis on the volume itself wins).
   NominalModels nominal_models(study, base_file);
   std::vector<ScenarioOverride> held;
-  for (std::size_t i = 0; i < study.axes.size(); ++i)
-    for (const Concrete& k : concrete[i]) {
-      if (!k.axis->fixed_volume) continue;
-      for (const std::string& key : k.scenario_keys) {
-        const std::optional<LinkKey> link = linkKey(key, "mass_kg");
-        if (!link)
-          throw axisError(study, *k.axis,
-                          "fixed_volume: '" + key +
-                              "' is not the mass_kg of a link of robot or "
-                              "controller_robot");
-        if (!nominal_models.hasLink(*link))
-          throw axisError(study, *k.axis, "fixed_volume: '" + key + "' names no link of the robot");
-        // A link out of the fluid displaces nothing: its mass is all weight already.
-        if (!nominal_models.displaces(*link)) continue;
-        const std::string volume_key =
-            link->section + ".links[" + std::to_string(link->index) + "].displaced_volume_m3";
-        if (std::none_of(held.begin(), held.end(),
-                         [&](const ScenarioOverride& o) { return o.key_path == volume_key; }))
-          held.push_back({volume_key, numberText(nominal_models.volume(*link))});
+  {
+    CaseTree base_view(tree);
+    for (const StudyAxis& axis : study.axes)
+      for (const StudyAxisKey& a : axis.keys) {
+        if (!a.fixed_volume) continue;
+        for (const std::string& p : expand(a, base_view))
+          for (const std::string& key : scenarioKeys(a, p)) {
+            const std::optional<LinkKey> link = linkKey(key, "mass_kg");
+            if (!link)
+              throw axisError(study, a,
+                              "fixed_volume: '" + key +
+                                  "' is not the mass_kg of a link of robot or "
+                                  "controller_robot");
+            if (!nominal_models.hasLink(*link))
+              throw axisError(study, a, "fixed_volume: '" + key + "' names no link of the robot");
+            // A link out of the fluid displaces nothing: its mass is all weight already.
+            if (!nominal_models.displaces(*link)) continue;
+            const std::string volume_key = link->section + ".links[" +
+                                           std::to_string(link->index) + "].displaced_volume_m3";
+            if (std::none_of(held.begin(), held.end(),
+                             [&](const ScenarioOverride& o) { return o.key_path == volume_key; }))
+              held.push_back({volume_key, numberText(nominal_models.volume(*link))});
+          }
       }
-    }
+  }
 
+  // The manifest's order of values: axis by axis, key by key.
+  std::vector<const StudyAxisKey*> axis_keys;
+  std::vector<std::size_t> axis_of_key;
+  for (std::size_t i = 0; i < study.axes.size(); ++i)
+    for (const StudyAxisKey& a : study.axes[i].keys) {
+      axis_keys.push_back(&a);
+      axis_of_key.push_back(i);
+    }
+  std::vector<std::string> held_prefixes;  // strict prefixes of the held keys
+  for (const ScenarioOverride& h : held) {
+    const std::vector<Segment> segs = splitKey(h.key_path);
+    for (std::size_t n = 1; n < segs.size(); ++n)
+      held_prefixes.push_back(pathText(segs, n));
+  }
+  std::sort(held_prefixes.begin(), held_prefixes.end());
+  held_prefixes.erase(std::unique(held_prefixes.begin(), held_prefixes.end()), held_prefixes.end());
+
+  JobList jobs(plan.dir + "/jobs.txt");
+  std::set<std::string> value_columns, factor_columns;
   const std::size_t samples = static_cast<std::size_t>(study.samples);
   for (std::size_t c = 0; c < count; ++c) {
+    checkStop();
     PlannedCase pc;
     pc.spec.number = static_cast<int>(c + 1);
     pc.spec.name = caseName(pc.spec.number);
     pc.spec.sample = static_cast<int>(c % samples);
-    pc.spec.overrides = study.fixed;
-    pc.spec.held = held;
-    pc.spec.overrides.insert(pc.spec.overrides.end(), held.begin(), held.end());
+    CaseTree view(tree);
+    std::vector<ScenarioOverride> overrides = study.fixed;
+    overrides.insert(overrides.end(), held.begin(), held.end());
+    for (const ScenarioOverride& o : overrides)
+      view.set(o.key_path, o.value);
     // Grid indices: the last grid axis varies fastest, samples fastest of all.
     std::vector<std::size_t> index(study.axes.size(), 0);
     std::size_t g = c / samples;
@@ -623,33 +882,87 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
         index[i] = g % study.axes[i].size();
         g /= study.axes[i].size();
       }
-    for (std::size_t i = 0; i < study.axes.size(); ++i)
-      for (const Concrete& k : concrete[i]) {
-        const StudyAxisKey& a = *k.axis;
-        // A common draw is keyed by the pattern: every element of [*] gets the same x.
-        const std::string x =
-            a.distribution == Distribution::kNone
-                ? a.values[index[i]]
-                : numberText(studyDraw(a, study.seed, static_cast<std::uint64_t>(pc.spec.sample),
-                                       a.common ? a.key : k.model_key));
-        std::string shown;
-        for (const std::string& key : k.scenario_keys) {
-          std::string v = valueText(study, a, tree, key, x, nominal_models);
-          if (shown.empty()) shown = v;
-          v = inlineReference(study, a, key, v);
-          pc.spec.overrides.push_back({key, v});
-        }
-        const std::string factor =
-            a.relative ? numberText(1.0 + std::strtod(x.c_str(), nullptr)) : std::string();
-        pc.spec.values.push_back({k.scenario_keys.front(), shown, factor});
+    // Each scenario key has one axis: a second would make the grid larger while the first had
+    // no effect.
+    std::unordered_map<std::string, const StudyAxisKey*> assigned;
+    std::vector<std::vector<StudyValue>> values(axis_keys.size());
+    // Absolute values without [*] first: they may replace a section (robot, controller) that
+    // the nominal of a relative axis or the list of a [*] axis is read from.
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) {
+        // A plant-only axis pins the controller's model to the nominal robot: the swept one
+        // when an axis chose the robot.
+        const auto robot = assigned.find("robot");
+        if (pinned && robot != assigned.end() && !assigned.count("controller_robot"))
+          for (const ScenarioOverride& o : overrides)
+            if (o.key_path == "robot") {
+              view.set("controller_robot", o.value);
+              overrides.push_back({"controller_robot", o.value});
+              break;
+            }
+        for (const std::string& prefix : held_prefixes)
+          if (const auto it = assigned.find(prefix); it != assigned.end())
+            throw axisError(study, *it->second,
+                            "fixed_volume holds the displaced volumes of the base scenario's "
+                            "robot, and this axis replaces '" +
+                                prefix +
+                                "': not supported (write the volumes into the swept robot "
+                                "files instead)");
       }
+      for (std::size_t k = 0; k < axis_keys.size(); ++k) {
+        const StudyAxisKey& a = *axis_keys[k];
+        const bool late = a.relative || a.key.find("[*]") != std::string::npos;
+        if (late != (pass == 1)) continue;
+        for (const std::string& p : expand(a, view)) {
+          // A common draw is keyed by the pattern: every element of [*] gets the same x.
+          const std::string x =
+              a.distribution == Distribution::kNone
+                  ? a.values[index[axis_of_key[k]]]
+                  : numberText(studyDraw(a, study.seed, static_cast<std::uint64_t>(pc.spec.sample),
+                                         a.common ? a.key : p));
+          std::string shown;
+          const std::vector<std::string> keys = scenarioKeys(a, p);
+          for (const std::string& key : keys) {
+            const auto [it, fresh] = assigned.emplace(pathText(splitKey(key), std::string::npos), &a);
+            if (!fresh)
+              throw axisError(study, a,
+                              "sets " + key + ", which the axis on '" + it->second->key +
+                                  "' (line " + std::to_string(it->second->line) +
+                                  ") sets already: one axis per value");
+            std::string v =
+                a.relative ? relativeValue(study, a, view, key, x, nominal_models) : x;
+            if (shown.empty()) shown = v;
+            v = inlineReference(study, a, key, v);
+            if (!late) view.set(key, v);
+            overrides.push_back({key, std::move(v)});
+          }
+          const std::string factor =
+              a.relative ? numberText(1.0 + std::strtod(x.c_str(), nullptr)) : std::string();
+          values[k].push_back({keys.front(), shown, factor});
+        }
+      }
+    }
+    for (std::vector<StudyValue>& v : values)
+      for (StudyValue& sv : v)
+        pc.spec.values.push_back(std::move(sv));
+    // The loader applies overrides in order: a key that replaces a section goes before the
+    // keys inside it, or it would wipe them out (a controller axis after controller.gains.phi).
+    std::vector<std::pair<std::size_t, std::size_t>> depth_order;
+    for (std::size_t i = 0; i < overrides.size(); ++i)
+      depth_order.push_back({splitKey(overrides[i].key_path).size(), i});
+    std::stable_sort(depth_order.begin(), depth_order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<ScenarioOverride> ordered;
+    ordered.reserve(overrides.size() + 1);
+    for (const auto& [depth, i] : depth_order)
+      ordered.push_back(std::move(overrides[i]));
     pc.scenario_file = plan.dir + "/cases/" + pc.spec.name + ".yaml";
     pc.output_file = plan.dir + "/runs/" + pc.spec.name + ".h5";
     pc.log_file = plan.dir + "/logs/" + pc.spec.name + ".log";
-    pc.spec.overrides.push_back({"output.path", pc.output_file});
+    ordered.push_back({"output.path", pc.output_file});
     Scenario sc;
     try {
-      sc = loadScenario(base_file, pc.spec.overrides);
+      sc = loadScenario(base_file, ordered);
     } catch (const InputError& e) {
       // base.yaml is the study's own inlined copy (removed again if the plan fails): name the
       // key, not that file.
@@ -657,39 +970,40 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
       if (why.rfind(base_file + ": ", 0) == 0) why.erase(0, base_file.size() + 2);
       throw InputError(study.file, pc.spec.name, 0, "the case is not a valid scenario: " + why);
     }
+    // The values the case runs with, read back from its resolved scenario (a file a section
+    // axis chose stays named by its file).
+    const YAML::Node resolved = YAML::Load(sc.resolved_yaml);
+    for (StudyValue& v : pc.spec.values)
+      if (!isFileSection(v.key)) v.shown = flowText(descend(resolved, splitKey(v.key), 0));
+    pc.expected_samples = expectedOutputSamples(sc.duration_s, sc.output.rate_hz);
     std::string text = "# " + pc.spec.name + " of the study " + study.name + " (" + study.file + ")";
     for (const StudyValue& v : pc.spec.values)
       text += "\n#   " + v.key + " = " + v.shown;
-    for (const ScenarioOverride& h : pc.spec.held)
+    for (const ScenarioOverride& h : held)
       text +=
           "\n#   " + h.key_path + " = " + h.value + " (held at its nominal value: fixed_volume)";
     text += "\n" + sc.resolved_yaml;
-    if (fs::exists(pc.scenario_file) && readTextFile(pc.scenario_file) != text) {
+    const bool exists = fs::exists(pc.scenario_file, ec);
+    const bool same = exists && readTextFile(pc.scenario_file) == text;
+    if (exists && !same) {
       // Another study (or an edited one) planned this case before: its output is stale.
       fs::remove(pc.output_file, ec);
       fs::remove(pc.log_file, ec);
     }
-    if (!fs::exists(pc.scenario_file) || readTextFile(pc.scenario_file) != text)
-      writeFileAtomically(pc.scenario_file, text);
+    if (!same) writeFileAtomically(pc.scenario_file, text);
     for (const StudyValue& v : pc.spec.values) {
-      if (std::find(plan.value_columns.begin(), plan.value_columns.end(), v.key) ==
-          plan.value_columns.end())
-        plan.value_columns.push_back(v.key);
-      if (!v.factor.empty() && std::find(plan.factor_columns.begin(), plan.factor_columns.end(),
-                                         v.key) == plan.factor_columns.end())
+      if (value_columns.insert(v.key).second) plan.value_columns.push_back(v.key);
+      if (!v.factor.empty() && factor_columns.insert(v.key).second)
         plan.factor_columns.push_back(v.key);
     }
-    plan.cases.push_back(std::move(pc));
-  }
-
-  std::string jobs;
-  for (const PlannedCase& pc : plan.cases) {
     std::string line;
     for (const std::string& arg : caseCommand(pc, executable))
       line += (line.empty() ? "" : " ") + shellWord(arg);
-    jobs += line + "\n";
+    jobs.add(line);
+    plan.cases.push_back(std::move(pc));
   }
-  writeFileAtomically(plan.dir + "/jobs.txt", jobs);
+  checkStop();
+  jobs.finish();
   cleanup.armed = false;
   return plan;
 }

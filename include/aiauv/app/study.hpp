@@ -8,7 +8,9 @@
 //
 //   const Study study = loadStudy("scenarios/studies/smc_gain_grid.yaml");
 //   const StudyPlan plan = planStudy(study, "results/smc_gain_grid");  // writes the case files
+#include <atomic>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -78,14 +80,23 @@ struct StudyCase {
   int number = 0;       ///< 1-based
   std::string name;     ///< "case_0001"
   int sample = 0;       ///< Monte Carlo sample number (0 without random axes)
-  std::vector<ScenarioOverride> overrides;  ///< applied to the inlined base scenario
+  /// The case's values as its resolved scenario holds them (read back after the overrides are
+  /// applied, so the manifest states what ran).
   std::vector<StudyValue> values;
-  /// Keys the study holds at their nominal value in this case (fixed_volume: the volumes).
-  std::vector<ScenarioOverride> held;
 };
 
-/// Number of cases: the product of the grid sizes, times samples.
+/// Number of cases: the product of the grid sizes, times samples (saturating at SIZE_MAX).
 std::size_t studyCaseCount(const Study& study);
+
+/// The largest study planStudy expands.
+constexpr std::size_t kMaxStudyCases = 1000000;
+
+/// Planning stopped by a signal (the stop flag of planStudy); nothing new is left on disk.
+struct StudyInterrupted : std::runtime_error {
+  explicit StudyInterrupted(int signo)
+      : std::runtime_error("interrupted by signal " + std::to_string(signo)), signal(signo) {}
+  int signal;
+};
 
 /// The planned study on disk: DIR/base.yaml (the base scenario with every file reference
 /// inlined, and the controller's model pinned to the nominal robot when an axis changes only
@@ -94,6 +105,7 @@ std::size_t studyCaseCount(const Study& study);
 struct PlannedCase {
   StudyCase spec;
   std::string scenario_file, output_file, log_file;  ///< absolute
+  long expected_samples = 0;  ///< output samples of a completed run (resume checks the output)
 };
 struct StudyPlan {
   std::string dir;  ///< absolute
@@ -103,11 +115,16 @@ struct StudyPlan {
   std::vector<PlannedCase> cases;
 };
 
-/// Expands and writes the plan. A case whose file changed since an earlier plan of DIR loses
-/// its stale output and log (resume never mixes studies). Throws InputError for a bad study or
-/// a case that is not a valid scenario (naming the case and the override), OutputError when
-/// DIR cannot be written. `executable` is written into jobs.txt.
-StudyPlan planStudy(const Study& study, const std::string& dir, const std::string& executable);
+/// Expands and writes the plan, case by case (each validated, written, then kept as its small
+/// manifest record only). Overrides are applied a section before the keys inside it; nominal
+/// values of relative axes and the lists of [*] come from the case's own scenario. A case
+/// whose file changed since an earlier plan of DIR loses its stale output and log (resume never
+/// mixes studies). Throws InputError for a bad study or a case that is not a valid scenario
+/// (naming the case and the override), OutputError when DIR cannot be written,
+/// StudyInterrupted when *stop_signal becomes non-zero; a directory it created is removed
+/// again in each case. `executable` is written into jobs.txt.
+StudyPlan planStudy(const Study& study, const std::string& dir, const std::string& executable,
+                    const std::atomic<int>* stop_signal = nullptr);
 
 /// The job list line of a case: `EXE run CASE.yaml -o OUT.h5 -q --label case_NNNN`.
 std::vector<std::string> caseCommand(const PlannedCase& c, const std::string& executable);
