@@ -158,6 +158,7 @@ add_executable(aiauv-sim
   src/cli/json_writer.cpp
   src/cli/output_guard.cpp
   src/cli/read_watchdog.cpp
+  src/cli/number_checks.cpp
 )
 target_include_directories(aiauv-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aiauv-sim PRIVATE aiauv CLI11::CLI11 aiauv_warnings)

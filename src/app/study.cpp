@@ -16,7 +16,12 @@
 #include <optional>
 #include <sstream>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/model/robot_model.hpp"
@@ -666,6 +671,36 @@ std::string caseLabel(const StudyCase& c) {
   return nameWithControllerOverride(c.name, chosen, type);
 }
 
+StudyDirLock::StudyDirLock(const std::string& dir) {
+  const std::string path = dir + "/.lock";
+  // No O_CLOEXEC: the workers keep the lock (study.hpp).
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW, 0644);
+  if (fd_ < 0) throw OutputError(path + ": cannot create the lock file: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    char holder[32] = {0};
+    [[maybe_unused]] const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK) {
+      std::string pid(holder);
+      while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+      throw StudyLocked(dir + ": another sweep is working in this study directory" +
+                        (pid.empty() ? std::string() : " (pid " + pid + ")") +
+                        "; wait for it to end or stop it: two sweeps would run the same cases");
+    }
+    throw OutputError(path + ": cannot lock: " + std::strerror(err));
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+    // The lock holds without the pid; only the refusal message of another sweep is shorter.
+  }
+}
+
+StudyDirLock::~StudyDirLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 std::vector<std::string> caseCommand(const PlannedCase& c, const std::string& executable) {
   return {executable, "run", c.scenario_file, "-o", c.output_file, "-q", "--label", caseLabel(c.spec)};
 }
@@ -765,6 +800,12 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
   for (const char* sub : {"cases", "runs", "logs"}) {
     fs::create_directories(fs::path(plan.dir) / sub, ec);
     if (ec) throw OutputError(plan.dir + "/" + sub + ": cannot create the directory: " + ec.message());
+  }
+  try {
+    plan.lock = std::make_shared<StudyDirLock>(plan.dir);
+  } catch (const OutputError&) {
+    cleanup.armed = false;  // the directory is the other sweep's now
+    throw;
   }
   const auto checkStop = [&] {
     if (stop_signal && stop_signal->load() != 0) throw StudyInterrupted(stop_signal->load());

@@ -3,12 +3,16 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -97,12 +101,17 @@ pid_t startCase(const PlannedCase& c, const std::string& executable) {
   argv.push_back(nullptr);
   const int log = ::open(c.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log < 0) throw OutputError(c.log_file + ": cannot create the log file");
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(log);
     throw OutputError("cannot start a worker process (fork failed)");
   }
   if (pid == 0) {
+    // No worker outlives the sweep, even one killed by SIGKILL: the kernel kills it then (the
+    // check after the call closes the window in which the sweep died before it).
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);
     ::setpgid(0, 0);
     ::dup2(log, STDOUT_FILENO);
     ::dup2(log, STDERR_FILENO);
@@ -117,23 +126,135 @@ pid_t startCase(const PlannedCase& c, const std::string& executable) {
 
 }  // namespace
 
-CaseStatus readCaseStatus(const std::string& output_file) {
+CaseStatus readCaseStatus(const std::string& output_file, long expected_samples) {
   CaseStatus s;
   s.status = "";
   std::error_code ec;
-  if (!fs::is_regular_file(output_file, ec)) return s;
+  if (!fs::exists(output_file, ec)) return s;
   try {
+    if (const std::string why = inputFileProblem(output_file, kMaxRunFileBytes); !why.empty())
+      throw std::runtime_error(why);
     const Hdf5Reader r(output_file);
-    if (r.hasAttribute("/", "status")) s.status = r.readStringAttribute("/", "status");
+    std::string status;
+    if (r.hasAttribute("/", "status")) status = r.readStringAttribute("/", "status");
     if (r.hasAttribute("/", "status_message"))
       s.message = r.readStringAttribute("/", "status_message");
     if (r.hasAttribute("/", "wall_time_s")) s.wall_time_s = r.readDoubleAttribute("/", "wall_time_s");
+    if (!status.empty()) {
+      // Kept only as a run `summary` can read: the datasets there, /time finite and increasing.
+      static_cast<void>(computeRunMetrics(r, MetricsOptions{}));
+      const long samples = static_cast<long>(r.shape("/time").front());
+      if (expected_samples >= 0 && status == "completed" && samples != expected_samples)
+        throw std::runtime_error("a completed run with " + std::to_string(samples) +
+                                 " samples, expected " + std::to_string(expected_samples));
+      if (expected_samples >= 0 && status == "failed" && samples > expected_samples)
+        throw std::runtime_error(std::to_string(samples) + " samples, more than the " +
+                                 std::to_string(expected_samples) + " of the case");
+    }
+    s.status = status;
   } catch (const std::exception& e) {
     s.status = "";
     s.message = e.what();
   }
   return s;
 }
+
+namespace {
+
+/// One line of a CaseStatus through a pipe: status, wall time, message.
+std::string encodeStatus(const CaseStatus& s) {
+  char wall[40];
+  std::snprintf(wall, sizeof wall, "%.17g", s.wall_time_s);
+  return s.status + "\n" + wall + "\n" + s.message;
+}
+CaseStatus decodeStatus(const IsolatedItem& item) {
+  CaseStatus s;
+  s.status = "";
+  if (!item.ok) {
+    s.message = item.error;
+    return s;
+  }
+  const std::size_t a = item.text.find('\n'), b = item.text.find('\n', a + 1);
+  if (a == std::string::npos || b == std::string::npos) return s;
+  s.status = item.text.substr(0, a);
+  s.wall_time_s = std::strtod(item.text.substr(a + 1, b - a - 1).c_str(), nullptr);
+  s.message = item.text.substr(b + 1);
+  return s;
+}
+
+/// The statuses of outputs, each read in a child process under the deadline (a corrupt file
+/// can make libhdf5 loop or crash).
+std::vector<CaseStatus> readStatusesIsolated(const std::vector<std::string>& files,
+                                             const std::vector<long>& expected, double timeout_s,
+                                             const std::atomic<int>* stop) {
+  const std::vector<IsolatedItem> items = runIsolated(
+      files.size(),
+      [&](std::size_t i) { return encodeStatus(readCaseStatus(files[i], expected[i])); },
+      timeout_s, stop);
+  std::vector<CaseStatus> out;
+  out.reserve(items.size());
+  for (const IsolatedItem& item : items)
+    out.push_back(decodeStatus(item));
+  return out;
+}
+
+/// A worker's end in words: "exit code 3" or "killed by SIGKILL (signal 9)".
+std::string endOf(int wstatus) {
+  if (WIFSIGNALED(wstatus))
+    return "killed by " + signalName(WTERMSIG(wstatus)) + " (signal " +
+           std::to_string(WTERMSIG(wstatus)) + ")";
+  return "exit code " + std::to_string(WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1);
+}
+
+/// DIR/journal.csv: one line per case start and end, appended (one write each), so that the
+/// state of a study is on disk at any moment for a cost linear in the study.
+class Journal {
+ public:
+  explicit Journal(const std::string& dir) : path_(dir + "/journal.csv") {
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0644);
+    if (fd_ < 0) throw OutputError(path_ + ": cannot write: " + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd_, &st) == 0 && st.st_size == 0) append("utc,case,status,wall_time_s,message\n");
+  }
+  ~Journal() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  void record(const std::string& name, const CaseStatus& s) {
+    char wall[32];
+    std::snprintf(wall, sizeof wall, "%.3f", s.wall_time_s);
+    const std::time_t now = std::time(nullptr);
+    char utc[32];
+    std::strftime(utc, sizeof utc, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    append(std::string(utc) + "," + name + "," + s.status + "," + wall + "," +
+           csvField(s.message) + "\n");
+  }
+
+ private:
+  void append(const std::string& line) {
+    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+      throw OutputError(path_ + ": cannot write: " + std::strerror(errno));
+  }
+  std::string path_;
+  int fd_ = -1;
+};
+
+/// Output files a killed run left under its temporary name (OUT.h5.tmp-PID): the study holds
+/// its directory's lock, so no run of it is writing them.
+void removeStaleTemporaries(const StudyPlan& plan) {
+  std::error_code ec;
+  for (fs::directory_iterator it(plan.dir + "/runs", ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const std::size_t tmp = name.find(".h5.tmp-");
+    if (name.rfind("case_", 0) == 0 && tmp != std::string::npos &&
+        name.find_first_not_of("0123456789", tmp + 8) == std::string::npos &&
+        it->symlink_status(ec).type() == fs::file_type::regular) {
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);
+    }
+  }
+}
+
+}  // namespace
 
 void writeManifest(const StudyPlan& plan, const std::vector<CaseStatus>& cases) {
   std::ostringstream os;
@@ -182,22 +303,38 @@ StudyRunResult runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
     if (options.progress) options.progress(progress);
   };
 
-  // Resume: an output that says completed or failed is a result; anything else is rerun.
-  std::vector<std::size_t> pending;
+  // Resume: an output that is a valid completed or failed run is a result; anything else
+  // (missing, unreadable, interrupted, cut short, time reversed) is run again.
+  removeStaleTemporaries(plan);
+  std::vector<std::size_t> on_disk;
+  std::vector<std::string> files;
+  std::vector<long> expected;
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
-    CaseStatus s = readCaseStatus(plan.cases[i].output_file);
-    if (s.status == "completed" || s.status == "failed") {
-      s.resumed = true;
-      result.cases[i] = s;
-      ++progress.done;
-      ++progress.resumed;
-      ++(s.status == "completed" ? progress.completed : progress.failed);
-    } else {
-      result.cases[i] = CaseStatus{};
-      pending.push_back(i);
-    }
+    std::error_code ec;
+    if (fs::symlink_status(plan.cases[i].output_file, ec).type() == fs::file_type::not_found)
+      continue;
+    on_disk.push_back(i);
+    files.push_back(plan.cases[i].output_file);
+    expected.push_back(plan.cases[i].expected_samples);
   }
+  const std::vector<CaseStatus> found =
+      readStatusesIsolated(files, expected, options.read_timeout_s, options.stop_signal);
+  std::vector<bool> done(plan.cases.size(), false);
+  for (std::size_t k = 0; k < on_disk.size(); ++k) {
+    CaseStatus s = found[k];
+    if (s.status != "completed" && s.status != "failed") continue;
+    s.resumed = true;
+    result.cases[on_disk[k]] = s;
+    done[on_disk[k]] = true;
+    ++progress.done;
+    ++progress.resumed;
+    ++(s.status == "completed" ? progress.completed : progress.failed);
+  }
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < plan.cases.size(); ++i)
+    if (!done[i]) pending.push_back(i);
   writeManifest(plan, result.cases);
+  Journal journal(plan.dir);
   report(nullptr, nullptr);
 
   const auto stopSignal = [&] { return options.stop_signal ? options.stop_signal->load() : 0; };
@@ -209,54 +346,96 @@ StudyRunResult runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
     return options.signal_count ? options.signal_count->load() : (stopSignal() != 0 ? 1 : 0);
   };
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, options.jobs));
-  while (next < pending.size() || !running.empty()) {
-    const int sig = stopSignal();
-    if (sig != 0 && signalCount() != forwarded) {
-      // Every running case stops at its next step and writes its file as interrupted.
-      for (const auto& [pid, index] : running)
-        ::kill(pid, sig);
-      forwarded = signalCount();
-      result.signal = sig;
-    }
-    while (sig == 0 && next < pending.size() && running.size() < jobs) {
-      const std::size_t i = pending[next++];
-      const pid_t pid = startCase(plan.cases[i], options.executable);
-      running[pid] = i;
-      started[pid] = std::chrono::steady_clock::now();
-      result.cases[i].status = "running";
-      progress.running = running.size();
-    }
-    if (running.empty()) break;
-    int wstatus = 0;
-    const pid_t pid = ::waitpid(-1, &wstatus, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;  // a signal: forwarded at the top of the loop
-      break;
-    }
+  // The end of one worker: its status from its output (or its exit), the journal.
+  const auto finishCase = [&](pid_t pid, int wstatus) {
     const auto it = running.find(pid);
-    if (it == running.end()) continue;
+    if (it == running.end()) return;
     const std::size_t i = it->second;
     running.erase(it);
     progress.running = running.size();
-    CaseStatus s = readCaseStatus(plan.cases[i].output_file);
+    CaseStatus s = readStatusesIsolated({plan.cases[i].output_file},
+                                        {plan.cases[i].expected_samples}, options.read_timeout_s,
+                                        nullptr)
+                       .front();
     s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started[pid]).count();
-    const int code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
+    started.erase(pid);
+    const bool signalled = WIFSIGNALED(wstatus) || (WIFEXITED(wstatus) && WEXITSTATUS(wstatus) >= 128);
     if (s.status.empty()) {
       // No output: the case did not start (bad input, unwritable output) or was killed.
-      s.status = code >= 128 && forwarded ? "interrupted" : "failed";
-      s.message = "exit code " + std::to_string(code) + ": " + lastLine(plan.cases[i].log_file);
+      s.status = signalled && forwarded ? "interrupted" : "failed";
+      s.message = endOf(wstatus) + ": " +
+                  (s.message.empty() ? lastLine(plan.cases[i].log_file) : s.message);
     } else if (s.status != "completed" && s.status != "failed") {
       s.status = "interrupted";
     }
     result.cases[i] = s;
-    if (s.status == "interrupted") {
-      result.cases[i].status = "interrupted";
-    } else {
+    if (s.status != "interrupted") {
       ++progress.done;
       ++(s.status == "completed" ? progress.completed : progress.failed);
     }
-    writeManifest(plan, result.cases);
+    journal.record(plan.cases[i].spec.name, s);
     report(&plan.cases[i], &result.cases[i]);
+  };
+  try {
+    while (next < pending.size() || !running.empty()) {
+      const int sig = stopSignal();
+      if (sig != 0 && signalCount() != forwarded) {
+        // Every running case stops at its next step and writes its file as interrupted.
+        for (const auto& [pid, index] : running)
+          ::kill(pid, sig);
+        forwarded = signalCount();
+        result.signal = sig;
+      }
+      while (sig == 0 && next < pending.size() && running.size() < jobs) {
+        const std::size_t i = pending[next++];
+        const pid_t pid = startCase(plan.cases[i], options.executable);
+        running[pid] = i;
+        started[pid] = std::chrono::steady_clock::now();
+        result.cases[i].status = "running";
+        progress.running = running.size();
+        journal.record(plan.cases[i].spec.name, result.cases[i]);
+      }
+      if (running.empty()) break;
+      int wstatus = 0;
+      const pid_t pid = ::waitpid(-1, &wstatus, 0);
+      if (pid < 0) {
+        if (errno == EINTR) continue;  // a signal: forwarded at the top of the loop
+        break;
+      }
+      finishCase(pid, wstatus);
+    }
+  } catch (...) {
+    // A write error (a log, the journal) or a failed fork: no worker is left behind. Each gets
+    // SIGTERM (it writes its file as interrupted), then SIGKILL after a grace period; all are
+    // reaped, and the manifest records what is known.
+    for (const auto& [pid, index] : running)
+      ::kill(pid, SIGTERM);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!running.empty()) {
+      int wstatus = 0;
+      const pid_t pid = ::waitpid(-1, &wstatus, WNOHANG);
+      if (pid > 0) {
+        const auto it = running.find(pid);
+        if (it != running.end()) {
+          result.cases[it->second].status = "interrupted";
+          running.erase(it);
+        }
+        continue;
+      }
+      if (pid < 0 && errno != EINTR) break;
+      if (std::chrono::steady_clock::now() > deadline)
+        for (const auto& [p, index] : running)
+          ::kill(p, SIGKILL);
+      ::usleep(20000);
+    }
+    for (CaseStatus& s : result.cases)
+      if (s.status == "running") s.status = "interrupted";
+    try {
+      writeManifest(plan, result.cases);
+    } catch (const std::exception&) {
+      // The first error is the one reported; the journal holds what ran.
+    }
+    throw;
   }
   // Cases never started keep "planned".
   for (CaseStatus& s : result.cases)
@@ -271,13 +450,14 @@ StudyRunResult runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
   return result;
 }
 
-std::string collectStudy(const std::string& dir) {
+std::string collectStudy(const std::string& dir, double read_timeout_s,
+                         const std::atomic<int>* stop_signal) {
   const std::string manifest = dir + "/manifest.csv";
-  std::ifstream in(manifest, std::ios::binary);
-  if (!in) throw InputError(manifest, "", 0, "no manifest: not a study directory (sweep --plan or sweep writes it)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const auto rows = parseCsv(text.str());
+  std::error_code ec;
+  if (fs::symlink_status(manifest, ec).type() == fs::file_type::not_found)
+    throw InputError(manifest, "", 0, "no manifest: not a study directory (sweep --plan or sweep writes it)");
+  // A manifest that is a FIFO or a device (a link to /dev/zero) is refused, not read forever.
+  const auto rows = parseCsv(readGuardedTextFile(manifest, kMaxManifestBytes));
   if (rows.empty() || rows[0].empty() || rows[0][0] != "case")
     throw InputError(manifest, "", 1, "not a study manifest (the first column must be 'case')");
   const std::vector<std::string>& header = rows[0];
@@ -294,14 +474,24 @@ std::string collectStudy(const std::string& dir) {
   std::vector<RunMetrics> runs;
   std::vector<std::string> statuses;
   std::vector<int> run_of_row;
+  std::vector<std::string> outputs;
   for (std::size_t r = 1; r < rows.size(); ++r) {
     if (rows[r].size() != header.size())
       throw InputError(manifest, "", static_cast<int>(r + 1),
                        "expected " + std::to_string(header.size()) + " fields, got " +
                            std::to_string(rows[r].size()));
-    const std::string out = (fs::path(dir) / rows[r][output_col]).string();
-    const CaseStatus s = readCaseStatus(out);
-    statuses.push_back(s.status.empty() ? "missing" : s.status);
+    outputs.push_back((fs::path(dir) / rows[r][output_col]).string());
+  }
+  // Each output is first read in a child process under the deadline (a corrupt file can make
+  // libhdf5 loop or crash); only the ones that read cleanly there are read here.
+  const std::vector<CaseStatus> checked = readStatusesIsolated(
+      outputs, std::vector<long>(outputs.size(), -1), read_timeout_s, stop_signal);
+  if (stop_signal && stop_signal->load() != 0) throw StudyInterrupted(stop_signal->load());
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const std::string& out = outputs[r - 1];
+    const CaseStatus& s = checked[r - 1];
+    const bool present = fs::symlink_status(out, ec).type() != fs::file_type::not_found;
+    statuses.push_back(s.status.empty() ? (present ? "unreadable" : "missing") : s.status);
     run_of_row.push_back(-1);
     if (s.status.empty()) continue;
     try {

@@ -1,5 +1,7 @@
 #include "app/text_file.hpp"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,16 +18,24 @@ std::string readTextFile(const std::string& path) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
+  // A name of this process's own: a stale or foreign PATH.tmp (even a directory) is no obstacle.
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  std::error_code ec;
   {
-    std::ofstream out(tmp, std::ios::binary);
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
-    if (!out) throw OutputError(path + ": cannot write");
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      throw OutputError(path + ": cannot write");
+    }
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw OutputError(path + ": cannot write: " + ec.message());
+  if (ec) {
+    const std::string why = ec.message();
+    std::filesystem::remove(tmp, ec);
+    throw OutputError(path + ": cannot write: " + why);
+  }
 }
 
 }  // namespace aiauv

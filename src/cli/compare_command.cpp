@@ -12,6 +12,7 @@
 #include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/output_guard.hpp"
 #include "cli/read_watchdog.hpp"
@@ -159,7 +160,7 @@ void registerCompare(CLI::App& app, int& exit_status) {
   cmd->add_option("--read-timeout-s", opts->read_timeout_s,
                   "Give up when reading the two files takes longer than this, s (0 = never; "
                   "default 60 per file)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(readTimeoutSeconds());
   cmd->callback([opts, &exit_status]() {
     // Checked here rather than with a CLI11 validator so that NaN is rejected as well.
     for (const auto& [name, value] :
@@ -175,6 +176,20 @@ void registerCompare(CLI::App& app, int& exit_status) {
       exit_status = exit_code::kUsage;
       return;
     }
+    for (const std::string& f : {opts->file_a, opts->file_b})
+      if (const std::string why = inputFileProblem(f, kMaxRunFileBytes); !why.empty()) {
+        std::cerr << "error: " << f << ": " << why << "\n";
+        exit_status = exit_code::kUsage;
+        return;
+      }
+    // "/" is a prefix of every dataset: nothing would be compared, and "0 differ" would pass.
+    for (const std::string& e : opts->extra_excludes)
+      if (e.find_first_not_of('/') == std::string::npos) {
+        std::cerr << "error: --exclude '" << e
+                  << "': leaves out every dataset, so nothing would be compared\n";
+        exit_status = exit_code::kUsage;
+        return;
+      }
     CompareOptions options = opts->compare;
     options.exclude.insert(options.exclude.end(), opts->extra_excludes.begin(),
                            opts->extra_excludes.end());

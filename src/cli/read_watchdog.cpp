@@ -44,6 +44,9 @@ void setTimer(double seconds) {
   const double whole = std::floor(seconds);
   timer.it_value.tv_sec = static_cast<time_t>(whole);
   timer.it_value.tv_usec = static_cast<suseconds_t>((seconds - whole) * 1e6);
+  // A deadline below a microsecond is one microsecond: a zero timer would mean none at all.
+  if (seconds > 0.0 && timer.it_value.tv_sec == 0 && timer.it_value.tv_usec == 0)
+    timer.it_value.tv_usec = 1;
   ::setitimer(ITIMER_REAL, &timer, nullptr);
 }
 
@@ -58,8 +61,9 @@ ReadWatchdog::ReadWatchdog(const std::string& file, double seconds) {
                        sizeof g_crash_message);
   setHandler(SIGSEGV, onReadCrash);
   setHandler(SIGBUS, onReadCrash);
-  // Beyond a year is "never" (and would overflow the timer's fields).
-  if (!(seconds > 0.0) || seconds > 3.2e7) return;
+  if (!(seconds > 0.0)) return;
+  // The options refuse more than a year; compare's two files get twice that, still a year.
+  seconds = std::min(seconds, kMaxReadTimeoutS);
   g_deadline_size = clamp(std::snprintf(g_deadline_message, sizeof g_deadline_message,
                                         "error: %s: reading did not finish within %g s (a corrupt "
                                         "file can make libhdf5 loop; --read-timeout-s sets the "

@@ -8,14 +8,15 @@
 // corrupt global heap) prints which file was being read and exits 2 instead of dumping core.
 #include <string>
 
+#include "aiauv/app/input_guard.hpp"
+
 namespace aiauv::cli {
 
-/// Default deadline of one file read (s): generous for any real output (hundreds of MB read in
-/// seconds), short against a cluster job's time limit.
-constexpr double kDefaultReadTimeoutS = 60.0;
+using aiauv::kDefaultReadTimeoutS;
 
-/// Arms SIGALRM for `seconds` (0 = no deadline) and the crash handlers on construction, disarms
-/// on destruction. One at a time per process.
+/// Arms SIGALRM for `seconds` (0 = no deadline; at least 1 µs, at most kMaxReadTimeoutS) and
+/// the crash handlers on construction, disarms on destruction. One at a time per process. The
+/// file checks of app/input_guard.hpp come first.
 class ReadWatchdog {
  public:
   ReadWatchdog(const std::string& file, double seconds);

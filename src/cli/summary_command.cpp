@@ -10,6 +10,7 @@
 #include "aiauv/app/exit_codes.hpp"
 #include "aiauv/io/input_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/output_guard.hpp"
 #include "cli/read_watchdog.hpp"
 
@@ -54,24 +55,24 @@ void registerSummary(CLI::App& app, int& exit_status) {
   cmd->add_flag("--segments", opts->segments, "Markdown: add the per-segment tables of each run");
   cmd->add_option("--settle-band", opts->metrics.settle_band,
                   "Settling band relative to the set-point step (default 0.02)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteAtLeast(0.0));
   cmd->add_option("--settle-floor-m", opts->metrics.settle_floor_m,
                   "Smallest settling band of position groups, m (default 1e-3)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteAtLeast(0.0));
   cmd->add_option("--settle-floor-rad", opts->metrics.settle_floor_rad,
                   "Smallest settling band of angle groups, rad (default 1e-3)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteAtLeast(0.0));
   cmd->add_option("--ss-window", opts->metrics.steady_window_s,
                   "Steady-state window, s; at most 10 % of a segment (default 5)")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteAtLeast(0.0, true));
   cmd->add_option("--min-segment-s", opts->metrics.min_segment_s,
                   "Segments shorter than this (s) are left out of max e_ss and settling "
                   "(default 1)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteAtLeast(0.0));
   cmd->add_option("--read-timeout-s", opts->read_timeout_s,
                   "Give up on a file whose reading takes longer than this, s (0 = never; "
                   "default 60)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(readTimeoutSeconds());
   cmd->callback([opts, &exit_status]() {
     if (opts->list_columns) {
       if (!opts->files.empty()) {  // not silently ignored: the user meant something by them
@@ -100,6 +101,12 @@ void registerSummary(CLI::App& app, int& exit_status) {
     std::vector<RunMetrics> runs;
     bool failed = false;
     for (const std::string& f : opts->files) {
+      // A FIFO would block the reader, a device feed it forever.
+      if (const std::string why = inputFileProblem(f, kMaxRunFileBytes); !why.empty()) {
+        std::cerr << "error: " << f << ": " << why << "\n";
+        failed = true;
+        continue;
+      }
       try {
         const ReadWatchdog deadline(f, opts->read_timeout_s);
         runs.push_back(computeRunMetrics(Hdf5Reader(f), opts->metrics));

@@ -9,12 +9,14 @@
 //   const Study study = loadStudy("scenarios/studies/smc_gain_grid.yaml");
 //   const StudyPlan plan = planStudy(study, "results/smc_gain_grid");  // writes the case files
 #include <atomic>
+#include <memory>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/scenario_runner.hpp"
 
 namespace aiauv {
 
@@ -107,8 +109,32 @@ struct PlannedCase {
   std::string scenario_file, output_file, log_file;  ///< absolute
   long expected_samples = 0;  ///< output samples of a completed run (resume checks the output)
 };
+/// The lock of a study directory: flock(2) on DIR/.lock, which holds the pid of the sweep that
+/// has it. One sweep (or plan) works in a directory at a time; a second is refused (StudyLocked)
+/// instead of running the same cases beside the first. The descriptor is inherited by the
+/// workers on purpose: the lock holds until the last process of the sweep has ended, also
+/// when the sweep itself was killed.
+class StudyDirLock {
+ public:
+  explicit StudyDirLock(const std::string& dir);
+  ~StudyDirLock();
+  StudyDirLock(const StudyDirLock&) = delete;
+  StudyDirLock& operator=(const StudyDirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// Another process holds the study directory's lock (exit code 4, as for a directory that
+/// cannot be written).
+class StudyLocked : public OutputError {
+ public:
+  using OutputError::OutputError;
+};
+
 struct StudyPlan {
   std::string dir;  ///< absolute
+  std::shared_ptr<StudyDirLock> lock;  ///< held from planning to the end of the sweep
   std::string name;
   std::vector<std::string> value_columns;  ///< the union of the cases' value keys, in order
   std::vector<std::string> factor_columns;  ///< the value keys with a factor (relative axes)
