@@ -7,6 +7,8 @@
 #   ./build/bench/aiauv_bench_sim   end-to-end runs (100 s open loop, RK4 and CVODE)
 #   ./build/bench/aiauv_bench_kinematic  the kinematic layer with and without the exact
 #                                   zeta_r_dot
+#   ./build/bench/aiauv_bench_study study planning against the number of cases and of links,
+#                                   robot validation against the number of links
 add_executable(aiauv_bench bench_dynamics.cpp bench_closed_loop.cpp)
 target_link_libraries(aiauv_bench PRIVATE aiauv benchmark::benchmark aiauv_warnings)
 # The closed-loop fixture builds the control system as the app does (its private registries).
@@ -20,5 +22,8 @@ target_compile_definitions(aiauv_bench_sim PRIVATE AIAUV_SOURCE_DIR="${PROJECT_S
 add_executable(aiauv_bench_kinematic bench_kinematic.cpp)
 target_link_libraries(aiauv_bench_kinematic PRIVATE aiauv benchmark::benchmark aiauv_warnings)
 target_compile_definitions(aiauv_bench_kinematic PRIVATE AIAUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(aiauv_bench_study bench_study.cpp)
+target_link_libraries(aiauv_bench_study PRIVATE aiauv benchmark::benchmark aiauv_warnings)
 
 add_subdirectory(mujoco)

@@ -148,6 +148,14 @@ add_test(NAME reproduce_paper_script
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 aiauv_test_timeout(reproduce_paper_script 300)
 
+# A small soak of the sweep (scripts/soak_sweep.sh; the 400-case run is documented in
+# docs/sweeps.md): 40 cases under random SIGKILLs of workers and of the sweep, resumed until
+# done, the table bit-identical to an undisturbed run and no case run twice at once.
+add_test(NAME soak_sweep_small
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/soak_sweep.sh --cases 40 --kills 6 --seed 7)
+set_tests_properties(soak_sweep_small PROPERTIES ENVIRONMENT AIAUV_SIM=$<TARGET_FILE:aiauv-sim>)
+aiauv_test_timeout(soak_sweep_small 300)
+
 # The layering rule (cmake/check_layers.cmake, also run on every build): on the real tree it must
 # pass; on tests/layering/fixture, with one planted upward include among allowed ones, it must
 # report exactly that include (proof that the check can fail).

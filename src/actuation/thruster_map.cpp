@@ -23,8 +23,9 @@ void computeActuationMatrix(const RobotModel& model, DynamicsWorkspace& ws) {
     const Vec3 e = T_wi.R * t.direction;
     B.block<3, 1>(0, k).noalias() = T_wb.R.transpose() * e;
     B.block<3, 1>(3, k).noalias() = T_wb.R.transpose() * (r - T_wb.p).cross(e);
-    for (int j : model.supportingJoints(t.link))
+    model.forEachSupportingJoint(t.link, [&](int j) {
       B(6 + j, k) = ws.joint_axis_world[j].dot((r - ws.joint_point_world[j]).cross(e));
+    });
     if (t.appliesPureMoment()) addPureMomentColumn(model, ws, t, B.col(k));  // rotor reaction
   }
   for (int j = 0; j < model.numJoints(); ++j)

@@ -22,13 +22,24 @@ inline void setZero(Eigen::Ref<MatX> M) {
 /// axis: sign +1 for the joints supporting `link` only, -1 for those supporting `root` only.
 template <typename Visit>
 void forEachJointBetween(const RobotModel& model, int link, int root, Visit&& visit) {
-  const std::vector<int>& to_link = model.supportingJoints(link);
-  const std::vector<int>& to_root = model.supportingJoints(root);
-  size_t common = 0;  // both lists run base side first: the shared prefix
-  while (common < to_link.size() && common < to_root.size() &&
-         to_link[common] == to_root[common])
-    ++common;
   const auto& tree = model.tree();
+  // The joints shared by both paths are those from the base to the nearest common ancestor:
+  // its depth, found by walking the deeper link up to the other's depth, then both together.
+  const auto parentOf = [&](int i) {
+    return tree[static_cast<size_t>(model.treeIndexOfLink(i))].tree_parent;
+  };
+  int a = link, b = root;
+  int depth_a = model.supportDepth(a), depth_b = model.supportDepth(b);
+  for (; depth_a > depth_b; --depth_a) a = parentOf(a);
+  for (; depth_b > depth_a; --depth_b) b = parentOf(b);
+  while (a != b) {
+    a = parentOf(a);
+    b = parentOf(b);
+    --depth_a;
+  }
+  const size_t common = static_cast<size_t>(depth_a);
+  const size_t to_link = static_cast<size_t>(model.supportDepth(link));
+  const size_t to_root = static_cast<size_t>(model.supportDepth(root));
   const auto walk = [&](int from, size_t edges, double sign) {
     int k = model.treeIndexOfLink(from);
     for (size_t n = 0; n < edges; ++n) {
@@ -37,8 +48,8 @@ void forEachJointBetween(const RobotModel& model, int link, int root, Visit&& vi
       k = model.treeIndexOfLink(e.tree_parent);
     }
   };
-  walk(link, to_link.size() - common, 1.0);
-  walk(root, to_root.size() - common, -1.0);
+  walk(link, to_link - common, 1.0);
+  walk(root, to_root - common, -1.0);
 }
 
 }  // namespace aiauv::dynamics_detail

@@ -1,5 +1,7 @@
 #include "aiauv/model/robot_model.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
@@ -179,14 +181,28 @@ RobotModel::RobotModel(RobotDescription description) : description_(std::move(de
   }
   require(root >= 0, "no root link: every link has a parent, so the parents form a loop");
 
-  // Loops: following parents from any link must reach the root within numLinks steps.
-  for (int i = 0; i < numLinks(); ++i) {
-    int k = i, steps = 0;
-    while (links_[k].parent >= 0 && steps <= numLinks()) {
-      k = links_[k].parent;
-      ++steps;
+  // Loops: following parents from any link must reach the root. Each link is walked once (a
+  // walk stops at a link already decided): following every chain to its end was quadratic in
+  // the number of links of a chain robot.
+  {
+    enum : char { kUnknown, kOnPath, kReachesRoot, kLoops };
+    std::vector<char> state(links_.size(), kUnknown);
+    std::vector<int> path;
+    for (int i = 0; i < numLinks(); ++i) {
+      path.clear();
+      int k = i;
+      while (k >= 0 && state[k] == kUnknown) {
+        state[k] = kOnPath;
+        path.push_back(k);
+        k = links_[k].parent;
+      }
+      // The walk ended at a parentless link (the root or another), a decided link, or a link on
+      // this very path (a loop).
+      const bool reaches = k >= 0 ? state[k] == kReachesRoot : path.back() == root;
+      for (int j : path)
+        state[j] = reaches ? kReachesRoot : kLoops;
+      require(state[i] == kReachesRoot, "link '" + links_[i].name + "': its parents form a loop");
     }
-    require(k == root, "link '" + links_[i].name + "': its parents form a loop");
   }
 
   for (const ThrusterDescription& td : d.thrusters) {
@@ -260,7 +276,7 @@ void RobotModel::buildTree() {
   }
   tree_.clear();
   tree_index_of_link_.assign(n_links, -1);
-  support_.assign(n_links, {});
+  support_depth_.assign(n_links, 0);
 
   TreeEdge base;
   base.link = base_link_;
@@ -301,13 +317,20 @@ void RobotModel::buildTree() {
         e.shape.axis = e.coordinate_axis;
         e.shape.along_x = e.pre.p.y() == 0.0 && e.pre.p.z() == 0.0;
       }
-      support_[child] = support_[parent];
-      support_[child].push_back(j);
+      support_depth_[child] = support_depth_[parent] + 1;
       tree_index_of_link_[child] = static_cast<int>(tree_.size());
       tree_.push_back(e);
     }
   }
   require(static_cast<int>(tree_.size()) == n_links, "the links do not form a connected tree");
+}
+
+std::vector<int> RobotModel::supportingJoints(int i) const {
+  std::vector<int> joints;
+  joints.reserve(static_cast<std::size_t>(supportDepth(i)));
+  forEachSupportingJoint(i, [&](int j) { joints.push_back(j); });
+  std::reverse(joints.begin(), joints.end());
+  return joints;
 }
 
 int RobotModel::findLink(const std::string& name) const {

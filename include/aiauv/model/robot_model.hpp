@@ -158,8 +158,19 @@ class RobotModel {
   const std::vector<TreeEdge>& tree() const { return tree_; }
   /// Position of link i in tree().
   int treeIndexOfLink(int i) const { return tree_index_of_link_.at(i); }
-  /// Joints on the path from the base link to link i, base side first.
-  const std::vector<int>& supportingJoints(int i) const { return support_.at(i); }
+  /// Joints on the path from the base link to link i, base side first (built by walking the
+  /// tree: O(depth); the hot paths use forEachSupportingJoint, which allocates nothing).
+  std::vector<int> supportingJoints(int i) const;
+  /// Number of joints on the path from the base link to link i.
+  int supportDepth(int i) const { return support_depth_.at(i); }
+  /// Calls f(joint) for each joint on the path from link i to the base link, link side first.
+  /// A model stores no path per link: that was quadratic in memory for a chain.
+  template <typename F>
+  void forEachSupportingJoint(int i, F&& f) const {
+    for (const TreeEdge* e = &tree_[static_cast<std::size_t>(treeIndexOfLink(i))]; e->joint >= 0;
+         e = &tree_[static_cast<std::size_t>(treeIndexOfLink(e->tree_parent))])
+      f(e->joint);
+  }
 
   /// Link index by name, or -1.
   int findLink(const std::string& name) const;
@@ -179,7 +190,7 @@ class RobotModel {
   std::vector<ThrusterModel> thrusters_;
   std::vector<TreeEdge> tree_;
   std::vector<int> tree_index_of_link_;
-  std::vector<std::vector<int>> support_;
+  std::vector<int> support_depth_;
   VecX input_limits_;
   int base_link_ = 0;
   bool has_current_ = false;
