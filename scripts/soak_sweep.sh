@@ -10,7 +10,8 @@
 #
 #   scripts/soak_sweep.sh [--cases N] [--jobs J] [--kills K] [--seed S] [--keep DIR]
 #
-# --kills K stops disturbing after K kills (default: N / 10); --seed S seeds the kill times
+# --kills K stops disturbing after K kills (default: N / 10; fewer when the study finishes
+# first); --seed S seeds the kill times
 # and targets (bash's RANDOM); --keep DIR works in DIR and leaves it (default: a temporary
 # directory, removed). Environment: AIAUV_SIM (default build/aiauv-sim). Exit 0 on success,
 # 1 on a failed check, 2 on a bad command line. A 400-case run takes about 3 min on 2 cores.
@@ -55,13 +56,13 @@ fail() {
   exit 1
 }
 
-# 20 x (cases / 20) grid points of 0.3 s of the open-loop example (about 0.1 s of CPU a case).
+# 20 x (cases / 20) grid points of 1 s of the open-loop example (about 0.3 s of CPU a case).
 rows=$(( cases >= 20 ? 20 : cases ))
 cols=$(( (cases + rows - 1) / rows ))
 cat > "$work/soak.yaml" <<EOF
 name: soak
 scenario: $root_dir/scenarios/examples/open_loop_surge.yaml
-set: {duration_s: 0.3, output.rate_hz: 20}
+set: {duration_s: 1.0, output.rate_hz: 20}
 axes:
   - {key: integrator.step_s, linspace: [1.0e-3, 2.0e-3, $rows]}
   - {key: 'open_loop.thrust_n[0].value[3]', linspace: [0, 40, $cols]}
@@ -74,11 +75,15 @@ start=$(date +%s)
   fail "the undisturbed sweep failed (log: $work/reference.log)"
 echo "soak_sweep: undisturbed run done in $(( $(date +%s) - start )) s"
 
-# Every 50 ms: the case files of the running workers; a case twice is a failure.
+# The running workers of the disturbed study: "aiauv-sim run DIR/cases/case_NNNN.yaml -o ...".
+# The pattern's [c] keeps it from matching the command line of a pgrep that searches for it.
 dir=$work/soak
+workers() { pgrep "$@" -f " run $dir/[c]ases/case_[0-9]+\.yaml -o " || true; }
+
+# Every 50 ms: the case files of the running workers; a case twice is a failure.
 (
   while :; do
-    dup=$(pgrep -a -f "$dir/cases/case_" | grep ' run ' | grep -o 'case_[0-9]*\.yaml' | sort | uniq -d || true)
+    dup=$(workers -a | grep -o 'case_[0-9]*\.yaml' | sort | uniq -d)
     if [ -n "$dup" ]; then
       echo "$dup" >> "$work/duplicates"
     fi
@@ -93,19 +98,26 @@ while :; do
   "$sim" sweep "$work/soak.yaml" -o "$dir" --jobs "$jobs" 2>>"$work/soak.log" &
   sweep_pid=$!
   if [ "$done_kills" -lt "$kills" ]; then
-    # 0.2 ... 2.2 s, then SIGKILL a worker (2 in 3) or the sweep (1 in 3).
-    sleep "$(( RANDOM % 20 / 10 )).$(( RANDOM % 10 ))" || true
+    # 0.1 ... 0.9 s, then SIGKILL a worker (2 in 3) or the sweep (1 in 3).
+    sleep "0.$(( RANDOM % 9 + 1 ))"
     if kill -0 "$sweep_pid" 2>/dev/null; then
       if [ $(( RANDOM % 3 )) -eq 0 ]; then
         kill -KILL "$sweep_pid" 2>/dev/null && parent_kills=$(( parent_kills + 1 ))
         done_kills=$(( done_kills + 1 ))
       else
-        mapfile -t workers < <(pgrep -f "$dir/cases/case_" || true)
-        if [ "${#workers[@]}" -gt 0 ]; then
-          kill -KILL "${workers[$(( RANDOM % ${#workers[@]} ))]}" 2>/dev/null &&
+        # While the sweep plans or resumes no worker runs yet: wait for one; a worker that
+        # ended between the look and the kill is replaced by another.
+        for _ in $(seq 50); do
+          mapfile -t running < <(workers)
+          if [ "${#running[@]}" -gt 0 ] &&
+            kill -KILL "${running[$(( RANDOM % ${#running[@]} ))]}" 2>/dev/null; then
             worker_kills=$(( worker_kills + 1 ))
-          done_kills=$(( done_kills + 1 ))
-        fi
+            break
+          fi
+          kill -0 "$sweep_pid" 2>/dev/null || break
+          sleep 0.1
+        done
+        done_kills=$(( done_kills + 1 ))
       fi
     fi
   fi
@@ -116,10 +128,10 @@ while :; do
   if [ "$rc" -eq 137 ]; then
     # The sweep was killed: none of its workers may outlive it (PR_SET_PDEATHSIG).
     for _ in $(seq 50); do
-      pgrep -f "$dir/cases/case_" >/dev/null || break
+      [ -z "$(workers)" ] && break
       sleep 0.1
     done
-    pgrep -f "$dir/cases/case_" >/dev/null && fail "a worker outlived its killed sweep"
+    [ -z "$(workers)" ] || fail "a worker outlived its killed sweep: $(workers -a)"
     continue
   fi
   if [ "$rc" -eq 4 ] && grep -q "another sweep is working" "$work/soak.log"; then
@@ -128,15 +140,14 @@ while :; do
     sleep 0.1
     continue
   fi
-  # A killed worker fails its case (exit 1): resume reruns it once its output is removed.
+  # A killed worker fails its case (exit 1) without an output: the next sweep runs it again.
   if [ "$rc" -eq 1 ]; then
-    grep -l "killed by SIGKILL" "$dir"/manifest.csv >/dev/null 2>&1 || fail "the sweep failed (exit 1) without a killed worker; log: $work/soak.log"
-    awk -F, 'NR > 1 && /killed by SIGKILL/ { print $1 }' "$dir/manifest.csv" |
-      while read -r c; do rm -f "$dir/runs/$c.h5"; done
+    grep -q "killed by SIGKILL" "$dir/manifest.csv" ||
+      fail "the sweep failed (exit 1) without a killed worker; log: $work/soak.log"
     continue
   fi
   [ "$rc" -eq 0 ] || fail "the sweep exited $rc; log: $work/soak.log"
-  [ "$done_kills" -ge "$kills" ] && break
+  break  # the study finished on its own
 done
 kill "$watcher" 2>/dev/null || true
 wait "$watcher" 2>/dev/null || true
