@@ -97,30 +97,29 @@ while :; do
   rounds=$(( rounds + 1 ))
   "$sim" sweep "$work/soak.yaml" -o "$dir" --jobs "$jobs" 2>>"$work/soak.log" &
   sweep_pid=$!
-  if [ "$done_kills" -lt "$kills" ]; then
-    # 0.1 ... 0.9 s, then SIGKILL a worker (2 in 3) or the sweep (1 in 3).
+  # Every 0.1 ... 0.9 s while it runs: SIGKILL a worker (2 in 3; the sweep goes on) or the
+  # sweep itself (1 in 3; the next round resumes it).
+  while [ "$done_kills" -lt "$kills" ] && kill -0 "$sweep_pid" 2>/dev/null; do
     sleep "0.$(( RANDOM % 9 + 1 ))"
-    if kill -0 "$sweep_pid" 2>/dev/null; then
-      if [ $(( RANDOM % 3 )) -eq 0 ]; then
-        kill -KILL "$sweep_pid" 2>/dev/null && parent_kills=$(( parent_kills + 1 ))
-        done_kills=$(( done_kills + 1 ))
-      else
-        # While the sweep plans or resumes no worker runs yet: wait for one; a worker that
-        # ended between the look and the kill is replaced by another.
-        for _ in $(seq 50); do
-          mapfile -t running < <(workers)
-          if [ "${#running[@]}" -gt 0 ] &&
-            kill -KILL "${running[$(( RANDOM % ${#running[@]} ))]}" 2>/dev/null; then
-            worker_kills=$(( worker_kills + 1 ))
-            break
-          fi
-          kill -0 "$sweep_pid" 2>/dev/null || break
-          sleep 0.1
-        done
-        done_kills=$(( done_kills + 1 ))
-      fi
+    kill -0 "$sweep_pid" 2>/dev/null || break
+    done_kills=$(( done_kills + 1 ))
+    if [ $(( RANDOM % 3 )) -eq 0 ]; then
+      kill -KILL "$sweep_pid" 2>/dev/null && parent_kills=$(( parent_kills + 1 ))
+      break
     fi
-  fi
+    # While the sweep plans or resumes no worker runs yet: wait for one; a worker that ended
+    # between the look and the kill is replaced by another.
+    for _ in $(seq 50); do
+      mapfile -t running < <(workers)
+      if [ "${#running[@]}" -gt 0 ] &&
+        kill -KILL "${running[$(( RANDOM % ${#running[@]} ))]}" 2>/dev/null; then
+        worker_kills=$(( worker_kills + 1 ))
+        break
+      fi
+      kill -0 "$sweep_pid" 2>/dev/null || break
+      sleep 0.1
+    done
+  done
   set +e
   wait "$sweep_pid"
   rc=$?

@@ -197,6 +197,7 @@ TEST(SweepWorkers, NoWorkerOutlivesASweepKilledBySigkill) {
   ::kill(sweep, SIGKILL);
   waitForExit(sweep, 60s);
   EXPECT_TRUE(noProcessWith(dir.file("out/cases"), 10s));
+  dir.write("out/runs/case_0004.h5.tmp-99999", "a run killed before its rename");
   // Resumed, every case ends completed, and the temporary outputs of the killed runs are gone.
   const CliResult r = runCli({"sweep", "s.yaml", "-o", "out", "--jobs", "2"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
