@@ -7,10 +7,10 @@
 //   BM_ValidateChain/N      parse and validate an N-link chain robot and build its model
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "aiauv/app/study.hpp"
 #include "aiauv/io/robot_loader.hpp"
@@ -38,7 +38,8 @@ struct ScratchDir {
 
 /// A chain robot of n cylinders joined by yaw joints, as a robot file's text.
 std::string chainRobot(int n) {
-  std::string out = "name: chain\nlinks:\n  - {name: l1, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0}\n";
+  std::string out =
+      "name: chain\nlinks:\n  - {name: l1, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0}\n";
   for (int i = 2; i <= n; ++i)
     out += "  - {name: l" + std::to_string(i) + ", parent: l" + std::to_string(i - 1) +
            ", length_m: 0.1, radius_m: 0.05, mass_kg: 1.0, joint: {name: j" +
@@ -77,7 +78,11 @@ void BM_PlanStudyCases(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * cases);
   state.SetComplexityN(cases);
 }
-BENCHMARK(BM_PlanStudyCases)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_PlanStudyCases)
+    ->Arg(16)
+    ->Arg(64)
+    ->Arg(256)
+    ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oN);
 
 void BM_PlanRelativeLinks(benchmark::State& state) {
@@ -94,7 +99,11 @@ void BM_PlanRelativeLinks(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * links);
   state.SetComplexityN(links);
 }
-BENCHMARK(BM_PlanRelativeLinks)->Arg(25)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_PlanRelativeLinks)
+    ->Arg(25)
+    ->Arg(100)
+    ->Arg(400)
+    ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oN);
 
 void BM_ValidateChain(benchmark::State& state) {
@@ -107,7 +116,11 @@ void BM_ValidateChain(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * links);
   state.SetComplexityN(links);
 }
-BENCHMARK(BM_ValidateChain)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_ValidateChain)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oN);
 
 }  // namespace

@@ -14,10 +14,14 @@ RobotDescription smallTree() {
   const std::string text =
       "name: tree\nlinks:\n"
       "  - {name: l1, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0}\n"
-      "  - {name: l2, parent: l1, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0, joint: {name: j1, axis: [0, 0, 1]}}\n"
-      "  - {name: l3, parent: l1, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0, joint: {name: j2, axis: [0, 1, 0]}}\n"
-      "  - {name: l4, parent: l3, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0, joint: {name: j3, axis: [0, 0, 1]}}\n"
-      "  - {name: l5, parent: l4, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0, joint: {name: j4, axis: [0, 1, 0]}}\n";
+      "  - {name: l2, parent: l1, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0, joint: {name: j1, "
+      "axis: [0, 0, 1]}}\n"
+      "  - {name: l3, parent: l1, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0, joint: {name: j2, "
+      "axis: [0, 1, 0]}}\n"
+      "  - {name: l4, parent: l3, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0, joint: {name: j3, "
+      "axis: [0, 0, 1]}}\n"
+      "  - {name: l5, parent: l4, length_m: 0.1, radius_m: 0.05, mass_kg: 1.0, joint: {name: j4, "
+      "axis: [0, 1, 0]}}\n";
   return parseRobotDescription(text, "tree.yaml");
 }
 

@@ -35,7 +35,9 @@ std::string loadError(const TempDir& dir, const std::string& text) {
 }
 
 /// The case file's resolved scenario (its header comment is YAML comments).
-YAML::Node caseTree(const PlannedCase& c) { return YAML::LoadFile(c.scenario_file); }
+YAML::Node caseTree(const PlannedCase& c) {
+  return YAML::LoadFile(c.scenario_file);
+}
 
 std::string shown(const PlannedCase& c, const std::string& key) {
   for (const StudyValue& v : c.spec.values)
@@ -66,20 +68,19 @@ TEST(StudyPlanning, ASectionAxisDoesNotWipeOutTheAxesInsideIt) {
   TempDir dir;
   // phi is listed before the axis that replaces the whole controller: applied in axis order,
   // the controller file wiped phi out (both cases ran 0.07 while the manifest said otherwise).
-  const Study s = loadStudy(dir.write(
-      "s.yaml", smcStudy("  - {key: controller.gains.phi, values: [0.01, 0.5]}\n"
-                         "  - {key: controller, values: [controllers/smc.yaml]}\n")));
+  const Study s = loadStudy(
+      dir.write("s.yaml", smcStudy("  - {key: controller.gains.phi, values: [0.01, 0.5]}\n"
+                                   "  - {key: controller, values: [controllers/smc.yaml]}\n")));
   const StudyPlan p = planStudy(s, dir.file("p"), "x");
   ASSERT_EQ(p.cases.size(), 2u);
   EXPECT_EQ(caseTree(p.cases[0])["controller"]["gains"]["phi"].as<double>(), 0.01);
   EXPECT_EQ(caseTree(p.cases[1])["controller"]["gains"]["phi"].as<double>(), 0.5);
   EXPECT_EQ(shown(p.cases[1], "controller.gains.phi"), "0.5");
   // A swept link length survives a robot axis after it.
-  const Study r = loadStudy(dir.write(
-      "r.yaml",
-      smcStudy("  - {key: 'links[0].length_m', target: plant, values: [0.5]}\n"
-               "  - {key: robot, values: [" + sourcePath("configs/robots/eelume_table3.yaml") +
-               "]}\n")));
+  const Study r = loadStudy(
+      dir.write("r.yaml", smcStudy("  - {key: 'links[0].length_m', target: plant, values: [0.5]}\n"
+                                   "  - {key: robot, values: [" +
+                                   sourcePath("configs/robots/eelume_table3.yaml") + "]}\n")));
   const StudyPlan q = planStudy(r, dir.file("q"), "x");
   EXPECT_EQ(loadScenario(q.cases[0].scenario_file).robot.links[0].length_m, 0.5);
 }
@@ -88,10 +89,11 @@ TEST(StudyPlanning, ARelativeAxisTakesItsNominalFromTheSweptRobot) {
   TempDir dir;
   const std::string table1 = sourcePath("configs/robots/eelume_table1.yaml");
   const std::string table3 = sourcePath("configs/robots/eelume_table3.yaml");
-  const Study s = loadStudy(dir.write(
-      "s.yaml", smcStudy("  - {key: robot, values: [" + table1 + ", " + table3 + "]}\n"
-                         "  - {key: 'links[*].length_m', target: plant, relative: true, "
-                         "values: [0.1]}\n")));
+  const Study s = loadStudy(
+      dir.write("s.yaml", smcStudy("  - {key: robot, values: [" + table1 + ", " + table3 +
+                                   "]}\n"
+                                   "  - {key: 'links[*].length_m', target: plant, relative: true, "
+                                   "values: [0.1]}\n")));
   const StudyPlan p = planStudy(s, dir.file("p"), "x");
   ASSERT_EQ(p.cases.size(), 2u);
   const Scenario swept = loadScenario(p.cases[1].scenario_file);
@@ -138,8 +140,7 @@ TEST(StudyPlanning, TwoAxesOnOneValueAreRefused) {
 TEST(StudyPlanning, OutputPathCannotBeSwept) {
   TempDir dir;
   std::string e = loadError(dir, smcStudy("  - {key: output.path, values: [a.h5, b.h5]}\n"));
-  EXPECT_NE(e.find("bad.yaml:5: axes[0].key: output.path cannot be swept"), std::string::npos)
-      << e;
+  EXPECT_NE(e.find("bad.yaml:5: axes[0].key: output.path cannot be swept"), std::string::npos) << e;
   e = loadError(dir, smcStudy("  - {key: output, values: [{path: a.h5}]}\n"));
   EXPECT_NE(e.find("output.path cannot be swept"), std::string::npos) << e;
   e = loadError(dir, "name: t\nscenario: " + sourcePath("scenarios/paper/fig2_smc_fast.yaml") +
@@ -153,8 +154,9 @@ TEST(StudyPlanning, AStudyNameIsAPlainFileName) {
   TempDir dir;
   const std::string scenario = "scenario: " + sourcePath("scenarios/paper/fig2_smc_fast.yaml") +
                                "\naxes:\n  - {key: duration_s, values: [1]}\n";
-  for (const std::string& name : {std::string("'../../..'"), std::string("''"),
-                                  std::string("\"a\\nb\""), std::string("a/b"), std::string("..")}) {
+  for (const std::string& name :
+       {std::string("'../../..'"), std::string("''"), std::string("\"a\\nb\""), std::string("a/b"),
+        std::string("..")}) {
     const std::string e = loadError(dir, "name: " + name + "\n" + scenario);
     EXPECT_NE(e.find("bad.yaml:1: name: a study name"), std::string::npos) << name << ": " << e;
   }
@@ -178,8 +180,8 @@ TEST(StudyPlanning, ASignalDuringPlanningLeavesNoHalfPlannedDirectory) {
 TEST(StudyPlanning, AFailedPlanKeepsTheUsersDanglingSymlink) {
   TempDir dir;
   fs::create_symlink(dir.file("nowhere"), dir.file("out"));
-  const Study s = loadStudy(
-      dir.write("s.yaml", smcStudy("  - {key: controller.gains.phi, values: [0.01]}\n")));
+  const Study s =
+      loadStudy(dir.write("s.yaml", smcStudy("  - {key: controller.gains.phi, values: [0.01]}\n")));
   EXPECT_THROW(planStudy(s, dir.file("out"), "x"), OutputError);
   EXPECT_TRUE(fs::is_symlink(dir.file("out")));
 }

@@ -26,8 +26,8 @@ using namespace std::chrono_literals;
 
 /// n cases of the open-loop example, duration_s each (RK4 at 1 ms, 10 Hz output).
 std::string studyOf(int n, double duration_s) {
-  return "name: t\nscenario: " + exampleScenarioPath() + "\nset: {duration_s: " +
-         std::to_string(duration_s) +
+  return "name: t\nscenario: " + exampleScenarioPath() +
+         "\nset: {duration_s: " + std::to_string(duration_s) +
          ", output.rate_hz: 10}\naxes:\n  - {key: integrator.step_s, linspace: [1.0e-3, 1.5e-3, " +
          std::to_string(n) + "]}\n";
 }
@@ -130,10 +130,10 @@ TEST(SweepResume, KeepsOnlyOutputsThatAreValidRuns) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("resuming: 1 of 4 cases already done"), std::string::npos) << r.output;
   for (const char* c : {"2", "3", "4"}) {
-    const CliResult same = runCli({"compare", std::string("out/runs/case_000") + c + ".h5",
-                                   std::string("good") + c + ".h5", "--rtol", "0", "--atol", "0",
-                                   "-q"},
-                                  dir.path());
+    const CliResult same =
+        runCli({"compare", std::string("out/runs/case_000") + c + ".h5",
+                std::string("good") + c + ".h5", "--rtol", "0", "--atol", "0", "-q"},
+               dir.path());
     EXPECT_EQ(same.exit_code, 0) << c << ": " << same.output;
   }
   for (const std::string& l : lines(dir.file("out/summary.csv"))) {
@@ -246,11 +246,13 @@ TEST(SweepJournal, EachCaseStartAndEndIsOneAppendedLine) {
   const std::vector<std::string> journal = lines(dir.file("out/journal.csv"));
   ASSERT_EQ(journal.size(), 7u);
   EXPECT_EQ(journal[0], "utc,case,status,wall_time_s,message");
-  EXPECT_EQ(std::count_if(journal.begin(), journal.end(),
-                          [](const std::string& l) { return l.find(",running,") != std::string::npos; }),
-            3);
-  EXPECT_EQ(std::count_if(journal.begin(), journal.end(),
-                          [](const std::string& l) { return l.find(",completed,") != std::string::npos; }),
+  EXPECT_EQ(
+      std::count_if(journal.begin(), journal.end(),
+                    [](const std::string& l) { return l.find(",running,") != std::string::npos; }),
+      3);
+  EXPECT_EQ(std::count_if(
+                journal.begin(), journal.end(),
+                [](const std::string& l) { return l.find(",completed,") != std::string::npos; }),
             3);
 }
 
@@ -272,7 +274,8 @@ TEST(SweepCollect, AManifestThatIsADeviceOrAFifoIsRefused) {
 
 TEST(SweepOptions, NumbersAreFiniteAndErrorsShort) {
   TempDir dir;
-  for (const char* option : {"--ss-window", "--settle-band", "--settle-floor-m", "--read-timeout-s"}) {
+  for (const char* option :
+       {"--ss-window", "--settle-band", "--settle-floor-m", "--read-timeout-s"}) {
     const CliResult r = runCli({"summary", "x.h5", option, "nan"}, dir.path());
     EXPECT_EQ(r.exit_code, 2) << option << ": " << r.output;
     EXPECT_NE(r.output.find("must be a finite number, got nan"), std::string::npos) << r.output;

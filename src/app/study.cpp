@@ -775,10 +775,10 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
       if (!a.random()) product *= static_cast<double>(a.size());
     char approx[32];
     std::snprintf(approx, sizeof approx, "%.4g", product);
+    const bool saturated = count == std::numeric_limits<std::size_t>::max();
     throw InputError(study.file, "axes", 0,
                      "the study expands to " +
-                         (count == std::numeric_limits<std::size_t>::max() ? std::string(approx)
-                                                                            : std::to_string(count)) +
+                         (saturated ? std::string(approx) : std::to_string(count)) +
                          " cases, more than " + std::to_string(kMaxStudyCases));
   }
   StudyPlan plan;
@@ -964,7 +964,8 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
           std::string shown;
           const std::vector<std::string> keys = scenarioKeys(a, p);
           for (const std::string& key : keys) {
-            const auto [it, fresh] = assigned.emplace(pathText(splitKey(key), std::string::npos), &a);
+            const std::string canonical = pathText(splitKey(key), std::string::npos);
+            const auto [it, fresh] = assigned.emplace(canonical, &a);
             if (!fresh)
               throw axisError(study, a,
                               "sets " + key + ", which the axis on '" + it->second->key +

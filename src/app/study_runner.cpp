@@ -359,7 +359,8 @@ StudyRunResult runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
                        .front();
     s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started[pid]).count();
     started.erase(pid);
-    const bool signalled = WIFSIGNALED(wstatus) || (WIFEXITED(wstatus) && WEXITSTATUS(wstatus) >= 128);
+    const bool signalled =
+        WIFSIGNALED(wstatus) || (WIFEXITED(wstatus) && WEXITSTATUS(wstatus) >= 128);
     if (s.status.empty()) {
       // No output: the case did not start (bad input, unwritable output) or was killed.
       s.status = signalled && forwarded ? "interrupted" : "failed";

@@ -19,7 +19,8 @@ std::string shortNumber(double v) {
 std::string parseFinite(const std::string& text, double& value) {
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0') return "expected a number, got '" + text + "'";
+  if (text.empty() || end == text.c_str() || *end != '\0')
+    return "expected a number, got '" + text + "'";
   if (!std::isfinite(value)) return "must be a finite number, got " + text;
   return "";
 }
