@@ -9,6 +9,8 @@
 #                                   zeta_r_dot
 #   ./build/bench/aiauv_bench_python  a velocity law written in Python: per call and per
 #                                   closed-loop right-hand side, beside the built-in SMC
+#   ./build/bench/aiauv_bench_study study planning against the number of cases and of links,
+#                                   robot validation against the number of links
 add_executable(aiauv_bench bench_dynamics.cpp bench_closed_loop.cpp)
 target_link_libraries(aiauv_bench PRIVATE aiauv benchmark::benchmark aiauv_warnings)
 # The closed-loop fixture builds the control system as the app does (its private registries).
@@ -47,5 +49,7 @@ if(AIAUV_PYTHON_MODULE AND TARGET Python3::Python AND TARGET pybind11::headers)
   set_target_properties(aiauv_bench_python PROPERTIES CXX_VISIBILITY_PRESET hidden
                         VISIBILITY_INLINES_HIDDEN ON)
 endif()
+add_executable(aiauv_bench_study bench_study.cpp)
+target_link_libraries(aiauv_bench_study PRIVATE aiauv benchmark::benchmark aiauv_warnings)
 
 add_subdirectory(mujoco)
