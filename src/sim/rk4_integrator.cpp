@@ -2,6 +2,7 @@
 
 #include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/sim/integrator.hpp"
+#include "sim/fixed_step.hpp"
 
 namespace aiauv {
 namespace {
@@ -29,19 +30,9 @@ class Rk4Integrator final : public Integrator {
   }
 
   void advanceTo(double t_end, VecX& x) override {
-    // Steps are counted from the segment start so that t = t0 + k h exactly (no drift from
-    // repeated addition); the final step is shortened if t_end is not on the grid.
-    const double t0 = t_;
-    const double span = t_end - t0;
-    const long n_full = static_cast<long>(std::floor(span / h_ * (1.0 + 1e-12)));
-    for (long k = 0; k < n_full; ++k) {
-      // Every 256 steps: cheap, and a long segment still reacts to Ctrl-C within milliseconds.
-      if ((k & 255) == 255 && interruptRequested()) throw IntegrationInterrupted();
-      step(t0 + static_cast<double>(k) * h_, h_);
-    }
-    const double t_grid = t0 + static_cast<double>(n_full) * h_;
-    const double rest = t_end - t_grid;
-    if (rest > 1e-12 * std::max(1.0, std::abs(t_end))) step(t_grid, rest);
+    sim_detail::advanceFixedSteps(
+        t_, t_end, h_, [this](double t, double h) { step(t, h); },
+        [this] { return interruptRequested(); });
     t_ = t_end;
     x = x_;
   }

@@ -11,6 +11,7 @@
 #include "aiauv/dynamics/plant_state.hpp"
 #include "aiauv/sim/closed_loop.hpp"
 #include "aiauv/sim/set_valued_step.hpp"
+#include "sim/fixed_step.hpp"
 
 namespace aiauv {
 namespace {
@@ -35,16 +36,9 @@ class SlidingModeIntegrator final : public Integrator {
   }
 
   void advanceTo(double t_end, VecX& x) override {
-    const double t0 = t_;
-    const double span = t_end - t0;
-    const long n_full = static_cast<long>(std::floor(span / set_.step_s * (1.0 + 1e-12)));
-    for (long k = 0; k < n_full; ++k) {
-      if ((k & 255) == 255 && interruptRequested()) throw IntegrationInterrupted();
-      step(t0 + static_cast<double>(k) * set_.step_s, set_.step_s);
-    }
-    const double t_grid = t0 + static_cast<double>(n_full) * set_.step_s;
-    const double rest = t_end - t_grid;
-    if (rest > 1e-12 * std::max(1.0, std::abs(t_end))) step(t_grid, rest);
+    sim_detail::advanceFixedSteps(
+        t_, t_end, set_.step_s, [this](double t, double h) { step(t, h); },
+        [this] { return interruptRequested(); });
     t_ = t_end;
     x = x_;
   }
