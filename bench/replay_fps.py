@@ -28,7 +28,7 @@ def main():
     results = []
     with Browser(w, h) as b:
         for _ in range(a.repetitions):
-            b.open("file://%s#bench=%g&speed=5&size=%dx%d&probe" % (os.path.abspath(a.page), a.seconds, w, h))
+            b.open("file://%s#bench=%g&speed=5&size=%dx%d" % (os.path.abspath(a.page), a.seconds, w, h))
             deadline = time.time() + a.seconds + 60
             while time.time() < deadline:
                 probe = json.loads(b.evaluate("(document.getElementById('aiauv-probe')||{}).textContent||'{}'"))

@@ -51,12 +51,34 @@
   var fixed = /^(\d+)x(\d+)$/.exec(params.size || '');
   function viewWidth() { return fixed ? Number(fixed[1]) : window.innerWidth; }
   function viewHeight() { return fixed ? Number(fixed[2]) : window.innerHeight; }
-  var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  // Antialiasing (4x multisampling) quadruples the pixels a software WebGL (Chromium's
+  // SwiftShader, Mesa's llvmpipe) rasterises on the CPU: there it is off unless aa=1 asks for
+  // it; with a GPU it is on unless aa=0. No stencil buffer (nothing uses it) and no preserved
+  // drawing buffer (screenshots read the composited page): less memory to clear and copy.
+  function makeRenderer(antialias) {
+    return new THREE.WebGLRenderer({ antialias: antialias, stencil: false });
+  }
+  var renderer = makeRenderer(params.aa === '1');
+  var softwareGL = /swiftshader|llvmpipe|softpipe|software|basic render/i.test(glRendererName(renderer.getContext()));
+  if (params.aa === undefined && !softwareGL) {
+    renderer.dispose();
+    renderer.forceContextLoss();
+    renderer = makeRenderer(true);
+  }
+  function glRendererName(gl) {
+    var name = String(gl.getParameter(gl.RENDERER));
+    if (/^webkit webgl$/i.test(name)) {  // Chromium names the real renderer only here
+      var info = gl.getExtension('WEBGL_debug_renderer_info');
+      if (info) name = String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL));
+    }
+    return name;
+  }
   renderer.setPixelRatio(fixed ? 1 : window.devicePixelRatio || 1);
   renderer.setSize(viewWidth(), viewHeight());
   container.appendChild(renderer.domElement);
   var world = new THREE.Scene();
-  world.background = new THREE.Color(0x10202c);
+  var BACKGROUND = new THREE.Color(0x10202c);
+  world.background = BACKGROUND.clone();
   var camera = new THREE.PerspectiveCamera(40, viewWidth() / viewHeight(), 0.01, 1e5);
   camera.up.set(0, 0, 1);
   world.add(new THREE.HemisphereLight(0xffffff, 0x303a44, 0.75));
@@ -106,14 +128,19 @@
   grid.position.set(Math.round(centre.x / step) * step, Math.round(centre.y / step) * step,
                     lo.z - 0.1 * radius);
   world.add(grid);
+  var WATER = new THREE.Color(0x3a8fc0), WATER_OPACITY = 0.12;
+  var surface = null;
   if (runs.some(function (r) { return r.liquid; })) {
-    var surface = new THREE.Mesh(new THREE.PlaneBufferGeometry(span, span),
-      new THREE.MeshBasicMaterial({ color: 0x3a8fc0, transparent: true, opacity: 0.12,
-                                    side: THREE.DoubleSide, depthWrite: false }));
     // No free surface is modelled: the plane marks z = 0, or lies just above a run that rises
-    // higher, as a cue of where up is.
+    // higher, as a cue of where up is. It is drawn as a translucent plane only with the page
+    // parameter 'plain' (a reference for tests); otherwise waterPass() gives the same picture
+    // without rasterising the plane, which covers most of the view.
+    surface = new THREE.Mesh(new THREE.PlaneBufferGeometry(span, span),
+      new THREE.MeshBasicMaterial({ color: WATER, transparent: true, opacity: WATER_OPACITY,
+                                    side: THREE.DoubleSide, depthWrite: false }));
     surface.position.set(grid.position.x, grid.position.y, Math.max(0, hi.z));
-    world.add(surface);
+    surface.updateMatrixWorld();
+    if (params.plain !== undefined) world.add(surface);
   }
 
   // ---- per run: links, joints, actuators, trail, task ghosts --------------------------------
@@ -142,34 +169,53 @@
       depthTest: opacity >= 1 }));
   }
 
+  function merge(parts) {  // indexed geometries into one, each part in its colour
+    var n = 0, m = 0, v = 0, k = 0;
+    parts.forEach(function (p) { n += p.geometry.getAttribute('position').count; m += p.geometry.index.count; });
+    var position = new Float32Array(3 * n), normal = new Float32Array(3 * n), colour = new Float32Array(3 * n);
+    var index = n > 65535 ? new Uint32Array(m) : new Uint16Array(m);
+    parts.forEach(function (p) {
+      var g = p.geometry, count = g.getAttribute('position').count, ix = g.index.array;
+      position.set(g.getAttribute('position').array, 3 * v);
+      normal.set(g.getAttribute('normal').array, 3 * v);
+      for (var i = 0; i < count; ++i) p.colour.toArray(colour, 3 * (v + i));
+      for (var j = 0; j < ix.length; ++j) index[k + j] = ix[j] + v;
+      v += count; k += ix.length;
+    });
+    var out = new THREE.BufferGeometry();
+    out.setAttribute('position', new THREE.BufferAttribute(position, 3));
+    out.setAttribute('normal', new THREE.BufferAttribute(normal, 3));
+    out.setAttribute('color', new THREE.BufferAttribute(colour, 3));
+    out.setIndex(new THREE.BufferAttribute(index, 1));
+    return out;
+  }
+  var JOINT_COLOUR = new THREE.Color(0x2b2f33);
+  var linkMaterial = new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors });
+
   runs.forEach(function (r) {
     var colour = new THREE.Color(r.colour);
     var dry = colour.clone().lerp(new THREE.Color(0xffffff), 0.45);
-    r.linkObjects = r.links.map(function (l) {
-      var group = new THREE.Group();
-      var mesh = new THREE.Mesh(linkGeometry(l), new THREE.MeshLambertMaterial({
-        color: l.in_fluid ? colour : dry }));
-      group.add(mesh);
+    // Each link is one mesh (body, stripe and joint in their vertex colours, one material for
+    // all links): a software WebGL pays for every draw.
+    r.linkObjects = r.links.map(function (l, i) {
+      var group = new THREE.Group(), body = linkGeometry(l);
+      var parts = [{ geometry: body, colour: l.in_fluid ? colour : dry }];
       if (l.shape === 'cylinder' && l.length >= 1e-6) {  // a dorsal stripe along +z shows roll
-        var stripe = new THREE.Mesh(new THREE.BoxBufferGeometry(0.9 * l.length, 0.5 * l.radius, 0.3 * l.radius),
-                                    new THREE.MeshLambertMaterial({ color: colour.clone().multiplyScalar(0.55) }));
-        stripe.position.set(l.length / 2, 0, l.radius);
-        group.add(stripe);
+        var stripe = new THREE.BoxBufferGeometry(0.9 * l.length, 0.5 * l.radius, 0.3 * l.radius);
+        stripe.translate(l.length / 2, 0, l.radius);
+        parts.push({ geometry: stripe, colour: colour.clone().multiplyScalar(0.55) });
+      }
+      if (l.parent >= 0) {  // the joint: a dark sphere at the child link's origin, mostly inside
+        var rj = 0.75 * Math.max(Math.min(l.radius, r.links[l.parent].radius), 0.004);
+        parts.push({ geometry: new THREE.SphereBufferGeometry(rj, 12, 8), colour: JOINT_COLOUR });
       }
       if (!l.in_fluid) {  // out of the fluid: a lighter body with its edges drawn
-        group.add(new THREE.LineSegments(new THREE.EdgesGeometry(mesh.geometry, 30),
+        group.add(new THREE.LineSegments(new THREE.EdgesGeometry(body, 30),
                                          new THREE.LineBasicMaterial({ color: 0x202020 })));
       }
+      group.add(new THREE.Mesh(merge(parts), linkMaterial));
       world.add(group);
       return group;
-    });
-    r.jointObjects = [];
-    r.links.forEach(function (l, i) {
-      if (l.parent < 0) return;
-      var rj = 0.75 * Math.max(Math.min(l.radius, r.links[l.parent].radius), 0.004);
-      var m = new THREE.Mesh(new THREE.SphereBufferGeometry(rj, 16, 10),
-                             new THREE.MeshLambertMaterial({ color: 0x2b2f33 }));
-      r.linkObjects[i].add(m);  // at the child link's origin, the joint's point
     });
     r.arrows = r.actuators.map(function (a) {
       var arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1,
@@ -186,8 +232,8 @@
     full.setAttribute('position', new THREE.BufferAttribute(path, 3));
     r.trailAll = new THREE.Line(full, new THREE.LineBasicMaterial({ color: r.colour, transparent: true,
                                                                     opacity: 0.25 }));
-    var done = new THREE.BufferGeometry();
-    done.setAttribute('position', new THREE.BufferAttribute(path, 3));
+    var done = new THREE.BufferGeometry();  // the same buffer, drawn up to the current sample
+    done.setAttribute('position', full.getAttribute('position'));
     r.trailDone = new THREE.Line(done, new THREE.LineBasicMaterial({ color: r.colour }));
     world.add(r.trailAll); world.add(r.trailDone);
     // Link tasks: the filtered reference as a ghost frame, the raw set-point as a marker,
@@ -210,6 +256,112 @@
       }
     });
   });
+
+  // ---- the water surface without rasterising the plane -------------------------------------
+  // A translucent plane across most of the view costs a software WebGL as much as the rest of
+  // the scene. The same picture, cheaply: where the plane lies on screen the background is
+  // mixed with the water colour (by the clear colour, or by a few triangles in screen space,
+  // whichever covers less), and while the camera looks through the plane at the runs below
+  // it, every colour of the scene is mixed with the water colour in its material.
+  var waterScreen = null, tinted = false, waterCamera = [];
+  var MIXED = BACKGROUND.clone().lerp(WATER, WATER_OPACITY);
+  if (surface && params.plain === undefined) {
+    var screenGeometry = new THREE.BufferGeometry();
+    screenGeometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * 96), 3));
+    waterScreen = new THREE.Mesh(screenGeometry, new THREE.ShaderMaterial({
+      uniforms: { colour: { value: new THREE.Color() } },
+      vertexShader: 'void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }',
+      fragmentShader: 'uniform vec3 colour;\nvoid main() { gl_FragColor = vec4(colour, 1.0); }',
+      depthTest: false, depthWrite: false }));
+    waterScreen.frustumCulled = false;
+    waterScreen.renderOrder = -1;  // first: the scene draws over it
+    world.add(waterScreen);
+  }
+  function clip(poly, dist) {  // the part of a convex polygon where dist(point) >= 0
+    var out = [];
+    for (var i = 0; i < poly.length; ++i) {
+      var a = poly[i], b = poly[(i + 1) % poly.length], da = dist(a), db = dist(b);
+      if (da >= 0) out.push(a);
+      if ((da >= 0) !== (db >= 0)) {
+        var t = da / (da - db);
+        out.push(a.map(function (v, k) { return v + t * (b[k] - v); }));
+      }
+    }
+    return out;
+  }
+  var SCREEN = [[-1, -1], [1, -1], [1, 1], [-1, 1]];
+  var projView = new THREE.Matrix4(), corner = new THREE.Vector4();
+  function waterPass() {
+    if (!waterScreen) return;
+    projView.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+    var key = projView.elements;
+    if (waterCamera.length && key.every(function (v, i) { return v === waterCamera[i]; })) return;
+    waterCamera = key.slice();
+    // The plane's corners in clip space, clipped by the near and far planes, then on screen.
+    var h = span / 2, x0 = surface.position.x, y0 = surface.position.y, z0 = surface.position.z;
+    var poly = [[-h, -h], [h, -h], [h, h], [-h, h]].map(function (c) {
+      corner.set(x0 + c[0], y0 + c[1], z0, 1).applyMatrix4(projView);
+      return [corner.x, corner.y, corner.z, corner.w];
+    });
+    poly = clip(clip(poly, function (p) { return p[3] + p[2]; }), function (p) { return p[3] - p[2]; });
+    poly = poly.map(function (p) { return [p[0] / p[3], p[1] / p[3]]; });
+    [[1, 0], [-1, 0], [0, 1], [0, -1]].forEach(function (n) {
+      poly = clip(poly, function (p) { return 1 + n[0] * p[0] + n[1] * p[1]; });
+    });
+    var twice = 0;  // twice the polygon's signed area; the screen's is 4
+    for (var i = 0; i < poly.length; ++i) {
+      var a = poly[i], b = poly[(i + 1) % poly.length];
+      twice += a[0] * b[1] - b[0] * a[1];
+    }
+    if (twice < 0) { poly.reverse(); twice = -twice; }
+    var cover = poly.length >= 3 ? twice / 8 : 0, triangles = [];
+    function fan(q) { for (var k = 2; k < q.length; ++k) triangles.push(q[0], q[k - 1], q[k]); }
+    world.background.copy(cover > 0.5 ? MIXED : BACKGROUND);
+    waterScreen.material.uniforms.colour.value.copy(cover > 0.5 ? BACKGROUND : MIXED);
+    if (cover > 0.5) {  // the rest of the view: the union of the outer sides of the edges
+      poly.forEach(function (a, i) {
+        var b = poly[(i + 1) % poly.length];
+        fan(clip(SCREEN, function (p) { return (b[1] - a[1]) * (p[0] - a[0]) - (b[0] - a[0]) * (p[1] - a[1]); }));
+      });
+    } else if (cover > 0) {
+      fan(poly);
+    }
+    var positions = screenGeometry.getAttribute('position'), n = Math.min(triangles.length, positions.count);
+    for (var v = 0; v < n; ++v) positions.setXYZ(v, triangles[v][0], triangles[v][1], 0);
+    positions.needsUpdate = true;
+    screenGeometry.setDrawRange(0, n - n % 3);
+    setTinted(cover > 0 && camera.position.z > z0);  // every run lies below the plane
+  }
+  // Seen through the plane, a colour c becomes (1 - a) c + a water, a the plane's opacity: a
+  // Lambert material by its diffuse colour and an emissive one, a plain one by its colour, a
+  // line with vertex colours by those.
+  function applyTint(o) {
+    if (!o.material || o === waterScreen) return;
+    var m = o.material, a = tinted ? WATER_OPACITY : 0;
+    if (!m.userData.colour) m.userData.colour = m.color.clone();
+    if (m.isMeshLambertMaterial) {  // its vertex colours (if any) multiply the diffuse colour
+      m.color.copy(m.userData.colour).multiplyScalar(1 - a);
+      m.emissive.copy(WATER).multiplyScalar(a);
+    } else if (m.vertexColors) {
+      var colours = o.geometry.getAttribute('color');
+      if (!o.geometry.userData.colours) o.geometry.userData.colours = colours.array.slice();
+      var base = o.geometry.userData.colours, w = [WATER.r, WATER.g, WATER.b];
+      for (var i = 0; i < base.length; ++i) colours.array[i] = base[i] + a * (w[i % 3] - base[i]);
+      colours.needsUpdate = true;
+    } else {
+      m.color.copy(m.userData.colour).lerp(WATER, a);
+    }
+  }
+  function setTinted(on) {
+    if (on === tinted) return;
+    tinted = on;
+    world.traverse(applyTint);
+  }
+  function paint(object, hex) {  // a colour that changes while playing (the thrust arrows)
+    if (!object.material.userData.colour) object.material.userData.colour = new THREE.Color();
+    object.material.userData.colour.setHex(hex);
+    applyTint(object);
+  }
 
   // ---- state at a time --------------------------------------------------------------------
   function frameAt(r, t) {  // the sample at or before t and the fraction to the next
@@ -239,7 +391,10 @@
 
   var now = tStart;
   var show = { trail: true, thrust: true, ghosts: true };
-  var tmpP = new THREE.Vector3(), tmpQ = new THREE.Quaternion(), euler = new THREE.Euler(0, 0, 0, 'ZYX');
+  // Scratch objects: update() runs every frame and allocates nothing.
+  var euler = new THREE.Euler(0, 0, 0, 'ZYX'), refEuler = new THREE.Euler(0, 0, 0, 'ZYX');
+  var dir = new THREE.Vector3(), origin = new THREE.Vector3();
+  var ref = [0, 0, 0, 0, 0, 0], set = [0, 0, 0];
   function update() {
     runs.forEach(function (r) {
       var at = frameAt(r, now);
@@ -251,16 +406,16 @@
         var mag = Math.abs(u) / peak[a.type === 'torque' ? 'torque' : 'force'];
         arrow.visible = show.thrust && mag > 1e-3;
         if (!arrow.visible) return;
-        var dir = new THREE.Vector3().fromArray(a.direction).applyQuaternion(link.quaternion);
+        dir.fromArray(a.direction).applyQuaternion(link.quaternion);
         if (u < 0) dir.negate();
-        var origin = new THREE.Vector3().fromArray(a.position).applyQuaternion(link.quaternion)
-          .add(link.position);
+        origin.fromArray(a.position).applyQuaternion(link.quaternion).add(link.position);
         var len = 0.35 * size * mag;
         arrow.position.copy(origin);
         arrow.setDirection(dir);
         arrow.setLength(Math.max(len, 1e-4), Math.min(0.25 * len, 0.06 * size), Math.min(0.12 * len, 0.03 * size));
-        arrow.setColor(new THREE.Color(r.sat[at.k * K + j] ? SATURATED_COLOUR
-                                       : a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR));
+        var hex = r.sat[at.k * K + j] ? SATURATED_COLOUR : a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR;
+        paint(arrow.line, hex);
+        paint(arrow.cone, hex);
       });
       r.trailAll.visible = r.trailDone.visible = show.trail;
       r.trailDone.geometry.setDrawRange(0, at.k + 1);
@@ -269,8 +424,9 @@
         var link = r.linkObjects[task.link], m = task.components.length;
         task.own.position.copy(link.position); task.own.quaternion.copy(link.quaternion);
         euler.setFromQuaternion(link.quaternion, 'ZYX');
-        var ref = [link.position.x, link.position.y, link.position.z, euler.x, euler.y, euler.z];
-        var set = [link.position.x, link.position.y, link.position.z];
+        ref[0] = set[0] = link.position.x; ref[1] = set[1] = link.position.y;
+        ref[2] = set[2] = link.position.z;
+        ref[3] = euler.x; ref[4] = euler.y; ref[5] = euler.z;
         for (var c = 0; c < 3; ++c) {
           if (task.pos[c] >= 0) {
             ref[c] = sample(task.reference, m, at, task.pos[c]);
@@ -279,7 +435,7 @@
           if (task.ang[c] >= 0) ref[3 + c] = sample(task.reference, m, at, task.ang[c]);
         }
         task.ghost.position.set(ref[0], ref[1], ref[2]);
-        task.ghost.quaternion.setFromEuler(new THREE.Euler(ref[3], ref[4], ref[5], 'ZYX'));
+        task.ghost.quaternion.setFromEuler(refEuler.set(ref[3], ref[4], ref[5], 'ZYX'));
         task.ghost.visible = task.own.visible = show.ghosts;
         if (task.marker) {
           task.marker.position.set(set[0], set[1], set[2]);
@@ -292,8 +448,12 @@
       orbit.target.copy(b);
     }
     placeCamera();
-    hud();
+    // While playing, the text changes at most 10 times a second: rewriting it every frame makes
+    // the browser lay out and rasterise it again every frame. Paused, it follows every change.
+    var ms = performance.now();
+    if (!playing || ms - hudWritten >= 100) { hudWritten = ms; hud(); }
   }
+  var hudWritten = -Infinity;
 
   // ---- camera: orbit about a target, follow -------------------------------------------------
   var orbit = { target: centre.clone(), distance: 1, azimuth: -1.05, elevation: 0.42 };
@@ -388,13 +548,18 @@
       });
       r.notes.forEach(function (n) { html += '<div class="note">' + esc(n) + '</div>'; });
     });
-    hudEl.innerHTML = html;
-    clockEl.textContent = 't = ' + now.toFixed(2) + ' s / ' + tEnd.toFixed(2) + ' s';
+    setHtml(hudEl, html);
+    var clock = 't = ' + now.toFixed(2) + ' s / ' + tEnd.toFixed(2) + ' s';
+    if (clockEl.textContent !== clock) clockEl.textContent = clock;
     var ended = runs.filter(function (r) { return now >= r.t[r.t.length - 1] && r.status !== 'completed'; });
-    endedEl.style.display = ended.length ? 'block' : 'none';
-    endedEl.innerHTML = ended.map(function (r) {
+    var display = ended.length ? 'block' : 'none';
+    if (endedEl.style.display !== display) endedEl.style.display = display;
+    setHtml(endedEl, ended.map(function (r) {
       return esc(r.name) + ' ended here: ' + esc(r.status) + (r.message ? ' (' + esc(r.message) + ')' : '');
-    }).join('<br>');
+    }).join('<br>'));
+  }
+  function setHtml(el, html) {  // only a change touches the document
+    if (el.aiauvHtml !== html) { el.aiauvHtml = html; el.innerHTML = html; }
   }
 
   // ---- controls and playback ----------------------------------------------------------------
@@ -408,6 +573,7 @@
   }
   function redraw() {
     update();
+    waterPass();
     renderer.render(world, camera);
     if (params.probe !== undefined) probe({});
   }
@@ -417,6 +583,7 @@
   function setPlaying(p) {
     playing = p; last = null;
     playButton.textContent = p ? 'pause' : 'play';
+    if (!p) hud();  // the text of the frame it stopped at
     if (p && now >= tEnd) setTime(tStart);
     if (p) requestAnimationFrame(tick);
   }
@@ -456,7 +623,7 @@
     requestAnimationFrame(tick);
   }
   function finishBench() {
-    playing = false;
+    setPlaying(false);
     var f = bench.frames.slice().sort(function (a, b) { return a - b; });
     var mean = bench.frames.reduce(function (s, x) { return s + x; }, 0) / f.length;
     probe({ bench: { frames: f.length, mean_ms: mean, fps: 1000 / mean,
@@ -473,6 +640,8 @@
                 colours: runs.map(function (r) { return hex(r.colour); }),
                 frames: runs.map(function (r) { return r.at.k; }),
                 errors: window.aiauvErrors.slice(),
+                antialias: renderer.getContextAttributes().antialias, software_gl: softwareGL,
+                seen_through_water: tinted,
                 revision: THREE.REVISION };
     for (var k in extra) out[k] = extra[k];
     var el = document.getElementById('aiauv-probe');
