@@ -5,7 +5,9 @@
 // t=SECONDS (start time), play (start playing), speed=X, follow, zoom=F (the camera F times
 // closer), hud=0 (only the clock), size=WxH (a fixed canvas size),
 // probe (write the camera and state as JSON into #aiauv-probe after every redraw, for tests),
-// bench=SECONDS (play that long and write the frame times into #aiauv-probe).
+// bench=SECONDS (play two seconds, then that long, and write the frame times of the latter into
+// #aiauv-probe), aa=0|1 (antialiasing off or on; by default on unless the WebGL renders on
+// the CPU), plain (the water surface drawn as a translucent plane, a reference for tests).
 (function () {
   'use strict';
   var scene = JSON.parse(document.getElementById('aiauv-scene').textContent);
@@ -192,6 +194,29 @@
   var JOINT_COLOUR = new THREE.Color(0x2b2f33);
   var linkMaterial = new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors });
 
+  // The samples of a run's base link path that a polyline needs to stay within tol of all of
+  // them (Douglas-Peucker, distances to segments): their indices, first and last included.
+  function simplify(r, tol) {
+    var n = r.t.length, L = r.links.length, keep = new Uint8Array(n), stack = [0, n - 1];
+    function at(k, c) { return r.pos[(k * L + r.base_link) * 3 + c]; }
+    keep[0] = keep[n - 1] = 1;
+    while (stack.length) {
+      var b = stack.pop(), a = stack.pop(), worst = -1, far = tol * tol;
+      var ux = at(b, 0) - at(a, 0), uy = at(b, 1) - at(a, 1), uz = at(b, 2) - at(a, 2);
+      var uu = ux * ux + uy * uy + uz * uz;
+      for (var k = a + 1; k < b; ++k) {
+        var dx = at(k, 0) - at(a, 0), dy = at(k, 1) - at(a, 1), dz = at(k, 2) - at(a, 2);
+        var f = uu > 0 ? Math.max(0, Math.min(1, (dx * ux + dy * uy + dz * uz) / uu)) : 0;
+        var ex = dx - f * ux, ey = dy - f * uy, ez = dz - f * uz, d = ex * ex + ey * ey + ez * ez;
+        if (d > far) { far = d; worst = k; }
+      }
+      if (worst >= 0) { keep[worst] = 1; stack.push(a, worst, worst, b); }
+    }
+    var out = [];
+    for (var i = 0; i < n; ++i) if (keep[i]) out.push(i);
+    return out;
+  }
+
   runs.forEach(function (r) {
     var colour = new THREE.Color(r.colour);
     var dry = colour.clone().lerp(new THREE.Color(0xffffff), 0.45);
@@ -223,18 +248,25 @@
       world.add(arrow);
       return arrow;
     });
-    // The base link's path: the whole of it faint, the part up to now bright.
-    var n = r.t.length, path = new Float32Array(3 * n), L = r.links.length;
-    for (var k = 0; k < n; ++k) {
-      for (var c = 0; c < 3; ++c) path[3 * k + c] = r.pos[(k * L + r.base_link) * 3 + c];
-    }
+    // The base link's path: the whole of it faint, the part up to now bright. Drawn through
+    // the samples it cannot be told from (within 1e-5 of the robot's size): a few hundred
+    // instead of thousands, each a line a software WebGL rasterises.
+    var n = r.t.length, L = r.links.length, kept = simplify(r, 1e-5 * size), m = kept.length;
+    var path = new Float32Array(3 * m);
+    kept.forEach(function (k, j) {
+      for (var c = 0; c < 3; ++c) path[3 * j + c] = r.pos[(k * L + r.base_link) * 3 + c];
+    });
+    r.trailUpTo = new Int32Array(n);  // how many kept samples lie at or before each sample
+    for (var k = 0, j = 0; k < n; ++k) { while (j < m && kept[j] <= k) ++j; r.trailUpTo[k] = j; }
     var full = new THREE.BufferGeometry();
     full.setAttribute('position', new THREE.BufferAttribute(path, 3));
     r.trailAll = new THREE.Line(full, new THREE.LineBasicMaterial({ color: r.colour, transparent: true,
                                                                     opacity: 0.25 }));
-    var done = new THREE.BufferGeometry();  // the same buffer, drawn up to the current sample
-    done.setAttribute('position', full.getAttribute('position'));
+    var done = new THREE.BufferGeometry();  // the kept samples up to now, then the current one
+    done.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * (m + 1)), 3));
+    done.getAttribute('position').array.set(path);
     r.trailDone = new THREE.Line(done, new THREE.LineBasicMaterial({ color: r.colour }));
+    r.trailPath = path; r.trailSample = -1;
     world.add(r.trailAll); world.add(r.trailDone);
     // Link tasks: the filtered reference as a ghost frame, the raw set-point as a marker,
     // the link's own frame beside them.
@@ -418,7 +450,17 @@
         paint(arrow.cone, hex);
       });
       r.trailAll.visible = r.trailDone.visible = show.trail;
-      r.trailDone.geometry.setDrawRange(0, at.k + 1);
+      if (r.trailSample !== at.k) {  // the current sample after the kept ones before it
+        var line = r.trailDone.geometry.getAttribute('position'), c = r.trailUpTo[at.k];
+        if (r.trailSample >= 0) {
+          var old = r.trailUpTo[r.trailSample];
+          for (var i = 0; i < 3 && 3 * old < r.trailPath.length; ++i) line.array[3 * old + i] = r.trailPath[3 * old + i];
+        }
+        for (var d = 0; d < 3; ++d) line.array[3 * c + d] = r.pos[(at.k * r.links.length + r.base_link) * 3 + d];
+        line.needsUpdate = true;
+        r.trailDone.geometry.setDrawRange(0, c + 1);
+        r.trailSample = at.k;
+      }
       r.tasks.forEach(function (task) {
         if (!task.ghost) return;
         var link = r.linkObjects[task.link], m = task.components.length;
@@ -614,19 +656,19 @@
       var t = now + (ts - last) / 1000 * Number(speed.value);
       if (t >= tEnd) { t = bench ? tStart + (t - tEnd) : tEnd; }
       setTime(t);
-      if (bench) bench.frames.push(ts - last);
+      if (bench && ts >= bench.from) bench.frames.push(ts - last);
       if (!bench && now >= tEnd) { setPlaying(false); return; }
     }
     last = ts;
-    if (bench && bench.frames.length && ts - bench.start >= bench.duration_ms) { finishBench(); return; }
-    if (bench && bench.start === null) bench.start = ts;
+    if (bench && bench.from === null) bench.from = ts + bench.warmup_ms;
+    if (bench && bench.frames.length && ts - bench.from >= bench.duration_ms) { finishBench(); return; }
     requestAnimationFrame(tick);
   }
   function finishBench() {
     setPlaying(false);
     var f = bench.frames.slice().sort(function (a, b) { return a - b; });
     var mean = bench.frames.reduce(function (s, x) { return s + x; }, 0) / f.length;
-    probe({ bench: { frames: f.length, mean_ms: mean, fps: 1000 / mean,
+    probe({ bench: { frames: f.length, mean_ms: mean, fps: 1000 / mean, warmup_ms: bench.warmup_ms,
                      median_ms: f[Math.floor(f.length / 2)], p95_ms: f[Math.floor(f.length * 0.95)],
                      max_ms: f[f.length - 1] } });
   }
@@ -649,7 +691,12 @@
     el.textContent = JSON.stringify(out);
     document.title = 'probe ready';
   }
-  window.aiauvReplay = { setTime: setTime, probe: probe, runs: runs };
+  window.aiauvReplay = {
+    setTime: setTime, probe: probe, runs: runs,
+    // bench: the intervals measured so far, or -1 during the warm-up (bench/replay_fps.py
+    // measures the browser's CPU time over the same frames)
+    benchFrames: function () { return bench && bench.from !== null && last >= bench.from ? bench.frames.length : -1; }
+  };
 
   if (params.hud === '0') {  // a clean picture: only the clock
     ['hud', 'legend', 'controls'].forEach(function (id) { document.getElementById(id).style.display = 'none'; });
@@ -659,7 +706,9 @@
   if (params.follow !== undefined) follow.checked = true;
   setTime(params.t !== undefined ? Number(params.t) : tStart);
   if (params.bench !== undefined) {
-    bench = { duration_ms: 1000 * (Number(params.bench) || 3), frames: [], start: null };
+    // The first two seconds are not measured: after loading, the browser compiles what the
+    // first frames draw (with SwiftShader a stall of 0.2 to 1.5 s, depending on the load).
+    bench = { duration_ms: 1000 * (Number(params.bench) || 3), warmup_ms: 2000, frames: [], from: null };
     setPlaying(true);
   } else if (params.play !== undefined) {
     setPlaying(true);
