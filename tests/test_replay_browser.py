@@ -7,7 +7,13 @@ positions and takes a screenshot at each, and checks against the run file (h5py)
   beyond the robot's far end,
 - the two frames differ where the robot moved, and the link colour is not everywhere,
 - the page logged no error or warning, threw nothing and requested nothing but itself,
-- two runs overlaid are drawn in two colours, and a failed run says where and why it ended.
+- two runs overlaid are drawn in two colours, and a failed run says where and why it ended,
+- what the page does to draw a frame cheaply draws the same picture: the water surface (the
+  clear colour or screen-space triangles, and the water tint in the materials) against the
+  translucent plane itself (page parameter 'plain') from above, from far away, close up and
+  from below; the simplified trail stays within its tolerance of every sample and its bright
+  part ends at the current one; the text shows the time the playback was paused at; a software
+  WebGL draws without antialiasing unless aa=1 asks for it.
 
     test_replay_browser.py AIAUV_SIM SOURCE_DIR
 
@@ -20,6 +26,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
@@ -112,6 +119,105 @@ def set_slider(browser, fraction):
                      "s.value=String(%d);s.dispatchEvent(new Event('input'));})()"
                      % round(fraction * 100000))
     return json.loads(browser.evaluate("document.getElementById('aiauv-probe').textContent"))
+
+
+def shot(browser):
+    return np.asarray(Image.open(io.BytesIO(browser.screenshot())).convert("RGB"), dtype=int)
+
+
+def probe_of(browser):
+    return json.loads(browser.evaluate("document.getElementById('aiauv-probe').textContent"))
+
+
+def drag(browser, dx, dy):
+    """Drag the view with the left button from the middle of the canvas (orbits the camera)."""
+    x, y = WIDTH // 2, HEIGHT // 2
+    browser.call("Input.dispatchMouseEvent", type="mousePressed", x=x, y=y, button="left",
+                 buttons=1, clickCount=1)
+    for i in range(1, 5):
+        browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=x + dx * i // 4,
+                     y=y + dy * i // 4, button="left", buttons=1)
+    browser.call("Input.dispatchMouseEvent", type="mouseReleased", x=x + dx, y=y + dy,
+                 button="left", buttons=0, clickCount=1)
+
+
+def check_water(browser, page):
+    """The page without the plane against the page with it ('plain'), at the same views."""
+    covers = []
+    for view, dy in (("t=20", 0), ("t=20&zoom=0.15", 0), ("t=150&follow&zoom=3", 0), ("t=20", -140)):
+        pictures, probes = [], []
+        for extra in ("", "&plain"):
+            browser.open("file://%s#probe&size=%dx%d&%s%s" % (page, WIDTH, HEIGHT, view, extra))
+            if dy:
+                drag(browser, 0, dy)
+            pictures.append(shot(browser))
+            probes.append(probe_of(browser))
+        check(probes[0]["view"] == probes[1]["view"], "%s: the two pages' cameras differ" % view)
+        d = np.abs(pictures[0] - pictures[1]).max(axis=2)
+        # Pixels where the faint frames are drawn before or after the plane may differ a little.
+        check((d > 6).mean() < 0.002, "%s (drag %d): the water surface without the plane differs "
+              "from the plane in %.4f of the pixels (max %d)" % (view, dy, (d > 6).mean(), d.max()))
+        covers.append(probes[0]["water_cover"])
+    # Most of the view (the clear colour is the water's), a part of it (triangles), all of it.
+    check(covers[0] > 0.5, "default view: the water covers %.3f of the view" % covers[0])
+    check(0 < covers[1] < 0.5, "far view: the water covers %.3f of the view" % covers[1])
+    check(covers[2] > 0.999, "close view: the water covers %.3f of the view" % covers[2])
+    check(covers[3] > 0, "view from below: the water covers %.3f of the view" % covers[3])
+
+
+def segment_distances(points, a, b):
+    """Distance of every point to the nearest of the segments a[i]-b[i]."""
+    best = np.full(len(points), np.inf)
+    for i in range(0, len(a), 64):
+        u = (b[i:i + 64] - a[i:i + 64])[None]
+        d = points[:, None, :] - a[i:i + 64][None]
+        f = np.clip((d * u).sum(axis=2) / np.maximum((u * u).sum(axis=2), 1e-300), 0, 1)
+        best = np.minimum(best, np.linalg.norm(d - f[..., None] * u, axis=2).min(axis=1))
+    return best
+
+
+def check_trail(browser, run_file):
+    """The simplified base link path is within its tolerance of every sample, and its bright
+    part ends at the current sample."""
+    with h5py.File(run_file, "r") as f:
+        base = f["/links/position"][:, 0, :]
+    trail = np.array(browser.evaluate(
+        "Array.prototype.slice.call(window.aiauvReplay.runs[0].trailAll.geometry"
+        ".getAttribute('position').array)")).reshape(-1, 3)
+    size = browser.evaluate("window.aiauvReplay.runs[0].links.reduce(function (s, l) {"
+                            " return s + Math.max(l.length, 2 * l.radius); }, 0)")
+    check(len(trail) < len(base) / 3, "the trail keeps %d of %d samples" % (len(trail), len(base)))
+    far = segment_distances(base, trail[:-1], trail[1:]).max()
+    check(far < 1e-5 * size + 1e-6, "a sample lies %.3g m from the trail (tolerance %.3g m)"
+          % (far, 1e-5 * size))
+    for fraction in (0.3, 0.9375):
+        probe = set_slider(browser, fraction)
+        k = probe["frames"][0]
+        done = browser.evaluate(
+            "(function () { var g = window.aiauvReplay.runs[0].trailDone.geometry;"
+            " var n = g.drawRange.count, a = g.getAttribute('position').array;"
+            " return { n: n, line: Array.prototype.slice.call(a, 0, 3 * n) }; })()")
+        line = np.array(done["line"]).reshape(-1, 3)
+        check(np.abs(line[-1] - base[k]).max() < 1e-6,
+              "the bright trail ends at %s, the sample %d at %s" % (line[-1], k, base[k]))
+        check(np.abs(line[:-1] - trail[:len(line) - 1]).max() < 1e-9 and len(line) >= 2,
+              "the bright trail is not the start of the trail")
+
+
+def check_paused_text(browser):
+    """Played and paused, five times: the clock shows the time it stopped at every time (while
+    playing, the text is rewritten at most ten times a second, so a page that did not write it
+    at the pause would show an earlier time most times)."""
+    for i in range(5):
+        start = probe_of(browser)["time"]
+        browser.evaluate("document.getElementById('play').click()")
+        time.sleep(0.3 + 0.07 * i)
+        browser.evaluate("document.getElementById('play').click()")
+        probe = probe_of(browser)
+        clock = browser.evaluate("document.getElementById('clock').textContent")
+        check(probe["time"] > start, "playing did not advance the time: %g" % probe["time"])
+        check(clock.startswith("t = %.2f s" % probe["time"]),
+              "paused at %g s, the clock says %r" % (probe["time"], clock))
 
 
 def main():
@@ -208,6 +314,21 @@ def main():
         hud = browser.evaluate("document.getElementById('hud').textContent")
         check("failed at t = %.3f s" % end in hud, "the status line does not say where: %r" % hud[:300])
         check(browser.problems() == [], "failed-run console problems: %s" % browser.problems())
+
+        # Drawing cheaply draws the same picture.
+        browser.open("file://" + page + "#probe&size=%dx%d" % (WIDTH, HEIGHT))
+        probe = probe_of(browser)
+        if probe["software_gl"]:
+            check(not probe["antialias"], "a software WebGL draws with antialiasing")
+        else:
+            check(probe["antialias"], "a GPU draws without antialiasing")
+        check_trail(browser, smc)
+        set_slider(browser, 0.125)
+        check_paused_text(browser)
+        browser.open("file://" + page + "#probe&aa=1&size=%dx%d" % (WIDTH, HEIGHT))
+        check(probe_of(browser)["antialias"], "aa=1: no antialiasing")
+        check_water(browser, page)
+        check(browser.problems() == [], "console problems: %s" % browser.problems())
     print("screenshots in " + work)
 
 

@@ -293,9 +293,9 @@
   // A translucent plane across most of the view costs a software WebGL as much as the rest of
   // the scene. The same picture, cheaply: where the plane lies on screen the background is
   // mixed with the water colour (by the clear colour, or by a few triangles in screen space,
-  // whichever covers less), and while the camera looks through the plane at the runs below
-  // it, every colour of the scene is mixed with the water colour in its material.
-  var waterScreen = null, tinted = false, waterCamera = [];
+  // whichever covers less), and every material mixes its colour with the water colour where
+  // the line of sight to it crosses the plane.
+  var waterScreen = null, waterCamera = [], waterCover = 0;
   var MIXED = BACKGROUND.clone().lerp(WATER, WATER_OPACITY);
   if (surface && params.plain === undefined) {
     var screenGeometry = new THREE.BufferGeometry();
@@ -308,6 +308,33 @@
     waterScreen.frustumCulled = false;
     waterScreen.renderOrder = -1;  // first: the scene draws over it
     world.add(waterScreen);
+    var seenThrough = {  // shared by every material
+      waterEye: { value: new THREE.Vector3() },
+      waterPlane: { value: new THREE.Vector4(surface.position.x, surface.position.y, surface.position.z, span / 2) },
+      waterColour: { value: WATER.clone() }, waterOpacity: { value: WATER_OPACITY } };
+    world.traverse(function (o) {
+      if (o.material && o !== waterScreen) o.material.onBeforeCompile = throughWater;
+    });
+  }
+  // A fragment seen through the plane (the line of sight from the eye crosses the plane's
+  // square before reaching it) becomes (1 - a) colour + a water, as under a plane blended
+  // over it with opacity a; translucent fragments so mixed blend to the same.
+  function throughWater(shader) {
+    for (var name in seenThrough) shader.uniforms[name] = seenThrough[name];
+    shader.vertexShader = 'varying vec3 vWaterPoint;\n' + shader.vertexShader.replace(
+      '#include <project_vertex>',
+      '#include <project_vertex>\n  vWaterPoint = (modelMatrix * vec4(transformed, 1.0)).xyz;');
+    shader.fragmentShader = [
+      'uniform vec3 waterEye;', 'uniform vec4 waterPlane;', 'uniform vec3 waterColour;',
+      'uniform float waterOpacity;', 'varying vec3 vWaterPoint;', ''].join('\n') +
+      shader.fragmentShader.replace('#include <fog_fragment>', [
+        '#include <fog_fragment>',
+        '  float waterDz = vWaterPoint.z - waterEye.z;',
+        '  float waterS = abs(waterDz) > 1e-9 ? (waterPlane.z - waterEye.z) / waterDz : -1.0;',
+        '  vec2 waterHit = abs(waterEye.xy + waterS * (vWaterPoint.xy - waterEye.xy) - waterPlane.xy);',
+        '  float waterThrough = step(0.0, waterS) * step(waterS, 1.0) *',
+        '                       step(waterHit.x, waterPlane.w) * step(waterHit.y, waterPlane.w);',
+        '  gl_FragColor.rgb = mix(gl_FragColor.rgb, waterColour, waterOpacity * waterThrough);'].join('\n'));
   }
   function clip(poly, dist) {  // the part of a convex polygon where dist(point) >= 0
     var out = [];
@@ -346,7 +373,7 @@
       twice += a[0] * b[1] - b[0] * a[1];
     }
     if (twice < 0) { poly.reverse(); twice = -twice; }
-    var cover = poly.length >= 3 ? twice / 8 : 0, triangles = [];
+    var cover = waterCover = poly.length >= 3 ? twice / 8 : 0, triangles = [];
     function fan(q) { for (var k = 2; k < q.length; ++k) triangles.push(q[0], q[k - 1], q[k]); }
     world.background.copy(cover > 0.5 ? MIXED : BACKGROUND);
     waterScreen.material.uniforms.colour.value.copy(cover > 0.5 ? BACKGROUND : MIXED);
@@ -362,37 +389,7 @@
     for (var v = 0; v < n; ++v) positions.setXYZ(v, triangles[v][0], triangles[v][1], 0);
     positions.needsUpdate = true;
     screenGeometry.setDrawRange(0, n - n % 3);
-    setTinted(cover > 0 && camera.position.z > z0);  // every run lies below the plane
-  }
-  // Seen through the plane, a colour c becomes (1 - a) c + a water, a the plane's opacity: a
-  // Lambert material by its diffuse colour and an emissive one, a plain one by its colour, a
-  // line with vertex colours by those.
-  function applyTint(o) {
-    if (!o.material || o === waterScreen) return;
-    var m = o.material, a = tinted ? WATER_OPACITY : 0;
-    if (!m.userData.colour) m.userData.colour = m.color.clone();
-    if (m.isMeshLambertMaterial) {  // its vertex colours (if any) multiply the diffuse colour
-      m.color.copy(m.userData.colour).multiplyScalar(1 - a);
-      m.emissive.copy(WATER).multiplyScalar(a);
-    } else if (m.vertexColors) {
-      var colours = o.geometry.getAttribute('color');
-      if (!o.geometry.userData.colours) o.geometry.userData.colours = colours.array.slice();
-      var base = o.geometry.userData.colours, w = [WATER.r, WATER.g, WATER.b];
-      for (var i = 0; i < base.length; ++i) colours.array[i] = base[i] + a * (w[i % 3] - base[i]);
-      colours.needsUpdate = true;
-    } else {
-      m.color.copy(m.userData.colour).lerp(WATER, a);
-    }
-  }
-  function setTinted(on) {
-    if (on === tinted) return;
-    tinted = on;
-    world.traverse(applyTint);
-  }
-  function paint(object, hex) {  // a colour that changes while playing (the thrust arrows)
-    if (!object.material.userData.colour) object.material.userData.colour = new THREE.Color();
-    object.material.userData.colour.setHex(hex);
-    applyTint(object);
+    seenThrough.waterEye.value.copy(camera.position);
   }
 
   // ---- state at a time --------------------------------------------------------------------
@@ -446,8 +443,7 @@
         arrow.setDirection(dir);
         arrow.setLength(Math.max(len, 1e-4), Math.min(0.25 * len, 0.06 * size), Math.min(0.12 * len, 0.03 * size));
         var hex = r.sat[at.k * K + j] ? SATURATED_COLOUR : a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR;
-        paint(arrow.line, hex);
-        paint(arrow.cone, hex);
+        arrow.setColor(hex);
       });
       r.trailAll.visible = r.trailDone.visible = show.trail;
       if (r.trailSample !== at.k) {  // the current sample after the kept ones before it
@@ -683,7 +679,7 @@
                 frames: runs.map(function (r) { return r.at.k; }),
                 errors: window.aiauvErrors.slice(),
                 antialias: renderer.getContextAttributes().antialias, software_gl: softwareGL,
-                seen_through_water: tinted,
+                water_cover: waterCover,
                 revision: THREE.REVISION };
     for (var k in extra) out[k] = extra[k];
     var el = document.getElementById('aiauv-probe');
