@@ -80,7 +80,8 @@ def measure(browser, url, seconds):
     cpu0 = frames0 = None
     while time.time() < deadline:
         if cpu0 is None and os.path.isdir("/proc"):
-            frames = browser.evaluate("window.aiauvReplay ? window.aiauvReplay.benchFrames() : -1")
+            frames = browser.evaluate("window.aiauvReplay && window.aiauvReplay.benchFrames ? "
+                                      "window.aiauvReplay.benchFrames() : -1")
             if frames is not None and frames >= 0:
                 frames0, cpu0 = frames, process_cpu_ms(browser.proc.pid)
         probe = json.loads(browser.evaluate(

@@ -29,7 +29,8 @@ def main():
         ap.error("--size must be WIDTHxHEIGHT")
     if not os.path.isfile(a.page):
         ap.error("no such page: " + a.page)
-    url = "file://%s#t=%r&size=%dx%d%s" % (os.path.abspath(a.page), a.time, w, h,
+    # aa=1: antialiased even in a software WebGL (docs/replay.md, "Page parameters")
+    url = "file://%s#t=%r&size=%dx%d&aa=1%s" % (os.path.abspath(a.page), a.time, w, h,
                                           "&" + a.view if a.view else "")
     try:
         with Browser(w, h) as b:
