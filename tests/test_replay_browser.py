@@ -211,7 +211,12 @@ def check_paused_text(browser):
     for i in range(5):
         start = probe_of(browser)["time"]
         browser.evaluate("document.getElementById('play').click()")
-        time.sleep(0.3 + 0.07 * i)
+        # A software WebGL on a loaded machine may stall for a second or more before its first
+        # frames: wait until the clock moves (at most 20 s), then play a little longer.
+        deadline = time.monotonic() + 20.0
+        while probe_of(browser)["time"] <= start and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.1 + 0.07 * i)
         browser.evaluate("document.getElementById('play').click()")
         probe = probe_of(browser)
         clock = browser.evaluate("document.getElementById('clock').textContent")
