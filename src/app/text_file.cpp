@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,12 +24,14 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   std::error_code ec;
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
     if (!out) {
+      const std::string why = errno != 0 ? std::string(": ") + std::strerror(errno) : "";
       std::filesystem::remove(tmp, ec);
-      throw OutputError(path + ": cannot write");
+      throw OutputError(path + ": cannot write" + why);
     }
   }
   std::filesystem::rename(tmp, path, ec);

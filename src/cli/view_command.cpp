@@ -15,6 +15,8 @@
 #include <memory>
 
 #include "aiauv/app/exit_codes.hpp"
+#include "aiauv/app/scenario_runner.hpp"  // OutputError
+#include "app/text_file.hpp"
 #include "aiauv/replay/replay_export.hpp"
 #include "aiauv/replay/replay_video.hpp"
 #include "cli/commands.hpp"
@@ -57,32 +59,6 @@ std::string reasonWithoutFile(const std::string& what, const std::string& file) 
   for (const std::string& prefix : {"HDF5: " + file + ": ", file + ": "})
     if (what.rfind(prefix, 0) == 0) return what.substr(prefix.size());
   return what;
-}
-
-/// Writes bytes to path through a temporary file in its directory; false (and nothing at
-/// path, no temporary left) on any failure, with the reason in `error`.
-bool writeAtomically(const std::string& path, const std::string& bytes, std::string& error) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = std::strerror(errno);
-      return false;
-    }
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      error = "write failed";
-      std::remove(tmp.c_str());
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = std::strerror(errno);
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
 }
 
 /// Why the output path cannot be written, checked before any work; empty when it can.
@@ -232,10 +208,14 @@ void registerView(CLI::App& app, int& exit_status) {
       exit_status = exit_code::kUsage;
       return;
     }
-    if (format != Format::kMp4 && !writeAtomically(opts->output, bytes, error)) {
-      std::cerr << "error: " << opts->output << ": cannot write the replay: " << error << "\n";
-      exit_status = exit_code::kOutputError;
-      return;
+    if (format != Format::kMp4) {
+      try {
+        writeFileAtomically(opts->output, bytes);
+      } catch (const OutputError& e) {
+        std::cerr << "error: " << e.what() << " (the replay)\n";
+        exit_status = exit_code::kOutputError;
+        return;
+      }
     }
     if (!opts->quiet) {
       for (const ReplayRun& r : runs) {
