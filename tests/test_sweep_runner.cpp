@@ -272,6 +272,38 @@ TEST(SweepCollect, AManifestThatIsADeviceOrAFifoIsRefused) {
   EXPECT_NE(r.output.find("not a regular file (a FIFO)"), std::string::npos) << r.output;
 }
 
+TEST(SweepCollect, ACompletedOutputOfAnotherLengthIsInvalidNotTabulated) {
+  TempDir dir;
+  dir.write("s.yaml", studyOf(2, 0.5));
+  ASSERT_EQ(runCli({"sweep", "s.yaml", "-o", "out"}, dir.path()).exit_code, 0);
+  EXPECT_NE(lines(dir.file("out/manifest.csv"))[0].find(",message,expected_samples"),
+            std::string::npos);
+  // Case 2's output replaced by a completed run of the same case cut to 0.2 s of its 0.5 s.
+  const CliResult cut = runCli({"run", "out/cases/case_0002.yaml", "--set", "duration_s=0.2", "-o",
+                                "out/runs/case_0002.h5", "-q"},
+                               dir.path());
+  ASSERT_EQ(cut.exit_code, 0) << cut.output;
+  const CliResult r = runCli({"sweep", "--collect", "out"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> table = lines(dir.file("out/summary.csv"));
+  ASSERT_EQ(table.size(), 3u);
+  EXPECT_NE(table[1].find(",completed,"), std::string::npos) << table[1];
+  EXPECT_NE(table[2].find(",invalid,"), std::string::npos) << table[2];
+  // No metrics for it: every field after the status is empty.
+  const std::string after = table[2].substr(table[2].find(",invalid,") + 9);
+  EXPECT_EQ(after.find_first_not_of(','), std::string::npos) << table[2];
+  // A manifest whose count is not a count is refused at its line.
+  std::string manifest = readTextFile(dir.file("out/manifest.csv"));
+  const std::size_t last = manifest.rfind(',', manifest.size() - 2);
+  manifest = manifest.substr(0, last + 1) + "5x\n";
+  dir.write("out/manifest.csv", manifest);
+  const CliResult bad = runCli({"sweep", "--collect", "out"}, dir.path());
+  EXPECT_EQ(bad.exit_code, 3) << bad.output;
+  EXPECT_NE(bad.output.find("manifest.csv:3: expected_samples '5x' is not a sample count"),
+            std::string::npos)
+      << bad.output;
+}
+
 TEST(SweepOptions, NumbersAreFiniteAndErrorsShort) {
   TempDir dir;
   for (const char* option :
@@ -289,6 +321,18 @@ TEST(SweepOptions, NumbersAreFiniteAndErrorsShort) {
   EXPECT_LT(r.output.size(), 200u) << r.output;
   r = runCli({"sweep", "--collect", "x", "--read-timeout-s", "nan"}, dir.path());
   EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = runCli({"run", "x.yaml", "--progress-interval", "nan"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("must be a finite number, got nan"), std::string::npos) << r.output;
+  for (const std::vector<std::string>& view :
+       {std::vector<std::string>{"--max-rate", "nan"}, {"--fps", "nan"}, {"--speed", "inf"},
+        {"--tmin", "nan"}, {"--tmax", "nan"}, {"--read-timeout-s", "nan"}}) {
+    std::vector<std::string> args = {"view", "x.h5"};
+    args.insert(args.end(), view.begin(), view.end());
+    r = runCli(args, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << view[0] << ": " << r.output;
+    EXPECT_NE(r.output.find("must be a finite number"), std::string::npos) << r.output;
+  }
 }
 
 TEST(SweepOptions, CompareRefusesAnExcludeOfEverything) {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -144,12 +145,21 @@ CaseStatus readCaseStatus(const std::string& output_file, long expected_samples)
       // Kept only as a run `summary` can read: the datasets there, /time finite and increasing.
       static_cast<void>(computeRunMetrics(r, MetricsOptions{}));
       const long samples = static_cast<long>(r.shape("/time").front());
-      if (expected_samples >= 0 && status == "completed" && samples != expected_samples)
-        throw std::runtime_error("a completed run with " + std::to_string(samples) +
-                                 " samples, expected " + std::to_string(expected_samples));
-      if (expected_samples >= 0 && status == "failed" && samples > expected_samples)
-        throw std::runtime_error(std::to_string(samples) + " samples, more than the " +
-                                 std::to_string(expected_samples) + " of the case");
+      // A readable run of another length is not this case's result (a file copied over it, a
+      // changed duration): "invalid", with the reason, so that resume runs it again and
+      // --collect does not tabulate it.
+      if (expected_samples >= 0 && status == "completed" && samples != expected_samples) {
+        s.status = "invalid";
+        s.message = "a completed run with " + std::to_string(samples) + " samples, expected " +
+                    std::to_string(expected_samples);
+        return s;
+      }
+      if (expected_samples >= 0 && status == "failed" && samples > expected_samples) {
+        s.status = "invalid";
+        s.message = std::to_string(samples) + " samples, more than the " +
+                    std::to_string(expected_samples) + " of the case";
+        return s;
+      }
     }
     s.status = status;
   } catch (const std::exception& e) {
@@ -268,7 +278,7 @@ void writeManifest(const StudyPlan& plan, const std::vector<CaseStatus>& cases) 
     os << "," << csvField(overrideColumnName(k));
     if (hasFactor(k)) os << "," << csvField(factorColumnName(k));
   }
-  os << ",output,status,wall_time_s,message\n";
+  os << ",output,status,wall_time_s,message,expected_samples\n";
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
     const PlannedCase& c = plan.cases[i];
     os << c.spec.name;
@@ -285,7 +295,7 @@ void writeManifest(const StudyPlan& plan, const std::vector<CaseStatus>& cases) 
     char wall[32];
     std::snprintf(wall, sizeof wall, "%.3f", cases[i].wall_time_s);
     os << "," << csvField(relativeTo(c.output_file, plan.dir)) << "," << cases[i].status << ","
-       << wall << "," << csvField(cases[i].message) << "\n";
+       << wall << "," << csvField(cases[i].message) << "," << c.expected_samples << "\n";
   }
   writeFileAtomically(plan.dir + "/manifest.csv", os.str());
 }
@@ -366,6 +376,8 @@ StudyRunResult runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
       s.status = signalled && forwarded ? "interrupted" : "failed";
       s.message = endOf(wstatus) + ": " +
                   (s.message.empty() ? lastLine(plan.cases[i].log_file) : s.message);
+    } else if (s.status == "invalid") {
+      s.status = "failed";  // the case's own output is not its result (message says why)
     } else if (s.status != "completed" && s.status != "failed") {
       s.status = "interrupted";
     }
@@ -468,6 +480,9 @@ std::string collectStudy(const std::string& dir, double read_timeout_s,
     throw InputError(manifest, "", 1, "the manifest has no column '" + name + "'");
   };
   const std::size_t output_col = column("output");
+  // Manifests written before the column existed have no expected count: only the status and
+  // the readability of their outputs are checked.
+  const auto samples_col = std::find(header.begin(), header.end(), "expected_samples");
   std::vector<std::size_t> value_cols;
   for (std::size_t i = 1; i < output_col; ++i)
     value_cols.push_back(i);
@@ -476,17 +491,28 @@ std::string collectStudy(const std::string& dir, double read_timeout_s,
   std::vector<std::string> statuses;
   std::vector<int> run_of_row;
   std::vector<std::string> outputs;
+  std::vector<long> expected;
   for (std::size_t r = 1; r < rows.size(); ++r) {
     if (rows[r].size() != header.size())
       throw InputError(manifest, "", static_cast<int>(r + 1),
                        "expected " + std::to_string(header.size()) + " fields, got " +
                            std::to_string(rows[r].size()));
     outputs.push_back((fs::path(dir) / rows[r][output_col]).string());
+    expected.push_back(-1);
+    if (samples_col != header.end()) {
+      const std::string& text = rows[r][static_cast<std::size_t>(samples_col - header.begin())];
+      long n = -1;
+      const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), n);
+      if (text.empty() || err != std::errc() || end != text.data() + text.size() || n < 0)
+        throw InputError(manifest, "", static_cast<int>(r + 1),
+                         "expected_samples '" + text + "' is not a sample count");
+      expected.back() = n;
+    }
   }
   // Each output is first read in a child process under the deadline (a corrupt file can make
   // libhdf5 loop or crash); only the ones that read cleanly there are read here.
-  const std::vector<CaseStatus> checked = readStatusesIsolated(
-      outputs, std::vector<long>(outputs.size(), -1), read_timeout_s, stop_signal);
+  const std::vector<CaseStatus> checked =
+      readStatusesIsolated(outputs, expected, read_timeout_s, stop_signal);
   if (stop_signal && stop_signal->load() != 0) throw StudyInterrupted(stop_signal->load());
   for (std::size_t r = 1; r < rows.size(); ++r) {
     const std::string& out = outputs[r - 1];
@@ -494,7 +520,7 @@ std::string collectStudy(const std::string& dir, double read_timeout_s,
     const bool present = fs::symlink_status(out, ec).type() != fs::file_type::not_found;
     statuses.push_back(s.status.empty() ? (present ? "unreadable" : "missing") : s.status);
     run_of_row.push_back(-1);
-    if (s.status.empty()) continue;
+    if (s.status.empty() || s.status == "invalid") continue;
     try {
       runs.push_back(computeRunMetrics(Hdf5Reader(out), MetricsOptions{}));
       run_of_row.back() = static_cast<int>(runs.size() - 1);

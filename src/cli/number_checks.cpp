@@ -39,6 +39,27 @@ CLI::Validator finiteAtLeast(double min, bool strict) {
       "NUMBER " + bound);
 }
 
+CLI::Validator finiteBetween(double min, double max) {
+  const std::string bound = "in [" + shortNumber(min) + ", " + shortNumber(max) + "]";
+  return CLI::Validator(
+      [min, max, bound](std::string& text) -> std::string {
+        double v = 0.0;
+        if (std::string why = parseFinite(text, v); !why.empty()) return why;
+        if (!(v >= min && v <= max)) return "must be " + bound + ", got " + text;
+        return "";
+      },
+      "NUMBER " + bound);
+}
+
+CLI::Validator finiteNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        return parseFinite(text, v);
+      },
+      "NUMBER");
+}
+
 CLI::Validator readTimeoutSeconds() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

@@ -19,6 +19,7 @@
 #include "aiauv/model/robot_model.hpp"
 #include "cli/authoring.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/timestamp.hpp"
 #include "io/input_file.hpp"
 
@@ -165,7 +166,7 @@ void registerRun(CLI::App& app, int& exit_status, int argc, char** argv) {
                   "(default: the scenario's name, with an overridden controller)");
   cmd->add_option("--progress-interval", opts->progress_interval_s,
                   "Seconds between progress lines when stderr is not a terminal")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteAtLeast(0.0, true));
   const std::string command_line = joinCommandLine(argc, argv);
   cmd->callback([opts, &exit_status, command_line]() {
     expectKind(opts->scenario, InputKind::kScenario,

@@ -20,6 +20,7 @@
 #include "aiauv/replay/replay_export.hpp"
 #include "aiauv/replay/replay_video.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/output_guard.hpp"
 #include "cli/read_watchdog.hpp"
 
@@ -98,7 +99,7 @@ void registerView(CLI::App& app, int& exit_status) {
   cmd->add_option("--max-rate", opts->max_rate_hz,
                   "HTML and video: frames per simulated second at most; faster files keep "
                   "every k-th sample (0 = all; default 30; .glb keeps all unless given)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteAtLeast(0.0));
   cmd->add_option("--max-frames", opts->max_frames,
                   "At most this many frames per run (0 = no limit; default 20000)");
   cmd->add_option("--width", opts->video.width, "Video width, pixels (default 960)")
@@ -106,20 +107,20 @@ void registerView(CLI::App& app, int& exit_status) {
   cmd->add_option("--height", opts->video.height, "Video height, pixels (default 540)")
       ->check(CLI::Range(16, 4320));
   cmd->add_option("--fps", opts->video.fps, "Video frames per second (default 25)")
-      ->check(CLI::Range(1.0, 120.0));
+      ->check(finiteBetween(1.0, 120.0));
   cmd->add_option("--speed", opts->video.speed,
                   "Video: simulated seconds per second of video (default: the run in at most "
                   "20 s, at least 1)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--tmin", opts->video.t_min_s, "Video: start time, s");
-  cmd->add_option("--tmax", opts->video.t_max_s, "Video: end time, s");
+      ->check(finiteAtLeast(0.0, true));
+  cmd->add_option("--tmin", opts->video.t_min_s, "Video: start time, s")->check(finiteNumber());
+  cmd->add_option("--tmax", opts->video.t_max_s, "Video: end time, s")->check(finiteNumber());
   cmd->add_option("--camera", opts->camera,
                   "Video: camera azimuth and elevation in degrees, AZ,EL (default -60,24)");
   cmd->add_flag("--follow", opts->video.follow, "Video: the camera follows the base link");
   cmd->add_option("--read-timeout-s", opts->read_timeout_s,
                   "Give up on a file whose reading takes longer than this, s (0 = never; "
                   "default 60)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(readTimeoutSeconds());
   cmd->add_flag("-q,--quiet", opts->quiet, "No summary line on stderr");
   CLI::Option* max_rate_option = cmd->get_option("--max-rate");
   cmd->callback([opts, &exit_status, max_rate_option]() {
