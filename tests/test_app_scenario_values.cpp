@@ -1,0 +1,188 @@
+// Every shipped scenario (scenarios/, examples/) and the first cases of every shipped study read
+// to the values recorded in tests/data/scenario_values.txt: the plain settings of a scenario
+// (top level, integrator, control_timing, actuator_dynamics, measurement_noise, output,
+// divergence_guard, the SRMTP settings), written out member by member here, independently of
+// the loader's field declarations (src/app/scenario_schema.cpp), so a change of a declaration's
+// default, range or target member shows up as a difference.
+//
+// After an intended change of a shipped file's values, regenerate the record with
+//   AIAUV_WRITE_SCENARIO_VALUES=1 build/tests/aiauv_tests --gtest_filter='AppScenarioValues.*'
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/study.hpp"
+#include "support/sim_support.hpp"
+
+namespace aiauv::test {
+namespace {
+namespace fs = std::filesystem;
+
+/// Cases of each study whose scenarios are recorded (the first ones: every axis's first values).
+constexpr std::size_t kStudyCases = 3;
+
+std::string number(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::string numbers(const VecX& v) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    out += (i ? ", " : "") + number(v[i]);
+  return out + "]";
+}
+
+/// The settings of sc, one "key: value" line each.
+std::string describe(const Scenario& sc) {
+  std::ostringstream o;
+  o << "name: " << sc.name << "\n"
+    << "description: " << sc.description << "\n"
+    << "duration_s: " << number(sc.duration_s) << "\n";
+  const IntegratorConfig& i = sc.integrator;
+  o << "integrator.method: " << i.method << "\n"
+    << "integrator.step_s: " << number(i.step_s) << "\n"
+    << "integrator.cvode.method: " << static_cast<int>(i.cvode.method) << "\n"
+    << "integrator.rtol: " << number(i.cvode.rtol) << "\n"
+    << "integrator.atol: " << number(i.cvode.atol) << "\n"
+    << "integrator.max_step_s: " << number(i.cvode.max_step_s) << "\n"
+    << "integrator.initial_step_s: " << number(i.cvode.initial_step_s) << "\n"
+    << "integrator.min_mean_step_s: " << number(i.cvode.min_mean_step_s) << "\n"
+    << "integrator.mean_step_window: " << i.cvode.mean_step_window << "\n"
+    << "integrator.max_num_steps: " << i.cvode.max_num_steps << "\n"
+    << "integrator.max_order: " << i.cvode.max_order << "\n"
+    << "integrator.sliding_mode.step_s: " << number(i.sliding_mode.step_s) << "\n"
+    << "integrator.gain_interval_s: " << number(i.sliding_mode.gain_interval_s) << "\n"
+    << "integrator.quaternion_tolerance: " << number(i.quaternion_tolerance) << "\n";
+  o << "control_timing.sampled: " << sc.control_timing.sampled << "\n"
+    << "control_timing.rate_hz: " << number(sc.control_timing.rate_hz) << "\n";
+  const ClosedLoopOptions& p = sc.plant_options;
+  const MeasurementNoiseConfig& n = p.noise;
+  o << "actuator_dynamics.thruster_time_constant_s: " << numbers(p.thruster_time_constant_s)
+    << "\n"
+    << "measurement_noise: " << number(n.position_m) << " " << number(n.orientation_rad) << " "
+    << number(n.joint_angle_rad) << " " << number(n.linear_velocity_m_s) << " "
+    << number(n.angular_velocity_rad_s) << " " << number(n.joint_rate_rad_s) << " seed "
+    << n.seed << "\n"
+    << "plant_options.control_rate_hz: " << number(p.control_rate_hz) << "\n";
+  const OutputConfig& out = sc.output;
+  o << "output: " << out.path << " " << number(out.rate_hz) << " links " << out.links
+    << " chunk " << out.chunk_samples << " compression " << out.compression << "\n";
+  const DivergenceLimits& g = sc.divergence;
+  o << "divergence_guard: " << g.enabled << " " << number(g.max_linear_speed_m_s) << " "
+    << number(g.max_angular_speed_rad_s) << " " << number(g.max_joint_rate_rad_s) << " "
+    << number(g.max_distance_m) << " " << number(g.max_generalized_force) << " "
+    << number(g.max_thrust_command_n) << " " << number(g.max_sliding_variable) << "\n";
+  if (sc.kinematic_control) {
+    const SrmtpSettings& s = sc.kinematic_control->srmtp;
+    o << "srmtp: coordinate_link " << s.coordinate_link << " null_space "
+      << static_cast<int>(s.null_space) << " feedforward " << s.feedforward << " damping_max "
+      << number(s.damping_max) << " singular_threshold " << number(s.singular_threshold)
+      << " projector_tolerance " << number(s.projector_tolerance) << "\n";
+  }
+  return o.str();
+}
+
+/// Scenario files: YAML files with a duration_s at the top level (robots, tasks, controllers
+/// and studies have none).
+bool isScenario(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("duration_s:", 0) == 0) return true;
+  return false;
+}
+
+bool isStudy(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("axes:", 0) == 0) return true;
+  return false;
+}
+
+std::vector<fs::path> yamlFiles(const std::string& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(sourcePath(dir)))
+    if (e.is_regular_file() && e.path().extension() == ".yaml") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string sourceRelative(const fs::path& p) {
+  return fs::relative(p, sourcePath("")).string();
+}
+
+/// An error's text with the source and temporary directories taken out.
+std::string located(std::string text, const std::string& tmp) {
+  for (const std::string& dir : {sourcePath(""), tmp + "/"})
+    for (size_t at; (at = text.find(dir)) != std::string::npos;)
+      text.erase(at, dir.size());
+  return text;
+}
+
+/// The record of every shipped scenario and of the first cases of every study.
+std::string record() {
+  std::string out;
+  TempDir tmp;
+  for (const char* dir : {"scenarios", "examples"})
+    for (const fs::path& file : yamlFiles(dir)) {
+      if (isScenario(file)) {
+        out += "== " + sourceRelative(file) + "\n";
+        try {
+          out += describe(loadScenario(file.string()));
+        } catch (const InputError& e) {
+          out += "error: " + located(e.what(), tmp.path()) + "\n";
+        }
+      } else if (isStudy(file)) {
+        const std::string plan_dir = tmp.file(file.stem().string());
+        const StudyPlan plan = planStudy(loadStudy(file.string()), plan_dir, "aiauv-sim");
+        for (size_t c = 0; c < std::min(kStudyCases, plan.cases.size()); ++c) {
+          out += "== " + sourceRelative(file) + " " +
+                 fs::path(plan.cases[c].scenario_file).stem().string() + "\n";
+          out += located(describe(loadScenario(plan.cases[c].scenario_file)), tmp.path());
+        }
+      }
+    }
+  return out;
+}
+
+TEST(AppScenarioValues, ShippedFilesReadToTheRecordedValues) {
+  const std::string path = sourcePath("tests/data/scenario_values.txt");
+  const std::string now = record();
+  if (std::getenv("AIAUV_WRITE_SCENARIO_VALUES")) {
+    std::ofstream(path) << now;
+    GTEST_SKIP() << "wrote " << path;
+  }
+  ASSERT_TRUE(fileExists(path)) << path;
+  const std::string recorded = readTextFile(path);
+  if (recorded == now) return;
+  // The first differing line, with the file it belongs to.
+  std::istringstream a(recorded), b(now);
+  std::string la, lb, file;
+  int line = 0;
+  while (true) {
+    const bool more_a = static_cast<bool>(std::getline(a, la));
+    const bool more_b = static_cast<bool>(std::getline(b, lb));
+    ++line;
+    if (!more_a && !more_b) break;
+    if (more_b && lb.rfind("== ", 0) == 0) file = lb;
+    if (!more_a || !more_b || la != lb) {
+      ADD_FAILURE() << "line " << line << " of " << path << " (" << file << "):\n  recorded: "
+                    << (more_a ? la : "(end)") << "\n  now:      " << (more_b ? lb : "(end)");
+      break;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aiauv::test
