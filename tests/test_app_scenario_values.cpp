@@ -67,16 +67,15 @@ std::string describe(const Scenario& sc) {
     << "control_timing.rate_hz: " << number(sc.control_timing.rate_hz) << "\n";
   const ClosedLoopOptions& p = sc.plant_options;
   const MeasurementNoiseConfig& n = p.noise;
-  o << "actuator_dynamics.thruster_time_constant_s: " << numbers(p.thruster_time_constant_s)
-    << "\n"
+  o << "actuator_dynamics.thruster_time_constant_s: " << numbers(p.thruster_time_constant_s) << "\n"
     << "measurement_noise: " << number(n.position_m) << " " << number(n.orientation_rad) << " "
     << number(n.joint_angle_rad) << " " << number(n.linear_velocity_m_s) << " "
-    << number(n.angular_velocity_rad_s) << " " << number(n.joint_rate_rad_s) << " seed "
-    << n.seed << "\n"
+    << number(n.angular_velocity_rad_s) << " " << number(n.joint_rate_rad_s) << " seed " << n.seed
+    << "\n"
     << "plant_options.control_rate_hz: " << number(p.control_rate_hz) << "\n";
   const OutputConfig& out = sc.output;
-  o << "output: " << out.path << " " << number(out.rate_hz) << " links " << out.links
-    << " chunk " << out.chunk_samples << " compression " << out.compression << "\n";
+  o << "output: " << out.path << " " << number(out.rate_hz) << " links " << out.links << " chunk "
+    << out.chunk_samples << " compression " << out.compression << "\n";
   const DivergenceLimits& g = sc.divergence;
   o << "divergence_guard: " << g.enabled << " " << number(g.max_linear_speed_m_s) << " "
     << number(g.max_angular_speed_rad_s) << " " << number(g.max_joint_rate_rad_s) << " "
@@ -177,8 +176,9 @@ TEST(AppScenarioValues, ShippedFilesReadToTheRecordedValues) {
     if (!more_a && !more_b) break;
     if (more_b && lb.rfind("== ", 0) == 0) file = lb;
     if (!more_a || !more_b || la != lb) {
-      ADD_FAILURE() << "line " << line << " of " << path << " (" << file << "):\n  recorded: "
-                    << (more_a ? la : "(end)") << "\n  now:      " << (more_b ? lb : "(end)");
+      ADD_FAILURE() << "line " << line << " of " << path << " (" << file
+                    << "):\n  recorded: " << (more_a ? la : "(end)")
+                    << "\n  now:      " << (more_b ? lb : "(end)");
       break;
     }
   }

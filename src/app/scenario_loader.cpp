@@ -14,6 +14,7 @@
 #include "app/controller_registry.hpp"
 #include "app/integrator_registry.hpp"
 #include "app/registry_yaml.hpp"
+#include "app/scenario_schema.hpp"
 #include "app/task_type_registry.hpp"
 #include "app/yaml_values.hpp"
 #include "io/input_file.hpp"
@@ -29,67 +30,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using app::formatNumber;
 using app::kMaxDamping;
+using app::kMaxDuration_s;
+using app::kMaxFilterFrequency_rad_s;
 using app::kMaxGain;
-using app::kMaxOffset_m;
+using app::kMaxInput;
+using app::kMaxSetpoint;
 using app::linkIndex;
 using app::scalarOrList;
 using io::YamlNode;
 
-const std::vector<std::string> kKinematicKeys = {
-    "coordinate_link",    "null_space",          "feedforward", "damping_max",
-    "singular_threshold", "projector_tolerance", "tasks"};
-const std::vector<std::string> kNullSpaceModes = {"stacked", "per_level"};
-const std::vector<std::string> kTaskKeys = {"name",
-                                            "type",
-                                            "link",
-                                            "point_m",
-                                            "components",
-                                            "position_frame",
-                                            "orientation_jacobian",
-                                            "library",
-                                            "params",
-                                            "gain",
-                                            "priority",
-                                            "setpoints",
-                                            "interpolation",
-                                            "filter"};
-const std::vector<std::string> kFilterKeys = {"natural_frequency_rad_s", "damping", "max_velocity"};
-const std::vector<std::string> kScenarioKeys = {
-    "controller", "kinematic_control", "name",          "description",
-    "robot",      "controller_robot",  "initial_state", "duration_s",
-    "integrator", "control_timing",    "open_loop",     "output",
-    "actuator_dynamics", "measurement_noise", "divergence_guard"};
-const std::vector<std::string> kGuardKeys = {
-    "enabled",        "max_linear_speed_m_s",  "max_angular_speed_rad_s", "max_joint_rate_rad_s",
-    "max_distance_m", "max_generalized_force", "max_thrust_command_n",    "max_sliding_variable"};
-const std::vector<std::string> kNoiseKeys = {
-    "position_m",          "orientation_rad",        "joint_angle_rad", "linear_velocity_m_s",
-    "angular_velocity_rad_s", "joint_rate_rad_s", "seed"};
-const std::vector<std::string> kIntegratorKeys = {
-    "method",        "step_s",     "rtol",
-    "atol",          "max_step_s", "initial_step_s",
-    "max_num_steps", "max_order",  "quaternion_tolerance", "min_mean_step_s",
-    "mean_step_window", "gain_interval_s"};
-const std::vector<std::string> kTimingKeys = {"mode", "rate_hz"};
-const std::vector<std::string> kTimingModes = {"continuous", "sampled"};
-const std::vector<std::string> kOpenLoopKeys = {"interpolation", "thrust_n", "joint_torque_nm",
-                                                "generalized_force"};
 const std::vector<std::string> kInterpolations = {"step", "linear"};
-const std::vector<std::string> kOutputKeys = {"path", "rate_hz", "links", "chunk_samples",
-                                              "compression"};
-
-// Plausibility ranges (docs/scenario.md, "Plausibility ranges"): generous bounds, so that a
-// typo such as 1e308 is an error at its key rather than a run with non-finite results.
-constexpr double kMaxDuration_s = 1e7;
-constexpr double kMinStep_s = 1e-9;
-constexpr double kMaxRate_hz = 1e7;
-constexpr double kMaxTolerance = 1.0;
-constexpr double kMaxInput = 1e15;  // scheduled thrusts, torques and forces (N, N m)
-constexpr double kMaxSetpoint = 1e6;  // m and rad
-constexpr double kMaxFilterFrequency_rad_s = 1e4;
-constexpr double kMaxTimeConstant_s = 1e4;
-constexpr double kMaxNoise = 1e3;
 
 // ---- --set overrides ---------------------------------------------------------------------
 
@@ -261,43 +213,6 @@ RobotDescription readRobotReference(const YamlNode& node, const std::string& sce
   return d;
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream ss;
-  ss << v;
-  return ss.str();
-}
-
-IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
-  IntegratorConfig c;
-  node.checkKeys(kIntegratorKeys);
-  if (auto v = node.find("method")) c.method = app::lookup(app::integratorRegistry(), *v).name;
-  if (auto v = node.find("step_s")) {
-    c.step_s = v->asPositiveDouble();
-    if (c.step_s > duration_s) v->fail("the step must not exceed duration_s");
-    if (c.step_s < scenario_limits::kMinPeriodS)
-      v->fail("the step is below the limit of " + formatNumber(scenario_limits::kMinPeriodS) +
-              " s");
-  }
-  if (auto v = node.find("rtol")) c.cvode.rtol = v->asPositiveDoubleAtMost(kMaxTolerance);
-  if (auto v = node.find("atol")) c.cvode.atol = v->asPositiveDoubleAtMost(kMaxTolerance);
-  if (auto v = node.find("max_step_s"))
-    c.cvode.max_step_s = v->asNonNegativeDoubleAtMost(kMaxDuration_s);
-  if (auto v = node.find("initial_step_s"))
-    c.cvode.initial_step_s = v->asNonNegativeDoubleAtMost(kMaxDuration_s);
-  if (auto v = node.find("min_mean_step_s"))
-    c.cvode.min_mean_step_s = v->asNonNegativeDoubleAtMost(1.0);
-  if (auto v = node.find("mean_step_window"))
-    c.cvode.mean_step_window = v->asIntInRange(1, 10000000);
-  if (auto v = node.find("max_num_steps")) c.cvode.max_num_steps = v->asIntAtLeast(1);
-  if (auto v = node.find("max_order")) c.cvode.max_order = v->asIntInRange(1, 12);
-  if (auto v = node.find("gain_interval_s"))
-    c.sliding_mode.gain_interval_s = v->asPositiveDoubleAtMost(kMaxDuration_s);
-  if (auto v = node.find("quaternion_tolerance"))
-    c.quaternion_tolerance = v->asPositiveDoubleAtMost(kMaxTolerance);
-  app::integratorRegistry().at(c.method).configure(node, c);
-  return c;
-}
-
 /// The knots of a schedule: strictly increasing times, each value read by
 /// read_value(value node, knot node).
 template <typename ReadValue>
@@ -329,7 +244,7 @@ std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension, cons
 
 OpenLoopScheduleConfig readOpenLoop(const YamlNode& node, const RobotModel& model) {
   OpenLoopScheduleConfig c;
-  node.checkKeys(kOpenLoopKeys);
+  node.checkKeys(app::openLoopKeys());
   if (auto v = node.find("interpolation"))
     c.interpolation = static_cast<Interpolation>(v->asChoice(kInterpolations));
   if (auto v = node.find("thrust_n"))
@@ -342,66 +257,6 @@ OpenLoopScheduleConfig readOpenLoop(const YamlNode& node, const RobotModel& mode
     c.generalized_force =
         readSchedule(*v, model.numVelocities(), io::zetaCount(model.numJoints()), kMaxInput);
   }
-  return c;
-}
-
-/// A rate whose period is at least kMinPeriodS and that gives at most max_samples samples over
-/// duration_s (what: "output samples").
-double readRate(const YamlNode& node, double duration_s, double max_samples, const char* what) {
-  const double rate_hz = node.asPositiveDouble();
-  if (1.0 / rate_hz < scenario_limits::kMinPeriodS)
-    node.fail("the sample period 1/rate_hz = " + formatNumber(1.0 / rate_hz) +
-              " s is below the limit of " + formatNumber(scenario_limits::kMinPeriodS) + " s");
-  if (duration_s * rate_hz > max_samples)
-    node.fail(formatNumber(rate_hz) + " Hz over duration_s = " + formatNumber(duration_s) +
-              " s gives " + formatNumber(duration_s * rate_hz) + " " + what +
-              ", more than the limit of " + formatNumber(max_samples));
-  return rate_hz;
-}
-
-/// One limit of the divergence guard: a positive number, or `none` for no limit; an angular
-/// rate limit also {deg_s: x}.
-double readLimit(const YamlNode& node, bool angular_rate) {
-  if (node.isPlainScalar() && node.asString() == "none")
-    return std::numeric_limits<double>::infinity();
-  if (!angular_rate || !node.isMap()) return node.asPositiveDouble();
-  const double rate = node.asAngularRate(std::numeric_limits<double>::infinity());
-  if (!(rate > 0.0)) node.fail("must be positive");
-  return rate;
-}
-
-DivergenceLimits readDivergenceGuard(const YamlNode& node) {
-  node.checkKeys(kGuardKeys);
-  DivergenceLimits g;
-  if (auto v = node.find("enabled")) g.enabled = v->asBool();
-  const std::pair<const char*, double*> limits[] = {
-      {"max_linear_speed_m_s", &g.max_linear_speed_m_s},
-      {"max_angular_speed_rad_s", &g.max_angular_speed_rad_s},
-      {"max_joint_rate_rad_s", &g.max_joint_rate_rad_s},
-      {"max_distance_m", &g.max_distance_m},
-      {"max_generalized_force", &g.max_generalized_force},
-      {"max_thrust_command_n", &g.max_thrust_command_n},
-      {"max_sliding_variable", &g.max_sliding_variable}};
-  for (const auto& [key, value] : limits)
-    if (auto v = node.find(key))
-      *value =
-          readLimit(*v, value == &g.max_angular_speed_rad_s || value == &g.max_joint_rate_rad_s);
-  return g;
-}
-
-OutputConfig readOutput(const std::optional<YamlNode>& section, const std::string& default_path,
-                        double duration_s) {
-  OutputConfig c;
-  c.path = default_path;
-  if (!section) return c;
-  const YamlNode& node = *section;
-  node.checkKeys(kOutputKeys);
-  if (auto v = node.find("path")) c.path = v->asNonEmptyString();
-  if (auto v = node.find("rate_hz"))
-    c.rate_hz = readRate(*v, duration_s, scenario_limits::kMaxOutputSamples, "output samples");
-  if (auto v = node.find("links")) c.links = v->asBool();
-  if (auto v = node.find("chunk_samples")) c.chunk_samples = v->asIntInRange(1, 1 << 20);
-  if (auto v = node.find("compression")) c.compression = v->asIntInRange(0, 9);
   return c;
 }
 
@@ -558,27 +413,17 @@ class SetpointReader {
 KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotModel& model,
                                             const PlantState& initial,
                                             bool& resolved_from_initial) {
-  node.checkKeys(kKinematicKeys);
   KinematicControlConfig kc;
+  // The SRMTP settings (the section's declared keys); the tasks follow.
+  app::kinematicControlSchema().read(node, kc, app::ReadContext{nullptr, &model});
   DynamicsWorkspace initial_ws(model);
   updateKinematics(model, initial_ws, initial.config);
-  if (auto v = node.find("coordinate_link")) kc.srmtp.coordinate_link = linkIndex(*v, model);
-  if (auto v = node.find("null_space"))
-    kc.srmtp.null_space =
-        v->asChoice(kNullSpaceModes) == 0 ? NullSpaceMode::kStacked : NullSpaceMode::kPerLevel;
-  if (auto v = node.find("feedforward")) kc.srmtp.feedforward = v->asBool();
-  if (auto v = node.find("damping_max"))
-    kc.srmtp.damping_max = v->asNonNegativeDoubleAtMost(kMaxDamping);
-  if (auto v = node.find("singular_threshold"))
-    kc.srmtp.singular_threshold = v->asPositiveDoubleAtMost(kMaxDamping);
-  if (auto v = node.find("projector_tolerance"))
-    kc.srmtp.projector_tolerance = v->asDoubleInRange(0.0, 1.0);
   const YamlNode tasks = node.required("tasks");
   if (tasks.size() == 0) tasks.fail("expected at least one task");
   std::vector<std::string> names;
   std::vector<std::pair<int, int>> priorities;  // (priority, line) for the stacked check
   for (const YamlNode& t : tasks.elements()) {
-    t.checkKeys(kTaskKeys);
+    t.checkKeys(app::taskKeys());
     TaskSpec spec;
     const YamlNode name = t.required("name");
     spec.name = name.asNonEmptyString();
@@ -643,7 +488,7 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     sp.setpoint = Schedule(std::move(knots), interpolation, m);
     if (auto f = t.find("filter")) {
       if (!(f->isScalar() && f->asString() == "none")) {
-        f->checkKeys(kFilterKeys);
+        f->checkKeys(app::filterKeys());
         const std::vector<double> w = scalarOrList(
             f->required("natural_frequency_rad_s"), m, count, [](const YamlNode& e, int) {
               return e.asPositiveDoubleAtMost(kMaxFilterFrequency_rad_s);
@@ -674,8 +519,7 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
 
 /// The controller section: its type's registry entry reads the rest (gains, allocation, ...).
 void readController(const YamlNode& node, const RobotModel& model, Scenario& sc) {
-  node.checkKeys(
-      {"type", "library", "gains", "allocation", "restoring_compensation", "zeta_r_dot"});
+  node.checkKeys(app::controllerKeys());
   const app::ControllerEntry& entry = app::lookup(app::controllerRegistry(), node.required("type"));
   sc.controller = entry.type;
   sc.controller_name = entry.name;
@@ -694,13 +538,14 @@ void readController(const YamlNode& node, const RobotModel& model, Scenario& sc)
 
 Scenario readScenario(const YamlNode& root, const std::string& path,
                       const std::map<std::string, std::string>& inlined) {
-  root.checkKeys(kScenarioKeys);
+  const app::SectionSchema<Scenario>& top = app::scenarioTopLevelSchema();
+  root.checkKeys(top.keys());
   Scenario sc;
   sc.source_file = path;
-  const std::string stem = fs::path(path).stem().string();
   const std::string dir = fs::path(path).parent_path().string();
-  sc.name = root.has("name") ? root.required("name").asNonEmptyString() : stem;
-  if (auto v = root.find("description")) sc.description = v->asString();
+  sc.name = fs::path(path).stem().string();
+  top.readKey(root, "name", sc, app::ReadContext{&sc, nullptr});
+  top.readKey(root, "description", sc, app::ReadContext{&sc, nullptr});
 
   root.required("robot");  // a missing robot is reported at the root
   const YamlNode robot = *section(root, "robot", inlined);
@@ -730,9 +575,11 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
 
   sc.initial_state = PlantState::zero(plant);
   if (auto v = root.find("initial_state")) sc.initial_state = io::readPlantState(*v, plant);
-  sc.duration_s = root.required("duration_s").asPositiveDoubleAtMost(kMaxDuration_s);
+  // The sections of plain settings (app/scenario_schema.cpp) see the scenario read so far.
+  const app::ReadContext context{&sc, &plant};
+  top.readKey(root, "duration_s", sc, context);
 
-  if (auto v = root.find("integrator")) sc.integrator = readIntegrator(*v, sc.duration_s);
+  if (auto v = root.find("integrator")) app::integratorSchema().read(*v, sc.integrator, context);
   const app::IntegratorEntry& integrator = app::integratorRegistry().at(sc.integrator.method);
   if (integrator.fixed_step &&
       sc.duration_s / sc.integrator.step_s > scenario_limits::kMaxRk4Steps) {
@@ -745,53 +592,12 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
   }
   if (sc.integrator.quaternion_tolerance == 0.0)
     sc.integrator.quaternion_tolerance = integrator.default_quaternion_tolerance;
-  if (auto v = root.find("control_timing")) {
-    v->checkKeys(kTimingKeys);
-    if (auto m = v->find("mode")) sc.control_timing.sampled = m->asChoice(kTimingModes) == 1;
-    if (auto r = v->find("rate_hz"))
-      sc.control_timing.rate_hz =
-          readRate(*r, sc.duration_s,
-                   sc.control_timing.sampled ? scenario_limits::kMaxControlSamples
-                                             : std::numeric_limits<double>::infinity(),
-                   "control samples");
-  }
-  if (auto v = root.find("actuator_dynamics")) {
-    v->checkKeys({"thruster_time_constant_s"});
-    const YamlNode tc = v->required("thruster_time_constant_s");
-    const int k = plant.numThrusters();
-    VecX values = tc.isSequence()
-                      ? tc.asVecXBounded(k, kMaxTimeConstant_s, "one per thruster")
-                      : VecX::Constant(k, tc.asNonNegativeDoubleAtMost(kMaxTimeConstant_s));
-    if (!(values.array() >= 0.0).all()) tc.fail("time constants must be >= 0");
-    sc.plant_options.thruster_time_constant_s = values;
-  }
-  if (auto v = root.find("measurement_noise")) {
-    v->checkKeys(kNoiseKeys);
-    MeasurementNoiseConfig& n = sc.plant_options.noise;
-    // Deviations of angles take {deg: x}, of angular rates {deg_s: x}, as angles and rates do.
-    enum class Unit { kOther, kAngle, kAngularRate };
-    const auto non_negative = [&](const char* key, double& out, Unit unit) {
-      const std::optional<YamlNode> e = v->find(key);
-      if (!e) return;
-      if (unit == Unit::kOther || (unit == Unit::kAngularRate && !e->isMap())) {
-        out = e->asNonNegativeDoubleAtMost(kMaxNoise);
-        return;
-      }
-      out = unit == Unit::kAngle ? e->asAngle("angle deviation") : e->asAngularRate(kMaxNoise);
-      if (out < 0.0)
-        e->fail(e->isMap() ? "must not be negative" : "must not be negative, got " + e->asString());
-    };
-    non_negative("position_m", n.position_m, Unit::kOther);
-    non_negative("orientation_rad", n.orientation_rad, Unit::kAngle);
-    non_negative("joint_angle_rad", n.joint_angle_rad, Unit::kAngle);
-    non_negative("linear_velocity_m_s", n.linear_velocity_m_s, Unit::kOther);
-    non_negative("angular_velocity_rad_s", n.angular_velocity_rad_s, Unit::kAngularRate);
-    non_negative("joint_rate_rad_s", n.joint_rate_rad_s, Unit::kAngularRate);
-    if (auto e = v->find("seed")) n.seed = static_cast<std::uint64_t>(e->asIntAtLeast(0));
-    if (n.enabled() && !sc.control_timing.sampled)
-      v->fail("measurement noise needs control_timing.mode: sampled (one draw per control "
-              "sample; a continuous controller would see a new value at every RK4 stage)");
-  }
+  if (auto v = root.find("control_timing"))
+    app::controlTimingSchema().read(*v, sc.control_timing, context);
+  if (auto v = root.find("actuator_dynamics"))
+    app::actuatorDynamicsSchema().read(*v, sc.plant_options, context);
+  if (auto v = root.find("measurement_noise"))
+    app::measurementNoiseSchema().read(*v, sc.plant_options.noise, context);
   sc.plant_options.control_rate_hz = sc.control_timing.rate_hz;
   if (auto v = root.find("open_loop")) sc.open_loop = readOpenLoop(*v, plant);
   const RobotModel controller_model(sc.controller_robot);
@@ -833,20 +639,25 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
       root.required("open_loop")
           .fail("open_loop schedules only apply to controller type open_loop");
   }
-  sc.output = readOutput(root.find("output"), sc.name + ".h5", sc.duration_s);
+  sc.output.path = sc.name + ".h5";
+  if (auto v = root.find("output")) app::outputSchema().read(*v, sc.output, context);
   if (sc.duration_s * sc.output.rate_hz > scenario_limits::kMaxOutputSamples)
     root.required("duration_s")
         .fail("the default output.rate_hz of " + formatNumber(sc.output.rate_hz) + " Hz gives " +
               formatNumber(sc.duration_s * sc.output.rate_hz) +
               " output samples, more than the limit of " +
               formatNumber(scenario_limits::kMaxOutputSamples) + " (lower output.rate_hz)");
-  if (auto v = root.find("divergence_guard")) sc.divergence = readDivergenceGuard(*v);
+  if (auto v = root.find("divergence_guard"))
+    app::divergenceGuardSchema().read(*v, sc.divergence, context);
   return sc;
 }
 
 }  // namespace
 
-const std::vector<std::string>& scenarioFileKeys() { return kScenarioKeys; }
+const std::vector<std::string>& scenarioFileKeys() {
+  static const std::vector<std::string> keys = app::scenarioTopLevelSchema().keys();
+  return keys;
+}
 
 ScenarioOverride parseOverride(const std::string& argument) {
   const size_t eq = argument.find('=');

@@ -1,5 +1,9 @@
 #include "app/yaml_values.hpp"
 
+#include <sstream>
+
+#include "aiauv/app/scenario.hpp"
+
 namespace aiauv::app {
 
 VecX readGain(const io::YamlNode& gains, const std::string& key, int nv, bool positive) {
@@ -30,6 +34,25 @@ int linkIndex(const io::YamlNode& node, const RobotModel& model) {
     node.fail("unknown link '" + name + "'" + (close ? "; did you mean '" + *close + "'?" : ""));
   }
   return i;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream ss;
+  ss << v;
+  return ss.str();
+}
+
+double readRate(const io::YamlNode& node, double duration_s, double max_samples,
+                const char* what) {
+  const double rate_hz = node.asPositiveDouble();
+  if (1.0 / rate_hz < scenario_limits::kMinPeriodS)
+    node.fail("the sample period 1/rate_hz = " + formatNumber(1.0 / rate_hz) +
+              " s is below the limit of " + formatNumber(scenario_limits::kMinPeriodS) + " s");
+  if (duration_s * rate_hz > max_samples)
+    node.fail(formatNumber(rate_hz) + " Hz over duration_s = " + formatNumber(duration_s) +
+              " s gives " + formatNumber(duration_s * rate_hz) + " " + what +
+              ", more than the limit of " + formatNumber(max_samples));
+  return rate_hz;
 }
 
 }  // namespace aiauv::app

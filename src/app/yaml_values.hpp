@@ -41,4 +41,12 @@ VecX readGain(const io::YamlNode& gains, const std::string& key, int nv, bool po
 /// A link by name or 1-based position; an unknown name suggests the closest one.
 int linkIndex(const io::YamlNode& node, const RobotModel& model);
 
+/// A number as load-time limit messages write it (ostream's default format: 1e+07, 0.001).
+std::string formatNumber(double v);
+
+/// A rate whose period is at least scenario_limits::kMinPeriodS and that gives at most
+/// max_samples samples over duration_s (what: "output samples").
+double readRate(const io::YamlNode& node, double duration_s, double max_samples,
+                const char* what);
+
 }  // namespace aiauv::app
