@@ -1,0 +1,34 @@
+#include <stdexcept>
+
+#include "aiauv/app/schema.hpp"
+#include "app/scenario_schema.hpp"
+
+namespace aiauv {
+
+namespace {
+
+std::vector<std::string> names(const std::vector<app::SectionInfo>& sections) {
+  std::vector<std::string> out;
+  for (const app::SectionInfo& s : sections)
+    out.push_back(s.name);
+  return out;
+}
+
+std::string scenarioTable(const std::string& section) {
+  for (const app::SectionInfo& s : app::scenarioSections())
+    if (s.name == section) return app::markdownTable(s);
+  throw std::invalid_argument("no section '" + section + "'");
+}
+
+}  // namespace
+
+const std::vector<SchemaKind>& schemaKinds() {
+  static const std::vector<SchemaKind> kinds = {
+      {"scenario", "scenario files (docs/scenario.md)",
+       [] { return app::scenarioJsonSchema().dump(); }, names(app::scenarioSections()),
+       &scenarioTable},
+  };
+  return kinds;
+}
+
+}  // namespace aiauv
