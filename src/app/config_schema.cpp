@@ -69,7 +69,7 @@ std::string docNumber(double x) {
   if (x == io::YamlNode::kMaxAngle_rad) return "2π";
   if (std::isinf(x)) return x > 0 ? "∞" : "−∞";
   char buf[40];
-  if (x == std::floor(x) && std::abs(x) < 1e7) {
+  if (x == std::floor(x) && std::abs(x) < 1e5) {
     std::snprintf(buf, sizeof buf, "%.0f", x);
     return buf;
   }
@@ -109,45 +109,51 @@ std::string rangeText(const Range& r) {
   return "";
 }
 
-std::string choiceText(const std::vector<std::string>& choices) {
+/// "a, b or c".
+std::string listText(const std::vector<std::string>& items) {
   std::string out;
-  for (size_t i = 0; i < choices.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + ("`" + choices[i] + "`");
+  for (size_t i = 0; i < items.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == items.size() ? " or " : ", ") + items[i];
   return out;
+}
+
+std::string choiceText(const std::vector<std::string>& choices) {
+  std::vector<std::string> quoted;
+  for (const std::string& c : choices)
+    quoted.push_back("`" + c + "`");
+  return listText(quoted);
 }
 
 std::string typeText(const FieldInfo& f) {
   if (!f.type_text.empty()) return f.type_text;
-  std::string base;
+  std::string number;
   switch (f.type) {
-    case FieldType::kNumber:
-      base = "number";
-      break;
-    case FieldType::kInteger:
-      base = "integer";
-      break;
     case FieldType::kBool:
       return "true or false";
     case FieldType::kString:
       return f.non_empty ? "string, non-empty" : "string";
     case FieldType::kChoice:
       return choiceText(f.choices);
-    case FieldType::kAngle:
-      base = "number or `{deg: x}`";
-      break;
-    case FieldType::kAngularRate:
-      base = f.accepts_none ? "number, `{deg_s: x}`" : "number or `{deg_s: x}`";
-      break;
-    case FieldType::kNumberOrList:
-      base = "number or list of numbers";
-      break;
     case FieldType::kStructure:
       return "map";
+    case FieldType::kInteger:
+      number = "integer";
+      break;
+    case FieldType::kNumberOrList:
+      number = "number or list of numbers";
+      break;
+    default:
+      number = "number";
+      break;
   }
-  if (f.accepts_none) base += " or `none`";
   const std::string range = rangeText(f.range);
-  if (range.empty()) return base;
-  return base + (range[0] == '(' || range[0] == '[' ? " in " : " ") + range;
+  if (!range.empty()) number += (range[0] == '(' || range[0] == '[' ? " in " : " ") + range;
+  // The forms a value may take: "number > 0, `{deg_s: x}` or `none`".
+  std::vector<std::string> forms = {number};
+  if (f.type == FieldType::kAngle) forms.push_back("`{deg: x}`");
+  if (f.type == FieldType::kAngularRate) forms.push_back("`{deg_s: x}`");
+  if (f.accepts_none) forms.push_back("`none`");
+  return listText(forms);
 }
 
 Json numberSchema(const Range& r, bool integer, double scale = 1.0) {

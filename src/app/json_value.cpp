@@ -94,9 +94,13 @@ void writeString(std::string& out, const std::string& s) {
   out += '"';
 }
 
-/// The shortest text that reads back to x (1e-09 as 1e-09, 100 as 100).
+/// The shortest text that reads back to x (integers as integers: 100, 10000000).
 std::string numberText(double x) {
   char buf[32];
+  if (x == std::floor(x) && std::abs(x) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+    return buf;
+  }
   for (int digits = 1; digits <= 17; ++digits) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, x);
     if (std::strtod(buf, nullptr) == x) break;

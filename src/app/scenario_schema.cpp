@@ -320,7 +320,8 @@ SectionSchema<Scenario> makeTopLevel() {
   s.structure("controller_robot", "path or map", robotReference(),
               "the robot model the controllers use (the paper's Section 5.2.2 simulates the "
               "Table 3 robot with a Table 1 model); must have the plant's numbers of joints and "
-              "thrusters")
+              "thrusters. Loaded, checked and recorded in the output; the open-loop drive does "
+              "not use it")
       .defaultText("`robot`");
   s.structure("initial_state", "map", object(), "see [`initial_state`](#initial_state)")
       .defaultText("at rest at the origin");

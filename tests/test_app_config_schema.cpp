@@ -1,0 +1,182 @@
+// The field declarations of configuration sections (src/app/config_schema.hpp): one declaration
+// drives the reader (values, the accessor of its range and that accessor's message, the
+// allowed-key check), the docs' key table and the JSON Schema; and every key the scenario's
+// sections declare is read by the loader at its key path.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "aiauv/app/scenario_loader.hpp"
+#include "aiauv/app/schema.hpp"
+#include "app/config_schema.hpp"
+#include "app/scenario_schema.hpp"
+#include "io/yaml_reader.hpp"
+#include "support/sim_support.hpp"
+
+namespace aiauv::test {
+namespace {
+
+using app::at;
+using app::SectionSchema;
+
+struct Inner {
+  double tolerance = 1e-6;
+};
+
+enum class Mode { kSlow, kFast };
+
+struct Settings {
+  double gain = 2.5;
+  int count = 4;
+  bool on = true;
+  std::string label = "x";
+  Mode mode = Mode::kFast;
+  double limit = 50.0;
+  double angle_rad = 0.0;
+  Inner inner;
+};
+
+const SectionSchema<Settings>& settingsSchema() {
+  static const SectionSchema<Settings> schema = [] {
+    SectionSchema<Settings> s("settings");
+    s.number("gain", at(&Settings::gain), "1/s", app::positive(10.0), "the gain");
+    s.integer("count", at(&Settings::count), app::inRange(1, 9), "how many");
+    s.boolean("on", at(&Settings::on), "switch");
+    s.string("label", at(&Settings::label), true, "a name");
+    s.choice<Mode>("mode", at(&Settings::mode), {{"slow", Mode::kSlow}, {"fast", Mode::kFast}},
+                   "speed");
+    s.number("limit", at(&Settings::limit), "m", app::positive(), "a limit").acceptsNone();
+    s.angle("angle_rad", at(&Settings::angle_rad), "tilt", app::nonNegative(6.283185307179586),
+            "an angle");
+    s.number("tolerance", at(&Settings::inner, &Inner::tolerance), "", app::inRange(0.0, 1.0),
+             "nested");
+    return s;
+  }();
+  return schema;
+}
+
+Settings read(const std::string& text) {
+  const io::YamlNode node = io::parseString(text, "t.yaml");
+  Settings s;
+  settingsSchema().read(node, s, app::ReadContext{});
+  return s;
+}
+
+/// The message of the InputError reading text throws, with its key path and line.
+std::string error(const std::string& text) {
+  try {
+    read(text);
+  } catch (const InputError& e) {
+    return e.keyPath() + ":" + std::to_string(e.line()) + ": " + e.message();
+  }
+  return "(no error)";
+}
+
+TEST(AppConfigSchema, ReadsEveryDeclaredKeyIntoItsMember) {
+  const Settings s = read(
+      "gain: 3\ncount: 7\non: false\nlabel: y\nmode: slow\nlimit: none\nangle_rad: {deg: 90}\n"
+      "tolerance: 0.5\n");
+  EXPECT_EQ(s.gain, 3.0);
+  EXPECT_EQ(s.count, 7);
+  EXPECT_FALSE(s.on);
+  EXPECT_EQ(s.label, "y");
+  EXPECT_EQ(s.mode, Mode::kSlow);
+  EXPECT_TRUE(std::isinf(s.limit));
+  EXPECT_NEAR(s.angle_rad, M_PI / 2, 1e-15);
+  EXPECT_EQ(s.inner.tolerance, 0.5);
+  // Absent keys keep the member's initial value.
+  const Settings d = read("{}");
+  EXPECT_EQ(d.gain, 2.5);
+  EXPECT_EQ(d.count, 4);
+  EXPECT_EQ(d.mode, Mode::kFast);
+  EXPECT_EQ(d.inner.tolerance, 1e-6);
+}
+
+TEST(AppConfigSchema, EachRangeReadsWithItsAccessorsMessage) {
+  EXPECT_EQ(error("gain: 0"), "gain:1: must be positive, got 0");
+  EXPECT_EQ(error("gain: 11"), "gain:1: outside the plausible range [0, 10], got 11");
+  EXPECT_EQ(error("count: 10"), "count:1: must be in [1, 9], got 10");
+  EXPECT_EQ(error("count: 1.5"), "count:1: expected an integer, got '1.5'");
+  EXPECT_EQ(error("tolerance: 2"), "tolerance:1: must be in [0, 1], got 2");
+  EXPECT_EQ(error("limit: -1"), "limit:1: must be positive, got -1");
+  EXPECT_EQ(error("label: ''"), "label:1: must not be empty");
+  EXPECT_EQ(error("on: maybe"), "on:1: expected true or false, got 'maybe'");
+  EXPECT_EQ(error("angle_rad: {deg: -10}"), "angle_rad:1: must not be negative");
+  EXPECT_NE(error("angle_rad: 45").find("45 rad is not a plausible tilt"), std::string::npos);
+  EXPECT_NE(error("mode: fats").find("did you mean 'fast'?"), std::string::npos);
+}
+
+TEST(AppConfigSchema, TheAllowedKeysAreTheDeclaredOnes) {
+  EXPECT_EQ(error("gain: 1\ngian: 2"), "gian:2: unknown key 'gian'; did you mean 'gain'?");
+  EXPECT_EQ(settingsSchema().keys(),
+            (std::vector<std::string>{"gain", "count", "on", "label", "mode", "limit", "angle_rad",
+                                      "tolerance"}));
+}
+
+TEST(AppConfigSchema, TheTableSaysTypeRangeUnitAndTheInitialValue) {
+  EXPECT_EQ(app::markdownTable(settingsSchema().info()),
+            "| key | type | unit | default | meaning |\n"
+            "|---|---|---|---|---|\n"
+            "| `gain` | number in (0, 10] | 1/s | 2.5 | the gain |\n"
+            "| `count` | integer in [1, 9] |  | 4 | how many |\n"
+            "| `on` | true or false |  | true | switch |\n"
+            "| `label` | string, non-empty |  | `x` | a name |\n"
+            "| `mode` | `slow` or `fast` |  | `fast` | speed |\n"
+            "| `limit` | number > 0 or `none` | m | 50 | a limit |\n"
+            "| `angle_rad` | number in [0, 2π] or `{deg: x}` | rad | 0 | an angle |\n"
+            "| `tolerance` | number in [0, 1] |  | 1e-6 | nested |\n");
+}
+
+TEST(AppConfigSchema, TheJsonSchemaHasTheBoundsAndDefaults) {
+  const std::string json = app::jsonSchema(settingsSchema().info()).dump();
+  for (const char* fragment :
+       {"\"gain\": {\n      \"type\": \"number\",\n      \"exclusiveMinimum\": 0,\n"
+        "      \"maximum\": 10,\n      \"description\": \"the gain [1/s]\",\n"
+        "      \"default\": 2.5\n    }",
+        "\"enum\": [\n        \"slow\",\n        \"fast\"\n      ]", "\"const\": \"none\"",
+        "\"maximum\": 360", "\"additionalProperties\": false"})
+    EXPECT_NE(json.find(fragment), std::string::npos) << fragment << "\nin\n" << json;
+}
+
+/// Every declared key of every scenario section is read by the loader: a value of the wrong
+/// kind (a map where a plain value goes, or a number where a map goes) fails at its key path.
+TEST(AppConfigSchema, TheLoaderReadsEveryKeyTheScenarioDeclares) {
+  TempDir dir;
+  const std::string base =
+      "robot: " + table1RobotPath() + "\nduration_s: 2\ncontrol_timing: {mode: sampled}\n";
+  int checked = 0;
+  for (const app::SectionInfo& section : app::scenarioSections()) {
+    if (section.name == "top" || section.name == "kinematic_control") continue;
+    for (const app::FieldInfo& f : section.fields) {
+      const std::string value = f.type == app::FieldType::kStructure ? "7" : "{x: [1]}";
+      std::string text = base;
+      if (section.name == "control_timing")
+        text = "robot: " + table1RobotPath() + "\nduration_s: 2\n";
+      text += section.name + ": {" + f.key + ": " + value + "}\n";
+      const std::string path = dir.write("s.yaml", text);
+      try {
+        loadScenario(path);
+        ADD_FAILURE() << section.name << "." << f.key << " read " << value << " without error";
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.keyPath().rfind(section.name + "." + f.key, 0), 0u)
+            << section.name << "." << f.key << ": " << e.what();
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 30);
+}
+
+TEST(AppConfigSchema, TheSchemaCommandKindsNameTheirSections) {
+  ASSERT_FALSE(schemaKinds().empty());
+  const SchemaKind& scenario = schemaKinds().front();
+  EXPECT_EQ(scenario.name, "scenario");
+  for (const std::string& section : scenario.sections)
+    EXPECT_EQ(scenario.markdown(section).rfind("| key | type | unit | default | meaning |", 0), 0u)
+        << section;
+  EXPECT_EQ(scenarioFileKeys(), app::scenarioTopLevelSchema().keys());
+}
+
+}  // namespace
+}  // namespace aiauv::test
