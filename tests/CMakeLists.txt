@@ -219,6 +219,26 @@ add_test(NAME docs_links_detects_broken
 set_tests_properties(docs_links_detects_broken PROPERTIES
   PASS_REGULAR_EXPRESSION "every expected problem found, no other")
 
+# The key tables of docs/*.md between `<!-- generated: aiauv-sim ... -->` comments equal what the
+# command prints from the readers' declarations (scripts/update_doc_tables.py rewrites them); on
+# tests/doc_tables/fixture, with one stale table, the check must fail (proof that it can).
+add_test(NAME doc_tables
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/update_doc_tables.py
+                 $<TARGET_FILE:aiauv-sim> --check)
+add_test(NAME doc_tables_detect_a_stale_table
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/update_doc_tables.py
+                 $<TARGET_FILE:aiauv-sim> --check --root ${CMAKE_CURRENT_SOURCE_DIR}/doc_tables/fixture)
+set_tests_properties(doc_tables_detect_a_stale_table PROPERTIES
+  PASS_REGULAR_EXPRESSION "stale.md:6: the table of `aiauv-sim schema scenario --markdown output` differs")
+
+# The JSON Schema of scenario files (`aiauv-sim schema scenario`) with Debian's python3-jsonschema
+# (tests/check_scenario_schema.py): a valid draft 2020-12 schema, every shipped scenario,
+# controller and task file valid, and wrong files refused at the expected path by the schema and
+# at the same key path by the loader.
+add_test(NAME scenario_schema
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_scenario_schema.py
+                 $<TARGET_FILE:aiauv-sim>)
+
 # No work-log words in the tree (tests/check_logbook_words.sh holds the list): every git-tracked
 # text file must pass; on a copy of tests/logbook_words/fixture (near misses and a binary file)
 # with one word planted at run time, the check must report exactly that line and exit 1 (proof

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""The JSON Schema of scenario files (`aiauv-sim schema scenario`, docs/scenario.md) against the
+shipped files and a set of wrong ones, with Debian's python3-jsonschema:
+
+- the schema is a valid draft 2020-12 schema;
+- every scenario under scenarios/ and examples/ validates, and so does every controller and
+  task file under configs/ against the schema of the section it holds;
+- each wrong scenario below fails at the expected path with the expected keyword, and the
+  loader (`aiauv-sim validate`) refuses it at the same key path (exit code 3).
+
+YAML is read as the YAML language server reads it (YAML 1.2's core schema: 1e-3 is a number,
+`yes` a string), not with PyYAML's YAML 1.1 rules.
+
+    tests/check_scenario_schema.py build/aiauv-sim
+"""
+import json
+import os
+import pathlib
+import re
+import subprocess
+import sys
+import tempfile
+
+import jsonschema
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+class Yaml12Loader(yaml.SafeLoader):
+    """PyYAML's safe loader with the implicit types of YAML 1.2's core schema."""
+
+
+Yaml12Loader.yaml_implicit_resolvers = {}
+for tag, pattern, first in [
+    ("tag:yaml.org,2002:null", r"^(?:~|null|Null|NULL|)$", ["~", "n", "N", ""]),
+    ("tag:yaml.org,2002:bool", r"^(?:true|True|TRUE|false|False|FALSE)$", list("tTfF")),
+    ("tag:yaml.org,2002:int", r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$", list("-+0123456789")),
+    ("tag:yaml.org,2002:float",
+     r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+     r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$", list("-+.0123456789")),
+]:
+    Yaml12Loader.add_implicit_resolver(tag, re.compile(pattern), first)
+
+
+def load(path_or_text, is_text=False):
+    text = path_or_text if is_text else pathlib.Path(path_or_text).read_text(encoding="utf-8")
+    return yaml.load(text, Loader=Yaml12Loader)
+
+
+def yaml_files(*dirs):
+    for d in dirs:
+        yield from sorted((ROOT / d).rglob("*.yaml"))
+
+
+BASE = """name: probe
+robot: robots/eelume_table1.yaml
+duration_s: 1.5
+"""
+
+TASK = "{name: a, type: joint_configuration, gain: [1], priority: 1, setpoints: []}"
+
+# (what is added to BASE or replaces it, the path the schema reports, its keyword, the loader's
+# key path in its message)
+WRONG = [
+    ("duraton_s: 3\n", [], "additionalProperties", "duraton_s"),
+    ("integrator: {rtol: 0}\n", ["integrator", "rtol"], "exclusiveMinimum", "integrator.rtol"),
+    ("integrator: {method: rk5}\n", ["integrator", "method"], "enum", "integrator.method"),
+    ("integrator: {max_order: 13}\n", ["integrator", "max_order"], "maximum", "integrator.max_order"),
+    ("integrator: {max_num_steps: 1.5}\n", ["integrator", "max_num_steps"], "type",
+     "integrator.max_num_steps"),
+    ("control_timing: {mode: sometimes}\n", ["control_timing", "mode"], "enum", "control_timing.mode"),
+    ("output: {compression: 12}\n", ["output", "compression"], "maximum", "output.compression"),
+    ("output: {links: 1}\n", ["output", "links"], "type", "output.links"),
+    ("output: {rate: 10}\n", ["output"], "additionalProperties", "output.rate"),
+    ("control_timing: {mode: sampled}\nmeasurement_noise: {orientation_rad: {deg: -1}}\n",
+     ["measurement_noise", "orientation_rad"], None, "measurement_noise.orientation_rad"),
+    ("actuator_dynamics: {}\n", ["actuator_dynamics"], "required",
+     "actuator_dynamics.thruster_time_constant_s"),
+    ("actuator_dynamics: {thruster_time_constant_s: -1}\n",
+     ["actuator_dynamics", "thruster_time_constant_s"], None,
+     "actuator_dynamics.thruster_time_constant_s"),
+    ("divergence_guard: {max_distance_m: nowhere}\n", ["divergence_guard", "max_distance_m"], None,
+     "divergence_guard.max_distance_m"),
+    ("divergence_guard: {max_joint_rate_rad_s: {deg: 3}}\n",
+     ["divergence_guard", "max_joint_rate_rad_s"], None, "divergence_guard.max_joint_rate_rad_s"),
+    ("controller: {type: smcc}\n", ["controller", "type"], "enum", "controller.type"),
+    ("kinematic_control: {damping_max: -1, tasks: [" + TASK + "]}\n",
+     ["kinematic_control", "damping_max"], None, "kinematic_control.damping_max"),
+    ("kinematic_control: {null_space: stack, tasks: [" + TASK + "]}\n",
+     ["kinematic_control", "null_space"], None, "kinematic_control.null_space"),
+    ("kinematic_control: {tasks: [{name: a, type: joint, gain: [1], priority: 1, setpoints: []}]}\n",
+     ["kinematic_control", "tasks", 0, "type"], None, "kinematic_control.tasks[0].type"),
+]
+
+
+def deepest(error):
+    """The most specific error: inside anyOf, the branch that got furthest."""
+    best = jsonschema.exceptions.best_match([error])
+    while best.context:
+        best = jsonschema.exceptions.best_match(best.context)
+    return best
+
+
+def main():
+    exe = sys.argv[1]
+    out = subprocess.run([exe, "schema", "scenario"], capture_output=True, text=True, check=True)
+    schema = json.loads(out.stdout)
+    jsonschema.Draft202012Validator.check_schema(schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    problems = []
+    checked = 0
+
+    def check(validator, document, name):
+        nonlocal checked
+        checked += 1
+        for e in validator.iter_errors(document):
+            problems.append(f"{name}: {'/'.join(map(str, e.absolute_path))}: {e.message}")
+
+    for f in yaml_files("scenarios", "examples"):
+        doc = load(f)
+        if isinstance(doc, dict) and "duration_s" in doc:
+            check(validator, doc, f.relative_to(ROOT))
+    sections = {"controllers": schema["properties"]["controller"]["anyOf"][1],
+                "tasks": schema["properties"]["kinematic_control"]["anyOf"][1]}
+    for kind, section in sections.items():
+        section_validator = jsonschema.Draft202012Validator(section)
+        for f in yaml_files(f"configs/{kind}"):
+            check(section_validator, load(f), f.relative_to(ROOT))
+
+    env = dict(os.environ, AIAUV_CONFIG_PATH=str(ROOT / "configs"))
+    with tempfile.TemporaryDirectory() as tmp:
+        scenario = pathlib.Path(tmp, "wrong.yaml")
+        for extra, path, keyword, key_path in WRONG:
+            text = BASE + extra
+            label = extra.strip().replace("\n", "; ")
+            errors = list(validator.iter_errors(load(text, True)))
+            if not errors:
+                problems.append(f"wrong file '{label}' validates against the schema")
+                continue
+            e = deepest(errors[0]) if len(errors) == 1 else deepest(max(errors, key=lambda x: len(x.path)))
+            got = list(e.absolute_path)
+            if got[: len(path)] != path or (keyword and e.validator != keyword):
+                problems.append(f"wrong file '{label}': the schema fails at {got} ({e.validator}), "
+                                f"expected {path} ({keyword})")
+            scenario.write_text(text, encoding="utf-8")
+            r = subprocess.run([exe, "validate", str(scenario)], capture_output=True, text=True,
+                               env=env)
+            if r.returncode != 3 or not re.search(rf" {re.escape(key_path)}[:.]", r.stderr):
+                problems.append(f"wrong file '{label}': the loader exits {r.returncode} with "
+                                f"{r.stderr.strip()!r}, expected 3 at {key_path}")
+    if problems:
+        print("\n".join(problems), file=sys.stderr)
+        return 1
+    print(f"scenario schema: {checked} shipped files valid, {len(WRONG)} wrong files refused "
+          "at their paths by the schema and the loader")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
