@@ -1,0 +1,56 @@
+// `aiauv-sim schema KIND [--markdown SECTION]` (docs/cli.md): the JSON Schema on stdout, a
+// section's key table, and exit code 2 for an unknown kind or section.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/mini_json.hpp"
+#include "support/sim_support.hpp"
+
+namespace aiauv::test {
+namespace {
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(CliSchema, PrintsTheScenarioJsonSchema) {
+  TempDir dir;
+  const CliResult r = runCli({"schema", "scenario"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const JsonValue schema = parseJson(r.output);
+  EXPECT_EQ(schema["$schema"].string, "https://json-schema.org/draft/2020-12/schema");
+  EXPECT_EQ(schema["additionalProperties"].kind, JsonValue::Kind::kBool);
+  const JsonValue& rtol = schema["properties"]["integrator"]["properties"]["rtol"];
+  EXPECT_EQ(rtol["exclusiveMinimum"].number, 0.0);
+  EXPECT_EQ(rtol["maximum"].number, 1.0);
+  EXPECT_EQ(rtol["default"].number, 1e-6);
+  // The registries' names: every integrator method.
+  const JsonValue& methods = schema["properties"]["integrator"]["properties"]["method"]["enum"];
+  ASSERT_EQ(methods.array.size(), 4u);
+  EXPECT_EQ(methods[0].string, "rk4");
+}
+
+TEST(CliSchema, PrintsASectionsTable) {
+  TempDir dir;
+  const CliResult r = runCli({"schema", "scenario", "--markdown", "output"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("| key | type | unit | default | meaning |\n", 0), 0u) << r.output;
+  EXPECT_TRUE(contains(r.output, "| `compression` | integer in [0, 9] |  | 4 | deflate level |"))
+      << r.output;
+}
+
+TEST(CliSchema, AnUnknownKindOrSectionIsABadCommandLine) {
+  TempDir dir;
+  const CliResult kind = runCli({"schema", "robots"}, dir.path());
+  EXPECT_EQ(kind.exit_code, 2) << kind.output;
+  EXPECT_TRUE(contains(kind.output, "scenario")) << kind.output;
+  const CliResult section = runCli({"schema", "scenario", "--markdown", "outptu"}, dir.path());
+  EXPECT_EQ(section.exit_code, 2) << section.output;
+  EXPECT_TRUE(contains(section.output, "no section 'outptu'; the sections are top, integrator"))
+      << section.output;
+  EXPECT_EQ(runCli({"schema"}, dir.path()).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace aiauv::test
