@@ -46,7 +46,10 @@ TEST(RobotModelPaths, AParentLoopIsReportedAtItsFirstLink) {
     const RobotModel m(d);
     ADD_FAILURE() << "no error";
   } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("link 'l3': its parents form a loop"), std::string::npos)
+    // The loader's message (one message per rule): the loop, from its first link in file order.
+    EXPECT_NE(std::string(e.what()).find(
+                  "link 'l3': the parent references form a loop: l3 -> l5 -> l4 -> l3"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -1,13 +1,12 @@
 #include "aiauv/io/robot_loader.hpp"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <algorithm>
-#include <cmath>
+#include <string>
 #include <optional>
 #include <unordered_map>
 #include <utility>
 
+#include "aiauv/model/robot_validation.hpp"
+#include "io/link_reference.hpp"
 #include "io/robot_yaml.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -114,27 +113,9 @@ FluidDescription readFluid(const YamlNode& node) {
   return fluid;
 }
 
-/// A user-supplied 6x6 inertia. The model needs M_RB + M_A symmetric positive definite;
-/// checking each part here gives the error a line.
-Mat6 readSpatialInertia(const YamlNode& node, bool rigid_body) {
-  const Mat6 m = node.asMat6Bounded(kMaxInertiaEntry);
-  const double scale = m.cwiseAbs().maxCoeff();
-  if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) node.fail("must be symmetric");
-  if (rigid_body) {
-    if (Eigen::LLT<Mat6>(m).info() != Eigen::Success) node.fail("must be positive definite");
-  } else {
-    // Added mass may be singular (no roll added mass for a cylinder), but not indefinite.
-    const Eigen::SelfAdjointEigenSolver<Mat6> eigen(m, Eigen::EigenvaluesOnly);
-    if (eigen.eigenvalues().minCoeff() < -1e-9 * scale) {
-      node.fail("must be positive semi-definite");
-    }
-  }
-  return m;
-}
-
 /// A hull coefficient matrix: 6 numbers (the diagonal, Fossen's magnitudes, each >= 0) or a
-/// 6x6 matrix. Added mass must be symmetric PSD; a damping matrix must be dissipative in its
-/// symmetric part (PSD), which for a diagonal one means non-negative entries.
+/// 6x6 matrix. What the matrix must be (symmetric PSD added mass, dissipative damping) is a
+/// rule of the model (validateRobotDescription).
 Mat6 readHullMatrix(const YamlNode& node, bool added_mass) {
   const double bound = added_mass ? kMaxInertiaEntry : kMaxDampingEntry;
   const bool diagonal_form = node.isSequence() && node.size() == 6 && node.at(0).isScalar();
@@ -153,20 +134,7 @@ Mat6 readHullMatrix(const YamlNode& node, bool added_mass) {
     node.fail("expected 6 numbers (the diagonal) or a 6x6 matrix (6 rows of 6), got " +
               node.describe());
   }
-  const Mat6 m = node.asMat6Bounded(bound);
-  const double scale = m.cwiseAbs().maxCoeff();
-  if (added_mass) {
-    if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) node.fail("must be symmetric");
-  }
-  const Mat6 symmetric = 0.5 * (m + m.transpose());
-  const Eigen::SelfAdjointEigenSolver<Mat6> eigen(symmetric, Eigen::EigenvaluesOnly);
-  if (eigen.eigenvalues().minCoeff() < -1e-9 * scale) {
-    node.fail(added_mass ? "must be positive semi-definite"
-                         : "must be dissipative: its symmetric part must be positive "
-                           "semi-definite (smallest eigenvalue " +
-                               std::to_string(eigen.eigenvalues().minCoeff()) + ")");
-  }
-  return m;
+  return node.asMat6Bounded(bound);
 }
 
 HullDescription readHull(const YamlNode& node) {
@@ -206,20 +174,14 @@ void checkActuatorKeys(const YamlNode& node, ActuatorType type) {
   }
 }
 
-/// An axis or a thrust direction: bounded, then non-zero (it is normalised on load).
-Vec3 readDirection(const YamlNode& node) {
-  node.asVec3Bounded(kMaxDirection);
-  return node.asNonZeroVec3();
-}
+/// An axis or a thrust direction, bounded (a zero one is a rule of the model).
+Vec3 readDirection(const YamlNode& node) { return node.asVec3Bounded(kMaxDirection); }
 
 JointDescription readJoint(const YamlNode& node, int joint_number) {
   node.checkKeys(kJointKeys);
   JointDescription joint;
-  if (auto v = node.find("name")) {
-    joint.name = v->asNonEmptyString();
-  } else {
-    joint.name = "joint" + std::to_string(joint_number);  // same default as RobotModel
-  }
+  if (auto v = node.find("name")) joint.name = v->asNonEmptyString();
+  joint.name = jointName(joint, joint_number);  // the model's default, written out
   joint.axis = readDirection(node.required("axis"));
   if (auto v = node.find("origin_m")) joint.origin_m = v->asVec3Bounded(kMaxOffset_m);
   if (auto v = node.find("rpy_rad")) joint.rpy_rad = v->asAngleList({"roll", "pitch", "yaw"});
@@ -228,78 +190,52 @@ JointDescription readJoint(const YamlNode& node, int joint_number) {
   return joint;
 }
 
-/// Index of the link a reference names: a link name, or a plain integer giving the link's
-/// 1-based position in the links list (quote a name that looks like a number).
-int resolveLink(const YamlNode& ref, const std::vector<std::string>& names,
-                const std::unordered_map<std::string, int>& index) {
-  if (!ref.isScalar()) {
-    ref.fail("expected a link name or a 1-based link number, got " + ref.describe());
-  }
-  int number = 0;
-  if (ref.isPlainScalar() && YAML::convert<int>::decode(ref.raw(), number)) {
-    const int count = static_cast<int>(names.size());
-    if (number < 1 || number > count) {
-      ref.fail("link number " + std::to_string(number) + " is out of range: there are " +
-               std::to_string(count) + " links, numbered from 1");
-    }
-    return number - 1;
-  }
-  const std::string name = ref.asString();
-  const auto it = index.find(name);
-  if (it == index.end()) {
-    std::string message = "unknown link '" + name + "'";
-    if (const auto suggestion = closestMatch(name, names)) {
-      message += "; did you mean '" + *suggestion + "'?";
-    }
-    ref.fail(message);
-  }
-  return it->second;
-}
+/// Where in the file each part of the description came from: a broken rule of the model is
+/// reported at the key it names.
+struct RobotSources {
+  YamlNode root;
+  std::vector<YamlNode> links, thrusters;
 
-/// Records a name and reports a second use of it.
-void claimName(std::unordered_map<std::string, int>& first_line, const std::string& name,
-               const YamlNode& where, const std::string& what) {
-  const auto [it, inserted] = first_line.emplace(name, where.line());
-  if (!inserted) {
-    where.fail("duplicate " + what + " name '" + name + "' (first used at line " +
-               std::to_string(it->second) + ")");
-  }
-}
+  struct Place {
+    std::string path;
+    int line = 0;
+  };
 
-/// Where in the file each link came from, for the checks that need the whole list.
-struct LinkSource {
-  YamlNode node;
-  std::optional<YamlNode> parent;
-  int parent_index = -1;
+  Place locate(const RobotField& field, bool about_key, bool missing) const {
+    const YamlNode& base = field.part == RobotField::Part::kRobot ? root
+                           : field.part == RobotField::Part::kLink
+                               ? links.at(static_cast<std::size_t>(field.index))
+                               : thrusters.at(static_cast<std::size_t>(field.index));
+    return field.key.empty() ? Place{base.path(), base.line()}
+                             : below(base, field.key, about_key, missing);
+  }
+
+  // By recursion on copies: assigning one YamlNode to another would rebind yaml-cpp's shared
+  // node, changing the tree.
+  static Place below(const YamlNode& node, const std::string& key_path, bool about_key,
+                     bool missing) {
+    const std::size_t dot = key_path.find('.');
+    const std::string key = key_path.substr(0, dot);
+    const std::optional<YamlNode> child = node.isMap() ? node.find(key) : std::nullopt;
+    // A key the file does not hold: the missing key itself when a rule requires it, else the
+    // nearest enclosing entry (a value the loader defaulted, such as a joint's name).
+    if (!child) {
+      return missing ? Place{node.childPath(key), node.line()} : Place{node.path(), node.line()};
+    }
+    if (dot != std::string::npos) {
+      return below(*child, key_path.substr(dot + 1), about_key, missing);
+    }
+    return {child->path(), about_key ? node.keyLine(key) : child->line()};
+  }
+
+  [[noreturn]] void fail(const RobotRuleViolation& v) const {
+    const Place at = locate(v.field, v.about_key, v.missing);
+    const std::string message = v.text([&](const RobotField& related) {
+      return "line " + std::to_string(locate(related, false, false).line);
+    });
+    throw InputError(root.file(), at.path, at.line, message);
+  }
 };
-
-void checkForLoops(const std::vector<LinkSource>& sources, const RobotDescription& d) {
-  const int n = static_cast<int>(sources.size());
-  enum class Mark { kUnvisited, kOnPath, kDone };
-  std::vector<Mark> mark(static_cast<std::size_t>(n), Mark::kUnvisited);
-  for (int start = 0; start < n; ++start) {
-    std::vector<int> path;
-    int k = start;
-    while (k >= 0 && mark[k] == Mark::kUnvisited) {
-      mark[k] = Mark::kOnPath;
-      path.push_back(k);
-      k = sources[k].parent_index;
-    }
-    if (k >= 0 && mark[k] == Mark::kOnPath) {
-      // The loop is the tail of path from k; report it at its first link in file order.
-      const auto loop_begin = std::find(path.begin(), path.end(), k);
-      const int first = *std::min_element(loop_begin, path.end());
-      std::string chain = d.links[first].name;
-      for (int j = sources[first].parent_index;; j = sources[j].parent_index) {
-        chain += " -> " + d.links[j].name;
-        if (j == first) break;
-      }
-      sources[first].parent->fail("the parent references form a loop: " + chain);
-    }
-    for (int j : path)
-      mark[j] = Mark::kDone;
-  }
-}
 
 }  // namespace
 
@@ -324,17 +260,15 @@ RobotDescription readRobotDescription(const YamlNode& root) {
   if (link_nodes.empty()) links.fail("must list at least one link");
 
   // First, each link on its own. Whether a link is the root is known from its keys alone.
-  std::vector<LinkSource> sources;
   std::vector<std::string> names;
-  std::unordered_map<std::string, int> link_index, link_name_line, joint_name_line;
+  std::unordered_map<std::string, int> link_index;
+  std::vector<std::optional<YamlNode>> parents;
   int joint_count = 0;
   for (const YamlNode& node : link_nodes) {
     node.checkKeys(kLinkKeys);
     LinkDescription link;
-    const YamlNode name = node.required("name");
-    link.name = name.asNonEmptyString();
-    claimName(link_name_line, link.name, name, "link");
-    link_index.emplace(link.name, static_cast<int>(names.size()));
+    link.name = node.required("name").asNonEmptyString();
+    link_index.emplace(link.name, static_cast<int>(names.size()));  // the first of a name
     names.push_back(link.name);
 
     link.length_m = node.required("length_m").asPositiveDoubleWithin(kMinLength_m, kMaxLength_m);
@@ -342,73 +276,31 @@ RobotDescription readRobotDescription(const YamlNode& root) {
     link.mass_kg = node.required("mass_kg").asPositiveDoubleWithin(kMinMass_kg, kMaxMass_kg);
     if (auto v = node.find("cg_m")) link.cg_m = v->asVec3Bounded(kMaxOffset_m);
     if (auto v = node.find("cb_m")) link.cb_m = v->asVec3Bounded(kMaxOffset_m);
-    if (auto v = node.find("cb_above_cg_m")) {
-      if (link.cg_m) v->fail("give cg_m or cb_above_cg_m, not both");
-      link.cb_above_cg_m = v->asDouble();
-    }
-    // The CG must stay inside the cylinder's cross-section (its inertia is the cylinder's,
-    // moved with the CG: docs/robot-format.md).
-    const double separation_m = link.cb_above_cg_m.value_or(d.restoring.cb_above_cg_m);
-    if (!link.cg_m && !(std::abs(separation_m) < link.radius_m)) {
-      const std::optional<YamlNode> own = node.find("cb_above_cg_m");
-      const YamlNode where = own ? *own : root.required("restoring").required("cb_above_cg_m");
-      where.fail("the CB-CG separation " + std::to_string(separation_m) +
-                 " m must be smaller than the link's radius (" + std::to_string(link.radius_m) +
-                 " m) for link '" + link.name + "'");
-    }
+    if (auto v = node.find("cb_above_cg_m")) link.cb_above_cg_m = v->asDouble();
     if (auto v = node.find("displaced_volume_m3")) {
       link.displaced_volume_m3 = v->asNonNegativeDoubleAtMost(kMaxVolume_m3);
     }
     if (auto v = node.find("rigid_body_inertia"))
-      link.rigid_body_inertia = readSpatialInertia(*v, true);
-    if (auto v = node.find("added_mass")) link.added_mass = readSpatialInertia(*v, false);
-    // A partial per-link map overrides the robot-wide coefficients key by key.
+      link.rigid_body_inertia = v->asMat6Bounded(kMaxInertiaEntry);
+    if (auto v = node.find("added_mass")) link.added_mass = v->asMat6Bounded(kMaxInertiaEntry);
     if (auto v = node.find("hydrodynamic_model")) {
       link.hydrodynamic_model = static_cast<HydrodynamicModel>(v->asChoice(kHydrodynamicModels));
     }
-    const bool cylinder = link.hydrodynamic_model == HydrodynamicModel::kCylinder;
-    const std::string model_name =
-        kHydrodynamicModels[static_cast<std::size_t>(link.hydrodynamic_model)];
-    if (auto v = node.find("hydrodynamics")) {
-      if (!cylinder) {
-        v->fail("strip-theory coefficients are for hydrodynamic_model cylinder, not " +
-                model_name);
-      }
+    // A partial per-link map overrides the robot-wide coefficients key by key.
+    if (auto v = node.find("hydrodynamics"))
       link.hydrodynamics = readHydrodynamics(*v, d.hydrodynamics);
-    }
-    if (link.added_mass && !cylinder) {
-      node.required("added_mass")
-          .fail(link.hydrodynamic_model == HydrodynamicModel::kHull
-                    ? "a hull link gives its added mass as hull.added_mass"
-                    : "a link with hydrodynamic_model none has no added mass");
-    }
-    if (link.displaced_volume_m3 && link.hydrodynamic_model == HydrodynamicModel::kNone) {
-      node.required("displaced_volume_m3")
-          .fail("a link with hydrodynamic_model none displaces no fluid (no buoyancy)");
-    }
-    if (auto v = node.find("hull")) {
-      if (link.hydrodynamic_model != HydrodynamicModel::kHull) {
-        throw InputError(node.file(), node.childPath("hull"), node.keyLine("hull"),
-                         "a hull map needs hydrodynamic_model: hull (this link's model is " +
-                             model_name + ")");
-      }
-      link.hull = readHull(*v);
-    } else if (link.hydrodynamic_model == HydrodynamicModel::kHull) {
-      throw InputError(node.file(), node.childPath("hull"), node.line(),
-                       "missing required key 'hull' (hydrodynamic_model hull takes its "
-                       "coefficients from it)");
-    }
+    if (auto v = node.find("hull")) link.hull = readHull(*v);
 
-    LinkSource source{node, node.find("parent")};
+    const std::optional<YamlNode> parent = node.find("parent");
     const std::optional<YamlNode> joint = node.find("joint");
-    if (!source.parent) {
+    if (!parent) {
       if (joint) {
         joint->fail("the root link (no 'parent') has no joint; remove 'joint' or give a parent");
       }
     } else {
-      if (!source.parent->isScalar()) {
-        source.parent->fail("expected a link name or a 1-based link number, got " +
-                            source.parent->describe());
+      if (!parent->isScalar()) {
+        parent->fail("expected a link name or a 1-based link number, got " +
+                     parent->describe());
       }
       if (!joint) {
         throw InputError(node.file(), node.childPath("joint"), node.line(),
@@ -416,57 +308,35 @@ RobotDescription readRobotDescription(const YamlNode& root) {
                          "to it by a joint)");
       }
       link.joint = readJoint(*joint, ++joint_count);
-      const std::optional<YamlNode> joint_name = joint->find("name");
-      claimName(joint_name_line, link.joint.name, joint_name ? *joint_name : *joint, "joint");
     }
     d.links.push_back(std::move(link));
-    sources.push_back(std::move(source));
+    parents.push_back(parent);
   }
 
   // Then parents by name or number.
-  const int n = static_cast<int>(sources.size());
-  for (int i = 0; i < n; ++i) {
-    if (!sources[i].parent) continue;
-    const int p = resolveLink(*sources[i].parent, names, link_index);
-    if (p == i) sources[i].parent->fail("a link cannot be its own parent");
-    sources[i].parent_index = p;
-    d.links[i].parent = names[p];
-  }
-
-  // Last, exactly one root, and no loops.
-  std::vector<int> roots;
-  for (int i = 0; i < n; ++i)
-    if (!sources[i].parent) roots.push_back(i);
-  if (roots.empty()) {
-    links.fail("no root link: every link has a parent, so the parent references form a loop");
-  }
-  if (roots.size() > 1) {
-    sources[roots[1]].node.fail("more than one root link: '" + names[roots[0]] + "' (line " +
-                                std::to_string(sources[roots[0]].node.line()) + ") and '" +
-                                names[roots[1]] +
-                                "' both have no 'parent'; the links must form one tree");
-  }
-  checkForLoops(sources, d);
+  for (std::size_t i = 0; i < parents.size(); ++i)
+    if (parents[i])
+      d.links[i].parent = names[resolveLinkReference(*parents[i], names, &link_index)];
 
   if (auto node = root.find("base_link"))
-    d.base_link = names[resolveLink(*node, names, link_index)];
+    d.base_link = names[resolveLinkReference(*node, names, &link_index)];
 
+  std::vector<YamlNode> thruster_nodes;
   if (auto thrusters = root.find("thrusters")) {
     thrusters->expectSequence("a list of thrusters");
-    std::unordered_map<std::string, int> thruster_name_line;
+    thruster_nodes = thrusters->elements();  // into an empty vector: no node is assigned
     int number = 0;
-    for (const YamlNode& node : thrusters->elements()) {
+    for (const YamlNode& node : thruster_nodes) {
       ++number;
       node.checkKeys(kThrusterKeys);
       ThrusterDescription thruster;
       const std::optional<YamlNode> name = node.find("name");
       thruster.name = name ? name->asNonEmptyString() : "thruster" + std::to_string(number);
-      claimName(thruster_name_line, thruster.name, name ? *name : node, "thruster");
       if (auto v = node.find("type")) {
         thruster.type = static_cast<ActuatorType>(v->asChoice(kActuatorTypes));
       }
       checkActuatorKeys(node, thruster.type);
-      thruster.link = names[resolveLink(node.required("link"), names, link_index)];
+      thruster.link = names[resolveLinkReference(node.required("link"), names, &link_index)];
       if (thruster.type != ActuatorType::kTorque)
         thruster.position_m = node.required("position_m").asVec3Bounded(kMaxOffset_m);
       thruster.direction = readDirection(node.required("direction"));
@@ -474,17 +344,20 @@ RobotDescription readRobotDescription(const YamlNode& root) {
         thruster.max_thrust_n = v->asPositiveDoubleAtMost(kMaxForce_n);
       if (auto v = node.find("reaction_torque_m"))
         thruster.reaction_torque_m = v->asNonNegativeDoubleAtMost(kMaxReactionTorque_m);
-      if (auto v = node.find("spin")) {
-        thruster.spin = v->asInt();
-        if (thruster.spin != 1 && thruster.spin != -1) {
-          v->fail("expected +1 or -1 (the sign of the reaction torque), got " +
-                  std::to_string(thruster.spin));
-        }
-      }
+      if (auto v = node.find("spin")) thruster.spin = v->asInt();
       if (thruster.type == ActuatorType::kTorque)
         thruster.max_torque_nm = node.required("max_torque_nm").asPositiveDoubleAtMost(kMaxForce_n);
       d.thrusters.push_back(std::move(thruster));
     }
+  }
+
+  // Last, the rules of the model, reported at the keys they name.
+  try {
+    validateRobotDescription(d);
+  } catch (const ModelError& e) {
+    if (!e.violation()) throw InputError(root.file(), e.keyPath(), root.line(), e.what());
+    const RobotSources sources{root, link_nodes, thruster_nodes};
+    sources.fail(*e.violation());
   }
   return d;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "aiauv/math/spatial.hpp"
+#include "aiauv/model/hull_physics.hpp"
 
 namespace aiauv {
 
@@ -55,6 +56,37 @@ LinkDragConstants makeDragConstants(double length_m, double radius_m, double den
   d.points = points;
   d.lever_arm = lever_arm;
   return d;
+}
+
+Vec3 linkCentreOfBuoyancy(const LinkDescription& link) {
+  return link.cb_m.value_or(Vec3(link.length_m / 2.0, 0.0, 0.0));
+}
+
+Vec3 linkCentreOfGravity(const LinkDescription& link, const RestoringDescription& restoring) {
+  if (link.cg_m) return *link.cg_m;
+  const double separation_m = link.cb_above_cg_m.value_or(restoring.cb_above_cg_m);
+  return linkCentreOfBuoyancy(link) - Vec3(0.0, 0.0, separation_m);
+}
+
+Mat6 linkRigidBodyInertia(const LinkDescription& link, const RestoringDescription& restoring) {
+  if (link.rigid_body_inertia) return *link.rigid_body_inertia;
+  return solidCylinderInertia(link.mass_kg, link.length_m, link.radius_m,
+                              linkCentreOfGravity(link, restoring));
+}
+
+Mat6 linkAddedMass(const LinkDescription& link, const RobotDescription& robot) {
+  switch (link.hydrodynamic_model) {
+    case HydrodynamicModel::kCylinder:
+      if (link.added_mass) return *link.added_mass;
+      return cylinderAddedMass(link.length_m, link.radius_m, robot.fluid.density_kg_m3,
+                               link.hydrodynamics.value_or(robot.hydrodynamics));
+    case HydrodynamicModel::kHull:
+      return link.hull ? hullAddedMassAtLinkOrigin(link.hull->added_mass, link.hull->origin_m)
+                       : Mat6(Mat6::Zero());
+    case HydrodynamicModel::kNone:
+      break;
+  }
+  return Mat6::Zero();
 }
 
 namespace {

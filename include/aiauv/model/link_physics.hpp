@@ -21,6 +21,21 @@ Mat6 solidCylinderInertia(double mass_kg, double length_m, double radius_m,
 Mat6 cylinderAddedMass(double length_m, double radius_m, double density_kg_m3,
                        const HydroCoefficients& coefficients);
 
+/// A link's centre of buoyancy, link frame: cb_m, or the centroid (l/2, 0, 0).
+Vec3 linkCentreOfBuoyancy(const LinkDescription& link);
+
+/// A link's centre of gravity, link frame: cg_m, or below the CB by the link's (or the
+/// robot's) CB-CG separation along link z.
+Vec3 linkCentreOfGravity(const LinkDescription& link, const RestoringDescription& restoring);
+
+/// A link's M_RB about its origin: rigid_body_inertia, or the solid cylinder at its CG.
+Mat6 linkRigidBodyInertia(const LinkDescription& link, const RestoringDescription& restoring);
+
+/// A link's M_A about its origin for its hydrodynamic model: the cylinder's (added_mass, or
+/// strip theory with the link's or the robot's coefficients), the hull's moved to the origin,
+/// or zero out of the fluid.
+Mat6 linkAddedMass(const LinkDescription& link, const RobotDescription& robot);
+
 LinkDragConstants makeDragConstants(double length_m, double radius_m, double density_kg_m3,
                                     const HydroCoefficients& coefficients, int points,
                                     CrossflowLeverArm lever_arm);

@@ -10,22 +10,9 @@
 
 #include "aiauv/math/spatial.hpp"
 #include "aiauv/model/robot_description.hpp"
+#include "aiauv/model/robot_validation.hpp"
 
 namespace aiauv {
-
-/// Thrown for a description that cannot form a valid model (programmatic misuse; the YAML
-/// loader reports the same problems earlier with file, key and line).
-class ModelError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-  /// key_path: where in a robot file the problem sits (e.g. "links[4].cg_m"), for the loader.
-  ModelError(std::string key_path, const std::string& message)
-      : std::invalid_argument(message), key_path_(std::move(key_path)) {}
-  const std::string& keyPath() const { return key_path_; }
-
- private:
-  std::string key_path_;
-};
 
 /// Per-link constants of the strip-theory drag model (docs/model.md, "Drag").
 struct LinkDragConstants {
