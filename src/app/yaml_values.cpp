@@ -1,5 +1,7 @@
 #include "app/yaml_values.hpp"
 
+#include "io/link_reference.hpp"
+
 namespace aiauv::app {
 
 VecX readGain(const io::YamlNode& gains, const std::string& key, int nv, bool positive) {
@@ -13,23 +15,11 @@ VecX readGain(const io::YamlNode& gains, const std::string& key, int nv, bool po
 }
 
 int linkIndex(const io::YamlNode& node, const RobotModel& model) {
-  if (node.isPlainScalar()) {
-    const std::string text = node.asString();
-    if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) {
-      const int k = node.asIntInRange(1, model.numLinks());
-      return k - 1;  // 1-based position, as in robot files
-    }
-  }
-  const std::string name = node.asNonEmptyString();
-  const int i = model.findLink(name);
-  if (i < 0) {
-    std::vector<std::string> names;
-    for (const LinkModel& l : model.links())
-      names.push_back(l.name);
-    const auto close = io::closestMatch(name, names);
-    node.fail("unknown link '" + name + "'" + (close ? "; did you mean '" + *close + "'?" : ""));
-  }
-  return i;
+  std::vector<std::string> names;
+  names.reserve(model.links().size());
+  for (const LinkModel& l : model.links())
+    names.push_back(l.name);
+  return io::resolveLinkReference(node, names);
 }
 
 }  // namespace aiauv::app

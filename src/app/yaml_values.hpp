@@ -38,7 +38,7 @@ std::vector<double> scalarOrList(const io::YamlNode& node, int size, const std::
 /// of 6 + n numbers; positive or non-negative.
 VecX readGain(const io::YamlNode& gains, const std::string& key, int nv, bool positive);
 
-/// A link by name or 1-based position; an unknown name suggests the closest one.
+/// A link of model by name or 1-based position (io::resolveLinkReference, the robot files' rule).
 int linkIndex(const io::YamlNode& node, const RobotModel& model);
 
 }  // namespace aiauv::app
