@@ -13,6 +13,7 @@
 #include "aiauv/model/robot_model.hpp"
 #include "app/controller_registry.hpp"
 #include "app/integrator_registry.hpp"
+#include "app/key_path.hpp"
 #include "app/registry_yaml.hpp"
 #include "app/task_type_registry.hpp"
 #include "app/yaml_values.hpp"
@@ -93,55 +94,17 @@ constexpr double kMaxNoise = 1e3;
 
 // ---- --set overrides ---------------------------------------------------------------------
 
-struct PathSegment {
-  std::string key;  // map key, or empty for a list index
-  long index = -1;
-};
+using PathSegment = app::KeyPathSegment;
 
-// Scenario keys nest a few levels; the bound keeps setAtPath's recursion and the error
-// messages small whatever the command line holds.
-constexpr size_t kMaxKeyPathSegments = 32;
-constexpr size_t kMaxKeyPathChars = 1024;
-
+/// The segments of a --set key path (app/key_path.hpp; no [*]), errors located at --set.
 std::vector<PathSegment> splitKeyPath(const std::string& path) {
-  std::vector<PathSegment> out;
-  size_t i = 0;
-  if (path.size() > kMaxKeyPathChars)
-    throw InputError("--set", path.substr(0, 40) + "...", 0,
-                     "key path too long: " + std::to_string(path.size()) + " characters, at most " +
-                         std::to_string(kMaxKeyPathChars));
-  const auto bad = [&](const std::string& why) {
-    return InputError("--set", path, 0, "malformed key path: " + why);
-  };
-  while (i < path.size()) {
-    if (path[i] == '[') {
-      const size_t close = path.find(']', i);
-      if (close == std::string::npos) throw bad("missing ']'");
-      const std::string digits = path.substr(i + 1, close - i - 1);
-      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
-        throw bad("list index '" + digits + "' is not a non-negative integer");
-      if (digits.size() > 9) throw bad("list index '" + digits + "' is too large");
-      out.push_back({"", std::stol(digits)});
-      i = close + 1;
-      if (i < path.size() && path[i] != '.' && path[i] != '[')
-        throw bad("expected '.' or '[' after ']'");
-      if (i < path.size() && path[i] == '.' && ++i == path.size()) throw bad("empty key");
-      continue;
-    }
-    const size_t end = path.find_first_of(".[", i);
-    const std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
-    if (key.empty()) throw bad("empty key");
-    out.push_back({key, -1});
-    if (end == std::string::npos) break;
-    i = path[end] == '.' ? end + 1 : end;
-    if (i == path.size()) throw bad("empty key");
+  try {
+    return app::parseKeyPath(path);
+  } catch (const app::KeyPathError& e) {
+    if (e.kind() != app::KeyPathError::Kind::kMalformed)
+      throw InputError("--set", path.substr(0, 40) + "...", 0, e.what());
+    throw InputError("--set", path, 0, std::string("malformed key path: ") + e.what());
   }
-  if (out.empty()) throw bad("empty");
-  if (out.size() > kMaxKeyPathSegments)
-    throw InputError("--set", path.substr(0, 40) + "...", 0,
-                     "key path too deep: " + std::to_string(out.size()) + " segments, at most " +
-                         std::to_string(kMaxKeyPathSegments));
-  return out;
 }
 
 // yaml-cpp nodes have reference semantics and assigning one Node to another rebinds shared
@@ -176,13 +139,6 @@ void setAtPath(YAML::Node node, const std::vector<PathSegment>& segs, size_t i,
   setAtPath(node[s.key], segs, i + 1, value, full);
 }
 
-/// Sections that may be a file reference, and what the file holds (for messages).
-const std::vector<std::pair<std::string, std::string>> kFileSections = {
-    {"robot", "robot"},
-    {"controller_robot", "robot"},
-    {"controller", "controller"},
-    {"kinematic_control", "kinematic-control"}};
-
 std::string joinPaths(const std::vector<std::string>& paths) {
   std::string out;
   for (const std::string& p : paths)
@@ -212,15 +168,14 @@ void inlineReferencedSection(const YamlNode& root, const std::vector<PathSegment
                              std::map<std::string, std::string>& inlined,
                              std::vector<ConfigResolution>& resolved) {
   if (segs.size() < 2 || segs[0].key.empty()) return;
-  const auto section = std::find_if(kFileSections.begin(), kFileSections.end(),
-                                    [&](const auto& f) { return f.first == segs[0].key; });
-  if (section == kFileSections.end()) return;
-  const std::optional<YamlNode> node = root.find(section->first);
+  const app::FileSection* section = app::findFileSection(segs[0].key);
+  if (!section) return;
+  const std::optional<YamlNode> node = root.find(section->key);
   if (!node || !node->isScalar()) return;
-  const std::string file = resolveReference(*node, section->second, scenario_dir, resolved);
+  const std::string file = resolveReference(*node, section->holds, scenario_dir, resolved);
   YAML::Node tree = root.raw();
-  tree[section->first] = io::loadFile(file).raw();
-  inlined[section->first] = file;
+  tree[section->key] = io::loadFile(file).raw();
+  inlined[section->key] = file;
 }
 
 /// A section as read: inline sections that came from a file (by --set) name that file.

@@ -1,5 +1,6 @@
 #include "aiauv/app/study.hpp"
 #include "app/fnv1a.hpp"
+#include "app/key_path.hpp"
 #include "app/text_file.hpp"
 
 #include <algorithm>
@@ -33,9 +34,8 @@ using io::YamlNode;
 
 namespace {
 
-/// The sections of a scenario that may be a file reference (docs/scenario.md).
-const std::vector<std::string> kFileSections = {"robot", "controller_robot", "controller",
-                                                "kinematic_control"};
+using app::KeyPathSegment;
+using app::keyPathText;
 
 /// The shortest text that reads back as the same double.
 std::string numberText(double v) {
@@ -74,61 +74,22 @@ std::vector<double> rangeTriple(const YamlNode& n, const std::string& what) {
 
 // ---- key paths with [*] on the base scenario ------------------------------------------------
 
-struct Segment {
-  std::string key;  // empty: list index
-  long index = -1;  // -1 with empty key: [*]
-};
+using Segment = KeyPathSegment;
 
-/// The segments of an axis key path. An index is digits or `*` and nothing else: `links[-1]`,
-/// `links[x]` or `links[1x]` name no link (read loosely they became [*], [0] and [1]). Throws
-/// std::invalid_argument saying what is wrong.
+/// The segments of an axis key path (app/key_path.hpp, with [*]). An index is digits or `*`
+/// and nothing else: `links[-1]`, `links[x]` or `links[1x]` name no link (read loosely they
+/// became [*], [0] and [1]). Throws std::invalid_argument saying what is wrong.
 std::vector<Segment> splitKey(const std::string& path) {
-  std::vector<Segment> out;
-  std::size_t i = 0;
-  const auto bad = [&](const std::string& why) {
-    return std::invalid_argument("malformed key path '" + path + "': " + why);
-  };
-  while (i < path.size()) {
-    if (path[i] == '[') {
-      const std::size_t close = path.find(']', i);
-      if (close == std::string::npos) throw bad("missing ']'");
-      const std::string inner = path.substr(i + 1, close - i - 1);
-      if (inner == "*") {
-        out.push_back({"", -1});
-      } else {
-        if (inner.empty() || inner.find_first_not_of("0123456789") != std::string::npos)
-          throw bad("list index '" + inner + "' is neither a non-negative integer nor *");
-        if (inner.size() > 9) throw bad("list index '" + inner + "' is too large");
-        out.push_back({"", std::stol(inner)});
-      }
-      i = close + 1;
-      if (i < path.size() && path[i] != '.' && path[i] != '[')
-        throw bad("expected '.' or '[' after ']'");
-      if (i < path.size() && path[i] == '.' && ++i == path.size()) throw bad("empty key");
-      continue;
-    }
-    const std::size_t end = path.find_first_of(".[]", i);
-    if (end != std::string::npos && path[end] == ']') throw bad("']' without '['");
-    const std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
-    if (key.empty()) throw bad("empty key");
-    out.push_back({key, 0});
-    if (end == std::string::npos) break;
-    i = path[end] == '.' ? end + 1 : end;
-    if (i == path.size()) throw bad("empty key");
+  try {
+    return app::parseKeyPath(path, app::Wildcard::kAllowed);
+  } catch (const app::KeyPathError& e) {
+    if (e.kind() != app::KeyPathError::Kind::kMalformed) throw;
+    throw std::invalid_argument("malformed key path '" + path + "': " + e.what());
   }
-  if (out.empty()) throw bad("empty");
-  return out;
 }
 
-/// The text of the first n segments ("robot.links[2]").
 std::string pathText(const std::vector<Segment>& segs, std::size_t n) {
-  std::string out;
-  for (std::size_t i = 0; i < n && i < segs.size(); ++i)
-    if (!segs[i].key.empty())
-      out += (out.empty() ? "" : ".") + segs[i].key;
-    else
-      out += "[" + (segs[i].index < 0 ? std::string("*") : std::to_string(segs[i].index)) + "]";
-  return out;
+  return keyPathText(segs, n);
 }
 
 /// Every concrete path of pattern under node, [*] expanded over the list found there.
@@ -312,7 +273,8 @@ YAML::Node inlinedBase(const Study& study, const std::string& base_dir, bool& pi
   if (!root.isMap()) root.fail("a scenario must be a map of keys");
   YAML::Node tree = YAML::Clone(root.raw());
   anchorLibraries(tree, base_dir);
-  for (const std::string& key : kFileSections) {
+  for (const app::FileSection& section : app::fileSections()) {
+    const std::string& key = section.key;
     const std::optional<YamlNode> node = root.find(key);
     if (!node) continue;
     const std::optional<YamlNode> file_node =
@@ -352,16 +314,16 @@ struct LinkKey {
   std::size_t index = 0;
 };
 std::optional<LinkKey> linkKey(const std::string& scenario_key, const std::string& leaf) {
-  for (const std::string section : {"robot", "controller_robot"}) {
-    const std::string head = section + ".links[";
-    if (scenario_key.rfind(head, 0) != 0) continue;
-    const std::size_t close = scenario_key.find(']', head.size());
-    if (close == std::string::npos || scenario_key.substr(close + 1) != "." + leaf) return {};
-    const std::string digits = scenario_key.substr(head.size(), close - head.size());
-    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return {};
-    return LinkKey{section, static_cast<std::size_t>(std::stoul(digits))};
+  std::vector<Segment> segs;
+  try {
+    segs = app::parseKeyPath(scenario_key);
+  } catch (const app::KeyPathError&) {
+    return {};
   }
-  return {};
+  if (segs.size() != 4 || (segs[0].key != "robot" && segs[0].key != "controller_robot") ||
+      segs[1].key != "links" || !segs[2].isIndex() || segs[3].key != leaf)
+    return {};
+  return LinkKey{segs[0].key, static_cast<std::size_t>(segs[2].index)};
 }
 
 /// The nominal robots (the base scenario with the study's `set:`) as models, built on first
@@ -493,8 +455,7 @@ std::string relativeValue(const Study& study, const StudyAxisKey& a, CaseTree& v
 /// A file reference given as an axis value of a file section is inlined too.
 std::string inlineReference(const Study& study, const StudyAxisKey& a, const std::string& key,
                             const std::string& value) {
-  if (std::find(kFileSections.begin(), kFileSections.end(), key) == kFileSections.end())
-    return value;
+  if (!app::findFileSection(key)) return value;
   YAML::Node v = YAML::Load(value);
   const std::string dir = fs::path(study.file).parent_path().string();
   if (!v.IsScalar()) return anchorLibraries(v, dir) ? flowText(v) : value;
@@ -728,9 +689,7 @@ long expectedOutputSamples(double duration_s, double rate_hz) {
   return samples;
 }
 
-bool isFileSection(const std::string& key) {
-  return std::find(kFileSections.begin(), kFileSections.end(), key) != kFileSections.end();
-}
+bool isFileSection(const std::string& key) { return app::findFileSection(key) != nullptr; }
 
 /// The job list, written line by line under a temporary name and renamed when complete.
 class JobList {
@@ -834,7 +793,7 @@ StudyPlan planStudy(const Study& study, const std::string& dir, const std::strin
   const auto expand = [&](const StudyAxisKey& a, CaseTree& view) {
     const std::vector<Segment> segs = splitKey(a.key);
     std::size_t star = 0;
-    while (star < segs.size() && !(segs[star].key.empty() && segs[star].index < 0))
+    while (star < segs.size() && !segs[star].isEveryElement())
       ++star;
     if (star == segs.size()) return std::vector<std::string>{a.key};
     const std::string scope = pathText(segs, star);
