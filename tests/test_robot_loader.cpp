@@ -29,13 +29,6 @@ void expectRobotError(const std::string& text, const std::string& key_path, int 
                            key_path, line, message_part);
 }
 
-// SCOPED_TRACE makes a failure point at the test's line, not the shared function's.
-#define EXPECT_ROBOT_ERROR(text, key_path, line, message_part) \
-  do {                                                         \
-    SCOPED_TRACE("robot error check");                         \
-    expectRobotError(text, key_path, line, message_part);      \
-  } while (0)
-
 // ---- valid minimal inputs --------------------------------------------------------------
 
 TEST(RobotLoader, MinimalRobotGetsDefaults) {
@@ -153,84 +146,105 @@ thrusters:
   EXPECT_NO_THROW(RobotModel{d});
 }
 
-// ---- one test per kind of bad input ------------------------------------------------------
+// ---- every kind of bad input, one row each ------------------------------------------------
 
-TEST(RobotLoader, MissingRequiredKeyIsReportedAtTheParentMap) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+/// One bad robot file: what is wrong (the case's name), the file, and the key path, line and
+/// part of the message of the InputError it must raise.
+struct RobotErrorCase {
+  const char* name;
+  std::string yaml;
+  std::string key_path;
+  int line;
+  std::string message_part;
+};
+
+/// A robot of one link with the given length, radius and mass (as written in YAML).
+std::string oneLink(const std::string& length, const std::string& radius, const std::string& mass) {
+  return "name: r\nlinks:\n  - name: a\n    length_m: " + length + "\n    radius_m: " + radius +
+         "\n    mass_kg: " + mass + "\n";
+}
+
+const RobotErrorCase kRobotErrorCases[] = {
+    {"MissingRequiredKeyIsReportedAtTheParentMap_1",
+     R"(name: r
 links:
   - name: a
     length_m: 1.0
     radius_m: 0.1
 )",
-                     "links[0].mass_kg", 3, "missing required key 'mass_kg'");
-  EXPECT_ROBOT_ERROR(R"(links:
+     "links[0].mass_kg", 3, "missing required key 'mass_kg'"},
+    {"MissingRequiredKeyIsReportedAtTheParentMap_2",
+     R"(links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
 )",
-                     "name", 1, "missing required key 'name'");
-  EXPECT_ROBOT_ERROR("name: r\n", "links", 1, "missing required key 'links'");
-}
-
-TEST(RobotLoader, UnknownKeySuggestsTheClosestKnownKey) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "name", 1, "missing required key 'name'"},
+    {"MissingRequiredKeyIsReportedAtTheParentMap_3",
+     "name: r\n",
+     "links", 1, "missing required key 'links'"},
+    {"UnknownKeySuggestsTheClosestKnownKey_1",
+     R"(name: r
 links:
   - name: a
     length_m: 1.0
     radius_m: 0.1
     mass: 30
 )",
-                     "links[0].mass", 6, "unknown key 'mass'; did you mean 'mass_kg'?");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].mass", 6, "unknown key 'mass'; did you mean 'mass_kg'?"},
+    {"UnknownKeySuggestsTheClosestKnownKey_2",
+     R"(name: r
 links:
   - name: a
     lenght_m: 1.0
 )",
-                     "links[0].lenght_m", 4, "did you mean 'length_m'?");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].lenght_m", 4, "did you mean 'length_m'?"},
+    {"UnknownKeySuggestsTheClosestKnownKey_3",
+     R"(name: r
 fluid: {density: 1000}
 links: []
 )",
-                     "fluid.density", 2, "did you mean 'density_kg_m3'?");
-  // Nothing close: the allowed keys are listed instead.
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "fluid.density", 2, "did you mean 'density_kg_m3'?"},
+    // Nothing close: the allowed keys are listed instead.
+    {"UnknownKeySuggestsTheClosestKnownKey_4",
+     R"(name: r
 colour: red
 )",
-                     "colour", 2, "allowed keys are 'name', 'fluid'");
-}
-
-TEST(RobotLoader, WrongTypeIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "colour", 2, "allowed keys are 'name', 'fluid'"},
+    {"WrongTypeIsReported_1",
+     R"(name: r
 links:
   - name: a
     length_m: long
     radius_m: 0.1
     mass_kg: 30
 )",
-                     "links[0].length_m", 4, "expected a number, got 'long'");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].length_m", 4, "expected a number, got 'long'"},
+    {"WrongTypeIsReported_2",
+     R"(name: r
 links:
   - name: a
     length_m: "1.0"
     radius_m: 0.1
     mass_kg: 30
 )",
-                     "links[0].length_m", 4, "expected a number, got the quoted string \"1.0\"");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].length_m", 4, "expected a number, got the quoted string \"1.0\""},
+    {"WrongTypeIsReported_3",
+     R"(name: r
 crossflow: {points: 2.5}
 links: []
 )",
-                     "crossflow.points", 2, "expected an integer, got '2.5'");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "crossflow.points", 2, "expected an integer, got '2.5'"},
+    {"WrongTypeIsReported_4",
+     R"(name: r
 links: {name: a}
 )",
-                     "links", 2, "expected a list of links, got a map");
-  EXPECT_ROBOT_ERROR(R"(name: [r]
+     "links", 2, "expected a list of links, got a map"},
+    {"WrongTypeIsReported_5",
+     R"(name: [r]
 links: []
 )",
-                     "name", 1, "expected a string, got a list of 1 value");
-}
-
-TEST(RobotLoader, WrongVectorLengthIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "name", 1, "expected a string, got a list of 1 value"},
+    {"WrongVectorLengthIsReported_1",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - name: b
@@ -241,8 +255,9 @@ links:
     joint:
       axis: [0, 1]
 )",
-                     "links[1].joint.axis", 10, "expected 3 values, got 2");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[1].joint.axis", 10, "expected 3 values, got 2"},
+    {"WrongVectorLengthIsReported_2",
+     R"(name: r
 links:
   - name: a
     length_m: 1
@@ -250,8 +265,9 @@ links:
     mass_kg: 30
     cg_m: [0.5, 0, 0, 0]
 )",
-                     "links[0].cg_m", 7, "expected 3 values, got 4");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].cg_m", 7, "expected 3 values, got 4"},
+    {"WrongVectorLengthIsReported_3",
+     R"(name: r
 links:
   - name: a
     length_m: 1
@@ -259,11 +275,9 @@ links:
     mass_kg: 30
     cg_m: [0.5, x, 0]
 )",
-                     "links[0].cg_m[1]", 7, "expected a number, got 'x'");
-}
-
-TEST(RobotLoader, WrongMatrixShapeAndAsymmetricInertiaAreReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].cg_m[1]", 7, "expected a number, got 'x'"},
+    {"WrongMatrixShapeAndAsymmetricInertiaAreReported_1",
+     R"(name: r
 links:
   - name: a
     length_m: 1
@@ -273,8 +287,9 @@ links:
       - [1, 0, 0, 0, 0, 0]
       - [0, 1, 0, 0, 0, 0]
 )",
-                     "links[0].added_mass", 8, "expected 6 rows, got 2");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].added_mass", 8, "expected 6 rows, got 2"},
+    {"WrongMatrixShapeAndAsymmetricInertiaAreReported_2",
+     R"(name: r
 links:
   - name: a
     length_m: 1
@@ -288,8 +303,9 @@ links:
       - [0, 0, 0, 0, 1, 0]
       - [0, 0, 0, 0, 0, 1]
 )",
-                     "links[0].added_mass[3]", 11, "expected 6 values, got 5");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].added_mass[3]", 11, "expected 6 values, got 5"},
+    {"WrongMatrixShapeAndAsymmetricInertiaAreReported_3",
+     R"(name: r
 links:
   - name: a
     length_m: 1
@@ -303,8 +319,9 @@ links:
       - [0, 0, 0, 0, 1, 0]
       - [0, 0, 0, 0, 0, 1]
 )",
-                     "links[0].rigid_body_inertia", 8, "must be symmetric");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].rigid_body_inertia", 8, "must be symmetric"},
+    {"WrongMatrixShapeAndAsymmetricInertiaAreReported_4",
+     R"(name: r
 links:
   - name: a
     length_m: 1
@@ -318,31 +335,23 @@ links:
       - [0, 0, 0, 0, 1, 0]
       - [0, 0, 0, 0, 0, 1]
 )",
-                     "links[0].rigid_body_inertia", 8, "must be positive definite");
-}
-
-TEST(RobotLoader, NonPositiveMassLengthRadiusAreReported) {
-  const auto link = [](const std::string& length, const std::string& radius,
-                       const std::string& mass) {
-    return "name: r\nlinks:\n  - name: a\n    length_m: " + length + "\n    radius_m: " + radius +
-           "\n    mass_kg: " + mass + "\n";
-  };
-  EXPECT_ROBOT_ERROR(link("1", "0.1", "0"), "links[0].mass_kg", 6, "must be positive");
-  EXPECT_ROBOT_ERROR(link("1", "0.1", "-3"), "links[0].mass_kg", 6, "must be positive, got -3");
-  EXPECT_ROBOT_ERROR(link("-1", "0.1", "30"), "links[0].length_m", 4, "must be positive");
-  EXPECT_ROBOT_ERROR(link("1", "0", "30"), "links[0].radius_m", 5, "must be positive");
-}
-
-TEST(RobotLoader, NegativeVolumeIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].rigid_body_inertia", 8, "must be positive definite"},
+    {"NonPositiveMassLengthRadiusAreReported_1", oneLink("1", "0.1", "0"), "links[0].mass_kg", 6,
+     "must be positive"},
+    {"NonPositiveMassLengthRadiusAreReported_2", oneLink("1", "0.1", "-3"), "links[0].mass_kg", 6,
+     "must be positive, got -3"},
+    {"NonPositiveMassLengthRadiusAreReported_3", oneLink("-1", "0.1", "30"), "links[0].length_m", 4,
+     "must be positive"},
+    {"NonPositiveMassLengthRadiusAreReported_4", oneLink("1", "0", "30"), "links[0].radius_m", 5,
+     "must be positive"},
+    {"NegativeVolumeIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30, displaced_volume_m3: -0.01}
 )",
-                     "links[0].displaced_volume_m3", 3, "must not be negative");
-}
-
-TEST(RobotLoader, NegativeHydrodynamicCoefficientIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].displaced_volume_m3", 3, "must not be negative"},
+    {"NegativeHydrodynamicCoefficientIsReported",
+     R"(name: r
 links:
   - name: a
     length_m: 1
@@ -351,11 +360,9 @@ links:
     hydrodynamics:
       drag_crossflow: -0.5
 )",
-                     "links[0].hydrodynamics.drag_crossflow", 8, "must not be negative");
-}
-
-TEST(RobotLoader, ZeroJointAxisIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].hydrodynamics.drag_crossflow", 8, "must not be negative"},
+    {"ZeroJointAxisIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - name: b
@@ -365,11 +372,9 @@ links:
     mass_kg: 30
     joint: {axis: [0, 0, 0]}
 )",
-                     "links[1].joint.axis", 9, "must not be the zero vector");
-}
-
-TEST(RobotLoader, ZeroThrusterDirectionIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[1].joint.axis", 9, "must not be the zero vector"},
+    {"ZeroThrusterDirectionIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
 thrusters:
@@ -378,21 +383,17 @@ thrusters:
     position_m: [0.5, 0, 0]
     direction: [0, 0.0, 0]
 )",
-                     "thrusters[0].direction", 8, "must not be the zero vector");
-}
-
-TEST(RobotLoader, NonPositiveThrustLimitIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "thrusters[0].direction", 8, "must not be the zero vector"},
+    {"NonPositiveThrustLimitIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
 thrusters:
   - {link: a, position_m: [0.5, 0, 0], direction: [1, 0, 0], max_thrust_n: 0}
 )",
-                     "thrusters[0].max_thrust_n", 5, "must be positive");
-}
-
-TEST(RobotLoader, NonPositiveTorqueLimitIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "thrusters[0].max_thrust_n", 5, "must be positive"},
+    {"NonPositiveTorqueLimitIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - name: b
@@ -404,33 +405,26 @@ links:
       axis: [0, 0, 1]
       torque_limit_nm: -5
 )",
-                     "links[1].joint.torque_limit_nm", 11, "must be positive");
-}
-
-TEST(RobotLoader, TooFewCrossflowPointsAreReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[1].joint.torque_limit_nm", 11, "must be positive"},
+    {"TooFewCrossflowPointsAreReported",
+     R"(name: r
 crossflow:
   points: 1
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
 )",
-                     "crossflow.points", 3, "must be at least 2, got 1");
-}
-
-TEST(RobotLoader, UnknownLeverArmIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "crossflow.points", 3, "must be at least 2, got 1"},
+    {"UnknownLeverArmIsReported",
+     R"(name: r
 crossflow:
   lever_arm: normalized
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
 )",
-                     "crossflow.lever_arm", 3,
-                     "expected one of 'physical', 'normalised', got 'normalized'; did you mean "
-                     "'normalised'?");
-}
-
-TEST(RobotLoader, DuplicateLinkNameIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "crossflow.lever_arm", 3, "expected one of 'physical', 'normalised', got 'normalized'; did you mean "
+                     "'normalised'?"},
+    {"DuplicateLinkNameIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - name: a
@@ -440,11 +434,9 @@ links:
     mass_kg: 30
     joint: {axis: [0, 0, 1]}
 )",
-                     "links[1].name", 4, "duplicate link name 'a' (first used at line 3)");
-}
-
-TEST(RobotLoader, DuplicateJointNameIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[1].name", 4, "duplicate link name 'a' (first used at line 3)"},
+    {"DuplicateJointNameIsReported_1",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - {name: b, parent: a, length_m: 1, radius_m: 0.1, mass_kg: 30, joint: {name: j, axis: [0, 0, 1]}}
@@ -457,30 +449,27 @@ links:
       name: j
       axis: [0, 1, 0]
 )",
-                     "links[2].joint.name", 11, "duplicate joint name 'j' (first used at line 4)");
-  // An explicit name that collides with a default one ("joint1" of the first joint).
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[2].joint.name", 11, "duplicate joint name 'j' (first used at line 4)"},
+    // An explicit name that collides with a default one ("joint1" of the first joint).
+    {"DuplicateJointNameIsReported_2",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - {name: b, parent: a, length_m: 1, radius_m: 0.1, mass_kg: 30, joint: {axis: [0, 0, 1]}}
   - {name: c, parent: b, length_m: 1, radius_m: 0.1, mass_kg: 30, joint: {name: joint1, axis: [0, 1, 0]}}
 )",
-                     "links[2].joint.name", 5, "duplicate joint name 'joint1'");
-}
-
-TEST(RobotLoader, DuplicateThrusterNameIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[2].joint.name", 5, "duplicate joint name 'joint1'"},
+    {"DuplicateThrusterNameIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
 thrusters:
   - {name: t, link: a, position_m: [0.1, 0, 0], direction: [1, 0, 0]}
   - {name: t, link: a, position_m: [0.9, 0, 0], direction: [1, 0, 0]}
 )",
-                     "thrusters[1].name", 6, "duplicate thruster name 't' (first used at line 5)");
-}
-
-TEST(RobotLoader, UnknownParentIsReportedWithSuggestion) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "thrusters[1].name", 6, "duplicate thruster name 't' (first used at line 5)"},
+    {"UnknownParentIsReportedWithSuggestion_1",
+     R"(name: r
 links:
   - {name: link1, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - name: link2
@@ -490,17 +479,16 @@ links:
     mass_kg: 30
     joint: {axis: [0, 0, 1]}
 )",
-                     "links[1].parent", 5, "unknown link 'lnk1'; did you mean 'link1'?");
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[1].parent", 5, "unknown link 'lnk1'; did you mean 'link1'?"},
+    {"UnknownParentIsReportedWithSuggestion_2",
+     R"(name: r
 links:
   - {name: link1, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - {name: link2, parent: 3, length_m: 1, radius_m: 0.1, mass_kg: 30, joint: {axis: [0, 0, 1]}}
 )",
-                     "links[1].parent", 4, "link number 3 is out of range: there are 2 links");
-}
-
-TEST(RobotLoader, LinkThatIsItsOwnParentIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[1].parent", 4, "link number 3 is out of range: there are 2 links"},
+    {"LinkThatIsItsOwnParentIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - name: b
@@ -510,12 +498,10 @@ links:
     mass_kg: 30
     joint: {axis: [0, 0, 1]}
 )",
-                     "links[1].parent", 5, "a link cannot be its own parent");
-}
-
-TEST(RobotLoader, ParentLoopIsReportedAtAParentKeyOnTheLoop) {
-  // a is the root; b and c are each other's parents.
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[1].parent", 5, "a link cannot be its own parent"},
+    // a is the root; b and c are each other's parents.
+    {"ParentLoopIsReportedAtAParentKeyOnTheLoop",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - name: b
@@ -531,20 +517,16 @@ links:
     mass_kg: 30
     joint: {axis: [0, 0, 1]}
 )",
-                     "links[1].parent", 5, "the parent references form a loop: b -> c -> b");
-}
-
-TEST(RobotLoader, NoRootIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[1].parent", 5, "the parent references form a loop: b -> c -> b"},
+    {"NoRootIsReported",
+     R"(name: r
 links:
   - {name: a, parent: b, length_m: 1, radius_m: 0.1, mass_kg: 30, joint: {axis: [0, 0, 1]}}
   - {name: b, parent: a, length_m: 1, radius_m: 0.1, mass_kg: 30, joint: {axis: [0, 0, 1]}}
 )",
-                     "links", 3, "no root link");
-}
-
-TEST(RobotLoader, MoreThanOneRootIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links", 3, "no root link"},
+    {"MoreThanOneRootIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - {name: b, parent: a, length_m: 1, radius_m: 0.1, mass_kg: 30, joint: {axis: [0, 0, 1]}}
@@ -553,11 +535,9 @@ links:
     radius_m: 0.1
     mass_kg: 30
 )",
-                     "links[2]", 5, "more than one root link: 'a' (line 3) and 'c'");
-}
-
-TEST(RobotLoader, RootWithJointIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[2]", 5, "more than one root link: 'a' (line 3) and 'c'"},
+    {"RootWithJointIsReported",
+     R"(name: r
 links:
   - name: a
     length_m: 1
@@ -565,11 +545,9 @@ links:
     mass_kg: 30
     joint: {axis: [0, 0, 1]}
 )",
-                     "links[0].joint", 7, "the root link (no 'parent') has no joint");
-}
-
-TEST(RobotLoader, NonRootWithoutJointIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[0].joint", 7, "the root link (no 'parent') has no joint"},
+    {"NonRootWithoutJointIsReported",
+     R"(name: r
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
   - name: b
@@ -578,11 +556,9 @@ links:
     radius_m: 0.1
     mass_kg: 30
 )",
-                     "links[1].joint", 4, "missing required key 'joint'");
-}
-
-TEST(RobotLoader, ThrusterOnUnknownLinkIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "links[1].joint", 4, "missing required key 'joint'"},
+    {"ThrusterOnUnknownLinkIsReported",
+     R"(name: r
 links:
   - {name: body, length_m: 1, radius_m: 0.1, mass_kg: 30}
 thrusters:
@@ -591,29 +567,22 @@ thrusters:
     position_m: [0.5, 0, 0]
     direction: [1, 0, 0]
 )",
-                     "thrusters[0].link", 6, "unknown link 'bdy'; did you mean 'body'?");
-}
-
-TEST(RobotLoader, UnknownBaseLinkIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "thrusters[0].link", 6, "unknown link 'bdy'; did you mean 'body'?"},
+    {"UnknownBaseLinkIsReported",
+     R"(name: r
 base_link: centre
 links:
   - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 30}
 )",
-                     "base_link", 2, "unknown link 'centre'");
-}
-
-TEST(RobotLoader, EmptyLinksListIsReported) {
-  EXPECT_ROBOT_ERROR("name: r\nlinks: []\n", "links", 2, "must list at least one link");
-}
-
-TEST(RobotLoader, YamlSyntaxErrorCarriesItsLine) {
-  EXPECT_ROBOT_ERROR("name: r\nlinks:\n  - {name: a, length_m: [1, 2}\n", "", 3,
-                     "YAML syntax error");
-}
-
-TEST(RobotLoader, DuplicateYamlKeyIsReported) {
-  EXPECT_ROBOT_ERROR(R"(name: r
+     "base_link", 2, "unknown link 'centre'"},
+    {"EmptyLinksListIsReported",
+     "name: r\nlinks: []\n",
+     "links", 2, "must list at least one link"},
+    {"YamlSyntaxErrorCarriesItsLine",
+     "name: r\nlinks:\n  - {name: a, length_m: [1, 2}\n",
+     "", 3, "YAML syntax error"},
+    {"DuplicateYamlKeyIsReported",
+     R"(name: r
 links:
   - name: a
     length_m: 1
@@ -621,8 +590,20 @@ links:
     mass_kg: 30
     mass_kg: 31
 )",
-                     "links[0].mass_kg", 7, "duplicate key 'mass_kg' (first given at line 6)");
+     "links[0].mass_kg", 7, "duplicate key 'mass_kg' (first given at line 6)"},
+};
+
+class RobotLoaderError : public ::testing::TestWithParam<RobotErrorCase> {};
+
+TEST_P(RobotLoaderError, IsReportedAtItsKeyAndLine) {
+  const RobotErrorCase& c = GetParam();
+  expectRobotError(c.yaml, c.key_path, c.line, c.message_part);
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryCase, RobotLoaderError, ::testing::ValuesIn(kRobotErrorCases),
+                         [](const ::testing::TestParamInfo<RobotErrorCase>& param) {
+                           return std::string(param.param.name);
+                         });
 
 TEST(RobotLoader, MissingFileIsReportedWithoutLine) {
   const std::string path = kSourceDir + "/configs/robots/does_not_exist.yaml";
@@ -763,28 +744,8 @@ class StateLoader : public ::testing::Test {
  protected:
   StateLoader() : model_(loadRobotModel(kTable1)) {}
 
-  void expectStateError(const std::string& text, const std::string& key_path, int line,
-                        const std::string& message_part) {
-    try {
-      parsePlantState(text, "state.yaml", model_);
-      ADD_FAILURE() << "no InputError for:\n" << text;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), "state.yaml") << e.what();
-      EXPECT_EQ(e.keyPath(), key_path) << e.what();
-      EXPECT_EQ(e.line(), line) << e.what();
-      EXPECT_NE(e.message().find(message_part), std::string::npos)
-          << "message: " << e.message() << "\nexpected to contain: " << message_part;
-    }
-  }
-
   RobotModel model_;
 };
-
-#define EXPECT_STATE_ERROR(text, key_path, line, message_part) \
-  do {                                                         \
-    SCOPED_TRACE("state error check");                         \
-    expectStateError(text, key_path, line, message_part);      \
-  } while (0)
 
 TEST_F(StateLoader, MissingKeysDefaultToRest) {
   const PlantState s = parsePlantState("{}\n", "state.yaml", model_);
@@ -835,36 +796,66 @@ TEST_F(StateLoader, AcceptsAndNormalisesAQuaternion) {
       rotationFromEulerZYX(Vec3(0, 0, M_PI / 2)), 1e-9));
 }
 
-TEST_F(StateLoader, RejectsQuaternionAndEulerTogether) {
-  EXPECT_STATE_ERROR(R"(quaternion: [1, 0, 0, 0]
+/// One bad state file for the Table 1 robot, as RobotErrorCase.
+struct StateErrorCase {
+  const char* name;
+  std::string yaml;
+  std::string key_path;
+  int line;
+  std::string message_part;
+};
+
+const StateErrorCase kStateErrorCases[] = {
+    {"RejectsQuaternionAndEulerTogether",
+     R"(quaternion: [1, 0, 0, 0]
 position: [0, 0, 0]
 euler: [0, 0, 0]
 )",
-                     "euler", 3, "either 'quaternion' or 'euler', not both");
+     "euler", 3, "either 'quaternion' or 'euler', not both"},
+    {"RejectsAnUnnormalisedQuaternion_1",
+     "position: [0, 0, 0]\nquaternion: [1, 0, 0, 0.1]\n",
+     "quaternion", 2, "unit norm"},
+    {"RejectsAnUnnormalisedQuaternion_2",
+     "quaternion: [0, 0, 0, 0]\n",
+     "quaternion", 1, "unit norm"},
+    {"RejectsWrongLengths_1",
+     "joint_angles: [0, 0, 0, 0, 0, 0, 0]\n",
+     "joint_angles", 1, "expected 8 values (one per joint), got 7"},
+    {"RejectsWrongLengths_2",
+     "velocity: [0, 0, 0, 0, 0, 0, 0, 0]\n",
+     "velocity", 1, "expected 14 values (6 + n = 6 + 8: one per component of ζ, the base "
+                     "twist then the joint rates), got 8"},
+    {"RejectsWrongLengths_3",
+     "position: [0, 0]\n",
+     "position", 1, "expected 3 values, got 2"},
+    {"RejectsWrongLengths_4",
+     "quaternion: [1, 0, 0]\n",
+     "quaternion", 1, "expected 4 values, got 3"},
+    {"RejectsWrongLengths_5",
+     "euler: 0.5\n",
+     "euler", 1, "expected a list of 3 numbers, got '0.5'"},
+    {"RejectsUnknownKeys_1",
+     "position: [0, 0, 0]\njoint_angle: [0, 0, 0, 0, 0, 0, 0, 0]\n",
+     "joint_angle", 2, "did you mean 'joint_angles'?"},
+    {"RejectsUnknownKeys_2",
+     "orientation: [1, 0, 0, 0]\n",
+     "orientation", 1, "unknown key 'orientation'"},
+};
+
+class StateLoaderError : public ::testing::TestWithParam<StateErrorCase> {};
+
+TEST_P(StateLoaderError, IsReportedAtItsKeyAndLine) {
+  static const RobotModel model = loadRobotModel(kTable1);
+  const StateErrorCase& c = GetParam();
+  SCOPED_TRACE(c.yaml);
+  test::expectInputErrorAt([&] { parsePlantState(c.yaml, "state.yaml", model); }, "state.yaml",
+                           c.key_path, c.line, c.message_part);
 }
 
-TEST_F(StateLoader, RejectsAnUnnormalisedQuaternion) {
-  EXPECT_STATE_ERROR("position: [0, 0, 0]\nquaternion: [1, 0, 0, 0.1]\n", "quaternion", 2,
-                     "unit norm");
-  EXPECT_STATE_ERROR("quaternion: [0, 0, 0, 0]\n", "quaternion", 1, "unit norm");
-}
-
-TEST_F(StateLoader, RejectsWrongLengths) {
-  EXPECT_STATE_ERROR("joint_angles: [0, 0, 0, 0, 0, 0, 0]\n", "joint_angles", 1,
-                     "expected 8 values (one per joint), got 7");
-  EXPECT_STATE_ERROR("velocity: [0, 0, 0, 0, 0, 0, 0, 0]\n", "velocity", 1,
-                     "expected 14 values (6 + n = 6 + 8: one per component of ζ, the base "
-                     "twist then the joint rates), got 8");
-  EXPECT_STATE_ERROR("position: [0, 0]\n", "position", 1, "expected 3 values, got 2");
-  EXPECT_STATE_ERROR("quaternion: [1, 0, 0]\n", "quaternion", 1, "expected 4 values, got 3");
-  EXPECT_STATE_ERROR("euler: 0.5\n", "euler", 1, "expected a list of 3 numbers, got '0.5'");
-}
-
-TEST_F(StateLoader, RejectsUnknownKeys) {
-  EXPECT_STATE_ERROR("position: [0, 0, 0]\njoint_angle: [0, 0, 0, 0, 0, 0, 0, 0]\n", "joint_angle",
-                     2, "did you mean 'joint_angles'?");
-  EXPECT_STATE_ERROR("orientation: [1, 0, 0, 0]\n", "orientation", 1, "unknown key 'orientation'");
-}
+INSTANTIATE_TEST_SUITE_P(EveryCase, StateLoaderError, ::testing::ValuesIn(kStateErrorCases),
+                         [](const ::testing::TestParamInfo<StateErrorCase>& param) {
+                           return std::string(param.param.name);
+                         });
 
 TEST_F(StateLoader, MissingFileIsReported) {
   EXPECT_THROW(loadPlantState(kSourceDir + "/configs/states/nope.yaml", model_), InputError);
