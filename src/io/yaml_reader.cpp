@@ -484,12 +484,6 @@ Vec3 YamlNode::asVec3() const {
   return numberList(3);
 }
 
-Vec3 YamlNode::asNonZeroVec3() const {
-  const Vec3 v = asVec3();
-  if (!(v.norm() > 1e-12)) fail("must not be the zero vector");
-  return v;
-}
-
 Vec4 YamlNode::asVec4() const {
   return numberList(4);
 }

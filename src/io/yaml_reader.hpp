@@ -109,7 +109,6 @@ class YamlNode {
 
   // ---- fixed-size numeric lists ----------------------------------------------------------
   Vec3 asVec3() const;
-  Vec3 asNonZeroVec3() const;  ///< a direction: norm > 1e-12
   Vec4 asVec4() const;
   /// A list of exactly `length` numbers ("expected 3 values, got 2").
   VecX asVecX(Eigen::Index length) const;
