@@ -15,6 +15,7 @@
 #include "aiauv/io/hdf5_writer.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "aiauv/sim/closed_loop.hpp"
+#include "aiauv/system/output_layout.hpp"
 #include "aiauv/version.hpp"
 #include "app/controller_registry.hpp"
 #include "app/integrator_registry.hpp"
@@ -28,6 +29,12 @@ namespace aiauv {
 namespace fs = std::filesystem;
 
 namespace {
+
+using A = OutputAttribute;
+
+const char* attr(OutputAttribute a) {
+  return outputAttributeName(a);
+}
 
 std::unique_ptr<Integrator> makeIntegrator(const IntegratorConfig& c, ClosedLoop& loop) {
   OdeRhs rhs = [&loop](double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot) {
@@ -51,57 +58,63 @@ std::string utcNow() {
 }
 
 void writeProvenance(Hdf5Writer& w, const Scenario& sc, const RunOptions& opt) {
-  w.setAttribute("/", "version", versionString());
-  w.setAttribute("/", "git_revision", gitRevision());
-  w.setAttribute("/", "build_type", buildType());
-  w.setAttribute("/", "scenario", sc.resolved_yaml);
-  w.setAttribute("/", "scenario_name", sc.name);
-  w.setAttribute("/", "run_name", opt.run_name.empty() ? sc.name : opt.run_name);
-  w.setAttribute("/", "scenario_file", sc.source_file);
-  w.setAttribute("/", "command_line", opt.command_line);
+  w.setAttribute("/", attr(A::kVersion), versionString());
+  w.setAttribute("/", attr(A::kGitRevision), gitRevision());
+  w.setAttribute("/", attr(A::kBuildType), buildType());
+  w.setAttribute("/", attr(A::kScenario), sc.resolved_yaml);
+  w.setAttribute("/", attr(A::kScenarioName), sc.name);
+  w.setAttribute("/", attr(A::kRunName), opt.run_name.empty() ? sc.name : opt.run_name);
+  w.setAttribute("/", attr(A::kScenarioFile), sc.source_file);
+  w.setAttribute("/", attr(A::kCommandLine), opt.command_line);
   // Only when there are any: a run without --set keeps exactly the datasets it had.
-  if (!opt.overrides.empty()) w.writeStrings("/provenance/overrides", opt.overrides);
-  w.setAttribute("/", "created_utc", utcNow());
-  w.setAttribute("/", "libraries",
+  if (!opt.overrides.empty()) writeOutputStrings(w, OutputDataset::kOverrides, opt.overrides);
+  w.setAttribute("/", attr(A::kCreatedUtc), utcNow());
+  w.setAttribute("/", attr(A::kLibraries),
                  "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
                      std::to_string(EIGEN_MAJOR_VERSION) + "." +
                      std::to_string(EIGEN_MINOR_VERSION) + ", SUNDIALS " + sundialsVersion() +
                      ", HDF5 " + hdf5Version() + ", yaml-cpp " + AIAUV_YAML_CPP_VERSION);
-  w.setAttribute("/", "robot_source", sc.robot_source);
-  w.setAttribute("/", "robot_name", sc.robot.name);
-  w.setAttribute("/", "controller_robot_name", sc.controller_robot.name);
-  w.setAttribute("/", "controller_robot_source", sc.controller_robot_source);
+  w.setAttribute("/", attr(A::kRobotSource), sc.robot_source);
+  w.setAttribute("/", attr(A::kRobotName), sc.robot.name);
+  w.setAttribute("/", attr(A::kControllerRobotName), sc.controller_robot.name);
+  w.setAttribute("/", attr(A::kControllerRobotSource), sc.controller_robot_source);
   if (sc.robot_source != "inline")
-    w.writeStrings("/provenance/robot_file", {readText(sc.robot_source)});
+    writeOutputStrings(w, OutputDataset::kRobotFile, {readText(sc.robot_source)});
   if (sc.controller_robot_source != "inline" && sc.controller_robot_source != sc.robot_source)
-    w.writeStrings("/provenance/controller_robot_file", {readText(sc.controller_robot_source)});
-  w.setAttribute("/", "controller", sc.controller_name);
+    writeOutputStrings(w, OutputDataset::kControllerRobotFile,
+                       {readText(sc.controller_robot_source)});
+  w.setAttribute("/", attr(A::kController), sc.controller_name);
   if (sc.controller == ControllerType::kDynamic) {
-    w.setAttribute("/", "actuation", sc.dynamic_control.ideal_actuation ? "ideal" : "allocation");
-    w.setAttribute("/", "controller_source", sc.controller_source);
+    w.setAttribute("/", attr(A::kActuation),
+                   sc.dynamic_control.ideal_actuation ? "ideal" : "allocation");
+    w.setAttribute("/", attr(A::kControllerSource), sc.controller_source);
     if (sc.controller_source != "inline")
-      w.writeStrings("/provenance/controller_file", {readText(sc.controller_source)});
+      writeOutputStrings(w, OutputDataset::kControllerFile, {readText(sc.controller_source)});
   }
   if (const auto& p = sc.velocity_law_plugin) {
-    w.setAttribute("/", "plugin_kind", p->kind);
-    w.setAttribute("/", "plugin_name", p->name);
-    w.setAttribute("/", "plugin_library", p->library);
-    w.setAttribute("/", "plugin_library_fnv1a64", p->fnv1a64);
-    w.setAttribute("/", "plugin_interface_version", static_cast<std::int64_t>(p->interface_version));
-    w.setAttribute("/", "plugin_compiler", p->compiler);
+    w.setAttribute("/", attr(A::kPluginKind), p->kind);
+    w.setAttribute("/", attr(A::kPluginName), p->name);
+    w.setAttribute("/", attr(A::kPluginLibrary), p->library);
+    w.setAttribute("/", attr(A::kPluginLibraryFnv1a64), p->fnv1a64);
+    w.setAttribute("/", attr(A::kPluginInterfaceVersion),
+                   static_cast<std::int64_t>(p->interface_version));
+    w.setAttribute("/", attr(A::kPluginCompiler), p->compiler);
   }
   if (sc.kinematic_control) {
-    w.setAttribute("/", "kinematic_control_source", sc.kinematic_control_source);
+    w.setAttribute("/", attr(A::kKinematicControlSource), sc.kinematic_control_source);
     if (sc.kinematic_control_source != "inline")
-      w.writeStrings("/provenance/kinematic_control_file", {readText(sc.kinematic_control_source)});
+      writeOutputStrings(w, OutputDataset::kKinematicControlFile,
+                         {readText(sc.kinematic_control_source)});
   }
   const IntegratorConfig& ic = sc.integrator;
-  w.setAttribute("/", "integrator", ic.method);
+  w.setAttribute("/", attr(A::kIntegrator), ic.method);
   for (const auto& [name, value] : app::integratorRegistry().at(ic.method).attributes(ic))
     w.setAttribute("/", name, value);
-  w.setAttribute("/", "control_timing", sc.control_timing.sampled ? "sampled" : "continuous");
-  if (sc.control_timing.sampled) w.setAttribute("/", "control_rate_hz", sc.control_timing.rate_hz);
-  w.setAttribute("/", "output_rate_hz", sc.output.rate_hz);
+  w.setAttribute("/", attr(A::kControlTiming),
+                 sc.control_timing.sampled ? "sampled" : "continuous");
+  if (sc.control_timing.sampled)
+    w.setAttribute("/", attr(A::kControlRate), sc.control_timing.rate_hz);
+  w.setAttribute("/", attr(A::kOutputRate), sc.output.rate_hz);
 }
 
 /// Each plug-in task's library, on its group next to its type and components (the groups exist
@@ -110,13 +123,13 @@ void writeTaskPluginProvenance(Hdf5Writer& w, const Scenario& sc) {
   if (sc.kinematic_control)
     for (const TaskSpec& t : sc.kinematic_control->tasks)
       if (const VelocityLawPluginRecord* p = app::taskPluginRecord(t)) {
-        const std::string group = "/tasks/" + t.name;
-        w.setAttribute(group, "plugin_name", p->name);
-        w.setAttribute(group, "plugin_library", p->library);
-        w.setAttribute(group, "plugin_library_fnv1a64", p->fnv1a64);
-        w.setAttribute(group, "plugin_interface_version",
+        const std::string group = outputPath(OutputGroup::kTask, t.name);
+        w.setAttribute(group, attr(A::kTaskPluginName), p->name);
+        w.setAttribute(group, attr(A::kTaskPluginLibrary), p->library);
+        w.setAttribute(group, attr(A::kTaskPluginLibraryFnv1a64), p->fnv1a64);
+        w.setAttribute(group, attr(A::kTaskPluginInterfaceVersion),
                        static_cast<std::int64_t>(p->interface_version));
-        w.setAttribute(group, "plugin_compiler", p->compiler);
+        w.setAttribute(group, attr(A::kTaskPluginCompiler), p->compiler);
       }
 }
 
@@ -134,25 +147,28 @@ std::string signalName(int signo) {
 
 void writeOutcome(Hdf5Writer& w, const RunResult& r, const IntegratorStats& st, double duration_s,
                   const RunOptions& opt) {
-  w.setAttribute("/", "status", toString(r.status));
+  w.setAttribute("/", attr(A::kStatus), toString(r.status));
   if (r.status == RunStatus::kInterrupted && opt.interrupt_signal && opt.interrupt_signal->load())
-    w.setAttribute("/", "interrupt_signal", signalName(opt.interrupt_signal->load()));
-  w.setAttribute("/", "status_message", r.message);
-  w.setAttribute("/", "end_time_s", r.end_time_s);
-  w.setAttribute("/", "samples", static_cast<std::int64_t>(r.samples));
-  w.setAttribute("/", "wall_time_s", r.wall_time_s);
-  w.setAttribute("/", "cpu_time_s", r.cpu_time_s);
-  w.setAttribute("/", "real_time_factor",
+    w.setAttribute("/", attr(A::kInterruptSignal), signalName(opt.interrupt_signal->load()));
+  w.setAttribute("/", attr(A::kStatusMessage), r.message);
+  w.setAttribute("/", attr(A::kEndTime), r.end_time_s);
+  w.setAttribute("/", attr(A::kSamples), static_cast<std::int64_t>(r.samples));
+  w.setAttribute("/", attr(A::kWallTime), r.wall_time_s);
+  w.setAttribute("/", attr(A::kCpuTime), r.cpu_time_s);
+  w.setAttribute("/", attr(A::kRealTimeFactor),
                  r.wall_time_s > 0.0 ? (r.end_time_s) / r.wall_time_s : 0.0);
-  w.setAttribute("/", "duration_s", duration_s);
-  w.setAttribute("/", "integrator_steps", static_cast<std::int64_t>(st.steps));
-  w.setAttribute("/", "rhs_evaluations", static_cast<std::int64_t>(st.rhs_evaluations));
-  w.setAttribute("/", "error_test_failures", static_cast<std::int64_t>(st.error_test_failures));
-  w.setAttribute("/", "nonlinear_iterations", static_cast<std::int64_t>(st.nonlinear_iterations));
-  w.setAttribute("/", "nonlinear_convergence_failures",
+  w.setAttribute("/", attr(A::kDuration), duration_s);
+  w.setAttribute("/", attr(A::kIntegratorSteps), static_cast<std::int64_t>(st.steps));
+  w.setAttribute("/", attr(A::kRhsEvaluations), static_cast<std::int64_t>(st.rhs_evaluations));
+  w.setAttribute("/", attr(A::kErrorTestFailures),
+                 static_cast<std::int64_t>(st.error_test_failures));
+  w.setAttribute("/", attr(A::kNonlinearIterations),
+                 static_cast<std::int64_t>(st.nonlinear_iterations));
+  w.setAttribute("/", attr(A::kNonlinearConvergenceFailures),
                  static_cast<std::int64_t>(st.nonlinear_convergence_failures));
-  w.setAttribute("/", "jacobian_evaluations", static_cast<std::int64_t>(st.jacobian_evaluations));
-  w.setAttribute("/", "integrator_resets", static_cast<std::int64_t>(st.reinitialisations));
+  w.setAttribute("/", attr(A::kJacobianEvaluations),
+                 static_cast<std::int64_t>(st.jacobian_evaluations));
+  w.setAttribute("/", attr(A::kIntegratorResets), static_cast<std::int64_t>(st.reinitialisations));
 }
 
 std::string errnoText(int error) {
@@ -255,7 +271,7 @@ ScenarioRunResult runScenario(const Scenario& sc, const RunOptions& opt) {
   try {
     Hdf5Writer writer(tmp_path, sc.output.chunk_samples, sc.output.compression);
     writeProvenance(writer, sc, opt);
-    writer.setAttribute("/", "status", "running");
+    writer.setAttribute("/", attr(A::kStatus), "running");
     RecorderOptions recorder_options;
     recorder_options.links = sc.output.links;
     // A different controller model (by content, not by file name): record the tasks' true

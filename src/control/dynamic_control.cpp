@@ -6,6 +6,7 @@
 #include "aiauv/actuation/thruster_map.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/system/output_layout.hpp"
 
 namespace aiauv {
 namespace {
@@ -163,27 +164,26 @@ bool DynamicControl::lendWorkspace(DynamicsWorkspace* ws) {
 }
 
 void DynamicControl::declareSignals(RecordSink& sink) {
+  using D = OutputDataset;
   kin_channels_ = kinematics_.declareSignals(sink);
-  const int nv = model_.numVelocities();
-  ch_s_ = sink.declare("/control/s", {nv}, "m/s, rad/s", "sliding variable s = zeta - zeta_r");
-  const char* method = !needs_.zeta_r_dot ? "not computed: zero, the law does not use it"
-                       : config_.zeta_r_dot == ZetaRDotMethod::kExact
-                           ? "exact: analytic derivative through the tasks and the SRMTP"
-                           : "central difference at +-zeta_r_dot_step_s";
-  ch_zeta_r_dot_ = sink.declare("/control/zeta_ref_rate", {nv}, "m/s^2, rad/s^2",
-                                std::string("d/dt zeta_r along the motion (") + method + ")");
+  OutputSizes sizes;
+  sizes.joints = model_.numJoints();
+  sizes.thrusters = model_.numThrusters();
+  ch_s_ = declareOutput(sink, D::kSlidingVariable, sizes);
+  OutputDeclaration method;
+  method.detail = !needs_.zeta_r_dot ? "not computed: zero, the law does not use it"
+                  : config_.zeta_r_dot == ZetaRDotMethod::kExact
+                      ? "exact: analytic derivative through the tasks and the SRMTP"
+                      : "central difference at +-zeta_r_dot_step_s";
+  ch_zeta_r_dot_ = declareOutput(sink, D::kZetaRefRate, sizes, method);
   ch_law_.clear();
   law_signal_.clear();
   for (const VelocityLawSignal& s : law_->signals()) {
     ch_law_.push_back(sink.declare(s.path, {s.size}, s.units, s.description));
     law_signal_.emplace_back(VecX::Zero(s.size));
   }
-  ch_thrust_required_ = sink.declare(
-      "/actuators/thrust_required", {model_.numThrusters()}, "N",
-      "thrusts the commanded body wrench needs through the exact (undamped) pseudo-inverse of T, "
-      "no limits: f = T+ tau_b (controller's model); |f| > max_thrust_n means infeasible");
-  ch_sigma_min_ = sink.declare("/actuators/allocation_sigma_min", {}, "N/N, N m/N",
-                               "smallest singular value of T (controller's model)");
+  ch_thrust_required_ = declareOutput(sink, D::kThrustRequired, sizes);
+  ch_sigma_min_ = declareOutput(sink, D::kAllocationSigmaMin, sizes);
 }
 
 void DynamicControl::recordSignals(RecordSink& sink) {

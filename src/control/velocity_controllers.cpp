@@ -6,8 +6,16 @@
 #include <string>
 #include <utility>
 
+#include "aiauv/system/output_layout.hpp"
+
 namespace aiauv {
 namespace {
+
+/// A law's recorded signal as the output layout declares it.
+VelocityLawSignal tableSignal(OutputDataset id, int size) {
+  const OutputDatasetSpec& spec = outputDataset(id);
+  return {outputPath(id), size, spec.units, spec.description};
+}
 
 enum class Sign { kPositive, kNonNegative };
 
@@ -212,9 +220,8 @@ void AdaptiveGsta::evaluate(const VelocityLawInputs& in, const Eigen::Ref<const 
 }
 
 std::vector<VelocityLawSignal> AdaptiveGsta::signals() const {
-  return {{"/control/gsta_state", 2 * dim_, "N, N m / 1",
-           "GSTA internal states [z (6+n); k1 (6+n)]"},
-          {"/control/gsta_k2", dim_, "1", "algebraic gain k2 = 2 eps k1 + lambda + 4 eps^2"}};
+  return {tableSignal(OutputDataset::kGstaState, 2 * dim_),
+          tableSignal(OutputDataset::kGstaK2, dim_)};
 }
 
 void AdaptiveGsta::signalValue(int signal, const Eigen::Ref<const VecX>& state,
@@ -268,7 +275,7 @@ void Pid::evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& st
 }
 
 std::vector<VelocityLawSignal> Pid::signals() const {
-  return {{"/control/pid_integral", dim_, "m, rad", "PID integral of s"}};
+  return {tableSignal(OutputDataset::kPidIntegral, dim_)};
 }
 
 void Pid::signalValue(int /*signal*/, const Eigen::Ref<const VecX>& state, VecX& out) const {

@@ -4,6 +4,7 @@
 
 #include <numeric>
 
+#include "aiauv/system/output_layout.hpp"
 #include "io/hdf5_handle.hpp"
 
 namespace aiauv {
@@ -189,8 +190,9 @@ int Hdf5Writer::addSeries(const std::string& path, const std::vector<int>& sampl
   s.buffer.reserve(s.sample_size * static_cast<hsize_t>(impl_->chunk_samples));
   impl_->series.push_back(std::move(s));
   const int id = static_cast<int>(impl_->series.size()) - 1;
-  if (!units.empty()) setAttribute(path, "units", units);
-  if (!description.empty()) setAttribute(path, "description", description);
+  if (!units.empty()) setAttribute(path, outputAttributeName(OutputAttribute::kUnits), units);
+  if (!description.empty())
+    setAttribute(path, outputAttributeName(OutputAttribute::kDescription), description);
   return id;
 }
 
@@ -218,7 +220,7 @@ void Hdf5Writer::writeArray(const std::string& path, const std::vector<double>& 
   check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
         "write " + path);
   check(ds.close(), "write " + path);
-  if (!units.empty()) setAttribute(path, "units", units);
+  if (!units.empty()) setAttribute(path, outputAttributeName(OutputAttribute::kUnits), units);
 }
 
 void Hdf5Writer::writeStrings(const std::string& path, const std::vector<std::string>& values) {

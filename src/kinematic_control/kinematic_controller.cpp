@@ -5,6 +5,7 @@
 
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/kinematic_control/task_recording.hpp"
+#include "aiauv/system/output_layout.hpp"
 
 namespace aiauv {
 namespace {
@@ -168,41 +169,42 @@ void KinematicController::evaluateWithRateAndKinematics(
 }
 
 KinematicChannels KinematicController::declareSignals(RecordSink& sink) const {
+  using D = OutputDataset;
   KinematicChannels ch;
-  const int nv = model_.numVelocities();
+  OutputSizes sizes;
+  sizes.joints = model_.numJoints();
+  sizes.tasks = srmtp_->numTasks();
   for (int i = 0; i < srmtp_->numTasks(); ++i) {
     const Task& task = srmtp_->tasks()[i];
-    const std::string base = "/tasks/" + task.name();
     const int m = task.dimension();
+    sizes.task_dimension = m;
+    OutputDeclaration d;
+    d.task = task.name();
+    d.units = taskUnitsText(task);
+    OutputDeclaration rate = d;
+    rate.units = taskUnitsText(task, true);
     KinematicChannels::Task c{};
-    const std::string units = taskUnitsText(task), rate_units = taskUnitsText(task, true);
-    c.value = sink.declare(base + "/value", {m}, units, "task value sigma");
-    c.setpoint = sink.declare(base + "/setpoint", {m}, units, "raw set-point");
-    c.reference = sink.declare(base + "/reference", {m}, units,
-                               "filtered set-point sigma_d (reference filter output)");
-    c.reference_rate =
-        sink.declare(base + "/reference_rate", {m}, rate_units, "rate of the filtered set-point");
-    c.error = sink.declare(base + "/error", {m}, units,
-                           "sigma_d - sigma (angles wrapped; link-frame positions rotated)");
+    c.value = declareOutput(sink, D::kTaskValue, sizes, d);
+    c.setpoint = declareOutput(sink, D::kTaskSetpoint, sizes, d);
+    c.reference = declareOutput(sink, D::kTaskReference, sizes, d);
+    c.reference_rate = declareOutput(sink, D::kTaskReferenceRate, sizes, rate);
+    c.error = declareOutput(sink, D::kTaskError, sizes, d);
     ch.tasks.push_back(c);
     writeTaskAttributes(sink, model_, task, i);
-    std::vector<double> comps(task.spec().components.begin(), task.spec().components.end());
-    sink.writeArray(base + "/components", comps, {m}, "");
-    sink.writeArray(base + "/gain",
-                    std::vector<double>(task.spec().gain.data(), task.spec().gain.data() + m), {m},
-                    "1/s");
+    OutputDeclaration fixed;
+    fixed.task = task.name();
+    writeOutputArray(
+        sink, D::kTaskComponentIndices, sizes,
+        std::vector<double>(task.spec().components.begin(), task.spec().components.end()), fixed);
+    writeOutputArray(sink, D::kTaskGain, sizes,
+                     std::vector<double>(task.spec().gain.data(), task.spec().gain.data() + m),
+                     fixed);
   }
-  const int k = srmtp_->numTasks();
-  ch.zeta_ref = sink.declare("/control/zeta_ref", {nv}, "m/s, rad/s",
-                             "reference velocity zeta_r of the SRMTP (model coordinates)");
-  ch.sigma_min = sink.declare("/kinematics/task_sigma_min", {k}, "1",
-                              "smallest singular value of each task Jacobian");
-  ch.damping = sink.declare("/kinematics/task_damping", {k}, "1",
-                            "damping lambda^2 of each task's damped least-squares inverse");
-  ch.stacked = sink.declare("/kinematics/stacked_sigma_min", {}, "1",
-                            "smallest singular value of the stacked task Jacobian");
-  ch.p_min = sink.declare("/kinematics/p_min_eigenvalue", {}, "1/s",
-                          "smallest eigenvalue of sym(P), paper eq. 16");
+  ch.zeta_ref = declareOutput(sink, D::kZetaRef, sizes);
+  ch.sigma_min = declareOutput(sink, D::kTaskSigmaMin, sizes);
+  ch.damping = declareOutput(sink, D::kTaskDamping, sizes);
+  ch.stacked = declareOutput(sink, D::kStackedSigmaMin, sizes);
+  ch.p_min = declareOutput(sink, D::kPMinEigenvalue, sizes);
   return ch;
 }
 

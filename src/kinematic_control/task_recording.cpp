@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "aiauv/system/output_layout.hpp"
+
 namespace aiauv {
 
 std::string taskUnitsText(const Task& task, bool rates) {
@@ -19,21 +21,25 @@ std::string taskUnitsText(const Task& task, bool rates) {
 
 void writeTaskAttributes(RecordSink& sink, const RobotModel& model, const Task& task,
                          int stack_index) {
-  const std::string group = "/tasks/" + task.name();
+  using A = OutputAttribute;
+  const std::string group = outputPath(OutputGroup::kTask, task.name());
   std::vector<std::string> names, units, rate_units;
   for (int i = 0; i < task.dimension(); ++i) {
     names.push_back(task.componentName(i));
     units.emplace_back(task.componentUnit(i));
     rate_units.emplace_back(task.componentRateUnit(i));
   }
-  sink.setAttribute(group, "type", toString(task.spec().type));
-  sink.setAttributeStrings(group, "component_names", names);
-  sink.setAttributeStrings(group, "units", units);
-  sink.setAttributeStrings(group, "rate_units", rate_units);
+  sink.setAttribute(group, outputAttributeName(A::kTaskType), toString(task.spec().type));
+  sink.setAttributeStrings(group, outputAttributeName(A::kTaskComponentNames), names);
+  sink.setAttributeStrings(group, outputAttributeName(A::kTaskUnits), units);
+  sink.setAttributeStrings(group, outputAttributeName(A::kTaskRateUnits), rate_units);
   if (task.spec().type != TaskType::kJointConfiguration && task.spec().type != TaskType::kPlugin)
-    sink.setAttribute(group, "link", model.links().at(static_cast<size_t>(task.spec().link)).name);
-  sink.setAttribute(group, "priority", static_cast<std::int64_t>(task.spec().priority));
-  sink.setAttribute(group, "stack_index", static_cast<std::int64_t>(stack_index));
+    sink.setAttribute(group, outputAttributeName(A::kTaskLink),
+                      model.links().at(static_cast<size_t>(task.spec().link)).name);
+  sink.setAttribute(group, outputAttributeName(A::kTaskPriority),
+                    static_cast<std::int64_t>(task.spec().priority));
+  sink.setAttribute(group, outputAttributeName(A::kTaskStackIndex),
+                    static_cast<std::int64_t>(stack_index));
 }
 
 }  // namespace aiauv

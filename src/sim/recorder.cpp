@@ -7,6 +7,7 @@
 #include "aiauv/dynamics/kinematics.hpp"
 #include "aiauv/kinematic_control/task_recording.hpp"
 #include "aiauv/math/rotation.hpp"
+#include "aiauv/system/output_layout.hpp"
 
 namespace aiauv {
 
@@ -21,28 +22,28 @@ Recorder::Recorder(const RobotModel& plant, ControlSystem& control, RecordSink& 
 }
 
 void Recorder::declare() {
-  const int n = plant_.numJoints(), nv = plant_.numVelocities(), L = plant_.numLinks();
-  const int k = plant_.numThrusters();
+  using D = OutputDataset;
+  OutputSizes sizes;
+  sizes.joints = plant_.numJoints();
+  sizes.links = plant_.numLinks();
+  sizes.thrusters = plant_.numThrusters();
+  const int k = sizes.thrusters;
   RecordSink& s = sink_;
-  ch_.time = s.declare("/time", {}, "s", "simulated time");
-  ch_.position = s.declare("/base/position", {3}, "m", "base link origin, inertial frame (z up)");
-  ch_.quaternion = s.declare("/base/quaternion", {4}, "1", "base link to inertial, w x y z");
-  ch_.euler = s.declare("/base/euler", {3}, "rad", "base link roll, pitch, yaw (ZYX)");
-  ch_.joint_angle = s.declare("/joints/angle", {n}, "rad", "joint angles q");
-  ch_.joint_rate = s.declare("/joints/rate", {n}, "rad/s", "joint rates q_dot");
-  ch_.velocity =
-      s.declare("/velocity", {nv}, "m/s, rad/s", "zeta = [base body twist (u v w p q r); q_dot]");
+  ch_.time = declareOutput(s, D::kTime, sizes);
+  ch_.position = declareOutput(s, D::kBasePosition, sizes);
+  ch_.quaternion = declareOutput(s, D::kBaseQuaternion, sizes);
+  ch_.euler = declareOutput(s, D::kBaseEuler, sizes);
+  ch_.joint_angle = declareOutput(s, D::kJointAngle, sizes);
+  ch_.joint_rate = declareOutput(s, D::kJointRate, sizes);
+  ch_.velocity = declareOutput(s, D::kVelocity, sizes);
   if (options_.links) {
-    ch_.link_position = s.declare("/links/position", {L, 3}, "m", "link frame origins, inertial");
-    ch_.link_euler = s.declare("/links/euler", {L, 3}, "rad", "link roll, pitch, yaw (ZYX)");
-    ch_.link_quaternion = s.declare("/links/quaternion", {L, 4}, "1", "link to inertial, w x y z");
+    ch_.link_position = declareOutput(s, D::kLinkPosition, sizes);
+    ch_.link_euler = declareOutput(s, D::kLinkEuler, sizes);
+    ch_.link_quaternion = declareOutput(s, D::kLinkQuaternion, sizes);
   }
-  ch_.tau_command = s.declare("/control/tau_command", {nv}, "N, N m",
-                              "generalized force commanded by the control system");
-  ch_.tau_applied = s.declare("/control/tau_applied", {nv}, "N, N m",
-                              "generalized force applied to the plant (after allocation and "
-                              "saturation)");
-  ch_.tau_error = s.declare("/control/tau_error", {nv}, "N, N m", "tau_applied - tau_command");
+  ch_.tau_command = declareOutput(s, D::kTauCommand, sizes);
+  ch_.tau_applied = declareOutput(s, D::kTauApplied, sizes);
+  ch_.tau_error = declareOutput(s, D::kTauError, sizes);
   // "N" for thrusters and rotors (the paper's robots), "N m" for torque sources, per block of
   // equal units for a mix (docs/output.md).
   std::vector<std::string> types, units;
@@ -50,17 +51,15 @@ void Recorder::declare() {
     types.emplace_back(actuatorTypeName(t.type));
     units.emplace_back(t.inputUnit());
   }
-  std::string thrust_units = units.empty() ? "N" : units.front();
+  OutputDeclaration actuators;
+  actuators.units = units.empty() ? "N" : units.front();
   for (size_t i = 1; i < units.size(); ++i)
-    if (units[i] != units[i - 1]) thrust_units += ", " + units[i];
-  ch_.thrust_command =
-      s.declare("/actuators/thrust_command", {k}, thrust_units, "thrusts before saturation");
-  ch_.thrust = s.declare("/actuators/thrust", {k}, thrust_units, "thrusts after saturation");
-  ch_.joint_torque_command =
-      s.declare("/actuators/joint_torque_command", {n}, "N m", "joint torques before saturation");
-  ch_.joint_torque = s.declare("/actuators/joint_torque", {n}, "N m", "joint torques applied");
-  ch_.saturated = s.declare("/actuators/saturated", {k + n}, "1",
-                            "1 where an input is at its limit, else 0 ([thrusters; joints])");
+    if (units[i] != units[i - 1]) actuators.units += ", " + units[i];
+  ch_.thrust_command = declareOutput(s, D::kThrustCommand, sizes, actuators);
+  ch_.thrust = declareOutput(s, D::kThrust, sizes, actuators);
+  ch_.joint_torque_command = declareOutput(s, D::kJointTorqueCommand, sizes);
+  ch_.joint_torque = declareOutput(s, D::kJointTorque, sizes);
+  ch_.saturated = declareOutput(s, D::kSaturated, sizes);
 
   std::vector<std::string> links, joints, thrusters;
   std::vector<double> limits;
@@ -72,24 +71,27 @@ void Recorder::declare() {
     thrusters.push_back(t.name);
     limits.push_back(t.inputLimit());
   }
-  s.writeStrings("/model/link_names", links);
-  s.writeStrings("/model/joint_names", joints);
-  s.writeStrings("/model/thruster_names", thrusters);
-  if (k > 0) s.writeArray("/model/thrust_limits", limits, {k}, thrust_units);
+  writeOutputStrings(s, D::kLinkNames, links);
+  writeOutputStrings(s, D::kJointNames, joints);
+  writeOutputStrings(s, D::kThrusterNames, thrusters);
+  if (k > 0) writeOutputArray(s, D::kThrustLimits, sizes, limits, actuators);
   if (k > 0) {
     // Which input is a force and which a torque: per column, on every thrust dataset.
-    for (const char* path : {"/actuators/thrust_command", "/actuators/thrust"}) {
-      s.setAttributeStrings(path, "actuator_types", types);
-      s.setAttributeStrings(path, "component_units", units);
+    for (const D thrust : {D::kThrustCommand, D::kThrust}) {
+      s.setAttributeStrings(outputPath(thrust),
+                            outputAttributeName(OutputAttribute::kActuatorTypes), types);
+      s.setAttributeStrings(outputPath(thrust),
+                            outputAttributeName(OutputAttribute::kComponentUnits), units);
     }
   }
   control_.declareSignals(sink_);
   for (size_t i = 0; i < plant_tasks_.size(); ++i) {
     const Task& task = plant_tasks_[i];
-    ch_plant_task_.push_back(
-        s.declare("/tasks/" + task.name() + "/value_plant", {task.dimension()}, taskUnitsText(task),
-                  "task value of the true configuration, plant model (the controller's model "
-                  "gives /value)"));
+    OutputDeclaration d;
+    d.task = task.name();
+    d.units = taskUnitsText(task);
+    sizes.task_dimension = task.dimension();
+    ch_plant_task_.push_back(declareOutput(s, D::kTaskValuePlant, sizes, d));
   }
 }
 
