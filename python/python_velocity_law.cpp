@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "aiauv/dynamics/forward_dynamics.hpp"
+#include "aiauv/system/output_layout.hpp"
 
 namespace py = pybind11;
 
@@ -60,9 +61,10 @@ std::vector<VelocityLawSignal> readSignals(const py::object& law) {
     signal.size = s.attr("size").cast<int>();
     signal.units = py::str(attrOr(s, "units", py::str("")));
     signal.description = py::str(attrOr(s, "description", py::str("")));
-    if (signal.path.rfind("/control/", 0) != 0 || signal.path.size() <= 9)
+    const std::string prefix = outputPath(OutputGroup::kControl) + "/";  // the laws' group
+    if (signal.path.rfind(prefix, 0) != 0 || signal.path.size() <= prefix.size())
       throw py::value_error("velocity law: signal path '" + signal.path +
-                            "' must name a dataset under /control/");
+                            "' must name a dataset under " + prefix);
     if (signal.size < 1) throw py::value_error("velocity law: signal " + signal.path +
                                                " must have a size of at least 1");
     out.push_back(std::move(signal));

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "aiauv/io/hdf5_reader.hpp"
+#include "aiauv/system/output_layout.hpp"
 
 namespace aiauv {
 namespace {
@@ -167,14 +168,15 @@ class FileComparer {
   /// /time of the reference (or of A without one), to give the worst row a time.
   void loadTime() {
     for (const Hdf5Reader* r : {&b_, &a_}) {
+      const std::string time = outputPath(OutputDataset::kTime);
       const bool usable = guarded(r->path(), [&] {
-        if (!r->isDataset("/time")) return false;
-        const Hdf5ValueKind kind = r->valueKind("/time");
+        if (!r->isDataset(time)) return false;
+        const Hdf5ValueKind kind = r->valueKind(time);
         return (kind == Hdf5ValueKind::kFloat || kind == Hdf5ValueKind::kInteger) &&
-               r->shape("/time").size() == 1;
+               r->shape(time).size() == 1;
       });
       if (!usable) continue;
-      time_ = guarded(r->path(), [&] { return r->readDoubles("/time").data; });
+      time_ = guarded(r->path(), [&] { return r->readDoubles(time).data; });
       has_time_ = true;
       return;
     }
@@ -234,15 +236,21 @@ class FileComparer {
 
   /// The name of the worst element's column from the task group's component_names, or "".
   std::string componentName(const DatasetComparison& c) const {
-    if (c.path.rfind("/tasks/", 0) != 0 || c.worst_index.size() != 2) return "";
-    const std::string group = c.path.substr(0, c.path.find_last_of('/'));
-    if (group == "/tasks") return "";
+    OutputDataset id;
+    std::string task;
+    if (c.worst_index.size() != 2 || !findOutputDataset(c.path, &id, &task)) return "";
+    const OutputComponents columns = outputDataset(id).components;
+    if (columns != OutputComponents::kTaskComponents &&
+        columns != OutputComponents::kTaskRateComponents)
+      return "";
+    const std::string group = outputPath(OutputGroup::kTask, task);
+    const char* names_attribute = outputAttributeName(OutputAttribute::kTaskComponentNames);
     for (const Hdf5Reader* r : {&b_, &a_}) {
       const std::vector<std::string> names = guarded(r->path(), [&] {
-        if (!r->hasAttribute(group, "component_names") ||
-            r->attributeKind(group, "component_names") != Hdf5ValueKind::kString)
+        if (!r->hasAttribute(group, names_attribute) ||
+            r->attributeKind(group, names_attribute) != Hdf5ValueKind::kString)
           return std::vector<std::string>{};
-        return r->readStringsAttribute(group, "component_names");
+        return r->readStringsAttribute(group, names_attribute);
       });
       const auto column = static_cast<size_t>(c.worst_index[1]);
       if (static_cast<std::int64_t>(names.size()) == c.shape_b[1]) return names[column];

@@ -40,17 +40,15 @@ std::string stem(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
-std::string stringAttribute(const Hdf5Reader& file, const std::string& name) {
-  if (!file.hasAttribute("/", name) || file.attributeKind("/", name) != Hdf5ValueKind::kString)
-    return "";
-  return file.readStringAttribute("/", name);
+using A = OutputAttribute;
+using D = OutputDataset;
+
+std::string stringAttribute(const Hdf5Reader& file, OutputAttribute id) {
+  return outputStringAttribute(file, "/", id);
 }
 
-double doubleAttribute(const Hdf5Reader& file, const std::string& name) {
-  if (!file.hasAttribute("/", name)) return kNoValue;
-  const Hdf5ValueKind kind = file.attributeKind("/", name);
-  if (kind != Hdf5ValueKind::kFloat && kind != Hdf5ValueKind::kInteger) return kNoValue;
-  return file.readDoubleAttribute("/", name);
+double doubleAttribute(const Hdf5Reader& file, OutputAttribute id) {
+  return outputNumberAttribute(file, "/", id, kNoValue);
 }
 
 /// Stored provenance YAML, through the limits of every YAML read (an alias bomb in a run file
@@ -101,18 +99,21 @@ std::vector<TaskColumns> describedTasks(const Hdf5Reader& file,
                                         const std::vector<std::string>& members) {
   std::vector<std::pair<std::int64_t, TaskColumns>> tasks;
   for (const std::string& m : members) {
-    const std::string base = "/tasks/" + m;
-    if (!isStringAttribute(file, base, "type") || !isStringAttribute(file, base, "units"))
+    const std::string base = outputPath(OutputGroup::kTask, m);
+    const char* type_name = outputAttributeName(A::kTaskType);
+    const char* units_name = outputAttributeName(A::kTaskUnits);
+    const char* index_name = outputAttributeName(A::kTaskStackIndex);
+    if (!isStringAttribute(file, base, type_name) || !isStringAttribute(file, base, units_name))
       return {};
     TaskColumns t;
     t.name = m;
-    const std::string type = file.readStringAttribute(base, "type");
-    for (const std::string& unit : file.readStringsAttribute(base, "units"))
+    const std::string type = file.readStringAttribute(base, type_name);
+    for (const std::string& unit : file.readStringsAttribute(base, units_name))
       t.kinds.push_back(kindOfUnit(type, unit));
     std::int64_t index = std::numeric_limits<std::int64_t>::max();
-    if (file.hasAttribute(base, "stack_index") &&
-        file.attributeKind(base, "stack_index") == Hdf5ValueKind::kInteger)
-      index = file.readIntAttribute(base, "stack_index");
+    if (file.hasAttribute(base, index_name) &&
+        file.attributeKind(base, index_name) == Hdf5ValueKind::kInteger)
+      index = file.readIntAttribute(base, index_name);
     tasks.emplace_back(index, std::move(t));
   }
   // Members are sorted by name: a stable sort keeps that order among equal indices.
@@ -132,13 +133,15 @@ std::vector<std::pair<std::string, std::string>> provenanceTaskTypes(const Hdf5R
   std::vector<std::pair<std::string, std::string>> types;
   try {
     YAML::Node tasks;
-    const std::string kc_file = "/provenance/kinematic_control_file";
+    const std::string kc_file = outputPath(D::kKinematicControlFile);
     if (file.isDataset(kc_file)) {
       const std::vector<std::string> text = file.readStrings(kc_file);
       if (!text.empty()) tasks = provenanceYaml(file, text[0], kc_file)["tasks"];
     } else {
-      const YAML::Node kc = provenanceYaml(file, stringAttribute(file, "scenario"),
-                                           "attribute 'scenario'")["kinematic_control"];
+      const YAML::Node kc =
+          provenanceYaml(file, stringAttribute(file, A::kScenario),
+                         std::string("attribute '") + outputAttributeName(A::kScenario) +
+                             "'")["kinematic_control"];
       if (kc.IsMap()) tasks = kc["tasks"];
     }
     if (!tasks.IsSequence()) return types;
@@ -154,13 +157,12 @@ std::vector<std::pair<std::string, std::string>> provenanceTaskTypes(const Hdf5R
 /// The kinds of a legacy task's columns from its type and /tasks/<name>/components.
 std::vector<Kind> legacyKinds(const Hdf5Reader& file, const std::string& task,
                               const std::string& type) {
-  const std::string base = "/tasks/" + task;
-  if (!file.isDataset(base + "/error")) return {};
-  const std::vector<std::int64_t> shape = file.shape(base + "/error");
+  if (!hasOutput(file, D::kTaskError, task)) return {};
+  const std::vector<std::int64_t> shape = file.shape(outputPath(D::kTaskError, task));
   const std::int64_t m = shape.size() == 2 ? shape[1] : 1;
   std::vector<int> components;
-  if (file.isDataset(base + "/components"))
-    for (double c : file.readDoubles(base + "/components").data) {
+  if (hasOutput(file, D::kTaskComponentIndices, task))
+    for (double c : readOutput(file, D::kTaskComponentIndices, task).data) {
       // Component indices of a 6-D pose or a joint list; anything else is a corrupt file
       // (a value like 1e308 must not reach the int conversion: found by fuzz_hdf5).
       if (!(c >= 0.0 && c < 1e6)) {
@@ -183,7 +185,7 @@ std::vector<Kind> legacyKinds(const Hdf5Reader& file, const std::string& task,
 /// The tasks under /tasks with the kinds of their columns: from the tasks' attributes, or for
 /// older files those of the provenance YAML in its order, then any others sorted.
 std::vector<TaskColumns> orderedTasks(const Hdf5Reader& file) {
-  const std::vector<std::string> members = file.groupMembers("/tasks");
+  const std::vector<std::string> members = file.groupMembers(outputPath(OutputGroup::kTasks));
   std::vector<TaskColumns> tasks = describedTasks(file, members);
   if (!tasks.empty() || members.empty()) return tasks;
   const auto types = provenanceTaskTypes(file);
@@ -230,17 +232,16 @@ double windowMean(const std::vector<double>& t, const std::vector<double>& y, st
 
 void computeTaskGroups(const Hdf5Reader& file, const MetricsOptions& opt,
                        const std::vector<double>& t, RunMetrics& out) {
-  if (!file.isGroup("/tasks")) return;
+  if (!file.isGroup(outputPath(OutputGroup::kTasks))) return;
   const auto n = static_cast<std::int64_t>(t.size());
   for (const TaskColumns& task_columns : orderedTasks(file)) {
     const std::string& task = task_columns.name;
-    const std::string base = "/tasks/" + task;
-    if (!file.isDataset(base + "/error") || !file.isDataset(base + "/setpoint") ||
-        !file.isDataset(base + "/value"))
+    if (!hasOutput(file, D::kTaskError, task) || !hasOutput(file, D::kTaskSetpoint, task) ||
+        !hasOutput(file, D::kTaskValue, task))
       continue;
-    const Matrix err = readMatrix(file, base + "/error", n);
-    const Matrix sp = readMatrix(file, base + "/setpoint", n);
-    const Matrix val = readMatrix(file, base + "/value", n);
+    const Matrix err = readMatrix(file, outputPath(D::kTaskError, task), n);
+    const Matrix sp = readMatrix(file, outputPath(D::kTaskSetpoint, task), n);
+    const Matrix val = readMatrix(file, outputPath(D::kTaskValue, task), n);
     const std::int64_t rows = std::min({err.rows, sp.rows, val.rows});
     const std::int64_t m = err.cols;
     if (rows == 0 || sp.cols != m || val.cols != m) continue;
@@ -366,16 +367,14 @@ void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t
   const double span = t.back() - t.front();
   const bool ideal = out.actuation == "ideal";
   std::int64_t k = 0;
-  if (file.isDataset("/actuators/thrust")) {
-    const Matrix f = readMatrix(file, "/actuators/thrust", n);
+  if (hasOutput(file, D::kThrust)) {
+    const Matrix f = readMatrix(file, outputPath(D::kThrust), n);
     k = f.cols;
     if (!ideal && f.rows > 0 && k > 0) {
       std::vector<double> limits;
-      if (file.isDataset("/model/thrust_limits"))
-        limits = file.readDoubles("/model/thrust_limits").data;
+      if (hasOutput(file, D::kThrustLimits)) limits = readOutput(file, D::kThrustLimits).data;
       std::vector<std::string> names;
-      if (file.isDataset("/model/thruster_names"))
-        names = file.readStrings("/model/thruster_names");
+      if (hasOutput(file, D::kThrusterNames)) names = readOutputStrings(file, D::kThrusterNames);
       out.peak_thrust_n = -1.0;
       for (std::int64_t c = 0; c < k; ++c) {
         const double peak = columnPeak(f, c);
@@ -395,8 +394,8 @@ void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t
       out.thrust_tv_rate = span > 0.0 ? out.thrust_tv / span : kNoValue;
     }
   }
-  if (file.isDataset("/actuators/joint_torque")) {
-    const Matrix q = readMatrix(file, "/actuators/joint_torque", n);
+  if (hasOutput(file, D::kJointTorque)) {
+    const Matrix q = readMatrix(file, outputPath(D::kJointTorque), n);
     if (q.rows > 0 && q.cols > 0) {
       out.peak_joint_torque_nm = 0.0;
       for (std::int64_t c = 0; c < q.cols; ++c)
@@ -406,8 +405,8 @@ void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t
       out.joint_tv_rate = span > 0.0 ? out.joint_tv / span : kNoValue;
     }
   }
-  if (file.isDataset("/actuators/saturated")) {
-    const Matrix s = readMatrix(file, "/actuators/saturated", n);
+  if (hasOutput(file, D::kSaturated)) {
+    const Matrix s = readMatrix(file, outputPath(D::kSaturated), n);
     const std::vector<double> ts(t.begin(), t.begin() + s.rows);
     if (s.rows > 0 && k <= s.cols) {
       if (!ideal && k > 0) {
@@ -419,8 +418,8 @@ void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t
   }
   // sigma_min(T) per sample; the required thrust counts only where T is well conditioned.
   std::vector<double> conditioned;
-  if (file.isDataset("/actuators/allocation_sigma_min")) {
-    const Matrix sigma = readMatrix(file, "/actuators/allocation_sigma_min", n);
+  if (hasOutput(file, D::kAllocationSigmaMin)) {
+    const Matrix sigma = readMatrix(file, outputPath(D::kAllocationSigmaMin), n);
     if (sigma.rows > 0 && sigma.cols == 1) {
       out.sigma_min_min = *std::min_element(sigma.data.begin(), sigma.data.end());
       for (double s : sigma.data)
@@ -430,11 +429,10 @@ void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t
     }
   }
   // With allocation the applied thrusts (limited, damped) are what counts: T+ is not asked.
-  if (ideal && file.isDataset("/actuators/thrust_required")) {
-    const Matrix f = readMatrix(file, "/actuators/thrust_required", n);
+  if (ideal && hasOutput(file, D::kThrustRequired)) {
+    const Matrix f = readMatrix(file, outputPath(D::kThrustRequired), n);
     std::vector<double> limits;
-    if (file.isDataset("/model/thrust_limits"))
-      limits = file.readDoubles("/model/thrust_limits").data;
+    if (hasOutput(file, D::kThrustLimits)) limits = readOutput(file, D::kThrustLimits).data;
     const std::int64_t rows = std::min(f.rows, static_cast<std::int64_t>(conditioned.size()));
     std::vector<double> over(static_cast<std::size_t>(rows), 0.0);
     for (std::int64_t r = 0; r < rows; ++r) {
@@ -450,8 +448,8 @@ void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t
     if (!std::isnan(out.peak_thrust_required_n))
       out.infeasible_s = heldTime(std::vector<double>(t.begin(), t.begin() + rows), over, 1, 0, 1);
   }
-  if (file.isDataset("/control/tau_error")) {
-    const Matrix g = readMatrix(file, "/control/tau_error", n);
+  if (hasOutput(file, D::kTauError)) {
+    const Matrix g = readMatrix(file, outputPath(D::kTauError), n);
     if (g.rows > 0) {
       std::vector<int> all(static_cast<std::size_t>(g.cols));
       for (std::size_t c = 0; c < all.size(); ++c)
@@ -473,8 +471,8 @@ void computeActuatorMetrics(const Hdf5Reader& file, const std::vector<double>& t
 }
 
 void computeGstaGains(const Hdf5Reader& file, std::int64_t n, RunMetrics& out) {
-  if (!file.isDataset("/control/gsta_state")) return;
-  const Matrix x = readMatrix(file, "/control/gsta_state", n);
+  if (!hasOutput(file, D::kGstaState)) return;
+  const Matrix x = readMatrix(file, outputPath(D::kGstaState), n);
   const std::int64_t nv = x.cols / 2;  // [z (6+n); k1 (6+n)]
   if (x.rows == 0 || nv == 0) return;
   double mx = -std::numeric_limits<double>::infinity(), sum = 0.0;
@@ -490,11 +488,12 @@ void computeGstaGains(const Hdf5Reader& file, std::int64_t n, RunMetrics& out) {
 void checkSampleTimes(const Hdf5Reader& file, const std::vector<double>& t) {
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (!std::isfinite(t[k]))
-      throw Hdf5Error(file.path() + ": /time[" + std::to_string(k) + "] is not finite");
+      throw Hdf5Error(file.path() + ": " + outputPath(D::kTime) + "[" + std::to_string(k) +
+                      "] is not finite");
     if (k > 0 && !(t[k] > t[k - 1])) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "/time is not strictly increasing: [%zu] = %.17g after %.17g",
-                    k, t[k], t[k - 1]);
+      std::snprintf(buf, sizeof buf, "%s is not strictly increasing: [%zu] = %.17g after %.17g",
+                    outputPath(D::kTime).c_str(), k, t[k], t[k - 1]);
       throw Hdf5Error(file.path() + ": " + buf + " (a corrupt run file)");
     }
   }
@@ -563,34 +562,34 @@ RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& optio
   RunMetrics out;
   out.file = file.path();
   out.run = stem(file.path());
-  if (!file.isDataset("/time"))
-    throw Hdf5Error(file.path() + ": not a run output (no /time dataset)");
-  out.status = stringAttribute(file, "status");
+  if (!hasOutput(file, D::kTime))
+    throw Hdf5Error(file.path() + ": not a run output (no " + outputPath(D::kTime) + " dataset)");
+  out.status = stringAttribute(file, A::kStatus);
   if (out.status.empty()) out.status = "unknown";
-  out.status_message = stringAttribute(file, "status_message");
-  out.controller = stringAttribute(file, "controller");
-  out.actuation = stringAttribute(file, "actuation");
-  out.scenario = stringAttribute(file, "scenario_name");
-  out.run_name = stringAttribute(file, "run_name");
+  out.status_message = stringAttribute(file, A::kStatusMessage);
+  out.controller = stringAttribute(file, A::kController);
+  out.actuation = stringAttribute(file, A::kActuation);
+  out.scenario = stringAttribute(file, A::kScenarioName);
+  out.run_name = stringAttribute(file, A::kRunName);
   if (out.run_name.empty()) out.run_name = out.scenario;
-  const std::string robot_source = stringAttribute(file, "robot_source");
+  const std::string robot_source = stringAttribute(file, A::kRobotSource);
   // The robot's own name (a variant such as {file: ..., name: ...} renames it); older files
   // have only the source.
-  const std::string robot_name = stringAttribute(file, "robot_name");
+  const std::string robot_name = stringAttribute(file, A::kRobotName);
   out.robot = !robot_name.empty()                                ? robot_name
               : robot_source == "inline" || robot_source.empty() ? robot_source
                                                                  : stem(robot_source);
-  out.duration_s = doubleAttribute(file, "duration_s");
-  if (file.isDataset("/provenance/overrides"))
-    for (const std::string& o : file.readStrings("/provenance/overrides")) {
+  out.duration_s = doubleAttribute(file, A::kDuration);
+  if (hasOutput(file, D::kOverrides))
+    for (const std::string& o : readOutputStrings(file, D::kOverrides)) {
       const std::size_t eq = o.find('=');
       out.overrides.emplace_back(o.substr(0, eq), eq == std::string::npos ? "" : o.substr(eq + 1));
     }
 
-  const Hdf5Array time = file.readDoubles("/time");
+  const Hdf5Array time = readOutput(file, D::kTime);
   if (time.rank() != 1)
-    throw Hdf5Error(file.path() + ": /time has rank " + std::to_string(time.rank()) +
-                    ", expected a list of sample times");
+    throw Hdf5Error(file.path() + ": " + outputPath(D::kTime) + " has rank " +
+                    std::to_string(time.rank()) + ", expected a list of sample times");
   const std::vector<double>& t = time.data;
   out.samples = static_cast<std::int64_t>(t.size());
   if (t.empty()) return out;
@@ -603,7 +602,7 @@ RunMetrics computeRunMetrics(const Hdf5Reader& file, const MetricsOptions& optio
   computeTaskGroups(file, options, t, out);
   summariseGroups(out);
   // Kinematic-only runs record zero forces: there is nothing to measure.
-  out.has_forces = out.controller != "kinematic_only" && file.isDataset("/actuators/thrust");
+  out.has_forces = out.controller != "kinematic_only" && hasOutput(file, D::kThrust);
   if (out.has_forces) computeActuatorMetrics(file, t, out);
   computeGstaGains(file, out.samples, out);
   return out;

@@ -22,6 +22,7 @@
 #include "aiauv/analysis/summary_table.hpp"
 #include "aiauv/app/scenario_runner.hpp"
 #include "aiauv/io/hdf5_reader.hpp"
+#include "aiauv/system/output_layout.hpp"
 
 namespace aiauv {
 namespace fs = std::filesystem;
@@ -136,14 +137,16 @@ CaseStatus readCaseStatus(const std::string& output_file, long expected_samples)
       throw std::runtime_error(why);
     const Hdf5Reader r(output_file);
     std::string status;
-    if (r.hasAttribute("/", "status")) status = r.readStringAttribute("/", "status");
-    if (r.hasAttribute("/", "status_message"))
-      s.message = r.readStringAttribute("/", "status_message");
-    if (r.hasAttribute("/", "wall_time_s")) s.wall_time_s = r.readDoubleAttribute("/", "wall_time_s");
+    const char* status_name = outputAttributeName(OutputAttribute::kStatus);
+    const char* message_name = outputAttributeName(OutputAttribute::kStatusMessage);
+    const char* wall_name = outputAttributeName(OutputAttribute::kWallTime);
+    if (r.hasAttribute("/", status_name)) status = r.readStringAttribute("/", status_name);
+    if (r.hasAttribute("/", message_name)) s.message = r.readStringAttribute("/", message_name);
+    if (r.hasAttribute("/", wall_name)) s.wall_time_s = r.readDoubleAttribute("/", wall_name);
     if (!status.empty()) {
       // Kept only as a run `summary` can read: the datasets there, /time finite and increasing.
       static_cast<void>(computeRunMetrics(r, MetricsOptions{}));
-      const long samples = static_cast<long>(r.shape("/time").front());
+      const long samples = static_cast<long>(r.shape(outputPath(OutputDataset::kTime)).front());
       if (expected_samples >= 0 && status == "completed" && samples != expected_samples)
         throw std::runtime_error("a completed run with " + std::to_string(samples) +
                                  " samples, expected " + std::to_string(expected_samples));

@@ -6,6 +6,7 @@
 
 #include "aiauv/control/velocity_law_plugin.hpp"
 #include "aiauv/dynamics/forward_dynamics.hpp"
+#include "aiauv/system/output_layout.hpp"
 #include "app/plugin_library.hpp"
 
 namespace aiauv::app {
@@ -100,12 +101,13 @@ PluginLawTraits lawTraits(const VelocityLaw& law, const std::string& plugin,
     at.fail("plug-in '" + plugin + "' failed to describe its law: " + currentExceptionText());
   }
   std::vector<std::string> paths;
+  const std::string prefix = outputPath(OutputGroup::kControl) + "/";  // a law's signals' group
   for (const VelocityLawSignal& s : t.signals) {
-    if (s.path.rfind("/control/", 0) != 0 || s.path.size() <= 9 || s.size <= 0 ||
+    if (s.path.rfind(prefix, 0) != 0 || s.path.size() <= prefix.size() || s.size <= 0 ||
         std::find(paths.begin(), paths.end(), s.path) != paths.end())
       at.fail("plug-in '" + plugin + "' declares the signal '" + s.path + "' of size " +
-              std::to_string(s.size) +
-              ": a law's signals are distinct datasets /control/NAME of at least one value");
+              std::to_string(s.size) + ": a law's signals are distinct datasets " + prefix +
+              "NAME of at least one value");
     paths.push_back(s.path);
   }
   return t;

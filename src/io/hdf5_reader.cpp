@@ -492,4 +492,36 @@ std::vector<std::int64_t> Hdf5Reader::readIntsAttribute(const std::string& objec
   return impl_->readIntegers(impl_->attributeSource(object, name));
 }
 
+// ---- run files ------------------------------------------------------------------------------
+
+bool hasOutput(const Hdf5Reader& file, OutputDataset id, const std::string& task) {
+  return file.isDataset(outputPath(id, task));
+}
+
+Hdf5Array readOutput(const Hdf5Reader& file, OutputDataset id, const std::string& task) {
+  return file.readDoubles(outputPath(id, task));
+}
+
+std::vector<std::string> readOutputStrings(const Hdf5Reader& file, OutputDataset id) {
+  return file.readStrings(outputPath(id));
+}
+
+std::string outputStringAttribute(const Hdf5Reader& file, const std::string& object,
+                                  OutputAttribute id, const std::string& fallback) {
+  const char* name = outputAttributeName(id);
+  if (!file.hasAttribute(object, name) ||
+      file.attributeKind(object, name) != Hdf5ValueKind::kString)
+    return fallback;
+  return file.readStringAttribute(object, name);
+}
+
+double outputNumberAttribute(const Hdf5Reader& file, const std::string& object, OutputAttribute id,
+                             double fallback) {
+  const char* name = outputAttributeName(id);
+  if (!file.hasAttribute(object, name)) return fallback;
+  const Hdf5ValueKind kind = file.attributeKind(object, name);
+  if (kind != Hdf5ValueKind::kFloat && kind != Hdf5ValueKind::kInteger) return fallback;
+  return file.readDoubleAttribute(object, name);
+}
+
 }  // namespace aiauv

@@ -17,25 +17,25 @@
 namespace aiauv {
 namespace {
 
-std::string stringAttribute(const Hdf5Reader& f, const std::string& name) {
-  if (!f.hasAttribute("/", name) || f.attributeKind("/", name) != Hdf5ValueKind::kString)
-    return "";
-  return f.readStringAttribute("/", name);
+using A = OutputAttribute;
+using D = OutputDataset;
+
+std::string stringAttribute(const Hdf5Reader& f, OutputAttribute id) {
+  return outputStringAttribute(f, "/", id);
 }
 
-double doubleAttribute(const Hdf5Reader& f, const std::string& name) {
-  if (!f.hasAttribute("/", name)) return 0.0;
-  const Hdf5ValueKind kind = f.attributeKind("/", name);
-  if (kind != Hdf5ValueKind::kFloat && kind != Hdf5ValueKind::kInteger) return 0.0;
-  return f.readDoubleAttribute("/", name);
+double doubleAttribute(const Hdf5Reader& f, OutputAttribute id) {
+  return outputNumberAttribute(f, "/", id, 0.0);
 }
 
-/// A dataset that must be frames x (inner...) with the given inner shape.
-Hdf5Array readSeries(const Hdf5Reader& f, const std::string& path, std::size_t n,
-                     const std::vector<std::int64_t>& inner) {
+/// A series of the layout that must hold n samples of the shape the layout gives for `sizes`.
+Hdf5Array readSeries(const Hdf5Reader& f, OutputDataset id, std::size_t n,
+                     const OutputSizes& sizes) {
+  const std::string path = outputPath(id);
   Hdf5Array a = f.readDoubles(path);
   std::vector<std::int64_t> want{static_cast<std::int64_t>(n)};
-  want.insert(want.end(), inner.begin(), inner.end());
+  for (const int e : outputShape(id, sizes))
+    want.push_back(e);
   if (a.shape != want) {
     std::string got, expected;
     for (std::int64_t d : a.shape) got += (got.empty() ? "" : " x ") + std::to_string(d);
@@ -50,17 +50,19 @@ Hdf5Array readSeries(const Hdf5Reader& f, const std::string& path, std::size_t n
 /// the stored scenario. Empty when neither is there or it does not parse (the note says why).
 std::optional<RobotDescription> storedRobot(const Hdf5Reader& f, std::vector<std::string>& notes) {
   try {
-    if (f.isDataset("/provenance/robot_file")) {
-      const std::vector<std::string> text = f.readStrings("/provenance/robot_file");
-      if (!text.empty()) return parseRobotDescription(text.front(), f.path() + ":/provenance/robot_file");
+    if (hasOutput(f, D::kRobotFile)) {
+      const std::vector<std::string> text = readOutputStrings(f, D::kRobotFile);
+      if (!text.empty())
+        return parseRobotDescription(text.front(), f.path() + ":" + outputPath(D::kRobotFile));
     }
-    const std::string scenario = stringAttribute(f, "scenario");
+    const std::string scenario = stringAttribute(f, A::kScenario);
     if (!scenario.empty()) {
       const YAML::Node root = YAML::Load(scenario);
       if (root.IsMap() && root["robot"] && root["robot"].IsMap()) {
         YAML::Emitter out;
         out << root["robot"];
-        return parseRobotDescription(out.c_str(), f.path() + ":scenario.robot");
+        return parseRobotDescription(out.c_str(),
+                                     f.path() + ":" + outputAttributeName(A::kScenario) + ".robot");
       }
     }
     notes.push_back("the file holds no robot description: links are drawn as markers");
@@ -126,9 +128,11 @@ void markerLinks(ReplayRun& run, const std::vector<std::string>& names) {
 void posesFromKinematics(ReplayRun& run, const Hdf5Reader& f, const RobotModel& model,
                          const std::vector<std::size_t>& keep, std::size_t n) {
   const int joints = model.numJoints();
-  const Hdf5Array p = readSeries(f, "/base/position", n, {3});
-  const Hdf5Array q = readSeries(f, "/base/quaternion", n, {4});
-  const Hdf5Array a = readSeries(f, "/joints/angle", n, {joints});
+  OutputSizes sizes;
+  sizes.joints = joints;
+  const Hdf5Array p = readSeries(f, D::kBasePosition, n, sizes);
+  const Hdf5Array q = readSeries(f, D::kBaseQuaternion, n, sizes);
+  const Hdf5Array a = readSeries(f, D::kJointAngle, n, sizes);
   DynamicsWorkspace ws(model);
   Configuration c = Configuration::zero(model);
   for (std::size_t k : keep) {
@@ -148,49 +152,52 @@ void posesFromKinematics(ReplayRun& run, const Hdf5Reader& f, const RobotModel& 
 
 void readTasks(ReplayRun& run, const Hdf5Reader& f, const std::vector<std::size_t>& keep,
                std::size_t n) {
-  if (!f.isGroup("/tasks")) return;
+  if (!f.isGroup(outputPath(OutputGroup::kTasks))) return;
   std::vector<std::pair<std::int64_t, ReplayTask>> tasks;
-  for (const std::string& name : f.groupMembers("/tasks")) {
-    const std::string g = "/tasks/" + name;
-    if (!f.isGroup(g) || !f.isDataset(g + "/value")) continue;
+  for (const std::string& name : f.groupMembers(outputPath(OutputGroup::kTasks))) {
+    const std::string g = outputPath(OutputGroup::kTask, name);
+    if (!f.isGroup(g) || !hasOutput(f, D::kTaskValue, name)) continue;
     ReplayTask task;
     task.name = name;
-    const std::vector<std::int64_t> shape = f.shape(g + "/value");
+    const std::vector<std::int64_t> shape = f.shape(outputPath(D::kTaskValue, name));
     if (shape.size() != 2 || shape[0] != static_cast<std::int64_t>(n)) continue;
     const int m = static_cast<int>(shape[1]);
-    auto strings = [&](const std::string& attr) {
+    auto strings = [&](OutputAttribute id) {
+      const char* attr = outputAttributeName(id);
       return f.hasAttribute(g, attr) && f.attributeKind(g, attr) == Hdf5ValueKind::kString
                  ? f.readStringsAttribute(g, attr)
                  : std::vector<std::string>{};
     };
-    task.type = f.hasAttribute(g, "type") ? f.readStringAttribute(g, "type") : "";
-    task.components = strings("component_names");
-    task.units = strings("units");
+    const char* type = outputAttributeName(A::kTaskType);
+    task.type = f.hasAttribute(g, type) ? f.readStringAttribute(g, type) : "";
+    task.components = strings(A::kTaskComponentNames);
+    task.units = strings(A::kTaskUnits);
     if (static_cast<int>(task.components.size()) != m) {
       task.components.clear();
       for (int c = 0; c < m; ++c) task.components.push_back("c" + std::to_string(c));
     }
     if (static_cast<int>(task.units.size()) != m) task.units.assign(m, "");
-    if (f.hasAttribute(g, "link")) {
-      const std::string link = f.readStringAttribute(g, "link");
+    if (const char* link_name = outputAttributeName(A::kTaskLink); f.hasAttribute(g, link_name)) {
+      const std::string link = f.readStringAttribute(g, link_name);
       for (int i = 0; i < run.numLinks(); ++i)
         if (run.links[i].name == link) task.link = i;
     }
-    auto take = [&](const std::string& ds, std::vector<double>& out) {
-      if (!f.isDataset(g + "/" + ds) || f.shape(g + "/" + ds) != shape) {
+    auto take = [&](OutputDataset id, std::vector<double>& out) {
+      const std::string path = outputPath(id, name);
+      if (!f.isDataset(path) || f.shape(path) != shape) {
         out.assign(keep.size() * m, std::nan(""));
         return;
       }
-      const Hdf5Array a = f.readDoubles(g + "/" + ds);
+      const Hdf5Array a = f.readDoubles(path);
       for (std::size_t k : keep)
         out.insert(out.end(), a.data.begin() + k * m, a.data.begin() + (k + 1) * m);
     };
-    take("value", task.value);
-    take("setpoint", task.setpoint);
-    take("reference", task.reference);
-    take("error", task.error);
-    const std::int64_t order =
-        f.hasAttribute(g, "stack_index") ? f.readIntAttribute(g, "stack_index") : 1000;
+    take(D::kTaskValue, task.value);
+    take(D::kTaskSetpoint, task.setpoint);
+    take(D::kTaskReference, task.reference);
+    take(D::kTaskError, task.error);
+    const char* index = outputAttributeName(A::kTaskStackIndex);
+    const std::int64_t order = f.hasAttribute(g, index) ? f.readIntAttribute(g, index) : 1000;
     tasks.emplace_back(order, std::move(task));
   }
   std::stable_sort(tasks.begin(), tasks.end(),
@@ -227,31 +234,33 @@ std::vector<std::size_t> replayFrameIndices(std::size_t n, double rate_hz,
 
 ReplayRun loadReplayRun(const std::string& path, const ReplayOptions& options) {
   const Hdf5Reader f(path);
-  if (!f.isDataset("/time") || !f.hasAttribute("/", "status"))
-    throw ReplayInputError(path + ": not a run file of aiauv-sim (no /time or no root status "
-                                  "attribute; docs/output.md)");
+  const std::string time_path = outputPath(D::kTime);
+  if (!f.isDataset(time_path) || !f.hasAttribute("/", outputAttributeName(A::kStatus)))
+    throw ReplayInputError(path + ": not a run file of aiauv-sim (no " + time_path +
+                           " or no root status attribute; docs/output.md)");
   ReplayRun run;
   run.file = path;
-  run.status = stringAttribute(f, "status");
-  run.status_message = stringAttribute(f, "status_message");
-  run.name = stringAttribute(f, "run_name");
-  if (run.name.empty()) run.name = stringAttribute(f, "scenario_name");
+  run.status = stringAttribute(f, A::kStatus);
+  run.status_message = stringAttribute(f, A::kStatusMessage);
+  run.name = stringAttribute(f, A::kRunName);
+  if (run.name.empty()) run.name = stringAttribute(f, A::kScenarioName);
   if (run.name.empty()) run.name = std::filesystem::path(path).stem().string();
-  run.robot = stringAttribute(f, "robot_name");
-  run.controller = stringAttribute(f, "controller");
-  run.duration_s = doubleAttribute(f, "duration_s");
-  run.output_rate_hz = doubleAttribute(f, "output_rate_hz");
-  if (const std::string sig = stringAttribute(f, "interrupt_signal"); !sig.empty())
+  run.robot = stringAttribute(f, A::kRobotName);
+  run.controller = stringAttribute(f, A::kController);
+  run.duration_s = doubleAttribute(f, A::kDuration);
+  run.output_rate_hz = doubleAttribute(f, A::kOutputRate);
+  if (const std::string sig = stringAttribute(f, A::kInterruptSignal); !sig.empty())
     run.status_message += (run.status_message.empty() ? "" : " ") + ("(" + sig + ")");
 
-  const Hdf5Array time = f.readDoubles("/time");
-  if (time.rank() != 1) throw ReplayInputError(path + ": /time is not a vector");
+  const Hdf5Array time = f.readDoubles(time_path);
+  if (time.rank() != 1) throw ReplayInputError(path + ": " + time_path + " is not a vector");
   const std::size_t n = time.data.size();
   if (n == 0)
     throw ReplayInputError(path + ": the run recorded no samples (status " + run.status +
                            (run.status_message.empty() ? "" : ": " + run.status_message) + ")");
   for (double t : time.data)
-    if (!std::isfinite(t)) throw ReplayInputError(path + ": /time holds a non-finite value");
+    if (!std::isfinite(t))
+      throw ReplayInputError(path + ": " + time_path + " holds a non-finite value");
   run.recorded_samples = n;
   run.end_time_s = time.data.back();
   if (run.output_rate_hz <= 0.0 && n > 1 && run.end_time_s > time.data.front())
@@ -265,10 +274,10 @@ ReplayRun loadReplayRun(const std::string& path, const ReplayOptions& options) {
                         std::to_string(keep.size()) + " frames)");
 
   std::vector<std::string> names;
-  if (f.isDataset("/model/link_names")) names = f.readStrings("/model/link_names");
-  const bool has_links = f.isDataset("/links/position");
+  if (hasOutput(f, D::kLinkNames)) names = readOutputStrings(f, D::kLinkNames);
+  const bool has_links = hasOutput(f, D::kLinkPosition);
   if (names.empty() && has_links) {
-    const std::vector<std::int64_t> s = f.shape("/links/position");
+    const std::vector<std::int64_t> s = f.shape(outputPath(D::kLinkPosition));
     for (std::int64_t i = 0; s.size() == 3 && i < s[1]; ++i)
       names.push_back("link" + std::to_string(i));
   }
@@ -279,8 +288,8 @@ ReplayRun loadReplayRun(const std::string& path, const ReplayOptions& options) {
       same = same && std::any_of(robot->links.begin(), robot->links.end(),
                                  [&](const LinkDescription& l) { return l.name == name; });
     if (!same) {
-      run.notes.push_back("the stored robot description does not match /model/link_names: links "
-                          "are drawn as markers");
+      run.notes.push_back("the stored robot description does not match " +
+                          outputPath(D::kLinkNames) + ": links are drawn as markers");
       robot.reset();
     }
   }
@@ -293,12 +302,15 @@ ReplayRun loadReplayRun(const std::string& path, const ReplayOptions& options) {
   else
     markerLinks(run, names);
   const auto links = static_cast<std::int64_t>(names.size());
+  OutputSizes sizes;
+  sizes.links = static_cast<int>(links);
+  const std::string links_group = outputPath(OutputGroup::kLinks) + "/*";
 
   if (has_links) {
-    const Hdf5Array p = readSeries(f, "/links/position", n, {links, 3});
-    const bool has_quaternion = f.isDataset("/links/quaternion");
-    const Hdf5Array q = has_quaternion ? readSeries(f, "/links/quaternion", n, {links, 4})
-                                       : readSeries(f, "/links/euler", n, {links, 3});
+    const Hdf5Array p = readSeries(f, D::kLinkPosition, n, sizes);
+    const bool has_quaternion = hasOutput(f, D::kLinkQuaternion);
+    const Hdf5Array q = has_quaternion ? readSeries(f, D::kLinkQuaternion, n, sizes)
+                                       : readSeries(f, D::kLinkEuler, n, sizes);
     run.link_position.reserve(keep.size() * links * 3);
     run.link_quaternion.reserve(keep.size() * links * 4);
     for (std::size_t k : keep) {
@@ -321,19 +333,22 @@ ReplayRun loadReplayRun(const std::string& path, const ReplayOptions& options) {
     try {
       const RobotModel model(*robot);
       posesFromKinematics(run, f, model, keep, n);
-      run.notes.push_back("the file has no /links/*: link poses computed from /base/* and "
-                          "/joints/angle with the stored robot description");
+      run.notes.push_back("the file has no " + links_group + ": link poses computed from " +
+                          outputPath(OutputGroup::kBase) + "/* and " + outputPath(D::kJointAngle) +
+                          " with the stored robot description");
     } catch (const ModelError& e) {
-      throw ReplayInputError(path + ": no /links/* and the stored robot description does not "
-                                    "build a model: " + e.what());
+      throw ReplayInputError(
+          path + ": no " + links_group +
+          " and the stored robot description does not build a model: " + e.what());
     }
   } else {
-    throw ReplayInputError(path + ": no /links/position and no robot description to compute "
-                                  "the link poses from");
+    throw ReplayInputError(path + ": no " + outputPath(D::kLinkPosition) +
+                           " and no robot description to compute the link poses from");
   }
   for (double v : run.link_position)
     if (!std::isfinite(v))
-      throw ReplayInputError(path + ": /links/position holds a non-finite value");
+      throw ReplayInputError(path + ": " + outputPath(D::kLinkPosition) +
+                             " holds a non-finite value");
 
   if (robot) {
     for (const ThrusterDescription& t : robot->thrusters) {
@@ -351,14 +366,15 @@ ReplayRun loadReplayRun(const std::string& path, const ReplayOptions& options) {
   const auto k = static_cast<std::int64_t>(run.actuators.size());
   run.thrust.assign(keep.size() * k, 0.0);
   run.saturated.assign(keep.size() * k, 0);
-  if (k > 0 && f.isDataset("/actuators/thrust") &&
-      f.shape("/actuators/thrust") == std::vector<std::int64_t>{static_cast<std::int64_t>(n), k}) {
-    const Hdf5Array u = f.readDoubles("/actuators/thrust");
+  if (k > 0 && hasOutput(f, D::kThrust) &&
+      f.shape(outputPath(D::kThrust)) ==
+          std::vector<std::int64_t>{static_cast<std::int64_t>(n), k}) {
+    const Hdf5Array u = readOutput(f, D::kThrust);
     for (std::size_t j = 0; j < keep.size(); ++j)
       std::copy(u.data.begin() + keep[j] * k, u.data.begin() + (keep[j] + 1) * k,
                 run.thrust.begin() + j * k);
-    if (f.isDataset("/actuators/saturated")) {
-      const Hdf5Array s = f.readDoubles("/actuators/saturated");
+    if (hasOutput(f, D::kSaturated)) {
+      const Hdf5Array s = readOutput(f, D::kSaturated);
       if (s.rank() == 2 && s.shape[0] == static_cast<std::int64_t>(n) && s.shape[1] >= k)
         for (std::size_t j = 0; j < keep.size(); ++j)
           for (std::int64_t c = 0; c < k; ++c)

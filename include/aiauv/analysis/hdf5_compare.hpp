@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "aiauv/system/output_layout.hpp"
+
 namespace aiauv {
 
 struct CompareOptions {
@@ -26,7 +28,7 @@ struct CompareOptions {
   /// Prefixes left out. /provenance holds the robot file texts, which legitimately differ
   /// when only a comment changed. When an include and an exclude prefix both match a
   /// dataset, the longer (more specific) one decides: --datasets /provenance/robot_file wins.
-  std::vector<std::string> exclude{"/provenance"};
+  std::vector<std::string> exclude{outputPath(OutputGroup::kProvenance)};
 };
 
 enum class CompareStatus {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "aiauv/io/hdf5_error.hpp"
+#include "aiauv/system/output_layout.hpp"
 
 namespace aiauv {
 
@@ -100,5 +101,21 @@ class Hdf5Reader {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// ---- run files (system/output_layout.hpp) ----------------------------------------------------
+
+/// Whether a run file has a dataset of the layout (for `task`, of a task's group).
+bool hasOutput(const Hdf5Reader& file, OutputDataset id, const std::string& task = "");
+/// A numeric dataset of the layout.
+Hdf5Array readOutput(const Hdf5Reader& file, OutputDataset id, const std::string& task = "");
+/// A string dataset of the layout.
+std::vector<std::string> readOutputStrings(const Hdf5Reader& file, OutputDataset id);
+/// A string attribute of the layout on `object` ("/" for the root attributes), or `fallback`
+/// when it is absent or not a string.
+std::string outputStringAttribute(const Hdf5Reader& file, const std::string& object,
+                                  OutputAttribute id, const std::string& fallback = "");
+/// A numeric attribute of the layout on `object`, or `fallback` when absent or not a number.
+double outputNumberAttribute(const Hdf5Reader& file, const std::string& object, OutputAttribute id,
+                             double fallback);
 
 }  // namespace aiauv
