@@ -199,6 +199,7 @@ add_executable(aiauv-sim
   src/cli/compare_command.cpp
   src/cli/sweep_command.cpp
   src/cli/view_command.cpp
+  src/cli/schema_command.cpp
   src/cli/json_writer.cpp
   src/cli/output_guard.cpp
   src/cli/read_watchdog.cpp

@@ -22,4 +22,7 @@ void registerSweep(CLI::App& app, int& exit_status);
 /// `aiauv-sim view RUN.h5... [-o OUT.html|.glb|.gif|.mp4]` (docs/replay.md)
 void registerView(CLI::App& app, int& exit_status);
 
+/// `aiauv-sim schema KIND`: the JSON schema of a file format (kind `output`: run files)
+void registerSchema(CLI::App& app, int& exit_status);
+
 }  // namespace aiauv::cli

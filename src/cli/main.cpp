@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   aiauv::cli::registerCompare(app, exit_status);
   aiauv::cli::registerSweep(app, exit_status);
   aiauv::cli::registerView(app, exit_status);
+  aiauv::cli::registerSchema(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
