@@ -20,6 +20,7 @@
 #include "aiauv/analysis/summary_table.hpp"
 #include "aiauv/io/hdf5_error.hpp"
 #include "aiauv/io/hdf5_reader.hpp"
+#include "aiauv/system/output_layout.hpp"
 
 namespace py = pybind11;
 
@@ -271,6 +272,8 @@ PYBIND11_MODULE(_core, m) {
       py::arg("steady_window_s") = aiauv::MetricsOptions{}.steady_window_s,
       py::arg("min_segment_s") = aiauv::MetricsOptions{}.min_segment_s,
       "The run metrics of `aiauv-sim summary` as {column: value}, in the CSV's order");
+  m.def("output_layout", &aiauv::outputLayoutJson,
+        "The run file's layout as JSON, as `aiauv-sim schema output` prints it");
   registerRobot(m);
   aiauv::python::registerLawInputs(m);
   registerRun(m);

@@ -21,7 +21,6 @@ import math
 import os
 import sys
 
-import numpy as np
 
 from find_aiauv import aiauv
 
@@ -31,20 +30,6 @@ def integrator(f):
     if m == "rk4":
         return f"rk4 h={float(f.attrs['integrator_step_s']):g}"
     return f"{m} rtol={float(f.attrs['integrator_rtol']):g}"
-
-
-def deviation(ref, fast):
-    n = min(ref.time.shape[0], fast.time.shape[0])
-    if not np.allclose(ref.time[:n], fast.time[:n], rtol=0, atol=1e-9):
-        raise ValueError("the runs have different output times")
-    worst, where, at = 0.0, "", float("nan")
-    for task in sorted(ref.tasks):  # by name, as HDF5 lists the groups
-        a, b = ref[f"/tasks/{task}/error"].data[:n], fast[f"/tasks/{task}/error"].data[:n]
-        d = np.abs(a - b)  # the recorded errors are wrapped already
-        k = np.unravel_index(np.argmax(d), d.shape)
-        if d[k] > worst:
-            worst, where, at = float(d[k]), f"{task}[{k[1]}]", float(ref.time[k[0]])
-    return worst, where, at, n
 
 
 def main():
@@ -65,7 +50,7 @@ def main():
         except aiauv.RunFileError as e:
             print(f"fast_vs_reference.py: {e}", file=sys.stderr)
             return 2
-        worst, where, at, n = deviation(ref, fast)
+        worst, where, at, _ = aiauv.deviation(ref, fast)
         ends = (float(ref.attrs["end_time_s"]), float(fast.attrs["end_time_s"]))
         same_end = math.isclose(ends[0], ends[1], abs_tol=0.1)
         both_failed = ref.status != "completed" and fast.status != "completed"

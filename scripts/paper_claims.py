@@ -56,7 +56,7 @@ def window(f, t0, t1):
 
 
 def err(f, task):
-    return f[f"/tasks/{task}/error"].data
+    return f.dataset("task_error", task).data
 
 
 def peak_thrust(f):
@@ -65,7 +65,7 @@ def peak_thrust(f):
 
 
 def peak_tau(f):
-    return float(np.abs(f["/control/tau_applied"].data).max())
+    return float(np.abs(f.dataset("tau_applied").data).max())
 
 
 def fmt(x, digits=3):
@@ -117,13 +117,9 @@ def front_back_dev_deg(f, t0, t1):
 
 def peak_required(f):
     """Largest thrust the commanded body wrench needs through the exact T+ [N] where T is well
-    conditioned (sigma_min > WELL_CONDITIONED); nan if not recorded or never well conditioned."""
-    if "/actuators/thrust_required" not in f:
-        return float("nan")
-    ok = f["/actuators/allocation_sigma_min"].data > WELL_CONDITIONED
-    if not ok.any():
-        return float("nan")
-    return float(np.abs(f["/actuators/thrust_required"].data[ok]).max())
+    conditioned (sigma_min(T) > 0.01), for ideal actuation (summary's peak_thrust_required_n);
+    nan if not recorded or never well conditioned."""
+    return f.metrics["peak_thrust_required_n"]
 
 
 def final_front_back_deg(f):
@@ -344,8 +340,8 @@ def main(argv=None):
         last = -1
         w = window(f, 60.0, 110.0)
         dev = max(np.abs(fr[w]).max(), np.abs(bk[w]).max()) * DEG if w.any() else float("nan")
-        joint = float(np.abs(f["/actuators/joint_torque"].data).max())
-        gap = float(np.linalg.norm(f["/control/tau_error"].data, axis=1).max())
+        joint = f.metrics["peak_joint_torque_nm"]
+        gap = f.metrics["alloc_gap_max"]
         ideal = f.attrs.get("actuation") == "ideal"
         print(f"| {n} | {f.status} | {fmt(float(f.attrs['end_time_s']), 4)} "
               f"| {'ideal: ' + fmt(peak_tau(f)) + ' (τ)' if ideal else fmt(peak_thrust(f))} "
@@ -374,7 +370,7 @@ def main(argv=None):
         if f is None:
             continue
         w = window(f, 10.0, 60.0)
-        x = f["/tasks/centre_pose/value"].data[:, 0][w]
+        x = f.dataset("task_value", "centre_pose").data[:, 0][w]
         e = np.linalg.norm(err(f, "centre_pose")[w, :3], axis=1)
         dt = float(np.diff(f.time[:2])[0])
         print(f"| {n} | {fmt(x.max() - 3.41)} | {fmt(e.max())} | {fmt(e.sum() * dt)} |")
@@ -388,10 +384,10 @@ def main(argv=None):
         if fa is None or fb is None:
             continue
         n = min(fa.time.shape[0], fb.time.shape[0])
-        va = fa["/tasks/centre_pose/value"].data[:n]
-        vb = fb["/tasks/centre_pose/value"].data[:n]
-        ang = [np.abs(np.angle(np.exp(1j * (fa[f"/tasks/{t}/value"].data[:n] -
-                                            fb[f"/tasks/{t}/value"].data[:n])))).max()
+        va = fa.dataset("task_value", "centre_pose").data[:n]
+        vb = fb.dataset("task_value", "centre_pose").data[:n]
+        ang = [np.abs(np.angle(np.exp(1j * (fa.dataset("task_value", t).data[:n] -
+                                            fb.dataset("task_value", t).data[:n])))).max()
                for t in ("front_orientation", "back_orientation")]
         ang.append(np.abs(np.angle(np.exp(1j * (va[:, 3:] - vb[:, 3:])))).max())
         print(f"| {a} vs {b} | {fmt(float(np.abs(va[:, :3] - vb[:, :3]).max()))} | {fmt(max(ang) * DEG)} |")
@@ -400,10 +396,10 @@ def main(argv=None):
     print("| run | true final position [m] | distance to the set-point [m] |")
     print("|---|---|---|")
     for n, f in runs.items():
-        if f is None or "/tasks/centre_pose/value_plant" not in f:
+        if f is None or not f.has("task_value_plant", "centre_pose"):
             continue
-        p = f["/tasks/centre_pose/value_plant"].data[-1]
-        sp = f["/tasks/centre_pose/setpoint"].data[-1]
+        p = f.dataset("task_value_plant", "centre_pose").data[-1]
+        sp = f.dataset("task_setpoint", "centre_pose").data[-1]
         print(f"| {n} | {fmt(p[0], 4)}, {fmt(p[1], 4)}, {fmt(p[2], 4)} "
               f"| {fmt(float(np.linalg.norm(p[:3] - sp[:3])))} |")
     return check_status(verdicts, labels[0]) if args.check else 0

@@ -106,47 +106,29 @@ class RunFileError(Exception):
 # --------------------------------------------------------------------------- reading
 
 
-def as_str(value):
-    """An attribute (str, number, or a list of str for a string array) as str: a string
-    array's first element."""
-    if isinstance(value, (list, tuple)):
-        return str(value[0]) if value else ""
-    return str(value)
-
-
 def as_str_list(value):
     """A string-array attribute as a list of str (a scalar string: one element)."""
     return [str(v) for v in value] if isinstance(value, (list, tuple)) else [str(value)]
 
 
-def attr(attrs, name, convert=as_str):
-    """An attribute of the dict `attrs` (aiauv's attributes of the root, a group or a dataset)
-    through `convert`, or None when absent or unusable."""
-    value = attrs.get(name)
-    if value is None:  # absent, or of a type the reader does not convert
-        return None
-    try:
-        return convert(value)
-    except (TypeError, ValueError, IndexError):  # an attribute of an unexpected type
-        return None
-
-
 def root_attr(run, name):
     """A root attribute of an aiauv.Run as str, or None."""
-    return attr(run.attrs, name)
+    return aiauv.attr(run.attrs, name)
 
 
-def read_array(run, path):
-    """A dataset of an aiauv.Run as a float array, or None when it is absent or not numeric."""
-    dataset = run.get(path)
+def read_array(run, key, task=None):
+    """The dataset `key` of the layout (aiauv.layout; of `task`) of an aiauv.Run as a float
+    array, or None when it is absent or not numeric."""
+    dataset = run.get(aiauv.layout.path(key, task))
     if dataset is None or dataset.data.dtype == object:  # absent, or a string dataset
         return None
     return np.asarray(dataset.data, dtype=float)
 
 
-def read_names(run, path, count, fallback):
-    """String dataset as a list of str, padded / cut to count, numbered fallback names."""
-    dataset = run.get(path)
+def read_names(run, key, count, fallback):
+    """The string dataset `key` as a list of str, padded / cut to count, numbered fallback
+    names."""
+    dataset = run.get(aiauv.layout.path(key))
     names = [str(v) for v in dataset.data.reshape(-1)] if dataset is not None else []
     names = names[:count]
     names += [f"{fallback}{i + 1}" for i in range(len(names), count)]
@@ -247,7 +229,7 @@ def task_from_yaml(trees, task):
 
 def legacy_description(run, name, width, trees):
     """(type, component names, units, order, guessed) of a task from an old file."""
-    raw = read_array(run, f"/tasks/{name}/components")
+    raw = read_array(run, "task_components", name)
     indices = [int(round(c)) for c in raw.reshape(-1)] if raw is not None else None
     task_type, text_indices, position = task_from_yaml(trees, name)
     if indices is None or len(indices) != width:
@@ -259,7 +241,7 @@ def legacy_description(run, name, width, trees):
     if task_type is None:
         task_type = LEGACY_DEFAULT_TYPES.get(name, "link_pose" if width == 6 else None)
     if task_type == "joint_configuration":
-        joints = read_names(run, "/model/joint_names", max(indices, default=-1) + 1, "joint")
+        joints = read_names(run, "joint_names", max(indices, default=-1) + 1, "joint")
         components = [(joints[i], "rad") for i in indices]
     elif task_type in LEGACY_COMPONENTS and all(0 <= i < len(LEGACY_COMPONENTS[task_type])
                                                 for i in indices):
@@ -360,7 +342,7 @@ class Run:
     def __init__(self, path, label, f, tmin, tmax):
         self.path = path
         self.label = label
-        time_raw = read_array(f, "/time")
+        time_raw = read_array(f, "time")
         if time_raw is None or time_raw.ndim != 1 or time_raw.size == 0:
             raise RunFileError("no usable /time dataset (is this an aiauv-sim run file?)")
         window = Window(time_raw, tmin, tmax)
@@ -382,19 +364,20 @@ class Run:
     def read_tasks(self, f, window):
         trees = None
         tasks = []
-        # The groups /tasks/<name> by name (as HDF5 lists them); sorted by stack_index below.
-        for name in sorted(p.split("/")[2] for p in f.groups
-                           if p.startswith("/tasks/") and p.count("/") == 2):
-            g = f.groups[f"/tasks/{name}"]
-            data = {s: window.cut(read_array(f, f"/tasks/{name}/{s}"))
+        # The task groups by name (as HDF5 lists them); sorted by stack_index below.
+        prefix = aiauv.layout.TASKS_GROUP + "/"
+        for name in sorted(p[len(prefix):] for p in f.groups
+                           if p.startswith(prefix) and "/" not in p[len(prefix):]):
+            g = f.groups[aiauv.layout.group_path(aiauv.layout.TASK_GROUP, name)]
+            data = {s: window.cut(read_array(f, "task_" + s, name))
                     for s in ("value", "reference", "setpoint", "value_plant")}
             width = next((d.shape[1] for d in data.values() if d is not None), 0)
             if width == 0:
                 continue
-            names = attr(g, "component_names", as_str_list)
-            units = attr(g, "units", as_str_list)
-            task_type = attr(g, "type")
-            order = attr(g, "stack_index", lambda v: float(np.asarray(v).reshape(-1)[0]))
+            names = aiauv.attr(g, "component_names", as_str_list)
+            units = aiauv.attr(g, "units", as_str_list)
+            task_type = aiauv.attr(g, "type")
+            order = aiauv.attr(g, "stack_index", lambda v: float(np.asarray(v).reshape(-1)[0]))
             guessed = False
             if names is None or units is None or len(names) != width or len(units) != width:
                 if trees is None:
@@ -403,7 +386,7 @@ class Run:
                     f, name, width, trees)
                 order = legacy_order if order is None else order
             tasks.append((math.inf if order is None else order, name, task_type,
-                          attr(g, "link"), names, units, data, guessed))
+                          aiauv.attr(g, "link"), names, units, data, guessed))
         tasks.sort(key=lambda t: (t[0], t[1]))
         for _, name, task_type, link, names, units, data, guessed in tasks:
             # One panel per unit of the task's components, in the order the units first appear.
@@ -423,9 +406,9 @@ class Run:
 
     def read_base(self, f, window):
         """Open-loop runs: the base's trajectory and velocities."""
-        position = window.cut(read_array(f, "/base/position"))
-        euler = window.cut(read_array(f, "/base/euler"))
-        velocity = window.cut(read_array(f, "/velocity"))
+        position = window.cut(read_array(f, "base_position"))
+        euler = window.cut(read_array(f, "base_euler"))
+        velocity = window.cut(read_array(f, "velocity"))
         for key, title, names, unit, data in (
                 ("base_position", "base position", AXIS_NAMES[0], "m", position),
                 ("base_orientation", "base orientation", AXIS_NAMES[1], "rad", euler),
@@ -441,22 +424,22 @@ class Run:
             self.panels.append((PanelSpec((key,), title, list(names), unit), series, False))
 
     def read_actuators(self, f, window):
-        required = window.cut(read_array(f, "/actuators/thrust_required"))
-        thrust = window.cut(read_array(f, "/actuators/thrust"))
+        required = window.cut(read_array(f, "thrust_required"))
+        thrust = window.cut(read_array(f, "thrust"))
         # Ideal actuation allocates nothing: the thrusts the commanded force would need instead.
         self.thrust_is_required = self.ideal and required is not None
         self.thrust = required if self.thrust_is_required else thrust
-        self.thrust_source = ("/actuators/thrust_required" if self.thrust_is_required
-                              else "/actuators/thrust")
+        self.thrust_source = aiauv.layout.path("thrust_required" if self.thrust_is_required
+                                               else "thrust")
         k = self.thrust.shape[1] if self.thrust is not None else 0
-        self.thruster_names = read_names(f, "/model/thruster_names", k, "thruster")
-        self.limits = read_array(f, "/model/thrust_limits")
+        self.thruster_names = read_names(f, "thruster_names", k, "thruster")
+        self.limits = read_array(f, "thrust_limits")
         # Thrusters and rotors give newtons, torque sources (reaction wheels) newton metres: the
         # dataset's units say which ("N", "N m", or "N, N m" for a mix).
-        self.thrust_units = (attr(f[self.thrust_source].attrs, "units") or "N") if k else "N"
-        self.torque = window.cut(read_array(f, "/actuators/joint_torque"))
+        self.thrust_units = (aiauv.attr(f[self.thrust_source].attrs, "units") or "N") if k else "N"
+        self.torque = window.cut(read_array(f, "joint_torque"))
         n = self.torque.shape[1] if self.torque is not None else 0
-        self.joint_names = read_names(f, "/model/joint_names", n, "joint")
+        self.joint_names = read_names(f, "joint_names", n, "joint")
 
 
 # --------------------------------------------------------------------------- drawing
@@ -739,7 +722,7 @@ def make_figure(runs, args):
     plot_actuator_panel(flat[len(specs) + 1],
                         [(r, r.torque, r.joint_names, c) for r, c in zip(runs, colours)],
                         lettered(len(specs) + 1, "Joint torques"), "torque", "N m",
-                        missing_what="/actuators/joint_torque", overlay=overlay)
+                        missing_what=aiauv.layout.path("joint_torque"), overlay=overlay)
     for ax in flat[count:]:
         ax.set_visible(False)
 

@@ -59,13 +59,13 @@ def run(binary, out, name, d_m, mode):
 def numbers(path):
     f = aiauv.read_run(path)
     t = f.time
-    c = f["/tasks/centre_pose/error"].data
-    fb = np.maximum(np.abs(f["/tasks/front_orientation/error"].data).max(axis=1),
-                    np.abs(f["/tasks/back_orientation/error"].data).max(axis=1))
+    c = f.dataset("task_error", "centre_pose").data
+    fb = np.maximum(np.abs(f.dataset("task_error", "front_orientation").data).max(axis=1),
+                    np.abs(f.dataset("task_error", "back_orientation").data).max(axis=1))
     late = t >= 150.0
     status = f.status
     end = float(f.attrs["end_time_s"])
-    req = np.abs(f["/actuators/thrust_required"].data).max(axis=1)
+    req = np.abs(f.dataset("thrust_required").data).max(axis=1)
     bent = t >= 120.0
     return {
         "status": status if status == "completed" else f"{status} {end:.0f} s",
@@ -109,9 +109,9 @@ def kp_scan(a, d_cm, gains):
         subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         f = aiauv.read_run(path)
         t = f.time
-        c = f["/tasks/centre_pose/error"].data
-        fb = max(np.abs(f["/tasks/front_orientation/error"].data[-1]).max(),
-                 np.abs(f["/tasks/back_orientation/error"].data[-1]).max())
+        c = f.dataset("task_error", "centre_pose").data
+        fb = max(np.abs(f.dataset("task_error", "front_orientation").data[-1]).max(),
+                 np.abs(f.dataset("task_error", "back_orientation").data[-1]).max())
         st = f.status
         late = t >= 120.0
         return (kp, st if st == "completed" else f"{st} at {float(f.attrs['end_time_s']):.0f} s",

@@ -30,7 +30,6 @@ import os
 import subprocess
 import sys
 
-import numpy as np
 
 from find_aiauv import aiauv
 
@@ -95,17 +94,6 @@ def run(a, name, label, args, path):
     return path
 
 
-def deviation(ref, other):
-    n = min(ref.time.shape[0], other.time.shape[0])
-    if not np.allclose(ref.time[:n], other.time[:n], rtol=0, atol=1e-9):
-        raise ValueError("different output times")
-    worst = 0.0
-    for task in ref.tasks:
-        d = np.abs(ref[f"/tasks/{task}/error"].data[:n] - other[f"/tasks/{task}/error"].data[:n])
-        worst = max(worst, float(np.max(d)) if d.size else 0.0)
-    return worst
-
-
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--bin", default=os.path.join(ROOT, "build", "aiauv-sim"))
@@ -150,7 +138,7 @@ def main():
                          # CPU time: what a loaded machine does not inflate (runs of
                          # builds before it was recorded fall back to the wall time)
                          "cpu_time_s": cpu_time(f, path),
-                         "deviation": deviation(ref, f)})
+                         "deviation": aiauv.deviation(ref, f).worst})
     with open(os.path.join(a.out, "table.csv"), "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
         w.writeheader()

@@ -3,7 +3,7 @@
     import aiauv
     run = aiauv.read_run("results/paper/fast/fig2_smc_fast.h5")
     run.status, run.time[-1]                      # 'completed', 160.0
-    e = run["/tasks/centre_pose/error"]           # a Dataset: .data (N x 6), .units, ...
+    e = run.dataset("task_error", "centre_pose")  # a Dataset: .data (N x 6), .units, ...
     e.component_names                             # ['x', 'y', 'z', 'roll', 'pitch', 'yaw']
     aiauv.summary("run.h5")["peak_thrust_n"]      # the metrics of `aiauv-sim summary`
     robot = aiauv.Robot("configs/robots/eelume_table1.yaml")
@@ -17,7 +17,8 @@ import os
 
 import numpy as np
 
-from . import _core
+from . import _core, layout
+from .compare import deviation
 from .robot import InputError, LinkPose, NumericalError, Robot, load_robot
 from .simulation import (INTERFACE_VERSION, LawInputs, OutputError, Signal, VelocityLaw,
                          load_scenario, run, run_many)
@@ -26,7 +27,8 @@ __version__ = _core.__version__
 __all__ = ["Dataset", "Run", "RunFileError", "MissingRunFileError", "NotHdf5Error",
            "CorruptHdf5Error", "NotARunError", "read_run", "summary", "Robot", "load_robot",
            "LinkPose", "InputError", "NumericalError", "run", "run_many", "load_scenario",
-           "VelocityLaw", "Signal", "LawInputs", "OutputError", "INTERFACE_VERSION"]
+           "VelocityLaw", "Signal", "LawInputs", "OutputError", "INTERFACE_VERSION", "layout",
+           "deviation", "attr"]
 
 
 class RunFileError(Exception):
@@ -78,26 +80,19 @@ def _call(function, path, *args, **kwargs):
         raise RunFileError(path, _reason(str(e), path)) from None
 
 
-# Names of the components of vectors in zeta order (docs/output.md, "Arrays"): the body twist
-# u v w p q r, or the body force and moment in SNAME notation X Y Z K M N, then one per joint;
-# their units come from the dataset's "linear, angular" units string.
-_TWIST = ["u", "v", "w", "p", "q", "r"]
-_WRENCH = ["X", "Y", "Z", "K", "M", "N"]
-_ZETA_DATASETS = {
-    "/velocity": _TWIST, "/control/zeta_ref": _TWIST, "/control/s": _TWIST,
-    "/control/zeta_ref_rate": _TWIST, "/control/pid_integral": _TWIST,
-    "/control/tau_command": _WRENCH, "/control/tau_applied": _WRENCH,
-    "/control/tau_error": _WRENCH,
-}
-_FIXED_COMPONENTS = {
-    "/base/position": ["x", "y", "z"], "/base/euler": ["roll", "pitch", "yaw"],
-    "/base/quaternion": ["w", "x", "y", "z"], "/links/position": ["x", "y", "z"],
-    "/links/euler": ["roll", "pitch", "yaw"], "/links/quaternion": ["w", "x", "y", "z"],
-}
-_JOINT_DATASETS = ("/joints/angle", "/joints/rate", "/actuators/joint_torque",
-                   "/actuators/joint_torque_command")
-_THRUSTER_DATASETS = ("/actuators/thrust", "/actuators/thrust_command",
-                      "/actuators/thrust_required")
+def attr(attrs, name, convert=str):
+    """An attribute of the dict `attrs` (a Run's, a group's or a Dataset's attributes) through
+    `convert`, or None when it is absent or of a type `convert` does not take; a string array
+    gives its first element to `str`."""
+    value = attrs.get(name)
+    if value is None:  # absent, or of a type the reader does not convert
+        return None
+    if convert is str and isinstance(value, (list, tuple)):
+        return str(value[0]) if value else ""
+    try:
+        return convert(value)
+    except (TypeError, ValueError, IndexError):  # an attribute of an unexpected type
+        return None
 
 
 class Dataset:
@@ -149,13 +144,13 @@ class Run:
     tasks       the task names in the controller's stack order (stack_index), else by name
     provenance  the provenance root attributes and the /provenance datasets as str
 
-    run["/tasks/centre_pose/error"] is a Dataset; "/x" in run says whether it has one.
+    run.dataset("task_error", "centre_pose") is a Dataset by its key in the layout
+    (aiauv.layout, docs/python.md), run[path] one by its path; "/x" in run and
+    run.has(key, task) say whether it has one.
     run.provenance_yaml("scenario") is a provenance text parsed as YAML.
     """
 
-    PROVENANCE_ATTRS = ("version", "git_revision", "build_type", "scenario", "scenario_name",
-                        "run_name", "scenario_file", "command_line", "created_utc", "libraries",
-                        "robot_source", "controller_robot_source")
+    PROVENANCE_ATTRS = layout.attribute_names("provenance")
 
     def __init__(self, path, content):
         self.path = path
@@ -167,10 +162,11 @@ class Run:
             self.datasets[p] = Dataset(p, data, attrs, names, units)
         self.status = self.attrs.get("status")
         self.status_message = self.attrs.get("status_message")
-        self.time = self.datasets["/time"].data
+        self.time = self.datasets[layout.path("time")].data
         self.provenance = {k: self.attrs[k] for k in self.PROVENANCE_ATTRS if k in self.attrs}
         for p, d in self.datasets.items():
-            if p.startswith("/provenance/"):
+            entry, _ = layout.match(p)
+            if entry is not None and entry["written_by"] == "runner":
                 values = list(d.data.reshape(-1))
                 self.provenance[d.name] = values[0] if d.name.endswith("_file") and values else values
         self.tasks = _task_order(content)
@@ -200,6 +196,15 @@ class Run:
     def get(self, path, default=None):
         return self[path] if path in self else default
 
+    def dataset(self, key, task=None):
+        """The dataset `key` of the layout ("task_error", "thrust", ...; aiauv.layout.DATASETS),
+        of `task` for a task's dataset; a missing one is a KeyError naming the file."""
+        return self[layout.path(key, task)]
+
+    def has(self, key, task=None):
+        """Whether the file holds the dataset `key` (of `task`)."""
+        return layout.path(key, task) in self.datasets
+
     def __repr__(self):
         return f"Run({self.path!r}, status={self.status!r}, samples={self.time.shape[0]})"
 
@@ -222,44 +227,43 @@ def _per_block(units, count, split):
 
 
 def _components(path, data, attrs, content):
-    """Names and units of the last axis of a time series (docs/python.md, "Components")."""
-    if data is None or data.ndim < 2 or path.startswith(("/model/", "/provenance/")):
+    """Names and units of the last axis of a time series (docs/python.md, "Components"), by
+    the rule the layout gives the dataset."""
+    entry, task = layout.match(path)
+    if data is None or data.ndim < 2 or (entry is not None and entry["kind"] != "series"):
         return None, _per_block(attrs.get("units"), None, None)
     count = data.shape[-1]
     units = attrs.get("units")
-    names = None
-    split = None
-    parts = path.split("/")
-    if len(parts) == 4 and parts[1] == "tasks":
-        group = content["groups"].get(f"/tasks/{parts[2]}", {})
-        names = group.get("component_names")
-        column_units = group.get("rate_units" if parts[3] == "reference_rate" else "units")
+    rule = entry["components"] if entry is not None else None
+    if rule is None:
+        return None, _per_block(units, count, None)
+    if rule["group_names_attribute"]:
+        group = content["groups"].get(layout.group_path(layout.TASK_GROUP, task), {})
+        names = group.get(rule["group_names_attribute"])
+        column_units = group.get(rule["group_units_attribute"])
         if isinstance(column_units, list) and len(column_units) == count:
             return _checked(names, count), column_units
-    elif path in _ZETA_DATASETS:
-        names = _ZETA_DATASETS[path] + (_strings(content, "/model/joint_names") or [])
-        split = 3
-    elif path in ("/kinematics/task_sigma_min", "/kinematics/task_damping"):
+    elif rule["task_names"]:
         names = _task_order(content)
-    elif path in _FIXED_COMPONENTS:
-        names = _FIXED_COMPONENTS[path]
-    elif path in _JOINT_DATASETS:
-        names = _strings(content, "/model/joint_names")
-    elif path in _THRUSTER_DATASETS:
-        names = _strings(content, "/model/thruster_names")
-        if isinstance(attrs.get("component_units"), list) and len(attrs["component_units"]) == count:
-            return _checked(names, count), attrs["component_units"]
-    elif path == "/actuators/saturated":
-        names = (_strings(content, "/model/thruster_names") or []) + \
-                (_strings(content, "/model/joint_names") or [])
-    return _checked(names, count), _per_block(units, count, split)
+    elif not rule["names"] and len(rule["then"]) == 1:
+        names = _strings(content, rule["then"][0])
+    else:
+        names = list(rule["names"])
+        for source in rule["then"]:
+            names += _strings(content, source) or []
+    own = rule["units_attribute"]
+    if own and isinstance(attrs.get(own), list) and len(attrs[own]) == count:
+        return _checked(names, count), attrs[own]
+    return _checked(names, count), _per_block(units, count, rule["unit_split"] or None)
 
 
 def _task_order(content):
     """The task names in the controller's stack order (stack_index), else by name."""
     groups = content["groups"]
-    tasks = [p.split("/")[2] for p in groups if p.count("/") == 2 and p.startswith("/tasks/")]
-    return sorted(tasks, key=lambda t: (groups[f"/tasks/{t}"].get("stack_index", 0), t))
+    prefix = layout.TASKS_GROUP + "/"
+    index = layout.task_attribute("stack_index")
+    tasks = [p[len(prefix):] for p in groups if p.startswith(prefix) and "/" not in p[len(prefix):]]
+    return sorted(tasks, key=lambda t: (groups[prefix + t].get(index, 0), t))
 
 
 def _checked(names, count):
@@ -275,7 +279,7 @@ def read_run(path):
     cannot be read); every one is a RunFileError naming the file."""
     path = os.fspath(path)
     content = _call(_core.read, path)
-    if "/time" not in content["datasets"]:
+    if layout.path("time") not in content["datasets"]:
         raise NotARunError(path, "not a run file of aiauv-sim (no /time dataset)")
     if "status" not in content["attrs"]:
         raise NotARunError(path, "not a run file of aiauv-sim (no status attribute)")

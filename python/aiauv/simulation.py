@@ -1,7 +1,7 @@
 """Running scenarios in-process, and velocity laws written in Python (docs/python.md).
 
     run = aiauv.run("scenarios/paper/fig2_smc_fast.yaml", set={"duration_s": 20})
-    run.status, run["/tasks/centre_pose/error"].data[-1]
+    run.status, run.dataset("task_error", "centre_pose").data[-1]
 
     class MySmc(aiauv.VelocityLaw):
         needs = ("restoring_term",)
