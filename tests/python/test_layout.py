@@ -1,5 +1,5 @@
 """aiauv.layout: the run file's layout as the simulator declares it (aiauv-sim schema output),
-the dataset keys the scripts use, and the helpers the scripts share (aiauv.deviation,
+the dataset keys the scripts use, and the functions the scripts share (aiauv.deviation,
 aiauv.attr), checked against h5py."""
 import json
 
