@@ -1,9 +1,11 @@
-// `aiauv-sim schema KIND [--markdown SECTION]` (docs/cli.md): the JSON Schema on stdout, a
-// section's key table, and exit code 2 for an unknown kind or section.
+// `aiauv-sim schema KIND [--markdown SECTION]` (docs/cli.md): the JSON Schema of scenario files
+// on stdout, a section's key table, the run file's layout (`output`, the JSON of
+// outputLayoutJson), and exit code 2 for an unknown kind or section.
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "aiauv/system/output_layout.hpp"
 #include "support/mini_json.hpp"
 #include "support/sim_support.hpp"
 
@@ -40,6 +42,16 @@ TEST(CliSchema, PrintsASectionsTable) {
       << r.output;
 }
 
+TEST(CliSchema, OutputPrintsTheLayoutAsJson) {
+  TempDir dir;
+  const CliResult r = runCli({"schema", "output"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, outputLayoutJson());
+  const JsonValue json = parseJson(r.output);
+  EXPECT_EQ(json["kind"].string, "output");
+  EXPECT_EQ(json["datasets"][0]["path"].string, "/time");
+}
+
 TEST(CliSchema, AnUnknownKindOrSectionIsABadCommandLine) {
   TempDir dir;
   const CliResult kind = runCli({"schema", "robots"}, dir.path());
@@ -50,6 +62,9 @@ TEST(CliSchema, AnUnknownKindOrSectionIsABadCommandLine) {
   EXPECT_TRUE(contains(section.output, "no section 'outptu'; the sections are top, integrator"))
       << section.output;
   EXPECT_EQ(runCli({"schema"}, dir.path()).exit_code, 2);
+  const CliResult tables = runCli({"schema", "output", "--markdown", "time"}, dir.path());
+  EXPECT_EQ(tables.exit_code, 2) << tables.output;
+  EXPECT_TRUE(contains(tables.output, "this kind has no key tables")) << tables.output;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include <stdexcept>
 
 #include "aiauv/app/schema.hpp"
+#include "aiauv/system/output_layout.hpp"
 #include "app/scenario_schema.hpp"
 
 namespace aiauv {
@@ -27,6 +28,8 @@ const std::vector<SchemaKind>& schemaKinds() {
       {"scenario", "scenario files (docs/scenario.md)",
        [] { return app::scenarioJsonSchema().dump(); }, names(app::scenarioSections()),
        &scenarioTable},
+      {"output", "the run file's datasets, groups and attributes (docs/output.md)",
+       &outputLayoutJson, {}, nullptr},
   };
   return kinds;
 }

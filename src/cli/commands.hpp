@@ -22,7 +22,8 @@ void registerSweep(CLI::App& app, int& exit_status);
 /// `aiauv-sim view RUN.h5... [-o OUT.html|.glb|.gif|.mp4]` (docs/replay.md)
 void registerView(CLI::App& app, int& exit_status);
 
-/// `aiauv-sim schema KIND [--markdown SECTION]` (the JSON Schema of scenario files, ...)
+/// `aiauv-sim schema KIND [--markdown SECTION]`: the JSON Schema of scenario files, the layout
+/// of run files (kind `output`)
 void registerSchema(CLI::App& app, int& exit_status);
 
 }  // namespace aiauv::cli

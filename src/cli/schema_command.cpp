@@ -44,6 +44,10 @@ void registerSchema(CLI::App& app, int& exit_status) {
       if (k.name != opts->kind) continue;
       if (opts->markdown.empty()) {
         std::cout << k.json();
+      } else if (k.sections.empty()) {
+        std::cerr << "error: schema " << k.name << ": --markdown: this kind has no key tables\n";
+        exit_status = exit_code::kUsage;
+        return;
       } else {
         bool known = false;
         for (const std::string& s : k.sections)
@@ -56,7 +60,8 @@ void registerSchema(CLI::App& app, int& exit_status) {
         }
         std::cout << k.markdown(opts->markdown);
       }
-      exit_status = exit_code::kOk;
+      std::cout.flush();
+      exit_status = std::cout ? exit_code::kOk : exit_code::kOutputError;
       return;
     }
   });
