@@ -27,7 +27,8 @@ target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_NATIVE_BUILD=$<BOOL:${AIAUV_NATIVE}>)
 add_dependencies(aiauv_tests aiauv-sim)
 
-# Velocity-law plug-ins for tests/test_velocity_law_plugin.cpp, built as a user would: MODULE
+# Velocity-law plug-ins for tests/test_velocity_law_plugin.cpp (stage_law_plugin: for
+# tests/test_closed_loop_stages.cpp), built as a user would: MODULE
 # libraries against the public headers only (aiauv::headers, nothing of the project linked).
 # faulty_plugin_v99 is the same source claiming interface version 99, faulty_plugin_bad_list the
 # same with a broken parameter list, faulty_plugin_v2 the same exporting only a v2 entry point, faulty_plugin_align32
@@ -50,8 +51,10 @@ aiauv_test_plugin(aiauv_test_faulty_plugin_align32 faulty_plugin.cpp)
 target_compile_definitions(aiauv_test_faulty_plugin_align32 PRIVATE EIGEN_MAX_ALIGN_BYTES=32)
 aiauv_test_plugin(aiauv_test_no_entry_point no_entry_point.cpp)
 aiauv_test_plugin(aiauv_test_joint_task_plugin joint_task_plugin.cpp)
+aiauv_test_plugin(aiauv_test_stage_law_plugin stage_law_plugin.cpp)
 target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_TEST_SMC_PLUGIN="$<TARGET_FILE:aiauv_test_smc_plugin>"
+  AIAUV_TEST_STAGE_LAW_PLUGIN="$<TARGET_FILE:aiauv_test_stage_law_plugin>"
   AIAUV_TEST_FAULTY_PLUGIN="$<TARGET_FILE:aiauv_test_faulty_plugin>"
   AIAUV_TEST_FAULTY_PLUGIN_V99="$<TARGET_FILE:aiauv_test_faulty_plugin_v99>"
   AIAUV_TEST_FAULTY_PLUGIN_BAD_LIST="$<TARGET_FILE:aiauv_test_faulty_plugin_bad_list>"

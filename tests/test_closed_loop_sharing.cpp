@@ -121,7 +121,7 @@ TEST(ClosedLoopSharing, LoanOnlyWhenTheModelsAndStatesAgree) {
     EXPECT_TRUE(loop.sharesWorkspace());
     loop.setSampled(true);  // the held command belongs to another state
     EXPECT_FALSE(loop.sharesWorkspace());
-    EXPECT_EQ(c->lentStages(), nullptr);  // the loan ended
+    EXPECT_NE(&dynamic_cast<DynamicControl&>(*c).workspace(), &loop.workspace());  // ended
     loop.setSampled(false);
     EXPECT_TRUE(loop.sharesWorkspace());
   }
@@ -140,15 +140,20 @@ TEST(ClosedLoopSharing, LoanOnlyWhenTheModelsAndStatesAgree) {
   }
   {
     auto c = makeControl(sc, plant, same_content);
-    auto* ptr = c.get();
-    { ClosedLoop loop(plant, *c, sc.plant_options); }
-    EXPECT_EQ(ptr->lentStages(), nullptr);  // the loop's end ends the loan
+    auto& dc = dynamic_cast<DynamicControl&>(*c);
+    const DynamicsWorkspace* lent = nullptr;
+    {
+      ClosedLoop loop(plant, *c, sc.plant_options);
+      lent = &loop.workspace();
+      EXPECT_EQ(&dc.workspace(), lent);
+    }
+    EXPECT_NE(&dc.workspace(), lent);  // the loop's end ends the loan
   }
 }
 
 /// A controller that evaluates its inner controller at a state other than the one it is given
 /// (as measurement noise would) while claiming the plant's model: the plant must notice from
-/// the stages' state and compute everything itself.
+/// the stages' stamps and compute everything itself.
 class ShiftedStateControl final : public ControlSystem {
  public:
   explicit ShiftedStateControl(std::unique_ptr<ControlSystem> inner) : inner_(std::move(inner)) {}
@@ -165,7 +170,6 @@ class ShiftedStateControl final : public ControlSystem {
   }
   const RobotModel* model() const override { return inner_->model(); }
   bool lendWorkspace(DynamicsWorkspace* ws) override { return inner_->lendWorkspace(ws); }
-  const WorkspaceStages* lentStages() const override { return inner_->lentStages(); }
 
  private:
   std::unique_ptr<ControlSystem> inner_;

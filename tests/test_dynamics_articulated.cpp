@@ -133,7 +133,8 @@ TEST_P(ArticulatedBody, ReusedLinkWrenchesGiveTheSameForwardDynamics) {
     articulatedBodyForwardDynamicsWithBias(model_, ws_, tau, reused);
     EXPECT_EQ(reused, expected) << "sample " << n;
     computeRestoringForce(model_, ws_);
-    computeNonlinearLinkWrenches(model_, ws_, /*restoring_ready=*/true);
+    ASSERT_TRUE(ws_.isCurrent(Stage::kRestoringWrenches));  // reused by the bias pass
+    computeNonlinearLinkWrenches(model_, ws_);
     articulatedBodyForwardDynamicsWithBias(model_, ws_, tau, reused);
     EXPECT_EQ(reused, expected) << "sample " << n;
   }
@@ -146,10 +147,12 @@ TEST_P(ArticulatedBody, RestoringAddedInPlaceEqualsTheRestoringLinkWrenches) {
   VecX tau(model_.numVelocities());
   for (int n = 0; n < kSamples; ++n) {
     sampleWithVelocities(n, tau);
+    ASSERT_FALSE(ws_.isCurrent(Stage::kRestoringWrenches));  // a new configuration
     computeNonlinearLinkWrenches(model_, ws_);
     const std::vector<Vec6> in_place = ws_.bias_link_wrench;
     computeRestoringForce(model_, ws_);
-    computeNonlinearLinkWrenches(model_, ws_, /*restoring_ready=*/true);
+    ASSERT_TRUE(ws_.isCurrent(Stage::kRestoringWrenches));
+    computeNonlinearLinkWrenches(model_, ws_);
     for (int i = 0; i < model_.numLinks(); ++i)
       for (int k = 0; k < 6; ++k)
         EXPECT_EQ(in_place[i][k], ws_.bias_link_wrench[i][k]) << "sample " << n << " link " << i;

@@ -3,6 +3,7 @@
 #include <Eigen/SVD>
 
 #include "aiauv/actuation/actuator_moment.hpp"
+#include "aiauv/dynamics/stages.hpp"
 
 namespace aiauv {
 
@@ -30,6 +31,13 @@ void computeActuationMatrix(const RobotModel& model, DynamicsWorkspace& ws) {
   }
   for (int j = 0; j < model.numJoints(); ++j)
     B(6 + j, model.numThrusters() + j) = 1.0;
+  ws.markComputed(Stage::kActuationMatrix);
+}
+
+void ensureActuationMatrix(const RobotModel& model, DynamicsWorkspace& ws) {
+  if (ws.isCurrent(Stage::kActuationMatrix)) return;
+  ensure(model, ws, Stage::kKinematics);
+  computeActuationMatrix(model, ws);
 }
 
 void applyActuationMatrix(const MatX& B, int num_thrusters, const Eigen::Ref<const VecX>& u,

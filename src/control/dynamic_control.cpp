@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "aiauv/actuation/stages.hpp"
 #include "aiauv/actuation/thruster_map.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
@@ -58,10 +59,17 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
                               Eigen::Ref<VecX> xc_dot) {
   const auto xk = xc.head(n_kin_);
   auto xk_dot = xc_dot.head(n_kin_);
-  // One kinematics pass of the measured state for the SRMTP, the law's model terms and the
-  // allocation (on the plant's workspace when it is lent).
+  // The stages of the measured state for the SRMTP, the law's model terms and the allocation,
+  // on the plant's workspace when it is lent (what its stamps say is current is reused, and
+  // the plant reuses what is computed here).
   DynamicsWorkspace& ws = work();
-  updateKinematics(model_, ws, measured.config);
+  ws.setConfiguration(measured.config);
+  ensure(model_, ws, Stage::kKinematics);
+  evaluated_ = &measured;  // for the law's further stages (stage()), until evaluate() returns
+  struct EndOfEvaluation {
+    const PlantState*& evaluated;
+    ~EndOfEvaluation() { evaluated = nullptr; }
+  } end_of_evaluation{evaluated_};
   // The centre point first: zeta_r and the filter derivatives of (t, state), with the exact
   // zeta_r_dot when the law uses it (zero otherwise, as recorded).
   const bool exact_rate = needs_.zeta_r_dot && config_.zeta_r_dot == ZetaRDotMethod::kExact;
@@ -94,13 +102,11 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   // g_hat = restoring_scale * g of the controller's model; scale 1 passes the model's g
   // itself (no rounding), scale 0 skips it (g_hat is then zero).
   in.restoring_on = restoring_scale_ != 0.0;
-  bool restoring_ready = false;  // ws.restoring_force and ws.restoring_link_wrench
   if (needs_.restoring_term) {
     if (!in.restoring_on) {
       g_hat_.setZero();
     } else {
-      computeRestoringForce(model_, ws);  // g depends on the configuration only
-      restoring_ready = true;
+      ensure(model_, ws, Stage::kRestoringWrenches);  // g depends on the configuration only
       if (restoring_scale_ == 1.0) {
         g_hat_ = ws.restoring_force;
       } else {
@@ -113,23 +119,13 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
     // M_hat v + n_hat by RNEA (apply) rather than M_hat by CRBA: O(n), and the plant's ABA
     // reuses the bias link wrenches (C zeta + D zeta + g per link) computed here.
     // The exact rate's evaluation already formed the twists of this state on this workspace.
-    if (!exact_rate) updateVelocities(model_, ws, measured.zeta);
-    if (restoring_scale_ != 1.0 && !restoring_ready) {
-      computeRestoringForce(model_, ws);  // for n_hat's (restoring_scale - 1) g
-      restoring_ready = true;
-    }
-    computeNonlinearLinkWrenches(model_, ws, restoring_ready);
+    ws.setVelocity(measured.zeta);
+    if (restoring_scale_ != 1.0)
+      ensure(model_, ws, Stage::kRestoringWrenches);  // for n_hat's (restoring_scale - 1) g
+    ensure(model_, ws, Stage::kBiasWrenches);
     in.inverse_dynamics = this;
   }
-  if (lent_) {
-    stages_.kinematics = true;
-    stages_.velocities = needs_.model_dynamics || exact_rate;  // the exact rate's twists too
-    stages_.bias_link_wrenches = needs_.model_dynamics;
-    stages_.restoring_link_wrenches = restoring_ready;
-    stages_.actuation_matrix = !config_.ideal_actuation;
-    stages_.config = measured.config;  // sized alike: no reallocation
-    stages_.zeta = measured.zeta;
-  }
+  in.model_stages = this;
   law_->evaluate(in, law_state, tau_, law_dot);
 
   cmd.kinematic = false;
@@ -142,7 +138,7 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   }
   // Allocation with the controller's own thruster map; the plant applies its own B(q).
   cmd.ideal = false;
-  computeActuationMatrix(model_, ws);
+  ensureActuationMatrix(model_, ws);
   allocator_.allocateCommand(ws, tau_, allocation_);
   cmd.u = allocation_.u_command;
 }
@@ -154,11 +150,17 @@ void DynamicControl::apply(Eigen::Ref<VecX> v_to_tau) {
   if (restoring_scale_ != 1.0) v_to_tau.noalias() -= (1.0 - restoring_scale_) * ws.restoring_force;
 }
 
+const DynamicsWorkspace& DynamicControl::stage(Stage s) {
+  if (evaluated_ == nullptr)
+    throw std::logic_error("dynamic control: model stages are asked for during evaluate() only");
+  DynamicsWorkspace& ws = work();
+  if (stageReadsVelocity(s)) ws.setVelocity(evaluated_->zeta);
+  ensureStages(model_, ws, {s});
+  return ws;
+}
+
 bool DynamicControl::lendWorkspace(DynamicsWorkspace* ws) {
   lent_ = ws;
-  stages_ = WorkspaceStages{};
-  stages_.config = PlantState::zero(model_).config;
-  stages_.zeta = VecX::Zero(model_.numVelocities());
   return true;
 }
 
@@ -194,10 +196,11 @@ void DynamicControl::recordSignals(RecordSink& sink) {
     law_->signalValue(static_cast<int>(k), law_state_, law_signal_[k]);
     sink.put(ch_law_[k], law_signal_[k]);
   }
-  // The workspace holds the kinematics of the last evaluation (a lent one: the plant's of the
-  // same state, as the recorder evaluates before it records); B(q) is not formed in ideal mode.
+  // B(q) of the last evaluation's configuration: current unless in ideal mode (not formed
+  // there) or a lent workspace has moved on to another state since.
   DynamicsWorkspace& ws = work();
-  if (config_.ideal_actuation) computeActuationMatrix(model_, ws);
+  ws.setConfiguration(centre_.config);
+  ensureActuationMatrix(model_, ws);
   sigma_min_ = requiredThrusts(ws, model_.numThrusters(), tau_.head<6>(), thrust_required_);
   sink.put(ch_thrust_required_, thrust_required_);
   sink.put(ch_sigma_min_, &sigma_min_);

@@ -101,10 +101,12 @@ void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws) {
     ws.link_wrench[i] = ws.restoring_link_wrench[i];
   }
   projectLinkWrenches(model, ws, ws.restoring_force);
+  ws.markComputed(Stage::kRestoringWrenches);
 }
 
-void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws,
-                                  bool restoring_ready) {
+void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws) {
+  // The restoring wrenches of this configuration, if computed, give the same sums.
+  const bool restoring_ready = ws.isCurrent(Stage::kRestoringWrenches);
   for (int i = 0; i < model.numLinks(); ++i) {
     Vec6& f = ws.bias_link_wrench[i];
     f = inertialWrench(model, ws, i, ws.nu_dot_bias_link[i]) + dragWrench(model, ws, i);
@@ -113,6 +115,7 @@ void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws
     else
       addRestoringWrench(model, ws, i, f);
   }
+  ws.markComputed(Stage::kBiasWrenches);
 }
 
 void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws) {

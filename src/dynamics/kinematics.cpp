@@ -31,6 +31,7 @@ Mat3 jointRotation(const TreeEdge& e, double q) {
 }  // namespace
 
 void updateKinematics(const RobotModel& model, DynamicsWorkspace& ws, const Configuration& config) {
+  ws.setConfiguration(config);
   const auto& tree = model.tree();
   const int base = model.baseLink();
   ws.T_parent_link[base] = Transform::identity();
@@ -72,10 +73,12 @@ void updateKinematics(const RobotModel& model, DynamicsWorkspace& ws, const Conf
       ws.joint_axis_world[e.joint].noalias() =
           T_wp.R * (e.pre_rotation_identity ? e.axis : Vec3(e.pre.R * e.axis));
   }
+  ws.markComputed(Stage::kKinematics);
 }
 
 void updateVelocities(const RobotModel& model, DynamicsWorkspace& ws,
                       const Eigen::Ref<const VecX>& zeta) {
+  ws.setVelocity(zeta);
   const auto& tree = model.tree();
   const int base = model.baseLink();
   ws.nu_link[base] = zeta.head<6>();
@@ -112,6 +115,7 @@ void updateVelocities(const RobotModel& model, DynamicsWorkspace& ws,
     if (model.hasCurrent())
       ws.nu_rel_link[i].head<3>() -= ws.T_world_link[i].R.transpose() * current;
   }
+  ws.markComputed(Stage::kVelocities);
 }
 
 }  // namespace aiauv

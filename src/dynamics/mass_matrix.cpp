@@ -37,6 +37,7 @@ void computeMassMatrix(const RobotModel& model, DynamicsWorkspace& ws) {
     M.block<6, 1>(0, col) = F;
     M.block<1, 6>(col, 0) = F.transpose();
   }
+  ws.markComputed(Stage::kMassMatrix);
 }
 
 }  // namespace aiauv

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/dynamics/stages.hpp"
 #include "aiauv/kinematic_control/task_recording.hpp"
 
 namespace aiauv {
@@ -157,7 +158,8 @@ void KinematicController::evaluateWithRateAndKinematics(
     data.reference_dot[i] = out.reference_rate[i];  // x_d' = sat(v)
     f.acceleration(xc.segment(state_offset_[i], f.stateSize()), data.reference_rate_dot[i]);
   }
-  updateVelocities(model_, ws, measured.zeta);  // the link twists the rates need
+  ws.setVelocity(measured.zeta);
+  ensure(model_, ws, Stage::kVelocities);  // the link twists the rates need
   out.config = measured.config;
   srmtp_->computeWithRate(model_, ws, data.srmtp_workspace, measured.config, measured.zeta,
                           out.reference, out.reference_rate, data.reference_dot,

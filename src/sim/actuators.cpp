@@ -6,7 +6,7 @@
 namespace aiauv {
 
 void applyActuators(const RobotModel& model, DynamicsWorkspace& ws, const ActuatorCommand& cmd,
-                    AppliedActuation& out, bool actuation_matrix_ready) {
+                    AppliedActuation& out) {
   if (cmd.ideal) {
     out.u.setZero();
     out.tau = cmd.tau;
@@ -14,7 +14,7 @@ void applyActuators(const RobotModel& model, DynamicsWorkspace& ws, const Actuat
     return;
   }
   saturateInputs(model, cmd.u, out.u);
-  if (!actuation_matrix_ready) computeActuationMatrix(model, ws);
+  ensureActuationMatrix(model, ws);
   applyActuationMatrix(ws.actuation_matrix, model.numThrusters(), out.u, out.tau);
   if (cmd.has_tau)
     out.tau_command = cmd.tau;

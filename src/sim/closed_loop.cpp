@@ -10,6 +10,7 @@
 #include "aiauv/dynamics/articulated_body.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/dynamics/stages.hpp"
 
 namespace aiauv {
 
@@ -54,17 +55,6 @@ void ClosedLoop::updateLoan() {
   if (!lend) control_.lendWorkspace(nullptr);
 }
 
-const WorkspaceStages* ClosedLoop::lentStagesOf(const PlantState& s) const {
-  if (!lending_) return nullptr;
-  const WorkspaceStages* st = control_.lentStages();
-  if (st == nullptr || !st->kinematics) return nullptr;
-  const Configuration& c = st->config;
-  const bool same = c.p_world_base_m == s.config.p_world_base_m &&
-                    c.q_world_base.coeffs() == s.config.q_world_base.coeffs() &&
-                    c.joint_angles_rad == s.config.joint_angles_rad && st->zeta == s.zeta;
-  return same ? st : nullptr;
-}
-
 void ClosedLoop::setSampled(bool sampled) {
   if (!sampled && options_.noise.enabled())
     throw std::invalid_argument(
@@ -93,9 +83,8 @@ void ClosedLoop::evaluateControl(double t, const Eigen::Ref<const VecX>& x) {
   control_.evaluate(t, measured_, xc, signals_.command, xc_dot_);
 }
 
-void ClosedLoop::actuate(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX>* x_dot,
-                         bool actuation_matrix_ready) {
-  applyActuators(plant_, ws_, signals_.command, signals_.applied, actuation_matrix_ready);
+void ClosedLoop::actuate(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX>* x_dot) {
+  applyActuators(plant_, ws_, signals_.command, signals_.applied);
   if (n_lag_ == 0 || signals_.command.ideal) {
     if (x_dot && n_lag_ > 0) x_dot->tail(n_lag_).setZero();
     return;
@@ -126,18 +115,16 @@ void ClosedLoop::plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<Vec
   }
   // In continuous mode evaluateControl has just unpacked x into s.
   if (sampled_) unpackState(plant_, x.head(n_plant_), s);
-  // What the control system computed on the lent workspace for this very state is not
-  // computed again.
-  const WorkspaceStages* done = lentStagesOf(s);
-  if (!done) updateKinematics(plant_, ws_, s.config);
-  actuate(x, &x_dot, done && done->actuation_matrix);
+  // The stages of this state: what the control system computed on the lent workspace for the
+  // same state (bit for bit) is current there and not computed again; the rest is computed.
+  ws_.setConfiguration(s.config);
+  ensure(plant_, ws_, Stage::kKinematics);
+  actuate(x, &x_dot);  // B(q), ensured unless the command is ideal
   configurationRate(plant_, x.head(n_plant_), x_dot.head(n_config));
-  if (!done || !done->velocities) updateVelocities(plant_, ws_, s.zeta);
+  ws_.setVelocity(s.zeta);
+  // With the twists; the restoring link wrenches (g_hat) are reused when current.
+  ensure(plant_, ws_, Stage::kBiasWrenches);
   auto zeta_dot = x_dot.segment(n_config, plant_.numVelocities());
-  // The controller's bias link wrenches (feedback linearisation's inverse dynamics) or its
-  // restoring link wrenches (g_hat) of this state are the plant's.
-  if (!done || !done->bias_link_wrenches)
-    computeNonlinearLinkWrenches(plant_, ws_, done && done->restoring_link_wrenches);
   articulatedBodyForwardDynamicsWithBias(plant_, ws_, signals_.applied.tau, zeta_dot);
   x_dot.segment(n_plant_, n_control_) = xc_dot_;
 }
@@ -159,7 +146,8 @@ const ClosedLoop::Signals& ClosedLoop::evaluateSignals(double t, const Eigen::Re
   if (!sampled_) evaluateControl(t, x);
   unpackState(plant_, x.head(n_plant_), signals_.plant);
   if (signals_.command.kinematic) signals_.plant.zeta = signals_.command.zeta;
-  updateKinematics(plant_, ws_, signals_.plant.config);
+  ws_.setConfiguration(signals_.plant.config);
+  ensure(plant_, ws_, Stage::kKinematics);
   actuate(x, nullptr);
   return signals_;
 }

@@ -7,6 +7,9 @@ namespace aiauv {
 /// ws.actuation_matrix = B(q), dim nv x (thrusters + joints). Column k < thrusters is
 /// sum_i J_i^T [e_k; r_k x e_k] for thruster k on link i. Requires updateKinematics.
 void computeActuationMatrix(const RobotModel& model, DynamicsWorkspace& ws);
+/// B(q) of ws's configuration (the stage Stage::kActuationMatrix, dynamics/stages.hpp):
+/// computed, with the kinematics it requires, only when not current.
+void ensureActuationMatrix(const RobotModel& model, DynamicsWorkspace& ws);
 
 /// tau = B u for B = ws.actuation_matrix as computeActuationMatrix forms it: [T 0; T_q I] with
 /// num_thrusters columns [T; T_q], so tau = [T f; T_q f + u_q] (the zero block and the identity

@@ -45,8 +45,11 @@ struct DynamicControlConfig {
   std::optional<double> restoring_scale;
 };
 
-/// ControlSystem for the plant loop; ModelInverseDynamics (private) for the law's M_hat v + n_hat.
-class DynamicControl final : public ControlSystem, private ModelInverseDynamics {
+/// ControlSystem for the plant loop; ModelInverseDynamics and ModelStages (private) for the
+/// law's M_hat v + n_hat and any further model stage it reads.
+class DynamicControl final : public ControlSystem,
+                             private ModelInverseDynamics,
+                             private ModelStages {
  public:
   DynamicControl(const RobotModel& controller_model, KinematicControlConfig kinematics,
                  DynamicControlConfig config);
@@ -62,7 +65,8 @@ class DynamicControl final : public ControlSystem, private ModelInverseDynamics 
   const RobotModel* model() const override { return &model_; }
   /// Accepts the plant's workspace (the caller guarantees the conditions, see ControlSystem).
   bool lendWorkspace(DynamicsWorkspace* ws) override;
-  const WorkspaceStages* lentStages() const override { return lent_ ? &stages_ : nullptr; }
+  /// The workspace evaluate() computes on: the lent one, or its own.
+  const DynamicsWorkspace& workspace() const { return lent_ ? *lent_ : ws_; }
 
   const VelocityLaw& law() const { return *law_; }
   double restoringScale() const { return restoring_scale_; }
@@ -73,6 +77,8 @@ class DynamicControl final : public ControlSystem, private ModelInverseDynamics 
   /// tau = M_hat v + n_hat by RNEA on the controller's model at the evaluated state, from the
   /// bias link wrenches evaluate() computed (n_hat with the scaled restoring term).
   void apply(Eigen::Ref<VecX> v_to_tau) override;
+  /// Stage s of the controller model at the state evaluate() is evaluating (the law's request).
+  const DynamicsWorkspace& stage(Stage s) override;
 
   const RobotModel& model_;
   const KinematicController kinematics_;
@@ -85,8 +91,8 @@ class DynamicControl final : public ControlSystem, private ModelInverseDynamics 
   KinematicData kin_data_;
   KinematicOutputs centre_, plus_, minus_;
   DynamicsWorkspace ws_;
-  DynamicsWorkspace* lent_ = nullptr;  ///< the plant's, when lent: used instead of ws_
-  WorkspaceStages stages_;             ///< what evaluate() left in *lent_
+  DynamicsWorkspace* lent_ = nullptr;      ///< the plant's, when lent: used instead of ws_
+  const PlantState* evaluated_ = nullptr;  ///< the state during evaluate(), for stage()
   DynamicsWorkspace& work() { return lent_ ? *lent_ : ws_; }
   ThrusterAllocator allocator_;
   AllocationResult allocation_;

@@ -6,12 +6,16 @@
 //
 // A law is immutable once built (gains checked at construction): one instance may serve any
 // number of controllers. Its states are continuous states of the closed loop.
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "aiauv/math/types.hpp"
 
 namespace aiauv {
+
+struct DynamicsWorkspace;
+enum class Stage : std::uint8_t;
 
 /// The model-based terms a law reads; DynamicControl skips the others.
 struct VelocityLawNeeds {
@@ -30,6 +34,16 @@ class ModelInverseDynamics {
   virtual void apply(Eigen::Ref<VecX> v_to_tau) = 0;
 };
 
+/// The controller model's dynamics stages at the evaluated state (dynamics/workspace.hpp), for
+/// a law that reads model terms beyond its needs(): M_hat by CRBA, the link twists, B(q), ...
+class ModelStages {
+ public:
+  virtual ~ModelStages() = default;
+  /// The controller model's workspace with stage s current for the evaluated state: computed
+  /// on the first request (with the stages it requires), reused afterwards.
+  virtual const DynamicsWorkspace& stage(Stage s) = 0;
+};
+
 /// One evaluation's inputs, all of dimension N = 6 + n (M_hat N x N). Pointers the law's
 /// needs() does not ask for are null. For model_dynamics DynamicControl sets inverse_dynamics
 /// only (M_hat is never formed on the right-hand side): a law that needs model_dynamics must
@@ -45,6 +59,8 @@ struct VelocityLawInputs {
   const VecX* nonlinear_force = nullptr;  ///< n_hat, with the restoring term scaled [N, N m]
   /// M_hat v + n_hat without M_hat (DynamicControl's path); preferred when set.
   ModelInverseDynamics* inverse_dynamics = nullptr;
+  /// Any further stage of the controller model at this state (DynamicControl sets it always).
+  ModelStages* model_stages = nullptr;
 };
 
 /// A dataset a law records from its states (e.g. GSTA's z, k1 and k2).

@@ -19,10 +19,10 @@ void computeRestoringForce(const RobotModel& model, DynamicsWorkspace& ws);
 void computeNonlinearForce(const RobotModel& model, DynamicsWorkspace& ws);
 /// The link wrenches that computeNonlinearForce projects, before the projection: per link the
 /// Kirchhoff terms at the velocity-product acceleration, drag and restoring (link frame, about
-/// the link origin). -> ws.bias_link_wrench. restoring_ready: ws.restoring_link_wrench holds
-/// this configuration's restoring wrenches (computeRestoringForce), which are then reused.
-void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws,
-                                  bool restoring_ready = false);
+/// the link origin). -> ws.bias_link_wrench. The restoring wrenches are taken from
+/// ws.restoring_link_wrench when that stage is current (computeRestoringForce of this
+/// configuration), the same values to the bit, and formed in place otherwise.
+void computeNonlinearLinkWrenches(const RobotModel& model, DynamicsWorkspace& ws);
 
 /// Recursive Newton-Euler inverse dynamics: tau = M zeta_dot + C zeta + D zeta + g.
 /// Requires updateKinematics and updateVelocities. zeta_dot, tau: dim nv (may not alias).

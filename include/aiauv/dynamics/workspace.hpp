@@ -2,15 +2,106 @@
 // Mutable workspace of the dynamics algorithms, sized once from a RobotModel (the Pinocchio
 // Model/Data split). Nothing in the hot path allocates once a workspace exists. Per-link arrays
 // are indexed by link index, per-joint arrays by joint index.
+//
+// The workspace also holds the state its stages are computed for and a stamp per stage
+// (dynamics/stages.hpp asks for stages): whoever writes a stage records it, whoever reads one
+// checks it, so a workspace lent from one user to another needs no flags between them.
+#include <array>
+#include <cstdint>
+#include <initializer_list>
 #include <vector>
 
+#include "aiauv/dynamics/plant_state.hpp"
 #include "aiauv/math/spatial.hpp"
 #include "aiauv/model/robot_model.hpp"
 
 namespace aiauv {
 
+/// The stages of a dynamics evaluation a DynamicsWorkspace holds, in their fixed order: a stage
+/// requires only earlier ones (stagePrerequisites). Each is a function of the workspace's
+/// configuration, or of its configuration and velocity (stageReadsVelocity); the model is the
+/// workspace's (a workspace serves models of one content: the one it is sized from).
+enum class Stage : std::uint8_t {
+  kKinematics,         ///< poses, joint axes and points: updateKinematics
+  kVelocities,         ///< twists, relative twists, J_dot zeta: updateVelocities
+  kRestoringWrenches,  ///< restoring_link_wrench and g (restoring_force): computeRestoringForce
+  kBiasWrenches,       ///< bias_link_wrench: computeNonlinearLinkWrenches
+  kMassMatrix,         ///< mass_matrix, M by CRBA: computeMassMatrix
+  kActuationMatrix,    ///< actuation_matrix, B(q): computeActuationMatrix (actuation layer)
+};
+constexpr int kNumStages = 6;
+
+/// A set of stages (a bit per stage).
+class StageSet {
+ public:
+  constexpr StageSet() = default;
+  constexpr StageSet(std::initializer_list<Stage> stages) {
+    for (Stage s : stages)
+      bits_ |= bit(s);
+  }
+  constexpr bool contains(Stage s) const { return (bits_ & bit(s)) != 0; }
+  constexpr bool empty() const { return bits_ == 0; }
+  constexpr StageSet& add(Stage s) {
+    bits_ |= bit(s);
+    return *this;
+  }
+  constexpr StageSet& add(StageSet other) {
+    bits_ |= other.bits_;
+    return *this;
+  }
+  constexpr bool operator==(StageSet other) const { return bits_ == other.bits_; }
+
+ private:
+  static constexpr std::uint8_t bit(Stage s) {
+    return static_cast<std::uint8_t>(1u << static_cast<unsigned>(s));
+  }
+  std::uint8_t bits_ = 0;
+};
+
+/// The stages a stage is computed from (all earlier in the order). Bias wrenches also reuse the
+/// restoring wrenches when those are current, without requiring them (the same sums either way).
+constexpr StageSet stagePrerequisites(Stage s) {
+  switch (s) {
+    case Stage::kKinematics:
+      return {};
+    case Stage::kBiasWrenches:
+      return {Stage::kKinematics, Stage::kVelocities};
+    default:
+      return {Stage::kKinematics};
+  }
+}
+/// Whether a stage depends on the velocity (else on the configuration only).
+constexpr bool stageReadsVelocity(Stage s) {
+  return s == Stage::kVelocities || s == Stage::kBiasWrenches;
+}
+const char* stageName(Stage s);
+
 struct DynamicsWorkspace {
   explicit DynamicsWorkspace(const RobotModel& model);
+
+  // The state the stages are computed for. A write that changes a bit of it starts a new
+  // generation (configuration: every stage is stale; velocity: the velocity stages); a write of
+  // the same bits changes nothing, so the stages computed for that state stay current.
+  void setConfiguration(const Configuration& config);
+  void setVelocity(const Eigen::Ref<const VecX>& zeta);
+  void setState(const PlantState& state) {
+    setConfiguration(state.config);
+    setVelocity(state.zeta);
+  }
+  const Configuration& configuration() const { return config_; }
+  const VecX& velocity() const { return zeta_; }
+
+  /// Whether stage s holds the values of the current state: computed since the state's last
+  /// change, from prerequisites that were current.
+  bool isCurrent(Stage s) const {
+    const std::uint64_t input = stageReadsVelocity(s) ? state_generation_ : config_generation_;
+    return stamp_[static_cast<int>(s)] == input;
+  }
+  /// Called by the function that has just computed stage s from the workspace's state (and its
+  /// prerequisites' values): s is current if its prerequisites were; counts the computation.
+  void markComputed(Stage s);
+  /// How often stage s has been computed in this workspace (reuse shows as no increase).
+  std::uint64_t computations(Stage s) const { return count_[static_cast<int>(s)]; }
 
   // Stage 1, updateKinematics(): poses.
   std::vector<Transform> T_parent_link;  ///< tree parent frame -> link frame (base: identity)
@@ -30,7 +121,7 @@ struct DynamicsWorkspace {
   /// acceleration, drag and restoring, link frame (ABA's bias wrenches, RNEA's at zeta_dot = 0)
   std::vector<Vec6> bias_link_wrench;
   std::vector<Vec6> restoring_link_wrench;  ///< computeRestoringForce: gravity and buoyancy
-  std::vector<Vec6> link_accel;         ///< body accelerations (inverse and ABA forward dynamics)
+  std::vector<Vec6> link_accel;           ///< body accelerations (inverse and ABA forward dynamics)
   std::vector<Mat6> articulated_inertia;  ///< ABA: articulated-body inertia, link frame
   std::vector<Vec6> articulated_bias;     ///< ABA: articulated bias wrench, link frame
   std::vector<Vec6> articulated_U;        ///< ABA, per joint: U = I^A S
@@ -46,6 +137,17 @@ struct DynamicsWorkspace {
   MatX actuation_matrix;  ///< B(q), dim nv x (thrusters + joints)
   VecX rhs;               ///< scratch for forward dynamics
   MatX mass_cholesky;     ///< lower triangle: Cholesky factor L of M (forward dynamics)
+
+ private:
+  Configuration config_;
+  VecX zeta_;
+  // Generations of the state: a change of the inputs takes a new number from generation_.
+  // They start at 1 and the stamps at 0: nothing is current before it is computed.
+  std::uint64_t generation_ = 1;
+  std::uint64_t config_generation_ = 1;            ///< the configuration's
+  std::uint64_t state_generation_ = 1;             ///< the configuration's and the velocity's
+  std::array<std::uint64_t, kNumStages> stamp_{};  ///< the generation each stage is computed at
+  std::array<std::uint64_t, kNumStages> count_{};
 };
 
 }  // namespace aiauv

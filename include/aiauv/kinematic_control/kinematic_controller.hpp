@@ -103,7 +103,8 @@ class KinematicController {
                         KinematicData& data, KinematicOutputs& out, Eigen::Ref<VecX> xc_dot,
                         VecX& zeta_r_dot) const;
   /// evaluateWithRate with the kinematics of measured.config already in `ws` (as
-  /// evaluateWithKinematics); the link twists of measured.zeta are computed into ws.
+  /// evaluateWithKinematics); the link twists of measured.zeta are ensured in ws (computed
+  /// unless that stage is current, dynamics/stages.hpp).
   void evaluateWithRateAndKinematics(double t, const PlantState& measured,
                                      const Eigen::Ref<const VecX>& xc, DynamicsWorkspace& ws,
                                      KinematicData& data, KinematicOutputs& out,

@@ -18,9 +18,9 @@ struct AppliedActuation {
   }
 };
 
-/// Requires updateKinematics on ws (for B). out must be sized. actuation_matrix_ready: B(q) of
-/// the current kinematics is already in ws (computeActuationMatrix is skipped).
+/// B(q) of ws's configuration is ensured (computed unless current, dynamics/stages.hpp). out
+/// must be sized.
 void applyActuators(const RobotModel& model, DynamicsWorkspace& ws, const ActuatorCommand& cmd,
-                    AppliedActuation& out, bool actuation_matrix_ready = false);
+                    AppliedActuation& out);
 
 }  // namespace aiauv

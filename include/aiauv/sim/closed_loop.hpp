@@ -55,9 +55,11 @@ class ClosedLoop {
   /// computed again by the plant. Only when all hold: the option is on; the control system has
   /// a model of the plant's content (the same object or sameModelContent of the descriptions);
   /// it sees the true state (no measurement noise) at every right-hand side (continuous
-  /// control). At each call the plant also checks that the controller's stages belong to the
-  /// state it integrates (exact comparison) before it reuses them.
+  /// control). The plant reuses a stage only where the workspace's stamp says it belongs to the
+  /// state it integrates, bit for bit (dynamics/stages.hpp).
   bool sharesWorkspace() const { return lending_; }
+  /// The plant's workspace (its stages, their stamps and computation counts).
+  const DynamicsWorkspace& workspace() const { return ws_; }
 
   /// The end of the integration segment in progress; the run loop sets it before every
   /// advanceTo. In continuous mode a right-hand-side call at (or, by rounding, after) that time
@@ -87,12 +89,9 @@ class ClosedLoop {
   void evaluateControl(double t, const Eigen::Ref<const VecX>& x);
   void plantDerivative(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> x_dot);
   /// Actuation with the lagged thrusts of x; writes their derivatives (if x_dot is given).
-  void actuate(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX>* x_dot,
-               bool actuation_matrix_ready = false);
+  void actuate(const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX>* x_dot);
   /// Lends ws_ to the control system, or ends the loan, as the conditions now say.
   void updateLoan();
-  /// The stages the control system left in ws_ for exactly state s; nullptr if none.
-  const WorkspaceStages* lentStagesOf(const PlantState& s) const;
 
   const RobotModel& plant_;
   ControlSystem& control_;

@@ -34,19 +34,6 @@ struct ActuatorCommand {
   }
 };
 
-/// The dynamics stages a control system's last evaluate() left in a lent workspace (see
-/// ControlSystem::lendWorkspace), and the state they belong to.
-struct WorkspaceStages {
-  bool kinematics = false;        ///< updateKinematics at `config`
-  bool velocities = false;        ///< updateVelocities at `zeta`
-  /// bias_link_wrench: computeNonlinearLinkWrenches of the model itself (not rescaled)
-  bool bias_link_wrenches = false;
-  bool restoring_link_wrenches = false;  ///< restoring_link_wrench (computeRestoringForce)
-  bool actuation_matrix = false;  ///< B(q)
-  Configuration config;           ///< the state evaluated at (copied: the caller compares)
-  VecX zeta;
-};
-
 class ControlSystem {
  public:
   virtual ~ControlSystem() = default;
@@ -76,12 +63,11 @@ class ControlSystem {
   virtual const RobotModel* model() const { return nullptr; }
   /// The simulator lends the plant's workspace when the control system's model is the plant's
   /// (same content) and it sees the true state (no measurement noise, continuous control): the
-  /// control system then computes its kinematics, link wrenches and B(q) of that state into it,
-  /// and the plant reuses what lentStages() reports instead of computing it again. nullptr ends the
-  /// loan. Returns whether the control system uses the workspace.
+  /// control system then writes the state it evaluates into it and asks for the stages it needs
+  /// (dynamics/stages.hpp); the plant reuses every stage whose stamp is its state's instead of
+  /// computing it again, whoever computed it. nullptr ends the loan. Returns whether the
+  /// control system uses the workspace.
   virtual bool lendWorkspace(DynamicsWorkspace* /*ws*/) { return false; }
-  /// What the last evaluate() left in the lent workspace (nothing when there is no loan).
-  virtual const WorkspaceStages* lentStages() const { return nullptr; }
 };
 
 }  // namespace aiauv
