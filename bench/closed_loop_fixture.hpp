@@ -4,6 +4,7 @@
 // (fast-variant) integrator advanced to t = 12 s, 2 s after the first set-point change, where
 // the tasks move and every term of the law is active. Shared by the per-RHS benchmarks and the
 // MuJoCo comparison (bench/mujoco/).
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
@@ -64,7 +65,19 @@ struct PaperClosedLoop {
     t = t_state_s;
   }
 
-  void rhs() { loop->rhs(t, x, x_dot); }
+  /// One right-hand side, alternately at x and at x with its first joint angle one ulp larger:
+  /// every call sees a new state, as in a run, so that no stage of the workspace is current
+  /// from the call before (dynamics/stages.hpp) and every call does a whole evaluation's work.
+  void rhs() {
+    if (x_next.size() != x.size()) {
+      x_next = x;
+      x_next[7] = std::nextafter(x[7], 1e9);
+    }
+    loop->rhs(t, next ? x_next : x, x_dot);
+    next = !next;
+  }
+  VecX x_next;
+  bool next = false;
 };
 
 }  // namespace aiauv::bench
