@@ -1,6 +1,6 @@
 """Headless Chromium driven over the DevTools protocol on a pipe (--remote-debugging-pipe), with
 the standard library only: open a local page with the network off, evaluate JavaScript, take
-screenshots, collect console messages and errors. Used by tests/test_replay_browser.py,
+screenshots, collect console messages and errors. Used by tests/replay/test_replay_browser.py,
 bench/replay_fps.py and scripts/replay_still.py.
 
     with Browser(width=800, height=500) as b:

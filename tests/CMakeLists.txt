@@ -13,9 +13,20 @@ function(aiauv_test_timeout test seconds)
   set_tests_properties(${test} PROPERTIES TIMEOUT ${scaled})
 endfunction()
 
-# Every tests/test_*.cpp is a unit or integration test; tests/support/ holds shared test support
-# (reference implementations, test robots, matrix comparison).
-file(GLOB AIAUV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The GoogleTest tests mirror the modules: tests/<module>/test_*.cpp tests src/<module>/ (the
+# module whose code a test exercises; end-to-end tests through the binary are in tests/cli/).
+# tests/support/ holds shared test support (reference implementations, test robots, matrix
+# comparison). A directory of tests without a module of that name is refused here.
+file(GLOB AIAUV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+list(FILTER AIAUV_TEST_SOURCES EXCLUDE REGEX "/tests/support/")
+file(GLOB AIAUV_TESTS_OUTSIDE_MODULES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source IN LISTS AIAUV_TEST_SOURCES AIAUV_TESTS_OUTSIDE_MODULES)
+  get_filename_component(dir ${source} DIRECTORY)
+  get_filename_component(module ${dir} NAME)
+  if(NOT IS_DIRECTORY ${PROJECT_SOURCE_DIR}/src/${module})
+    message(FATAL_ERROR "${source}: tests live in tests/<module>/, beside a src/<module>/")
+  endif()
+endforeach()
 file(GLOB AIAUV_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 
 add_executable(aiauv_tests ${AIAUV_TEST_SOURCES} ${AIAUV_TEST_SUPPORT})
@@ -27,7 +38,7 @@ target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_NATIVE_BUILD=$<BOOL:${AIAUV_NATIVE}>)
 add_dependencies(aiauv_tests aiauv-sim)
 
-# Velocity-law plug-ins for tests/test_velocity_law_plugin.cpp, built as a user would: MODULE
+# Velocity-law plug-ins for tests/app/test_velocity_law_plugin.cpp, built as a user would: MODULE
 # libraries against the public headers only (aiauv::headers, nothing of the project linked).
 # faulty_plugin_v99 is the same source claiming interface version 99, faulty_plugin_bad_list the
 # same with a broken parameter list, faulty_plugin_v2 the same exporting only a v2 entry point, faulty_plugin_align32
@@ -166,13 +177,13 @@ aiauv_test_timeout(reproduce_paper_script 300)
 # videos. Both need Debian's python3 with h5py, numpy, PIL and yaml; a missing chromium or
 # module skips (77) with the reason.
 add_test(NAME replay_browser
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_browser.py
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay/test_replay_browser.py
                  $<TARGET_FILE:aiauv-sim> ${PROJECT_SOURCE_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(replay_browser PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(replay_browser 600)
 add_test(NAME replay_files
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_files.py
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay/test_replay_files.py
                  $<TARGET_FILE:aiauv-sim> ${PROJECT_SOURCE_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(replay_files PROPERTIES SKIP_RETURN_CODE 77)

@@ -3,7 +3,7 @@
 // omega_body without the angles' atan2/asin and E's sin/cos/tan. With R = Rz(psi) Ry(theta)
 // Rx(phi): R(2,1) = c_theta s_phi, R(2,2) = c_theta c_phi, R(2,0) = -s_theta, so E's entries
 // are ratios of R's last row and c_theta = hypot(R(2,1), R(2,2)) (>= 0, as asin's theta).
-// Singular at c_theta = 0 (gimbal lock), like E itself; tests/test_srmtp_fast_paths.cpp checks
+// Singular at c_theta = 0 (gimbal lock), like E itself; tests/kinematic_control/test_srmtp_fast_paths.cpp checks
 // it against eulerRateMatrix(eulerZYXFromRotation(R)) omega.
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Closed forms and bounds behind the SRMTP's hot path (srmtp.cpp), each replacing a general
-// algorithm on small matrices whose structure is known; tests/test_srmtp_fast_paths.cpp checks
+// algorithm on small matrices whose structure is known; tests/kinematic_control/test_srmtp_fast_paths.cpp checks
 // each against the algorithm it replaces.
 #include <type_traits>
 #include <vector>

@@ -2,7 +2,7 @@
 // written against the public plug-in interface only: sigma = the selected joint angles,
 // sigma_tilde = sigma_d - sigma (not wrapped), J = the joints' columns of zeta. Parameters:
 // `first` and `count` select joints first .. first + count - 1; `rates` (0 or 1) says whether the
-// plug-in gives J_dot and d/dt sigma_tilde (tests/test_task_plugin.cpp refuses an exact
+// plug-in gives J_dot and d/dt sigma_tilde (tests/app/test_task_plugin.cpp refuses an exact
 // zeta_r_dot without them); `throw_at_s` > 0 makes value() throw (a failure during the run)
 // once joint `first` has moved by more than that from zero, to test the run's failure path.
 #include <cmath>

@@ -1,7 +1,7 @@
 // The paper's first-order SMC (eq. 20) as a velocity-law plug-in, written against the public
 // plug-in interface only: tau = g_hat - K_d s - K sat(s / phi). The operations are those of the
 // built-in FirstOrderSmc (src/control/velocity_controllers.cpp) in the same order, so that a run
-// with this plug-in equals the built-in's to the bit (tests/test_velocity_law_plugin.cpp).
+// with this plug-in equals the built-in's to the bit (tests/app/test_velocity_law_plugin.cpp).
 #include <memory>
 
 #include "aiauv/control/velocity_law_plugin.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-// TaskSpec and Srmtp builders for the kinematic-layer tests (test_srmtp_fast_paths.cpp,
-// test_zeta_r_rate.cpp, test_kinematic_srmtp.cpp).
+// TaskSpec and Srmtp builders for the kinematic-layer tests (kinematic_control/test_srmtp_fast_paths.cpp,
+// kinematic_control/test_zeta_r_rate.cpp, kinematic_control/test_srmtp.cpp).
 #include <random>
 #include <string>
 #include <utility>

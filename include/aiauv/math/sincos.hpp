@@ -6,7 +6,7 @@
 // near the nonzero multiples k pi/2, where the result is tiny and the 53-bit second part of
 // pi/2 (off by <= 6.5e-27, times |k| <= 6367) shows in its last bits: there the error is below
 // 1e-22 in absolute terms (sin(pi) = 1.2e-16 is hundreds of thousands of its ulps off), which
-// no rotation can tell. tests/test_math_sincos.cpp measures both. Outside |x| <= kSinCosInlineMaxRad (and for NaN
+// no rotation can tell. tests/math/test_sincos.cpp measures both. Outside |x| <= kSinCosInlineMaxRad (and for NaN
 // and infinities) it is std::sin / std::cos. sin(-0) is +0.
 #include <cmath>
 

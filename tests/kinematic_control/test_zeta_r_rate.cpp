@@ -197,7 +197,7 @@ std::vector<TaskSpec> taskStack(const RobotModel& model, int stack, NullSpaceMod
                                  a ? std::vector<int>{2, 5} : std::vector<int>{6}, F::kLink,
                                  O::kBodyRates, 4));
         break;
-      case TaskType::kPlugin:  // needs a library: tests/test_task_plugin.cpp
+      case TaskType::kPlugin:  // needs a library: tests/app/test_task_plugin.cpp
         break;
       default:
         ADD_FAILURE() << "task type " << taskTypeNames()[k] << " has no case in this test";

@@ -194,7 +194,7 @@ TEST_F(AppRegistries, EveryTaskTypeBuildsFromYaml) {
   std::set<TaskType> seen;
   for (const TaskSpec& t : sc.kinematic_control->tasks)
     seen.insert(t.type);
-  // Every built-in type; a plugin task needs a library (tests/test_task_plugin.cpp).
+  // Every built-in type; a plugin task needs a library (tests/app/test_task_plugin.cpp).
   EXPECT_EQ(seen.size(), app::taskTypeRegistry().entries().size() - 1);
   for (const app::TaskTypeEntry& entry : app::taskTypeRegistry().entries()) {
     if (entry.type == TaskType::kPlugin) continue;

@@ -12,7 +12,7 @@
 - the videos: a GIF with one frame per video frame time, the run's colour drawn, frames that
   change; an MP4 through ffmpeg (or a clear error without it).
 
-    test_replay_files.py AIAUV_SIM SOURCE_DIR       (exit 0 passed, 1 failed, 77 skipped)
+    replay/test_replay_files.py AIAUV_SIM SOURCE_DIR       (exit 0 passed, 1 failed, 77 skipped)
 """
 import base64
 import glob

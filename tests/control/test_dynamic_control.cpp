@@ -171,7 +171,7 @@ controller:
       EXPECT_NE(std::string(e.what()).find(c.part), std::string::npos) << e.what();
     }
   }
-  // The regularised GSTA loads (its law's own tests are in test_velocity_controllers.cpp).
+  // The regularised GSTA loads (its law's own tests are in control/test_velocity_controllers.cpp).
   EXPECT_NO_THROW(loadScenario(dir.write(
       "band.yaml", head + "  type: gsta\n  gains: {beta: 80, epsilon: 1.0e-5, lambda: 0.1, "
                           "gamma1: 1, omega1: 1, alpha_m: 0.005, k1_0: 0.4, sign: band, "

@@ -15,7 +15,7 @@ positions and takes a screenshot at each, and checks against the run file (h5py)
   part ends at the current one; the text shows the time the playback was paused at; a software
   WebGL draws without antialiasing unless aa=1 asks for it.
 
-    test_replay_browser.py AIAUV_SIM SOURCE_DIR
+    replay/test_replay_browser.py AIAUV_SIM SOURCE_DIR
 
 Exit 0 passed, 1 failed, 77 skipped (no chromium, or no h5py, numpy or PIL), with the reason.
 """
@@ -29,7 +29,7 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
 
 try:
     import h5py
