@@ -4,7 +4,7 @@
 // the base components damped by d times the first link's body twist relative to the water
 // (an illustration of a term from another stage, not a law to use). The closed loop must give
 // it those stages without any change outside this file, and the plant must reuse the twists
-// (tests/test_closed_loop_stages.cpp).
+// (tests/sim/test_closed_loop_stages.cpp).
 #include <memory>
 
 #include "aiauv/control/velocity_law_plugin.hpp"
