@@ -18,8 +18,7 @@ namespace {
 
 class SlidingModeIntegrator final : public Integrator {
  public:
-  SlidingModeIntegrator(OdeRhs rhs, int size, const SlidingModeSettings& settings,
-                        ClosedLoop* loop)
+  SlidingModeIntegrator(OdeRhs rhs, int size, const SlidingModeSettings& settings, ClosedLoop* loop)
       : rhs_(std::move(rhs)), set_(settings), n_(size) {
     if (!(set_.step_s > 0.0)) throw std::invalid_argument("the step must be positive");
     if (!(set_.gain_interval_s > 0.0))
@@ -31,6 +30,7 @@ class SlidingModeIntegrator final : public Integrator {
   void reset(double t0, const VecX& x0) override {
     t_ = t0;
     x_ = x0;
+    history_ = 0;  // a restart (event, renormalisation) has no usable history
     if (started_) ++stats_.reinitialisations;
     started_ = true;
   }
@@ -116,8 +116,42 @@ class SlidingModeIntegrator final : public Integrator {
     }
     lawTorque(s0_, x0_, tau0_);
     a0_ = f0_.segment(n_config_, nv_) - g_ * tau0_;
-    // The prediction: explicit Euler; only its configuration, filter states and drift are used.
+    // The prediction: its configuration, filter states and time give zeta_r+, its law value
+    // tau~ = tau(s~, z~) enters through (G(x~) - G) (tau~ - tau+) with the held G. While a
+    // component slides zeta+ = zeta_r+, so an O(h^2) error in zeta_r+ (explicit Euler) would
+    // reach the next step's s and, through the root, make z first order: the configuration
+    // and the filters are extrapolated by Adams-Bashforth (order 3 on equal steps, else 2).
+    // tau~ is kept near tau+ by predicting the velocity linearly from the last step and z by
+    // its value one step back (the trapezoidal rule's alternating mode of z). Without
+    // history (the first step, after a restart) it is explicit Euler.
     xp_ = x0_ + h * f0_;
+    if (history_ >= 1) {
+      const bool equal = history_ >= 2 && std::abs(h - h_previous_) <= 1e-9 * h &&
+                         std::abs(h - h_previous2_) <= 1e-9 * h;
+      auto extrapolate = [&](int begin, int count) {
+        auto d = xp_.segment(begin, count);
+        if (equal) {
+          d += (h / 12.0) *
+               (11.0 * f0_.segment(begin, count) - 16.0 * f_previous_.segment(begin, count) +
+                5.0 * f_previous2_.segment(begin, count));
+        } else {
+          d += (0.5 * h * h / h_previous_) *
+               (f0_.segment(begin, count) - f_previous_.segment(begin, count));
+        }
+      };
+      extrapolate(0, n_config_);
+      extrapolate(n_plant_, law_ - n_plant_);
+      xp_.segment(n_config_, nv_) =
+          x0_.segment(n_config_, nv_) +
+          (h / h_previous_) * (x0_.segment(n_config_, nv_) - x_previous_.segment(n_config_, nv_));
+      xp_.segment(law_, nv_) = x_previous_.segment(law_, nv_);
+    }
+    x_previous_ = x0_;
+    f_previous2_.swap(f_previous_);
+    f_previous_ = f0_;
+    h_previous2_ = h_previous_;
+    h_previous_ = h;
+    ++history_;
     eval(t + h, xp_, fp_);
     sp_ = *control_->slidingVariable();
     lawTorque(sp_, xp_, taup_);
@@ -127,9 +161,9 @@ class SlidingModeIntegrator final : public Integrator {
     s_free_ = x0_.segment(n_config_, nv_) - zeta_r_ + 0.5 * h * (a0_ + ap_);
     z0_ = x0_.segment(law_, nv_);
     k10_ = x0_.segment(law_ + nv_, nv_);
-    const GstaImplicitStep::Result res = gsta_step_->step(
-        h, g_, s_free_, s0_, z0_, k10_, s1_, z1_, k11_, set_.newton_tolerance,
-        set_.max_newton_iterations);
+    const GstaImplicitStep::Result res =
+        gsta_step_->step(h, g_, s_free_, s0_, z0_, k10_, s1_, z1_, k11_, set_.newton_tolerance,
+                         set_.max_newton_iterations);
     stats_.nonlinear_iterations += res.newton_iterations;
     if (!res.converged) ++stats_.nonlinear_convergence_failures;
     // The new state: the smooth states (filters) by the trapezoidal rule, then the rest.
@@ -168,6 +202,10 @@ class SlidingModeIntegrator final : public Integrator {
   DynamicControl* control_ = nullptr;
   int nv_ = 0, n_plant_ = 0, n_config_ = 0, law_ = 0;
   MatX g_;
+  // The last two steps' start (rates, state) for the prediction.
+  VecX f_previous_, f_previous2_, x_previous_;
+  double h_previous_ = 0.0, h_previous2_ = 0.0;
+  long history_ = 0;
   bool have_gain_ = false;
   double gain_time_ = 0.0;
   std::unique_ptr<GstaImplicitStep> gsta_step_;

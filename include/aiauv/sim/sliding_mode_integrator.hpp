@@ -4,10 +4,10 @@
 // rest of the closed loop by the explicit trapezoidal rule, so the sliding motion is integrated
 // instead of the chattering around it (docs/integrators.md).
 //
-// Per step h from (t, x): one right-hand side at x and one at the explicit-Euler prediction
-// give the plant's drift without the law, a = zeta_dot - G tau_law, at both ends and zeta_r at
-// the end (G = d zeta_dot / d tau = M^-1 B A, by finite differences in z every
-// gain_interval_s). The step's s_+ solves the generalised equation (set_valued_step.hpp)
+// Per step h from (t, x): one right-hand side at x and one at a prediction of the step's end
+// (Adams-Bashforth for the configuration and filters, from the last steps) give the plant's
+// drift without the law, a = zeta_dot - G tau_law, at both ends and zeta_r at the end
+// (G = d zeta_dot / d tau = M^-1 B A, by finite differences in z every gain_interval_s). The step's s_+ solves the generalised equation (set_valued_step.hpp)
 //     s_+ = zeta - zeta_r+ + h/2 (a + a~) + h/2 G (tau_law + tau_law,+),
 //     z_+ = z - h/2 k2 psi(s) - h/2 k2 psi(s_+) - h k2 Sgn(s_+) / 2,
 // the trapezoidal rule on everything but sgn, which is implicit Euler (exact while sgn holds
