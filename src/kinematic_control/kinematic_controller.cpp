@@ -50,7 +50,8 @@ KinematicData KinematicController::makeData() const {
                      SrmtpDiagnostics{},
                      VecX::Zero(model_.numVelocities()),
                      {},
-                     {}};
+                     {},
+                     nullptr};
   for (const Task& task : srmtp_->tasks()) {
     data.reference_dot.emplace_back(VecX::Zero(task.dimension()));
     data.reference_rate_dot.emplace_back(VecX::Zero(task.dimension()));
@@ -129,6 +130,7 @@ void KinematicController::evaluateWithKinematics(double t, const PlantState& mea
   out.config = measured.config;  // sized alike: no reallocation
   srmtp_->compute(model_, ws, data.srmtp_workspace, measured.config, out.reference,
                   out.reference_rate, out.zeta_r, &out.error);
+  data.tasks_of = &out;
   const std::vector<VecX>& values = data.srmtp_workspace.lastValues();
   for (size_t i = 0; i < values.size(); ++i)
     out.value[i] = values[i];
@@ -162,6 +164,7 @@ void KinematicController::evaluateWithRateAndKinematics(
   srmtp_->computeWithRate(model_, ws, data.srmtp_workspace, measured.config, measured.zeta,
                           out.reference, out.reference_rate, data.reference_dot,
                           data.reference_rate_dot, out.zeta_r, zeta_r_dot, &out.error);
+  data.tasks_of = &out;
   const std::vector<VecX>& values = data.srmtp_workspace.lastValues();
   for (size_t i = 0; i < values.size(); ++i)
     out.value[i] = values[i];
@@ -208,11 +211,16 @@ KinematicChannels KinematicController::declareSignals(RecordSink& sink) const {
 
 void KinematicController::recordSignals(RecordSink& sink, const KinematicChannels& ch,
                                         const KinematicOutputs& out, KinematicData& data) const {
-  // The explicit SRMTP path at out's configuration, for the diagnostics (its zeta_r equals
-  // out.zeta_r to rounding; the recorded one is the hot path's).
-  updateKinematics(model_, data.ws, out.config);
-  srmtp_->compute(model_, data.ws, data.srmtp_workspace, out.config, out.reference,
-                  out.reference_rate, data.zeta_r_explicit, nullptr, &data.diagnostics);
+  // The explicit SRMTP path at out's configuration, for the diagnostics (the recorded zeta_r
+  // is the hot path's). The tasks' Jacobians and right-hand sides are those of out's own
+  // evaluation if nothing evaluated on data since (a central-difference zeta_r_dot does).
+  if (data.tasks_of == &out) {
+    srmtp_->diagnose(data.srmtp_workspace, data.diagnostics);
+  } else {
+    updateKinematics(model_, data.ws, out.config);
+    srmtp_->compute(model_, data.ws, data.srmtp_workspace, out.config, out.reference,
+                    out.reference_rate, data.zeta_r_explicit, nullptr, &data.diagnostics);
+  }
   for (int i = 0; i < srmtp_->numTasks(); ++i) {
     const KinematicChannels::Task& c = ch.tasks[static_cast<size_t>(i)];
     sink.put(c.value, out.value[i]);

@@ -352,7 +352,7 @@ void Srmtp::compute(const RobotModel& model, const DynamicsWorkspace& ws, SrmtpW
                     std::vector<VecX>* errors_out, SrmtpDiagnostics* diagnostics) const {
   evaluateTasks(work, model, ws, config, desired, desired_rate, false);
   if (diagnostics)
-    computeExplicit(work, zeta_r, *diagnostics);
+    computeExplicit(work, &zeta_r, *diagnostics);
   else
     computeFast(work, zeta_r);
   if (errors_out) {
@@ -777,7 +777,13 @@ void Srmtp::invertTask(SrmtpWorkspace& work, int i, bool rate) const {
   if (rate) inverseRate(work, i, s_min, lambda2, cholesky);
 }
 
-void Srmtp::computeExplicit(const SrmtpWorkspace& work, VecX& zeta_r,
+void Srmtp::diagnose(const SrmtpWorkspace& work, SrmtpDiagnostics& diagnostics) const {
+  if (work.srmtp_id_ != id_)
+    throw std::invalid_argument("SRMTP: the workspace was made for another Srmtp");
+  computeExplicit(work, nullptr, diagnostics);
+}
+
+void Srmtp::computeExplicit(const SrmtpWorkspace& work, VecX* zeta_r,
                             SrmtpDiagnostics& diagnostics) const {
   const int nv = nv_;
   VecX zeta_c = VecX::Zero(nv);
@@ -793,7 +799,7 @@ void Srmtp::computeExplicit(const SrmtpWorkspace& work, VecX& zeta_r,
       double s_min = 0.0, lambda2 = 0.0;
       pinv[i] = dampedPseudoInverse(work.J_[i], settings_.damping_max, settings_.singular_threshold,
                                     &s_min, &lambda2);
-      zeta_c += projector_of_level[L] * (pinv[i] * work.rhs_[i]);
+      if (zeta_r) zeta_c += projector_of_level[L] * (pinv[i] * work.rhs_[i]);
       diagnostics.task_sigma_min[i] = s_min;
       diagnostics.task_damping_squared[i] = lambda2;
     }
@@ -804,7 +810,7 @@ void Srmtp::computeExplicit(const SrmtpWorkspace& work, VecX& zeta_r,
       stacked = std::move(grown);
     }
   }
-  toModelCoordinates(work, zeta_c, zeta_r);
+  if (zeta_r) toModelCoordinates(work, zeta_c, *zeta_r);
 
   Eigen::JacobiSVD<MatX> svd(stacked);
   diagnostics.stacked_sigma_min =

@@ -55,6 +55,9 @@ struct KinematicData {
   VecX zeta_r_explicit;  ///< zeta_r of the explicit SRMTP path (diagnostics; not recorded)
   /// evaluateWithRate: d/dt of each task's reference and of its rate (the feed-forward).
   std::vector<VecX> reference_dot, reference_rate_dot;
+  /// The outputs whose evaluation last filled srmtp_workspace (its tasks at their config), so
+  /// that recordSignals takes the diagnostics from it instead of evaluating the tasks again.
+  const KinematicOutputs* tasks_of = nullptr;
 };
 
 /// Sink channels of the kinematic layer's datasets.
@@ -113,7 +116,9 @@ class KinematicController {
   /// /control/zeta_ref.
   KinematicChannels declareSignals(RecordSink& sink) const;
   /// Records out, with the SRMTP diagnostics at out's configuration (the explicit path, run
-  /// on data: SVDs and P of eq. 16 cost more than zeta_r, so only output samples pay).
+  /// on data: SVDs and P of eq. 16 cost more than zeta_r, so only output samples pay). When
+  /// data's last evaluation was out's (the recorder evaluates the sample's state just before),
+  /// the diagnostics come from its task Jacobians; otherwise the tasks are evaluated again.
   void recordSignals(RecordSink& sink, const KinematicChannels& channels,
                      const KinematicOutputs& out, KinematicData& data) const;
 

@@ -109,6 +109,11 @@ class Srmtp {
                        const std::vector<VecX>& desired_rate_dot, VecX& zeta_r, VecX& zeta_r_dot,
                        std::vector<VecX>* errors_out = nullptr) const;
 
+  /// The diagnostics of the tasks the last compute() or computeWithRate() evaluated into work
+  /// (its Jacobians and right-hand sides): compute()'s with diagnostics, without evaluating the
+  /// tasks again and without zeta_r. work: as compute()'s.
+  void diagnose(const SrmtpWorkspace& work, SrmtpDiagnostics& diagnostics) const;
+
   /// The coordinate change zeta_c = T zeta (identity in model coordinates). Requires kinematics.
   /// Not used by compute (which applies T^-1 = [[J_b]; [0 I]] without T); for tests and tools.
   void coordinateTransform(const RobotModel& model, const DynamicsWorkspace& ws, MatX& T) const;
@@ -149,7 +154,8 @@ class Srmtp {
   /// x = T^-1 x_c through its block structure (x_c itself in model coordinates), T^-1's top
   /// rows from work (evaluateTasks).
   void toModelCoordinates(const SrmtpWorkspace& work, const VecX& x_c, VecX& x) const;
-  void computeExplicit(const SrmtpWorkspace& work, VecX& zeta_r,
+  /// The explicit path on work's tasks: the diagnostics, and zeta_r unless it is null.
+  void computeExplicit(const SrmtpWorkspace& work, VecX* zeta_r,
                        SrmtpDiagnostics& diagnostics) const;
 
   /// Unique per construction and shared by copies: a workspace records the id of the Srmtp it
