@@ -39,7 +39,7 @@ struct OutputConfig {
   double rate_hz = 100.0;
   bool links = true;  ///< record every link's pose
   int chunk_samples = 512;
-  int compression = 4;  ///< deflate level 0-9
+  int compression = 1;  ///< deflate level 0-9 (1: docs/output.md, "Compression")
 };
 
 /// Open-loop actuation as read from the file (schedules are built once the robot is known).
