@@ -56,7 +56,9 @@ std::unique_ptr<Integrator> makeSlidingMode(const IntegratorConfig& c, OdeRhs rh
 std::vector<std::pair<std::string, double>> slidingModeAttributes(const IntegratorConfig& c) {
   return {{"integrator_step_s", c.step_s},
           {"integrator_gain_interval_s", c.sliding_mode.gain_interval_s},
-          {"integrator_newton_tolerance", c.sliding_mode.newton_tolerance}};
+          {"integrator_newton_tolerance", c.sliding_mode.newton_tolerance},
+          {"integrator_reaching_ratio", c.sliding_mode.reaching_ratio},
+          {"integrator_reaching_substeps", static_cast<double>(c.sliding_mode.reaching_substeps)}};
 }
 
 }  // namespace

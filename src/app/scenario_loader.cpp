@@ -70,7 +70,7 @@ const std::vector<std::string> kIntegratorKeys = {
     "method",        "step_s",     "rtol",
     "atol",          "max_step_s", "initial_step_s",
     "max_num_steps", "max_order",  "quaternion_tolerance", "min_mean_step_s",
-    "mean_step_window", "gain_interval_s"};
+    "mean_step_window", "gain_interval_s", "reaching_ratio", "reaching_substeps"};
 const std::vector<std::string> kTimingKeys = {"mode", "rate_hz"};
 const std::vector<std::string> kTimingModes = {"continuous", "sampled"};
 const std::vector<std::string> kOpenLoopKeys = {"interpolation", "thrust_n", "joint_torque_nm",
@@ -292,6 +292,10 @@ IntegratorConfig readIntegrator(const YamlNode& node, double duration_s) {
   if (auto v = node.find("max_order")) c.cvode.max_order = v->asIntInRange(1, 12);
   if (auto v = node.find("gain_interval_s"))
     c.sliding_mode.gain_interval_s = v->asPositiveDoubleAtMost(kMaxDuration_s);
+  if (auto v = node.find("reaching_ratio"))
+    c.sliding_mode.reaching_ratio = v->asNonNegativeDoubleAtMost(1e12);
+  if (auto v = node.find("reaching_substeps"))
+    c.sliding_mode.reaching_substeps = v->asIntInRange(1, 1000);
   if (auto v = node.find("quaternion_tolerance"))
     c.quaternion_tolerance = v->asPositiveDoubleAtMost(kMaxTolerance);
   app::integratorRegistry().at(c.method).configure(node, c);

@@ -153,6 +153,7 @@ void writeOutcome(Hdf5Writer& w, const RunResult& r, const IntegratorStats& st, 
                  static_cast<std::int64_t>(st.nonlinear_convergence_failures));
   w.setAttribute("/", "jacobian_evaluations", static_cast<std::int64_t>(st.jacobian_evaluations));
   w.setAttribute("/", "integrator_resets", static_cast<std::int64_t>(st.reinitialisations));
+  w.setAttribute("/", "reaching_substeps", static_cast<std::int64_t>(st.reaching_substeps));
 }
 
 std::string errnoText(int error) {

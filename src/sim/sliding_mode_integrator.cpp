@@ -23,6 +23,10 @@ class SlidingModeIntegrator final : public Integrator {
     if (!(set_.step_s > 0.0)) throw std::invalid_argument("the step must be positive");
     if (!(set_.gain_interval_s > 0.0))
       throw std::invalid_argument("gain_interval_s must be positive");
+    if (!(set_.reaching_ratio >= 0.0))
+      throw std::invalid_argument("reaching_ratio must be non-negative");
+    if (set_.reaching_substeps < 1)
+      throw std::invalid_argument("reaching_substeps must be at least 1");
     x_ = x0_ = xp_ = f0_ = fp_ = xg_ = fg_ = VecX::Zero(n_);
     if (loop != nullptr) bind(*loop);
   }
@@ -109,6 +113,33 @@ class SlidingModeIntegrator final : public Integrator {
       return;
     }
     s0_ = *control_->slidingVariable();
+    if (!reaching()) {
+      implicitStep(t, h);
+      return;
+    }
+    // Reaching: s is far outside the band and moves faster than h resolves (a moving start:
+    // joints' s at 400 alpha_m reach in ~0.15 s), so the step is taken in equal parts, each
+    // with its own right-hand sides (the first part's at x0 is the one above).
+    const int parts = set_.reaching_substeps;
+    const double part = h / parts;
+    for (int k = 0; k < parts; ++k) {
+      if (k > 0) {
+        x0_ = x_;
+        eval(t + k * part, x0_, f0_);
+        s0_ = *control_->slidingVariable();
+      }
+      implicitStep(t + k * part, part);
+      ++stats_.reaching_substeps;
+    }
+  }
+
+  bool reaching() const {
+    if (!(set_.reaching_ratio > 0.0) || set_.reaching_substeps <= 1) return false;
+    return (s0_.cwiseAbs().array() > set_.reaching_ratio * gsta_->gains().alpha_m.array()).any();
+  }
+
+  /// One step from (t, x0_) whose f0_ and s0_ are evaluated.
+  void implicitStep(double t, double h) {
     if (!have_gain_ || t - gain_time_ >= set_.gain_interval_s || t < gain_time_) {
       formGain(t, x0_, f0_);
       eval(t, x0_, f0_);  // leaves the control system at x0 again

@@ -42,6 +42,7 @@ struct IntegratorStats {
   long nonlinear_convergence_failures = 0;
   long jacobian_evaluations = 0;
   long reinitialisations = 0;
+  long reaching_substeps = 0;  ///< sliding_mode: steps taken in parts while s reaches
   double last_step_s = 0.0;
 };
 
