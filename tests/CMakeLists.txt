@@ -127,6 +127,22 @@ foreach(set paper paper_restoring)
   endforeach()
 endforeach()
 
+# The sliding_mode integrator on the restoring set's GSTA closed loops against RK4 computed in
+# the test (tests/sliding_mode_closed_loop.sh: 4 s from a moving start, task errors within 1e-4).
+foreach(name fig3_gsta fig8_gsta_table3)
+  add_test(NAME sliding_mode_closed_loop_${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sliding_mode_closed_loop.sh $<TARGET_FILE:aiauv-sim> ${name} paper_restoring
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  aiauv_test_timeout(sliding_mode_closed_loop_${name} 600)
+endforeach()
+
+# scripts/envelope_deviation.py on runs inside and outside an envelope of shifted references.
+add_test(NAME envelope_deviation_script
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_deviation.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(envelope_deviation_script PROPERTIES SKIP_RETURN_CODE 77)
+aiauv_test_timeout(envelope_deviation_script 300)
+
 # Every scenario of scenarios/vms/ (docs/vms.md): its run matches tests/data/vms_short/NAME.h5
 # and its tasks converge (tests/vms_regression.sh). Tests are named vms_regression_NAME.
 file(GLOB AIAUV_VMS_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/vms/*.yaml)

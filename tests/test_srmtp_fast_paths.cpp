@@ -389,6 +389,40 @@ TEST_F(SrmtpFastPath, ClosedFormJacobiansEqualTheModelJacobianTimesTInverse) {
 // Full-rank stacks (Gram projections), near-singular ones (conditioned beyond the Gram's limit:
 // the QR projects, full rank) and rank-deficient ones (the QR finds the rank), in both modes and
 // both coordinates: the fast path equals the explicit one.
+// The recorder's diagnostics from the last hot-path evaluation's tasks (diagnose) are the
+// explicit path's, bit for bit, in model and in centre-link coordinates; a workspace of
+// another Srmtp is refused.
+TEST_F(SrmtpFastPath, DiagnoseAfterTheHotPathEqualsTheExplicitPathsDiagnostics) {
+  using F = PositionErrorFrame;
+  using O = OrientationJacobian;
+  const std::vector<TaskSpec> specs = {
+      taskSpec("pose_link", TaskType::kLinkPose, kCentre, {}, F::kLink, O::kBodyRates, 1),
+      taskSpec("front", TaskType::kLinkOrientation, kFront, {1, 2}, F::kLink, O::kBodyRates, 2),
+      jointTask({1, 6}, 2)};
+  const NullSpaceMode mode = NullSpaceMode::kPerLevel;  // two tasks share priority 2
+  for (int link : {-1, kCentre}) {
+    const Srmtp srmtp = make(specs, mode, link);
+    SrmtpWorkspace work(srmtp);
+    for (int trial = 0; trial < 3; ++trial) {
+      const Configuration c = randomConfiguration(model_, rng_, 1.0);
+      const std::vector<VecX> d = desiredNear(specs, c);
+      updateKinematics(model_, ws_, c);
+      VecX zeta_r;
+      SrmtpDiagnostics expected, got;
+      srmtp.compute(model_, ws_, work, c, d, {}, zeta_r, nullptr, &expected);
+      srmtp.compute(model_, ws_, work, c, d, {}, zeta_r);  // the hot path
+      srmtp.diagnose(work, got);
+      EXPECT_EQ(got.task_sigma_min, expected.task_sigma_min);
+      EXPECT_EQ(got.task_damping_squared, expected.task_damping_squared);
+      EXPECT_EQ(got.stacked_sigma_min, expected.stacked_sigma_min);
+      EXPECT_EQ(got.p_min_eigenvalue, expected.p_min_eigenvalue);
+    }
+    const Srmtp other = make(specs, mode, link);
+    SrmtpDiagnostics diag;
+    EXPECT_THROW(other.diagnose(work, diag), std::invalid_argument);
+  }
+}
+
 TEST_F(SrmtpFastPath, EqualsTheExplicitPathFromFullRankToRankDeficientStacks) {
   using F = PositionErrorFrame;
   using O = OrientationJacobian;
