@@ -11,14 +11,13 @@
 # back_orientation (priority 2, eq. 34) and their set-point schedule and reference filters
 # in configs/tasks/paper_three_tasks.yaml; the last set-point change is at 110 s, the run
 # ends 50 s later so that its final state shows whether the tasks are fulfilled.
-# Fast variant: fixed-step RK4 at h = 5e-4 s (5x fewer steps than the paper's 1e-4 s), not
-# CVODE. The GSTA's |s|^(1/2) sgn(s) and sgn(s) terms are not smooth at s = 0 and s sits there
-# once sliding, so CVODE's error test and Newton iteration fail (its step collapses at once: "CVODE stalled").
-# The regularised laws (controller.gains.sign: band or smooth) run under CVODE BDF but were
-# measured either slower than this or further than 1e-4 from the reference, and a sampled GSTA
-# needs >= 2 kHz (docs/performance.md, "The GSTA in fast mode"). At 5e-4 s the task errors stay
-# within about 1e-4 of the 1e-4 s run; the thrusts' small chattering (~0.05 N) differs
-# (docs/paper-reproduction.md, "Fast variants").
+# Fast variant: the sliding_mode integrator (docs/integrators.md) at h = 5e-3 s with G formed
+# every 0.05 s, the exact law unchanged: its sgn(s) and |s|^(1/2) sgn(s) terms are stepped
+# implicitly, so s slides at 0 exactly instead of chattering (RK4 needs 5e-4 s, and CVODE's
+# error test fails at s = 0). Steps that start with some |s_i| above 3 alpha_m (reaching) are
+# taken in 10 parts. Within 1e-4 of the RK4 1e-4 s run in the task errors over 160 s by the
+# criterion of docs/performance.md ("The GSTA in fast mode"); the thrusts' small chattering
+# differs (docs/paper-reproduction.md, "Fast variants").
 name: fig8_gsta_table3_fast
 robot: {file: robots/eelume_table3.yaml, name: eelume_table3_cb6cm, restoring: {cb_above_cg_m: 0.06}}
 controller_robot: robots/eelume_table1.yaml
@@ -28,5 +27,5 @@ kinematic_control: tasks/paper_three_tasks.yaml
 # its own (Table 1) kinematics, so it sees the centre link at x = 1.41 m (really 1.13 m on the
 # shorter Table 3 robot) and the recorded /tasks/* values are the controller's.
 duration_s: 160
-integrator: {method: rk4, step_s: 5.0e-4}
+integrator: {method: sliding_mode, step_s: 5.0e-3, gain_interval_s: 0.05}
 output: {path: results/paper_restoring/fig8_gsta_table3_fast.h5, rate_hz: 20}
