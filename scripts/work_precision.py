@@ -6,7 +6,9 @@
 For every scenario NAME of scenarios/paper/ (the RK4 reference files, not the _fast variants):
 one reference run with RK4 at --ref-step (default 1e-5 s, ten times finer than the paper's
 step), then one run per integrator setting -- RK4 at each --rk4-steps, CVODE BDF at each
---rtols (atol = rtol * --atol-ratio), and each --config LABEL=ARGS (extra `aiauv-sim run`
+--rtols (atol = rtol * --atol-ratio), sliding_mode at each --sm-steps (G every
+--sm-gain-interval s; only the GSTA scenarios, the others run it as Heun's method), and each
+--config LABEL=ARGS (extra `aiauv-sim run`
 arguments, e.g. a controller option) -- and for each its CPU time (the run's own
 `cpu_time_s` attribute: integration and output, not process start-up; the wall time is in the
 table too) against its deviation:
@@ -53,6 +55,10 @@ def settings(a):
         out.append((f"bdf rtol={r:g}", ["--set", "integrator.method=cvode_bdf",
                                         "--set", f"integrator.rtol={r:g}",
                                         "--set", f"integrator.atol={r * a.atol_ratio:g}"]))
+    for h in floats(a.sm_steps):
+        out.append((f"sm h={h:g}", ["--set", "integrator.method=sliding_mode",
+                                    "--set", f"integrator.step_s={h:g}",
+                                    "--set", f"integrator.gain_interval_s={a.sm_gain_interval:g}"]))
     for c in a.config:
         label, _, args = c.partition("=")
         if not label or not args:
@@ -116,6 +122,9 @@ def main():
     p.add_argument("--rk4-steps", default="1e-4,2e-4,5e-4,1e-3")
     p.add_argument("--rtols", default="1e-4,1e-5,1e-6,1e-7,1e-8")
     p.add_argument("--atol-ratio", type=float, default=1e-2)
+    p.add_argument("--sm-steps", default="2.5e-3,5e-3,1e-2",
+                   help="sliding_mode steps [s] (GSTA scenarios only; empty: none)")
+    p.add_argument("--sm-gain-interval", type=float, default=0.05)
     p.add_argument("--config", action="append", default=[],
                    help="LABEL=ARGS: one more setting, ARGS passed to aiauv-sim run (repeatable)")
     p.add_argument("--jobs", type=int, default=1)
@@ -129,7 +138,8 @@ def main():
     runs_dir = os.path.join(a.out, "runs")
     os.makedirs(runs_dir, exist_ok=True)
     todo = [(n, label, args, os.path.join(runs_dir, f"{n}__{file_label(label)}.h5"))
-            for n in names for label, args in settings(a)]
+            for n in names for label, args in settings(a)
+            if "gsta" in n or not label.startswith("sm ")]
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         for f in [pool.submit(run, a, *t) for t in todo]:
             f.result()
@@ -177,13 +187,13 @@ def main():
     rws = (len(names) + cols - 1) // cols
     fig, axes = plt.subplots(rws, cols, figsize=(3.2 * cols, 2.8 * rws), squeeze=False)
     for ax, n in zip(axes.flat, names):
-        for family, marker in (("rk4", "o-"), ("bdf", "s-")):
+        for family, marker in (("rk4", "o-"), ("bdf", "s-"), ("sm", "^-")):
             pts = [r for r in rows if r["scenario"] == n and r["setting"].startswith(family)]
             if pts:
                 ax.loglog([r["cpu_time_s"] for r in pts], [max(r["deviation"], 1e-16) for r in pts],
                           marker, label=family, ms=4)
         for r in rows:
-            if r["scenario"] == n and not r["setting"].startswith(("rk4", "bdf")):
+            if r["scenario"] == n and not r["setting"].startswith(("rk4", "bdf", "sm")):
                 ax.loglog([r["cpu_time_s"]], [max(r["deviation"], 1e-16)], "D", ms=6, label=r["setting"])
         for r in rows:
             if r["scenario"] == n and r["status"] != "completed":
