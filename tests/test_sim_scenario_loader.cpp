@@ -129,7 +129,9 @@ TEST_F(SimScenarioLoader, MinimalScenarioGetsTheDocumentedDefaults) {
   EXPECT_EQ(sc.output.rate_hz, 100.0);
   EXPECT_TRUE(sc.output.links);
   EXPECT_EQ(sc.output.chunk_samples, 512);
-  EXPECT_EQ(sc.output.compression, 4);
+  EXPECT_EQ(sc.output.compression, 1);
+  EXPECT_EQ(sc.integrator.sliding_mode.reaching_ratio, 3.0);
+  EXPECT_EQ(sc.integrator.sliding_mode.reaching_substeps, 10);
 }
 
 TEST_F(SimScenarioLoader, ZetaRDotMethodIsReadAndAMisspeltOneIsNamed) {
