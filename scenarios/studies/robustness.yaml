@@ -13,15 +13,16 @@ set: {duration_s: 60, output.rate_hz: 10}
 seed: 2026
 samples: 100
 axes:
-  # Each controller with the integrator of its fast paper scenario: the adaptive GSTA is too
-  # stiff for BDF at these tolerances and runs on RK4 (docs/paper-reproduction.md).
+  # Each controller with the integrator of its fast paper scenario: the adaptive GSTA's exact
+  # law stops CVODE and runs on sliding_mode (docs/integrators.md; on the first 3 samples within
+  # 2.0e-5 in the task errors of RK4 at 5e-4 s, 6.8x faster: docs/performance.md).
   - zip:
       - key: controller
         values: [controllers/smc.yaml, controllers/gsta.yaml, controllers/pid.yaml, controllers/fl.yaml]
       - key: integrator
         values:
           - {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
-          - {method: rk4, step_s: 5.0e-4}
+          - {method: sliding_mode, step_s: 5.0e-3, gain_interval_s: 0.05}
           - {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
           - {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
   - {key: 'links[*].length_m', target: plant, relative: true, uniform: [-0.2, 0.2]}
