@@ -169,6 +169,7 @@ void writeOutcome(Hdf5Writer& w, const RunResult& r, const IntegratorStats& st, 
   w.setAttribute("/", attr(A::kJacobianEvaluations),
                  static_cast<std::int64_t>(st.jacobian_evaluations));
   w.setAttribute("/", attr(A::kIntegratorResets), static_cast<std::int64_t>(st.reinitialisations));
+  w.setAttribute("/", attr(A::kReachingSubsteps), static_cast<std::int64_t>(st.reaching_substeps));
 }
 
 std::string errnoText(int error) {

@@ -105,6 +105,13 @@ SectionSchema<IntegratorConfig> makeIntegrator() {
            positive(kMaxDuration_s),
            "`sliding_mode`: how often G = M⁻¹ B A (the law's authority over s) is formed again, "
            "by 6 + n extra right-hand sides. Ignored by the others");
+  s.number("reaching_ratio", at(&C::sliding_mode, &SlidingModeSettings::reaching_ratio), "",
+           nonNegative(1e12),
+           "`sliding_mode`: a step that starts with some |sᵢ| above this many αₘ,ᵢ (the "
+           "adaptation's dead band) is taken in `reaching_substeps` equal parts "
+           "(docs/integrators.md, \"Reaching\"); 0 never divides. Ignored by the others");
+  s.integer("reaching_substeps", at(&C::sliding_mode, &SlidingModeSettings::reaching_substeps),
+            inRange(1, 1000), "`sliding_mode`: the parts of such a step (1 never divides)");
   s.finally([](const YamlNode& node, C& c, const ReadContext&) {
     integratorRegistry().at(c.method).configure(node, c);
   });
@@ -196,7 +203,7 @@ SectionSchema<OutputConfig> makeOutput() {
   s.boolean("links", at(&C::links), "record every link's pose (`/links/*`, the largest datasets)");
   s.integer("chunk_samples", at(&C::chunk_samples), inRange(1, 1 << 20),
             "samples per HDF5 chunk of each time series");
-  s.integer("compression", at(&C::compression), inRange(0, 9), "deflate level");
+  s.integer("compression", at(&C::compression), inRange(0, 9), "deflate level (why 1: docs/output.md, \"Storage and reproducibility\")");
   return s;
 }
 

@@ -246,6 +246,8 @@ enum class OutputAttribute {
   kIntegratorMeanStepWindow,
   kIntegratorGainInterval,
   kIntegratorNewtonTolerance,
+  kIntegratorReachingRatio,
+  kIntegratorReachingSubsteps,
   kIntegratorSteps,
   kRhsEvaluations,
   kErrorTestFailures,
@@ -253,6 +255,7 @@ enum class OutputAttribute {
   kNonlinearConvergenceFailures,
   kJacobianEvaluations,
   kIntegratorResets,
+  kReachingSubsteps,
   kCount
 };
 
@@ -573,6 +576,10 @@ inline constexpr OutputAttributeSpec kAttributes[] = {
    S::kIntegrator, "sliding_mode: the gain interval"},
   {A::kIntegratorNewtonTolerance, O::kRoot, "integrator_newton_tolerance", V::kFloat,
    S::kIntegrator, "sliding_mode: the Newton tolerance"},
+  {A::kIntegratorReachingRatio, O::kRoot, "integrator_reaching_ratio", V::kFloat,
+   S::kIntegrator, "sliding_mode: the reaching ratio"},
+  {A::kIntegratorReachingSubsteps, O::kRoot, "integrator_reaching_substeps", V::kFloat,
+   S::kIntegrator, "sliding_mode: the parts of a reaching step (a whole number)"},
   {A::kIntegratorSteps, O::kRoot, "integrator_steps", V::kInteger, S::kIntegrator,
    "steps taken over the whole run"},
   {A::kRhsEvaluations, O::kRoot, "rhs_evaluations", V::kInteger, S::kIntegrator,
@@ -587,6 +594,8 @@ inline constexpr OutputAttributeSpec kAttributes[] = {
    "CVODE BDF Jacobian evaluations"},
   {A::kIntegratorResets, O::kRoot, "integrator_resets", V::kInteger, S::kIntegrator,
    "restarts of the integrator after its start"},
+  {A::kReachingSubsteps, O::kRoot, "reaching_substeps", V::kInteger, S::kIntegrator,
+   "sliding_mode: steps taken in parts while s reached its dead band"},
 };
 // clang-format on
 
