@@ -277,11 +277,25 @@ Json jsonSchema(const SectionInfo& section) {
   return s;
 }
 
+namespace {
+
+/// A table cell's text: a `|` in it (|sᵢ|) would end the cell.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string markdownTable(const SectionInfo& section) {
   std::string out = "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n";
   for (const FieldInfo& f : section.fields)
-    out += "| `" + f.key + "` | " + typeText(f) + " | " + f.unit + " | " +
-           (f.required ? "**required**" : f.default_text) + " | " + f.doc + " |\n";
+    out += "| `" + f.key + "` | " + cell(typeText(f)) + " | " + cell(f.unit) + " | " +
+           cell(f.required ? "**required**" : f.default_text) + " | " + cell(f.doc) + " |\n";
   return out;
 }
 

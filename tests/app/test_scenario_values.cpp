@@ -62,6 +62,8 @@ std::string describe(const Scenario& sc) {
     << "integrator.max_order: " << i.cvode.max_order << "\n"
     << "integrator.sliding_mode.step_s: " << number(i.sliding_mode.step_s) << "\n"
     << "integrator.gain_interval_s: " << number(i.sliding_mode.gain_interval_s) << "\n"
+    << "integrator.reaching_ratio: " << number(i.sliding_mode.reaching_ratio) << "\n"
+    << "integrator.reaching_substeps: " << i.sliding_mode.reaching_substeps << "\n"
     << "integrator.quaternion_tolerance: " << number(i.quaternion_tolerance) << "\n";
   o << "control_timing.sampled: " << sc.control_timing.sampled << "\n"
     << "control_timing.rate_hz: " << number(sc.control_timing.rate_hz) << "\n";

@@ -38,7 +38,9 @@ TEST(CliSchema, PrintsASectionsTable) {
   const CliResult r = runCli({"schema", "scenario", "--markdown", "output"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.rfind("| key | type | unit | default | meaning |\n", 0), 0u) << r.output;
-  EXPECT_TRUE(contains(r.output, "| `compression` | integer in [0, 9] |  | 1 | deflate level (why 1: docs/output.md, \"Storage and reproducibility\") |"))
+  EXPECT_TRUE(contains(r.output,
+                       "| `compression` | integer in [0, 9] |  | 1 | deflate level (why 1: "
+                       "docs/output.md, \"Storage and reproducibility\") |"))
       << r.output;
 }
 
