@@ -14,37 +14,15 @@
 #include "aiauv/control/dynamic_control.hpp"
 #include "aiauv/sim/closed_loop.hpp"
 #include "app/controller_registry.hpp"
+#include "support/closed_loop_support.hpp"
 #include "support/sim_support.hpp"
 
 namespace aiauv {
 namespace {
 
-Scenario paperScenario(const std::string& name, const std::string& set = "paper") {
-  return loadScenario(test::sourcePath("scenarios/" + set + "/" + name + ".yaml"));
-}
-
-std::unique_ptr<ControlSystem> makeControl(const Scenario& sc, const RobotModel& plant,
-                                           const RobotModel& controller_model) {
-  return app::controllerRegistry().at(sc.controller_name).make(sc, plant, controller_model);
-}
-
-/// Random states around the scenario's initial one: moved configuration, velocities and
-/// control states (filter states and law states perturbed alike).
-std::vector<std::pair<double, VecX>> randomStates(const ClosedLoop& loop, const Scenario& sc,
-                                                  int count) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  const VecX x0 = loop.initialState(0.0, sc.initial_state);
-  std::vector<std::pair<double, VecX>> out;
-  for (int k = 0; k < count; ++k) {
-    VecX x = x0;
-    for (int i = 0; i < x.size(); ++i)
-      x[i] += 0.3 * U(rng);
-    x.segment<4>(3).normalize();
-    out.emplace_back(20.0 * (U(rng) + 1.0), x);
-  }
-  return out;
-}
+using test::makeControl;
+using test::paperScenario;
+using test::randomStates;
 
 /// With the loan the right-hand sides are the same to the bit.
 void expectSameRhsWithAndWithoutLoan(Scenario sc) {
@@ -56,7 +34,7 @@ void expectSameRhsWithAndWithoutLoan(Scenario sc) {
   ClosedLoop shared(plant, *shared_control, sc.plant_options), own(plant, *own_control, off);
   ASSERT_TRUE(shared.sharesWorkspace());
   ASSERT_FALSE(own.sharesWorkspace());
-  for (const auto& [t, x] : randomStates(shared, sc, 8)) {
+  for (const auto& [t, x] : randomStates(shared, sc, 8, 7)) {
     VecX a(x.size()), b(x.size());
     shared.rhs(t, x, a);
     own.rhs(t, x, b);
@@ -184,7 +162,7 @@ TEST(ClosedLoopSharing, StagesOfAnotherStateAreNotReused) {
   off.share_controller_workspace = false;
   ClosedLoop shared(plant, a, sc.plant_options), own(plant, b, off);
   ASSERT_TRUE(shared.sharesWorkspace());
-  for (const auto& [t, x] : randomStates(shared, sc, 4)) {
+  for (const auto& [t, x] : randomStates(shared, sc, 4, 7)) {
     VecX xa(x.size()), xb(x.size());
     shared.rhs(t, x, xa);
     own.rhs(t, x, xb);

@@ -18,10 +18,15 @@
 #include "aiauv/dynamics/mass_matrix.hpp"
 #include "aiauv/sim/closed_loop.hpp"
 #include "app/controller_registry.hpp"
+#include "support/closed_loop_support.hpp"
 #include "support/sim_support.hpp"
 
 namespace aiauv {
 namespace {
+
+using test::makeControl;
+using test::paperScenario;
+using test::randomStates;
 
 constexpr Stage kAll[] = {Stage::kKinematics,   Stage::kVelocities, Stage::kRestoringWrenches,
                           Stage::kBiasWrenches, Stage::kMassMatrix, Stage::kActuationMatrix};
@@ -45,31 +50,6 @@ Counts rhsCounts(ClosedLoop& loop, double t, const VecX& x, VecX& x_dot) {
   return d;
 }
 
-std::unique_ptr<ControlSystem> makeControl(const Scenario& sc, const RobotModel& plant,
-                                           const RobotModel& controller_model) {
-  return app::controllerRegistry().at(sc.controller_name).make(sc, plant, controller_model);
-}
-
-std::vector<std::pair<double, VecX>> randomStates(const ClosedLoop& loop, const Scenario& sc,
-                                                  int count) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  const VecX x0 = loop.initialState(0.0, sc.initial_state);
-  std::vector<std::pair<double, VecX>> out;
-  for (int k = 0; k < count; ++k) {
-    VecX x = x0;
-    for (int i = 0; i < x.size(); ++i)
-      x[i] += 0.3 * U(rng);
-    x.segment<4>(3).normalize();
-    out.emplace_back(20.0 * (U(rng) + 1.0), x);
-  }
-  return out;
-}
-
-Scenario paperScenario(const std::string& name) {
-  return loadScenario(test::sourcePath("scenarios/paper/" + name + ".yaml"));
-}
-
 TEST(ClosedLoopStages, EachStageIsComputedAtMostOncePerRightHandSide) {
   for (const char* name : {"fig2_smc", "fig3_gsta", "fig4_pid", "fig5_fl_alloc", "fig6_fl_ideal"}) {
     const Scenario sc = paperScenario(name);
@@ -78,7 +58,7 @@ TEST(ClosedLoopStages, EachStageIsComputedAtMostOncePerRightHandSide) {
     ClosedLoop loop(plant, *control, sc.plant_options);
     ASSERT_TRUE(loop.sharesWorkspace()) << name;
     const bool ideal = sc.dynamic_control.ideal_actuation;
-    for (const auto& [t, x] : randomStates(loop, sc, 4)) {
+    for (const auto& [t, x] : randomStates(loop, sc, 4, 5)) {
       VecX x_dot(x.size());
       const Counts d = rhsCounts(loop, t, x, x_dot);
       EXPECT_EQ(d[0], 1u) << name;  // kinematics
@@ -99,7 +79,7 @@ TEST(ClosedLoopStages, TheSameStateComputesNothingAgainAndAChangedOneItsStages) 
   ClosedLoopOptions off = sc.plant_options;
   off.share_controller_workspace = false;
   ClosedLoop shared(plant, *shared_control, sc.plant_options), own(plant, *own_control, off);
-  for (const auto& [t, x] : randomStates(shared, sc, 3)) {
+  for (const auto& [t, x] : randomStates(shared, sc, 3, 5)) {
     VecX a(x.size()), b(x.size()), expected(x.size());
     own.rhs(t, x, expected);
     rhsCounts(shared, t, x, a);
@@ -156,7 +136,7 @@ TEST(ClosedLoopStages, ALawReadingMoreStagesGetsThemAndThePlantReusesTheTwists) 
   off.share_controller_workspace = false;
   ClosedLoop shared(plant, *shared_control, sc.plant_options), own(plant, *own_control, off);
   ASSERT_TRUE(shared.sharesWorkspace());
-  for (const auto& [t, x] : randomStates(shared, sc, 6)) {
+  for (const auto& [t, x] : randomStates(shared, sc, 6, 5)) {
     VecX a(x.size()), b(x.size());
     // M_hat for the law; the twists the law asked for are the plant's (computed once).
     EXPECT_EQ(rhsCounts(shared, t, x, a), (Counts{1, 1, 1, 1, 1, 1}));
