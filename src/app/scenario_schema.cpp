@@ -212,13 +212,13 @@ SectionSchema<DivergenceLimits> makeDivergenceGuard() {
   SectionSchema<C> s("divergence_guard");
   s.boolean("enabled", at(&C::enabled), "false switches every check off");
   s.number("max_linear_speed_m_s", at(&C::max_linear_speed_m_s), "m/s", positive(),
-           "each of \\|u\\|, \\|v\\|, \\|w\\| (ζ of the base link)")
+           "each of |u|, |v|, |w| (ζ of the base link)")
       .acceptsNone();
   s.angularRate("max_angular_speed_rad_s", at(&C::max_angular_speed_rad_s), positive(),
-                "each of \\|p\\|, \\|q\\|, \\|r\\|")
+                "each of |p|, |q|, |r|")
       .acceptsNone();
   s.angularRate("max_joint_rate_rad_s", at(&C::max_joint_rate_rad_s), positive(),
-                "each joint rate \\|q̇_i\\|")
+                "each joint rate |q̇_i|")
       .acceptsNone();
   s.number("max_distance_m", at(&C::max_distance_m), "m", positive(),
            "the base origin's distance from its initial position")

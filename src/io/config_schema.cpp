@@ -1,17 +1,17 @@
-#include "app/config_schema.hpp"
+#include "io/config_schema.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-namespace aiauv::app {
+namespace aiauv::io {
 
 namespace {
 
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 /// The sign rule of a number read in a degree form (the accessors check only its bound).
-void checkSign(const io::YamlNode& node, const Range& r, double value) {
+void checkSign(const YamlNode& node, const Range& r, double value) {
   const std::string got = node.isMap() ? "" : ", got " + node.asString();
   if (r.rule == Range::Rule::kPositive && !(value > 0.0)) node.fail("must be positive" + got);
   if (r.rule == Range::Rule::kNonNegative && value < 0.0) node.fail("must not be negative" + got);
@@ -19,12 +19,12 @@ void checkSign(const io::YamlNode& node, const Range& r, double value) {
 
 }  // namespace
 
-double readNumber(const io::YamlNode& node, const FieldInfo& info) {
+double readNumber(const YamlNode& node, const FieldInfo& info) {
   if (info.accepts_none && node.isPlainScalar() && node.asString() == "none") return kUnbounded;
   const Range& r = info.range;
   if (info.type == FieldType::kAngle) {
     const double value =
-        node.asAngle(info.what, std::isfinite(r.max) ? r.max : io::YamlNode::kMaxAngle_rad);
+        node.asAngle(info.what, std::isfinite(r.max) ? r.max : YamlNode::kMaxAngle_rad);
     checkSign(node, r, value);
     return value;
   }
@@ -45,6 +45,8 @@ double readNumber(const io::YamlNode& node, const FieldInfo& info) {
       return node.asPlausibleDouble(r.max);
     case Range::Rule::kInRange:
       return node.asDoubleInRange(r.min, r.max);
+    case Range::Rule::kWithin:
+      return node.asPositiveDoubleWithin(r.min, r.max);
     case Range::Rule::kAtLeast:
       break;
   }
@@ -53,20 +55,22 @@ double readNumber(const io::YamlNode& node, const FieldInfo& info) {
   return value;
 }
 
-int readInteger(const io::YamlNode& node, const FieldInfo& info) {
+int readInteger(const YamlNode& node, const FieldInfo& info) {
   const Range& r = info.range;
   switch (r.rule) {
     case Range::Rule::kInRange:
       return node.asIntInRange(static_cast<int>(r.min), static_cast<int>(r.max));
     case Range::Rule::kAtLeast:
       return node.asIntAtLeast(static_cast<int>(r.min));
+    case Range::Rule::kWithin:
+      return node.asIntWithin(static_cast<int>(r.min), static_cast<int>(r.max));
     default:
       return node.asInt();
   }
 }
 
 std::string docNumber(double x) {
-  if (x == io::YamlNode::kMaxAngle_rad) return "2π";
+  if (x == YamlNode::kMaxAngle_rad) return "2π";
   if (std::isinf(x)) return x > 0 ? "∞" : "−∞";
   char buf[40];
   if (x == std::floor(x) && std::abs(x) < 1e5) {
@@ -100,8 +104,9 @@ std::string rangeText(const Range& r) {
     case Range::Rule::kNonNegative:
       return bounded ? "[0, " + docNumber(r.max) + "]" : "≥ 0";
     case Range::Rule::kPlausible:
-      return "\\|x\\| ≤ " + docNumber(r.max);
+      return "|x| ≤ " + docNumber(r.max);
     case Range::Rule::kInRange:
+    case Range::Rule::kWithin:
       return "[" + docNumber(r.min) + ", " + docNumber(r.max) + "]";
     case Range::Rule::kAtLeast:
       return "≥ " + docNumber(r.min);
@@ -136,6 +141,14 @@ std::string typeText(const FieldInfo& f) {
       return choiceText(f.choices);
     case FieldType::kStructure:
       return "map";
+    case FieldType::kVector:
+      return std::to_string(f.size) + " numbers, each " + rangeText(f.range);
+    case FieldType::kMatrix:
+      return std::to_string(f.size) + "×" + std::to_string(f.size) + " matrix, entries " +
+             rangeText(f.range);
+    case FieldType::kAngleList:
+      return std::to_string(f.size) + " angles (" + listText(f.element_names) + "), each " +
+             "|angle| ≤ " + docNumber(f.range.max) + ", or `{deg: [...]}`";
     case FieldType::kInteger:
       number = "integer";
       break;
@@ -172,6 +185,7 @@ Json numberSchema(const Range& r, bool integer, double scale = 1.0) {
     case Range::Rule::kPlausible:
     case Range::Rule::kInRange:
     case Range::Rule::kAtLeast:
+    case Range::Rule::kWithin:
       s.set("minimum", r.min * scale);
       break;
   }
@@ -193,6 +207,15 @@ Json anyOf(std::vector<Json> options) {
   for (Json& o : options)
     list.push(std::move(o));
   return Json::object().set("anyOf", std::move(list));
+}
+
+/// A list of exactly n items of one schema.
+Json fixedList(const Json& item, int n) {
+  return Json::object()
+      .set("type", "array")
+      .set("items", item)
+      .set("minItems", n)
+      .set("maxItems", n);
 }
 
 Json noneWord() {
@@ -252,10 +275,30 @@ Json jsonSchema(const FieldInfo& f) {
       s = anyOf({n, Json::object().set("type", "array").set("items", n)});
       break;
     }
+    case FieldType::kVector:
+      s = fixedList(numberSchema(f.range, false), f.size);
+      break;
+    case FieldType::kMatrix:
+      s = fixedList(fixedList(numberSchema(f.range, false), f.size), f.size);
+      break;
+    case FieldType::kAngleList: {
+      const Json angle = numberSchema(f.range, false);
+      const Json element = anyOf({angle, degreeForm("deg", f.range)});
+      s = anyOf({fixedList(element, f.size),
+                 Json::object()
+                     .set("type", "object")
+                     .set("properties", Json::object().set(
+                                            "deg", fixedList(numberSchema(f.range, false,
+                                                                          kDegPerRad),
+                                                             f.size)))
+                     .set("required", Json::strings({"deg"}))
+                     .set("additionalProperties", false)});
+      break;
+    }
     case FieldType::kStructure:
-      s = f.json ? *f.json : Json::object();
       break;
   }
+  if (f.json) s = *f.json;
   if (!s.isObject()) s = Json::object();
   std::string description = plainText(f.doc);
   if (!f.unit.empty()) description += " [" + f.unit + "]";
@@ -299,4 +342,4 @@ std::string markdownTable(const SectionInfo& section) {
   return out;
 }
 
-}  // namespace aiauv::app
+}  // namespace aiauv::io

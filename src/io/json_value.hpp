@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace aiauv::app {
+namespace aiauv::io {
 
 class Json {
  public:
@@ -45,4 +45,4 @@ class Json {
   std::vector<std::pair<std::string, Json>> members_;  ///< object members or array elements
 };
 
-}  // namespace aiauv::app
+}  // namespace aiauv::io

@@ -1,4 +1,4 @@
-#include "app/json_value.hpp"
+#include "io/json_value.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-namespace aiauv::app {
+namespace aiauv::io {
 
 Json::Json(bool value) : kind_(Kind::kBool), bool_(value) {}
 Json::Json(double value) : kind_(Kind::kNumber), number_(value) {
@@ -153,4 +153,4 @@ std::string Json::dump() const {
   return out + "\n";
 }
 
-}  // namespace aiauv::app
+}  // namespace aiauv::io
