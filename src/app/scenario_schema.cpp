@@ -7,6 +7,7 @@
 #include "app/integrator_registry.hpp"
 #include "app/task_type_registry.hpp"
 #include "app/yaml_values.hpp"
+#include "io/robot_schema.hpp"
 
 namespace aiauv::app {
 
@@ -295,8 +296,22 @@ SectionSchema<KinematicControlConfig> makeKinematicControl() {
   return s;
 }
 
+/// A robot file, a robot description inline, or a variant of a robot file (its `name` and
+/// `restoring` replaced: io::applyRobotVariant).
 Json robotReference() {
-  return pathOr(object());
+  Json variant = object()
+                     .set("properties",
+                          Json::object()
+                              .set("file", Json::object().set("type", "string").set("minLength", 1))
+                              .set("name", jsonSchema(io::robotTopLevelSchema().info().fields[0]))
+                              .set("restoring", jsonSchema(io::restoringSchema().info())))
+                     .set("required", Json::strings({"file"}))
+                     .set("additionalProperties", false);
+  Json options = Json::array();
+  options.push(Json::object().set("type", "string").set("minLength", 1));
+  options.push(io::robotDescriptionJsonSchema());
+  options.push(std::move(variant));
+  return Json::object().set("anyOf", std::move(options));
 }
 
 SectionSchema<Scenario> makeTopLevel() {

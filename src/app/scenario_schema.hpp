@@ -1,8 +1,8 @@
 #pragma once
 // The declared keys of a scenario file (docs/scenario.md): its top level and every section of
 // plain settings, each key once (app/config_schema.hpp), read by the scenario loader and
-// printed by `aiauv-sim schema scenario`. The plausibility bounds of docs/scenario.md,
-// "Plausibility ranges", are here too.
+// printed by `aiauv-sim schema scenario`. The plausibility bounds of the keys the loader reads
+// by their own structure (docs/scenario.md, "Plausibility ranges") are here too.
 #include <string>
 #include <vector>
 

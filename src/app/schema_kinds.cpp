@@ -1,8 +1,11 @@
+#include <functional>
 #include <stdexcept>
+#include <utility>
 
 #include "aiauv/app/schema.hpp"
 #include "aiauv/system/output_layout.hpp"
 #include "app/scenario_schema.hpp"
+#include "io/robot_schema.hpp"
 
 namespace aiauv {
 
@@ -15,10 +18,13 @@ std::vector<std::string> names(const std::vector<app::SectionInfo>& sections) {
   return out;
 }
 
-std::string scenarioTable(const std::string& section) {
-  for (const app::SectionInfo& s : app::scenarioSections())
-    if (s.name == section) return app::markdownTable(s);
-  throw std::invalid_argument("no section '" + section + "'");
+/// The markdown table of one of sections.
+std::function<std::string(const std::string&)> tables(std::vector<app::SectionInfo> sections) {
+  return [sections = std::move(sections)](const std::string& section) {
+    for (const app::SectionInfo& s : sections)
+      if (s.name == section) return app::markdownTable(s);
+    throw std::invalid_argument("no section '" + section + "'");
+  };
 }
 
 }  // namespace
@@ -27,7 +33,9 @@ const std::vector<SchemaKind>& schemaKinds() {
   static const std::vector<SchemaKind> kinds = {
       {"scenario", "scenario files (docs/scenario.md)",
        [] { return app::scenarioJsonSchema().dump(); }, names(app::scenarioSections()),
-       &scenarioTable},
+       tables(app::scenarioSections())},
+      {"robot", "robot files (docs/robot-format.md)", [] { return io::robotJsonSchema().dump(); },
+       names(io::robotSections()), tables(io::robotSections())},
       {"output", "the run file's datasets, groups and attributes (docs/output.md)",
        &outputLayoutJson, {}, nullptr},
   };

@@ -122,6 +122,14 @@ std::string listText(const std::vector<std::string>& items) {
   return out;
 }
 
+/// "a, b, c".
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items)
+    out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
 std::string choiceText(const std::vector<std::string>& choices) {
   std::vector<std::string> quoted;
   for (const std::string& c : choices)
@@ -147,7 +155,7 @@ std::string typeText(const FieldInfo& f) {
       return std::to_string(f.size) + "×" + std::to_string(f.size) + " matrix, entries " +
              rangeText(f.range);
     case FieldType::kAngleList:
-      return std::to_string(f.size) + " angles (" + listText(f.element_names) + "), each " +
+      return std::to_string(f.size) + " angles (" + joined(f.element_names) + "), each " +
              "|angle| ≤ " + docNumber(f.range.max) + ", or `{deg: [...]}`";
     case FieldType::kInteger:
       number = "integer";

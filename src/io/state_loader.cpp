@@ -10,8 +10,8 @@
 namespace aiauv {
 namespace io {
 
-// Plausibility ranges of state components (docs/robot-format.md, "Plausibility ranges");
-// angles: YamlNode::kMaxAngle_rad.
+// Plausibility ranges of state components (docs/robot-format.md, "Plausibility ranges of state
+// files"); angles: YamlNode::kMaxAngle_rad.
 constexpr double kMaxPosition_m = 1e6;
 constexpr double kMaxVelocity = 1e3;  // m/s and rad/s
 

@@ -1,5 +1,5 @@
-// `aiauv-sim schema KIND [--markdown SECTION]` (docs/cli.md): the JSON Schema of scenario files
-// on stdout, a section's key table, the run file's layout (`output`, the JSON of
+// `aiauv-sim schema KIND [--markdown SECTION]` (docs/cli.md): the JSON Schema of scenario and
+// robot files on stdout, a section's key table, the run file's layout (`output`, the JSON of
 // outputLayoutJson), and exit code 2 for an unknown kind or section.
 #include <string>
 
@@ -42,6 +42,32 @@ TEST(CliSchema, PrintsASectionsTable) {
                        "| `compression` | integer in [0, 9] |  | 1 | deflate level (why 1: "
                        "docs/output.md, \"Storage and reproducibility\") |"))
       << r.output;
+}
+
+TEST(CliSchema, PrintsTheRobotJsonSchemaAndTables) {
+  TempDir dir;
+  const CliResult r = runCli({"schema", "robot"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const JsonValue schema = parseJson(r.output);
+  EXPECT_EQ(schema["title"].string, "aiauv-sim robot");
+  EXPECT_EQ(schema["required"][0].string, "name");
+  const JsonValue& link = schema["properties"]["links"]["items"];
+  EXPECT_EQ(link["properties"]["length_m"]["minimum"].number, 1e-4);
+  EXPECT_EQ(link["properties"]["length_m"]["maximum"].number, 1e3);
+  EXPECT_EQ(link["properties"]["cg_m"]["minItems"].number, 3.0);
+  EXPECT_EQ(link["properties"]["joint"]["properties"]["torque_limit_nm"]["exclusiveMinimum"].number,
+            0.0);
+  const JsonValue& thruster = schema["properties"]["thrusters"]["items"];
+  EXPECT_EQ(thruster["properties"]["max_thrust_n"]["default"].number, 100.0);
+  // A torque source refuses position_m and requires max_torque_nm.
+  const JsonValue& torque = thruster["allOf"][2];
+  EXPECT_EQ(torque["if"]["properties"]["type"]["const"].string, "torque");
+  EXPECT_EQ(torque["then"]["properties"]["position_m"].kind, JsonValue::Kind::kBool);
+  EXPECT_EQ(torque["then"]["required"][0].string, "max_torque_nm");
+  const CliResult links = runCli({"schema", "robot", "--markdown", "links"}, dir.path());
+  ASSERT_EQ(links.exit_code, 0) << links.output;
+  EXPECT_TRUE(contains(links.output, "| `length_m` | number in [0.0001, 1000] | m | **required** |"))
+      << links.output;
 }
 
 TEST(CliSchema, OutputPrintsTheLayoutAsJson) {
