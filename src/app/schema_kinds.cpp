@@ -5,6 +5,7 @@
 #include "aiauv/app/schema.hpp"
 #include "aiauv/system/output_layout.hpp"
 #include "app/scenario_schema.hpp"
+#include "app/study_schema.hpp"
 #include "io/robot_schema.hpp"
 
 namespace aiauv {
@@ -36,6 +37,8 @@ const std::vector<SchemaKind>& schemaKinds() {
        tables(app::scenarioSections())},
       {"robot", "robot files (docs/robot-format.md)", [] { return io::robotJsonSchema().dump(); },
        names(io::robotSections()), tables(io::robotSections())},
+      {"study", "study files (docs/sweeps.md)", [] { return app::studyJsonSchema().dump(); },
+       names(app::studySections()), tables(app::studySections())},
       {"output", "the run file's datasets, groups and attributes (docs/output.md)",
        &outputLayoutJson, {}, nullptr},
   };

@@ -1,6 +1,7 @@
 #include "aiauv/app/study.hpp"
 #include "app/fnv1a.hpp"
 #include "app/key_path.hpp"
+#include "app/study_schema.hpp"
 #include "app/text_file.hpp"
 
 #include <algorithm>
@@ -56,8 +57,9 @@ std::string flowText(const YAML::Node& node) {
 std::vector<double> rangeTriple(const YamlNode& n, const std::string& what) {
   n.expectSequence("a list [start, stop, count]");
   if (n.size() != 3) n.fail(what + " takes [start, stop, count], got " + std::to_string(n.size()) + " values");
-  const double a = n.at(0).asPlausibleDouble(1e12), b = n.at(1).asPlausibleDouble(1e12);
-  const int count = n.at(2).asIntInRange(1, 100000);
+  const double a = n.at(0).asPlausibleDouble(app::kMaxAxisParameter),
+               b = n.at(1).asPlausibleDouble(app::kMaxAxisParameter);
+  const int count = n.at(2).asIntInRange(1, app::kMaxRangeCount);
   if (what == "logspace" && (a <= 0.0 || b <= 0.0))
     n.fail("logspace needs positive start and stop, got " + numberText(a) + " and " + numberText(b));
   std::vector<double> out;
@@ -141,21 +143,19 @@ YAML::Node descend(const YAML::Node& node, const std::vector<Segment>& segs, std
 
 StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
   n.expectMap("an axis: a map with key and values, linspace, logspace, uniform, normal or lognormal");
-  n.checkKeys({"key", "target", "relative", "common", "fixed_volume", "values", "linspace",
-               "logspace", "uniform", "normal", "lognormal"});
+  const app::StudySection<StudyAxisKey>& schema = app::studyAxisSchema();
+  n.checkKeys(schema.keys());
   StudyAxisKey a;
   a.line = n.line();
   const YamlNode key_node = n.required("key");
-  a.key = key_node.asNonEmptyString();
+  schema.readKey(n, "key", a);
   try {
     splitKey(a.key);
   } catch (const std::invalid_argument& e) {
     key_node.fail(e.what());
   }
-  if (auto t = n.find("target"))
-    a.target = static_cast<StudyTarget>(
-        1 + t->asChoice({"plant", "controller", "both"}));
-  if (auto r = n.find("relative")) a.relative = r->asBool();
+  schema.readKey(n, "target", a);
+  schema.readKey(n, "relative", a);
   int sources = 0;
   for (const char* k : {"values", "linspace", "logspace", "uniform", "normal", "lognormal"})
     sources += n.has(k) ? 1 : 0;
@@ -184,15 +184,15 @@ StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
                      : d == Distribution::kNormal ? " takes [mean, std]"
                                                   : " takes [mu, sigma] (of the logarithm)"));
       a.distribution = d;
-      a.p1 = v->at(0).asPlausibleDouble(1e12);
-      a.p2 = v->at(1).asPlausibleDouble(1e12);
+      a.p1 = v->at(0).asPlausibleDouble(app::kMaxAxisParameter);
+      a.p2 = v->at(1).asPlausibleDouble(app::kMaxAxisParameter);
       if (d == Distribution::kUniform && !(a.p1 < a.p2))
         v->fail("uniform needs low < high, got [" + numberText(a.p1) + ", " + numberText(a.p2) + "]");
       if (d != Distribution::kUniform && a.p2 < 0.0)
         v->fail(k + " needs a non-negative deviation, got " + numberText(a.p2));
     }
   if (auto c = n.find("common")) {
-    a.common = c->asBool();
+    schema.readKey(n, "common", a);
     if (a.common && a.distribution == Distribution::kNone)
       c->fail(
           "common: true shares one random draw among the elements of [*]; a grid value is "
@@ -202,7 +202,7 @@ StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
               "' has no [*]");
   }
   if (auto f = n.find("fixed_volume")) {
-    a.fixed_volume = f->asBool();
+    schema.readKey(n, "fixed_volume", a);
     const std::string leaf = ".mass_kg";
     const bool mass = a.key.size() > leaf.size() &&
                       a.key.compare(a.key.size() - leaf.size(), leaf.size(), leaf) == 0;
@@ -505,10 +505,13 @@ Study loadStudy(const std::string& path) {
   return io::rethrowYamlErrors(path, [&] {
     const YamlNode root = io::loadFile(path);
     root.expectMap("a study: a map with scenario and axes");
-    root.checkKeys({"name", "description", "scenario", "set", "samples", "seed", "axes"});
+    const app::StudySection<Study>& schema = app::studyTopLevelSchema();
+    const app::StudyReadContext context{path};
+    root.checkKeys(schema.keys());
     Study s;
     s.file = path;
-    s.name = root.getOr<std::string>("name", fs::path(path).stem().string());
+    s.name = fs::path(path).stem().string();
+    schema.readKey(root, "name", s, context);
     // The name is the default directory (results/NAME) and goes into generated files: a plain
     // file name, so that it neither leaves results/ nor breaks a YAML comment.
     if (const std::string why = studyNameProblem(s.name); !why.empty()) {
@@ -516,12 +519,7 @@ Study loadStudy(const std::string& path) {
       throw InputError(path, "name", 0, why + " (the study's name defaults to the file's stem; "
                                               "give a name: key)");
     }
-    const YamlNode scenario = root.required("scenario");
-    const fs::path ref(scenario.asNonEmptyString());
-    s.scenario_path = ref.is_absolute() ? ref.string()
-                                        : (fs::path(path).parent_path() / ref).lexically_normal().string();
-    if (!fs::exists(s.scenario_path))
-      scenario.fail("scenario file '" + s.scenario_path + "' not found (relative to the study file)");
+    schema.readKey(root, "scenario", s, context);
     if (auto set = root.find("set")) {
       set->expectMap("a map of key paths to values");
       for (const io::YamlEntry& e : set->entries()) {
@@ -534,14 +532,14 @@ Study loadStudy(const std::string& path) {
         s.fixed.push_back(o);
       }
     }
-    if (auto v = root.find("samples")) s.samples = v->asIntInRange(1, 10000000);
-    if (auto v = root.find("seed")) s.seed = static_cast<std::uint64_t>(v->asIntAtLeast(0));
+    schema.readKey(root, "samples", s, context);
+    schema.readKey(root, "seed", s, context);
     const YamlNode axes = root.required("axes");
     axes.expectSequence("a list of axes");
     for (const YamlNode& n : axes.elements()) {
       StudyAxis axis;
       if (n.isMap() && n.has("zip")) {
-        n.checkKeys({"zip"});
+        n.checkKeys(app::studyZipSchema().keys());
         const YamlNode zip = n.required("zip");
         zip.expectSequence("a list of axes zipped together");
         for (const YamlNode& k : zip.elements())

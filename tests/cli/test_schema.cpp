@@ -1,5 +1,5 @@
-// `aiauv-sim schema KIND [--markdown SECTION]` (docs/cli.md): the JSON Schema of scenario and
-// robot files on stdout, a section's key table, the run file's layout (`output`, the JSON of
+// `aiauv-sim schema KIND [--markdown SECTION]` (docs/cli.md): the JSON Schema of scenario,
+// robot and study files on stdout, a section's key table, the run file's layout (`output`, the JSON of
 // outputLayoutJson), and exit code 2 for an unknown kind or section.
 #include <string>
 
@@ -68,6 +68,22 @@ TEST(CliSchema, PrintsTheRobotJsonSchemaAndTables) {
   ASSERT_EQ(links.exit_code, 0) << links.output;
   EXPECT_TRUE(contains(links.output, "| `length_m` | number in [0.0001, 1000] | m | **required** |"))
       << links.output;
+}
+
+TEST(CliSchema, PrintsTheStudyJsonSchemaAndTables) {
+  TempDir dir;
+  const CliResult r = runCli({"schema", "study"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const JsonValue schema = parseJson(r.output);
+  EXPECT_EQ(schema["title"].string, "aiauv-sim study");
+  EXPECT_EQ(schema["properties"]["samples"]["maximum"].number, 1e7);
+  // An axis: a zip group or a map with exactly one source of values.
+  const JsonValue& axis = schema["properties"]["axes"]["items"]["anyOf"][1];
+  EXPECT_EQ(axis["properties"]["target"]["enum"][0].string, "plant");
+  EXPECT_EQ(axis["oneOf"].array.size(), 6u);
+  const CliResult axes = runCli({"schema", "study", "--markdown", "axes"}, dir.path());
+  ASSERT_EQ(axes.exit_code, 0) << axes.output;
+  EXPECT_TRUE(contains(axes.output, "| `relative` | true or false |  | false |")) << axes.output;
 }
 
 TEST(CliSchema, OutputPrintsTheLayoutAsJson) {
