@@ -278,7 +278,8 @@ Json actuatorTypeConditions() {
     Json refused = Json::object();
     std::vector<std::string> required;
     for (const ActuatorTypedKey& k : actuatorTypedKeys()) {
-      if (!k.takes(type)) refused.set(k.key, Json(false));
+      // {not: {}} rather than false: validators report it at the key, not at the entry.
+      if (!k.takes(type)) refused.set(k.key, Json::object().set("not", Json::object()));
       if (k.takes(type) && k.required) required.push_back(k.key);
     }
     Json then = Json::object().set("properties", std::move(refused));

@@ -62,7 +62,7 @@ TEST(CliSchema, PrintsTheRobotJsonSchemaAndTables) {
   // A torque source refuses position_m and requires max_torque_nm.
   const JsonValue& torque = thruster["allOf"][2];
   EXPECT_EQ(torque["if"]["properties"]["type"]["const"].string, "torque");
-  EXPECT_EQ(torque["then"]["properties"]["position_m"].kind, JsonValue::Kind::kBool);
+  EXPECT_EQ(torque["then"]["properties"]["position_m"]["not"].kind, JsonValue::Kind::kObject);
   EXPECT_EQ(torque["then"]["required"][0].string, "max_torque_nm");
   const CliResult links = runCli({"schema", "robot", "--markdown", "links"}, dir.path());
   ASSERT_EQ(links.exit_code, 0) << links.output;

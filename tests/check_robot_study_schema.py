@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""The JSON Schemas of robot and study files (`aiauv-sim schema robot`, `aiauv-sim schema study`;
+docs/robot-format.md, docs/sweeps.md) against the shipped files and a set of wrong ones, with
+Debian's python3-jsonschema:
+
+- the schema is a valid draft 2020-12 schema;
+- every robot under configs/robots/ (or every study under scenarios/studies/) validates;
+- each wrong file below fails at the expected path with the expected keyword, and the loader
+  refuses it at the same key path with exit code 3 (`aiauv-sim validate ROBOT`, `aiauv-sim
+  sweep STUDY --plan DIR`).
+
+YAML is read as the YAML language server reads it (YAML 1.2's core schema), as in
+tests/check_scenario_schema.py.
+
+    tests/check_robot_study_schema.py build/aiauv-sim robot
+    tests/check_robot_study_schema.py build/aiauv-sim study
+"""
+import json
+import pathlib
+import re
+import subprocess
+import sys
+import tempfile
+
+import jsonschema
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from check_scenario_schema import ROOT, deepest, load  # noqa: E402
+
+ROBOT = """name: probe
+links:
+  - {name: a, length_m: 1, radius_m: 0.1, mass_kg: 10}
+  - {name: b, parent: a, length_m: 1, radius_m: 0.1, mass_kg: 10, joint: {axis: [0, 0, 1]}}
+"""
+THRUSTERS = "thrusters:\n  - {link: a, position_m: [0, 0, 0], direction: [1, 0, 0]}\n"
+STUDY = f"""scenario: {ROOT / 'scenarios/paper/fig2_smc_fast.yaml'}
+"""
+AXIS = "axes:\n  - {key: duration_s, values: [1, 2]}\n"
+
+# (the file's text, the path the schema reports, its keyword or None for any, the loader's key
+# path in its message)
+WRONG = {
+    "robot": [
+        (ROBOT + "thruster: []\n", [], "additionalProperties", "thruster"),
+        (ROBOT.replace("mass_kg: 10}\n  - {name: b", "mass: 10}\n  - {name: b"), ["links", 0],
+         "additionalProperties", "links[0].mass"),
+        (ROBOT + "fluid: {gravity_m_s2: 1e308}\n", ["fluid", "gravity_m_s2"], "maximum",
+         "fluid.gravity_m_s2"),
+        (ROBOT.replace("radius_m: 0.1, mass_kg: 10}\n", "radius_m: 0, mass_kg: 10}\n", 1),
+         ["links", 0, "radius_m"], "minimum", "links[0].radius_m"),
+        (ROBOT + "crossflow: {points: 2.5}\n", ["crossflow", "points"], "type", "crossflow.points"),
+        (ROBOT + "crossflow: {lever_arm: physics}\n", ["crossflow", "lever_arm"], "enum",
+         "crossflow.lever_arm"),
+        (ROBOT.replace("axis: [0, 0, 1]", "axis: [0, 1]"), ["links", 1, "joint", "axis"],
+         "minItems", "links[1].joint.axis"),
+        (ROBOT.replace("axis: [0, 0, 1]", "axis: [0, 0, 1], rpy_rad: [0, 0, 90]"),
+         ["links", 1, "joint", "rpy_rad"], None, "links[1].joint.rpy_rad"),
+        (ROBOT + "hydrodynamics: {drag_surge: -1}\n", ["hydrodynamics", "drag_surge"], "minimum",
+         "hydrodynamics.drag_surge"),
+        (ROBOT + THRUSTERS.replace("direction:", "type: torque, max_torque_nm: 1, direction:"),
+         ["thrusters", 0, "position_m"], "not", "thrusters[0].position_m"),
+        (ROBOT + THRUSTERS.replace("direction:", "max_thrust_n: 0, direction:"),
+         ["thrusters", 0, "max_thrust_n"], "exclusiveMinimum", "thrusters[0].max_thrust_n"),
+        (ROBOT + THRUSTERS.replace("link: a", "link: '1.5'"), ["thrusters", 0], None,
+         "thrusters[0].link"),
+    ],
+    "study": [
+        (STUDY + AXIS + "axis: []\n", [], "additionalProperties", "axis"),
+        (STUDY + AXIS.replace("values:", "relatve: true, values:"), ["axes", 0],
+         "additionalProperties", "axes[0].relatve"),
+        (STUDY + AXIS + "samples: 0\n", ["samples"], "minimum", "samples"),
+        (STUDY + AXIS + "seed: 1.5\n", ["seed"], "type", "seed"),
+        (STUDY + AXIS.replace("values:", "target: plants, values:"), ["axes", 0, "target"], "enum",
+         "axes[0].target"),
+        (STUDY + AXIS.replace("values: [1, 2]", "linspace: [1, 2, 0]"), ["axes", 0, "linspace", 2],
+         "minimum", "axes[0].linspace[2]"),
+        (STUDY + AXIS.replace("values: [1, 2]", "uniform: [1, 1e13]"), ["axes", 0, "uniform", 1],
+         "maximum", "axes[0].uniform[1]"),
+        (STUDY + AXIS.replace("values: [1, 2]", "values: [1, 2], uniform: [1, 2]"), ["axes", 0],
+         "oneOf", "axes[0]"),
+        (STUDY + AXIS.replace("values: [1, 2]", "values: 3"), ["axes", 0, "values"], "type",
+         "axes[0].values"),
+    ],
+}
+
+# A wrong robot that the schema accepts but the loader must refuse: the link reference '1.5' is
+# a name (docs/robot-format.md, "Link references") that no link has. Its schema error is the
+# loader's only.
+LOADER_ONLY = {"thrusters[0].link"}
+
+
+def leaves(errors):
+    """Every error with the errors of anyOf/oneOf branches in its place: a wrong file fails at
+    the expected path when one of them is there."""
+    for e in errors:
+        if e.context:
+            yield from leaves(e.context)
+        else:
+            yield e
+
+
+def main():
+    exe, kind = sys.argv[1], sys.argv[2]
+    out = subprocess.run([exe, "schema", kind], capture_output=True, text=True, check=True)
+    schema = json.loads(out.stdout)
+    jsonschema.Draft202012Validator.check_schema(schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    problems = []
+    shipped = sorted((ROOT / ("configs/robots" if kind == "robot" else "scenarios/studies"))
+                     .glob("*.yaml"))
+    for f in shipped:
+        for e in validator.iter_errors(load(f)):
+            problems.append(f"{f.relative_to(ROOT)}: {'/'.join(map(str, e.absolute_path))}: "
+                            f"{e.message}")
+    if not shipped:
+        problems.append(f"no shipped {kind} files found")
+    with tempfile.TemporaryDirectory() as tmp:
+        wrong = pathlib.Path(tmp, "wrong.yaml")
+        for n, (text, path, keyword, key_path) in enumerate(WRONG[kind]):
+            label = f"wrong {kind} {n} ({key_path})"
+            errors = list(validator.iter_errors(load(text, True)))
+            if key_path in LOADER_ONLY:
+                if errors:
+                    problems.append(f"{label}: the schema refuses it: {errors[0].message}")
+            elif not errors:
+                problems.append(f"{label} validates against the schema")
+            elif not any(list(e.absolute_path)[: len(path)] == path and
+                         (keyword is None or e.validator == keyword) for e in leaves(errors)):
+                e = deepest(max(errors, key=lambda x: len(x.path)))
+                problems.append(f"{label}: the schema fails at {list(e.absolute_path)} "
+                                f"({e.validator}: {e.message}), expected {path} ({keyword})")
+            wrong.write_text(text, encoding="utf-8")
+            command = ([exe, "validate", str(wrong)] if kind == "robot" else
+                       [exe, "sweep", str(wrong), "--plan", str(pathlib.Path(tmp, f"plan{n}"))])
+            r = subprocess.run(command, capture_output=True, text=True)
+            if r.returncode != 3 or not re.search(rf" {re.escape(key_path)}[:.\[]", r.stderr):
+                problems.append(f"{label}: the loader exits {r.returncode} with "
+                                f"{r.stderr.strip()!r}, expected 3 at {key_path}")
+    if problems:
+        print("\n".join(problems), file=sys.stderr)
+        return 1
+    print(f"{kind} schema: {len(shipped)} shipped files valid, {len(WRONG[kind])} wrong files "
+          "refused at their paths by the schema and the loader")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
