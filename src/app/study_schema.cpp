@@ -31,9 +31,9 @@ Json tuple(std::vector<Json> items) {
 }
 
 Json rangeTriple() {
-  return tuple({number(kMaxAxisParameter), number(kMaxAxisParameter),
-                Json::object().set("type", "integer").set("minimum", 1).set("maximum",
-                                                                              kMaxRangeCount)});
+  return tuple(
+      {number(kMaxAxisParameter), number(kMaxAxisParameter),
+       Json::object().set("type", "integer").set("minimum", 1).set("maximum", kMaxRangeCount)});
 }
 
 Json pair() {
@@ -65,14 +65,12 @@ StudySection<StudyAxisKey> makeAxis() {
             "random axes over `[*]`: one draw per sample for every element");
   s.boolean("fixed_volume", at(&C::fixed_volume),
             "on a link's `mass_kg`: the link keeps its nominal displaced volume");
-  s.structure("values", "list, non-empty",
-              Json::object().set("type", "array").set("minItems", 1),
+  s.structure("values", "list, non-empty", Json::object().set("type", "array").set("minItems", 1),
               "grid values, any YAML values (a file reference is inlined)");
   const std::string bound = "|x| ≤ " + io::docNumber(kMaxAxisParameter);
   const std::string triple = "[start, stop, count], start and stop " + bound + ", count in [1, " +
                              io::docNumber(kMaxRangeCount) + "]";
-  s.structure("linspace", triple, rangeTriple(),
-              "count values from start to stop, equally spaced");
+  s.structure("linspace", triple, rangeTriple(), "count values from start to stop, equally spaced");
   s.structure("logspace", triple, rangeTriple(),
               "count values from start to stop (both > 0), geometrically spaced");
   s.structure("uniform", "[low, high], each " + bound, pair(), "random: U[low, high), low < high");
@@ -99,12 +97,11 @@ StudySection<Study> makeTopLevel() {
   using C = Study;
   StudySection<C> s("top");
   // The order of the keys is the order of the allowed-key list in messages.
-  s.custom<std::string>("name", at(&C::name), FieldType::kString, "", io::anyValue(),
-                        "the default study directory is `results/<name>`; letters, digits, `.`, "
-                        "`_`, `+`, `-` only",
-                        [](const YamlNode& n, const C&, const StudyReadContext&) {
-                          return n.as<std::string>();
-                        })
+  s.custom<std::string>(
+       "name", at(&C::name), FieldType::kString, "", io::anyValue(),
+       "the default study directory is `results/<name>`; letters, digits, `.`, "
+       "`_`, `+`, `-` only",
+       [](const YamlNode& n, const C&, const StudyReadContext&) { return n.as<std::string>(); })
       .defaultText("the file's stem");
   s.structure("description", "string", Json::object().set("type", "string"), "free text");
   s.custom<std::string>(
@@ -138,8 +135,9 @@ StudySection<Study> makeTopLevel() {
   options.push(io::jsonSchema(studyZipSchema().info()));
   options.push(std::move(axis));
   s.structure("axes", "list of axes",
-              Json::object().set("type", "array").set(
-                  "items", Json::object().set("anyOf", std::move(options))),
+              Json::object()
+                  .set("type", "array")
+                  .set("items", Json::object().set("anyOf", std::move(options))),
               "the axes, see [Axes](#axes); the last varies fastest")
       .required();
   return s;

@@ -21,8 +21,8 @@ using StudySection = io::SectionSchema<S, StudyReadContext>;
 
 // Plausibility ranges of a study.
 constexpr int kMaxStudySamples = 10000000;
-constexpr int kMaxRangeCount = 100000;        ///< linspace, logspace: values per axis
-constexpr double kMaxAxisParameter = 1e12;    ///< range ends, distribution parameters
+constexpr int kMaxRangeCount = 100000;      ///< linspace, logspace: values per axis
+constexpr double kMaxAxisParameter = 1e12;  ///< range ends, distribution parameters
 
 const StudySection<Study>& studyTopLevelSchema();
 /// An element of `axes` (or of a zip group) that is not a zip group.

@@ -96,11 +96,11 @@ struct FieldInfo {
   FieldType type = FieldType::kNumber;
   std::string unit;
   Range range;
-  std::vector<std::string> choices;  ///< kChoice
+  std::vector<std::string> choices;        ///< kChoice
   std::vector<std::string> element_names;  ///< kAngleList: what names each element in messages
-  int size = 0;                      ///< kVector, kMatrix: the length, the number of rows
-  bool accepts_none = false;         ///< `none` for no limit (+inf)
-  bool non_empty = false;            ///< kString: must not be empty
+  int size = 0;                            ///< kVector, kMatrix: the length, the number of rows
+  bool accepts_none = false;               ///< `none` for no limit (+inf)
+  bool non_empty = false;                  ///< kString: must not be empty
   bool required = false;
   std::string what;          ///< kAngle: the angle's name in messages ("angle deviation")
   std::string type_text;     ///< the docs' type column, when the generic text is not enough
@@ -210,17 +210,15 @@ class SectionSchema {
                   });
   }
   F& boolean(std::string key, Member<S, bool> m, std::string doc) {
-    return add<bool>(std::move(key), m, FieldType::kBool, "", anyValue(), std::move(doc),
-                     [](const YamlNode& n, const FieldInfo&, const S&, const Context&) {
-                       return n.asBool();
-                     });
+    return add<bool>(
+        std::move(key), m, FieldType::kBool, "", anyValue(), std::move(doc),
+        [](const YamlNode& n, const FieldInfo&, const S&, const Context&) { return n.asBool(); });
   }
   F& string(std::string key, Member<S, std::string> m, bool non_empty, std::string doc) {
-    F& f = add<std::string>(
-        std::move(key), m, FieldType::kString, "", anyValue(), std::move(doc),
-        [](const YamlNode& n, const FieldInfo& info, const S&, const Context&) {
-          return info.non_empty ? n.asNonEmptyString() : n.asString();
-        });
+    F& f = add<std::string>(std::move(key), m, FieldType::kString, "", anyValue(), std::move(doc),
+                            [](const YamlNode& n, const FieldInfo& info, const S&, const Context&) {
+                              return info.non_empty ? n.asNonEmptyString() : n.asString();
+                            });
     f.info.non_empty = non_empty;
     return f;
   }
@@ -245,8 +243,7 @@ class SectionSchema {
     return f;
   }
   /// An angle in radians or {deg: x}; what names it in messages.
-  F& angle(std::string key, Member<S, double> m, std::string what, Range range,
-           std::string doc) {
+  F& angle(std::string key, Member<S, double> m, std::string what, Range range, std::string doc) {
     F& f = add<double>(std::move(key), m, FieldType::kAngle, "rad", range, std::move(doc),
                        [](const YamlNode& n, const FieldInfo& info, const S&, const Context&) {
                          return readNumber(n, info);
@@ -354,8 +351,7 @@ class SectionSchema {
 
  private:
   template <typename T>
-  using InfoReader =
-      std::function<T(const YamlNode&, const FieldInfo&, const S&, const Context&)>;
+  using InfoReader = std::function<T(const YamlNode&, const FieldInfo&, const S&, const Context&)>;
 
   static void readField(const YamlNode& node, const F& f, S& out, const Context& context) {
     if (!f.read) return;

@@ -71,8 +71,7 @@ SectionSchema<HydroCoefficients> makeHydrodynamics() {
   s.number("drag_crossflow", at(&C::drag_crossflow), "", r, "C_dβ: nonlinear cross-flow drag");
   s.number("drag_linear_crossflow", at(&C::drag_linear_crossflow), "", r,
            "C_dγ: linear cross-sectional drag");
-  s.number("linear_drag_surge", at(&C::linear_drag_surge), "", r,
-           "β: linear surge drag parameter");
+  s.number("linear_drag_surge", at(&C::linear_drag_surge), "", r, "β: linear surge drag parameter");
   s.number("linear_drag_roll", at(&C::linear_drag_roll), "", r, "γ: linear roll drag parameter");
   return s;
 }
@@ -119,8 +118,7 @@ SectionSchema<HullDescription> makeHull() {
   matrix("added_mass", &C::added_mass, "kg, kg·m / kg·m, kg·m²", kMaxInertiaEntry, true,
          "M_A; symmetric positive semi-definite (diagonal: every entry ≥ 0)")
       .required();
-  matrix("linear_damping", &C::linear_damping, "N·s/m, N·s / N·s, N·m·s", kMaxDampingEntry,
-         false,
+  matrix("linear_damping", &C::linear_damping, "N·s/m, N·s / N·s, N·m·s", kMaxDampingEntry, false,
          "D_l: force on the hull −D_l ν_h; dissipative (its symmetric part positive "
          "semi-definite; diagonal: every entry ≥ 0)")
       .defaultText("zero");
@@ -182,8 +180,7 @@ SectionSchema<LinkDescription> makeLink() {
   s.number("displaced_volume_m3", at(&C::displaced_volume_m3), "m³", nonNegative(kMaxVolume_m3),
            "buoyancy = ρ g V at `cb_m`; not with `hydrodynamic_model: none`")
       .defaultText("mass_kg / density (neutral buoyancy); 0 if the density is 0");
-  s.matrix6("rigid_body_inertia", at(&C::rigid_body_inertia), "kg, kg·m, kg·m²",
-            kMaxInertiaEntry,
+  s.matrix6("rigid_body_inertia", at(&C::rigid_body_inertia), "kg, kg·m, kg·m²", kMaxInertiaEntry,
             "about the link origin, link frame; symmetric positive definite")
       .defaultText(
           "uniform solid cylinder of the link's length and radius whose centroid is at `cg_m` "
@@ -365,8 +362,7 @@ const SectionSchema<RobotDescription>& robotTopLevelSchema() {
 
 const std::vector<ActuatorTypedKey>& actuatorTypedKeys() {
   static const std::vector<ActuatorTypedKey> keys = {
-      {"position_m", true, true, false, true,
-       "thruster and rotor (a torque source has no point)"},
+      {"position_m", true, true, false, true, "thruster and rotor (a torque source has no point)"},
       {"max_thrust_n", true, true, false, false,
        "thruster and rotor (a torque source: max_torque_nm)"},
       {"reaction_torque_m", false, true, false, false, "rotor"},
@@ -398,9 +394,9 @@ Mat6 readHullMatrix(const YamlNode& node, bool added_mass) {
 }
 
 std::vector<SectionInfo> robotSections() {
-  return {robotTopLevelSchema().info(), fluidSchema().info(),  hydrodynamicsSchema().info(),
+  return {robotTopLevelSchema().info(), fluidSchema().info(),     hydrodynamicsSchema().info(),
           crossflowSchema().info(),     restoringSchema().info(), linkSchema().info(),
-          hullSchema().info(),          jointSchema().info(),  thrusterSchema().info()};
+          hullSchema().info(),          jointSchema().info(),     thrusterSchema().info()};
 }
 
 Json robotDescriptionJsonSchema() {

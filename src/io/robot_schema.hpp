@@ -52,8 +52,9 @@ struct ActuatorTypedKey {
   bool required;                 ///< required by those types
   const char* types;             ///< the types in the loader's message
   bool takes(ActuatorType type) const {
-    return type == ActuatorType::kThruster ? thruster : type == ActuatorType::kRotor ? rotor
-                                                                                      : torque;
+    return type == ActuatorType::kThruster ? thruster
+           : type == ActuatorType::kRotor  ? rotor
+                                           : torque;
   }
 };
 const std::vector<ActuatorTypedKey>& actuatorTypedKeys();

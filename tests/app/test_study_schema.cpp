@@ -58,8 +58,7 @@ TEST(AppStudySchema, TheAllowedKeysAreTheDeclaredOnes) {
     loadStudy(dir.write("s.yaml", baseStudy() + "sample: 4\n"));
     FAIL() << "an unknown key read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean 'samples'?"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'samples'?"), std::string::npos) << e.what();
   }
 }
 
