@@ -1,18 +1,27 @@
 #!/usr/bin/env python3
-"""Frame rate of an HTML replay in headless Chromium (docs/replay.md, "Performance"): plays the
+"""Frame rate of HTML replays in headless Chromium (docs/replay.md, "Performance"): plays each
 page for SECONDS with requestAnimationFrame and prints the frame intervals it measured (the
-page's #bench mode, after two seconds of warm-up) and the CPU time the browser's processes spent per frame. Software WebGL
-(SwiftShader) on the CPU, so the frame rate depends on the machine's load: quote medians of
-several repetitions, the load, and --baseline, which measures a page that only clears a WebGL
-canvas of the same size each frame in the same browser, alternating with the replay (what the
-browser can do at all under that load).
+page's #bench mode, after two seconds of warm-up: frames measured, median, p95 and max interval)
+and the CPU time the browser's processes spent per frame. Software WebGL (SwiftShader) on the CPU,
+so the frame rate depends on the machine's load: quote medians of several repetitions, the load,
+and --baseline, which measures a page that only clears a WebGL canvas of the same size each frame
+in the same browser (what the browser can do at all under that load). Several pages (e.g. the
+same run exported by two builds, or one page with different parameters: PAGE.html#hud=0) are
+measured alternately, one repetition of each in turn.
 
-    bench/replay_fps.py PAGE.html [--seconds 5] [--size 960x540] [--repetitions 3] [--baseline]
+--profile adds a run of each page in its profile mode per repetition (#bench&profile: every part
+of a frame timed in the page, its drawing waited for) and prints the median and mean ms per part;
+--threads prints the browser's CPU time per frame by process and thread (the GPU process's
+SwiftShader and compositor threads, the page's main thread, ...), from /proc.
+
+    bench/replay_fps.py PAGE.html[#PARAMETERS] [MORE.html ...] [--seconds 5] [--size 960x540]
+                        [--repetitions 3] [--baseline] [--profile] [--threads]
                         [--view 'follow&zoom=2']
 """
 import argparse
 import json
 import os
+import re
 import statistics
 import sys
 import tempfile
@@ -49,10 +58,11 @@ requestAnimationFrame(tick);
 """
 
 
-def process_cpu_ms(root):
-    """CPU time (user + system) of a process and all its descendants, ms (Linux /proc)."""
+def process_tree(root):
+    """Every process below root (root included) with its threads' CPU times (user + system), ms,
+    from Linux /proc: {pid: (process type, {thread id: (thread name, ms)})}."""
     tick = os.sysconf("SC_CLK_TCK")
-    children, cpu = {}, {}
+    children, out = {}, {}
     for name in os.listdir("/proc"):
         if not name.isdigit():
             continue
@@ -61,88 +71,178 @@ def process_cpu_ms(root):
                 fields = f.read().rsplit(")", 1)[1].split()
         except OSError:
             continue
-        pid = int(name)
-        children.setdefault(int(fields[1]), []).append(pid)
-        cpu[pid] = (int(fields[11]) + int(fields[12])) * 1000.0 / tick
-    total, todo = 0.0, [root]
+        children.setdefault(int(fields[1]), []).append(int(name))
+    todo = [root]
     while todo:
         pid = todo.pop()
-        total += cpu.get(pid, 0.0)
         todo += children.get(pid, [])
-    return total
+        try:
+            with open("/proc/%d/cmdline" % pid, "rb") as f:  # a child's may be one string
+                kind = re.search(rb"--type=([^\0 ]+)", f.read())
+            kind = kind.group(1).decode() if kind else "browser"
+            threads = {}
+            for tid in os.listdir("/proc/%d/task" % pid):
+                with open("/proc/%d/task/%s/stat" % (pid, tid)) as f:
+                    text = f.read()
+                fields = text.rsplit(")", 1)[1].split()
+                threads[tid] = (text[text.index("(") + 1:text.rindex(")")],
+                                (int(fields[11]) + int(fields[12])) * 1000.0 / tick)
+        except (OSError, ValueError):
+            continue
+        out[pid] = (kind, threads)
+    return out
+
+
+def cpu_by_thread(before, after):
+    """CPU ms spent between two process_tree snapshots, per 'process type/thread name'."""
+    out = {}
+    for pid, (kind, threads) in after.items():
+        old = before.get(pid, (kind, {}))[1]
+        for tid, (name, ms) in threads.items():
+            key = "%s/%s" % (kind, name)
+            out[key] = out.get(key, 0.0) + ms - old.get(tid, (name, 0.0))[1]
+    return out
 
 
 def measure(browser, url, seconds):
     """The page's #bench result, with the browser's CPU time per frame over the measured frames
-    (from the end of the page's warm-up on)."""
+    (from the end of the page's warm-up on), in total and per process and thread."""
     browser.open(url)
     deadline = time.time() + seconds + 60
-    cpu0 = frames0 = None
+    tree0 = frames0 = None
     while time.time() < deadline:
-        if cpu0 is None and os.path.isdir("/proc"):
+        if tree0 is None and os.path.isdir("/proc"):
             frames = browser.evaluate("window.aiauvReplay && window.aiauvReplay.benchFrames ? "
                                       "window.aiauvReplay.benchFrames() : -1")
             if frames is not None and frames >= 0:
-                frames0, cpu0 = frames, process_cpu_ms(browser.proc.pid)
+                frames0, tree0 = frames, process_tree(browser.proc.pid)
         probe = json.loads(browser.evaluate(
             "(document.getElementById('aiauv-probe')||{}).textContent||'{}'"))
         if "bench" in probe:
             bench = probe["bench"]
-            if cpu0 is not None and bench["frames"] > frames0:
-                bench["cpu_ms_per_frame"] = ((process_cpu_ms(browser.proc.pid) - cpu0) /
-                                             (bench["frames"] - frames0))
+            if tree0 is not None and bench["frames"] > frames0:
+                n = bench["frames"] - frames0
+                spent = cpu_by_thread(tree0, process_tree(browser.proc.pid))
+                bench["cpu_ms_per_frame"] = sum(spent.values()) / n
+                bench["threads_ms_per_frame"] = {k: v / n for k, v in spent.items()}
             return bench
-        time.sleep(0.02 if cpu0 is None else 0.25)
+        time.sleep(0.02 if tree0 is None else 0.25)
     return None
+
+
+def median(values):
+    return statistics.median(values) if values else float("nan")
 
 
 def report(name, results, w, h):
     cpu = [r["cpu_ms_per_frame"] for r in results if "cpu_ms_per_frame" in r]
-    print("%s: median over %d repetitions: fps %.1f, frame interval median %.2f ms, p95 %.2f ms%s "
-          "(%dx%d)" % (name, len(results), statistics.median(r["fps"] for r in results),
-                      statistics.median(r["median_ms"] for r in results),
-                      statistics.median(r["p95_ms"] for r in results),
-                      ", browser CPU %.1f ms per frame" % statistics.median(cpu) if cpu else "", w, h))
+    print("%s: median over %d repetitions: fps %.1f, frame interval median %.2f ms, p95 %.2f ms, "
+          "%d frames measured in all%s (%dx%d)" % (
+              name, len(results), median([r["fps"] for r in results]),
+              median([r["median_ms"] for r in results]), median([r["p95_ms"] for r in results]),
+              sum(r["frames"] for r in results),
+              ", browser CPU %.1f ms per frame" % median(cpu) if cpu else "", w, h))
+
+
+def report_table(title, names, rows):
+    """rows: [(label, [cell per name])]"""
+    width = max([len(label) for label, _ in rows] + [len(title)])
+    print("%-*s  %s" % (width, title, "  ".join("%24s" % n[-24:] for n in names)))
+    for label, cells in rows:
+        print("%-*s  %s" % (width, label, "  ".join("%24s" % c for c in cells)))
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("page")
+    ap.add_argument("pages", nargs="+", metavar="PAGE.html")
     ap.add_argument("--seconds", type=float, default=5.0)
     ap.add_argument("--size", default="960x540")
     ap.add_argument("--repetitions", type=int, default=3)
     ap.add_argument("--view", default="", help="more page parameters, e.g. 'follow&zoom=2'")
     ap.add_argument("--baseline", action="store_true",
                     help="also measure a page that only clears a WebGL canvas, alternately")
+    ap.add_argument("--profile", action="store_true",
+                    help="also run each page in its profile mode: ms per part of a frame")
+    ap.add_argument("--threads", action="store_true",
+                    help="print the browser's CPU time per frame by process and thread")
     a = ap.parse_args()
     w, h = (int(v) for v in a.size.split("x"))
-    pages = [("replay", "file://%s#bench=%g&speed=5&size=%dx%d%s" % (
-        os.path.abspath(a.page), a.seconds, w, h, "&" + a.view if a.view else ""))]
+    names = [os.path.basename(p) for p in a.pages]
+    if len(set(names)) < len(names):
+        names = [os.path.relpath(p) for p in a.pages]
+    pages = []
+    for name, page in zip(names, a.pages):
+        page, _, extra = page.partition("#")  # PAGE.html#hud=0: more parameters for this page
+        url = "file://%s#bench=%g&speed=5&size=%dx%d%s%s" % (
+            os.path.abspath(page), a.seconds, w, h, "&" + a.view if a.view else "",
+            "&" + extra if extra else "")
+        pages.append((name, url, False))
+        if a.profile:
+            pages.append((name, url + "&profile", True))
     work = tempfile.mkdtemp(prefix="aiauv-replay-fps-")
     if a.baseline:
         path = os.path.join(work, "baseline.html")
         with open(path, "w") as f:
             f.write(BASELINE % (w, h))
-        pages.append(("baseline", "file://%s#bench=%g" % (path, a.seconds)))
-    results = {name: [] for name, _ in pages}
+        pages.append(("baseline", "file://%s#bench=%g" % (path, a.seconds), False))
+    results = {(name, profiled): [] for name, _, profiled in pages}
     with Browser(w, h) as b:
         if not os.path.isdir("/proc"):
             print("no /proc: no CPU times", file=sys.stderr)
         for _ in range(a.repetitions):
-            for name, url in pages:
+            for name, url, profiled in pages:
                 bench = measure(b, url, a.seconds)
                 if not bench:
-                    print("no result from the %s page" % name, file=sys.stderr)
+                    print("no result from %s" % url, file=sys.stderr)
                     return 1
-                results[name].append(bench)
-                print("%-8s frames %d  fps %.1f  median %.2f ms  p95 %.2f ms  max %.1f ms  CPU %s ms/frame"
-                      "  load %.1f" % (name, bench["frames"], bench["fps"], bench["median_ms"],
-                                       bench["p95_ms"], bench["max_ms"],
-                                       "%.1f" % bench["cpu_ms_per_frame"] if "cpu_ms_per_frame" in bench else "-",
-                                       os.getloadavg()[0]))
+                results[(name, profiled)].append(bench)
+                print("%-24s %s frames %d  fps %.1f  median %.2f ms  p95 %.2f ms  max %.1f ms  "
+                      "CPU %s ms/frame  load %.1f" % (
+                          name[-24:], "profile" if profiled else "       ", bench["frames"],
+                          bench["fps"], bench["median_ms"], bench["p95_ms"], bench["max_ms"],
+                          "%.1f" % bench["cpu_ms_per_frame"] if "cpu_ms_per_frame" in bench else "-",
+                          os.getloadavg()[0]))
         problems = b.problems()
-    for name, _ in pages:
-        report(os.path.basename(a.page) if name == "replay" else "baseline", results[name], w, h)
+    shown = [n for n in names] + (["baseline"] if a.baseline else [])
+    for name in shown:
+        report(name, results[(name, False)], w, h)
+    if a.profile:
+        parts = []
+        for name in names:
+            for r in results[(name, True)]:
+                parts += [p for p in r.get("parts", {}) if p not in parts]
+        rows = []
+        for part in parts + ["(sum)"]:
+            cells = []
+            for name in names:
+                runs = [r["parts"] for r in results[(name, True)] if "parts" in r]
+                if part == "(sum)":
+                    med = [sum(p[q]["median_ms"] for q in p) for p in runs]
+                    mean = [sum(p[q]["mean_ms"] for q in p) for p in runs]
+                else:
+                    med = [p[part]["median_ms"] for p in runs if part in p]
+                    mean = [p[part]["mean_ms"] for p in runs if part in p]
+                cells.append("%.2f (mean %.2f)" % (median(med), median(mean)) if med else "-")
+            rows.append((part, cells))
+        print("frame work measured in the page (profile mode), ms per frame: median of the "
+              "repetitions' medians (and of their means)")
+        report_table("part", names, rows)
+    if a.threads:
+        keys = {}
+        for name in shown:
+            for r in results[(name, False)]:
+                for k, v in r.get("threads_ms_per_frame", {}).items():
+                    keys[k] = max(keys.get(k, 0.0), v)
+        rows = []
+        for k in sorted(keys, key=lambda k: -keys[k]):
+            if keys[k] < 0.05:
+                continue
+            rows.append((k, ["%.2f" % median([r["threads_ms_per_frame"].get(k, 0.0)
+                                               for r in results[(name, False)]
+                                               if "threads_ms_per_frame" in r])
+                             for name in shown]))
+        print("browser CPU per frame by process/thread, ms (median of the repetitions)")
+        report_table("process/thread", shown, rows)
     for f in os.listdir(work):
         os.remove(os.path.join(work, f))
     os.rmdir(work)

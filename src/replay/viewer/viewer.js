@@ -6,7 +6,8 @@
 // closer), hud=0 (only the clock), size=WxH (a fixed canvas size),
 // probe (write the camera and state as JSON into #aiauv-probe after every redraw, for tests),
 // bench=SECONDS (play two seconds, then that long, and write the frame times of the latter into
-// #aiauv-probe), aa=0|1 (antialiasing off or on; by default on unless the WebGL renders on
+// #aiauv-probe), profile (with bench: time each part of every measured frame, the drawing of
+// each part waited for, and add the medians and means to the result), aa=0|1 (antialiasing off or on; by default on unless the WebGL renders on
 // the CPU), plain (the water surface drawn as a translucent plane, a reference for tests).
 (function () {
   'use strict';
@@ -83,10 +84,21 @@
   world.background = BACKGROUND.clone();
   var camera = new THREE.PerspectiveCamera(40, viewWidth() / viewHeight(), 0.01, 1e5);
   camera.up.set(0, 0, 1);
-  world.add(new THREE.HemisphereLight(0xffffff, 0x303a44, 0.75));
+  var sky = new THREE.HemisphereLight(0xffffff, 0x303a44, 0.75);
   var sun = new THREE.DirectionalLight(0xffffff, 0.55);
   sun.position.set(0.4, -0.6, 1.0);
-  world.add(sun);
+  [sky, sun].forEach(function (light) { light.layers.enableAll(); world.add(light); });
+
+  // The parts of a frame that the profile mode times apart: each drawn part in its own layer
+  // (the camera sees all layers, except while the profile mode draws one part at a time).
+  var PARTS = ['water', 'grid', 'links', 'trail', 'tasks', 'arrows'];
+  camera.layers.enableAll();
+  var shownLayers = camera.layers.mask;
+  function inPart(object, part) {
+    var layer = 1 + PARTS.indexOf(part);
+    object.traverse(function (o) { o.layers.set(layer); });
+    return object;
+  }
 
   // ---- bounds of everything that moves ------------------------------------------------------
   var lo = new THREE.Vector3(Infinity, Infinity, Infinity), hi = lo.clone().negate();
@@ -129,7 +141,7 @@
   grid.rotation.x = Math.PI / 2;
   grid.position.set(Math.round(centre.x / step) * step, Math.round(centre.y / step) * step,
                     lo.z - 0.1 * radius);
-  world.add(grid);
+  world.add(inPart(grid, 'grid'));
   var WATER = new THREE.Color(0x3a8fc0), WATER_OPACITY = 0.12;
   var surface = null;
   if (runs.some(function (r) { return r.liquid; })) {
@@ -142,7 +154,7 @@
                                     side: THREE.DoubleSide, depthWrite: false }));
     surface.position.set(grid.position.x, grid.position.y, Math.max(0, hi.z));
     surface.updateMatrixWorld();
-    if (params.plain !== undefined) world.add(surface);
+    if (params.plain !== undefined) world.add(inPart(surface, 'water'));
   }
 
   // ---- per run: links, joints, actuators, trail, task ghosts --------------------------------
@@ -239,13 +251,13 @@
                                          new THREE.LineBasicMaterial({ color: 0x202020 })));
       }
       group.add(new THREE.Mesh(merge(parts), linkMaterial));
-      world.add(group);
+      world.add(inPart(group, 'links'));
       return group;
     });
     r.arrows = r.actuators.map(function (a) {
       var arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1,
                                         a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR);
-      world.add(arrow);
+      world.add(inPart(arrow, 'arrows'));
       return arrow;
     });
     // The base link's path: the whole of it faint, the part up to now bright. Drawn through
@@ -267,7 +279,7 @@
     done.getAttribute('position').array.set(path);
     r.trailDone = new THREE.Line(done, new THREE.LineBasicMaterial({ color: r.colour }));
     r.trailPath = path; r.trailSample = -1;
-    world.add(r.trailAll); world.add(r.trailDone);
+    world.add(inPart(r.trailAll, 'trail')); world.add(inPart(r.trailDone, 'trail'));
     // Link tasks: the filtered reference as a ghost frame, the raw set-point as a marker,
     // the link's own frame beside them.
     r.tasks.forEach(function (task) {
@@ -280,11 +292,11 @@
       });
       task.ghost = axes(0.3 * size, 0.55);
       task.own = axes(0.22 * size, 1);
-      world.add(task.ghost); world.add(task.own);
+      world.add(inPart(task.ghost, 'tasks')); world.add(inPart(task.own, 'tasks'));
       if (task.pos.some(function (i) { return i >= 0; })) {
         task.marker = new THREE.Mesh(new THREE.SphereBufferGeometry(0.02 * size, 12, 8),
           new THREE.MeshBasicMaterial({ color: 0xffffff, wireframe: true }));
-        world.add(task.marker);
+        world.add(inPart(task.marker, 'tasks'));
       }
     });
   });
@@ -307,7 +319,7 @@
       depthTest: false, depthWrite: false }));
     waterScreen.frustumCulled = false;
     waterScreen.renderOrder = -1;  // first: the scene draws over it
-    world.add(waterScreen);
+    world.add(inPart(waterScreen, 'water'));
     var seenThrough = {  // shared by every material
       waterEye: { value: new THREE.Vector3() },
       waterPlane: { value: new THREE.Vector4(surface.position.x, surface.position.y, surface.position.z, span / 2) },
@@ -486,12 +498,17 @@
       orbit.target.copy(b);
     }
     placeCamera();
-    // While playing, the text changes at most 10 times a second: rewriting it every frame makes
-    // the browser lay out and rasterise it again every frame. Paused, it follows every change.
+  }
+  // While playing, the text changes at most 10 times a second: rewriting it every frame makes
+  // the browser lay out and rasterise it again every frame. Paused, it follows every change.
+  function text() {
+    if (!sliderMoved) {
+      slider.value = String(Math.round((now - tStart) / Math.max(tEnd - tStart, 1e-9) * 100000));
+    }
     var ms = performance.now();
     if (!playing || ms - hudWritten >= 100) { hudWritten = ms; hud(); }
   }
-  var hudWritten = -Infinity;
+  var hudWritten = -Infinity, sliderMoved = false;
 
   // ---- camera: orbit about a target, follow -------------------------------------------------
   var orbit = { target: centre.clone(), distance: 1, azimuth: -1.05, elevation: 0.42 };
@@ -606,14 +623,62 @@
   var playing = false, last = null;
   function setTime(t, fromSlider) {
     now = Math.max(tStart, Math.min(tEnd, t));
-    if (!fromSlider) slider.value = String(Math.round((now - tStart) / Math.max(tEnd - tStart, 1e-9) * 100000));
+    sliderMoved = !!fromSlider;
     redraw();
+    sliderMoved = false;
   }
   function redraw() {
-    update();
-    waterPass();
-    renderer.render(world, camera);
+    if (profile && bench && bench.from !== null && last >= bench.from) {
+      profiledRedraw();
+    } else {
+      update();
+      text();
+      waterPass();
+      renderer.render(world, camera);
+    }
     if (params.probe !== undefined) probe({});
+  }
+  // The profile mode: the same frame, each part timed apart. The text part includes the
+  // browser's style and layout of what changed (forced here, otherwise done after the frame's
+  // script); each drawn part is drawn alone (its layer) and waited for (a one-pixel readPixels:
+  // Chromium's gl.finish only flushes), so that its time includes the WebGL implementation's
+  // work for it. Drawing in parts costs a little
+  // more than drawing at once (a scene traversal and a wait per part): the wait part (a wait with
+  // nothing to wait for) and the clear part (the background, nothing drawn) show how much.
+  var profile = params.profile !== undefined ? {} : null, pixel = new Uint8Array(4);
+  function finish(gl) { gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel); }
+  function profiledRedraw() {
+    var gl = renderer.getContext(), times = {}, t0, t1;
+    finish(gl);  // the previous frame's drawing is not this frame's
+    t0 = performance.now();
+    finish(gl);  // nothing to wait for: what a wait itself costs, in each drawn part below
+    t1 = performance.now(); times.wait = t1 - t0; t0 = t1;
+    update();
+    t1 = performance.now(); times.script = t1 - t0; t0 = t1;
+    text();
+    void document.body.offsetHeight;
+    t1 = performance.now(); times.text = t1 - t0; t0 = t1;
+    waterPass();
+    finish(gl);
+    t1 = performance.now(); times.water_pass = t1 - t0; t0 = t1;
+    camera.layers.set(31);  // nothing: the clear only
+    renderer.render(world, camera);
+    finish(gl);
+    t1 = performance.now(); times.clear = t1 - t0; t0 = t1;
+    var background = world.background;
+    world.background = null;
+    renderer.autoClear = false;
+    PARTS.forEach(function (part, i) {
+      if (!(shownLayers & (1 << (1 + i)))) return;
+      camera.layers.set(1 + i);
+      renderer.render(world, camera);
+      finish(gl);
+      t1 = performance.now(); times[part] = t1 - t0; t0 = t1;
+    });
+    world.background = background;
+    renderer.autoClear = true;
+    camera.layers.mask = shownLayers;
+    for (var part in times) (profile[part] = profile[part] || []).push(times[part]);
   }
   slider.addEventListener('input', function () {
     setTime(tStart + Number(slider.value) / 100000 * (tEnd - tStart), true);
@@ -660,13 +725,25 @@
     if (bench && bench.frames.length && ts - bench.from >= bench.duration_ms) { finishBench(); return; }
     requestAnimationFrame(tick);
   }
+  function stats(values) {
+    var f = values.slice().sort(function (a, b) { return a - b; });
+    var mean = values.reduce(function (s, x) { return s + x; }, 0) / f.length;
+    return { frames: f.length, mean_ms: mean, median_ms: f[Math.floor(f.length / 2)],
+             p95_ms: f[Math.floor(f.length * 0.95)], max_ms: f[f.length - 1] };
+  }
   function finishBench() {
     setPlaying(false);
-    var f = bench.frames.slice().sort(function (a, b) { return a - b; });
-    var mean = bench.frames.reduce(function (s, x) { return s + x; }, 0) / f.length;
-    probe({ bench: { frames: f.length, mean_ms: mean, fps: 1000 / mean, warmup_ms: bench.warmup_ms,
-                     median_ms: f[Math.floor(f.length / 2)], p95_ms: f[Math.floor(f.length * 0.95)],
-                     max_ms: f[f.length - 1] } });
+    var result = stats(bench.frames);
+    result.fps = 1000 / result.mean_ms;
+    result.warmup_ms = bench.warmup_ms;
+    if (profile) {  // per part: the median and the mean ms per frame
+      result.parts = {};
+      for (var part in profile) {
+        var s = stats(profile[part]);
+        result.parts[part] = { median_ms: s.median_ms, mean_ms: s.mean_ms };
+      }
+    }
+    probe({ bench: result });
   }
 
   // ---- test hooks -----------------------------------------------------------------------------
@@ -694,6 +771,11 @@
     benchFrames: function () { return bench && bench.from !== null && last >= bench.from ? bench.frames.length : -1; }
   };
 
+  // hide=PART,PART (measurements: a frame without those parts) leaves drawn parts out.
+  (params.hide || '').split(',').forEach(function (part) {
+    if (PARTS.indexOf(part) >= 0) camera.layers.disable(1 + PARTS.indexOf(part));
+  });
+  shownLayers = camera.layers.mask;
   if (params.hud === '0') {  // a clean picture: only the clock
     ['hud', 'legend', 'controls'].forEach(function (id) { document.getElementById(id).style.display = 'none'; });
   }
