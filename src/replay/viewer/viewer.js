@@ -499,16 +499,24 @@
     }
     placeCamera();
   }
-  // While playing, the text changes at most 10 times a second: rewriting it every frame makes
-  // the browser lay out and rasterise it again every frame. Paused, it follows every change.
+  // While playing, the text and the slider change at most 10 times a second, the slider only
+  // when its thumb moves by a pixel: a change makes the browser lay out and rasterise that
+  // part of its panel again, in a software WebGL on the CPU. Paused, they follow every change.
   function text() {
-    if (!sliderMoved) {
-      slider.value = String(Math.round((now - tStart) / Math.max(tEnd - tStart, 1e-9) * 100000));
-    }
     var ms = performance.now();
-    if (!playing || ms - hudWritten >= 100) { hudWritten = ms; hud(); }
+    if (playing && ms - hudWritten < 100) return;
+    hudWritten = ms;
+    if (!sliderMoved) {
+      var fraction = (now - tStart) / Math.max(tEnd - tStart, 1e-9);
+      var pixel = Math.round(fraction * sliderPixels);
+      if (!playing || pixel !== sliderPixel) {
+        sliderPixel = pixel;
+        slider.value = String(Math.round(fraction * 100000));
+      }
+    }
+    hud();
   }
-  var hudWritten = -Infinity, sliderMoved = false;
+  var hudWritten = -Infinity, sliderMoved = false, sliderPixel = -1, sliderPixels = 0;
 
   // ---- camera: orbit about a target, follow -------------------------------------------------
   var orbit = { target: centre.clone(), distance: 1, azimuth: -1.05, elevation: 0.42 };
@@ -588,24 +596,37 @@
     (runs.some(function (r) { return r.links.some(function (l) { return !l.in_fluid; }); })
       ? 'light, edged links: out of the fluid<br>' : '') +
     'line: base link path' + (runs.some(function (r) { return r.liquid; }) ? '; plane: the water surface' : '');
+  // The text that stays (runs, status, notes) is written once; what changes with the time (the
+  // task errors, the clock) is a text node each, rewritten only when its text changed, so that
+  // the browser lays out and rasterises again only that line of its panel.
+  var hudHtml = '';
+  runs.forEach(function (r) {
+    hudHtml += '<div class="run"><span class="swatch" style="background:' + hex(r.colour) + '"></span>' +
+               esc(r.name) + '</div><div>' + esc(r.robot || '') + (r.controller ? ', ' + esc(r.controller) : ', open loop') +
+               '; ' + statusLine(r) + '</div>';
+    r.tasks.forEach(function (task) {
+      hudHtml += '<div class="task">' + esc(task.name) + ' error: <span class="value"></span></div>';
+    });
+    r.notes.forEach(function (n) { hudHtml += '<div class="note">' + esc(n) + '</div>'; });
+  });
+  hudEl.innerHTML = hudHtml;
+  var errorText = Array.prototype.map.call(hudEl.querySelectorAll('.value'), function (el) {
+    return el.appendChild(document.createTextNode(''));
+  });
+  var clockText = clockEl.appendChild(document.createTextNode(''));
+  function setText(node, text) { if (node.nodeValue !== text) node.nodeValue = text; }
   function hud() {
-    var html = '';
+    var i = 0;
     runs.forEach(function (r) {
-      html += '<div class="run"><span class="swatch" style="background:' + hex(r.colour) + '"></span>' +
-              esc(r.name) + '</div><div>' + esc(r.robot || '') + (r.controller ? ', ' + esc(r.controller) : ', open loop') +
-              '; ' + statusLine(r) + '</div>';
       r.tasks.forEach(function (task) {
         var m = task.components.length, cells = [];
         for (var c = 0; c < m; ++c) {
-          cells.push(esc(task.components[c]) + ' ' + fmt(sample(task.error, m, r.at, c), task.units[c]));
+          cells.push(task.components[c] + ' ' + fmt(sample(task.error, m, r.at, c), task.units[c]));
         }
-        html += '<div class="task">' + esc(task.name) + ' error: ' + cells.join(', ') + '</div>';
+        setText(errorText[i++], cells.join(', '));
       });
-      r.notes.forEach(function (n) { html += '<div class="note">' + esc(n) + '</div>'; });
     });
-    setHtml(hudEl, html);
-    var clock = 't = ' + now.toFixed(2) + ' s / ' + tEnd.toFixed(2) + ' s';
-    if (clockEl.textContent !== clock) clockEl.textContent = clock;
+    setText(clockText, 't = ' + now.toFixed(2) + ' s / ' + tEnd.toFixed(2) + ' s');
     var ended = runs.filter(function (r) { return now >= r.t[r.t.length - 1] && r.status !== 'completed'; });
     var display = ended.length ? 'block' : 'none';
     if (endedEl.style.display !== display) endedEl.style.display = display;
@@ -620,6 +641,7 @@
   // ---- controls and playback ----------------------------------------------------------------
   var slider = document.getElementById('slider'), playButton = document.getElementById('play');
   var speed = document.getElementById('speed'), follow = document.getElementById('follow');
+  sliderPixels = slider.clientWidth;
   var playing = false, last = null;
   function setTime(t, fromSlider) {
     now = Math.max(tStart, Math.min(tEnd, t));
@@ -686,7 +708,7 @@
   function setPlaying(p) {
     playing = p; last = null;
     playButton.textContent = p ? 'pause' : 'play';
-    if (!p) hud();  // the text of the frame it stopped at
+    if (!p) text();  // the text and the slider of the frame it stopped at
     if (p && now >= tEnd) setTime(tStart);
     if (p) requestAnimationFrame(tick);
   }
@@ -707,6 +729,7 @@
   window.addEventListener('resize', function () {
     camera.aspect = viewWidth() / viewHeight();
     renderer.setSize(viewWidth(), viewHeight());
+    sliderPixels = slider.clientWidth;
     redraw();
   });
 
