@@ -12,8 +12,10 @@ positions and takes a screenshot at each, and checks against the run file (h5py)
   clear colour or screen-space triangles, and the water tint in the materials) against the
   translucent plane itself (page parameter 'plain') from above, from far away, close up and
   from below; the simplified trail stays within its tolerance of every sample and its bright
-  part ends at the current one; the text shows the time the playback was paused at; a software
-  WebGL draws without antialiasing unless aa=1 asks for it.
+  part ends at the current one; the text and the slider show the time the playback was paused
+  at; a software WebGL draws without antialiasing unless aa=1 asks for it; the text panels are
+  opaque layers whose text nodes change only when their text does; a run's arrows and task
+  frames are drawn in a few draws (and the arrows where the thrusts are, gone when switched off).
 
     replay/test_replay_browser.py AIAUV_SIM SOURCE_DIR
 
@@ -223,6 +225,61 @@ def check_paused_text(browser):
         check(probe["time"] > start, "playing did not advance the time: %g" % probe["time"])
         check(clock.startswith("t = %.2f s" % probe["time"]),
               "paused at %g s, the clock says %r" % (probe["time"], clock))
+        value = int(browser.evaluate("document.getElementById('slider').value"))
+        want = round((probe["time"] - probe["t_start"]) / (probe["t_end"] - probe["t_start"]) * 100000)
+        check(abs(value - want) <= 1, "paused at %g s, the slider is at %d, not %d"
+              % (probe["time"], value, want))
+
+
+def check_text_panels(browser):
+    """The panels are opaque, each its own layer (will-change), and playing rewrites only the
+    text nodes whose text changed: no element of the text is replaced."""
+    styles = browser.evaluate(
+        "['hud', 'clock', 'ended', 'legend', 'controls'].map(function (id) {"
+        " var s = getComputedStyle(document.getElementById(id));"
+        " return [id, s.backgroundColor, s.willChange]; })")
+    for name, background, will_change in styles:
+        check(background.startswith("rgb("), "#%s: background %s is not opaque" % (name, background))
+        check(will_change == "transform", "#%s: will-change %r" % (name, will_change))
+    browser.evaluate(
+        "(function () { window.textChanges = { nodes: 0, same: 0, text: 0 };"
+        " var o = new MutationObserver(function (list) { list.forEach(function (m) {"
+        "  if (m.type === 'childList') window.textChanges.nodes++;"
+        "  else if (m.oldValue === m.target.nodeValue) window.textChanges.same++;"
+        "  else window.textChanges.text++; }); });"
+        " ['hud', 'clock'].forEach(function (id) { o.observe(document.getElementById(id),"
+        "  { childList: true, subtree: true, characterData: true, characterDataOldValue: true }); });"
+        " window.textObserver = o; })()")
+    start = probe_of(browser)["time"]
+    browser.evaluate("document.getElementById('play').click()")
+    deadline = time.monotonic() + 20.0
+    while probe_of(browser)["time"] <= start + 0.5 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.3)
+    browser.evaluate("document.getElementById('play').click()")
+    changes = browser.evaluate("window.textObserver.takeRecords(); window.textChanges")
+    check(changes["text"] > 0, "playing changed no text: %s" % changes)
+    check(changes["nodes"] == 0 and changes["same"] == 0,
+          "playing replaced elements of the text or rewrote unchanged text: %s" % changes)
+
+
+def check_few_draws(browser, page, smc):
+    """A run's arrows are one line and one mesh object, its task frames two line objects: the
+    frame takes a few draws beyond one per link; the arrows are drawn (pixels of the thrust
+    colour while the thrusts are large), and none with the switch off."""
+    with h5py.File(smc, "r") as f:
+        links = f["/links/position"].shape[1]
+    browser.open("file://%s#probe&size=%dx%d&t=20" % (page, WIDTH, HEIGHT))
+    probe = probe_of(browser)
+    # links + arrows (2) + task frames (2) + set-point marker + trail (2) + grid + water
+    check(probe["draw_calls"] <= links + 9, "a frame takes %d draws (%d links)"
+          % (probe["draw_calls"], links))
+    yellow = link_colour_mask(Image.open(io.BytesIO(browser.screenshot())), "#ffd23a")
+    browser.evaluate("document.getElementById('thrust').click()")
+    none = link_colour_mask(Image.open(io.BytesIO(browser.screenshot())), "#ffd23a")
+    check(yellow.sum() > 30, "t = 20 s: %d pixels of the thrust colour" % yellow.sum())
+    check(none.sum() < 0.1 * yellow.sum(), "thrusts off: still %d pixels of the thrust colour "
+          "(%d on)" % (none.sum(), yellow.sum()))
 
 
 def main():
@@ -330,6 +387,8 @@ def main():
         check_trail(browser, smc)
         set_slider(browser, 0.125)
         check_paused_text(browser)
+        check_text_panels(browser)
+        check_few_draws(browser, page, smc)
         browser.open("file://" + page + "#probe&aa=1&size=%dx%d" % (WIDTH, HEIGHT))
         check(probe_of(browser)["antialias"], "aa=1: no antialiasing")
         check_water(browser, page)

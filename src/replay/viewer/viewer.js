@@ -172,15 +172,66 @@
     c.translate(l.length / 2, 0, 0);
     return c;
   }
-  function axes(length, opacity) {
-    var g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.Float32BufferAttribute(
-      [0, 0, 0, length, 0, 0, 0, 0, 0, 0, length, 0, 0, 0, 0, 0, 0, length], 3));
-    g.setAttribute('color', new THREE.Float32BufferAttribute(
-      [1, .25, .25, 1, .25, .25, .3, 1, .3, .3, 1, .3, .35, .55, 1, .35, .55, 1], 3));
-    return new THREE.LineSegments(g, new THREE.LineBasicMaterial({
-      vertexColors: THREE.VertexColors, transparent: opacity < 1, opacity: opacity,
-      depthTest: opacity >= 1 }));
+  // Things of a run that move apart but look alike (its arrows, its task frames) are each one
+  // object whose vertices the page writes every frame: a software WebGL pays for every draw
+  // (about 0.1 ms in SwiftShader), and a few hundred vertices written cost far less.
+  function dynamic(vertices, object) {
+    var g = object.geometry;
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * vertices), 3));
+    g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * vertices), 3));
+    g.setDrawRange(0, 0);
+    object.frustumCulled = false;  // its bounds change every frame
+    return object;
+  }
+  // Frames (x red, y green, z blue), 6 vertices each: n of them in one line object.
+  var AXIS_COLOURS = [1, .25, .25, 1, .25, .25, .3, 1, .3, .3, 1, .3, .35, .55, 1, .35, .55, 1];
+  function frames(n, opacity) {
+    var object = dynamic(6 * n, new THREE.LineSegments(new THREE.BufferGeometry(),
+      new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors, transparent: opacity < 1,
+                                    opacity: opacity, depthTest: opacity >= 1 })));
+    var colour = object.geometry.getAttribute('color').array;
+    for (var i = 0; i < n; ++i) colour.set(AXIS_COLOURS, 18 * i);
+    object.geometry.setDrawRange(0, 6 * n);
+    return object;
+  }
+  var axis = new THREE.Vector3();
+  function writeFrame(object, i, position, quaternion, length) {
+    var a = object.geometry.getAttribute('position').array, o = 18 * i;
+    for (var c = 0; c < 3; ++c) {
+      axis.set(c === 0 ? length : 0, c === 1 ? length : 0, c === 2 ? length : 0).applyQuaternion(quaternion);
+      a[o + 6 * c] = position.x; a[o + 6 * c + 1] = position.y; a[o + 6 * c + 2] = position.z;
+      a[o + 6 * c + 3] = position.x + axis.x; a[o + 6 * c + 4] = position.y + axis.y;
+      a[o + 6 * c + 5] = position.z + axis.z;
+    }
+    object.geometry.getAttribute('position').needsUpdate = true;
+  }
+  // Arrows as three's ArrowHelper draws them (a line, then a cone of 5 sides to the tip), all of
+  // a run's in two objects: the shafts (2 vertices each) and the heads (10 triangles each).
+  var CONE_SIDES = 5;
+  var arrowColour = new THREE.Color(), side = new THREE.Vector3(), across = new THREE.Vector3();
+  function writeArrow(shafts, heads, q, origin, dir, length, headLength, headWidth, hex) {
+    var sp = shafts.geometry.getAttribute('position').array, sc = shafts.geometry.getAttribute('color').array;
+    var hp = heads.geometry.getAttribute('position').array, hc = heads.geometry.getAttribute('color').array;
+    var bx = origin.x + dir.x * (length - headLength), by = origin.y + dir.y * (length - headLength);
+    var bz = origin.z + dir.z * (length - headLength);
+    var tx = origin.x + dir.x * length, ty = origin.y + dir.y * length, tz = origin.z + dir.z * length;
+    arrowColour.setHex(hex);
+    sp[6 * q] = origin.x; sp[6 * q + 1] = origin.y; sp[6 * q + 2] = origin.z;
+    sp[6 * q + 3] = bx; sp[6 * q + 4] = by; sp[6 * q + 5] = bz;
+    arrowColour.toArray(sc, 6 * q); arrowColour.toArray(sc, 6 * q + 3);
+    side.set(Math.abs(dir.x) < 0.9 ? 1 : 0, Math.abs(dir.x) < 0.9 ? 0 : 1, 0).cross(dir).normalize();
+    across.crossVectors(dir, side);
+    var radius = 0.5 * headWidth, o = 3 * 6 * CONE_SIDES * q;
+    function rim(k, out) {
+      var th = 2 * Math.PI * k / CONE_SIDES, c = radius * Math.cos(th), s = radius * Math.sin(th);
+      hp[out] = bx + c * side.x + s * across.x; hp[out + 1] = by + c * side.y + s * across.y;
+      hp[out + 2] = bz + c * side.z + s * across.z;
+    }
+    for (var k = 0; k < CONE_SIDES; ++k, o += 18) {
+      hp[o] = tx; hp[o + 1] = ty; hp[o + 2] = tz; rim(k, o + 3); rim(k + 1, o + 6);
+      hp[o + 9] = bx; hp[o + 10] = by; hp[o + 11] = bz; rim(k + 1, o + 12); rim(k, o + 15);
+      for (var v = 0; v < 6; ++v) arrowColour.toArray(hc, o + 3 * v);
+    }
   }
 
   function merge(parts) {  // indexed geometries into one, each part in its colour
@@ -254,12 +305,12 @@
       world.add(inPart(group, 'links'));
       return group;
     });
-    r.arrows = r.actuators.map(function (a) {
-      var arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1,
-                                        a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR);
-      world.add(inPart(arrow, 'arrows'));
-      return arrow;
-    });
+    var K = r.actuators.length;
+    r.arrowShafts = dynamic(2 * K, new THREE.LineSegments(new THREE.BufferGeometry(),
+      new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors })));
+    r.arrowHeads = dynamic(6 * CONE_SIDES * K, new THREE.Mesh(new THREE.BufferGeometry(),
+      new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors, side: THREE.DoubleSide })));
+    world.add(inPart(r.arrowShafts, 'arrows')); world.add(inPart(r.arrowHeads, 'arrows'));
     // The base link's path: the whole of it faint, the part up to now bright. Drawn through
     // the samples it cannot be told from (within 1e-5 of the robot's size): a few hundred
     // instead of thousands, each a line a software WebGL rasterises.
@@ -281,7 +332,12 @@
     r.trailPath = path; r.trailSample = -1;
     world.add(inPart(r.trailAll, 'trail')); world.add(inPart(r.trailDone, 'trail'));
     // Link tasks: the filtered reference as a ghost frame, the raw set-point as a marker,
-    // the link's own frame beside them.
+    // the link's own frame beside them; the run's ghost frames are one object, its own ones
+    // another.
+    r.linkTasks = r.tasks.filter(function (task) { return task.link >= 0; });
+    r.ownFrames = frames(r.linkTasks.length, 1);
+    r.ghostFrames = frames(r.linkTasks.length, 0.55);
+    world.add(inPart(r.ownFrames, 'tasks')); world.add(inPart(r.ghostFrames, 'tasks'));
     r.tasks.forEach(function (task) {
       if (task.link < 0) return;
       task.pos = [-1, -1, -1]; task.ang = [-1, -1, -1];
@@ -290,9 +346,6 @@
         if (p >= 0) task.pos[p] = i;
         if (a >= 0) task.ang[a] = i;
       });
-      task.ghost = axes(0.3 * size, 0.55);
-      task.own = axes(0.22 * size, 1);
-      world.add(inPart(task.ghost, 'tasks')); world.add(inPart(task.own, 'tasks'));
       if (task.pos.some(function (i) { return i >= 0; })) {
         task.marker = new THREE.Mesh(new THREE.SphereBufferGeometry(0.02 * size, 12, 8),
           new THREE.MeshBasicMaterial({ color: 0xffffff, wireframe: true }));
@@ -435,27 +488,31 @@
   // Scratch objects: update() runs every frame and allocates nothing.
   var euler = new THREE.Euler(0, 0, 0, 'ZYX'), refEuler = new THREE.Euler(0, 0, 0, 'ZYX');
   var dir = new THREE.Vector3(), origin = new THREE.Vector3();
+  var ghostAt = new THREE.Vector3(), ghostTurn = new THREE.Quaternion();
   var ref = [0, 0, 0, 0, 0, 0], set = [0, 0, 0];
   function update() {
     runs.forEach(function (r) {
       var at = frameAt(r, now);
       r.at = at;
       r.linkObjects.forEach(function (g, i) { linkPose(r, at, i, g.position, g.quaternion); });
+      var drawn = 0;  // arrows written, the visible ones first
       r.actuators.forEach(function (a, j) {
-        var arrow = r.arrows[j], link = r.linkObjects[a.link], K = r.actuators.length;
+        var link = r.linkObjects[a.link], K = r.actuators.length;
         var u = sample(r.thr, K, at, j);
         var mag = Math.abs(u) / peak[a.type === 'torque' ? 'torque' : 'force'];
-        arrow.visible = show.thrust && mag > 1e-3;
-        if (!arrow.visible) return;
+        if (!show.thrust || !(mag > 1e-3)) return;
         dir.fromArray(a.direction).applyQuaternion(link.quaternion);
         if (u < 0) dir.negate();
         origin.fromArray(a.position).applyQuaternion(link.quaternion).add(link.position);
         var len = 0.35 * size * mag;
-        arrow.position.copy(origin);
-        arrow.setDirection(dir);
-        arrow.setLength(Math.max(len, 1e-4), Math.min(0.25 * len, 0.06 * size), Math.min(0.12 * len, 0.03 * size));
         var hex = r.sat[at.k * K + j] ? SATURATED_COLOUR : a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR;
-        arrow.setColor(hex);
+        writeArrow(r.arrowShafts, r.arrowHeads, drawn++, origin, dir, Math.max(len, 1e-4),
+                   Math.min(0.25 * len, 0.06 * size), Math.min(0.12 * len, 0.03 * size), hex);
+      });
+      r.arrowShafts.geometry.setDrawRange(0, 2 * drawn);
+      r.arrowHeads.geometry.setDrawRange(0, 6 * CONE_SIDES * drawn);
+      [r.arrowShafts, r.arrowHeads].forEach(function (o) {
+        o.geometry.getAttribute('position').needsUpdate = o.geometry.getAttribute('color').needsUpdate = true;
       });
       r.trailAll.visible = r.trailDone.visible = show.trail;
       if (r.trailSample !== at.k) {  // the current sample after the kept ones before it
@@ -469,10 +526,10 @@
         r.trailDone.geometry.setDrawRange(0, c + 1);
         r.trailSample = at.k;
       }
-      r.tasks.forEach(function (task) {
-        if (!task.ghost) return;
+      r.ownFrames.visible = r.ghostFrames.visible = show.ghosts;
+      r.linkTasks.forEach(function (task, i) {
         var link = r.linkObjects[task.link], m = task.components.length;
-        task.own.position.copy(link.position); task.own.quaternion.copy(link.quaternion);
+        writeFrame(r.ownFrames, i, link.position, link.quaternion, 0.22 * size);
         euler.setFromQuaternion(link.quaternion, 'ZYX');
         ref[0] = set[0] = link.position.x; ref[1] = set[1] = link.position.y;
         ref[2] = set[2] = link.position.z;
@@ -484,9 +541,9 @@
           }
           if (task.ang[c] >= 0) ref[3 + c] = sample(task.reference, m, at, task.ang[c]);
         }
-        task.ghost.position.set(ref[0], ref[1], ref[2]);
-        task.ghost.quaternion.setFromEuler(refEuler.set(ref[3], ref[4], ref[5], 'ZYX'));
-        task.ghost.visible = task.own.visible = show.ghosts;
+        ghostAt.set(ref[0], ref[1], ref[2]);
+        ghostTurn.setFromEuler(refEuler.set(ref[3], ref[4], ref[5], 'ZYX'));
+        writeFrame(r.ghostFrames, i, ghostAt, ghostTurn, 0.3 * size);
         if (task.marker) {
           task.marker.position.set(set[0], set[1], set[2]);
           task.marker.visible = show.ghosts && isFinite(set[0] + set[1] + set[2]);
@@ -779,7 +836,7 @@
                 frames: runs.map(function (r) { return r.at.k; }),
                 errors: window.aiauvErrors.slice(),
                 antialias: renderer.getContextAttributes().antialias, software_gl: softwareGL,
-                water_cover: waterCover,
+                water_cover: waterCover, draw_calls: renderer.info.render.calls,
                 revision: THREE.REVISION };
     for (var k in extra) out[k] = extra[k];
     var el = document.getElementById('aiauv-probe');
