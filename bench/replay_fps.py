@@ -169,7 +169,8 @@ def main():
     w, h = (int(v) for v in a.size.split("x"))
     names = [os.path.basename(p) for p in a.pages]
     if len(set(names)) < len(names):
-        names = [os.path.relpath(p) for p in a.pages]
+        names = [os.path.join(os.path.basename(os.path.dirname(os.path.abspath(p))),
+                              os.path.basename(p)) for p in a.pages]
     pages = []
     for name, page in zip(names, a.pages):
         page, _, extra = page.partition("#")  # PAGE.html#hud=0: more parameters for this page
