@@ -6,7 +6,8 @@
 // closer), hud=0 (only the clock), size=WxH (a fixed canvas size),
 // probe (write the camera and state as JSON into #aiauv-probe after every redraw, for tests),
 // bench=SECONDS (play two seconds, then that long, and write the frame times of the latter into
-// #aiauv-probe), aa=0|1 (antialiasing off or on; by default on unless the WebGL renders on
+// #aiauv-probe), profile (with bench: time each part of every measured frame, the drawing of
+// each part waited for, and add the medians and means to the result), aa=0|1 (antialiasing off or on; by default on unless the WebGL renders on
 // the CPU), plain (the water surface drawn as a translucent plane, a reference for tests).
 (function () {
   'use strict';
@@ -83,10 +84,21 @@
   world.background = BACKGROUND.clone();
   var camera = new THREE.PerspectiveCamera(40, viewWidth() / viewHeight(), 0.01, 1e5);
   camera.up.set(0, 0, 1);
-  world.add(new THREE.HemisphereLight(0xffffff, 0x303a44, 0.75));
+  var sky = new THREE.HemisphereLight(0xffffff, 0x303a44, 0.75);
   var sun = new THREE.DirectionalLight(0xffffff, 0.55);
   sun.position.set(0.4, -0.6, 1.0);
-  world.add(sun);
+  [sky, sun].forEach(function (light) { light.layers.enableAll(); world.add(light); });
+
+  // The parts of a frame that the profile mode times apart: each drawn part in its own layer
+  // (the camera sees all layers, except while the profile mode draws one part at a time).
+  var PARTS = ['water', 'grid', 'links', 'trail', 'tasks', 'arrows'];
+  camera.layers.enableAll();
+  var shownLayers = camera.layers.mask;
+  function inPart(object, part) {
+    var layer = 1 + PARTS.indexOf(part);
+    object.traverse(function (o) { o.layers.set(layer); });
+    return object;
+  }
 
   // ---- bounds of everything that moves ------------------------------------------------------
   var lo = new THREE.Vector3(Infinity, Infinity, Infinity), hi = lo.clone().negate();
@@ -129,7 +141,7 @@
   grid.rotation.x = Math.PI / 2;
   grid.position.set(Math.round(centre.x / step) * step, Math.round(centre.y / step) * step,
                     lo.z - 0.1 * radius);
-  world.add(grid);
+  world.add(inPart(grid, 'grid'));
   var WATER = new THREE.Color(0x3a8fc0), WATER_OPACITY = 0.12;
   var surface = null;
   if (runs.some(function (r) { return r.liquid; })) {
@@ -142,7 +154,7 @@
                                     side: THREE.DoubleSide, depthWrite: false }));
     surface.position.set(grid.position.x, grid.position.y, Math.max(0, hi.z));
     surface.updateMatrixWorld();
-    if (params.plain !== undefined) world.add(surface);
+    if (params.plain !== undefined) world.add(inPart(surface, 'water'));
   }
 
   // ---- per run: links, joints, actuators, trail, task ghosts --------------------------------
@@ -160,15 +172,66 @@
     c.translate(l.length / 2, 0, 0);
     return c;
   }
-  function axes(length, opacity) {
-    var g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.Float32BufferAttribute(
-      [0, 0, 0, length, 0, 0, 0, 0, 0, 0, length, 0, 0, 0, 0, 0, 0, length], 3));
-    g.setAttribute('color', new THREE.Float32BufferAttribute(
-      [1, .25, .25, 1, .25, .25, .3, 1, .3, .3, 1, .3, .35, .55, 1, .35, .55, 1], 3));
-    return new THREE.LineSegments(g, new THREE.LineBasicMaterial({
-      vertexColors: THREE.VertexColors, transparent: opacity < 1, opacity: opacity,
-      depthTest: opacity >= 1 }));
+  // Things of a run that move apart but look alike (its arrows, its task frames) are each one
+  // object whose vertices the page writes every frame: a software WebGL pays for every draw
+  // (about 0.1 ms in SwiftShader), and a few hundred vertices written cost far less.
+  function dynamic(vertices, object) {
+    var g = object.geometry;
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * vertices), 3));
+    g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * vertices), 3));
+    g.setDrawRange(0, 0);
+    object.frustumCulled = false;  // its bounds change every frame
+    return object;
+  }
+  // Frames (x red, y green, z blue), 6 vertices each: n of them in one line object.
+  var AXIS_COLOURS = [1, .25, .25, 1, .25, .25, .3, 1, .3, .3, 1, .3, .35, .55, 1, .35, .55, 1];
+  function frames(n, opacity) {
+    var object = dynamic(6 * n, new THREE.LineSegments(new THREE.BufferGeometry(),
+      new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors, transparent: opacity < 1,
+                                    opacity: opacity, depthTest: opacity >= 1 })));
+    var colour = object.geometry.getAttribute('color').array;
+    for (var i = 0; i < n; ++i) colour.set(AXIS_COLOURS, 18 * i);
+    object.geometry.setDrawRange(0, 6 * n);
+    return object;
+  }
+  var axis = new THREE.Vector3();
+  function writeFrame(object, i, position, quaternion, length) {
+    var a = object.geometry.getAttribute('position').array, o = 18 * i;
+    for (var c = 0; c < 3; ++c) {
+      axis.set(c === 0 ? length : 0, c === 1 ? length : 0, c === 2 ? length : 0).applyQuaternion(quaternion);
+      a[o + 6 * c] = position.x; a[o + 6 * c + 1] = position.y; a[o + 6 * c + 2] = position.z;
+      a[o + 6 * c + 3] = position.x + axis.x; a[o + 6 * c + 4] = position.y + axis.y;
+      a[o + 6 * c + 5] = position.z + axis.z;
+    }
+    object.geometry.getAttribute('position').needsUpdate = true;
+  }
+  // Arrows as three's ArrowHelper draws them (a line, then a cone of 5 sides to the tip), all of
+  // a run's in two objects: the shafts (2 vertices each) and the heads (10 triangles each).
+  var CONE_SIDES = 5;
+  var arrowColour = new THREE.Color(), side = new THREE.Vector3(), across = new THREE.Vector3();
+  function writeArrow(shafts, heads, q, origin, dir, length, headLength, headWidth, hex) {
+    var sp = shafts.geometry.getAttribute('position').array, sc = shafts.geometry.getAttribute('color').array;
+    var hp = heads.geometry.getAttribute('position').array, hc = heads.geometry.getAttribute('color').array;
+    var bx = origin.x + dir.x * (length - headLength), by = origin.y + dir.y * (length - headLength);
+    var bz = origin.z + dir.z * (length - headLength);
+    var tx = origin.x + dir.x * length, ty = origin.y + dir.y * length, tz = origin.z + dir.z * length;
+    arrowColour.setHex(hex);
+    sp[6 * q] = origin.x; sp[6 * q + 1] = origin.y; sp[6 * q + 2] = origin.z;
+    sp[6 * q + 3] = bx; sp[6 * q + 4] = by; sp[6 * q + 5] = bz;
+    arrowColour.toArray(sc, 6 * q); arrowColour.toArray(sc, 6 * q + 3);
+    side.set(Math.abs(dir.x) < 0.9 ? 1 : 0, Math.abs(dir.x) < 0.9 ? 0 : 1, 0).cross(dir).normalize();
+    across.crossVectors(dir, side);
+    var radius = 0.5 * headWidth, o = 3 * 6 * CONE_SIDES * q;
+    function rim(k, out) {
+      var th = 2 * Math.PI * k / CONE_SIDES, c = radius * Math.cos(th), s = radius * Math.sin(th);
+      hp[out] = bx + c * side.x + s * across.x; hp[out + 1] = by + c * side.y + s * across.y;
+      hp[out + 2] = bz + c * side.z + s * across.z;
+    }
+    for (var k = 0; k < CONE_SIDES; ++k, o += 18) {
+      hp[o] = tx; hp[o + 1] = ty; hp[o + 2] = tz; rim(k, o + 3); rim(k + 1, o + 6);
+      hp[o + 9] = bx; hp[o + 10] = by; hp[o + 11] = bz; rim(k + 1, o + 12); rim(k, o + 15);
+      for (var v = 0; v < 6; ++v) arrowColour.toArray(hc, o + 3 * v);
+    }
   }
 
   function merge(parts) {  // indexed geometries into one, each part in its colour
@@ -239,15 +302,15 @@
                                          new THREE.LineBasicMaterial({ color: 0x202020 })));
       }
       group.add(new THREE.Mesh(merge(parts), linkMaterial));
-      world.add(group);
+      world.add(inPart(group, 'links'));
       return group;
     });
-    r.arrows = r.actuators.map(function (a) {
-      var arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1,
-                                        a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR);
-      world.add(arrow);
-      return arrow;
-    });
+    var K = r.actuators.length;
+    r.arrowShafts = dynamic(2 * K, new THREE.LineSegments(new THREE.BufferGeometry(),
+      new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors })));
+    r.arrowHeads = dynamic(6 * CONE_SIDES * K, new THREE.Mesh(new THREE.BufferGeometry(),
+      new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors, side: THREE.DoubleSide })));
+    world.add(inPart(r.arrowShafts, 'arrows')); world.add(inPart(r.arrowHeads, 'arrows'));
     // The base link's path: the whole of it faint, the part up to now bright. Drawn through
     // the samples it cannot be told from (within 1e-5 of the robot's size): a few hundred
     // instead of thousands, each a line a software WebGL rasterises.
@@ -267,9 +330,14 @@
     done.getAttribute('position').array.set(path);
     r.trailDone = new THREE.Line(done, new THREE.LineBasicMaterial({ color: r.colour }));
     r.trailPath = path; r.trailSample = -1;
-    world.add(r.trailAll); world.add(r.trailDone);
+    world.add(inPart(r.trailAll, 'trail')); world.add(inPart(r.trailDone, 'trail'));
     // Link tasks: the filtered reference as a ghost frame, the raw set-point as a marker,
-    // the link's own frame beside them.
+    // the link's own frame beside them; the run's ghost frames are one object, its own ones
+    // another.
+    r.linkTasks = r.tasks.filter(function (task) { return task.link >= 0; });
+    r.ownFrames = frames(r.linkTasks.length, 1);
+    r.ghostFrames = frames(r.linkTasks.length, 0.55);
+    world.add(inPart(r.ownFrames, 'tasks')); world.add(inPart(r.ghostFrames, 'tasks'));
     r.tasks.forEach(function (task) {
       if (task.link < 0) return;
       task.pos = [-1, -1, -1]; task.ang = [-1, -1, -1];
@@ -278,13 +346,10 @@
         if (p >= 0) task.pos[p] = i;
         if (a >= 0) task.ang[a] = i;
       });
-      task.ghost = axes(0.3 * size, 0.55);
-      task.own = axes(0.22 * size, 1);
-      world.add(task.ghost); world.add(task.own);
       if (task.pos.some(function (i) { return i >= 0; })) {
         task.marker = new THREE.Mesh(new THREE.SphereBufferGeometry(0.02 * size, 12, 8),
           new THREE.MeshBasicMaterial({ color: 0xffffff, wireframe: true }));
-        world.add(task.marker);
+        world.add(inPart(task.marker, 'tasks'));
       }
     });
   });
@@ -307,7 +372,7 @@
       depthTest: false, depthWrite: false }));
     waterScreen.frustumCulled = false;
     waterScreen.renderOrder = -1;  // first: the scene draws over it
-    world.add(waterScreen);
+    world.add(inPart(waterScreen, 'water'));
     var seenThrough = {  // shared by every material
       waterEye: { value: new THREE.Vector3() },
       waterPlane: { value: new THREE.Vector4(surface.position.x, surface.position.y, surface.position.z, span / 2) },
@@ -423,27 +488,31 @@
   // Scratch objects: update() runs every frame and allocates nothing.
   var euler = new THREE.Euler(0, 0, 0, 'ZYX'), refEuler = new THREE.Euler(0, 0, 0, 'ZYX');
   var dir = new THREE.Vector3(), origin = new THREE.Vector3();
+  var ghostAt = new THREE.Vector3(), ghostTurn = new THREE.Quaternion();
   var ref = [0, 0, 0, 0, 0, 0], set = [0, 0, 0];
   function update() {
     runs.forEach(function (r) {
       var at = frameAt(r, now);
       r.at = at;
       r.linkObjects.forEach(function (g, i) { linkPose(r, at, i, g.position, g.quaternion); });
+      var drawn = 0;  // arrows written, the visible ones first
       r.actuators.forEach(function (a, j) {
-        var arrow = r.arrows[j], link = r.linkObjects[a.link], K = r.actuators.length;
+        var link = r.linkObjects[a.link], K = r.actuators.length;
         var u = sample(r.thr, K, at, j);
         var mag = Math.abs(u) / peak[a.type === 'torque' ? 'torque' : 'force'];
-        arrow.visible = show.thrust && mag > 1e-3;
-        if (!arrow.visible) return;
+        if (!show.thrust || !(mag > 1e-3)) return;
         dir.fromArray(a.direction).applyQuaternion(link.quaternion);
         if (u < 0) dir.negate();
         origin.fromArray(a.position).applyQuaternion(link.quaternion).add(link.position);
         var len = 0.35 * size * mag;
-        arrow.position.copy(origin);
-        arrow.setDirection(dir);
-        arrow.setLength(Math.max(len, 1e-4), Math.min(0.25 * len, 0.06 * size), Math.min(0.12 * len, 0.03 * size));
         var hex = r.sat[at.k * K + j] ? SATURATED_COLOUR : a.type === 'torque' ? TORQUE_COLOUR : THRUST_COLOUR;
-        arrow.setColor(hex);
+        writeArrow(r.arrowShafts, r.arrowHeads, drawn++, origin, dir, Math.max(len, 1e-4),
+                   Math.min(0.25 * len, 0.06 * size), Math.min(0.12 * len, 0.03 * size), hex);
+      });
+      r.arrowShafts.geometry.setDrawRange(0, 2 * drawn);
+      r.arrowHeads.geometry.setDrawRange(0, 6 * CONE_SIDES * drawn);
+      [r.arrowShafts, r.arrowHeads].forEach(function (o) {
+        o.geometry.getAttribute('position').needsUpdate = o.geometry.getAttribute('color').needsUpdate = true;
       });
       r.trailAll.visible = r.trailDone.visible = show.trail;
       if (r.trailSample !== at.k) {  // the current sample after the kept ones before it
@@ -457,10 +526,10 @@
         r.trailDone.geometry.setDrawRange(0, c + 1);
         r.trailSample = at.k;
       }
-      r.tasks.forEach(function (task) {
-        if (!task.ghost) return;
+      r.ownFrames.visible = r.ghostFrames.visible = show.ghosts;
+      r.linkTasks.forEach(function (task, i) {
         var link = r.linkObjects[task.link], m = task.components.length;
-        task.own.position.copy(link.position); task.own.quaternion.copy(link.quaternion);
+        writeFrame(r.ownFrames, i, link.position, link.quaternion, 0.22 * size);
         euler.setFromQuaternion(link.quaternion, 'ZYX');
         ref[0] = set[0] = link.position.x; ref[1] = set[1] = link.position.y;
         ref[2] = set[2] = link.position.z;
@@ -472,9 +541,9 @@
           }
           if (task.ang[c] >= 0) ref[3 + c] = sample(task.reference, m, at, task.ang[c]);
         }
-        task.ghost.position.set(ref[0], ref[1], ref[2]);
-        task.ghost.quaternion.setFromEuler(refEuler.set(ref[3], ref[4], ref[5], 'ZYX'));
-        task.ghost.visible = task.own.visible = show.ghosts;
+        ghostAt.set(ref[0], ref[1], ref[2]);
+        ghostTurn.setFromEuler(refEuler.set(ref[3], ref[4], ref[5], 'ZYX'));
+        writeFrame(r.ghostFrames, i, ghostAt, ghostTurn, 0.3 * size);
         if (task.marker) {
           task.marker.position.set(set[0], set[1], set[2]);
           task.marker.visible = show.ghosts && isFinite(set[0] + set[1] + set[2]);
@@ -486,12 +555,25 @@
       orbit.target.copy(b);
     }
     placeCamera();
-    // While playing, the text changes at most 10 times a second: rewriting it every frame makes
-    // the browser lay out and rasterise it again every frame. Paused, it follows every change.
-    var ms = performance.now();
-    if (!playing || ms - hudWritten >= 100) { hudWritten = ms; hud(); }
   }
-  var hudWritten = -Infinity;
+  // While playing, the text and the slider change at most 10 times a second, the slider only
+  // when its thumb moves by a pixel: a change makes the browser lay out and rasterise that
+  // part of its panel again, in a software WebGL on the CPU. Paused, they follow every change.
+  function text() {
+    var ms = performance.now();
+    if (playing && ms - hudWritten < 100) return;
+    hudWritten = ms;
+    if (!sliderMoved) {
+      var fraction = (now - tStart) / Math.max(tEnd - tStart, 1e-9);
+      var pixel = Math.round(fraction * sliderPixels);
+      if (!playing || pixel !== sliderPixel) {
+        sliderPixel = pixel;
+        slider.value = String(Math.round(fraction * 100000));
+      }
+    }
+    hud();
+  }
+  var hudWritten = -Infinity, sliderMoved = false, sliderPixel = -1, sliderPixels = 0;
 
   // ---- camera: orbit about a target, follow -------------------------------------------------
   var orbit = { target: centre.clone(), distance: 1, azimuth: -1.05, elevation: 0.42 };
@@ -571,24 +653,37 @@
     (runs.some(function (r) { return r.links.some(function (l) { return !l.in_fluid; }); })
       ? 'light, edged links: out of the fluid<br>' : '') +
     'line: base link path' + (runs.some(function (r) { return r.liquid; }) ? '; plane: the water surface' : '');
+  // The text that stays (runs, status, notes) is written once; what changes with the time (the
+  // task errors, the clock) is a text node each, rewritten only when its text changed, so that
+  // the browser lays out and rasterises again only that line of its panel.
+  var hudHtml = '';
+  runs.forEach(function (r) {
+    hudHtml += '<div class="run"><span class="swatch" style="background:' + hex(r.colour) + '"></span>' +
+               esc(r.name) + '</div><div>' + esc(r.robot || '') + (r.controller ? ', ' + esc(r.controller) : ', open loop') +
+               '; ' + statusLine(r) + '</div>';
+    r.tasks.forEach(function (task) {
+      hudHtml += '<div class="task">' + esc(task.name) + ' error: <span class="value"></span></div>';
+    });
+    r.notes.forEach(function (n) { hudHtml += '<div class="note">' + esc(n) + '</div>'; });
+  });
+  hudEl.innerHTML = hudHtml;
+  var errorText = Array.prototype.map.call(hudEl.querySelectorAll('.value'), function (el) {
+    return el.appendChild(document.createTextNode(''));
+  });
+  var clockText = clockEl.appendChild(document.createTextNode(''));
+  function setText(node, text) { if (node.nodeValue !== text) node.nodeValue = text; }
   function hud() {
-    var html = '';
+    var i = 0;
     runs.forEach(function (r) {
-      html += '<div class="run"><span class="swatch" style="background:' + hex(r.colour) + '"></span>' +
-              esc(r.name) + '</div><div>' + esc(r.robot || '') + (r.controller ? ', ' + esc(r.controller) : ', open loop') +
-              '; ' + statusLine(r) + '</div>';
       r.tasks.forEach(function (task) {
         var m = task.components.length, cells = [];
         for (var c = 0; c < m; ++c) {
-          cells.push(esc(task.components[c]) + ' ' + fmt(sample(task.error, m, r.at, c), task.units[c]));
+          cells.push(task.components[c] + ' ' + fmt(sample(task.error, m, r.at, c), task.units[c]));
         }
-        html += '<div class="task">' + esc(task.name) + ' error: ' + cells.join(', ') + '</div>';
+        setText(errorText[i++], cells.join(', '));
       });
-      r.notes.forEach(function (n) { html += '<div class="note">' + esc(n) + '</div>'; });
     });
-    setHtml(hudEl, html);
-    var clock = 't = ' + now.toFixed(2) + ' s / ' + tEnd.toFixed(2) + ' s';
-    if (clockEl.textContent !== clock) clockEl.textContent = clock;
+    setText(clockText, 't = ' + now.toFixed(2) + ' s / ' + tEnd.toFixed(2) + ' s');
     var ended = runs.filter(function (r) { return now >= r.t[r.t.length - 1] && r.status !== 'completed'; });
     var display = ended.length ? 'block' : 'none';
     if (endedEl.style.display !== display) endedEl.style.display = display;
@@ -603,17 +698,66 @@
   // ---- controls and playback ----------------------------------------------------------------
   var slider = document.getElementById('slider'), playButton = document.getElementById('play');
   var speed = document.getElementById('speed'), follow = document.getElementById('follow');
+  sliderPixels = slider.clientWidth;
   var playing = false, last = null;
   function setTime(t, fromSlider) {
     now = Math.max(tStart, Math.min(tEnd, t));
-    if (!fromSlider) slider.value = String(Math.round((now - tStart) / Math.max(tEnd - tStart, 1e-9) * 100000));
+    sliderMoved = !!fromSlider;
     redraw();
+    sliderMoved = false;
   }
   function redraw() {
-    update();
-    waterPass();
-    renderer.render(world, camera);
+    if (profile && bench && bench.from !== null && last >= bench.from) {
+      profiledRedraw();
+    } else {
+      update();
+      text();
+      waterPass();
+      renderer.render(world, camera);
+    }
     if (params.probe !== undefined) probe({});
+  }
+  // The profile mode: the same frame, each part timed apart. The text part includes the
+  // browser's style and layout of what changed (forced here, otherwise done after the frame's
+  // script); each drawn part is drawn alone (its layer) and waited for (a one-pixel readPixels:
+  // Chromium's gl.finish only flushes), so that its time includes the WebGL implementation's
+  // work for it. Drawing in parts costs a little
+  // more than drawing at once (a scene traversal and a wait per part): the wait part (a wait with
+  // nothing to wait for) and the clear part (the background, nothing drawn) show how much.
+  var profile = params.profile !== undefined ? {} : null, pixel = new Uint8Array(4);
+  function finish(gl) { gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel); }
+  function profiledRedraw() {
+    var gl = renderer.getContext(), times = {}, t0, t1;
+    finish(gl);  // the previous frame's drawing is not this frame's
+    t0 = performance.now();
+    finish(gl);  // nothing to wait for: what a wait itself costs, in each drawn part below
+    t1 = performance.now(); times.wait = t1 - t0; t0 = t1;
+    update();
+    t1 = performance.now(); times.script = t1 - t0; t0 = t1;
+    text();
+    void document.body.offsetHeight;
+    t1 = performance.now(); times.text = t1 - t0; t0 = t1;
+    waterPass();
+    finish(gl);
+    t1 = performance.now(); times.water_pass = t1 - t0; t0 = t1;
+    camera.layers.set(31);  // nothing: the clear only
+    renderer.render(world, camera);
+    finish(gl);
+    t1 = performance.now(); times.clear = t1 - t0; t0 = t1;
+    var background = world.background;
+    world.background = null;
+    renderer.autoClear = false;
+    PARTS.forEach(function (part, i) {
+      if (!(shownLayers & (1 << (1 + i)))) return;
+      camera.layers.set(1 + i);
+      renderer.render(world, camera);
+      finish(gl);
+      t1 = performance.now(); times[part] = t1 - t0; t0 = t1;
+    });
+    world.background = background;
+    renderer.autoClear = true;
+    camera.layers.mask = shownLayers;
+    for (var part in times) (profile[part] = profile[part] || []).push(times[part]);
   }
   slider.addEventListener('input', function () {
     setTime(tStart + Number(slider.value) / 100000 * (tEnd - tStart), true);
@@ -621,7 +765,7 @@
   function setPlaying(p) {
     playing = p; last = null;
     playButton.textContent = p ? 'pause' : 'play';
-    if (!p) hud();  // the text of the frame it stopped at
+    if (!p) text();  // the text and the slider of the frame it stopped at
     if (p && now >= tEnd) setTime(tStart);
     if (p) requestAnimationFrame(tick);
   }
@@ -642,6 +786,7 @@
   window.addEventListener('resize', function () {
     camera.aspect = viewWidth() / viewHeight();
     renderer.setSize(viewWidth(), viewHeight());
+    sliderPixels = slider.clientWidth;
     redraw();
   });
 
@@ -660,13 +805,25 @@
     if (bench && bench.frames.length && ts - bench.from >= bench.duration_ms) { finishBench(); return; }
     requestAnimationFrame(tick);
   }
+  function stats(values) {
+    var f = values.slice().sort(function (a, b) { return a - b; });
+    var mean = values.reduce(function (s, x) { return s + x; }, 0) / f.length;
+    return { frames: f.length, mean_ms: mean, median_ms: f[Math.floor(f.length / 2)],
+             p95_ms: f[Math.floor(f.length * 0.95)], max_ms: f[f.length - 1] };
+  }
   function finishBench() {
     setPlaying(false);
-    var f = bench.frames.slice().sort(function (a, b) { return a - b; });
-    var mean = bench.frames.reduce(function (s, x) { return s + x; }, 0) / f.length;
-    probe({ bench: { frames: f.length, mean_ms: mean, fps: 1000 / mean, warmup_ms: bench.warmup_ms,
-                     median_ms: f[Math.floor(f.length / 2)], p95_ms: f[Math.floor(f.length * 0.95)],
-                     max_ms: f[f.length - 1] } });
+    var result = stats(bench.frames);
+    result.fps = 1000 / result.mean_ms;
+    result.warmup_ms = bench.warmup_ms;
+    if (profile) {  // per part: the median and the mean ms per frame
+      result.parts = {};
+      for (var part in profile) {
+        var s = stats(profile[part]);
+        result.parts[part] = { median_ms: s.median_ms, mean_ms: s.mean_ms };
+      }
+    }
+    probe({ bench: result });
   }
 
   // ---- test hooks -----------------------------------------------------------------------------
@@ -679,7 +836,7 @@
                 frames: runs.map(function (r) { return r.at.k; }),
                 errors: window.aiauvErrors.slice(),
                 antialias: renderer.getContextAttributes().antialias, software_gl: softwareGL,
-                water_cover: waterCover,
+                water_cover: waterCover, draw_calls: renderer.info.render.calls,
                 revision: THREE.REVISION };
     for (var k in extra) out[k] = extra[k];
     var el = document.getElementById('aiauv-probe');
@@ -694,6 +851,11 @@
     benchFrames: function () { return bench && bench.from !== null && last >= bench.from ? bench.frames.length : -1; }
   };
 
+  // hide=PART,PART (measurements: a frame without those parts) leaves drawn parts out.
+  (params.hide || '').split(',').forEach(function (part) {
+    if (PARTS.indexOf(part) >= 0) camera.layers.disable(1 + PARTS.indexOf(part));
+  });
+  shownLayers = camera.layers.mask;
   if (params.hud === '0') {  // a clean picture: only the clock
     ['hud', 'legend', 'controls'].forEach(function (id) { document.getElementById(id).style.display = 'none'; });
   }
