@@ -36,14 +36,15 @@ DynamicControl::DynamicControl(const RobotModel& controller_model,
       minus_(centre_),
       ws_(controller_model),
       allocator_(controller_model, config_.allocation),
-      allocation_(allocator_.makeResult()) {
+      allocation_(allocator_.makeResult()),
+      unit_allocation_(allocator_.makeResult()) {
   const int nv = controller_model.numVelocities();
   n_law_ = law_->numStates();
   restoring_scale_ = config_.restoring_scale.value_or(law_->defaultRestoringScale());
   if (!std::isfinite(restoring_scale_))
     throw std::invalid_argument("dynamic control: restoring_scale must be finite");
   n_kin_ = kinematics_.numStates();
-  s_ = zeta_r_dot_ = tau_ = g_hat_ = accel_ = VecX::Zero(nv);
+  s_ = zeta_r_dot_ = tau_ = g_hat_ = accel_ = unit_tau_ = VecX::Zero(nv);
   thrust_required_ = VecX::Zero(controller_model.numThrusters());
   xc_shift_ = kin_dot_scratch_ = VecX::Zero(n_kin_);
   law_state_ = VecX::Zero(n_law_);
@@ -142,6 +143,30 @@ void DynamicControl::evaluate(double t, const PlantState& measured,
   ensureActuationMatrix(model_, ws);
   allocator_.allocateCommand(ws, tau_, allocation_);
   cmd.u = allocation_.u_command;
+}
+
+void DynamicControl::commandJacobian(MatX& a) {
+  const int nv = model_.numVelocities();
+  if (config_.ideal_actuation) {
+    a.setIdentity(nv, nv);
+    return;
+  }
+  // The allocation is linear in tau (its damping depends on T only): the base columns are its
+  // answers to unit wrenches, the joint columns the identity (u_q = tau_q - T_q T+ tau_b).
+  const int nt = model_.numThrusters();
+  const int nu = model_.numInputs();
+  a.setZero(nu, nv);
+  DynamicsWorkspace& ws = work();
+  ws.setConfiguration(centre_.config);
+  ensureActuationMatrix(model_, ws);
+  for (int j = 0; j < 6; ++j) {
+    unit_tau_.setZero();
+    unit_tau_[j] = 1.0;
+    allocator_.allocateCommand(ws, unit_tau_, unit_allocation_);
+    a.col(j) = unit_allocation_.u_command;
+  }
+  for (int j = 6; j < nv; ++j)
+    a(nt + j - 6, j) = 1.0;
 }
 
 void DynamicControl::apply(Eigen::Ref<VecX> v_to_tau) {

@@ -8,9 +8,12 @@
 
 #include "aiauv/actuation/thruster_map.hpp"
 #include "aiauv/dynamics/articulated_body.hpp"
+#include "aiauv/dynamics/forward_dynamics.hpp"
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
+#include "aiauv/dynamics/mass_matrix.hpp"
 #include "aiauv/dynamics/stages.hpp"
+#include "aiauv/math/dense_cholesky.hpp"
 
 namespace aiauv {
 
@@ -150,6 +153,37 @@ const ClosedLoop::Signals& ClosedLoop::evaluateSignals(double t, const Eigen::Re
   ensure(plant_, ws_, Stage::kKinematics);
   actuate(x, nullptr);
   return signals_;
+}
+
+void ClosedLoop::velocityRateGain(const Eigen::Ref<const MatX>& command_gain, MatX& gain) {
+  if (sampled_ || n_lag_ > 0 || signals_.command.kinematic)
+    throw std::logic_error(
+        "velocityRateGain: continuous control without thrust states and with dynamics only");
+  const int nv = plant_.numVelocities();
+  const AppliedActuation& applied = signals_.applied;
+  const ActuatorCommand& cmd = signals_.command;
+  // The generalized force's gain: tau = B sat(u), whose derivative passes the unsaturated inputs
+  // (sat leaves them as commanded, bit for bit) and stops the saturated ones.
+  if (cmd.ideal) {
+    if (command_gain.rows() != nv) throw std::invalid_argument("velocityRateGain: nv rows");
+    force_gain_ = command_gain;
+  } else {
+    const int nu = plant_.numInputs();
+    if (command_gain.rows() != nu) throw std::invalid_argument("velocityRateGain: nu rows");
+    force_gain_.setZero(nv, command_gain.cols());
+    ensureActuationMatrix(plant_, ws_);  // current: the last rhs applied it
+    for (int i = 0; i < nu; ++i) {
+      if (applied.u[i] != cmd.u[i]) continue;
+      force_gain_.noalias() += ws_.actuation_matrix.col(i) * command_gain.row(i);
+    }
+  }
+  ensure(plant_, ws_, Stage::kMassMatrix);
+  mass_factor_ = ws_.mass_matrix;
+  if (!choleskyFactorInPlace(mass_factor_))
+    throw NumericalError("velocityRateGain: the mass matrix is not positive definite");
+  gain = force_gain_;
+  for (Eigen::Index j = 0; j < gain.cols(); ++j)
+    choleskySolveInPlace(mass_factor_, gain.col(j));
 }
 
 bool ClosedLoop::normaliseQuaternion(Eigen::Ref<VecX> x, double tol) {

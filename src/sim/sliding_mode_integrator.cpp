@@ -27,7 +27,7 @@ class SlidingModeIntegrator final : public Integrator {
       throw std::invalid_argument("reaching_ratio must be non-negative");
     if (set_.reaching_substeps < 1)
       throw std::invalid_argument("reaching_substeps must be at least 1");
-    x_ = x0_ = xp_ = f0_ = fp_ = xg_ = fg_ = VecX::Zero(n_);
+    x_ = x0_ = xp_ = f0_ = fp_ = VecX::Zero(n_);
     if (loop != nullptr) bind(*loop);
   }
 
@@ -91,14 +91,15 @@ class SlidingModeIntegrator final : public Integrator {
     gsta_step_->torque(s, x.segment(law_, nv_), x.segment(law_ + nv_, nv_), tau);
   }
 
-  /// G = d zeta_dot / d tau at x, whose f = f_x: zeta_dot is affine in the law's z.
-  void formGain(double t, const VecX& x, const VecX& f_x) {
-    constexpr double kDelta = 1e-3;  // [N, N m]; exact up to rounding (affine)
-    for (int j = 0; j < nv_; ++j) {
-      xg_ = x;
-      xg_[law_ + j] += kDelta;
-      eval(t, xg_, fg_);
-      g_.col(j) = (fg_.segment(n_config_, nv_) - f_x.segment(n_config_, nv_)) / kDelta;
+  /// G = d zeta_dot / d tau = M^-1 B S A at the state of the last right-hand side (the
+  /// allocation's linear map A, the saturation's pass S, the plant's B and M): zeta_dot is
+  /// affine in the law's tau, and tau is z plus the rest. No right-hand side.
+  void formGain(double t) {
+    control_->commandJacobian(command_gain_);
+    try {
+      loop_->velocityRateGain(command_gain_, g_);
+    } catch (const NumericalError& e) {
+      throw IntegrationError(e.what(), t);
     }
     ++stats_.jacobian_evaluations;
     gain_time_ = t;
@@ -140,11 +141,8 @@ class SlidingModeIntegrator final : public Integrator {
 
   /// One step from (t, x0_) whose f0_ and s0_ are evaluated.
   void implicitStep(double t, double h) {
-    if (!have_gain_ || t - gain_time_ >= set_.gain_interval_s || t < gain_time_) {
-      formGain(t, x0_, f0_);
-      eval(t, x0_, f0_);  // leaves the control system at x0 again
-      s0_ = *control_->slidingVariable();
-    }
+    // The last right-hand side was f0_'s, at x0_.
+    if (!have_gain_ || t - gain_time_ >= set_.gain_interval_s || t < gain_time_) formGain(t);
     lawTorque(s0_, x0_, tau0_);
     a0_ = f0_.segment(n_config_, nv_) - g_ * tau0_;
     // The prediction: its configuration, filter states and time give zeta_r+, its law value
@@ -226,13 +224,13 @@ class SlidingModeIntegrator final : public Integrator {
   double t_ = 0.0;
   bool started_ = false;
   IntegratorStats stats_;
-  VecX x_, x0_, xp_, f0_, fp_, xg_, fg_;
+  VecX x_, x0_, xp_, f0_, fp_;
   // The GSTA structure (null: Heun).
   const AdaptiveGsta* gsta_ = nullptr;
   ClosedLoop* loop_ = nullptr;
   DynamicControl* control_ = nullptr;
   int nv_ = 0, n_plant_ = 0, n_config_ = 0, law_ = 0;
-  MatX g_;
+  MatX g_, command_gain_;
   // The last two steps' start (rates, state) for the prediction.
   VecX f_previous_, f_previous2_, x_previous_;
   double h_previous_ = 0.0, h_previous2_ = 0.0;

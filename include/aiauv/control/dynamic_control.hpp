@@ -72,6 +72,11 @@ class DynamicControl final : public ControlSystem,
   double restoringScale() const { return restoring_scale_; }
   /// The kinematic layer's outputs at the centre point of the last evaluation.
   const KinematicOutputs& kinematicOutputs() const { return centre_; }
+  /// d(command)/d(tau) at the configuration of the last evaluation, tau the law's generalized
+  /// force: with allocation the linear map of eq. 32, cmd.u = A tau (nu x nv: the damped T+ for
+  /// the base columns, the identity for the joints'), with ideal actuation the identity
+  /// (cmd.tau = tau, nv x nv). Saturation is the plant's (ClosedLoop::velocityRateGain).
+  void commandJacobian(MatX& a);
 
  private:
   /// tau = M_hat v + n_hat by RNEA on the controller's model at the evaluated state, from the
@@ -96,6 +101,8 @@ class DynamicControl final : public ControlSystem,
   DynamicsWorkspace& work() { return lent_ ? *lent_ : ws_; }
   ThrusterAllocator allocator_;
   AllocationResult allocation_;
+  AllocationResult unit_allocation_;  ///< commandJacobian's columns
+  VecX unit_tau_;
   VecX s_, zeta_r_dot_, tau_, xc_shift_, kin_dot_scratch_, g_hat_;
   VecX accel_;  ///< the law's v, copied for the inverse dynamics (apply)
   // Feasibility diagnostics at output samples (thrusts that tau_b needs through the exact T+).

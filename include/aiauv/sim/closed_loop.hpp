@@ -81,6 +81,15 @@ class ClosedLoop {
   /// reports the held command.
   const Signals& evaluateSignals(double t, const Eigen::Ref<const VecX>& x);
 
+  /// d zeta_dot / d p at the state of the last rhs() call, for a command that moves with
+  /// parameters p as command_gain says: d u / d p (nu x m) with allocation, d tau / d p (nv x m)
+  /// with ideal actuation (the kind of the last command). gain = M^-1 B S command_gain, S passing
+  /// the inputs that the plant's saturation left as commanded, or M^-1 command_gain; M of the
+  /// plant by CRBA and a Cholesky factor (workspace stage kMassMatrix), no right-hand side.
+  /// Continuous control without thrust states only (std::logic_error otherwise, and in the
+  /// kinematic mode, whose velocity is not a state).
+  void velocityRateGain(const Eigen::Ref<const MatX>& command_gain, MatX& gain);
+
   /// Renormalises the base quaternion in x if its norm is off by more than tol; returns
   /// whether x changed (the integrator must then be reset).
   static bool normaliseQuaternion(Eigen::Ref<VecX> x, double tol);
@@ -106,6 +115,7 @@ class ClosedLoop {
   double segment_end_ = std::numeric_limits<double>::infinity();
   Signals signals_;
   VecX xc_dot_;
+  MatX mass_factor_, force_gain_;  ///< velocityRateGain's scratch
 };
 
 }  // namespace aiauv

@@ -7,7 +7,8 @@
 // Per step h from (t, x): one right-hand side at x and one at a prediction of the step's end
 // (Adams-Bashforth for the configuration and filters, from the last steps) give the plant's
 // drift without the law, a = zeta_dot - G tau_law, at both ends and zeta_r at the end
-// (G = d zeta_dot / d tau = M^-1 B A, by finite differences in z every gain_interval_s). The
+// (G = d zeta_dot / d tau = M^-1 B S A from the plant's mass matrix, thruster map and
+// saturation and the allocation's linear map, formed every gain_interval_s). The
 // step's s_+ solves the generalised equation (set_valued_step.hpp)
 //     s_+ = zeta - zeta_r+ + h/2 (a + a~) + h/2 G (tau_law + tau_law,+),
 //     z_+ = z - h/2 k2 psi(s) - h/2 k2 psi(s_+) - h k2 Sgn(s_+) / 2,
@@ -27,7 +28,8 @@ class ClosedLoop;
 
 struct SlidingModeSettings {
   double step_s = 2.5e-3;
-  /// How often G = M^-1 B A is formed again (nv + 1 right-hand sides each time) [s].
+  /// How often G = M^-1 B S A is formed again (a CRBA and a Cholesky factor, no right-hand
+  /// side) [s].
   double gain_interval_s = 0.1;
   double newton_tolerance = 1e-12;  ///< on the step equation's residual [m/s, rad/s]
   int max_newton_iterations = 30;
