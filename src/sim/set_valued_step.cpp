@@ -1,8 +1,9 @@
 #include "aiauv/sim/set_valued_step.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+
+#include "aiauv/math/dense_lu.hpp"
 
 namespace aiauv {
 namespace {
@@ -56,7 +57,7 @@ SetValuedStepSolver::SetValuedStepSolver(int dim) { resize(dim); }
 
 void SetValuedStepSolver::resize(int dim) {
   jac_.setZero(dim, dim);
-  lu_ = Eigen::PartialPivLU<MatX>(dim);
+  pivot_.assign(static_cast<size_t>(dim), 0);
   h_.setZero(dim);
   dmu_.setZero(dim);
   trial_mu_.setZero(dim);
@@ -105,8 +106,9 @@ SetValuedStepResult SetValuedStepSolver::solve(const MatX& w,
     jac_ = w;
     for (Eigen::Index i = 0; i < n; ++i)
       jac_(i, i) += std::max(inverseSetValuedLawSlope(laws[static_cast<size_t>(i)], mu[i]), floor);
-    lu_.compute(jac_);
-    dmu_ = lu_.solve(h_);
+    if (!luFactorInPlace(jac_, pivot_)) break;
+    dmu_ = h_;
+    luSolveInPlace(jac_, pivot_, dmu_);
     double step = 1.0;
     bool accepted = false;
     for (int k = 0; k < 30; ++k) {

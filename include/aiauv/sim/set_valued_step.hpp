@@ -10,7 +10,6 @@
 // mu = Psi(s): H(mu) = Psi^-1(mu) + W mu - r = 0 by Newton's method from the componentwise
 // resolvents, so that a sliding component comes out with s_i = 0 exactly and its multiplier
 // sigma_i = (mu_i - ...)/c_i in [-1, 1].
-#include <Eigen/LU>
 #include <limits>
 #include <vector>
 
@@ -55,8 +54,8 @@ class SetValuedStepSolver {
  private:
   void residual(const MatX& w, const std::vector<SetValuedLaw>& laws, const VecX& r,
                 const VecX& mu, VecX& s, VecX& h) const;
-  MatX jac_;
-  Eigen::PartialPivLU<MatX> lu_;  // sized once: no allocation per iteration
+  MatX jac_;                // factored in place (math/dense_lu.hpp)
+  std::vector<int> pivot_;  // sized once: no allocation per iteration
   VecX h_, dmu_, trial_mu_, trial_s_, trial_h_;
 };
 
