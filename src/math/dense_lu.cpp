@@ -35,7 +35,6 @@ bool factor(Eigen::Index n_runtime, Eigen::Index ld, double* a, int* pivot) {
     for (Eigen::Index j = k + 1; j < n; ++j) {
       double* col_j = a + j * ld;
       const double u_kj = col_j[k];
-      if (u_kj == 0.0) continue;
       for (Eigen::Index i = k + 1; i < n; ++i)
         col_j[i] -= u_kj * col_k[i];
     }
