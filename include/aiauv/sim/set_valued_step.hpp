@@ -10,6 +10,7 @@
 // mu = Psi(s): H(mu) = Psi^-1(mu) + W mu - r = 0 by Newton's method from the componentwise
 // resolvents, so that a sliding component comes out with s_i = 0 exactly and its multiplier
 // sigma_i = (mu_i - ...)/c_i in [-1, 1].
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -90,6 +91,12 @@ class GstaImplicitStep {
   int dim_;
   static constexpr int kRounds = 4;
   VecX rate_, psi0_, tau0_, r_, mu_, frac_;
+  // The multipliers of the last three steps before the last, mu(n-1), mu(n-2), mu(n-3), and the
+  // steps of mu(n) ... mu(n-3): Newton's starting guess.
+  std::array<VecX, 3> mu_history_;
+  std::array<double, 4> h_history_{};
+  VecX mu_now_;
+  long solved_ = 0;
   // Per component: the relay's mean value over the step where s crosses 0 inside it
   // (kSetValued: Sgn(s+), implicit Euler) and the resulting known part of mu.
   VecX relay_, fixed_, r_fixed_;
