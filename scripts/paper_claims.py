@@ -15,9 +15,12 @@ the eight claims with a column per folder (verdict and key numbers; plain text f
 or markdown with --markdown; --table asks for it also for one folder):
 scripts/reproduce_paper.sh prints the nominal and the restoring set this way. A claim whose runs
 are not in a folder is "not judged". Reads the runs with the package aiauv (docs/python.md:
-aiauv.read_run, and aiauv.summary for the final centre position error and the peak thrust, the
-numbers of `aiauv-sim summary`), found in the build tree of the checkout or of AIAUV_SIM, or
-installed (scripts/find_aiauv.py); numpy as well (Debian's /usr/bin/python3 has it).
+aiauv.read_run, and aiauv.summary for every number `aiauv-sim summary` defines: the final
+centre position error, the peak thrust, the required thrust, the peak joint torque, the
+allocation gap and the IAE of a set-point segment), found in the build tree of the checkout or
+of AIAUV_SIM, or installed (scripts/find_aiauv.py); numpy as well (Debian's /usr/bin/python3
+has it). What the claims need beyond summary (angles by component, windows of time) is
+computed here, once, and scripts/restoring_sensitivity.py takes it from here.
 
 Exit codes: 0 the tables are written (whatever the verdicts, without --check); 1 with --check,
 when a claim does not hold or is not judged in some folder (each such claim is named on
@@ -40,14 +43,19 @@ from find_aiauv import aiauv
 DEG = 180.0 / math.pi
 
 
+def read(path):
+    """A run file through the package's reader, with its `summary` metrics as run.metrics."""
+    run = aiauv.read_run(path)
+    run.metrics = aiauv.summary(path)
+    return run
+
+
 def load(folder, name):
     """The run NAME (or NAME_fast) of a folder with its `summary` metrics, or None."""
     for candidate in (name, name + "_fast"):
         path = os.path.join(folder, candidate + ".h5")
         if os.path.exists(path):
-            run = aiauv.read_run(path)
-            run.metrics = aiauv.summary(path)
-            return run
+            return read(path)
     return None
 
 
@@ -65,6 +73,8 @@ def peak_thrust(f):
 
 
 def peak_tau(f):
+    """Largest |tau_applied| component [N, N m] of an ideal-actuation run: summary's peak
+    thrust and joint torque are of thrusters and joints, which ideal actuation does not use."""
     return float(np.abs(f.dataset("tau_applied").data).max())
 
 
@@ -74,17 +84,40 @@ def fmt(x, digits=3):
     return f"{x:.{digits}g}"
 
 
+# The final errors of `summary` are norms per task group (centre_pose.position.final_error,
+# front_orientation.final_error, ...). The claims bound every angle on its own ("every final
+# angle error < 3 deg": roll, pitch and yaw of each orientation), so their angle criteria take
+# the largest component of the recorded task errors at the last sample instead of a group's
+# norm; the position criteria take summary's norm.
+ANGLE_COLUMNS = {"centre_pose": slice(3, 6), "front_orientation": slice(None),
+                 "back_orientation": slice(None)}
+
+
+def final_angle_deg(f, *tasks):
+    """The largest |angle error| of the tasks' orientation components at the last sample [deg]
+    (the components of /tasks/<task>/error, ANGLE_COLUMNS)."""
+    return float(max(np.abs(err(f, t)[-1, ANGLE_COLUMNS[t]]).max() for t in tasks) * DEG)
+
+
 def final_errors(f):
     """Final centre position error [m] and the largest final angle error of all tasks [deg]."""
-    c = err(f, "centre_pose")
-    ang = max(np.abs(c[-1, 3:]).max(), np.abs(err(f, "front_orientation")[-1]).max(),
-              np.abs(err(f, "back_orientation")[-1]).max())
-    return final_centre_position(f), float(ang * DEG)
+    return final_centre_position(f), final_angle_deg(f, *ANGLE_COLUMNS)
 
 
 def final_centre_position(f):
     """||centre position error|| at the last sample [m] (summary's final_error of the group)."""
     return f.metrics["centre_pose.position.final_error"]
+
+
+def segment_metric(f, group, t_s, name):
+    """Summary's metric `name` of the set-point segment of a task group that starts nearest to
+    t_s (the column <group>.seg<j>.<name>, j from 1): e.g. the IAE from a set-point step to the
+    next."""
+    count = f.metrics.get(f"{group}.segments", 0)
+    if not count:
+        return float("nan")
+    j = min(range(1, count + 1), key=lambda k: abs(f.metrics[f"{group}.seg{k}.start_s"] - t_s))
+    return f.metrics[f"{group}.seg{j}.{name}"]
 
 
 # "Fulfils a task": the final error small against the set-point steps (2 m / 2.45 m of position,
@@ -123,7 +156,8 @@ def peak_required(f):
 
 
 def final_front_back_deg(f):
-    return float(max(np.abs(err(f, t)[-1]).max() for t in ("front_orientation", "back_orientation")) * DEG)
+    """The largest final angle error of the two ends [deg] (final_angle_deg)."""
+    return final_angle_deg(f, "front_orientation", "back_orientation")
 
 
 # The runs each claim is judged on (names without the _fast suffix).
@@ -337,7 +371,7 @@ def main(argv=None):
             continue
         c = err(f, "centre_pose")
         fr, bk = err(f, "front_orientation"), err(f, "back_orientation")
-        last = -1
+        last = -1  # the final centre angles by component (ANGLE_COLUMNS)
         w = window(f, 60.0, 110.0)
         dev = max(np.abs(fr[w]).max(), np.abs(bk[w]).max()) * DEG if w.any() else float("nan")
         joint = f.metrics["peak_joint_torque_nm"]
@@ -347,7 +381,7 @@ def main(argv=None):
               f"| {'ideal: ' + fmt(peak_tau(f)) + ' (τ)' if ideal else fmt(peak_thrust(f))} "
               f"| {fmt(joint)} | {fmt(final_centre_position(f))} "
               f"| {fmt(c[last, 3] * DEG)} / {fmt(c[last, 4] * DEG)} / {fmt(c[last, 5] * DEG)} "
-              f"| {fmt(max(np.abs(fr[last]).max(), np.abs(bk[last]).max()) * DEG)} "
+              f"| {fmt(final_front_back_deg(f))} "
               f"| {fmt(dev)} | {fmt(gap)} |")
 
     print("\n### Centre-link pitch offset (SMC boundary layer vs GSTA)\n")
@@ -372,8 +406,10 @@ def main(argv=None):
         w = window(f, 10.0, 60.0)
         x = f.dataset("task_value", "centre_pose").data[:, 0][w]
         e = np.linalg.norm(err(f, "centre_pose")[w, :3], axis=1)
-        dt = float(np.diff(f.time[:2])[0])
-        print(f"| {n} | {fmt(x.max() - 3.41)} | {fmt(e.max())} | {fmt(e.sum() * dt)} |")
+        # The IAE is summary's, of the centre task's set-point segment from the step at 10 s
+        # to the turn at 60 s.
+        iae = segment_metric(f, "centre_pose.position", 10.0, "iae")
+        print(f"| {n} | {fmt(x.max() - 3.41)} | {fmt(e.max())} | {fmt(iae)} |")
 
     print("\n### Table 3 plant vs Table 1 (same controller): largest difference of the task values\n")
     print("| pair | max |Δ centre position| [m] | max |Δ angles| [deg] |")

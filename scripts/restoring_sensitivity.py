@@ -18,7 +18,8 @@ to the stiffness bound k_p > (m_hat - m) g d / (Lambda_roll M_hat_roll) of
 docs/paper-reproduction.md.
 
 Reads the runs with the package aiauv (aiauv.read_run, docs/python.md; found as
-scripts/find_aiauv.py says) and needs numpy and PyYAML (Debian's /usr/bin/python3).
+scripts/find_aiauv.py says), takes the quantities the claims are judged by from
+scripts/paper_claims.py, and needs numpy and PyYAML (Debian's /usr/bin/python3).
 """
 import argparse
 import concurrent.futures
@@ -30,6 +31,7 @@ import sys
 import numpy as np
 import yaml
 
+import paper_claims
 from find_aiauv import aiauv
 
 DEG = 180.0 / math.pi
@@ -57,23 +59,23 @@ def run(binary, out, name, d_m, mode):
 
 
 def numbers(path):
-    f = aiauv.read_run(path)
+    """The numbers of the tables; those the claims judge by are the claims' own
+    (scripts/paper_claims.py: claim 2's pitch window, the ends' final angle errors)."""
+    f = paper_claims.read(path)
     t = f.time
     c = f.dataset("task_error", "centre_pose").data
-    fb = np.maximum(np.abs(f.dataset("task_error", "front_orientation").data).max(axis=1),
-                    np.abs(f.dataset("task_error", "back_orientation").data).max(axis=1))
     late = t >= 150.0
     status = f.status
     end = float(f.attrs["end_time_s"])
+    # After the ends turn (110 s) the chain is bent and T well conditioned: the largest
+    # required thrust there, where summary's peak_thrust_required_n covers the whole run.
     req = np.abs(f.dataset("thrust_required").data).max(axis=1)
     bent = t >= 120.0
     return {
         "status": status if status == "completed" else f"{status} {end:.0f} s",
-        "pitch_late": float(np.abs(c[late, 4]).mean() * DEG) if late.any() else float("nan"),
+        "pitch_late": paper_claims.mean_abs_pitch_deg(f, 150.0, 160.0) if late.any() else float("nan"),
         "roll_max": float(np.abs(c[:, 3]).max() * DEG),
-        "fb_final": float(fb[-1] * DEG),
-        "fb_late": float(fb[late].max() * DEG) if late.any() else float("nan"),
-        "pos_final": float(np.linalg.norm(c[-1, :3])),
+        "fb_final": paper_claims.final_front_back_deg(f),
         "req_bent": float(req[bent].max()) if bent.any() else float("nan"),
     }
 
@@ -110,12 +112,11 @@ def kp_scan(a, d_cm, gains):
         f = aiauv.read_run(path)
         t = f.time
         c = f.dataset("task_error", "centre_pose").data
-        fb = max(np.abs(f.dataset("task_error", "front_orientation").data[-1]).max(),
-                 np.abs(f.dataset("task_error", "back_orientation").data[-1]).max())
         st = f.status
         late = t >= 120.0
         return (kp, st if st == "completed" else f"{st} at {float(f.attrs['end_time_s']):.0f} s",
-                abs(c[-1, 3]) * DEG, np.abs(c[late, 3]).max() * DEG if late.any() else float("nan"), fb * DEG)
+                abs(c[-1, 3]) * DEG, np.abs(c[late, 3]).max() * DEG if late.any() else float("nan"),
+                paper_claims.final_front_back_deg(f))
 
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         for kp, st, roll, roll_late, fb in pool.map(one, gains):
