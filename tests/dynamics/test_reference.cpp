@@ -21,6 +21,16 @@ namespace {
 constexpr int kSamples = 6;
 constexpr double kTight = 1e-12;
 
+/// check(i, ui) for every link i of the model (ui: its index into the reference's arrays),
+/// with the link's name in the failure messages.
+template <class Check>
+void forEachLink(const RobotModel& model, Check check) {
+  for (int i = 0; i < model.numLinks(); ++i) {
+    SCOPED_TRACE("link " + model.link(i).name);
+    check(i, static_cast<std::size_t>(i));
+  }
+}
+
 class DynamicsReference : public ::testing::TestWithParam<RobotCase> {
  protected:
   DynamicsReference() : model_(GetParam().make()), ws_(model_) {}
@@ -30,35 +40,36 @@ class DynamicsReference : public ::testing::TestWithParam<RobotCase> {
     updateVelocities(model_, ws_, s.zeta);
   }
 
+  /// kSamples random states, each evaluated in ws_, passed to check with its reference
+  /// kinematics.
+  template <class Check>
+  void forEachSample(Check check) {
+    for (int n = 0; n < kSamples; ++n) {
+      const PlantState s = randomState(model_, rng_);
+      evaluate(s);
+      check(s, referenceKinematics(model_, s.config, s.zeta));
+    }
+  }
+
   RobotModel model_;
   DynamicsWorkspace ws_;
   std::mt19937 rng_{20240611u};
 };
 
 TEST_P(DynamicsReference, LinkPoses) {
-  for (int n = 0; n < kSamples; ++n) {
-    const PlantState s = randomState(model_, rng_);
-    evaluate(s);
-    const ReferenceKinematics k = referenceKinematics(model_, s.config, s.zeta);
-    for (int i = 0; i < model_.numLinks(); ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      SCOPED_TRACE("link " + model_.link(i).name);
+  forEachSample([&](const PlantState&, const ReferenceKinematics& k) {
+    forEachLink(model_, [&](int, std::size_t ui) {
       EXPECT_MATRIX_NEAR(ws_.T_world_link[ui].R, k.R_world_link[ui], kTight);
       EXPECT_MATRIX_NEAR(ws_.T_world_link[ui].p, k.p_world_link[ui], kTight);
-    }
-  }
+    });
+  });
 }
 
 TEST_P(DynamicsReference, LinkAndPointJacobians) {
   const int nv = model_.numVelocities();
   MatX J(6, nv);
-  for (int n = 0; n < kSamples; ++n) {
-    const PlantState s = randomState(model_, rng_);
-    evaluate(s);
-    const ReferenceKinematics k = referenceKinematics(model_, s.config, s.zeta);
-    for (int i = 0; i < model_.numLinks(); ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      SCOPED_TRACE("link " + model_.link(i).name);
+  forEachSample([&](const PlantState&, const ReferenceKinematics& k) {
+    forEachLink(model_, [&](int i, std::size_t ui) {
       linkJacobian(model_, ws_, i, J);
       EXPECT_MATRIX_NEAR(J, k.J[ui], kTight);
       // Frame at point r, axes parallel to the link: v_r = v + w x r.
@@ -67,26 +78,21 @@ TEST_P(DynamicsReference, LinkAndPointJacobians) {
       X.block<3, 3>(0, 3) = -skew(r);
       pointJacobian(model_, ws_, i, r, J);
       EXPECT_MATRIX_NEAR(J, X * k.J[ui], kTight);
-    }
-  }
+    });
+  });
 }
 
 TEST_P(DynamicsReference, LinkTwistsAndVelocityProductAccelerations) {
   const Vec3 current = model_.fluid().current_world_m_s;
-  for (int n = 0; n < kSamples; ++n) {
-    const PlantState s = randomState(model_, rng_);
-    evaluate(s);
-    const ReferenceKinematics k = referenceKinematics(model_, s.config, s.zeta);
-    for (int i = 0; i < model_.numLinks(); ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      SCOPED_TRACE("link " + model_.link(i).name);
+  forEachSample([&](const PlantState&, const ReferenceKinematics& k) {
+    forEachLink(model_, [&](int, std::size_t ui) {
       EXPECT_MATRIX_NEAR(ws_.nu_link[ui], k.nu[ui], kTight);
       Vec6 nu_r = k.nu[ui];
       nu_r.head<3>() -= k.R_world_link[ui].transpose() * current;
       EXPECT_MATRIX_NEAR(ws_.nu_rel_link[ui], nu_r, kTight);
       EXPECT_MATRIX_NEAR(ws_.nu_dot_bias_link[ui], k.J_dot_zeta[ui], kTight);
-    }
-  }
+    });
+  });
 }
 
 TEST_P(DynamicsReference, MassMatrix) {
@@ -153,22 +159,28 @@ INSTANTIATE_TEST_SUITE_P(Dynamics, DynamicsReference, ::testing::ValuesIn(allRob
 class ReferenceSelfCheck : public ::testing::TestWithParam<RobotCase> {
  protected:
   ReferenceSelfCheck() : model_(GetParam().make()) {}
+  /// kSamples random states, each passed to check with the reference kinematics there (k) and
+  /// at the configurations advanced along zeta by +h (kp) and -h (km).
+  template <class Check>
+  void forEachSample(double h, Check check) {
+    for (int n = 0; n < kSamples; ++n) {
+      const PlantState s = randomState(model_, rng_);
+      check(s, referenceKinematics(model_, s.config, s.zeta),
+            referenceKinematics(model_, referenceAdvance(s.config, s.zeta, h), s.zeta),
+            referenceKinematics(model_, referenceAdvance(s.config, s.zeta, -h), s.zeta));
+    }
+  }
+
   RobotModel model_;
   std::mt19937 rng_{77u};
 };
 
+using Kinematics = const ReferenceKinematics&;
+
 TEST_P(ReferenceSelfCheck, JacobianIsDerivativeOfPoses) {
   const double h = 1e-6;
-  for (int n = 0; n < kSamples; ++n) {
-    const PlantState s = randomState(model_, rng_);
-    const ReferenceKinematics k = referenceKinematics(model_, s.config, s.zeta);
-    const ReferenceKinematics kp =
-        referenceKinematics(model_, referenceAdvance(s.config, s.zeta, h), s.zeta);
-    const ReferenceKinematics km =
-        referenceKinematics(model_, referenceAdvance(s.config, s.zeta, -h), s.zeta);
-    for (int i = 0; i < model_.numLinks(); ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      SCOPED_TRACE("link " + model_.link(i).name);
+  forEachSample(h, [&](const PlantState&, Kinematics k, Kinematics kp, Kinematics km) {
+    forEachLink(model_, [&](int, std::size_t ui) {
       const Vec3 v_world = (kp.p_world_link[ui] - km.p_world_link[ui]) / (2.0 * h);
       const Vec3 w_world =
           rotationLog(kp.R_world_link[ui] * km.R_world_link[ui].transpose()) / (2.0 * h);
@@ -178,26 +190,18 @@ TEST_P(ReferenceSelfCheck, JacobianIsDerivativeOfPoses) {
       // Rotations stay orthonormal.
       EXPECT_MATRIX_NEAR(k.R_world_link[ui] * k.R_world_link[ui].transpose(), Mat3::Identity(),
                          1e-13);
-    }
-  }
+    });
+  });
 }
 
 TEST_P(ReferenceSelfCheck, AnalyticJDotZetaMatchesFiniteDifference) {
   const double h = 1e-5;
-  for (int n = 0; n < kSamples; ++n) {
-    const PlantState s = randomState(model_, rng_);
-    const ReferenceKinematics k = referenceKinematics(model_, s.config, s.zeta);
-    const ReferenceKinematics kp =
-        referenceKinematics(model_, referenceAdvance(s.config, s.zeta, h), s.zeta);
-    const ReferenceKinematics km =
-        referenceKinematics(model_, referenceAdvance(s.config, s.zeta, -h), s.zeta);
-    for (int i = 0; i < model_.numLinks(); ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      SCOPED_TRACE("link " + model_.link(i).name);
+  forEachSample(h, [&](const PlantState& s, Kinematics k, Kinematics kp, Kinematics km) {
+    forEachLink(model_, [&](int, std::size_t ui) {
       const Vec6 fd = (kp.J[ui] - km.J[ui]) * s.zeta / (2.0 * h);
       EXPECT_MATRIX_NEAR(k.J_dot_zeta[ui], fd, 1e-8);
-    }
-  }
+    });
+  });
 }
 
 TEST_P(ReferenceSelfCheck, CoriolisMatrixTimesZetaIsBias) {

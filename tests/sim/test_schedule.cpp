@@ -193,13 +193,25 @@ void runOpenLoop(const RobotModel& model, ControlSystem& control, double duratio
   out.targets = spy.targets;
 }
 
+/// `value` [N] on the thrusters `indices` of the Table 1 robot's seven, zero on the others.
+VecX thrusts(std::initializer_list<int> indices, double value) {
+  VecX u = VecX::Zero(7);
+  for (int i : indices)
+    u[i] = value;
+  return u;
+}
+
+/// Open-loop thrusts of the Table 1 robot: zero, then `on` from t_step on.
+OpenLoopConfig thrustStep(double t_step, const VecX& on) {
+  OpenLoopConfig c;
+  c.thrust_n = Schedule({{0.0, VecX::Zero(7)}, {t_step, on}}, Interpolation::kStep, 7);
+  return c;
+}
+
 TEST(SimEvents, ThrustStepBetweenOutputSamplesIsHitExactly) {
   // Table 1 robot, both surge thrusters step from 0 to 20 N at t = 0.3337 s; output at 10 Hz.
   const RobotModel model(loadRobotDescription(table1RobotPath()));
-  OpenLoopConfig c;
-  VecX on = VecX::Zero(7);
-  on[3] = on[4] = 20.0;
-  c.thrust_n = Schedule({{0.0, VecX::Zero(7)}, {0.3337, on}}, Interpolation::kStep, 7);
+  const OpenLoopConfig c = thrustStep(0.3337, thrusts({3, 4}, 20.0));
   OpenLoopControl control(model, c);
   RunRecord run;
   runOpenLoop(model, control, 1.0, 10.0, false, 0.01, run);
@@ -234,29 +246,40 @@ TEST(SimEvents, ThrustStepBetweenOutputSamplesIsHitExactly) {
   EXPECT_GT(velocity.at(4, 0), 0.0);
 }
 
-class SimEventsCylinder : public ::testing::TestWithParam<bool> {};
+class SimEventsCylinder : public ::testing::TestWithParam<bool> {
+ protected:
+  static constexpr double kForce = 25.0;     ///< surge force [N]
+  static constexpr double kSwitch = 0.3337;  ///< when it is reached [s], off the RK4 grid
+
+  /// Runs the drag-free cylinder (0.8 m long, radius 0.09 m) from rest for 1 s under a surge
+  /// force going from 0 at t = 0 to kForce at kSwitch by `interpolation` and held, with RK4
+  /// (h = 0.01 s) or CVODE (the parameter); returns the surge acceleration under kForce.
+  double runUnderSurgeForce(Interpolation interpolation, RunRecord& run) const {
+    const RobotDescription d = withoutDrag(singleCylinder(0.8, 0.09));
+    const RobotModel model(d);
+    const double rho = model.fluid().density_kg_m3, r = 0.09, l = 0.8;
+    OpenLoopConfig c;
+    VecX tau = VecX::Zero(6);
+    tau[0] = kForce;
+    c.generalized_force = Schedule({{0.0, VecX::Zero(6)}, {kSwitch, tau}}, interpolation, 6);
+    OpenLoopControl control(model, c);
+    runOpenLoop(model, control, 1.0, 10.0, GetParam(), 0.01, run);
+    return kForce /
+           (model.link(0).mass_kg + d.hydrodynamics.added_mass_ratio_surge * rho * M_PI * r * r *
+                                        l * d.hydrodynamics.added_mass_coefficient);
+  }
+  double tolerance() const { return GetParam() ? 1e-8 : 1e-12; }
+};
 
 TEST_P(SimEventsCylinder, StepForceGivesTheExactPiecewiseSolution) {
-  // The drag-free cylinder, at rest until a surge force steps on at t_e = 0.3337 s:
-  // u(t) = a (t - t_e)^+, x(t) = a ((t - t_e)^+)^2 / 2. Integrated in segments that end on
-  // t_e, RK4 (h = 0.01, off-grid) is exact on each polynomial piece; a step straddling t_e or
-  // a stage at t_e seeing the force would be off by O(h a).
-  const bool cvode = GetParam();
-  const RobotDescription d = withoutDrag(singleCylinder(0.8, 0.09));
-  const RobotModel model(d);
-  const double rho = model.fluid().density_kg_m3, r = 0.09, l = 0.8, F = 25.0, te = 0.3337;
-  const double a =
-      F / (model.link(0).mass_kg + d.hydrodynamics.added_mass_ratio_surge * rho * M_PI * r * r * l *
-                                       d.hydrodynamics.added_mass_coefficient);
-  OpenLoopConfig c;
-  VecX tau = VecX::Zero(6);
-  tau[0] = F;
-  c.generalized_force = Schedule({{0.0, VecX::Zero(6)}, {te, tau}}, Interpolation::kStep, 6);
-  OpenLoopControl control(model, c);
+  // At rest until the force steps on at t_e = kSwitch: u(t) = a (t - t_e)^+,
+  // x(t) = a ((t - t_e)^+)^2 / 2. Integrated in segments that end on t_e, RK4 (h = 0.01,
+  // off-grid) is exact on each polynomial piece; a step straddling t_e or a stage at t_e seeing
+  // the force would be off by O(h a).
   RunRecord run;
-  runOpenLoop(model, control, 1.0, 10.0, cvode, 0.01, run);
+  const double a = runUnderSurgeForce(Interpolation::kStep, run), te = kSwitch, F = kForce;
   ASSERT_EQ(run.result.status, RunStatus::kCompleted) << run.result.message;
-  const double tol = cvode ? 1e-8 : 1e-12;
+  const double tol = tolerance();
   const auto& time = run.sink.series("/time");
   const auto& velocity = run.sink.series("/velocity");
   const auto& position = run.sink.series("/base/position");
@@ -270,26 +293,14 @@ TEST_P(SimEventsCylinder, StepForceGivesTheExactPiecewiseSolution) {
 }
 
 TEST_P(SimEventsCylinder, LinearRampBreakpointIsHitExactly) {
-  // Force ramping linearly from 0 at t = 0 to F at t_b = 0.3337 s, then constant (a slope
+  // The force ramps linearly from 0 at t = 0 to F at t_b = kSwitch, then stays (a slope
   // break). Each piece is a polynomial of degree <= 3 in t, integrated exactly by RK4 when the
   // integrator stops on t_b: u = a t^2 / (2 t_b) then a (t - t_b / 2).
-  const bool cvode = GetParam();
-  const RobotDescription d = withoutDrag(singleCylinder(0.8, 0.09));
-  const RobotModel model(d);
-  const double rho = model.fluid().density_kg_m3, r = 0.09, l = 0.8, F = 25.0, tb = 0.3337;
-  const double a =
-      F / (model.link(0).mass_kg + d.hydrodynamics.added_mass_ratio_surge * rho * M_PI * r * r * l *
-                                       d.hydrodynamics.added_mass_coefficient);
-  OpenLoopConfig c;
-  VecX tau = VecX::Zero(6);
-  tau[0] = F;
-  c.generalized_force = Schedule({{0.0, VecX::Zero(6)}, {tb, tau}}, Interpolation::kLinear, 6);
-  OpenLoopControl control(model, c);
   RunRecord run;
-  runOpenLoop(model, control, 1.0, 10.0, cvode, 0.01, run);
+  const double a = runUnderSurgeForce(Interpolation::kLinear, run), tb = kSwitch;
   ASSERT_EQ(run.result.status, RunStatus::kCompleted) << run.result.message;
   EXPECT_TRUE(contains(run.targets, tb));
-  const double tol = cvode ? 1e-8 : 1e-12;
+  const double tol = tolerance();
   const auto& time = run.sink.series("/time");
   const auto& velocity = run.sink.series("/velocity");
   const auto& position = run.sink.series("/base/position");
@@ -310,10 +321,7 @@ INSTANTIATE_TEST_SUITE_P(Sim, SimEventsCylinder, ::testing::Bool(), integratorNa
 
 TEST(SimEvents, StepOnAnOutputSampleIsRecordedWithTheNewValue) {
   const RobotModel model(loadRobotDescription(table1RobotPath()));
-  OpenLoopConfig c;
-  VecX on = VecX::Zero(7);
-  on[3] = 5.0;
-  c.thrust_n = Schedule({{0.0, VecX::Zero(7)}, {0.5, on}}, Interpolation::kStep, 7);
+  const OpenLoopConfig c = thrustStep(0.5, thrusts({3}, 5.0));
   OpenLoopControl control(model, c);
   RunRecord run;
   runOpenLoop(model, control, 1.0, 10.0, false, 0.01, run);
@@ -330,10 +338,7 @@ TEST(SimEvents, StepOnAnOutputSampleIsRecordedWithTheNewValue) {
 TEST(SimEvents, SampledControlStopsOnEveryControlSample) {
   // Zero-order hold at 30 Hz with output at 10 Hz: the integrator stops on k / 30 and k / 10.
   const RobotModel model(loadRobotDescription(table1RobotPath()));
-  OpenLoopConfig c;
-  VecX on = VecX::Zero(7);
-  on[3] = on[4] = 10.0;
-  c.thrust_n = Schedule({{0.0, VecX::Zero(7)}, {0.05, on}}, Interpolation::kStep, 7);
+  const OpenLoopConfig c = thrustStep(0.05, thrusts({3, 4}, 10.0));
   OpenLoopControl control(model, c);
   RunRecord run;
   runOpenLoop(model, control, 0.5, 10.0, false, 0.01, run, nullptr, true, 30.0);
