@@ -42,8 +42,10 @@ add_dependencies(aiauv_tests aiauv-sim)
 # tests/sim/test_closed_loop_stages.cpp), built as a user would: MODULE
 # libraries against the public headers only (aiauv::headers, nothing of the project linked).
 # faulty_plugin_v99 is the same source claiming interface version 99, faulty_plugin_bad_list the
-# same with a broken parameter list, faulty_plugin_v2 the same exporting only a v2 entry point, faulty_plugin_align32
-# the same with Eigen aligned to 32 bytes (as an -mavx build would be).
+# same with a broken parameter list, faulty_plugin_v3 the same exporting only a v3 entry point,
+# faulty_plugin_align32 the same with Eigen aligned to 32 bytes (as an -mavx build would be);
+# smc_plugin_v1 is the SMC plug-in built against the headers of interface version 1
+# (plugins/interface_v1/, before VelocityLawInputs::model_stages).
 function(aiauv_test_plugin name source)
   add_library(${name} MODULE plugins/${source})
   target_link_libraries(${name} PRIVATE aiauv::headers aiauv_warnings)
@@ -56,20 +58,25 @@ aiauv_test_plugin(aiauv_test_faulty_plugin_v99 faulty_plugin.cpp)
 target_compile_definitions(aiauv_test_faulty_plugin_v99 PRIVATE AIAUV_TEST_PLUGIN_INTERFACE_VERSION=99)
 aiauv_test_plugin(aiauv_test_faulty_plugin_bad_list faulty_plugin.cpp)
 target_compile_definitions(aiauv_test_faulty_plugin_bad_list PRIVATE AIAUV_TEST_PLUGIN_BAD_LIST=1)
-aiauv_test_plugin(aiauv_test_faulty_plugin_v2 faulty_plugin.cpp)
-target_compile_definitions(aiauv_test_faulty_plugin_v2 PRIVATE AIAUV_TEST_PLUGIN_EXPORT_V2=1)
+aiauv_test_plugin(aiauv_test_faulty_plugin_v3 faulty_plugin.cpp)
+target_compile_definitions(aiauv_test_faulty_plugin_v3 PRIVATE AIAUV_TEST_PLUGIN_EXPORT_V3=1)
 aiauv_test_plugin(aiauv_test_faulty_plugin_align32 faulty_plugin.cpp)
 target_compile_definitions(aiauv_test_faulty_plugin_align32 PRIVATE EIGEN_MAX_ALIGN_BYTES=32)
 aiauv_test_plugin(aiauv_test_no_entry_point no_entry_point.cpp)
 aiauv_test_plugin(aiauv_test_joint_task_plugin joint_task_plugin.cpp)
 aiauv_test_plugin(aiauv_test_stage_law_plugin stage_law_plugin.cpp)
+aiauv_test_plugin(aiauv_test_smc_plugin_v1 smc_plugin.cpp)
+target_include_directories(aiauv_test_smc_plugin_v1 BEFORE PRIVATE
+                           ${CMAKE_CURRENT_SOURCE_DIR}/plugins/interface_v1)
+target_compile_definitions(aiauv_test_smc_plugin_v1 PRIVATE AIAUV_TEST_PLUGIN_INTERFACE_V1=1)
 target_compile_definitions(aiauv_tests PRIVATE
   AIAUV_TEST_SMC_PLUGIN="$<TARGET_FILE:aiauv_test_smc_plugin>"
   AIAUV_TEST_STAGE_LAW_PLUGIN="$<TARGET_FILE:aiauv_test_stage_law_plugin>"
   AIAUV_TEST_FAULTY_PLUGIN="$<TARGET_FILE:aiauv_test_faulty_plugin>"
   AIAUV_TEST_FAULTY_PLUGIN_V99="$<TARGET_FILE:aiauv_test_faulty_plugin_v99>"
   AIAUV_TEST_FAULTY_PLUGIN_BAD_LIST="$<TARGET_FILE:aiauv_test_faulty_plugin_bad_list>"
-  AIAUV_TEST_FAULTY_PLUGIN_V2="$<TARGET_FILE:aiauv_test_faulty_plugin_v2>"
+  AIAUV_TEST_FAULTY_PLUGIN_V3="$<TARGET_FILE:aiauv_test_faulty_plugin_v3>"
+  AIAUV_TEST_SMC_PLUGIN_V1="$<TARGET_FILE:aiauv_test_smc_plugin_v1>"
   AIAUV_TEST_FAULTY_PLUGIN_ALIGN32="$<TARGET_FILE:aiauv_test_faulty_plugin_align32>"
   AIAUV_TEST_NO_ENTRY_POINT="$<TARGET_FILE:aiauv_test_no_entry_point>"
   AIAUV_TEST_JOINT_TASK_PLUGIN="$<TARGET_FILE:aiauv_test_joint_task_plugin>")

@@ -62,4 +62,4 @@ const aiauv::VelocityLawPlugin kPlugin = {
 
 }  // namespace
 
-extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v1() { return &kPlugin; }
+extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v2() { return &kPlugin; }

@@ -78,7 +78,8 @@ std::string currentExceptionText() {
 }
 
 OpenedPluginLibrary openPluginLibrary(const io::YamlNode& library_node, const char* symbol,
-                                      const char* header, VelocityLawPluginRecord& rec) {
+                                      const char* header, VelocityLawPluginRecord& rec,
+                                      const char* older_symbol) {
   rec.reference = library_node.asNonEmptyString();
   rec.library = resolveLibrary(library_node);
   // RTLD_NOW: an unresolved symbol is an error here, not a crash during the run. RTLD_LOCAL:
@@ -93,10 +94,15 @@ OpenedPluginLibrary openPluginLibrary(const io::YamlNode& library_node, const ch
   OpenedPluginLibrary out;
   out.library = std::shared_ptr<void>(handle, [](void* h) { ::dlclose(h); });
   ::dlerror();
+  out.symbol = symbol;
   out.entry = ::dlsym(handle, symbol);
+  if (!out.entry && older_symbol) {
+    out.symbol = older_symbol;
+    out.entry = ::dlsym(handle, older_symbol);
+  }
   if (!out.entry) {
     // A plug-in of another interface version exports the entry point of that version
-    // ("..._v2"): name the version rather than only the missing symbol.
+    // ("..._v3"): name the version rather than only the missing symbol.
     const std::string ours(symbol);
     const std::string stem = ours.substr(0, ours.rfind("_v") + 2);
     for (int version = 1; version <= 99; ++version) {
@@ -108,6 +114,7 @@ OpenedPluginLibrary openPluginLibrary(const io::YamlNode& library_node, const ch
                           " (rebuild it against this SDK)");
     }
     library_node.fail("plug-in library " + rec.library + " does not export " + symbol +
+                      (older_symbol ? std::string(" or ") + older_symbol : std::string()) +
                       " (extern \"C\", " + header + ")");
   }
   return out;

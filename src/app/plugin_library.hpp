@@ -15,17 +15,21 @@ namespace aiauv::app {
 /// The message of the exception being handled (inside a catch block).
 std::string currentExceptionText();
 
-/// A loaded library: the handle (closed when the last copy goes) and its entry point.
+/// A loaded library: the handle (closed when the last copy goes), its entry point and the
+/// entry point's name.
 struct OpenedPluginLibrary {
   std::shared_ptr<void> library;
   void* entry = nullptr;
+  const char* symbol = nullptr;
 };
 
 /// Resolves library_node (a relative path is relative to the directory of the file holding it),
-/// loads it and finds `symbol`; fills rec.reference and rec.library. `header` names the
-/// interface's header in the missing-symbol message.
+/// loads it and finds `symbol`, or else `older_symbol` (the entry point of an older interface
+/// version the loader still accepts, when not null); fills rec.reference and rec.library.
+/// `header` names the interface's header in the missing-symbol message.
 OpenedPluginLibrary openPluginLibrary(const io::YamlNode& library_node, const char* symbol,
-                                      const char* header, VelocityLawPluginRecord& rec);
+                                      const char* header, VelocityLawPluginRecord& rec,
+                                      const char* older_symbol = nullptr);
 
 /// Calls the entry point; what it throws is reported at library_node.
 template <class Description>

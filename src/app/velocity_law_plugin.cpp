@@ -1,6 +1,7 @@
 #include "app/velocity_law_plugin.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -119,16 +120,29 @@ LoadedVelocityLawPlugin loadVelocityLawPlugin(const io::YamlNode& controller, in
   const io::YamlNode library_node = controller.required("library");
   LoadedVelocityLawPlugin out;
   VelocityLawPluginRecord& rec = out.record;
-  const OpenedPluginLibrary lib = openPluginLibrary(
-      library_node, AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL, "include/aiauv/control/velocity_law_plugin.hpp",
-      rec);
-  const VelocityLawPlugin* plugin = callPluginEntry<VelocityLawPlugin>(
-      library_node, lib, rec.library, AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL);
+  // A plug-in of version 1 exports its own entry point; its structs are a prefix of this
+  // version's (velocity_law_plugin.hpp), so it is loaded as it is.
+  const OpenedPluginLibrary lib = openPluginLibrary(library_node, AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL,
+                                                    "include/aiauv/control/velocity_law_plugin.hpp",
+                                                    rec, AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL_V1);
+  const int version = std::strcmp(lib.symbol, AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL_V1) == 0
+                          ? kOldestVelocityLawPluginInterfaceVersion
+                          : kVelocityLawPluginInterfaceVersion;
+  const VelocityLawPlugin* plugin =
+      callPluginEntry<VelocityLawPlugin>(library_node, lib, rec.library, lib.symbol);
   if (!plugin || !plugin->name || !plugin->create ||
       (plugin->num_parameters > 0 && !plugin->parameters) || plugin->num_parameters < 0)
-    library_node.fail("plug-in library " + rec.library + ": " + AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL +
+    library_node.fail("plug-in library " + rec.library + ": " + lib.symbol +
                       " returned an incomplete description (name, create and parameters)");
-  checkPluginBuild(library_node, plugin->name, plugin->build, AIAUV_VELOCITY_LAW_PLUGIN_BUILD,
+  if (plugin->build.interface_version != version)
+    library_node.fail("plug-in '" + std::string(plugin->name) + "' (" + rec.library +
+                      ") implements velocity-law plug-in interface version " +
+                      std::to_string(plugin->build.interface_version) +
+                      "; this aiauv-sim implements " +
+                      std::to_string(kVelocityLawPluginInterfaceVersion) + " and loads " +
+                      std::to_string(kOldestVelocityLawPluginInterfaceVersion) + " through " +
+                      AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL_V1 + " (rebuild it against this SDK)");
+  checkPluginBuild(library_node, plugin->name, plugin->build, AIAUV_PLUGIN_BUILD_INFO(version),
                    "velocity-law", rec);
   checkPluginParameterList(library_node, rec, plugin->parameters, plugin->num_parameters);
 

@@ -99,8 +99,36 @@ TEST(VelocityLawPlugin, RunFileRecordsTheLibraryItsHashAndInterfaceVersion) {
   const std::string hash = file.readStringAttribute("/", "plugin_library_fnv1a64");
   EXPECT_EQ(hash.size(), 16u);
   EXPECT_EQ(hash, app::fnv1a64File(AIAUV_TEST_SMC_PLUGIN));
-  EXPECT_EQ(file.readIntAttribute("/", "plugin_interface_version"), 1);
+  EXPECT_EQ(file.readIntAttribute("/", "plugin_interface_version"),
+            kVelocityLawPluginInterfaceVersion);
+  EXPECT_EQ(kVelocityLawPluginInterfaceVersion, 2);
   EXPECT_FALSE(file.readStringAttribute("/", "plugin_compiler").empty());
+}
+
+TEST(VelocityLawPlugin, AVersionOnePluginBuiltAgainstTheOldHeadersStillRuns) {
+  // The SMC plug-in built against the headers of interface version 1
+  // (tests/plugins/interface_v1/: VelocityLawInputs without model_stages, the v1 entry point)
+  // is loaded, reproduces the built-in SMC to the bit and is recorded as version 1.
+  TempDir dir;
+  const CliResult builtin =
+      runCli({"run", sourcePath("scenarios/paper/fig2_smc.yaml"), "-q", "--set", "duration_s=2",
+              "--set", kMovingStart, "-o", dir.file("builtin.h5")},
+             dir.path());
+  ASSERT_EQ(builtin.exit_code, 0) << builtin.output;
+  std::string controller = kSmcPluginController;
+  const std::string current = AIAUV_TEST_SMC_PLUGIN;
+  controller.replace(controller.find(current), current.size(), AIAUV_TEST_SMC_PLUGIN_V1);
+  dir.write("v1.yaml", fig2Scenario(controller));
+  const CliResult v1 =
+      runCli({"run", "v1.yaml", "-q", "--set", kMovingStart, "-o", "v1.h5"}, dir.path());
+  ASSERT_EQ(v1.exit_code, 0) << v1.output;
+  EXPECT_EQ(
+      runCli({"compare", "v1.h5", "builtin.h5", "--rtol", "0", "--atol", "0"}, dir.path())
+          .exit_code,
+      0);
+  const Hdf5Reader file(dir.file("v1.h5"));
+  EXPECT_EQ(file.readStringAttribute("/", "plugin_library"), AIAUV_TEST_SMC_PLUGIN_V1);
+  EXPECT_EQ(file.readIntAttribute("/", "plugin_interface_version"), 1);
 }
 
 TEST(VelocityLawPlugin, Fnv1a64OfAFileMatchesThePublishedTestVectors) {
@@ -143,15 +171,18 @@ TEST(VelocityLawPlugin, LoadErrorsAreInputErrorsAtTheirKeyAndLeaveNoOutput) {
        {"s.yaml:", "controller.library", "plug-in library 'no/such/libx.so' not found"}},
       {"not a library", "s.yaml", "{k: 1}", {"controller.library", "cannot load plug-in library"}},
       {"missing symbol", AIAUV_TEST_NO_ENTRY_POINT, "{k: 1}",
-       {"controller.library", "does not export aiauv_velocity_law_plugin_v1"}},
+       {"controller.library",
+        "does not export aiauv_velocity_law_plugin_v2 or aiauv_velocity_law_plugin_v1"}},
       {"interface version", AIAUV_TEST_FAULTY_PLUGIN_V99, "{k: 1}",
-       {"controller.library", "interface version 99; this aiauv-sim implements 1"}},
+       {"controller.library",
+        "interface version 99; this aiauv-sim implements 2 and loads 1 through "
+        "aiauv_velocity_law_plugin_v1"}},
       {"another Eigen alignment", AIAUV_TEST_FAULTY_PLUGIN_ALIGN32, "{k: 1}",
        {"controller.library", "aligned to 32 bytes; this aiauv-sim with libstdc++ (cxx11 ABI 1), "
                               "Eigen 3.4.0 aligned to 16 bytes"}},
-      {"another version's entry point", AIAUV_TEST_FAULTY_PLUGIN_V2, "{k: 1}",
-       {"controller.library", "exports aiauv_velocity_law_plugin_v2: it implements interface "
-                              "version 2, this aiauv-sim 1"}},
+      {"another version's entry point", AIAUV_TEST_FAULTY_PLUGIN_V3, "{k: 1}",
+       {"controller.library", "exports aiauv_velocity_law_plugin_v3: it implements interface "
+                              "version 3, this aiauv-sim 2"}},
       {"unknown key", faulty, "{k: 1, k_ii: 2}",
        {"s.yaml:10:", "controller.gains.k_ii", "did you mean 'k_i'"}},
       {"wrong size", faulty, "{k: [1, 2, 3]}",

@@ -5,7 +5,7 @@
 // at /time, 5 signalValue gives one value too many. Built again with
 // AIAUV_TEST_PLUGIN_INTERFACE_VERSION to claim another interface version, and with
 // AIAUV_TEST_PLUGIN_BAD_LIST to declare a default outside its range, and with
-// AIAUV_TEST_PLUGIN_EXPORT_V2 to export only a version-2 entry point.
+// AIAUV_TEST_PLUGIN_EXPORT_V3 to export only a version-3 entry point.
 #include <atomic>
 #include <stdexcept>
 
@@ -89,9 +89,9 @@ const aiauv::VelocityLawPlugin kPlugin = makePlugin();
 
 }  // namespace
 
-#ifdef AIAUV_TEST_PLUGIN_EXPORT_V2
+#ifdef AIAUV_TEST_PLUGIN_EXPORT_V3
 // As a plug-in of a later interface version would: only that version's entry point.
-extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v2() { return &kPlugin; }
+extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v3() { return &kPlugin; }
 #else
-extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v1() { return &kPlugin; }
+extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v2() { return &kPlugin; }
 #endif

@@ -62,4 +62,9 @@ const aiauv::VelocityLawPlugin kPlugin = {
 
 }  // namespace
 
+#ifdef AIAUV_TEST_PLUGIN_INTERFACE_V1
+// Built against the headers of interface version 1 (tests/plugins/interface_v1/).
 extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v1() { return &kPlugin; }
+#else
+extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v2() { return &kPlugin; }
+#endif

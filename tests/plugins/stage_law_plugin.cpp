@@ -73,6 +73,6 @@ const aiauv::VelocityLawPlugin kPlugin = {
 
 }  // namespace
 
-extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v1() {
+extern "C" const aiauv::VelocityLawPlugin* aiauv_velocity_law_plugin_v2() {
   return &kPlugin;
 }

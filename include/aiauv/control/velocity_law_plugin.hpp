@@ -1,6 +1,6 @@
 #pragma once
 // The plug-in interface of velocity laws (docs/extending.md): a shared library built outside
-// the project exports one extern "C" function, aiauv_velocity_law_plugin_v1, that returns the
+// the project exports one extern "C" function, aiauv_velocity_law_plugin_v2, that returns the
 // description of its law: name, interface version, the compiler and ABI it was built with, the
 // parameters it reads from the scenario's `gains` map and a factory. A scenario names the
 // library with `controller: {type: plugin, library: libmylaw.so, gains: {...}}`; the loader
@@ -24,12 +24,23 @@
 
 namespace aiauv {
 
-/// The version of this interface. A change of any struct below or of VelocityLaw increments it
-/// (and the entry point's name: aiauv_velocity_law_plugin_v<version>).
-constexpr int kVelocityLawPluginInterfaceVersion = 1;
+/// The version of this interface. A change of any struct below, of VelocityLaw or of what it
+/// hands a law (VelocityLawInputs) increments it, and the entry point's name with it
+/// (aiauv_velocity_law_plugin_v<version>), so that an aiauv-sim that does not implement a
+/// plug-in's version refuses it by name instead of running it:
+///   1  the first interface;
+///   2  VelocityLawInputs::model_stages (ModelStages: any further stage of the controller's
+///      model), appended: every member of version 1 keeps its place, so a plug-in of version 1
+///      still loads and runs unchanged (kOldestVelocityLawPluginInterfaceVersion); a plug-in of
+///      version 2 may read model_stages, which an aiauv-sim of version 1 does not set, and is
+///      refused by one (it exports no aiauv_velocity_law_plugin_v1).
+constexpr int kVelocityLawPluginInterfaceVersion = 2;
+/// The oldest version this aiauv-sim loads: its structs are a prefix of this version's.
+constexpr int kOldestVelocityLawPluginInterfaceVersion = 1;
 
-/// The entry point's name, for dlsym.
-#define AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL "aiauv_velocity_law_plugin_v1"
+/// The entry point's name, for dlsym, and that of version 1.
+#define AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL "aiauv_velocity_law_plugin_v2"
+#define AIAUV_VELOCITY_LAW_PLUGIN_SYMBOL_V1 "aiauv_velocity_law_plugin_v1"
 
 /// How many values a parameter has.
 enum class PluginParameterSize : int {
