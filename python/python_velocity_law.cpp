@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -52,6 +53,47 @@ VelocityLawNeeds readNeeds(const py::object& law) {
   return needs;
 }
 
+/// The stages of the controller's model the law declares: an iterable of pythonStageName's.
+StageSet readModelStages(const py::object& law) {
+  StageSet stages;
+  const py::object declared = attrOr(law, "model_stages", py::tuple());
+  if (py::isinstance<py::str>(declared))
+    throw py::type_error("velocity law: model_stages is a tuple of stage names, not a str");
+  for (py::handle item : declared) {
+    const std::string n = py::str(item);
+    std::string names;
+    bool known = false;
+    for (int k = 0; k < kNumStages; ++k) {
+      const auto stage = static_cast<Stage>(k);
+      names += (k == 0 ? "" : ", ") + pythonStageName(stage);
+      if (pythonStageName(stage) == n) {
+        stages.add(stage);
+        known = true;
+      }
+    }
+    if (!known)
+      throw py::value_error("velocity law: unknown model stage '" + n + "' (expected " + names +
+                            ")");
+  }
+  return stages;
+}
+
+/// A C-ordered float64 array of `shape`, read-only for the law, and its memory.
+StageArray makeStageArray(const std::vector<py::ssize_t>& shape) {
+  py::array_t<double> a(shape);
+  StageArray out;
+  out.data = a.mutable_data();
+  a.attr("flags").attr("writeable") = false;
+  out.array = std::move(a);
+  return out;
+}
+
+/// The memory of `a`, made with `shape` on the first call (the model fixes the sizes).
+double* stageMemory(StageArray& a, const std::vector<py::ssize_t>& shape) {
+  if (a.data == nullptr) a = makeStageArray(shape);
+  return a.data;
+}
+
 std::vector<VelocityLawSignal> readSignals(const py::object& law) {
   std::vector<VelocityLawSignal> out;
   for (py::handle item : attrOr(law, "signals", py::tuple())) {
@@ -84,6 +126,12 @@ void copyChecked(const py::handle& result, VecX& out, int size, const std::strin
 
 }  // namespace
 
+std::string pythonStageName(Stage s) {
+  std::string name = stageName(s);
+  std::replace(name.begin(), name.end(), ' ', '_');
+  return name;
+}
+
 LawInputs::LawInputs(int dim, int num_states, const VelocityLawNeeds& needs)
     : s(zeros(dim)), zeta_r_dot(zeros(dim)), g_hat(zeros(dim)), state(zeros(num_states)),
       tau(zeros(dim)), state_dot(zeros(num_states)), scratch(VecX::Zero(dim)) {
@@ -104,6 +152,40 @@ void LawInputs::inverseDynamics(const Eigen::Ref<const VecX>& v, Eigen::Ref<VecX
   scratch = v;
   inverse_dynamics->apply(scratch);
   out = scratch;
+}
+
+void LawInputs::copyStages(StageSet stages, const DynamicsWorkspace& ws) {
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const auto links = static_cast<py::ssize_t>(ws.T_world_link.size());
+  const py::ssize_t n = dim();
+  // Per link, the rows of an array (links, 6) from the workspace's Vec6 of every link.
+  const auto copyLinkVectors = [links](StageArray& a, const std::vector<Vec6>& v) {
+    double* out = stageMemory(a, {links, 6});
+    for (py::ssize_t i = 0; i < links; ++i)
+      Eigen::Map<Vec6>(out + 6 * i) = v[static_cast<std::size_t>(i)];
+  };
+  if (stages.contains(Stage::kKinematics)) {
+    double* R = stageMemory(link_rotation, {links, 3, 3});
+    double* p = stageMemory(link_position, {links, 3});
+    for (py::ssize_t i = 0; i < links; ++i) {
+      const Transform& T = ws.T_world_link[static_cast<std::size_t>(i)];
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R + 9 * i) = T.R;
+      Eigen::Map<Vec3>(p + 3 * i) = T.p;
+    }
+  }
+  if (stages.contains(Stage::kVelocities)) {
+    copyLinkVectors(link_twist, ws.nu_link);
+    copyLinkVectors(link_twist_relative, ws.nu_rel_link);
+  }
+  if (stages.contains(Stage::kRestoringWrenches))
+    Eigen::Map<VecX>(stageMemory(restoring_force, {n}), n) = ws.restoring_force;
+  if (stages.contains(Stage::kBiasWrenches)) copyLinkVectors(bias_link_wrench, ws.bias_link_wrench);
+  if (stages.contains(Stage::kMassMatrix))
+    Eigen::Map<RowMajor>(stageMemory(mass_matrix, {n, n}), n, n) = ws.mass_matrix;
+  if (stages.contains(Stage::kActuationMatrix)) {
+    const auto m = static_cast<py::ssize_t>(ws.actuation_matrix.cols());
+    Eigen::Map<RowMajor>(stageMemory(actuation_matrix, {n, m}), n, m) = ws.actuation_matrix;
+  }
 }
 
 void registerLawInputs(py::module_& m) {
@@ -137,6 +219,36 @@ void registerLawInputs(py::module_& m) {
           py::arg("v"), py::arg("out") = py::none(),
           "tau = M_hat v + n_hat of the controller's model at the evaluated state (RNEA; "
           "needs model_dynamics); into `out` when given");
+  // The arrays of the model stages a law declares (model_stages), None for the others.
+  struct StageAttribute {
+    const char* name;
+    StageArray LawInputs::*field;
+    const char* doc;
+  };
+  static const StageAttribute kStageAttributes[] = {
+      {"link_rotation", &LawInputs::link_rotation,
+       "R_world_link of every link, (links, 3, 3) (model stage kinematics)"},
+      {"link_position", &LawInputs::link_position,
+       "p_world_link [m] of every link, (links, 3) (model stage kinematics)"},
+      {"link_twist", &LawInputs::link_twist,
+       "body twist [m/s, rad/s] of every link in its frame, (links, 6) (model stage velocities)"},
+      {"link_twist_relative", &LawInputs::link_twist_relative,
+       "body twist relative to the current [m/s, rad/s], (links, 6) (model stage velocities)"},
+      {"restoring_force", &LawInputs::restoring_force,
+       "g(q, R) of the controller's model [N, N m], unscaled, (N,) (model stage "
+       "restoring_wrenches)"},
+      {"bias_link_wrench", &LawInputs::bias_link_wrench,
+       "each link's bias wrench (Kirchhoff terms, drag, restoring) [N, N m] in its frame, "
+       "(links, 6) (model stage bias_wrenches)"},
+      {"mass_matrix", &LawInputs::mass_matrix,
+       "M_hat by CRBA [kg, kg m, kg m^2], (N, N) (model stage mass_matrix)"},
+      {"actuation_matrix", &LawInputs::actuation_matrix,
+       "B(q) of the controller's model, (N, thrusters + joints) (model stage actuation_matrix)"},
+  };
+  auto cls = py::reinterpret_borrow<py::class_<LawInputs>>(m.attr("LawInputs"));
+  for (const StageAttribute& a : kStageAttributes)
+    cls.def_property_readonly(
+        a.name, [field = a.field](const LawInputs& in) { return (in.*field).array; }, a.doc);
 }
 
 PythonVelocityLaw::PythonVelocityLaw(py::object law, int dim)
@@ -164,6 +276,7 @@ PythonVelocityLaw::PythonVelocityLaw(py::object law, int dim)
   num_states_ = attrOr(law_, "num_states", py::int_(0)).cast<int>();
   if (num_states_ < 0) throw py::value_error("velocity law: num_states must be >= 0");
   needs_ = readNeeds(law_);
+  model_stages_ = readModelStages(law_);
   default_restoring_scale_ =
       attrOr(law_, "default_restoring_scale", py::float_(0.0)).cast<double>();
   if (!std::isfinite(default_restoring_scale_))
@@ -216,8 +329,19 @@ void PythonVelocityLaw::evaluate(const VelocityLawInputs& in, const Eigen::Ref<c
   *inputs.state = state;
   inputs.tau->setZero();
   inputs.state_dot->setZero();
+  // The declared stages, computed or reused on the controller's workspace, as C++ laws ask.
+  const DynamicsWorkspace* stages = nullptr;
+  if (!model_stages_.empty()) {
+    if (in.model_stages == nullptr)
+      throw NumericalError("velocity law '" + name_ +
+                           "' declares model_stages, but its caller gives no model stages");
+    for (int k = 0; k < kNumStages; ++k)
+      if (model_stages_.contains(static_cast<Stage>(k)))
+        stages = &in.model_stages->stage(static_cast<Stage>(k));
+  }
   {
     py::gil_scoped_acquire gil;
+    if (stages) inputs.copyStages(model_stages_, *stages);
     try {
       evaluate_(inputs_object_, inputs.state_array, inputs.tau_array, inputs.state_dot_array);
     } catch (py::error_already_set& e) {

@@ -2,9 +2,10 @@
 // A velocity law written in Python in the closed loop (docs/python.md, "Velocity laws in
 // Python"): PythonVelocityLaw is a VelocityLaw like a built-in or plug-in one, so DynamicControl
 // calls it through the same virtual interface under RK4, CVODE or sampled control. What the law
-// says of itself (name, needs, states, signals) is read once, when it is wrapped; each
-// evaluation copies the inputs into buffers that the law sees as numpy arrays made once, takes
-// the GIL, calls law.evaluate(inputs, state, tau, state_dot) and copies tau and state_dot back.
+// says of itself (name, needs, model stages, states, signals) is read once, when it is wrapped;
+// each evaluation copies the inputs, and the declared stages of the controller's model, into
+// buffers that the law sees as numpy arrays made once, takes the GIL, calls
+// law.evaluate(inputs, state, tau, state_dot) and copies tau and state_dot back.
 // An exception of the law ends the run as failed (a NumericalError, as a plug-in's would); the
 // Python exception is kept so that aiauv.run can raise it with its traceback.
 #include <pybind11/pybind11.h>
@@ -15,16 +16,28 @@
 #include <vector>
 
 #include "aiauv/control/velocity_law.hpp"
+#include "aiauv/dynamics/workspace.hpp"
 
 namespace aiauv::python {
 
 /// The version of the Python law interface (the methods and attributes docs/python.md lists),
-/// recorded in run files as plugin_interface_version.
-constexpr int kPythonVelocityLawInterfaceVersion = 1;
+/// recorded in run files as plugin_interface_version. 2: the model_stages declaration (a law
+/// of version 1 declares none and runs unchanged).
+constexpr int kPythonVelocityLawInterfaceVersion = 2;
+
+/// A stage's name in Python (model_stages): stageName with '_' for ' ' ("mass_matrix").
+std::string pythonStageName(Stage s);
+
+/// An array of the controller model's stages as a law sees it (read-only) and its memory.
+struct StageArray {
+  pybind11::object array = pybind11::none();
+  double* data = nullptr;
+};
 
 /// The `inputs` argument of law.evaluate: the arrays s, zeta_r_dot and g_hat (read-only views
-/// of buffers the adapter fills; None when the law does not need them), restoring_on, and
-/// inverse_dynamics(v, out=None) = M_hat v + n_hat of the controller's model.
+/// of buffers the adapter fills; None when the law does not need them), restoring_on,
+/// inverse_dynamics(v, out=None) = M_hat v + n_hat of the controller's model, and the arrays
+/// of the model stages the law declares (None for the others).
 class LawInputs {
  public:
   /// Buffers of N = dim velocities and `num_states` law states; the arrays of the needs a law
@@ -33,6 +46,9 @@ class LawInputs {
   int dim() const { return static_cast<int>(s->size()); }
   /// tau = M_hat v + n_hat into `out` (dim N); raises unless the law declared model_dynamics.
   void inverseDynamics(const Eigen::Ref<const VecX>& v, Eigen::Ref<VecX> out);
+  /// Copies the declared stages of ws (current for the evaluated state) into their arrays,
+  /// made on the first call (the GIL held).
+  void copyStages(StageSet stages, const DynamicsWorkspace& ws);
 
   // Shared with the numpy views (their base holds a reference): an array a law keeps after the
   // call stays valid memory, it is only overwritten by the next call.
@@ -42,6 +58,9 @@ class LawInputs {
   bool restoring_on = false;
   ModelInverseDynamics* inverse_dynamics = nullptr;  ///< set for one evaluation
   VecX scratch;
+  // The model stages (python/python_velocity_law.cpp, stageArrays, names them).
+  StageArray link_rotation, link_position, link_twist, link_twist_relative, restoring_force,
+      bias_link_wrench, mass_matrix, actuation_matrix;
 };
 
 /// Registers aiauv._core.LawInputs.
@@ -50,7 +69,8 @@ void registerLawInputs(pybind11::module_& m);
 class PythonVelocityLaw final : public VelocityLaw {
  public:
   /// Wraps `law` for N = dim velocities (the GIL held). Raises TypeError or ValueError for a law
-  /// that does not follow the interface (a missing evaluate, a need or signal it cannot have).
+  /// that does not follow the interface (a missing evaluate, a need, model stage or signal it
+  /// cannot have).
   PythonVelocityLaw(pybind11::object law, int dim);
   ~PythonVelocityLaw() override;
 
@@ -59,6 +79,8 @@ class PythonVelocityLaw final : public VelocityLaw {
   int numStates() const override { return num_states_; }
   void initialState(Eigen::Ref<VecX> state) const override;
   VelocityLawNeeds needs() const override { return needs_; }
+  /// The stages of the controller's model the law declares (model_stages).
+  StageSet modelStages() const { return model_stages_; }
   double defaultRestoringScale() const override { return default_restoring_scale_; }
   void evaluate(const VelocityLawInputs& in, const Eigen::Ref<const VecX>& state,
                 Eigen::Ref<VecX> tau, Eigen::Ref<VecX> state_dot) const override;
@@ -79,6 +101,7 @@ class PythonVelocityLaw final : public VelocityLaw {
   std::string name_, qualified_name_, source_file_;
   int dim_ = 0, num_states_ = 0;
   VelocityLawNeeds needs_;
+  StageSet model_stages_;
   double default_restoring_scale_ = 0.0;
   VecX initial_state_;
   std::vector<VelocityLawSignal> signals_;

@@ -106,10 +106,12 @@ if(AIAUV_PYTHON_MODULE)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     aiauv_test_timeout(python_package 600)
     # In-process runs and velocity laws written in Python (tests/python_run/): a test of its
-    # own, so that ctest -j runs it beside the reader's suite.
+    # own, so that ctest -j runs it beside the reader's suite; the stage law plug-in is the
+    # C++ twin of its model_stages law.
     add_test(NAME python_in_process
              COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
                      AIAUV_SIM=$<TARGET_FILE:aiauv-sim>
+                     AIAUV_TEST_STAGE_LAW_PLUGIN=$<TARGET_FILE:aiauv_test_stage_law_plugin>
                      ${AIAUV_PYTHON_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/python_run
                      -q -p no:cacheprovider
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

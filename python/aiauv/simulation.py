@@ -36,8 +36,9 @@ Signal = namedtuple("Signal", ["path", "size", "units", "description"], defaults
 Signal.__doc__ = """A dataset a Python law records from its states: path under /control/, size
 (values per sample), units and description (docs/output.md)."""
 
-#: The version of the Python law interface, recorded as plugin_interface_version.
-INTERFACE_VERSION = 1
+#: The version of the Python law interface, recorded as plugin_interface_version (2: laws may
+#: declare model_stages; a law written for 1 runs unchanged).
+INTERFACE_VERSION = 2
 
 
 class VelocityLaw:
@@ -51,6 +52,10 @@ class VelocityLaw:
     name                     the name recorded as plugin_name (default: the class name)
     needs                    any of "zeta_r_dot", "restoring_term", "model_dynamics": the
                              inputs it reads (the others are None and not computed)
+    model_stages             any of "kinematics", "velocities", "restoring_wrenches",
+                             "bias_wrenches", "mass_matrix", "actuation_matrix": stages of the
+                             controller's model at the evaluated state, computed (or reused)
+                             before each evaluate and given as the inputs' arrays of that stage
     num_states               its own integrated states (as the GSTA's z and adaptive gains)
     initial_state()          their initial values, num_states floats (default zeros)
     default_restoring_scale  the restoring_scale used when the scenario leaves
@@ -62,12 +67,18 @@ class VelocityLaw:
     evaluate writes tau (N,) and state_dot (num_states,) in place; inputs.s, inputs.zeta_r_dot,
     inputs.g_hat are read-only arrays of N floats, inputs.restoring_on a bool and
     inputs.inverse_dynamics(v, out=None) gives M_hat v + n_hat of the controller's model (needs
-    model_dynamics). The arrays are the adapter's buffers: copy what you keep between calls.
+    model_dynamics). The declared model stages give read-only arrays (None otherwise):
+    kinematics link_rotation (links, 3, 3) and link_position (links, 3); velocities link_twist
+    and link_twist_relative (links, 6); restoring_wrenches restoring_force (N,); bias_wrenches
+    bias_link_wrench (links, 6); mass_matrix mass_matrix (N, N); actuation_matrix
+    actuation_matrix (N, thrusters + joints). The arrays are the adapter's buffers: copy what
+    you keep between calls.
     An exception raised here ends the run as failed, and aiauv.run raises it again.
     """
 
     name = None
     needs = ()
+    model_stages = ()
     num_states = 0
     default_restoring_scale = 0.0
     signals = ()

@@ -1,7 +1,7 @@
 """Velocity laws written in Python in the closed loop (docs/python.md, "Velocity laws in
 Python"): the Python SMC reproduces the built-in SMC on the Fig. 2 schedule, a law's states and
-signals are integrated and recorded, sampled control calls it at the control rate, and every
-mistake in a law gives a clear error."""
+signals are integrated and recorded, sampled control calls it at the control rate, a law gets
+the model stages it declares, and every mistake in a law gives a clear error."""
 import os
 import subprocess
 
@@ -110,6 +110,80 @@ def test_a_law_may_use_the_model_inverse_dynamics():
     assert task_error_difference(python, builtin) <= 1e-9
 
 
+# The C++ plug-in that reads the same two stages (tests/plugins/stage_law_plugin.cpp), built
+# beside the simulator; ctest names it.
+STAGE_LAW_PLUGIN = os.environ.get("AIAUV_TEST_STAGE_LAW_PLUGIN", os.path.join(
+    os.path.dirname(os.path.abspath(SIM)), "tests", "plugins",
+    "libaiauv_test_stage_law_plugin.so"))
+STAGE_LAW_GAINS = {"k": 2.0, "k_d": 1.5, "phi": 0.07, "d": 3.0}
+STAGE_LAW_SETS = {"duration_s": 1, "output.rate_hz": 100,
+                  "integrator": {"method": "rk4", "step_s": 1e-3}}
+ALLOCATION = {"mode": "damped", "damping": 0.02}
+
+
+class MassWeightedSmc(aiauv.VelocityLaw):
+    """The law of tests/plugins/stage_law_plugin.cpp: tau = g_hat - M_hat (K_d s + K sat(s /
+    phi)), the base components less d times the first link's twist relative to the water,
+    M_hat and the twist from the model stages it declares."""
+
+    needs = ("restoring_term",)
+    model_stages = ("mass_matrix", "velocities")
+    default_restoring_scale = 1.0
+
+    def __init__(self, dim, gains):
+        self.k, self.k_d, self.phi, self.d = (gains[g] for g in ("k", "k_d", "phi", "d"))
+        self.seen = []
+
+    def evaluate(self, inputs, state, tau, state_dot):
+        if not self.seen:  # what the first call sees, checked below
+            self.seen = [inputs.mass_matrix.copy(), inputs.link_twist.shape,
+                         inputs.mass_matrix.flags.writeable,
+                         [getattr(inputs, a) for a in ("link_rotation", "link_position",
+                                                       "restoring_force", "bias_link_wrench",
+                                                       "actuation_matrix")]]
+        s = inputs.s
+        v = self.k_d * s + self.k * np.clip(s / self.phi, -1.0, 1.0)
+        tau[:] = inputs.g_hat - inputs.mass_matrix @ v
+        tau[:6] -= self.d * inputs.link_twist_relative[0]
+
+
+def test_a_law_declaring_model_stages_gets_them_computed():
+    builtin = aiauv.run(scenario("paper", "fig2_smc.yaml"), set={
+        **STAGE_LAW_SETS, "controller": {"type": "plugin", "library": STAGE_LAW_PLUGIN,
+                                         "gains": STAGE_LAW_GAINS, "allocation": ALLOCATION}})
+    laws = []
+
+    def make(dim, gains):
+        laws.append(MassWeightedSmc(dim, gains))
+        return laws[-1]
+
+    python = aiauv.run(scenario("paper", "fig2_smc.yaml"), set={
+        **STAGE_LAW_SETS, "controller": {"type": "python", "gains": STAGE_LAW_GAINS,
+                                         "allocation": ALLOCATION}}, velocity_law=make)
+    assert builtin.status == python.status == "completed"
+    assert task_error_difference(python, builtin) <= 1e-9
+    assert np.max(np.abs(python["/control/tau_command"].data -
+                         builtin["/control/tau_command"].data)) <= 1e-9
+    m_hat, twist_shape, writeable, undeclared = laws[0].seen
+    # M_hat of the Table 1 model (the scenario's controller model) at the first state.
+    assert m_hat.shape == (14, 14) and np.array_equal(m_hat, m_hat.T)
+    assert np.linalg.eigvalsh(m_hat).min() > 0.0
+    assert twist_shape == (9, 6) and not writeable
+    assert undeclared == [None] * 5  # the stages it does not declare
+
+
+def test_a_law_without_model_stages_sees_none():
+    seen = []
+
+    class Plain(aiauv.VelocityLaw):
+        def evaluate(self, inputs, state, tau, state_dot):
+            seen.append((inputs.mass_matrix, inputs.link_twist, inputs.actuation_matrix))
+
+    aiauv.run(scenario("paper", "fig2_smc_fast.yaml"), set={"duration_s": 0.01},
+              velocity_law=Plain())
+    assert seen and all(arrays == (None, None, None) for arrays in seen)
+
+
 def test_an_exception_in_the_law_is_raised_and_the_file_says_failed(tmp_path):
     class Failing(aiauv.VelocityLaw):
         def evaluate(self, inputs, state, tau, state_dot):
@@ -132,6 +206,11 @@ def test_an_exception_in_the_law_is_raised_and_the_file_says_failed(tmp_path):
     (object(), TypeError, "VelocityLaw"),
     (type("NoEvaluate", (), {"evaluate": None})(), TypeError, "evaluate"),
     (type("NoNeed", (aiauv.VelocityLaw,), {"needs": ("mass",)})(), ValueError, "unknown need"),
+    (type("NoStage", (aiauv.VelocityLaw,), {"model_stages": ("mass",)})(), ValueError,
+     "unknown model stage 'mass' .expected kinematics, velocities, restoring_wrenches, "
+     "bias_wrenches, mass_matrix, actuation_matrix"),
+    (type("StageText", (aiauv.VelocityLaw,), {"model_stages": "mass_matrix"})(), TypeError,
+     "not a str"),
     (type("Wide", (aiauv.VelocityLaw,), {"dim": 20})(), ValueError, "dim = 20"),
     (type("BadSignal", (aiauv.VelocityLaw,),
           {"signals": (aiauv.Signal("/tasks/x", 1),)})(), ValueError, "/control/"),
