@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "aiauv/dynamics/generalized_forces.hpp"
 #include "aiauv/dynamics/kinematics.hpp"
@@ -9,33 +10,52 @@
 
 namespace aiauv {
 
+namespace {
+
+/// Ensures the prerequisites of stage S: known at compile time, so the checks are unrolled (no
+/// loop over the stages per computation).
+template <Stage S, int... K>
+void ensurePrerequisites(const RobotModel& model, DynamicsWorkspace& ws,
+                         std::integer_sequence<int, K...>) {
+  [[maybe_unused]] constexpr StageSet required = stagePrerequisites(S);
+  (
+      [&] {
+        if constexpr (required.contains(static_cast<Stage>(K)))
+          ensure(model, ws, static_cast<Stage>(K));
+      }(),
+      ...);
+}
+
+template <Stage S>
+void ensurePrerequisites(const RobotModel& model, DynamicsWorkspace& ws) {
+  ensurePrerequisites<S>(model, ws, std::make_integer_sequence<int, static_cast<int>(S)>{});
+}
+
+}  // namespace
+
 void computeStage(const RobotModel& model, DynamicsWorkspace& ws, Stage s) {
   if (ws.isCurrent(s)) return;
-  if (s == Stage::kActuationMatrix)
-    throw std::invalid_argument(std::string("dynamics stages: the ") + stageName(s) +
-                                " is computed by a higher layer (actuation/stages.hpp)");
-  const StageSet required = stagePrerequisites(s);
-  for (int k = 0; k < static_cast<int>(s); ++k)
-    if (required.contains(static_cast<Stage>(k))) ensure(model, ws, static_cast<Stage>(k));
   switch (s) {
     case Stage::kKinematics:
-      updateKinematics(model, ws, ws.configuration());
-      return;
+      ensurePrerequisites<Stage::kKinematics>(model, ws);
+      return updateKinematics(model, ws, ws.configuration());
     case Stage::kVelocities:
-      updateVelocities(model, ws, ws.velocity());
-      return;
+      ensurePrerequisites<Stage::kVelocities>(model, ws);
+      return updateVelocities(model, ws, ws.velocity());
     case Stage::kRestoringWrenches:
-      computeRestoringForce(model, ws);
-      return;
+      ensurePrerequisites<Stage::kRestoringWrenches>(model, ws);
+      return computeRestoringForce(model, ws);
     case Stage::kBiasWrenches:
-      computeNonlinearLinkWrenches(model, ws);
-      return;
+      ensurePrerequisites<Stage::kBiasWrenches>(model, ws);
+      return computeNonlinearLinkWrenches(model, ws);
     case Stage::kMassMatrix:
-      computeMassMatrix(model, ws);
-      return;
+      ensurePrerequisites<Stage::kMassMatrix>(model, ws);
+      return computeMassMatrix(model, ws);
     case Stage::kActuationMatrix:
-      return;  // refused above
+      break;
   }
+  throw std::invalid_argument(std::string("dynamics stages: the ") + stageName(s) +
+                              " is computed by a higher layer (actuation/stages.hpp)");
 }
 
 }  // namespace aiauv

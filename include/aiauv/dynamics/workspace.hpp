@@ -8,6 +8,7 @@
 // checks it, so a workspace lent from one user to another needs no flags between them.
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <initializer_list>
 #include <vector>
 
@@ -76,14 +77,41 @@ constexpr bool stageReadsVelocity(Stage s) {
 }
 const char* stageName(Stage s);
 
+namespace workspace_detail {
+/// Whether n doubles have the same bits: +0 and -0 differ, a NaN equals itself (the same bits
+/// give the same stage values, which == on doubles does not promise). Inline and without a
+/// branch per entry: the state compares run several times per right-hand side.
+inline bool sameBits(const double* a, const double* b, Eigen::Index n) {
+  std::uint64_t differ = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::uint64_t x, y;
+    std::memcpy(&x, a + i, sizeof x);
+    std::memcpy(&y, b + i, sizeof y);
+    differ |= x ^ y;
+  }
+  return differ == 0;
+}
+}  // namespace workspace_detail
+
 struct DynamicsWorkspace {
   explicit DynamicsWorkspace(const RobotModel& model);
 
   // The state the stages are computed for. A write that changes a bit of it starts a new
   // generation (configuration: every stage is stale; velocity: the velocity stages); a write of
-  // the same bits changes nothing, so the stages computed for that state stay current.
-  void setConfiguration(const Configuration& config);
-  void setVelocity(const Eigen::Ref<const VecX>& zeta);
+  // the same bits changes nothing, so the stages computed for that state stay current. The
+  // compare is inline; the workspace's own state (a stage function called by computeStage)
+  // is not compared with itself.
+  void setConfiguration(const Configuration& config) {
+    if (&config == &config_ || sameConfiguration(config)) return;
+    assignConfiguration(config);
+  }
+  void setVelocity(const Eigen::Ref<const VecX>& zeta) {
+    if (zeta.size() == zeta_.size() &&
+        (zeta.data() == zeta_.data() ||
+         workspace_detail::sameBits(zeta.data(), zeta_.data(), zeta.size())))
+      return;
+    assignVelocity(zeta);
+  }
   void setState(const PlantState& state) {
     setConfiguration(state.config);
     setVelocity(state.zeta);
@@ -99,7 +127,18 @@ struct DynamicsWorkspace {
   }
   /// Called by the function that has just computed stage s from the workspace's state (and its
   /// prerequisites' values): s is current if its prerequisites were; counts the computation.
-  void markComputed(Stage s);
+  /// Inline: with s known at the call, the prerequisites' checks fold to one or two compares.
+  void markComputed(Stage s) {
+    const StageSet required = stagePrerequisites(s);
+    bool prerequisites_current = true;
+    for (int k = 0; k < static_cast<int>(s); ++k) {
+      const auto p = static_cast<Stage>(k);
+      if (required.contains(p) && !isCurrent(p)) prerequisites_current = false;
+    }
+    const std::uint64_t input = stageReadsVelocity(s) ? state_generation_ : config_generation_;
+    stamp_[static_cast<int>(s)] = prerequisites_current ? input : 0;
+    ++count_[static_cast<int>(s)];
+  }
   /// How often stage s has been computed in this workspace (reuse shows as no increase).
   std::uint64_t computations(Stage s) const { return count_[static_cast<int>(s)]; }
 
@@ -139,6 +178,19 @@ struct DynamicsWorkspace {
   MatX mass_cholesky;     ///< lower triangle: Cholesky factor L of M (forward dynamics)
 
  private:
+  bool sameConfiguration(const Configuration& config) const {
+    const VecX& q = config.joint_angles_rad;
+    return q.size() == config_.joint_angles_rad.size() &&
+           workspace_detail::sameBits(config.p_world_base_m.data(), config_.p_world_base_m.data(),
+                                      3) &&
+           workspace_detail::sameBits(config.q_world_base.coeffs().data(),
+                                      config_.q_world_base.coeffs().data(), 4) &&
+           workspace_detail::sameBits(q.data(), config_.joint_angles_rad.data(), q.size());
+  }
+  // A new state: copied, and a new generation (out of line: once per state).
+  void assignConfiguration(const Configuration& config);
+  void assignVelocity(const Eigen::Ref<const VecX>& zeta);
+
   Configuration config_;
   VecX zeta_;
   // Generations of the state: a change of the inputs takes a new number from generation_.
