@@ -234,16 +234,19 @@
     }
   }
 
-  function merge(parts) {  // indexed geometries into one, each part in its colour
+  // Indexed geometries into one, each part in its colour and with the index of its link (the
+  // vertex shader places it with that link's pose, see skin()).
+  function merge(parts) {
     var n = 0, m = 0, v = 0, k = 0;
     parts.forEach(function (p) { n += p.geometry.getAttribute('position').count; m += p.geometry.index.count; });
     var position = new Float32Array(3 * n), normal = new Float32Array(3 * n), colour = new Float32Array(3 * n);
-    var index = n > 65535 ? new Uint32Array(m) : new Uint16Array(m);
+    var link = new Float32Array(n), index = n > 65535 ? new Uint32Array(m) : new Uint16Array(m);
     parts.forEach(function (p) {
       var g = p.geometry, count = g.getAttribute('position').count, ix = g.index.array;
       position.set(g.getAttribute('position').array, 3 * v);
       normal.set(g.getAttribute('normal').array, 3 * v);
       for (var i = 0; i < count; ++i) p.colour.toArray(colour, 3 * (v + i));
+      link.fill(p.link, v, v + count);
       for (var j = 0; j < ix.length; ++j) index[k + j] = ix[j] + v;
       v += count; k += ix.length;
     });
@@ -251,12 +254,66 @@
     out.setAttribute('position', new THREE.BufferAttribute(position, 3));
     out.setAttribute('normal', new THREE.BufferAttribute(normal, 3));
     out.setAttribute('color', new THREE.BufferAttribute(colour, 3));
+    out.setAttribute('linkIndex', new THREE.BufferAttribute(link, 1));
     out.setIndex(new THREE.BufferAttribute(index, 1));
     return out;
   }
+  function mergeLines(parts) {  // line geometries (not indexed) into one, with their link index
+    var n = 0, v = 0;
+    parts.forEach(function (p) { n += p.geometry.getAttribute('position').count; });
+    var position = new Float32Array(3 * n), link = new Float32Array(n);
+    parts.forEach(function (p) {
+      var count = p.geometry.getAttribute('position').count;
+      position.set(p.geometry.getAttribute('position').array, 3 * v);
+      link.fill(p.link, v, v + count);
+      v += count;
+    });
+    var out = new THREE.BufferGeometry();
+    out.setAttribute('position', new THREE.BufferAttribute(position, 3));
+    out.setAttribute('linkIndex', new THREE.BufferAttribute(link, 1));
+    return out;
+  }
   var JOINT_COLOUR = new THREE.Color(0x2b2f33);
-  var linkMaterial = new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors });
 
+  // All links of a run are drawn in one draw (a software WebGL pays about 0.1 ms for each): one
+  // buffer holds every link's body in the link's own frame, each vertex with its link's index,
+  // and the vertex shader turns and moves it by that link's pose, a unit quaternion and a
+  // position per link in two uniform arrays (a skinned mesh with one bone per vertex; the
+  // position's fourth component scales the link, 0 for a pose that is not finite). A robot
+  // with more links than the vertex uniforms hold (WebGL guarantees 128 vectors; three.js's own
+  // uniforms take fewer than 64) is drawn in batches of that many; batch=N (a page parameter, for
+  // tests) makes them smaller. The size of the arrays is the same for every run, so that every
+  // run's links share one shader program.
+  var LINKS_PER_DRAW = Math.max(1, Math.min(Math.floor((renderer.capabilities.maxVertexUniforms - 64) / 2),
+                                            Number(params.batch) || Infinity,
+                                            Math.max.apply(null, runs.map(function (r) { return r.links.length; }))));
+  function skin(shader, poses) {
+    shader.uniforms.linkTurn = poses.turn;
+    shader.uniforms.linkAt = poses.at;
+    var turned = 'turned(linkTurn[int(linkIndex + 0.5)], ';
+    shader.vertexShader = ['attribute float linkIndex;', 'uniform vec4 linkTurn[AIAUV_LINKS];',
+      'uniform vec4 linkAt[AIAUV_LINKS];',
+      'vec3 turned(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }',
+      ''].join('\n') + shader.vertexShader
+      .replace('#include <beginnormal_vertex>',
+               '#include <beginnormal_vertex>\n  objectNormal = ' + turned + 'objectNormal);')
+      .replace('#include <begin_vertex>', '#include <begin_vertex>\n  vec4 linkPlace = linkAt[int(linkIndex + 0.5)];\n' +
+               '  transformed = linkPlace.w * ' + turned + 'transformed) + linkPlace.xyz;');
+  }
+  // Every material's onBeforeCompile (called with the material as this): the links' skinning
+  // where the material has link poses, the water tint where the surface is drawn by waterPass().
+  // three.js r111 tells programs apart by this function's text and the material's defines: a
+  // skinned material has the define AIAUV_LINKS.
+  function patchShader(shader) {
+    if (this.userData.linkPoses) skin(shader, this.userData.linkPoses);
+    if (seenThrough) throughWater(shader);
+  }
+  function skinned(material, poses) {
+    material.defines = { AIAUV_LINKS: LINKS_PER_DRAW };
+    material.userData.linkPoses = poses;
+    material.onBeforeCompile = patchShader;
+    return material;
+  }
   // The samples of a run's base link path that a polyline needs to stay within tol of all of
   // them (Douglas-Peucker, distances to segments): their indices, first and last included.
   function simplify(r, tol) {
@@ -283,27 +340,47 @@
   runs.forEach(function (r) {
     var colour = new THREE.Color(r.colour);
     var dry = colour.clone().lerp(new THREE.Color(0xffffff), 0.45);
-    // Each link is one mesh (body, stripe and joint in their vertex colours, one material for
-    // all links): a software WebGL pays for every draw.
-    r.linkObjects = r.links.map(function (l, i) {
-      var group = new THREE.Group(), body = linkGeometry(l);
-      var parts = [{ geometry: body, colour: l.in_fluid ? colour : dry }];
+    // The links' bodies (body, stripe and joint in their vertex colours) in batches of
+    // LINKS_PER_DRAW links, each batch one mesh and, if it has links out of the fluid, one line
+    // object of their edges; each batch's link poses are written into its uniforms every frame.
+    var parts = [], edges = [];
+    r.linkObjects = r.links.map(function () {
+      return { position: new THREE.Vector3(), quaternion: new THREE.Quaternion() };
+    });
+    r.linkBatches = [];
+    r.links.forEach(function (l, i) {
+      var body = linkGeometry(l), b = i % LINKS_PER_DRAW;
+      parts.push({ geometry: body, colour: l.in_fluid ? colour : dry, link: b });
       if (l.shape === 'cylinder' && l.length >= 1e-6) {  // a dorsal stripe along +z shows roll
         var stripe = new THREE.BoxBufferGeometry(0.9 * l.length, 0.5 * l.radius, 0.3 * l.radius);
         stripe.translate(l.length / 2, 0, l.radius);
-        parts.push({ geometry: stripe, colour: colour.clone().multiplyScalar(0.55) });
+        parts.push({ geometry: stripe, colour: colour.clone().multiplyScalar(0.55), link: b });
       }
       if (l.parent >= 0) {  // the joint: a dark sphere at the child link's origin, mostly inside
         var rj = 0.75 * Math.max(Math.min(l.radius, r.links[l.parent].radius), 0.004);
-        parts.push({ geometry: new THREE.SphereBufferGeometry(rj, 12, 8), colour: JOINT_COLOUR });
+        parts.push({ geometry: new THREE.SphereBufferGeometry(rj, 12, 8), colour: JOINT_COLOUR, link: b });
       }
       if (!l.in_fluid) {  // out of the fluid: a lighter body with its edges drawn
-        group.add(new THREE.LineSegments(new THREE.EdgesGeometry(body, 30),
-                                         new THREE.LineBasicMaterial({ color: 0x202020 })));
+        edges.push({ geometry: new THREE.EdgesGeometry(body, 30), link: b });
       }
-      group.add(new THREE.Mesh(merge(parts), linkMaterial));
-      world.add(inPart(group, 'links'));
-      return group;
+      if (b === LINKS_PER_DRAW - 1 || i === r.links.length - 1) {
+        var poses = { first: i - b, count: b + 1,
+                      turn: { value: new Float32Array(4 * LINKS_PER_DRAW) },
+                      at: { value: new Float32Array(4 * LINKS_PER_DRAW) } };
+        if (edges.length) {
+          var lines = new THREE.LineSegments(mergeLines(edges),
+            skinned(new THREE.LineBasicMaterial({ color: 0x202020 }), poses));
+          lines.frustumCulled = false;  // its bounds are the links' poses
+          lines.renderOrder = 1;  // after the bodies: an edge wins where its depth equals theirs
+          world.add(inPart(lines, 'links'));
+        }
+        var mesh = new THREE.Mesh(merge(parts),
+          skinned(new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors }), poses));
+        mesh.frustumCulled = false;
+        world.add(inPart(mesh, 'links'));
+        r.linkBatches.push(poses);
+        parts = []; edges = [];
+      }
     });
     var K = r.actuators.length;
     r.arrowShafts = dynamic(2 * K, new THREE.LineSegments(new THREE.BufferGeometry(),
@@ -360,7 +437,7 @@
   // mixed with the water colour (by the clear colour, or by a few triangles in screen space,
   // whichever covers less), and every material mixes its colour with the water colour where
   // the line of sight to it crosses the plane.
-  var waterScreen = null, waterCamera = [], waterCover = 0;
+  var waterScreen = null, waterCamera = [], waterCover = 0, seenThrough = null;
   var MIXED = BACKGROUND.clone().lerp(WATER, WATER_OPACITY);
   if (surface && params.plain === undefined) {
     var screenGeometry = new THREE.BufferGeometry();
@@ -373,12 +450,12 @@
     waterScreen.frustumCulled = false;
     waterScreen.renderOrder = -1;  // first: the scene draws over it
     world.add(inPart(waterScreen, 'water'));
-    var seenThrough = {  // shared by every material
+    seenThrough = {  // shared by every material
       waterEye: { value: new THREE.Vector3() },
       waterPlane: { value: new THREE.Vector4(surface.position.x, surface.position.y, surface.position.z, span / 2) },
       waterColour: { value: WATER.clone() }, waterOpacity: { value: WATER_OPACITY } };
     world.traverse(function (o) {
-      if (o.material && o !== waterScreen) o.material.onBeforeCompile = throughWater;
+      if (o.material && o !== waterScreen) o.material.onBeforeCompile = patchShader;
     });
   }
   // A fragment seen through the plane (the line of sight from the eye crosses the plane's
@@ -495,6 +572,19 @@
       var at = frameAt(r, now);
       r.at = at;
       r.linkObjects.forEach(function (g, i) { linkPose(r, at, i, g.position, g.quaternion); });
+      r.linkBatches.forEach(function (poses) {
+        var turn = poses.turn.value, place = poses.at.value;
+        for (var b = 0; b < poses.count; ++b) {
+          var p = r.linkObjects[poses.first + b].position, q = r.linkObjects[poses.first + b].quaternion;
+          if (isFinite(p.x + p.y + p.z + q.x + q.y + q.z + q.w)) {
+            turn[4 * b] = q.x; turn[4 * b + 1] = q.y; turn[4 * b + 2] = q.z; turn[4 * b + 3] = q.w;
+            place[4 * b] = p.x; place[4 * b + 1] = p.y; place[4 * b + 2] = p.z; place[4 * b + 3] = 1;
+          } else {  // as a pose of NaNs did: nothing drawn (the link shrunk to a point)
+            turn.fill(0, 4 * b, 4 * b + 4);
+            place.fill(0, 4 * b, 4 * b + 4);
+          }
+        }
+      });
       var drawn = 0;  // arrows written, the visible ones first
       r.actuators.forEach(function (a, j) {
         var link = r.linkObjects[a.link], K = r.actuators.length;
