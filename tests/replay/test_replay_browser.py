@@ -14,8 +14,9 @@ positions and takes a screenshot at each, and checks against the run file (h5py)
   from below; the simplified trail stays within its tolerance of every sample and its bright
   part ends at the current one; the text and the slider show the time the playback was paused
   at; a software WebGL draws without antialiasing unless aa=1 asks for it; the text panels are
-  opaque layers whose text nodes change only when their text does; a run's arrows and task
-  frames are drawn in a few draws (and the arrows where the thrusts are, gone when switched off).
+  opaque layers whose text nodes change only when their text does; a run's links are one draw
+  whatever their number, its arrows and task frames a few (and the arrows where the thrusts are,
+  gone when switched off); a robot of 13 links drawn in batches of fewer looks the same.
 
     replay/test_replay_browser.py AIAUV_SIM SOURCE_DIR
 
@@ -263,16 +264,23 @@ def check_text_panels(browser):
           "playing replaced elements of the text or rewrote unchanged text: %s" % changes)
 
 
+LINKS_ONLY = "hide=water,grid,trail,tasks,arrows"  # a frame of the links' draws alone
+
+
 def check_few_draws(browser, page, smc):
-    """A run's arrows are one line and one mesh object, its task frames two line objects: the
-    frame takes a few draws beyond one per link; the arrows are drawn (pixels of the thrust
-    colour while the thrusts are large), and none with the switch off."""
+    """All links of a run are one draw (and one more for the edges of links out of the fluid), a
+    run's arrows one line and one mesh object, its task frames two line objects: a frame takes
+    a fixed number of draws per run, whatever its number of links; the arrows are drawn (pixels
+    of the thrust colour while the thrusts are large), and none with the switch off."""
     with h5py.File(smc, "r") as f:
         links = f["/links/position"].shape[1]
+    browser.open("file://%s#probe&size=%dx%d&t=20&%s" % (page, WIDTH, HEIGHT, LINKS_ONLY))
+    check(probe_of(browser)["draw_calls"] == 1, "the %d links take %d draws"
+          % (links, probe_of(browser)["draw_calls"]))
     browser.open("file://%s#probe&size=%dx%d&t=20" % (page, WIDTH, HEIGHT))
     probe = probe_of(browser)
     # links + arrows (2) + task frames (2) + set-point marker + trail (2) + grid + water
-    check(probe["draw_calls"] <= links + 9, "a frame takes %d draws (%d links)"
+    check(probe["draw_calls"] <= 10, "a frame takes %d draws (%d links)"
           % (probe["draw_calls"], links))
     yellow = link_colour_mask(Image.open(io.BytesIO(browser.screenshot())), "#ffd23a")
     browser.evaluate("document.getElementById('thrust').click()")
@@ -282,12 +290,43 @@ def check_few_draws(browser, page, smc):
           "(%d on)" % (none.sum(), yellow.sum()))
 
 
+def check_link_batches(browser, page, run_file):
+    """A robot with more links (the dual-arm space robot: 13, all out of the fluid, so with their
+    edges drawn) takes the same two draws for its links; where the uniforms hold fewer links
+    than the robot has, the links are drawn in batches (forced with batch=N), each one draw of
+    bodies and one of edges, and the picture is the same; the links are where the run says."""
+    with h5py.File(run_file, "r") as f:
+        links = f["/links/position"].shape[1]
+    pictures = []
+    for batch, draws in ((0, 2), (4, 2 * -(-links // 4)), (1, 2 * links)):
+        view = "t=2.5&hud=0" + ("&batch=%d" % batch if batch else "")
+        browser.open("file://%s#probe&size=%dx%d&%s&%s" % (page, WIDTH, HEIGHT, view, LINKS_ONLY))
+        got = probe_of(browser)["draw_calls"]
+        check(got == draws, "%d links, batch=%d: %d draws, not %d" % (links, batch, got, draws))
+        browser.open("file://%s#probe&size=%dx%d&%s" % (page, WIDTH, HEIGHT, view))
+        probe = probe_of(browser)
+        check(probe["errors"] == [], "batch=%d: page errors %s" % (batch, probe["errors"]))
+        pictures.append(shot(browser))
+        if batch == 0:
+            m, _, k = link_points(run_file, probe["time"])
+            mask = link_colour_mask(Image.fromarray(pictures[0].astype(np.uint8)),
+                                    probe["colours"][0])
+            hits = [colour_near(mask, xy) for xy in project(probe, m)]
+            check(all(hits), "space robot: no link colour at the middle of links %s"
+                  % [j for j, h in enumerate(hits) if not h])
+    for batch, picture in zip((4, 1), pictures[1:]):
+        d = np.abs(picture - pictures[0]).max(axis=2)
+        check((d > 6).sum() <= 2, "batch=%d: %d pixels differ from one batch (max %d)"
+              % (batch, (d > 6).sum(), d.max()))
+
+
 def main():
     sim, source = sys.argv[1], sys.argv[2]
     work = tempfile.mkdtemp(prefix="aiauv-replay-browser-")
     smc = os.path.join(work, "smc.h5")
     pid = os.path.join(work, "pid.h5")
     failed = os.path.join(work, "fl.h5")
+    space = os.path.join(work, "space.h5")
     rc, out = run([sim, "run", os.path.join(source, "scenarios/paper/fig2_smc_fast.yaml"), "-q", "-o", smc])
     if not check(rc == 0, "the SMC run failed: " + out):
         return
@@ -296,6 +335,9 @@ def main():
     # Feedback linearisation with allocation fails on the nominal set (docs/paper-reproduction.md).
     rc, out = run([sim, "run", os.path.join(source, "scenarios/paper/fig5_fl_alloc_fast.yaml"), "-q", "-o", failed])
     check(rc == 1, "the FL run should fail (exit 1), exit %d: %s" % (rc, out))
+    rc, out = run([sim, "run", os.path.join(source, "scenarios/vms/space_smc.yaml"), "-q",
+                   "--set", "duration_s=3", "-o", space])
+    check(rc == 0, "the space robot run failed: " + out)
 
     page = os.path.join(work, "smc.html")
     rc, out = run([sim, "view", smc, "-o", page])
@@ -307,6 +349,9 @@ def main():
     ended = os.path.join(work, "failed.html")
     rc, out = run([sim, "view", failed, "-o", ended, "-q"])
     check(rc == 0, "view of a failed run failed: " + out)
+    space_page = os.path.join(work, "space.html")
+    rc, out = run([sim, "view", space, "-o", space_page, "-q"])
+    check(rc == 0, "view of the space robot run failed: " + out)
 
     with Browser(WIDTH, HEIGHT) as browser:
         print("chromium %s, network namespace: %s" % (browser.evaluate("navigator.userAgent"),
@@ -389,6 +434,7 @@ def main():
         check_paused_text(browser)
         check_text_panels(browser)
         check_few_draws(browser, page, smc)
+        check_link_batches(browser, space_page, space)
         browser.open("file://" + page + "#probe&aa=1&size=%dx%d" % (WIDTH, HEIGHT))
         check(probe_of(browser)["antialias"], "aa=1: no antialiasing")
         check_water(browser, page)
