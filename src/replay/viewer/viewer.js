@@ -274,6 +274,18 @@
     return out;
   }
   var JOINT_COLOUR = new THREE.Color(0x2b2f33);
+  // A joint's sphere (radius at most 0.75 of its link's) where its link's body is a cylinder:
+  // the half on the link's side (x >= 0) lies inside that cylinder, which moves with it, and is
+  // never seen; its triangles go (a software WebGL shades every vertex of every triangle:
+  // the joints were half of a paper run's link vertices).
+  function hideInside(sphere) {
+    var x = sphere.getAttribute('position').array, ix = sphere.index.array, kept = [];
+    var inside = -1e-6 * sphere.parameters.radius;
+    for (var t = 0; t < ix.length; t += 3) {
+      if (Math.min(x[3 * ix[t]], x[3 * ix[t + 1]], x[3 * ix[t + 2]]) < inside) kept.push(ix[t], ix[t + 1], ix[t + 2]);
+    }
+    sphere.setIndex(kept);
+  }
 
   // All links of a run are drawn in one draw (a software WebGL pays about 0.1 ms for each): one
   // buffer holds every link's body in the link's own frame, each vertex with its link's index,
@@ -358,7 +370,9 @@
       }
       if (l.parent >= 0) {  // the joint: a dark sphere at the child link's origin, mostly inside
         var rj = 0.75 * Math.max(Math.min(l.radius, r.links[l.parent].radius), 0.004);
-        parts.push({ geometry: new THREE.SphereBufferGeometry(rj, 12, 8), colour: JOINT_COLOUR, link: b });
+        var joint = new THREE.SphereBufferGeometry(rj, 12, 8);
+        if (l.shape === 'cylinder' && l.length >= rj) hideInside(joint);
+        parts.push({ geometry: joint, colour: JOINT_COLOUR, link: b });
       }
       if (!l.in_fluid) {  // out of the fluid: a lighter body with its edges drawn
         edges.push({ geometry: new THREE.EdgesGeometry(body, 30), link: b });
