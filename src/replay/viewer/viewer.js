@@ -8,7 +8,9 @@
 // bench=SECONDS (play two seconds, then that long, and write the frame times of the latter into
 // #aiauv-probe), profile (with bench: time each part of every measured frame, the drawing of
 // each part waited for, and add the medians and means to the result), aa=0|1 (antialiasing off or on; by default on unless the WebGL renders on
-// the CPU), plain (the water surface drawn as a translucent plane, a reference for tests).
+// the CPU), plain (the water surface drawn as a translucent plane, a reference for tests),
+// hide=PART,... (leave drawn parts out), batch=N (a run's links drawn at most N at a time, as
+// where the vertex uniforms hold fewer links than a robot has; for tests).
 (function () {
   'use strict';
   var scene = JSON.parse(document.getElementById('aiauv-scene').textContent);
