@@ -3,7 +3,8 @@
 
     scripts/work_precision.sh [--duration 20] [--scenarios fig2_smc,fig4_pid] [--jobs 1] ...
 
-For every scenario NAME of scenarios/paper/ (the RK4 reference files, not the _fast variants):
+For every scenario NAME of scenarios/paper/, or SET/NAME of scenarios/SET/ (paper_restoring/NAME:
+the restoring set; the RK4 reference files, not the _fast variants):
 one reference run with RK4 at --ref-step (default 1e-5 s, ten times finer than the paper's
 step), then one run per integrator setting -- RK4 at each --rk4-steps, CVODE BDF at each
 --rtols (atol = rtol * --atol-ratio), sliding_mode at each --sm-steps (G every
@@ -88,11 +89,16 @@ def finished(path):
         return False
 
 
+def scenario_path(name):
+    """scenarios/paper/NAME.yaml for NAME, scenarios/SET/NAME.yaml for SET/NAME."""
+    return os.path.join(ROOT, "scenarios", name + ".yaml" if "/" in name else "paper/" + name + ".yaml")
+
+
 def run(a, name, label, args, path):
     """One run unless its completed or failed file is there; returns the path."""
     if finished(path):
         return path
-    cmd = [a.bin, "run", os.path.join(ROOT, "scenarios", "paper", name + ".yaml"), "-q",
+    cmd = [a.bin, "run", scenario_path(name), "-q",
            "--set", f"duration_s={a.duration:g}", "-o", path] + args
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode not in (0, 1):  # 1 = the run failed numerically: a result, keep it
@@ -104,7 +110,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--bin", default=os.path.join(ROOT, "build", "aiauv-sim"))
     p.add_argument("--out", default=os.path.join(ROOT, "results", "work_precision"))
-    p.add_argument("--scenarios", default=",".join(PAPER), help="comma-separated names of scenarios/paper/")
+    p.add_argument("--scenarios", default=",".join(PAPER),
+                   help="comma-separated names of scenarios/paper/, or SET/NAME of scenarios/SET/")
     p.add_argument("--duration", type=float, default=20.0, help="simulated seconds per run (default 20)")
     p.add_argument("--ref-step", type=float, default=1e-5)
     p.add_argument("--rk4-steps", default="1e-4,2e-4,5e-4,1e-3")
@@ -121,11 +128,11 @@ def main():
         sys.exit(f"error: no aiauv-sim at {a.bin} (build first, or --bin)")
     names = [n for n in a.scenarios.split(",") if n]
     for n in names:
-        if not os.path.exists(os.path.join(ROOT, "scenarios", "paper", n + ".yaml")):
-            sys.exit(f"error: no scenario scenarios/paper/{n}.yaml")
+        if not os.path.exists(scenario_path(n)):
+            sys.exit(f"error: no scenario {os.path.relpath(scenario_path(n), ROOT)}")
     runs_dir = os.path.join(a.out, "runs")
     os.makedirs(runs_dir, exist_ok=True)
-    todo = [(n, label, args, os.path.join(runs_dir, f"{n}__{file_label(label)}.h5"))
+    todo = [(n, label, args, os.path.join(runs_dir, f"{file_label(n)}__{file_label(label)}.h5"))
             for n in names for label, args in settings(a)
             if "gsta" in n or not label.startswith("sm ")]
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
