@@ -222,6 +222,13 @@ add_test(NAME soak_sweep_small
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/soak_sweep.sh --cases 40 --kills 6 --seed 7)
 set_tests_properties(soak_sweep_small PROPERTIES ENVIRONMENT AIAUV_SIM=$<TARGET_FILE:aiauv-sim>)
 aiauv_test_timeout(soak_sweep_small 300)
+# scripts/time_gsta_studies.sh on a reduced robustness study (4 cases each way): the variant
+# study it writes runs the GSTA on RK4, its table and ratios (tests/test_time_gsta_studies.sh).
+add_test(NAME time_gsta_studies_script
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_time_gsta_studies.sh
+                 $<TARGET_FILE:aiauv-sim> /usr/bin/python3)
+set_tests_properties(time_gsta_studies_script PROPERTIES SKIP_RETURN_CODE 77)
+aiauv_test_timeout(time_gsta_studies_script 300)
 
 # The layering rule (cmake/check_layers.cmake, also run on every build): on the real tree it must
 # pass; on tests/layering/fixture, with one planted upward include among allowed ones, it must
