@@ -48,9 +48,21 @@ std::string numberText(double v) {
   return buf;
 }
 
+void setFlowStyle(YAML::Node node) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  node.SetStyle(YAML::EmitterStyle::Flow);
+  for (auto it = node.begin(); it != node.end(); ++it)
+    setFlowStyle(node.IsMap() ? it->second : *it);
+}
+
+/// The node on one line. The emitter follows a node's own style before the Flow manipulator, so
+/// a value written in block style (a map over several lines) is set to flow style first: the
+/// text goes into the case files' one-line comments and the manifest's cells.
 std::string flowText(const YAML::Node& node) {
+  YAML::Node flow = YAML::Clone(node);
+  setFlowStyle(flow);
   YAML::Emitter out;
-  out << YAML::Flow << node;
+  out << YAML::Flow << flow;
   return out.c_str();
 }
 

@@ -109,6 +109,27 @@ TEST(StudyPlanning, ARelativeAxisTakesItsNominalFromTheSweptRobot) {
   EXPECT_EQ(shown(p.cases[1], "robot.links[0].length_m"), "0.55");
 }
 
+TEST(StudyPlanning, ABlockStyleValueIsShownOnOneLine) {
+  TempDir dir;
+  // An integrator map written over several lines: its text in the case file's header comment
+  // broke the file (the lines after the first were read as top-level scenario keys).
+  const Study s = loadStudy(dir.write("s.yaml", smcStudy("  - key: integrator\n"
+                                                         "    values:\n"
+                                                         "      - method: rk4\n"
+                                                         "        step_s: 1.0e-3\n"
+                                                         "      - method: cvode_bdf\n"
+                                                         "        rtol: 1.0e-7\n"
+                                                         "        atol: 1.0e-9\n")));
+  const StudyPlan p = planStudy(s, dir.file("p"), "x");
+  ASSERT_EQ(p.cases.size(), 2u);
+  EXPECT_EQ(shown(p.cases[0], "integrator"), "{method: rk4, step_s: 1.0e-3}");
+  EXPECT_EQ(shown(p.cases[1], "integrator"), "{method: cvode_bdf, rtol: 1.0e-7, atol: 1.0e-9}");
+  const Scenario first = loadScenario(p.cases[0].scenario_file);
+  EXPECT_EQ(first.integrator.method, "rk4");
+  EXPECT_EQ(first.integrator.step_s, 1e-3);
+  EXPECT_EQ(loadScenario(p.cases[1].scenario_file).integrator.cvode.rtol, 1e-7);
+}
+
 TEST(StudyPlanning, AxisKeyIndicesAreDigitsOrAStar) {
   TempDir dir;
   for (const char* key : {"links[-1].length_m", "links[x].length_m", "links[1x].length_m",
