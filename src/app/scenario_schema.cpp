@@ -104,8 +104,9 @@ SectionSchema<IntegratorConfig> makeIntegrator() {
             "samples)");
   s.number("gain_interval_s", at(&C::sliding_mode, &SlidingModeSettings::gain_interval_s), "s",
            positive(kMaxDuration_s),
-           "`sliding_mode`: how often G = M⁻¹ B A (the law's authority over s) is formed again, "
-           "by 6 + n extra right-hand sides. Ignored by the others");
+           "`sliding_mode`: how often G = M⁻¹ B S A (the law's authority over s) is formed "
+           "again, at the first step that starts this long or longer after the last time (no "
+           "right-hand side). Ignored by the others");
   s.number("reaching_ratio", at(&C::sliding_mode, &SlidingModeSettings::reaching_ratio), "",
            nonNegative(1e12),
            "`sliding_mode`: a step that starts with some |sᵢ| above this many αₘ,ᵢ (the "

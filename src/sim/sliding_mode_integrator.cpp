@@ -141,8 +141,12 @@ class SlidingModeIntegrator final : public Integrator {
 
   /// One step from (t, x0_) whose f0_ and s0_ are evaluated.
   void implicitStep(double t, double h) {
-    // The last right-hand side was f0_'s, at x0_.
-    if (!have_gain_ || t - gain_time_ >= set_.gain_interval_s || t < gain_time_) formGain(t);
+    // The last right-hand side was f0_'s, at x0_. G is due at the first step that starts
+    // gain_interval_s after the last one: the steps' times t0 + k h differ from the interval's
+    // multiples by rounding, so a millionth of a step is allowed (else every 11th step at
+    // h = 5e-3 s, 0.05 s).
+    if (!have_gain_ || t - gain_time_ >= set_.gain_interval_s - 1e-6 * h || t < gain_time_)
+      formGain(t);
     lawTorque(s0_, x0_, tau0_);
     a0_ = f0_.segment(n_config_, nv_) - g_ * tau0_;
     // The prediction: its configuration, filter states and time give zeta_r+, its law value

@@ -6,6 +6,7 @@
 // states, the variable damping; and forming it changes no later right-hand side.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -121,28 +122,49 @@ TEST(SlidingModeGain, RefusedForSampledControl) {
   EXPECT_THROW(loop.velocityRateGain(a, g), std::logic_error);
 }
 
-TEST(SlidingModeGain, FormingGTakesNoRightHandSide) {
-  // From the paper's start at rest (no reaching parts): two right-hand sides per step, G formed
-  // at the first step and every gain_interval_s.
+/// The sliding_mode integrator's statistics after advancing the paper's fig3_gsta loop from rest
+/// (no reaching parts) to t_end in segments of segment_s (the output sampling's advances).
+IntegratorStats slidingModeStats(double step_s, double gain_interval_s, double t_end,
+                                 double segment_s) {
   const Scenario sc = test::paperScenario("fig3_gsta");
   const RobotModel plant(sc.robot), controller_model(sc.controller_robot);
   auto control = makeControl(sc, plant, controller_model);
   ClosedLoop loop(plant, *control, sc.plant_options);
   SlidingModeSettings set;
-  set.step_s = 5e-3;
-  set.gain_interval_s = 0.05;
+  set.step_s = step_s;
+  set.gain_interval_s = gain_interval_s;
   auto integrator = makeSlidingModeIntegrator(
       [&loop](double t, const Eigen::Ref<const VecX>& x, Eigen::Ref<VecX> f) { loop.rhs(t, x, f); },
       loop.stateSize(), set, &loop);
   VecX x = loop.initialState(0.0, sc.initial_state);
   integrator->reset(0.0, x);
-  integrator->advanceTo(0.5, x);
-  const IntegratorStats& st = integrator->stats();
+  const long segments = std::lround(t_end / segment_s);
+  for (long k = 1; k <= segments; ++k)
+    integrator->advanceTo(static_cast<double>(k) * segment_s, x);
   EXPECT_TRUE(x.allFinite());
-  EXPECT_EQ(st.steps, 100);
+  return integrator->stats();
+}
+
+TEST(SlidingModeGain, FormingGTakesNoRightHandSide) {
+  // From the paper's start at rest (no reaching parts): two right-hand sides per step.
+  const IntegratorStats st = slidingModeStats(5e-3, 0.05, 1.0, 1.0);
+  EXPECT_EQ(st.steps, 200);
   EXPECT_EQ(st.reaching_substeps, 0);
   EXPECT_EQ(st.rhs_evaluations, 2 * st.steps);
-  EXPECT_EQ(st.jacobian_evaluations, 10);
+}
+
+TEST(SlidingModeGain, GIsFormedEveryIntervalNotOneStepLate) {
+  // G at the first step and then at the first step that starts gain_interval_s or more after
+  // the last one: every 10 steps at h = 5e-3 s, 0.05 s (the step times differ from a multiple
+  // of 0.05 s by rounding, which must not push G to the 11th step), also when the advance comes
+  // in output segments of 0.05 s (20 Hz) and 0.1 s; every 3 steps for 0.012 s (the interval
+  // not a multiple of h: the step at or after it).
+  EXPECT_EQ(slidingModeStats(5e-3, 0.05, 1.0, 1.0).jacobian_evaluations, 20);
+  EXPECT_EQ(slidingModeStats(5e-3, 0.05, 1.0, 0.05).jacobian_evaluations, 20);
+  EXPECT_EQ(slidingModeStats(5e-3, 0.05, 1.0, 0.1).jacobian_evaluations, 20);
+  EXPECT_EQ(slidingModeStats(5e-3, 0.1, 1.0, 0.05).jacobian_evaluations, 10);
+  EXPECT_EQ(slidingModeStats(5e-3, 0.012, 0.5, 0.05).jacobian_evaluations, 34);
+  EXPECT_EQ(slidingModeStats(5e-3, 5e-3, 0.5, 0.05).jacobian_evaluations, 100);
 }
 
 }  // namespace
