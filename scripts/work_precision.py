@@ -15,7 +15,8 @@ arguments, e.g. a controller option) -- and for each its CPU time (the run's own
 table too) against its deviation:
 the largest |task error - reference task error| over every task component and every output
 sample the two runs share (m and rad). A run that fails (or stops early) is reported so and
-plotted at the time it reached.
+plotted as a red x at its CPU time on the panel's lower edge (its deviation over the few samples
+it reached says nothing).
 
 Writes OUT/table.csv, OUT/table.md and OUT/work_precision.png (one panel per scenario, log-log;
 needs matplotlib) and keeps every run's HDF5 file in OUT/runs/, so a rerun only does the runs
@@ -180,19 +181,25 @@ def main():
         return
     cols = min(5, len(names))
     rws = (len(names) + cols - 1) // cols
-    fig, axes = plt.subplots(rws, cols, figsize=(3.2 * cols, 2.8 * rws), squeeze=False)
+    fig, axes = plt.subplots(rws, cols, figsize=(3.2 * cols, 2.8 * rws + 0.6), squeeze=False)
     for ax, n in zip(axes.flat, names):
+        done = [r for r in rows if r["scenario"] == n and r["status"] == "completed"]
+        # The y range of the completed runs (and the 1e-4 line); failed runs on its lower edge.
+        devs = [max(r["deviation"], 1e-16) for r in done] + [1e-4]
+        low, high = min(devs) / 4, max(devs) * 4
         for family, marker in (("rk4", "o-"), ("bdf", "s-"), ("sm", "^-")):
-            pts = [r for r in rows if r["scenario"] == n and r["setting"].startswith(family)]
+            pts = [r for r in done if r["setting"].startswith(family)]
             if pts:
                 ax.loglog([r["cpu_time_s"] for r in pts], [max(r["deviation"], 1e-16) for r in pts],
                           marker, label=family, ms=4)
-        for r in rows:
-            if r["scenario"] == n and not r["setting"].startswith(("rk4", "bdf", "sm")):
+        for r in done:
+            if not r["setting"].startswith(("rk4", "bdf", "sm")):
                 ax.loglog([r["cpu_time_s"]], [max(r["deviation"], 1e-16)], "D", ms=6, label=r["setting"])
-        for r in rows:
-            if r["scenario"] == n and r["status"] != "completed":
-                ax.loglog([r["cpu_time_s"]], [max(r["deviation"], 1e-16)], "rx", ms=9)
+        failed = [r for r in rows if r["scenario"] == n and r["status"] != "completed"]
+        if failed:
+            ax.loglog([r["cpu_time_s"] for r in failed], [low * 1.3] * len(failed), "rx", ms=7,
+                      label="failed")
+        ax.set_ylim(low, high)
         ax.axhline(1e-4, color="grey", lw=0.8, ls="--")
         ax.set_title(n, fontsize=9)
         ax.tick_params(labelsize=7)
@@ -201,7 +208,7 @@ def main():
         ax.axis("off")
     axes[0][0].legend(fontsize=7)
     fig.supxlabel("CPU time of the run [s]", fontsize=9)
-    fig.supylabel(f"max task-error deviation from RK4 {a.ref_step:g} [m, rad]", fontsize=9)
+    fig.supylabel(f"max |task error − RK4 {a.ref_step:g} s| [m, rad]", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "work_precision.png"), dpi=110)
     print(f"wrote {a.out}/table.md, table.csv, work_precision.png")
