@@ -229,6 +229,13 @@ add_test(NAME time_gsta_studies_script
                  $<TARGET_FILE:aiauv-sim> /usr/bin/python3)
 set_tests_properties(time_gsta_studies_script PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(time_gsta_studies_script 300)
+# scripts/work_precision.sh on 0.2 s of a nominal and a restoring-set (SET/NAME) GSTA scenario
+# (tests/test_work_precision.sh).
+add_test(NAME work_precision_script
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_work_precision.sh
+                 $<TARGET_FILE:aiauv-sim> /usr/bin/python3)
+set_tests_properties(work_precision_script PROPERTIES SKIP_RETURN_CODE 77)
+aiauv_test_timeout(work_precision_script 300)
 
 # The layering rule (cmake/check_layers.cmake, also run on every build): on the real tree it must
 # pass; on tests/layering/fixture, with one planted upward include among allowed ones, it must

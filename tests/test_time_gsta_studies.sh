@@ -23,7 +23,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 bash "$script" --bin "$sim" --samples 1 --jobs 2 --step 1e-3 --no-fast-study \
   --keep "$work/keep" > "$work/out.txt" 2> "$work/err.txt" ||
-  { cat "$work/out.txt" "$work/err.txt"; fail "the script exited $?"; }
+  { rc=$?; cat "$work/out.txt" "$work/err.txt"; fail "the script exited $rc"; }
 cat "$work/out.txt"
 grep -q '^| robustness, GSTA on sliding_mode (shipped) | 4 | [0-9.]* | 1 | [0-9.]* | [0-9.]* | completed 4 |$' \
   "$work/out.txt" || fail "no shipped row with 4 completed runs, 1 GSTA run"
