@@ -3,7 +3,8 @@
 
     scripts/work_precision.sh [--duration 20] [--scenarios fig2_smc,fig4_pid] [--jobs 1] ...
 
-For every scenario NAME of scenarios/paper/ (the RK4 reference files, not the _fast variants):
+For every scenario NAME of scenarios/paper/, or SET/NAME of scenarios/SET/ (paper_restoring/NAME:
+the restoring set; the RK4 reference files, not the _fast variants):
 one reference run with RK4 at --ref-step (default 1e-5 s, ten times finer than the paper's
 step), then one run per integrator setting -- RK4 at each --rk4-steps, CVODE BDF at each
 --rtols (atol = rtol * --atol-ratio), sliding_mode at each --sm-steps (G every
@@ -14,7 +15,8 @@ arguments, e.g. a controller option) -- and for each its CPU time (the run's own
 table too) against its deviation:
 the largest |task error - reference task error| over every task component and every output
 sample the two runs share (m and rad). A run that fails (or stops early) is reported so and
-plotted at the time it reached.
+plotted as a red x at its CPU time on the panel's lower edge (its deviation over the few samples
+it reached says nothing).
 
 Writes OUT/table.csv, OUT/table.md and OUT/work_precision.png (one panel per scenario, log-log;
 needs matplotlib) and keeps every run's HDF5 file in OUT/runs/, so a rerun only does the runs
@@ -88,11 +90,16 @@ def finished(path):
         return False
 
 
+def scenario_path(name):
+    """scenarios/paper/NAME.yaml for NAME, scenarios/SET/NAME.yaml for SET/NAME."""
+    return os.path.join(ROOT, "scenarios", name + ".yaml" if "/" in name else "paper/" + name + ".yaml")
+
+
 def run(a, name, label, args, path):
     """One run unless its completed or failed file is there; returns the path."""
     if finished(path):
         return path
-    cmd = [a.bin, "run", os.path.join(ROOT, "scenarios", "paper", name + ".yaml"), "-q",
+    cmd = [a.bin, "run", scenario_path(name), "-q",
            "--set", f"duration_s={a.duration:g}", "-o", path] + args
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode not in (0, 1):  # 1 = the run failed numerically: a result, keep it
@@ -104,7 +111,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--bin", default=os.path.join(ROOT, "build", "aiauv-sim"))
     p.add_argument("--out", default=os.path.join(ROOT, "results", "work_precision"))
-    p.add_argument("--scenarios", default=",".join(PAPER), help="comma-separated names of scenarios/paper/")
+    p.add_argument("--scenarios", default=",".join(PAPER),
+                   help="comma-separated names of scenarios/paper/, or SET/NAME of scenarios/SET/")
     p.add_argument("--duration", type=float, default=20.0, help="simulated seconds per run (default 20)")
     p.add_argument("--ref-step", type=float, default=1e-5)
     p.add_argument("--rk4-steps", default="1e-4,2e-4,5e-4,1e-3")
@@ -121,11 +129,11 @@ def main():
         sys.exit(f"error: no aiauv-sim at {a.bin} (build first, or --bin)")
     names = [n for n in a.scenarios.split(",") if n]
     for n in names:
-        if not os.path.exists(os.path.join(ROOT, "scenarios", "paper", n + ".yaml")):
-            sys.exit(f"error: no scenario scenarios/paper/{n}.yaml")
+        if not os.path.exists(scenario_path(n)):
+            sys.exit(f"error: no scenario {os.path.relpath(scenario_path(n), ROOT)}")
     runs_dir = os.path.join(a.out, "runs")
     os.makedirs(runs_dir, exist_ok=True)
-    todo = [(n, label, args, os.path.join(runs_dir, f"{n}__{file_label(label)}.h5"))
+    todo = [(n, label, args, os.path.join(runs_dir, f"{file_label(n)}__{file_label(label)}.h5"))
             for n in names for label, args in settings(a)
             if "gsta" in n or not label.startswith("sm ")]
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
@@ -173,19 +181,25 @@ def main():
         return
     cols = min(5, len(names))
     rws = (len(names) + cols - 1) // cols
-    fig, axes = plt.subplots(rws, cols, figsize=(3.2 * cols, 2.8 * rws), squeeze=False)
+    fig, axes = plt.subplots(rws, cols, figsize=(3.2 * cols, 2.8 * rws + 0.6), squeeze=False)
     for ax, n in zip(axes.flat, names):
+        done = [r for r in rows if r["scenario"] == n and r["status"] == "completed"]
+        # The y range of the completed runs (and the 1e-4 line); failed runs on its lower edge.
+        devs = [max(r["deviation"], 1e-16) for r in done] + [1e-4]
+        low, high = min(devs) / 4, max(devs) * 4
         for family, marker in (("rk4", "o-"), ("bdf", "s-"), ("sm", "^-")):
-            pts = [r for r in rows if r["scenario"] == n and r["setting"].startswith(family)]
+            pts = [r for r in done if r["setting"].startswith(family)]
             if pts:
                 ax.loglog([r["cpu_time_s"] for r in pts], [max(r["deviation"], 1e-16) for r in pts],
                           marker, label=family, ms=4)
-        for r in rows:
-            if r["scenario"] == n and not r["setting"].startswith(("rk4", "bdf", "sm")):
+        for r in done:
+            if not r["setting"].startswith(("rk4", "bdf", "sm")):
                 ax.loglog([r["cpu_time_s"]], [max(r["deviation"], 1e-16)], "D", ms=6, label=r["setting"])
-        for r in rows:
-            if r["scenario"] == n and r["status"] != "completed":
-                ax.loglog([r["cpu_time_s"]], [max(r["deviation"], 1e-16)], "rx", ms=9)
+        failed = [r for r in rows if r["scenario"] == n and r["status"] != "completed"]
+        if failed:
+            ax.loglog([r["cpu_time_s"] for r in failed], [low * 1.3] * len(failed), "rx", ms=7,
+                      label="failed")
+        ax.set_ylim(low, high)
         ax.axhline(1e-4, color="grey", lw=0.8, ls="--")
         ax.set_title(n, fontsize=9)
         ax.tick_params(labelsize=7)
@@ -194,7 +208,7 @@ def main():
         ax.axis("off")
     axes[0][0].legend(fontsize=7)
     fig.supxlabel("CPU time of the run [s]", fontsize=9)
-    fig.supylabel(f"max task-error deviation from RK4 {a.ref_step:g} [m, rad]", fontsize=9)
+    fig.supylabel(f"max |task error − RK4 {a.ref_step:g} s| [m, rad]", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "work_precision.png"), dpi=110)
     print(f"wrote {a.out}/table.md, table.csv, work_precision.png")
