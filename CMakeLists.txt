@@ -183,6 +183,14 @@ set(AIAUV_LAYER_LIBRARIES aiauv_app aiauv_replay aiauv_analysis aiauv_io aiauv_s
     aiauv_version)
 add_library(aiauv INTERFACE)
 target_link_libraries(aiauv INTERFACE ${AIAUV_LAYER_LIBRARIES})
+if(AIAUV_SANITIZE)
+  # Whatever builds against the instrumented libraries (the installed SDK's users included:
+  # tests/sdk_example.sh) must be instrumented too: besides the runtimes, Eigen allocates
+  # differently under ASan (its own aligned malloc), so a plain consumer frees an instrumented
+  # library's Eigen storage with the wrong free.
+  target_compile_options(aiauv INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(aiauv INTERFACE -fsanitize=address,undefined)
+endif()
 # The public headers and Eigen, nothing to link: what a velocity-law plug-in builds against
 # (installed as aiauv::headers, docs/extending.md).
 add_library(aiauv_headers INTERFACE)

@@ -3,8 +3,9 @@
     from find_aiauv import aiauv
 
 Looked for, in order: next to the simulator named by AIAUV_SIM (its build tree's python/
-folder: build/aiauv-sim -> build/python), then where Python finds it (PYTHONPATH or an
-installed package), then in this checkout's build/python. Without it the script stops with
+folder: build/aiauv-sim -> build/python; for a symbolic link, also beside its target), then
+where Python finds it (PYTHONPATH or an installed package), then in this checkout's
+build/python. Without it the script stops with
 exit code 2 and says how to build it.
 """
 import os
@@ -20,9 +21,13 @@ def _has_package(folder):
 def _load():
     sim = os.environ.get("AIAUV_SIM")
     if sim:
-        beside = os.path.join(os.path.dirname(os.path.abspath(sim)), "python")
-        if _has_package(beside):
-            sys.path.insert(0, beside)
+        # A link to a build's simulator (tools/aiauv-sim -> build/aiauv-sim) names that build:
+        # its python/ folder is looked for beside the link and beside what it points at.
+        for path in (os.path.abspath(sim), os.path.realpath(sim)):
+            beside = os.path.join(os.path.dirname(path), "python")
+            if _has_package(beside):
+                sys.path.insert(0, beside)
+                break
     try:
         import aiauv as package
         return package

@@ -13,6 +13,25 @@ function(aiauv_test_timeout test seconds)
   set_tests_properties(${test} PROPERTIES TIMEOUT ${scaled})
 endfunction()
 
+# Tests whose Python loads the package's extension (aiauv._core). Under the sanitizers the
+# interpreter is not instrumented: the ASan runtime must come first, so it is preloaded, with
+# libstdc++ (the interpreter does not link it, and ASan's __cxa_throw interceptor needs it at
+# start-up, or the first C++ exception aborts). LeakSanitizer is off in these processes: at exit
+# the interpreter keeps allocations that are not the project's; every other test checks leaks.
+if(AIAUV_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE AIAUV_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                  OUTPUT_VARIABLE AIAUV_STDCXX_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+function(aiauv_python_extension_test test)
+  if(AIAUV_SANITIZE)
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
+                 "LD_PRELOAD=${AIAUV_ASAN_RUNTIME}:${AIAUV_STDCXX_RUNTIME}"
+                 "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:detect_stack_use_after_return=1")
+  endif()
+endfunction()
+
 # The GoogleTest tests mirror the modules: tests/<module>/test_*.cpp tests src/<module>/ (the
 # module whose code a test exercises; end-to-end tests through the binary are in tests/cli/).
 # tests/support/ holds shared test support (reference implementations, test robots, matrix
@@ -91,6 +110,7 @@ add_test(NAME plot_run_script
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_run_script PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(plot_run_script 300)
+aiauv_python_extension_test(plot_run_script)
 
 # The Python package (python/, docs/python.md): the pytest suite of tests/python with the build
 # tree's package and simulator; needs pytest and h5py (python3-pytest, python3-h5py).
@@ -105,6 +125,7 @@ if(AIAUV_PYTHON_MODULE)
                      -p no:cacheprovider
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     aiauv_test_timeout(python_package 600)
+aiauv_python_extension_test(python_package)
     # In-process runs and velocity laws written in Python (tests/python_run/): a test of its
     # own, so that ctest -j runs it beside the reader's suite; the stage law plug-in is the
     # C++ twin of its model_stages law.
@@ -116,6 +137,7 @@ if(AIAUV_PYTHON_MODULE)
                      -q -p no:cacheprovider
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     aiauv_test_timeout(python_in_process 600)
+aiauv_python_extension_test(python_in_process)
   else()
     message(STATUS "${AIAUV_PYTHON_EXECUTABLE} lacks pytest, h5py or numpy "
                    "(python3-pytest, python3-h5py): the test python_package is not added")
@@ -165,6 +187,7 @@ add_test(NAME envelope_deviation_script
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(envelope_deviation_script PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(envelope_deviation_script 300)
+aiauv_python_extension_test(envelope_deviation_script)
 
 # Every scenario of scenarios/vms/ (docs/vms.md): its run matches tests/data/vms_short/NAME.h5
 # and its tasks converge (tests/vms_regression.sh). Tests are named vms_regression_NAME.
@@ -190,6 +213,7 @@ add_test(NAME paper_restoring_claims
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_restoring_claims PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(paper_restoring_claims 900)
+aiauv_python_extension_test(paper_restoring_claims)
 
 # The paper-study script itself (scripts/reproduce_paper.sh), on the fast fig2_smc run of each
 # set, from another working directory.
@@ -197,6 +221,7 @@ add_test(NAME reproduce_paper_script
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_paper.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 aiauv_test_timeout(reproduce_paper_script 300)
+aiauv_python_extension_test(reproduce_paper_script)
 
 # Replays (`aiauv-sim view`, docs/replay.md). replay_browser opens the HTML page in headless
 # Chromium (Debian's chromium, scripts/setup.sh) with the network off and checks the drawing
@@ -238,6 +263,7 @@ add_test(NAME time_gsta_studies_script
                  $<TARGET_FILE:aiauv-sim> /usr/bin/python3)
 set_tests_properties(time_gsta_studies_script PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(time_gsta_studies_script 300)
+aiauv_python_extension_test(time_gsta_studies_script)
 # scripts/work_precision.sh on 0.2 s of a nominal and a restoring-set (SET/NAME) GSTA scenario
 # (tests/test_work_precision.sh).
 add_test(NAME work_precision_script
@@ -245,6 +271,7 @@ add_test(NAME work_precision_script
                  $<TARGET_FILE:aiauv-sim> /usr/bin/python3)
 set_tests_properties(work_precision_script PROPERTIES SKIP_RETURN_CODE 77)
 aiauv_test_timeout(work_precision_script 300)
+aiauv_python_extension_test(work_precision_script)
 
 # The layering rule (cmake/check_layers.cmake, also run on every build): on the real tree it must
 # pass; on tests/layering/fixture, with one planted upward include among allowed ones, it must
