@@ -15,17 +15,13 @@ tests/check_scenario_schema.py.
     tests/check_robot_study_schema.py build/aiauv-sim robot
     tests/check_robot_study_schema.py build/aiauv-sim study
 """
-import json
 import pathlib
-import re
-import subprocess
 import sys
 import tempfile
 
-import jsonschema
-
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from check_scenario_schema import ROOT, deepest, load  # noqa: E402
+from check_scenario_schema import (ROOT, deepest, exported_schema, load,  # noqa: E402
+                                   loader_problem)
 
 ROBOT = """name: probe
 links:
@@ -101,10 +97,7 @@ def leaves(errors):
 
 def main():
     exe, kind = sys.argv[1], sys.argv[2]
-    out = subprocess.run([exe, "schema", kind], capture_output=True, text=True, check=True)
-    schema = json.loads(out.stdout)
-    jsonschema.Draft202012Validator.check_schema(schema)
-    validator = jsonschema.Draft202012Validator(schema)
+    _, validator = exported_schema(exe, kind)
     problems = []
     shipped = sorted((ROOT / ("configs/robots" if kind == "robot" else "scenarios/studies"))
                      .glob("*.yaml"))
@@ -132,10 +125,9 @@ def main():
             wrong.write_text(text, encoding="utf-8")
             command = ([exe, "validate", str(wrong)] if kind == "robot" else
                        [exe, "sweep", str(wrong), "--plan", str(pathlib.Path(tmp, f"plan{n}"))])
-            r = subprocess.run(command, capture_output=True, text=True)
-            if r.returncode != 3 or not re.search(rf" {re.escape(key_path)}[:.\[]", r.stderr):
-                problems.append(f"{label}: the loader exits {r.returncode} with "
-                                f"{r.stderr.strip()!r}, expected 3 at {key_path}")
+            refusal = loader_problem(command, label, key_path, after=":.[")
+            if refusal:
+                problems.append(refusal)
     if problems:
         print("\n".join(problems), file=sys.stderr)
         return 1

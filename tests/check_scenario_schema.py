@@ -53,6 +53,23 @@ def yaml_files(*dirs):
         yield from sorted((ROOT / d).rglob("*.yaml"))
 
 
+def exported_schema(exe, kind):
+    """The JSON Schema `aiauv-sim schema KIND` prints, checked as draft 2020-12, and its validator."""
+    out = subprocess.run([exe, "schema", kind], capture_output=True, text=True, check=True)
+    schema = json.loads(out.stdout)
+    jsonschema.Draft202012Validator.check_schema(schema)
+    return schema, jsonschema.Draft202012Validator(schema)
+
+
+def loader_problem(command, label, key_path, after=":.", env=None):
+    """None when the loader run by `command` exits 3 naming `key_path` (followed by one of the
+    characters `after`), else what it did instead."""
+    r = subprocess.run(command, capture_output=True, text=True, env=env)
+    if r.returncode == 3 and re.search(rf" {re.escape(key_path)}[{re.escape(after)}]", r.stderr):
+        return None
+    return f"{label}: the loader exits {r.returncode} with {r.stderr.strip()!r}, expected 3 at {key_path}"
+
+
 BASE = """name: probe
 robot: robots/eelume_table1.yaml
 duration_s: 1.5
@@ -104,10 +121,7 @@ def deepest(error):
 
 def main():
     exe = sys.argv[1]
-    out = subprocess.run([exe, "schema", "scenario"], capture_output=True, text=True, check=True)
-    schema = json.loads(out.stdout)
-    jsonschema.Draft202012Validator.check_schema(schema)
-    validator = jsonschema.Draft202012Validator(schema)
+    schema, validator = exported_schema(exe, "scenario")
     problems = []
     checked = 0
 
@@ -144,11 +158,10 @@ def main():
                 problems.append(f"wrong file '{label}': the schema fails at {got} ({e.validator}), "
                                 f"expected {path} ({keyword})")
             scenario.write_text(text, encoding="utf-8")
-            r = subprocess.run([exe, "validate", str(scenario)], capture_output=True, text=True,
-                               env=env)
-            if r.returncode != 3 or not re.search(rf" {re.escape(key_path)}[:.]", r.stderr):
-                problems.append(f"wrong file '{label}': the loader exits {r.returncode} with "
-                                f"{r.stderr.strip()!r}, expected 3 at {key_path}")
+            refusal = loader_problem([exe, "validate", str(scenario)], f"wrong file '{label}'",
+                                     key_path, env=env)
+            if refusal:
+                problems.append(refusal)
     if problems:
         print("\n".join(problems), file=sys.stderr)
         return 1
