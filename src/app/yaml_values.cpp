@@ -7,13 +7,12 @@
 
 namespace aiauv::app {
 
-VecX readGain(const io::YamlNode& gains, const std::string& key, int nv, bool positive) {
-  const io::YamlNode node = gains.required(key);
+VecX readGain(const io::YamlNode& value, int nv, const io::Range& range) {
+  io::FieldInfo element;
+  element.range = range;
   const std::vector<double> values =
-      scalarOrList(node, nv, io::zetaCount(nv - 6), [&](const io::YamlNode& e, int) {
-        return positive ? e.asPositiveDoubleAtMost(kMaxGain)
-                        : e.asNonNegativeDoubleAtMost(kMaxGain);
-      });
+      scalarOrList(value, nv, io::zetaCount(nv - 6),
+                   [&](const io::YamlNode& e, int) { return io::readNumber(e, element); });
   return Eigen::Map<const VecX>(values.data(), nv);
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "aiauv/model/robot_model.hpp"
+#include "io/config_schema.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace aiauv::app {
@@ -34,9 +35,10 @@ std::vector<double> scalarOrList(const io::YamlNode& node, int size, const std::
   return out;
 }
 
-/// A gain of the controller's `gains` map: one number for every component of zeta, or a list
-/// of 6 + n numbers; positive or non-negative.
-VecX readGain(const io::YamlNode& gains, const std::string& key, int nv, bool positive);
+/// The value of a gain of a law's `gains` map: one number for every component of zeta, or a
+/// list of 6 + n numbers, each read by the accessor of range (positive(kMaxGain),
+/// nonNegative(kMaxGain): io::readNumber).
+VecX readGain(const io::YamlNode& value, int nv, const io::Range& range);
 
 /// A link of model by name or 1-based position (io::resolveLinkReference, the robot files' rule).
 int linkIndex(const io::YamlNode& node, const RobotModel& model);
