@@ -110,12 +110,66 @@ WRONG = [
      ["kinematic_control", "tasks", 0, "type"], None, "kinematic_control.tasks[0].type"),
 ]
 
+SMC = "{k: 50, k_d: 30, phi: 0.07}"
+GSTA = "{beta: 80, epsilon: 1.0e-5, lambda: 0.1, gamma1: 1, omega1: 1, alpha_m: 0.005, k1_0: 0.4"
+
+# The controller section: each type's gains (its declared schema), the keys a type refuses or
+# requires, the allocation and the settings.
+WRONG_CONTROLLER = [
+    ("controller: {type: smc, gains: {k: 50, k_d: 30, phi: 0}}\n",
+     ["controller", "gains", "phi"], None, "controller.gains.phi"),
+    ("controller: {type: smc, gains: {k: 50, k_d: 30, phii: 0.07}}\n", ["controller", "gains"],
+     "additionalProperties", "controller.gains.phii"),
+    ("controller: {type: smc, gains: {k: [50, x], k_d: 30, phi: 0.07}}\n",
+     ["controller", "gains", "k"], None, "controller.gains.k"),
+    ("controller: {type: pid, gains: {k_p: 1, k_i: 1}}\n", ["controller", "gains"], "required",
+     "controller.gains.k_d"),
+    ("controller: {type: pid, gains: {k_p: 1, k_i: -1, k_d: 0}}\n", ["controller", "gains", "k_i"],
+     None, "controller.gains.k_i"),
+    ("controller: {type: feedback_linearisation, gains: {k_p: 10, kp: 3}}\n",
+     ["controller", "gains"], "additionalProperties", "controller.gains.kp"),
+    ("controller: {type: gsta, gains: " + GSTA + ", sign: sharp}}\n",
+     ["controller", "gains", "sign"], "enum", "controller.gains.sign"),
+    ("controller: {type: gsta, gains: {beta: 80}}\n", ["controller", "gains"], "required",
+     "controller.gains.epsilon"),
+    ("controller: {type: smc}\n", ["controller"], "required", "controller"),
+    ("controller: {type: plugin}\n", ["controller"], "required", "controller"),
+    ("controller: {type: kinematic_only, gains: {k_p: 1}}\n", ["controller", "gains"], "not",
+     "controller.gains"),
+    ("controller: {type: open_loop, allocation: {mode: ideal}}\n", ["controller", "allocation"],
+     "not", "controller.allocation"),
+    ("controller: {type: open_loop, zeta_r_dot: exact}\n", ["controller", "zeta_r_dot"], "not",
+     "controller.zeta_r_dot"),
+    ("controller: {type: pid, library: law.so, gains: {k_p: 1, k_i: 0, k_d: 0}}\n",
+     ["controller", "library"], "not", "controller.library"),
+    ("controller: {type: smc, gains: " + SMC + ", allocation: {mode: dampd}}\n",
+     ["controller", "allocation", "mode"], "enum", "controller.allocation.mode"),
+    ("controller: {type: smc, gains: " + SMC + ", allocation: {damping: -1}}\n",
+     ["controller", "allocation", "damping"], "minimum", "controller.allocation.damping"),
+    ("controller: {type: smc, gains: " + SMC + ", allocation: {singular_threshold: 0}}\n",
+     ["controller", "allocation", "singular_threshold"], "exclusiveMinimum",
+     "controller.allocation.singular_threshold"),
+    ("controller: {type: smc, gains: " + SMC + ", allocation: {threshold: 1}}\n",
+     ["controller", "allocation"], "additionalProperties", "controller.allocation.threshold"),
+    ("controller: {type: smc, gains: " + SMC + ", restoring_compensation: sometimes}\n",
+     ["controller", "restoring_compensation"], None, "controller.restoring_compensation"),
+    ("controller: {type: pid, gains: {k_p: 1, k_i: 0, k_d: 0}, zeta_r_dot: central}\n",
+     ["controller", "zeta_r_dot"], "enum", "controller.zeta_r_dot"),
+    ("controller: {type: python, gains: {k: []}}\n", ["controller", "gains", "k"], None,
+     "controller.gains.k"),
+    ("controller: {type: python, gains: {k: 1.0e13}}\n", ["controller", "gains", "k"], None,
+     "controller.gains.k"),
+]
+
 
 def deepest(error):
     """The most specific error: inside anyOf, the branch that got furthest."""
     best = jsonschema.exceptions.best_match([error])
     while best.context:
-        best = jsonschema.exceptions.best_match(best.context)
+        # Of "a file reference or the section", the branch of the value's own type is the one
+        # meant: a section's errors, not "is not of type 'string'".
+        meant = [e for e in best.context if e.validator != "type" or e.path] or best.context
+        best = jsonschema.exceptions.best_match(meant)
     return best
 
 
@@ -145,7 +199,7 @@ def main():
     env = dict(os.environ, AIAUV_CONFIG_PATH=str(ROOT / "configs"))
     with tempfile.TemporaryDirectory() as tmp:
         scenario = pathlib.Path(tmp, "wrong.yaml")
-        for extra, path, keyword, key_path in WRONG:
+        for extra, path, keyword, key_path in WRONG + WRONG_CONTROLLER:
             text = BASE + extra
             label = extra.strip().replace("\n", "; ")
             errors = list(validator.iter_errors(load(text, True)))
@@ -165,8 +219,8 @@ def main():
     if problems:
         print("\n".join(problems), file=sys.stderr)
         return 1
-    print(f"scenario schema: {checked} shipped files valid, {len(WRONG)} wrong files refused "
-          "at their paths by the schema and the loader")
+    print(f"scenario schema: {checked} shipped files valid, {len(WRONG + WRONG_CONTROLLER)} wrong "
+          "files refused at their paths by the schema and the loader")
     return 0
 
 

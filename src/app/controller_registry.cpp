@@ -5,75 +5,23 @@
 #include "aiauv/sim/open_loop_control.hpp"
 #include "app/velocity_law_plugin.hpp"
 #include "app/velocity_law_registry.hpp"
-#include "app/yaml_values.hpp"
+#include "io/config_schema.hpp"
 
 namespace aiauv::app {
 namespace {
 
-/// `restoring_compensation`: model (1), none (0), or a number k: the law uses k g_hat.
-double readRestoringScale(const io::YamlNode& node) {
-  if (node.isScalar() && (node.asString() == "model" || node.asString() == "none"))
-    return node.asString() == "model" ? 1.0 : 0.0;
-  if (node.isScalar() && node.isPlainScalar()) {
-    try {
-      return node.asDoubleInRange(-10.0, 10.0);
-    } catch (const InputError&) {
-    }
-  }
-  node.fail("expected 'model', 'none' or a scale factor in [-10, 10], got " + node.describe());
-}
-
-/// open_loop and kinematic_only: nothing but the type.
-void readWithoutLaw(const io::YamlNode& node, const RobotModel& /*model*/, Scenario& /*sc*/) {
-  if (node.has("library"))
-    node.required("library").fail("only controller type plugin loads a library");
-  if (node.has("gains")) node.required("gains").fail("this controller type has no gains");
-  if (node.has("allocation"))
-    node.required("allocation").fail("this controller type has no allocation");
-  if (node.has("restoring_compensation"))
-    node.required("restoring_compensation").fail("this controller type has no restoring term");
-  if (node.has("zeta_r_dot"))
-    node.required("zeta_r_dot").fail("this controller type has no velocity law to use zeta_r_dot");
-}
-
-/// A dynamic controller's settings besides its law: the allocation and the restoring assumption.
-void readDynamicSettings(const io::YamlNode& node, Scenario& sc) {
-  DynamicControlConfig& dc = sc.dynamic_control;
-  if (auto a = node.find("allocation")) {
-    a->checkKeys({"mode", "damping", "singular_threshold"});
-    if (auto m = a->find("mode")) {
-      const size_t mode = m->asChoice({"damped", "variable", "ideal"});
-      dc.ideal_actuation = mode == 2;
-      dc.allocation.mode = mode == 1 ? AllocationDamping::kVariable : AllocationDamping::kConstant;
-    }
-    if (auto d = a->find("damping"))
-      dc.allocation.damping_squared = d->asNonNegativeDoubleAtMost(kMaxDamping);
-    if (auto d = a->find("singular_threshold"))
-      dc.allocation.singular_threshold = d->asPositiveDoubleAtMost(kMaxDamping);
-  }
-  if (auto r = node.find("restoring_compensation")) dc.restoring_scale = readRestoringScale(*r);
-  // How zeta_r_dot is obtained (laws that use it: pid, feedback_linearisation; others ignore it).
-  if (auto z = node.find("zeta_r_dot"))
-    dc.zeta_r_dot = z->asChoice({"exact", "central_difference"}) == 0
-                        ? ZetaRDotMethod::kExact
-                        : ZetaRDotMethod::kCentralDifference;
-}
-
-/// A dynamic controller with a built-in law: its gains, then the settings.
-void readDynamic(const VelocityLawEntry& law, const io::YamlNode& node, const RobotModel& model,
-                 Scenario& sc) {
-  if (node.has("library"))
-    node.required("library").fail("only controller type plugin loads a library");
+/// A dynamic controller with a built-in law: the law its declared gains give.
+void readLaw(const VelocityLawEntry& law, const io::YamlNode& node, const RobotModel& model,
+             Scenario& sc) {
   sc.dynamic_control.law = law.build(node.required("gains"), model.numVelocities());
-  readDynamicSettings(node, sc);
 }
 
-/// A dynamic controller whose law comes from a plug-in library (docs/extending.md).
+/// A dynamic controller whose law comes from a plug-in library (docs/extending.md): `library`
+/// and the gains the plug-in declares (read by velocity_law_plugin.cpp).
 void readPlugin(const io::YamlNode& node, const RobotModel& model, Scenario& sc) {
   LoadedVelocityLawPlugin loaded = loadVelocityLawPlugin(node, model.numVelocities());
   sc.dynamic_control.law = std::move(loaded.law);
   sc.velocity_law_plugin = std::move(loaded.record);
-  readDynamicSettings(node, sc);
 }
 
 /// Largest magnitude of a `type: python` gain: a typo such as 1e300 is refused at load.
@@ -83,8 +31,6 @@ constexpr double kMaxPythonGain = 1e12;
 /// Python"): its gains are a free map of numbers and lists of numbers, handed to the law's
 /// factory; the law is set by the Python package's in-process run.
 void readPython(const io::YamlNode& node, const RobotModel& /*model*/, Scenario& sc) {
-  if (node.has("library"))
-    node.required("library").fail("only controller type plugin loads a library");
   if (auto g = node.find("gains")) {
     g->expectMap("a map of gain names to numbers or lists of numbers");
     for (const io::YamlEntry& e : g->entries()) {
@@ -101,7 +47,19 @@ void readPython(const io::YamlNode& node, const RobotModel& /*model*/, Scenario&
       sc.python_law_gains.push_back(std::move(p));
     }
   }
-  readDynamicSettings(node, sc);
+}
+
+/// A map of free names to a number or a non-empty list of numbers, each within bound: the
+/// gains of the types whose names are not known before load (a plug-in's declared parameters,
+/// a Python law's factory arguments).
+io::Json freeGainsJson(std::optional<double> bound) {
+  io::Json number = io::Json::object().set("type", "number");
+  if (bound) number.set("minimum", -*bound).set("maximum", *bound);
+  io::Json list = io::Json::object().set("type", "array").set("minItems", 1).set("items", number);
+  return io::Json::object()
+      .set("type", "object")
+      .set("additionalProperties",
+           io::Json::object().set("anyOf", io::Json::array().push(number).push(std::move(list))));
 }
 
 /// Scheduled actuation on the plant's own dimensions.
@@ -129,17 +87,24 @@ std::unique_ptr<ControlSystem> makeDynamic(const Scenario& sc, const RobotModel&
 
 std::vector<ControllerEntry> entries() {
   std::vector<ControllerEntry> out = {
-      {"open_loop", ControllerType::kOpenLoop, &readWithoutLaw, &makeOpenLoop},
-      {"kinematic_only", ControllerType::kKinematicOnly, &readWithoutLaw, &makeKinematicOnly},
+      {"open_loop", ControllerType::kOpenLoop, std::nullopt, false, nullptr, &makeOpenLoop},
+      {"kinematic_only", ControllerType::kKinematicOnly, std::nullopt, false, nullptr,
+       &makeKinematicOnly},
   };
   for (const VelocityLawEntry& law : velocityLawRegistry().entries())
     out.push_back({law.name, ControllerType::kDynamic,
+                   ControllerGains{io::jsonSchema(law.gains), true}, false,
                    [&law](const io::YamlNode& node, const RobotModel& model, Scenario& sc) {
-                     readDynamic(law, node, model, sc);
+                     readLaw(law, node, model, sc);
                    },
                    &makeDynamic});
-  out.push_back({"plugin", ControllerType::kDynamic, &readPlugin, &makeDynamic});
-  out.push_back({"python", ControllerType::kDynamic, &readPython, &makeDynamic});
+  // The plug-in's parameters are checked against its declaration at load (names, required
+  // ones, lengths, ranges); a Python law's gains are free.
+  out.push_back({"plugin", ControllerType::kDynamic, ControllerGains{freeGainsJson({}), false},
+                 true, &readPlugin, &makeDynamic});
+  out.push_back({"python", ControllerType::kDynamic,
+                 ControllerGains{freeGainsJson(kMaxPythonGain), false}, false, &readPython,
+                 &makeDynamic});
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "aiauv/kinematic_control/task_function.hpp"
 #include "aiauv/model/robot_model.hpp"
 #include "app/controller_registry.hpp"
+#include "app/controller_schema.hpp"
 #include "app/integrator_registry.hpp"
 #include "app/key_path.hpp"
 #include "app/registry_yaml.hpp"
@@ -472,13 +473,9 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
   return kc;
 }
 
-/// The controller section: its type's registry entry reads the rest (gains, allocation, ...).
+/// The controller section (its declared keys, its type's law: app/controller_schema.hpp).
 void readController(const YamlNode& node, const RobotModel& model, Scenario& sc) {
-  node.checkKeys(app::controllerKeys());
-  const app::ControllerEntry& entry = app::lookup(app::controllerRegistry(), node.required("type"));
-  sc.controller = entry.type;
-  sc.controller_name = entry.name;
-  entry.read(node, model, sc);
+  app::readControllerSection(node, model, sc);
   // The exact zeta_r_dot differentiates every task: a plug-in task without rates cannot.
   const DynamicControlConfig& dc = sc.dynamic_control;
   if (sc.controller == ControllerType::kDynamic && sc.kinematic_control && dc.law &&

@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "aiauv/model/robot_model.hpp"
-#include "app/controller_registry.hpp"
+#include "app/controller_schema.hpp"
 #include "app/integrator_registry.hpp"
 #include "app/task_type_registry.hpp"
 #include "app/yaml_values.hpp"
@@ -245,8 +245,6 @@ const std::vector<std::string> kTaskKeys = {
 const std::vector<std::string> kFilterKeys = {"natural_frequency_rad_s", "damping", "max_velocity"};
 const std::vector<std::string> kOpenLoopKeys = {"interpolation", "thrust_n", "joint_torque_nm",
                                                 "generalized_force"};
-const std::vector<std::string> kControllerKeys = {
-    "type", "library", "gains", "allocation", "restoring_compensation", "zeta_r_dot"};
 
 Json taskList() {
   Json filter = Json::object().set(
@@ -319,10 +317,8 @@ SectionSchema<Scenario> makeTopLevel() {
   using C = Scenario;
   SectionSchema<C> s("top");
   // The order of the keys is the order of the allowed-key list in messages.
-  Json controller =
-      keysOnly(kControllerKeys,
-               {{"type", Json::object().set("enum", Json::strings(controllerRegistry().names()))}});
-  s.structure("controller", "path or map", pathOr(controller), "see [`controller`](#controller)")
+  s.structure("controller", "path or map", pathOr(controllerJsonSchema()),
+              "see [`controller`](#controller)")
       .defaultText("`{type: open_loop}`");
   s.structure("kinematic_control", "path or map",
               pathOr(jsonSchema(kinematicControlSchema().info())),
@@ -421,9 +417,6 @@ const std::vector<std::string>& filterKeys() {
 }
 const std::vector<std::string>& openLoopKeys() {
   return kOpenLoopKeys;
-}
-const std::vector<std::string>& controllerKeys() {
-  return kControllerKeys;
 }
 
 std::vector<SectionInfo> scenarioSections() {

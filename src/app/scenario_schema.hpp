@@ -35,11 +35,10 @@ const SectionSchema<DivergenceLimits>& divergenceGuardSchema();
 const SectionSchema<KinematicControlConfig>& kinematicControlSchema();
 
 /// Keys of the structures the loader reads itself: a task, a task's filter, a schedule knot,
-/// the open_loop section and the controller section.
+/// the open_loop section (the controller's: app/controller_schema.hpp).
 const std::vector<std::string>& taskKeys();
 const std::vector<std::string>& filterKeys();
 const std::vector<std::string>& openLoopKeys();
-const std::vector<std::string>& controllerKeys();
 
 /// Every declared section in the order of docs/scenario.md ("top" is the top level).
 std::vector<SectionInfo> scenarioSections();

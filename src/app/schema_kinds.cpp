@@ -4,6 +4,7 @@
 
 #include "aiauv/app/schema.hpp"
 #include "aiauv/system/output_layout.hpp"
+#include "app/controller_schema.hpp"
 #include "app/scenario_schema.hpp"
 #include "app/study_schema.hpp"
 #include "io/robot_schema.hpp"
@@ -28,13 +29,21 @@ std::function<std::string(const std::string&)> tables(std::vector<app::SectionIn
   };
 }
 
+/// A scenario's sections: the plain ones, then the controller's.
+std::vector<app::SectionInfo> scenarioKindSections() {
+  std::vector<app::SectionInfo> out = app::scenarioSections();
+  for (app::SectionInfo& s : app::controllerSections())
+    out.push_back(std::move(s));
+  return out;
+}
+
 }  // namespace
 
 const std::vector<SchemaKind>& schemaKinds() {
   static const std::vector<SchemaKind> kinds = {
       {"scenario", "scenario files (docs/scenario.md)",
-       [] { return app::scenarioJsonSchema().dump(); }, names(app::scenarioSections()),
-       tables(app::scenarioSections())},
+       [] { return app::scenarioJsonSchema().dump(); }, names(scenarioKindSections()),
+       tables(scenarioKindSections())},
       {"robot", "robot files (docs/robot-format.md)", [] { return io::robotJsonSchema().dump(); },
        names(io::robotSections()), tables(io::robotSections())},
       {"study", "study files (docs/sweeps.md)", [] { return app::studyJsonSchema().dump(); },

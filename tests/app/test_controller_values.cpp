@@ -55,8 +55,8 @@ std::string gains(const VelocityLaw& law) {
       << "\n  sign_band: " << numbers(g.sign_band) << "\n";
   } else if (const auto* pid = dynamic_cast<const Pid*>(&law)) {
     const PidGains& g = pid->gains();
-    o << "  k_p: " << numbers(g.k_p) << "\n  k_i: " << numbers(g.k_i) << "\n  k_d: " << numbers(g.k_d)
-      << "\n";
+    o << "  k_p: " << numbers(g.k_p) << "\n  k_i: " << numbers(g.k_i)
+      << "\n  k_d: " << numbers(g.k_d) << "\n";
   } else if (const auto* fl = dynamic_cast<const FeedbackLinearisation*>(&law)) {
     o << "  k_p: " << numbers(fl->gains().k_p) << "\n";
   } else {
@@ -68,17 +68,17 @@ std::string gains(const VelocityLaw& law) {
 /// The controller of sc, one "key: value" line each.
 std::string describe(const Scenario& sc) {
   std::ostringstream o;
-  o << "controller: " << sc.controller_name << " type " << static_cast<int>(sc.controller)
-    << "\n";
+  o << "controller: " << sc.controller_name << " type " << static_cast<int>(sc.controller) << "\n";
   const DynamicControlConfig& dc = sc.dynamic_control;
   o << "law: " << (dc.law ? dc.law->name() : "none") << "\n";
   if (dc.law) o << gains(*dc.law);
-  o << "allocation: ideal " << dc.ideal_actuation << " mode " << static_cast<int>(dc.allocation.mode)
-    << " damping_squared " << number(dc.allocation.damping_squared) << " singular_threshold "
+  o << "allocation: ideal " << dc.ideal_actuation << " mode "
+    << static_cast<int>(dc.allocation.mode) << " damping_squared "
+    << number(dc.allocation.damping_squared) << " singular_threshold "
     << number(dc.allocation.singular_threshold) << "\n"
     << "restoring_scale: " << (dc.restoring_scale ? number(*dc.restoring_scale) : "unset") << "\n"
-    << "zeta_r_dot: " << static_cast<int>(dc.zeta_r_dot) << " step "
-    << number(dc.zeta_r_dot_step_s) << "\n";
+    << "zeta_r_dot: " << static_cast<int>(dc.zeta_r_dot) << " step " << number(dc.zeta_r_dot_step_s)
+    << "\n";
   if (sc.velocity_law_plugin) o << "plugin: " << sc.velocity_law_plugin->name << "\n";
   for (const PythonLawParameter& p : sc.python_law_gains) {
     o << "python gain " << p.name << (p.scalar ? " scalar" : " list");
@@ -130,8 +130,8 @@ TEST(AppControllerValues, ShippedScenariosReadToTheRecordedController) {
   ASSERT_TRUE(fileExists(path)) << path;
   const std::string recorded = readTextFile(path);
   // The record holds every built-in law and the Python law's gains: worth comparing.
-  for (const char* law : {"law: smc", "law: gsta", "law: pid", "law: feedback_linearisation",
-                          "python gain"})
+  for (const char* law :
+       {"law: smc", "law: gsta", "law: pid", "law: feedback_linearisation", "python gain"})
     EXPECT_NE(recorded.find(law), std::string::npos) << law;
   if (recorded == now) return;
   std::istringstream a(recorded), b(now);
