@@ -155,75 +155,55 @@ YAML::Node descend(const YAML::Node& node, const std::vector<Segment>& segs, std
 
 StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
   n.expectMap("an axis: a map with key and values, linspace, logspace, uniform, normal or lognormal");
-  const app::StudySection<StudyAxisKey>& schema = app::studyAxisSchema();
-  n.checkKeys(schema.keys());
   StudyAxisKey a;
   a.line = n.line();
-  const YamlNode key_node = n.required("key");
-  schema.readKey(n, "key", a);
-  try {
-    splitKey(a.key);
-  } catch (const std::invalid_argument& e) {
-    key_node.fail(e.what());
-  }
-  schema.readKey(n, "target", a);
-  schema.readKey(n, "relative", a);
-  int sources = 0;
-  for (const char* k : {"values", "linspace", "logspace", "uniform", "normal", "lognormal"})
-    sources += n.has(k) ? 1 : 0;
-  if (sources != 1)
-    n.fail("an axis needs exactly one of values, linspace, logspace, uniform, normal, lognormal");
-  if (auto v = n.find("values")) {
-    v->expectSequence();
-    if (v->size() == 0) v->fail("expected at least one value");
-    for (const YamlNode& e : v->elements())
-      a.values.push_back(flowText(e.raw()));
-  }
+  // The value sources are the loader's structure, read at their turns; the rule that exactly
+  // one is given, and the checks of common and fixed_volume, are the schema's.
+  io::LoaderSteps steps = {{"key", [&](const YamlNode& axis) {
+                              try {
+                                splitKey(a.key);
+                              } catch (const std::invalid_argument& e) {
+                                axis.required("key").fail(e.what());
+                              }
+                            }},
+                           {"values", [&](const YamlNode& axis) {
+                              if (auto v = axis.find("values")) {
+                                v->expectSequence();
+                                if (v->size() == 0) v->fail("expected at least one value");
+                                for (const YamlNode& e : v->elements())
+                                  a.values.push_back(flowText(e.raw()));
+                              }
+                            }}};
   for (const char* k : {"linspace", "logspace"})
-    if (auto v = n.find(k))
-      for (double x : rangeTriple(*v, k))
-        a.values.push_back(numberText(x));
+    steps.push_back({k, [&a, k](const YamlNode& axis) {
+                       if (auto v = axis.find(k))
+                         for (double x : rangeTriple(*v, k))
+                           a.values.push_back(numberText(x));
+                     }});
   const std::vector<std::pair<std::string, Distribution>> dists = {
       {"uniform", Distribution::kUniform},
       {"normal", Distribution::kNormal},
       {"lognormal", Distribution::kLognormal}};
-  for (const auto& [k, d] : dists)
-    if (auto v = n.find(k)) {
-      if (in_zip) v->fail("a random axis cannot be zipped (draws are independent)");
-      v->expectSequence();
-      if (v->size() != 2)
-        v->fail(k + (d == Distribution::kUniform ? " takes [low, high]"
-                     : d == Distribution::kNormal ? " takes [mean, std]"
+  for (const auto& [key, dist] : dists)
+    steps.push_back({key, [&a, in_zip, k = key, d = dist](const YamlNode& axis) {
+                       const std::optional<YamlNode> v = axis.find(k);
+                       if (!v) return;
+                       if (in_zip) v->fail("a random axis cannot be zipped (draws are independent)");
+                       v->expectSequence();
+                       if (v->size() != 2)
+                         v->fail(k + (d == Distribution::kUniform  ? " takes [low, high]"
+                                      : d == Distribution::kNormal ? " takes [mean, std]"
                                                   : " takes [mu, sigma] (of the logarithm)"));
-      a.distribution = d;
-      a.p1 = v->at(0).asPlausibleDouble(app::kMaxAxisParameter);
-      a.p2 = v->at(1).asPlausibleDouble(app::kMaxAxisParameter);
-      if (d == Distribution::kUniform && !(a.p1 < a.p2))
-        v->fail("uniform needs low < high, got [" + numberText(a.p1) + ", " + numberText(a.p2) + "]");
-      if (d != Distribution::kUniform && a.p2 < 0.0)
-        v->fail(k + " needs a non-negative deviation, got " + numberText(a.p2));
-    }
-  if (auto c = n.find("common")) {
-    schema.readKey(n, "common", a);
-    if (a.common && a.distribution == Distribution::kNone)
-      c->fail(
-          "common: true shares one random draw among the elements of [*]; a grid value is "
-          "the same for every element already");
-    if (a.common && a.key.find("[*]") == std::string::npos)
-      c->fail("common: true shares one draw among the elements of [*], and '" + a.key +
-              "' has no [*]");
-  }
-  if (auto f = n.find("fixed_volume")) {
-    schema.readKey(n, "fixed_volume", a);
-    const std::string leaf = ".mass_kg";
-    const bool mass = a.key.size() > leaf.size() &&
-                      a.key.compare(a.key.size() - leaf.size(), leaf.size(), leaf) == 0;
-    if (a.fixed_volume && !mass)
-      f->fail(
-          "fixed_volume: true holds a link's displaced volume while its mass changes: the key "
-          "must be a link's mass_kg (links[...].mass_kg), got '" +
-          a.key + "'");
-  }
+                       a.distribution = d;
+                       a.p1 = v->at(0).asPlausibleDouble(app::kMaxAxisParameter);
+                       a.p2 = v->at(1).asPlausibleDouble(app::kMaxAxisParameter);
+                       if (d == Distribution::kUniform && !(a.p1 < a.p2))
+                         v->fail("uniform needs low < high, got [" + numberText(a.p1) + ", " +
+                                 numberText(a.p2) + "]");
+                       if (d != Distribution::kUniform && a.p2 < 0.0)
+                         v->fail(k + " needs a non-negative deviation, got " + numberText(a.p2));
+                     }});
+  app::studyAxisSchema().read(n, a, {}, steps);
   // Each case writes its own output (DIR/runs/case_NNNN.h5): an axis on the path would be
   // overridden by it, yet listed in the manifest as if it had been used.
   if (a.target == StudyTarget::kScenario) {
@@ -235,7 +215,7 @@ StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
         path = path || (value.IsMap() && value["path"]);
       }
     if (path)
-      key_node.fail(
+      n.required("key").fail(
           "output.path cannot be swept: every case writes its own output, DIR/runs/"
           "case_NNNN.h5 (sweep -o DIR chooses the directory)");
   }
@@ -517,56 +497,58 @@ Study loadStudy(const std::string& path) {
   return io::rethrowYamlErrors(path, [&] {
     const YamlNode root = io::loadFile(path);
     root.expectMap("a study: a map with scenario and axes");
-    const app::StudySection<Study>& schema = app::studyTopLevelSchema();
-    const app::StudyReadContext context{path};
-    root.checkKeys(schema.keys());
     Study s;
     s.file = path;
     s.name = fs::path(path).stem().string();
-    schema.readKey(root, "name", s, context);
-    // The name is the default directory (results/NAME) and goes into generated files: a plain
-    // file name, so that it neither leaves results/ nor breaks a YAML comment.
-    if (const std::string why = studyNameProblem(s.name); !why.empty()) {
-      if (auto n = root.find("name")) n->fail(why);
-      throw InputError(path, "name", 0, why + " (the study's name defaults to the file's stem; "
-                                              "give a name: key)");
-    }
-    schema.readKey(root, "scenario", s, context);
-    if (auto set = root.find("set")) {
-      set->expectMap("a map of key paths to values");
-      for (const io::YamlEntry& e : set->entries()) {
-        const ScenarioOverride o = parseOverride(e.key + "=" + flowText(e.value.raw()));
-        if (o.key_path == "output.path" || o.key_path.rfind("output.path.", 0) == 0 ||
-            (o.key_path == "output" && e.value.isMap() && e.value.has("path")))
-          e.value.fail(
-              "output.path cannot be set for a study: every case writes its own output, "
-              "DIR/runs/case_NNNN.h5 (sweep -o DIR chooses the directory)");
-        s.fixed.push_back(o);
+    // The set overrides and the axes are the loader's structure, read at their turns.
+    const auto checkName = [&](const YamlNode& top) {
+      // The name is the default directory (results/NAME) and goes into generated files: a plain
+      // file name, so that it neither leaves results/ nor breaks a YAML comment.
+      if (const std::string why = studyNameProblem(s.name); !why.empty()) {
+        if (auto n = top.find("name")) n->fail(why);
+        throw InputError(path, "name", 0, why + " (the study's name defaults to the file's stem; "
+                                                "give a name: key)");
       }
-    }
-    schema.readKey(root, "samples", s, context);
-    schema.readKey(root, "seed", s, context);
-    const YamlNode axes = root.required("axes");
-    axes.expectSequence("a list of axes");
-    for (const YamlNode& n : axes.elements()) {
-      StudyAxis axis;
-      if (n.isMap() && n.has("zip")) {
-        n.checkKeys(app::studyZipSchema().keys());
-        const YamlNode zip = n.required("zip");
-        zip.expectSequence("a list of axes zipped together");
-        for (const YamlNode& k : zip.elements())
-          axis.keys.push_back(readAxisKey(k, true));
-        if (axis.keys.empty()) zip.fail("expected at least one axis");
-        for (const StudyAxisKey& k : axis.keys)
-          if (k.values.size() != axis.keys.front().values.size())
-            zip.fail("zipped axes need the same number of values: " + axis.keys.front().key +
-                     " has " + std::to_string(axis.keys.front().values.size()) + ", " + k.key +
-                     " has " + std::to_string(k.values.size()));
-      } else {
-        axis.keys.push_back(readAxisKey(n, false));
+    };
+    const auto readSet = [&](const YamlNode& top) {
+      if (auto set = top.find("set")) {
+        set->expectMap("a map of key paths to values");
+        for (const io::YamlEntry& e : set->entries()) {
+          const ScenarioOverride o = parseOverride(e.key + "=" + flowText(e.value.raw()));
+          if (o.key_path == "output.path" || o.key_path.rfind("output.path.", 0) == 0 ||
+              (o.key_path == "output" && e.value.isMap() && e.value.has("path")))
+            e.value.fail(
+                "output.path cannot be set for a study: every case writes its own output, "
+                "DIR/runs/case_NNNN.h5 (sweep -o DIR chooses the directory)");
+          s.fixed.push_back(o);
+        }
       }
-      s.axes.push_back(std::move(axis));
-    }
+    };
+    const auto readAxes = [&](const YamlNode& top) {
+      const YamlNode axes = top.required("axes");
+      axes.expectSequence("a list of axes");
+      for (const YamlNode& n : axes.elements()) {
+        StudyAxis axis;
+        if (n.isMap() && n.has("zip")) {
+          n.checkKeys(app::studyZipSchema().keys());
+          const YamlNode zip = n.required("zip");
+          zip.expectSequence("a list of axes zipped together");
+          for (const YamlNode& k : zip.elements())
+            axis.keys.push_back(readAxisKey(k, true));
+          if (axis.keys.empty()) zip.fail("expected at least one axis");
+          for (const StudyAxisKey& k : axis.keys)
+            if (k.values.size() != axis.keys.front().values.size())
+              zip.fail("zipped axes need the same number of values: " + axis.keys.front().key +
+                       " has " + std::to_string(axis.keys.front().values.size()) + ", " + k.key +
+                       " has " + std::to_string(k.values.size()));
+        } else {
+          axis.keys.push_back(readAxisKey(n, false));
+        }
+        s.axes.push_back(std::move(axis));
+      }
+    };
+    app::studyTopLevelSchema().read(root, s, app::StudyReadContext{path},
+                                    {{"name", checkName}, {"set", readSet}, {"axes", readAxes}});
     const bool any_random = std::any_of(s.axes.begin(), s.axes.end(),
                                         [](const StudyAxis& a) { return a.random(); });
     if (s.samples > 1 && !any_random)

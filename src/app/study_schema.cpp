@@ -61,10 +61,39 @@ StudySection<StudyAxisKey> makeAxis() {
                         "both")
       .defaultText("none (a scenario key)");
   s.boolean("relative", at(&C::relative), "the value is nominal · (1 + x)");
+  // Read after the value sources (the loader's): whether the axis is random.
   s.boolean("common", at(&C::common),
-            "random axes over `[*]`: one draw per sample for every element");
+            "random axes over `[*]`: one draw per sample for every element")
+      .readAfter({"lognormal"})
+      .checkWith([](const YamlNode& n, const C& a, const StudyReadContext&) {
+        if (a.common && a.distribution == Distribution::kNone)
+          n.fail(
+              "common: true shares one random draw among the elements of [*]; a grid value is "
+              "the same for every element already");
+        if (a.common && a.key.find("[*]") == std::string::npos)
+          n.fail("common: true shares one draw among the elements of [*], and '" + a.key +
+                 "' has no [*]");
+      });
   s.boolean("fixed_volume", at(&C::fixed_volume),
-            "on a link's `mass_kg`: the link keeps its nominal displaced volume");
+            "on a link's `mass_kg`: the link keeps its nominal displaced volume")
+      .readAfter({"lognormal"})
+      .checkWith([](const YamlNode& n, const C& a, const StudyReadContext&) {
+        const std::string leaf = ".mass_kg";
+        const bool mass = a.key.size() > leaf.size() &&
+                          a.key.compare(a.key.size() - leaf.size(), leaf.size(), leaf) == 0;
+        if (a.fixed_volume && !mass)
+          n.fail(
+              "fixed_volume: true holds a link's displaced volume while its mass changes: the "
+              "key must be a link's mass_kg (links[...].mass_kg), got '" +
+              a.key + "'");
+      });
+  s.rule([](const YamlNode& n, C&, const StudyReadContext&) {
+    int sources = 0;
+    for (const std::string& k : kValueSources)
+      sources += n.has(k) ? 1 : 0;
+    if (sources != 1)
+      n.fail("an axis needs exactly one of values, linspace, logspace, uniform, normal, lognormal");
+  });
   s.structure("values", "list, non-empty", Json::object().set("type", "array").set("minItems", 1),
               "grid values, any YAML values (a file reference is inlined)");
   const std::string bound = "|x| ≤ " + io::docNumber(kMaxAxisParameter);

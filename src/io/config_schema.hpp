@@ -7,7 +7,10 @@
 // and a one-line meaning. From that one list come
 //   - the reader: the allowed-key check with did-you-mean, then every present key read by the
 //     YamlNode accessor its type and range name (the messages are the accessors'), then the
-//     field's own check and the section's;
+//     field's own check and the section's. The keys are read in the order of the list; a field
+//     that depends on a later key says so (readAfter), a rule that involves several keys takes
+//     its place in the list (rule), and a loader that reads a structure key itself does so at
+//     that key's turn (read's LoaderSteps), so that a section is read with one call;
 //   - the key table of the docs (markdownTable: `aiauv-sim schema KIND --markdown ...`);
 //   - the JSON Schema of the section (jsonSchema: `aiauv-sim schema KIND`).
 // Keys whose value has a structure of its own (a subsection, a file reference, a task list) are
@@ -16,6 +19,7 @@
 // scenario read so far, the study file's directory); the mechanism does not look into it. It is
 // in io, the lowest layer that reads YAML, so that the robot loader (io) and the scenario and
 // study loaders (app) declare their keys the same way.
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -154,6 +158,10 @@ struct Field {
   std::function<void(const YamlNode&, const FieldInfo&, S&, const Context&)> read;
   /// An extra check after the read (a limit that depends on other keys).
   std::function<void(const YamlNode&, const S&, const Context&)> check;
+  /// Required when this holds of what is read before it (a key an actuator type requires).
+  std::function<bool(const S&, const Context&)> required_when;
+  /// The keys read before this one, whatever their place in the list (see SectionSchema::read).
+  std::vector<std::string> after;
 
   Field& required() {
     info.required = true;
@@ -182,7 +190,24 @@ struct Field {
     check = std::move(f);
     return *this;
   }
+  /// Missing, an error at the section (as a required key) when `when` holds of the keys read
+  /// before it.
+  Field& requiredWhen(std::function<bool(const S&, const Context&)> when) {
+    required_when = std::move(when);
+    return *this;
+  }
+  /// Read once these keys are (its reader or check needs them), not at its place in the list,
+  /// which stays the order of the docs and of the allowed keys in messages.
+  Field& readAfter(std::vector<std::string> keys) {
+    after = std::move(keys);
+    return *this;
+  }
 };
+
+/// What a loader does itself at a key's turn in the read order, given the section's node: it
+/// reads a structure key (present or not: the step sees the whole section), or checks a key's
+/// value with its own code after the schema read it. Keyed by the declared key.
+using LoaderSteps = std::vector<std::pair<std::string, std::function<void(const YamlNode&)>>>;
 
 template <typename S, typename Context = NoContext>
 class SectionSchema {
@@ -309,8 +334,13 @@ class SectionSchema {
     f.info.type_text = std::move(type_text);
     f.info.json = std::move(json);
     f.info.doc = std::move(doc);
-    fields_.push_back(std::move(f));
-    return fields_.back();
+    return push(std::move(f));
+  }
+  /// A rule that involves several keys (one excludes another, a key refuses what a type does
+  /// not take), checked at its place in the list: after the keys before it, before the keys
+  /// after it. Its errors are at the keys it names.
+  void rule(std::function<void(const YamlNode&, S&, const Context&)> f) {
+    steps_.push_back({-1, std::move(f)});
   }
   /// The section's own checks and settings once every key is read (errors at its keys).
   void finally(std::function<void(const YamlNode&, S&, const Context&)> f) {
@@ -325,21 +355,60 @@ class SectionSchema {
     return out;
   }
 
-  /// Checks the keys, reads every declared key present (a required one that is missing is an
-  /// error at the section), then the section's final check.
-  void read(const YamlNode& node, S& out, const Context& context = Context{}) const {
+  /// Checks the keys, then takes each key's turn in the order of the list (a field with
+  /// readAfter once the keys it names are read; a rule at its place): reads the key if present
+  /// (a required one that is missing is an error at the section), runs its check, then the
+  /// loader's step for it, if any. Last, the section's final check.
+  void read(const YamlNode& node, S& out, const Context& context = Context{},
+            const LoaderSteps& loader_steps = {}) const {
     node.checkKeys(keys());
-    for (const F& f : fields_)
-      readField(node, f, out, context);
+    for (const auto& step : loader_steps)
+      fieldIndex(step.first);  // a step for an undeclared key is a mistake of the loader
+    for (const int i : readOrder()) {
+      const Step& step = steps_[static_cast<std::size_t>(i)];
+      if (step.field < 0) {
+        step.rule(node, out, context);
+        continue;
+      }
+      const F& f = fields_[static_cast<std::size_t>(step.field)];
+      const auto own = std::find_if(loader_steps.begin(), loader_steps.end(),
+                                    [&f](const auto& s) { return s.first == f.info.key; });
+      readField(node, f, out, context, own != loader_steps.end());
+      if (own != loader_steps.end()) own->second(node);
+    }
     if (finally_) finally_(node, out, context);
   }
   /// Reads one key only (the caller checks the section's keys): for a section whose keys are
   /// read in an order set by what they depend on, or beside keys of its own structure.
   void readKey(const YamlNode& node, const std::string& key, S& out,
                const Context& context = Context{}) const {
-    for (const F& f : fields_)
-      if (f.info.key == key) return readField(node, f, out, context);
-    throw std::logic_error("no key '" + key + "' declared in section '" + name_ + "'");
+    readField(node, fields_[static_cast<std::size_t>(fieldIndex(key))], out, context, false);
+  }
+
+  /// The steps in the order read takes them: by the list, each field with readAfter once the
+  /// keys it names are read (a field or rule waiting for none keeps its place).
+  std::vector<int> readOrder() const {
+    std::vector<int> order;
+    std::vector<bool> taken(steps_.size(), false), read(fields_.size(), false);
+    while (order.size() < steps_.size()) {
+      int next = -1;
+      for (std::size_t i = 0; i < steps_.size() && next < 0; ++i) {
+        if (taken[i]) continue;
+        bool ready = true;
+        if (steps_[i].field >= 0)
+          for (const std::string& key :
+               fields_[static_cast<std::size_t>(steps_[i].field)].after)
+            ready = ready && read[static_cast<std::size_t>(fieldIndex(key))];
+        if (ready) next = static_cast<int>(i);
+      }
+      if (next < 0)
+        throw std::logic_error("the readAfter keys of section '" + name_ + "' form a cycle");
+      taken[static_cast<std::size_t>(next)] = true;
+      if (steps_[static_cast<std::size_t>(next)].field >= 0)
+        read[static_cast<std::size_t>(steps_[static_cast<std::size_t>(next)].field)] = true;
+      order.push_back(next);
+    }
+    return order;
   }
 
   SectionInfo info() const {
@@ -353,11 +422,34 @@ class SectionSchema {
   template <typename T>
   using InfoReader = std::function<T(const YamlNode&, const FieldInfo&, const S&, const Context&)>;
 
-  static void readField(const YamlNode& node, const F& f, S& out, const Context& context) {
-    if (!f.read) return;
+  /// A field's turn, or a rule (field < 0).
+  struct Step {
+    int field = -1;
+    std::function<void(const YamlNode&, S&, const Context&)> rule;
+  };
+
+  int fieldIndex(const std::string& key) const {
+    for (std::size_t i = 0; i < fields_.size(); ++i)
+      if (fields_[i].info.key == key) return static_cast<int>(i);
+    throw std::logic_error("no key '" + key + "' declared in section '" + name_ + "'");
+  }
+
+  F& push(F f) {
+    steps_.push_back({static_cast<int>(fields_.size()), {}});
+    fields_.push_back(std::move(f));
+    return fields_.back();
+  }
+
+  /// Reads a present key by its declaration. A structure key is the loader's: with a step of
+  /// the loader, a missing required one is an error here; without, it is left alone.
+  static void readField(const YamlNode& node, const F& f, S& out, const Context& context,
+                        bool loader_step) {
+    if (!f.read && !loader_step) return;
     std::optional<YamlNode> v = node.find(f.info.key);
-    if (!v && f.info.required) v = node.required(f.info.key);  // throws at the section
-    if (!v) return;
+    const bool required =
+        f.info.required || (f.required_when && f.required_when(out, context));
+    if (!v && required) v = node.required(f.info.key);  // throws at the section
+    if (!v || !f.read) return;
     f.read(*v, f.info, out, context);
     if (f.check) f.check(*v, out, context);
   }
@@ -396,12 +488,12 @@ class SectionSchema {
           "[" + docNumber(v[0]) + ", " + docNumber(v[1]) + ", " + docNumber(v[2]) + "]";
       f.info.default_json = Json::array().push(v[0]).push(v[1]).push(v[2]);
     }
-    fields_.push_back(std::move(f));
-    return fields_.back();
+    return push(std::move(f));
   }
 
   std::string name_;
   std::vector<F> fields_;
+  std::vector<Step> steps_;  ///< the fields and rules in the order of their declaration
   std::function<void(const YamlNode&, S&, const Context&)> finally_;
 };
 

@@ -37,17 +37,6 @@ HullDescription readHull(const YamlNode& node) {
   return hull;
 }
 
-/// The keys of a thrusters entry that only some types take: each names the types it is for.
-void checkActuatorKeys(const YamlNode& node, ActuatorType type) {
-  for (const ActuatorTypedKey& k : actuatorTypedKeys()) {
-    if (!k.takes(type) && node.has(k.key)) {
-      throw InputError(node.file(), node.childPath(k.key), node.keyLine(k.key),
-                       "key '" + std::string(k.key) + "' is for type " + k.types + ", not " +
-                           actuatorTypeName(type));
-    }
-  }
-}
-
 JointDescription readJoint(const YamlNode& node, int joint_number) {
   JointDescription joint;
   jointSchema().read(node, joint);
@@ -105,10 +94,8 @@ struct RobotSources {
 }  // namespace
 
 RobotDescription readRobotDescription(const YamlNode& root) {
-  const SectionSchema<RobotDescription>& top = robotTopLevelSchema();
-  root.checkKeys(top.keys());
   RobotDescription d;
-  top.readKey(root, "name", d);
+  robotTopLevelSchema().read(root, d);  // the sections below are the loader's structure
   if (auto node = root.find("fluid")) fluidSchema().read(*node, d.fluid);
   if (auto node = root.find("hydrodynamics")) d.hydrodynamics = readHydrodynamics(*node, {});
   if (auto node = root.find("restoring")) d.restoring = readRestoring(*node);
@@ -125,16 +112,10 @@ RobotDescription readRobotDescription(const YamlNode& root) {
   std::vector<std::optional<YamlNode>> parents;
   int joint_count = 0;
   for (const YamlNode& node : link_nodes) {
-    const SectionSchema<LinkDescription>& schema = linkSchema();
-    node.checkKeys(schema.keys());
     LinkDescription link;
-    schema.readKey(node, "name", link);
+    linkSchema().read(node, link);  // every key but the structure below
     link_index.emplace(link.name, static_cast<int>(names.size()));  // the first of a name
     names.push_back(link.name);
-    for (const char* key : {"length_m", "radius_m", "mass_kg", "cg_m", "cb_m", "cb_above_cg_m",
-                            "displaced_volume_m3", "rigid_body_inertia", "added_mass",
-                            "hydrodynamic_model"})
-      schema.readKey(node, key, link);
     // A partial per-link map overrides the robot-wide coefficients key by key.
     if (auto v = node.find("hydrodynamics"))
       link.hydrodynamics = readHydrodynamics(*v, d.hydrodynamics);
@@ -177,25 +158,14 @@ RobotDescription readRobotDescription(const YamlNode& root) {
     int number = 0;
     for (const YamlNode& node : thruster_nodes) {
       ++number;
-      const SectionSchema<ThrusterDescription>& schema = thrusterSchema();
-      node.checkKeys(schema.keys());
       ThrusterDescription thruster;
       thruster.name = "thruster" + std::to_string(number);
-      schema.readKey(node, "name", thruster);
-      schema.readKey(node, "type", thruster);
-      checkActuatorKeys(node, thruster.type);
-      thruster.link = names[resolveLinkReference(node.required("link"), names, &link_index)];
-      // A key a type requires: missing, an error at the entry's line, as a required key is.
-      const auto readTyped = [&](const char* key) {
-        for (const ActuatorTypedKey& k : actuatorTypedKeys())
-          if (k.key == std::string(key) && k.required && k.takes(thruster.type))
-            node.required(key);
-        schema.readKey(node, key, thruster);
-      };
-      readTyped("position_m");
-      schema.readKey(node, "direction", thruster);
-      for (const char* key : {"max_thrust_n", "reaction_torque_m", "spin", "max_torque_nm"})
-        readTyped(key);
+      // The link is resolved against the links above, at its turn (after the type's rule).
+      thrusterSchema().read(node, thruster, {},
+                            {{"link", [&](const YamlNode& entry) {
+                                thruster.link = names[resolveLinkReference(
+                                    entry.required("link"), names, &link_index)];
+                              }}});
       d.thrusters.push_back(std::move(thruster));
     }
   }

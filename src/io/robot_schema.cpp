@@ -1,6 +1,11 @@
 #include "io/robot_schema.hpp"
 
+#include <functional>
+#include <string>
 #include <utility>
+
+#include "aiauv/io/input_error.hpp"
+#include "aiauv/model/robot_model.hpp"
 
 namespace aiauv::io {
 
@@ -224,6 +229,16 @@ std::string typesPrefix(const std::string& key) {
   return "";
 }
 
+/// Whether the entry's type requires `key` (actuatorTypedKeys): missing, an error at the entry.
+std::function<bool(const ThrusterDescription&, const NoContext&)> typeRequires(
+    const std::string& key) {
+  return [key](const ThrusterDescription& t, const NoContext&) {
+    for (const ActuatorTypedKey& k : actuatorTypedKeys())
+      if (key == k.key && k.required && k.takes(t.type)) return true;
+    return false;
+  };
+}
+
 SectionSchema<ThrusterDescription> makeThruster() {
   using C = ThrusterDescription;
   SectionSchema<C> s("thrusters");
@@ -235,11 +250,22 @@ SectionSchema<ThrusterDescription> makeThruster() {
                           {"rotor", ActuatorType::kRotor},
                           {"torque", ActuatorType::kTorque}},
                          "what one unit of input does, see above");
+  // The keys only some types take: each names the types it is for.
+  s.rule([](const YamlNode& node, C& t, const NoContext&) {
+    for (const ActuatorTypedKey& k : actuatorTypedKeys()) {
+      if (!k.takes(t.type) && node.has(k.key)) {
+        throw InputError(node.file(), node.childPath(k.key), node.keyLine(k.key),
+                         "key '" + std::string(k.key) + "' is for type " + k.types + ", not " +
+                             actuatorTypeName(t.type));
+      }
+    }
+  });
   s.structure("link", kLinkReferenceText, linkReference(), "the link carrying the actuator")
       .required();
   s.vec3("position_m", at(&C::position_m), "m", kMaxOffset_m,
          doc("position_m", "point of application, link frame"))
-      .defaultText("required for thruster and rotor");
+      .defaultText("required for thruster and rotor")
+      .requiredWhen(typeRequires("position_m"));
   s.vec3("direction", at(&C::direction), "", kMaxDirection,
          "direction of positive thrust (or moment), link frame; non-zero, normalised on load")
       .required();
@@ -247,7 +273,8 @@ SectionSchema<ThrusterDescription> makeThruster() {
            doc("max_thrust_n", "symmetric limit, |f| ≤ max_thrust_n"));
   s.number("max_torque_nm", at(&C::max_torque_nm), "N·m", positive(kMaxForce_n),
            doc("max_torque_nm", "symmetric limit, |u| ≤ max_torque_nm"))
-      .defaultText("required for torque");
+      .defaultText("required for torque")
+      .requiredWhen(typeRequires("max_torque_nm"));
   s.number("reaction_torque_m", at(&C::reaction_torque_m), "m (N·m per N)",
            nonNegative(kMaxReactionTorque_m),
            doc("reaction_torque_m",

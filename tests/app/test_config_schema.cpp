@@ -3,7 +3,9 @@
 // allowed-key check), the docs' key table and the JSON Schema; and every key the scenario's
 // sections declare is read by the loader at its key path.
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -166,6 +168,95 @@ TEST(AppConfigSchema, TheLoaderReadsEveryKeyTheScenarioDeclares) {
     }
   }
   EXPECT_GT(checked, 30);
+}
+
+// ---- the read order: readAfter, rules, requiredWhen and the loader's steps --------------------
+
+struct Ordered {
+  double low = 0.0;
+  double high = 10.0;  ///< read after `limit`: it must stay below it
+  double limit = 100.0;
+  bool big = false;
+  double size = 1.0;  ///< required when big
+  std::vector<std::string> turns;
+};
+
+const io::SectionSchema<Ordered>& orderedSchema() {
+  static const io::SectionSchema<Ordered> schema = [] {
+    io::SectionSchema<Ordered> s("ordered");
+    s.number("low", io::at(&Ordered::low), "", io::anyValue(), "first");
+    s.number("high", io::at(&Ordered::high), "", io::anyValue(), "below limit")
+        .readAfter({"limit"})
+        .checkWith([](const io::YamlNode& n, const Ordered& o, const io::NoContext&) {
+          if (!(o.high < o.limit)) n.fail("must be below limit");
+        });
+    s.rule([](const io::YamlNode& n, Ordered& o, const io::NoContext&) {
+      o.turns.push_back("rule");
+      if (n.has("low") && n.has("big")) n.required("big").fail("not with low");
+    });
+    s.number("limit", io::at(&Ordered::limit), "", io::positive(), "the limit");
+    s.boolean("big", io::at(&Ordered::big), "big");
+    s.number("size", io::at(&Ordered::size), "", io::positive(), "required when big")
+        .requiredWhen([](const Ordered& o, const io::NoContext&) { return o.big; });
+    s.structure("items", "list", io::Json::object(), "the loader's").required();
+    return s;
+  }();
+  return schema;
+}
+
+/// Reads text with a loader step at every key that records its turn; "items" is read by it.
+Ordered readOrdered(const std::string& text) {
+  Ordered o;
+  io::LoaderSteps steps;
+  for (const std::string& key : orderedSchema().keys())
+    steps.push_back({key, [&o, key](const io::YamlNode&) { o.turns.push_back(key); }});
+  orderedSchema().read(io::parseString(text, "o.yaml"), o, {}, steps);
+  return o;
+}
+
+std::string orderedError(const std::string& text) {
+  try {
+    readOrdered(text);
+  } catch (const InputError& e) {
+    return e.keyPath() + ":" + std::to_string(e.line()) + ": " + e.message();
+  }
+  return "(no error)";
+}
+
+TEST(AppConfigSchema, ASectionIsReadInItsDeclaredOrderWithReadAfterAndRules) {
+  const Ordered o = readOrdered("high: 5\nlow: 1\nlimit: 6\nitems: []\n");
+  // The list's order, but `high` once `limit` is read; the rule at its place; then the loader's
+  // step of each key at its turn (items, a structure key, only through its step).
+  EXPECT_EQ(o.turns, (std::vector<std::string>{"low", "rule", "limit", "high", "big", "size",
+                                               "items"}));
+  EXPECT_EQ(o.high, 5.0);
+  // The docs and the allowed keys keep the order of the list.
+  EXPECT_EQ(orderedSchema().keys(),
+            (std::vector<std::string>{"low", "high", "limit", "big", "size", "items"}));
+  EXPECT_EQ(orderedError("items: []\nhigh: 7\nlimit: 6\n"), "high:2: must be below limit");
+  // The first error in the read order is the one reported: `limit` before `high`, the rule
+  // before both.
+  EXPECT_EQ(orderedError("items: []\nhigh: x\nlimit: -1\n"), "limit:3: must be positive, got -1");
+  EXPECT_EQ(orderedError("items: []\nlow: 1\nbig: true\nlimit: -1\n"), "big:3: not with low");
+}
+
+TEST(AppConfigSchema, AKeyIsRequiredWhenWhatIsReadBeforeItSaysSo) {
+  EXPECT_EQ(readOrdered("items: []\n").size, 1.0);
+  EXPECT_EQ(orderedError("items: []\nbig: true\n"), "size:1: missing required key 'size'");
+  EXPECT_EQ(readOrdered("items: []\nbig: true\nsize: 3\n").size, 3.0);
+  // A required structure key with a step of the loader: missing, an error at the section.
+  EXPECT_EQ(orderedError("low: 1\n"), "items:1: missing required key 'items'");
+}
+
+TEST(AppConfigSchema, AStepForAnUndeclaredKeyOrACycleIsAMistakeOfTheCode) {
+  Ordered o;
+  const io::YamlNode node = io::parseString("items: []\n", "o.yaml");
+  EXPECT_THROW(orderedSchema().read(node, o, {}, {{"itmes", [](const io::YamlNode&) {}}}),
+               std::logic_error);
+  io::SectionSchema<Ordered> cycle("cycle");
+  cycle.number("low", io::at(&Ordered::low), "", io::anyValue(), "").readAfter({"high"});
+  cycle.number("high", io::at(&Ordered::high), "", io::anyValue(), "").readAfter({"low"});
+  EXPECT_THROW(cycle.read(io::parseString("{}\n", "c.yaml"), o), std::logic_error);
 }
 
 TEST(AppConfigSchema, TheSchemaCommandKindsNameTheirSections) {
