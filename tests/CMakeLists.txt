@@ -319,16 +319,20 @@ add_test(NAME scenario_schema
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_scenario_schema.py
                  $<TARGET_FILE:aiauv-sim>)
 
-# The JSON Schemas of robot and study files (`aiauv-sim schema robot|study`) with Debian's
-# python3-jsonschema (tests/check_robot_study_schema.py): every shipped robot and study valid, and
-# wrong files (a misspelt key, a value out of range, a wrong type, ...) refused at the expected
-# path by the schema and at the same key path by the loader.
+# The JSON Schemas of robot, study and state files (`aiauv-sim schema robot|study|state`) with
+# Debian's python3-jsonschema (tests/check_robot_study_schema.py): every shipped robot, study,
+# state file and scenario initial_state valid, and wrong files (a misspelt key, a value out of
+# range, a wrong type, ...) refused at the expected path by the schema and at the same key path
+# by the loader.
 add_test(NAME robot_schema
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_robot_study_schema.py
                  $<TARGET_FILE:aiauv-sim> robot)
 add_test(NAME study_schema
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_robot_study_schema.py
                  $<TARGET_FILE:aiauv-sim> study)
+add_test(NAME state_schema
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_robot_study_schema.py
+                 $<TARGET_FILE:aiauv-sim> state)
 
 # No work-log words in the tree (tests/check_logbook_words.sh holds the list): every git-tracked
 # text file must pass; on a copy of tests/logbook_words/fixture (near misses and a binary file)

@@ -499,8 +499,6 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
   sc.source_file = path;
   const std::string dir = fs::path(path).parent_path().string();
   sc.name = fs::path(path).stem().string();
-  top.readKey(root, "name", sc, app::ReadContext{&sc, nullptr});
-  top.readKey(root, "description", sc, app::ReadContext{&sc, nullptr});
 
   root.required("robot");  // a missing robot is reported at the root
   const YamlNode robot = *section(root, "robot", inlined);
@@ -529,10 +527,11 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
   }
 
   sc.initial_state = PlantState::zero(plant);
-  if (auto v = root.find("initial_state")) sc.initial_state = io::readPlantState(*v, plant);
   // The sections of plain settings (app/scenario_schema.cpp) see the scenario read so far.
   const app::ReadContext context{&sc, &plant};
-  top.readKey(root, "duration_s", sc, context);
+  // The keys of the top level (name, description, initial_state, duration_s), with the robot;
+  // the other sections are the loader's structure, read below in the order their limits need.
+  top.read(root, sc, context);
 
   if (auto v = root.find("integrator")) app::integratorSchema().read(*v, sc.integrator, context);
   const app::IntegratorEntry& integrator = app::integratorRegistry().at(sc.integrator.method);

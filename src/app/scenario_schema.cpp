@@ -8,6 +8,8 @@
 #include "app/task_type_registry.hpp"
 #include "app/yaml_values.hpp"
 #include "io/robot_schema.hpp"
+#include "io/robot_yaml.hpp"
+#include "io/state_schema.hpp"
 
 namespace aiauv::app {
 
@@ -346,7 +348,13 @@ SectionSchema<Scenario> makeTopLevel() {
               "thrusters. Loaded, checked and recorded in the output; the open-loop drive does "
               "not use it")
       .defaultText("`robot`");
-  s.structure("initial_state", "map", object(), "see [`initial_state`](#initial_state)")
+  s.custom<PlantState>("initial_state", at(&C::initial_state), FieldType::kStructure, "",
+                       anyValue(), "see [`initial_state`](#initial_state)",
+                       [](const YamlNode& n, const C&, const ReadContext& context) {
+                         return io::readPlantState(n, *context.model);
+                       })
+      .typeText("map")
+      .json(io::stateSectionJsonSchema())
       .defaultText("at rest at the origin");
   s.number("duration_s", at(&C::duration_s), "s", positive(kMaxDuration_s),
            "simulated time; the run covers [0, duration_s]")

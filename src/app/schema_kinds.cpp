@@ -7,6 +7,7 @@
 #include "app/scenario_schema.hpp"
 #include "app/study_schema.hpp"
 #include "io/robot_schema.hpp"
+#include "io/state_schema.hpp"
 
 namespace aiauv {
 
@@ -39,6 +40,9 @@ const std::vector<SchemaKind>& schemaKinds() {
        names(io::robotSections()), tables(io::robotSections())},
       {"study", "study files (docs/sweeps.md)", [] { return app::studyJsonSchema().dump(); },
        names(app::studySections()), tables(app::studySections())},
+      {"state", "state files and a scenario's initial_state (docs/robot-format.md)",
+       [] { return io::stateJsonSchema().dump(); }, names(io::stateSections()),
+       tables(io::stateSections())},
       {"output", "the run file's datasets, groups and attributes (docs/output.md)",
        &outputLayoutJson, {}, nullptr},
   };
