@@ -146,8 +146,9 @@ def main():
                 problems.append(f"{label}: the schema fails at {list(e.absolute_path)} "
                                 f"({e.validator}: {e.message}), expected {path} ({keyword})")
             wrong.write_text(text, encoding="utf-8")
+            plan = str(pathlib.Path(tmp, f"plan{n}"))
             command = {"robot": [exe, "validate", str(wrong)],
-                       "study": [exe, "sweep", str(wrong), "--plan", str(pathlib.Path(tmp, f"plan{n}"))],
+                       "study": [exe, "sweep", str(wrong), "--plan", plan],
                        "state": [exe, "validate", str(wrong), "--robot", str(STATE_ROBOT)]}[kind]
             refusal = loader_problem(command, label, key_path, after=":.[")
             if refusal:

@@ -188,7 +188,8 @@ StudyAxisKey readAxisKey(const YamlNode& n, bool in_zip) {
     steps.push_back({key, [&a, in_zip, k = key, d = dist](const YamlNode& axis) {
                        const std::optional<YamlNode> v = axis.find(k);
                        if (!v) return;
-                       if (in_zip) v->fail("a random axis cannot be zipped (draws are independent)");
+                       if (in_zip)
+                         v->fail("a random axis cannot be zipped (draws are independent)");
                        v->expectSequence();
                        if (v->size() != 2)
                          v->fail(k + (d == Distribution::kUniform  ? " takes [low, high]"

@@ -396,8 +396,7 @@ class SectionSchema {
         if (taken[i]) continue;
         bool ready = true;
         if (steps_[i].field >= 0)
-          for (const std::string& key :
-               fields_[static_cast<std::size_t>(steps_[i].field)].after)
+          for (const std::string& key : fields_[static_cast<std::size_t>(steps_[i].field)].after)
             ready = ready && read[static_cast<std::size_t>(fieldIndex(key))];
         if (ready) next = static_cast<int>(i);
       }
@@ -446,8 +445,7 @@ class SectionSchema {
                         bool loader_step) {
     if (!f.read && !loader_step) return;
     std::optional<YamlNode> v = node.find(f.info.key);
-    const bool required =
-        f.info.required || (f.required_when && f.required_when(out, context));
+    const bool required = f.info.required || (f.required_when && f.required_when(out, context));
     if (!v && required) v = node.required(f.info.key);  // throws at the section
     if (!v || !f.read) return;
     f.read(*v, f.info, out, context);

@@ -161,11 +161,12 @@ RobotDescription readRobotDescription(const YamlNode& root) {
       ThrusterDescription thruster;
       thruster.name = "thruster" + std::to_string(number);
       // The link is resolved against the links above, at its turn (after the type's rule).
-      thrusterSchema().read(node, thruster, {},
-                            {{"link", [&](const YamlNode& entry) {
-                                thruster.link = names[resolveLinkReference(
-                                    entry.required("link"), names, &link_index)];
-                              }}});
+      thrusterSchema().read(
+          node, thruster, {},
+          {{"link", [&](const YamlNode& entry) {
+              thruster.link =
+                  names[resolveLinkReference(entry.required("link"), names, &link_index)];
+            }}});
       d.thrusters.push_back(std::move(thruster));
     }
   }

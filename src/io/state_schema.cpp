@@ -34,9 +34,9 @@ Json anyOfTwo(Json a, Json b) {
 Json jointAngles() {
   const double max_deg = YamlNode::kMaxAngle_rad * kDegPerRad;
   const Json angle = anyOfTwo(bounded(YamlNode::kMaxAngle_rad), degrees("deg", bounded(max_deg)));
-  return anyOfTwo(Json::object().set("type", "array").set("items", angle),
-                  degrees("deg", Json::object().set("type", "array").set("items",
-                                                                         bounded(max_deg))));
+  return anyOfTwo(
+      Json::object().set("type", "array").set("items", angle),
+      degrees("deg", Json::object().set("type", "array").set("items", bounded(max_deg))));
 }
 
 /// ζ: three velocities, then angular rates (numbers or {deg_s: x}); 6 + n entries.
@@ -123,8 +123,9 @@ Schema makeState() {
                  [](const YamlNode& n, const C&, const X& context) {
                    return VecX(n.asAngleList(jointAngleNames(*context.model), "one per joint"));
                  })
-      .typeText("n angles (n = the robot's number of joints), each |angle| ≤ 2π, or "
-                "`{deg: [...]}`")
+      .typeText(
+          "n angles (n = the robot's number of joints), each |angle| ≤ 2π, or "
+          "`{deg: [...]}`")
       .json(jointAngles())
       .defaultText("zeros");
   s.custom<VecX>("velocity", at(&C::zeta), FieldType::kVector, "m/s, rad/s",

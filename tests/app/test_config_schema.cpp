@@ -227,8 +227,8 @@ TEST(AppConfigSchema, ASectionIsReadInItsDeclaredOrderWithReadAfterAndRules) {
   const Ordered o = readOrdered("high: 5\nlow: 1\nlimit: 6\nitems: []\n");
   // The list's order, but `high` once `limit` is read; the rule at its place; then the loader's
   // step of each key at its turn (items, a structure key, only through its step).
-  EXPECT_EQ(o.turns, (std::vector<std::string>{"low", "rule", "limit", "high", "big", "size",
-                                               "items"}));
+  EXPECT_EQ(o.turns,
+            (std::vector<std::string>{"low", "rule", "limit", "high", "big", "size", "items"}));
   EXPECT_EQ(o.high, 5.0);
   // The docs and the allowed keys keep the order of the list.
   EXPECT_EQ(orderedSchema().keys(),

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "aiauv/io/state_loader.hpp"
 #include "aiauv/io/robot_loader.hpp"
+#include "aiauv/io/state_loader.hpp"
 #include "app/scenario_schema.hpp"
 #include "io/state_schema.hpp"
 
@@ -41,7 +41,7 @@ TEST(IoStateSchema, TheLoaderReadsEveryKeyTheStateDeclares) {
 TEST(IoStateSchema, TheAllowedKeysAreTheDeclaredOnes) {
   EXPECT_EQ(stateFileKeys(), io::stateSchema().keys());
   EXPECT_EQ(stateFileKeys(), (std::vector<std::string>{"position", "quaternion", "euler",
-                                                        "joint_angles", "velocity"}));
+                                                       "joint_angles", "velocity"}));
 }
 
 TEST(IoStateSchema, EveryKeyIsReadIntoTheState) {
