@@ -5,7 +5,11 @@
 // the loader's field declarations (src/app/scenario_schema.cpp), so a change of a declaration's
 // default, range or target member shows up as a difference.
 //
-// After an intended change of a shipped file's values, regenerate the record with
+// The structures the loader reads with the task, filter, knot and open_loop declarations (every
+// task's keys, its set-points and filter, the open-loop schedules) are recorded the same way in
+// tests/data/scenario_task_values.txt.
+//
+// After an intended change of a shipped file's values, regenerate the records with
 //   AIAUV_WRITE_SCENARIO_VALUES=1 build/tests/aiauv_tests --gtest_filter='AppScenarioValues.*'
 #include <algorithm>
 #include <cstdio>
@@ -20,6 +24,7 @@
 
 #include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/app/study.hpp"
+#include "aiauv/kinematic_control/task_function.hpp"
 #include "support/sim_support.hpp"
 
 namespace aiauv::test {
@@ -93,6 +98,52 @@ std::string describe(const Scenario& sc) {
   return o.str();
 }
 
+/// A schedule: its knots, and its value halfway between consecutive knots (the interpolation).
+std::string schedule(const std::vector<ScheduleKnot>& knots, const Schedule* built = nullptr) {
+  std::string out;
+  for (size_t k = 0; k < knots.size(); ++k) {
+    out += " " + number(knots[k].time_s) + " " + numbers(knots[k].value);
+    if (built && k + 1 < knots.size()) {
+      VecX mid(built->dimension());
+      built->evaluate(0.5 * (knots[k].time_s + knots[k + 1].time_s), mid);
+      out += " mid " + numbers(mid);
+    }
+  }
+  return out;
+}
+
+/// The tasks, set-points, filters and open-loop schedules of sc, one line per item.
+std::string describeTasks(const Scenario& sc) {
+  std::ostringstream o;
+  const OpenLoopScheduleConfig& ol = sc.open_loop;
+  o << "open_loop.interpolation: " << static_cast<int>(ol.interpolation) << "\n"
+    << "open_loop.thrust_n:" << schedule(ol.thrust_n) << "\n"
+    << "open_loop.joint_torque_nm:" << schedule(ol.joint_torque_nm) << "\n"
+    << "open_loop.generalized_force:" << schedule(ol.generalized_force) << "\n";
+  if (!sc.kinematic_control) return o.str();
+  const KinematicControlConfig& kc = *sc.kinematic_control;
+  for (size_t i = 0; i < kc.tasks.size(); ++i) {
+    const TaskSpec& t = kc.tasks[i];
+    o << "task " << t.name << ": type " << static_cast<int>(t.type) << " link " << t.link
+      << " point_m " << numbers(t.point_m) << " position_frame "
+      << static_cast<int>(t.position_frame) << " orientation_jacobian "
+      << static_cast<int>(t.orientation_jacobian) << " components [";
+    for (size_t c = 0; c < t.components.size(); ++c)
+      o << (c ? ", " : "") << t.components[c];
+    o << "] gain " << numbers(t.gain) << " priority " << t.priority << " plugin "
+      << (t.plugin ? t.plugin->dimension() : -1) << "\n";
+    const TaskSetpoints& sp = kc.setpoints[i];
+    o << "task " << t.name << " setpoints (dimension " << sp.setpoint.dimension()
+      << "):" << schedule(sp.setpoint.knots(), &sp.setpoint) << "\n";
+    o << "task " << t.name << " filter:";
+    for (const ReferenceFilterComponent& f : sp.filter)
+      o << " (" << number(f.natural_frequency_rad_s) << " " << number(f.damping) << " "
+        << number(f.max_velocity) << " " << f.angular << ")";
+    o << "\n";
+  }
+  return o.str();
+}
+
 /// Scenario files: YAML files with a duration_s at the top level (robots, tasks, controllers
 /// and studies have none).
 bool isScenario(const fs::path& file) {
@@ -131,8 +182,9 @@ std::string located(std::string text, const std::string& tmp) {
   return text;
 }
 
-/// The record of every shipped scenario and of the first cases of every study.
-std::string record() {
+/// The record of every shipped scenario and of the first cases of every study, each described
+/// by describe.
+std::string record(std::string (*describe)(const Scenario&)) {
   std::string out;
   TempDir tmp;
   for (const char* dir : {"scenarios", "examples"})
@@ -157,9 +209,9 @@ std::string record() {
   return out;
 }
 
-TEST(AppScenarioValues, ShippedFilesReadToTheRecordedValues) {
-  const std::string path = sourcePath("tests/data/scenario_values.txt");
-  const std::string now = record();
+/// Compares the record with the file at path (under the source tree), or rewrites the file.
+void compareWithRecord(const std::string& relative_path, const std::string& now) {
+  const std::string path = sourcePath(relative_path);
   if (std::getenv("AIAUV_WRITE_SCENARIO_VALUES")) {
     std::ofstream(path) << now;
     GTEST_SKIP() << "wrote " << path;
@@ -184,6 +236,14 @@ TEST(AppScenarioValues, ShippedFilesReadToTheRecordedValues) {
       break;
     }
   }
+}
+
+TEST(AppScenarioValues, ShippedFilesReadToTheRecordedValues) {
+  compareWithRecord("tests/data/scenario_values.txt", record(&describe));
+}
+
+TEST(AppScenarioValues, ShippedTasksAndSchedulesReadToTheRecordedValues) {
+  compareWithRecord("tests/data/scenario_task_values.txt", record(&describeTasks));
 }
 
 }  // namespace
