@@ -16,6 +16,7 @@
 #include "app/key_path.hpp"
 #include "app/registry_yaml.hpp"
 #include "app/scenario_schema.hpp"
+#include "app/task_schema.hpp"
 #include "app/task_type_registry.hpp"
 #include "app/yaml_values.hpp"
 #include "io/input_file.hpp"
@@ -32,17 +33,8 @@ namespace fs = std::filesystem;
 namespace {
 
 using app::formatNumber;
-using app::kMaxDamping;
-using app::kMaxDuration_s;
-using app::kMaxFilterFrequency_rad_s;
-using app::kMaxGain;
-using app::kMaxInput;
 using app::kMaxSetpoint;
-using app::linkIndex;
-using app::scalarOrList;
 using io::YamlNode;
-
-const std::vector<std::string> kInterpolations = {"step", "linear"};
 
 // ---- --set overrides ---------------------------------------------------------------------
 
@@ -168,53 +160,6 @@ RobotDescription readRobotReference(const YamlNode& node, const std::string& sce
   return d;
 }
 
-/// The knots of a schedule: strictly increasing times, each value read by
-/// read_value(value node, knot node).
-template <typename ReadValue>
-std::vector<ScheduleKnot> readKnots(const YamlNode& node, ReadValue read_value) {
-  std::vector<ScheduleKnot> knots;
-  for (const YamlNode& knot : node.elements()) {
-    knot.checkKeys({"time_s", "value"});
-    ScheduleKnot k;
-    const YamlNode time = knot.required("time_s");
-    k.time_s = time.asNonNegativeDoubleAtMost(kMaxDuration_s);
-    if (!knots.empty() && !(k.time_s > knots.back().time_s))
-      time.fail("times must increase strictly (previous entry: " +
-                std::to_string(knots.back().time_s) + " s)");
-    k.value = read_value(knot.required("value"), knot);
-    knots.push_back(std::move(k));
-  }
-  return knots;
-}
-
-std::vector<ScheduleKnot> readSchedule(const YamlNode& node, int dimension, const std::string& what,
-                                       double bound) {
-  return readKnots(node, [&](const YamlNode& value, const YamlNode&) {
-    if (!value.isSequence() || static_cast<int>(value.size()) != dimension)
-      value.fail("expected " + std::to_string(dimension) + " values (" + what + "), got " +
-                 value.describe());
-    return VecX(value.asVecXBounded(dimension, bound));
-  });
-}
-
-OpenLoopScheduleConfig readOpenLoop(const YamlNode& node, const RobotModel& model) {
-  OpenLoopScheduleConfig c;
-  node.checkKeys(app::openLoopKeys());
-  if (auto v = node.find("interpolation"))
-    c.interpolation = static_cast<Interpolation>(v->asChoice(kInterpolations));
-  if (auto v = node.find("thrust_n"))
-    c.thrust_n = readSchedule(*v, model.numThrusters(), "one per thruster", kMaxInput);
-  if (auto v = node.find("joint_torque_nm"))
-    c.joint_torque_nm = readSchedule(*v, model.numJoints(), "one per joint", kMaxInput);
-  if (auto v = node.find("generalized_force")) {
-    if (!c.thrust_n.empty() || !c.joint_torque_nm.empty())
-      v->fail("give either generalized_force (applied directly) or thrust_n/joint_torque_nm");
-    c.generalized_force =
-        readSchedule(*v, model.numVelocities(), io::zetaCount(model.numJoints()), kMaxInput);
-  }
-  return c;
-}
-
 /// What a task's components are, for count messages: "one per component of task 'centre': x
 /// y z roll pitch yaw".
 std::string taskCount(const TaskSpec& spec, const std::vector<std::string>& all_names) {
@@ -263,19 +208,6 @@ class SetpointReader {
     const VecX out = components(value, &copy, &resolved);
     if (resolved) written = copy;
     return out;
-  }
-
-  /// A component of filter.max_velocity: m/s for a position, rad/s or {deg_s: x} for an angle.
-  double maxVelocity(const YamlNode& e, int i) const {
-    if (!isAngle(i)) {
-      if (e.isMap())
-        e.fail("component '" + task_.componentName(i) +
-               "' is a position: its max_velocity is in m/s ({deg_s: x} is for angles)");
-      return e.asPositiveDoubleAtMost(kMaxSetpoint);
-    }
-    const double rate = e.asAngularRate(kMaxSetpoint);
-    if (!(rate > 0.0)) e.fail("must be positive, got " + std::to_string(rate) + " rad/s");
-    return rate;
   }
 
  private:
@@ -377,43 +309,35 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
   if (tasks.size() == 0) tasks.fail("expected at least one task");
   std::vector<std::string> names;
   std::vector<std::pair<int, int>> priorities;  // (priority, line) for the stacked check
+  const app::TaskSchema& schema = app::taskSchema();
   for (const YamlNode& t : tasks.elements()) {
-    t.checkKeys(app::taskKeys());
-    TaskSpec spec;
-    const YamlNode name = t.required("name");
-    spec.name = name.asNonEmptyString();
-    if (spec.name.find_first_of("/ ") != std::string::npos)
-      name.fail("task names are HDF5 group names: no '/' or spaces");
-    if (std::find(names.begin(), names.end(), spec.name) != names.end())
-      name.fail("duplicate task name '" + spec.name + "'");
-    names.push_back(spec.name);
-    const app::TaskTypeEntry& type = app::lookup(app::taskTypeRegistry(), t.required("type"));
-    spec.type = type.type;
-    type.read(t, model, spec);
+    t.checkKeys(schema.keys());
+    app::TaskConfig task;
+    app::TaskReadContext context;
+    context.model = &model;
+    context.null_space = kc.srmtp.null_space;
+    context.names = &names;
+    context.priorities = &priorities;
+    schema.readKey(t, "name", task, context);
+    names.push_back(task.spec.name);
+    schema.readKey(t, "type", task, context);
+    const app::TaskTypeEntry& type = app::taskTypeRegistry().at(toString(task.spec.type));
+    context.component_names = type.component_names(model);
+    app::readTaskTypeKeys(type, t, task, context);
+    TaskSpec& spec = task.spec;
     // A plug-in task names its own components.
-    std::vector<std::string> all_names = type.component_names(model);
+    std::vector<std::string> all_names = context.component_names;
     if (spec.plugin)
       for (int i = 0; i < spec.plugin->dimension(); ++i)
         all_names.emplace_back(spec.plugin->componentName(i));
     int m = static_cast<int>(spec.components.size());
     if (m == 0) m = static_cast<int>(all_names.size());
     const std::string count = taskCount(spec, all_names);
-    const YamlNode gain = t.required("gain");
-    if (!gain.isSequence() || static_cast<int>(gain.size()) != m)
-      gain.fail("expected " + std::to_string(m) + " gains (" + count + "), got " + gain.describe());
-    spec.gain = VecX(m);
-    for (int i = 0; i < m; ++i)
-      spec.gain[i] = gain.at(static_cast<size_t>(i)).asPositiveDoubleAtMost(kMaxGain);
-    const YamlNode priority = t.required("priority");
-    spec.priority = priority.asIntAtLeast(1);
-    if (kc.srmtp.null_space == NullSpaceMode::kStacked)
-      for (const auto& [p, line] : priorities)
-        if (p == spec.priority)
-          priority.fail("priority " + std::to_string(p) + " is already taken (line " +
-                        std::to_string(line) +
-                        "); the stacked null-space mode needs one task "
-                        "per priority (use null_space: per_level for eq. 34)");
-    priorities.emplace_back(spec.priority, priority.line());
+    context.dimension = m;
+    context.count = count;
+    schema.readKey(t, "gain", task, context);
+    schema.readKey(t, "priority", task, context);
+    priorities.emplace_back(spec.priority, t.required("priority").line());
     // The task library's remaining checks; the set-points below need the task's components.
     std::optional<Task> checked;
     try {
@@ -421,15 +345,14 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
     } catch (const std::invalid_argument& e) {
       t.fail(e.what());
     }
+    context.task = &*checked;
 
     TaskSetpoints sp;
-    Interpolation interpolation = Interpolation::kStep;
-    if (auto v = t.find("interpolation"))
-      interpolation = static_cast<Interpolation>(v->asChoice(kInterpolations));
+    schema.readKey(t, "interpolation", task, context);
     const YamlNode setpoints = t.required("setpoints");
     const SetpointReader reader{*checked, count, initial_ws, initial.config};
     std::vector<ScheduleKnot> knots =
-        readKnots(setpoints, [&](const YamlNode& value, const YamlNode& knot) {
+        app::readKnots(setpoints, [&](const YamlNode& value, const YamlNode& knot) {
           std::optional<YAML::Node> written;
           VecX v = reader.read(value, written);
           if (written) {
@@ -440,28 +363,16 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
           return v;
         });
     if (knots.empty()) setpoints.fail("expected at least one set-point");
-    sp.setpoint = Schedule(std::move(knots), interpolation, m);
+    sp.setpoint = Schedule(std::move(knots), task.interpolation, m);
     if (auto f = t.find("filter")) {
       if (!(f->isScalar() && f->asString() == "none")) {
-        f->checkKeys(app::filterKeys());
-        const std::vector<double> w = scalarOrList(
-            f->required("natural_frequency_rad_s"), m, count, [](const YamlNode& e, int) {
-              return e.asPositiveDoubleAtMost(kMaxFilterFrequency_rad_s);
-            });
-        std::vector<double> zeta(static_cast<size_t>(m), 1.0);
-        if (auto d = f->find("damping"))
-          zeta = scalarOrList(*d, m, count, [](const YamlNode& e, int) {
-            return e.asPositiveDoubleAtMost(kMaxDamping);
-          });
-        std::vector<double> vmax(static_cast<size_t>(m), std::numeric_limits<double>::infinity());
-        if (auto d = f->find("max_velocity"))
-          vmax = scalarOrList(*d, m, count,
-                              [&](const YamlNode& e, int i) { return reader.maxVelocity(e, i); });
-        for (int i = 0; i < m; ++i) {
+        app::FilterConfig filter;
+        app::filterSchema().read(*f, filter, context);
+        for (size_t i = 0; i < static_cast<size_t>(m); ++i) {
           ReferenceFilterComponent c;
-          c.natural_frequency_rad_s = w[static_cast<size_t>(i)];
-          c.damping = zeta[static_cast<size_t>(i)];
-          c.max_velocity = vmax[static_cast<size_t>(i)];
+          c.natural_frequency_rad_s = filter.natural_frequency_rad_s[i];
+          c.damping = filter.damping[i];
+          c.max_velocity = filter.max_velocity[i];
           sp.filter.push_back(c);
         }
       }
@@ -554,7 +465,7 @@ Scenario readScenario(const YamlNode& root, const std::string& path,
   if (auto v = root.find("measurement_noise"))
     app::measurementNoiseSchema().read(*v, sc.plant_options.noise, context);
   sc.plant_options.control_rate_hz = sc.control_timing.rate_hz;
-  if (auto v = root.find("open_loop")) sc.open_loop = readOpenLoop(*v, plant);
+  if (auto v = root.find("open_loop")) app::openLoopSchema().read(*v, sc.open_loop, context);
   const RobotModel controller_model(sc.controller_robot);
   if (auto v = section(root, "kinematic_control", inlined)) {
     if (v->isScalar()) {

@@ -5,7 +5,7 @@
 #include "aiauv/model/robot_model.hpp"
 #include "app/controller_registry.hpp"
 #include "app/integrator_registry.hpp"
-#include "app/task_type_registry.hpp"
+#include "app/task_schema.hpp"
 #include "app/yaml_values.hpp"
 #include "io/robot_schema.hpp"
 
@@ -239,24 +239,8 @@ SectionSchema<DivergenceLimits> makeDivergenceGuard() {
   return s;
 }
 
-const std::vector<std::string> kTaskKeys = {
-    "name",    "type",   "link", "point_m",  "components", "position_frame", "orientation_jacobian",
-    "library", "params", "gain", "priority", "setpoints",  "interpolation",  "filter"};
-const std::vector<std::string> kFilterKeys = {"natural_frequency_rad_s", "damping", "max_velocity"};
-const std::vector<std::string> kOpenLoopKeys = {"interpolation", "thrust_n", "joint_torque_nm",
-                                                "generalized_force"};
 const std::vector<std::string> kControllerKeys = {
     "type", "library", "gains", "allocation", "restoring_compensation", "zeta_r_dot"};
-
-Json taskList() {
-  Json filter = Json::object().set(
-      "anyOf", Json::array().push(Json::object().set("const", "none")).push(keysOnly(kFilterKeys)));
-  Json task = keysOnly(
-      kTaskKeys, {{"type", Json::object().set("enum", Json::strings(taskTypeRegistry().names()))},
-                  {"filter", filter}});
-  task.set("required", Json::strings({"name", "type", "gain", "priority", "setpoints"}));
-  return Json::object().set("type", "array").set("minItems", 1).set("items", std::move(task));
-}
 
 SectionSchema<KinematicControlConfig> makeKinematicControl() {
   using C = KinematicControlConfig;
@@ -293,7 +277,7 @@ SectionSchema<KinematicControlConfig> makeKinematicControl() {
   s.number("projector_tolerance", at(&C::srmtp, &SrmtpSettings::projector_tolerance), "",
            inRange(0.0, 1.0),
            "relative singular-value threshold of the null-space projectors (undamped, exact)");
-  s.structure("tasks", "list", taskList(), "the tasks, below").required();
+  s.structure("tasks", "list", taskListJsonSchema(), "the tasks, see [Tasks](#tasks)").required();
   return s;
 }
 
@@ -357,11 +341,8 @@ SectionSchema<Scenario> makeTopLevel() {
   s.structure("control_timing", "map", jsonSchema(controlTimingSchema().info()),
               "see [`control_timing`](#control_timing)")
       .defaultText("continuous");
-  s.structure(
-       "open_loop", "map",
-       keysOnly(kOpenLoopKeys,
-                {{"interpolation", Json::object().set("enum", Json::strings({"step", "linear"}))}}),
-       "see [`open_loop`](#open_loop)")
+  s.structure("open_loop", "map", jsonSchema(openLoopSchema().info()),
+              "see [`open_loop`](#open_loop)")
       .defaultText("all inputs zero");
   s.structure("output", "map", jsonSchema(outputSchema().info()), "see [`output`](#output)")
       .defaultText("see below");
@@ -413,24 +394,23 @@ const SectionSchema<Scenario>& scenarioTopLevelSchema() {
   return s;
 }
 
-const std::vector<std::string>& taskKeys() {
-  return kTaskKeys;
-}
-const std::vector<std::string>& filterKeys() {
-  return kFilterKeys;
-}
-const std::vector<std::string>& openLoopKeys() {
-  return kOpenLoopKeys;
-}
 const std::vector<std::string>& controllerKeys() {
   return kControllerKeys;
 }
 
 std::vector<SectionInfo> scenarioSections() {
-  return {scenarioTopLevelSchema().info(), integratorSchema().info(),
-          controlTimingSchema().info(),    kinematicControlSchema().info(),
-          actuatorDynamicsSchema().info(), measurementNoiseSchema().info(),
-          outputSchema().info(),           divergenceGuardSchema().info()};
+  return {scenarioTopLevelSchema().info(),
+          integratorSchema().info(),
+          controlTimingSchema().info(),
+          openLoopSchema().info(),
+          knotSchema().info(),
+          kinematicControlSchema().info(),
+          taskSchema().info(),
+          filterSchema().info(),
+          actuatorDynamicsSchema().info(),
+          measurementNoiseSchema().info(),
+          outputSchema().info(),
+          divergenceGuardSchema().info()};
 }
 
 Json scenarioJsonSchema() {

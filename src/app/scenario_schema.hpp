@@ -30,18 +30,15 @@ const SectionSchema<ClosedLoopOptions>& actuatorDynamicsSchema();
 const SectionSchema<MeasurementNoiseConfig>& measurementNoiseSchema();
 const SectionSchema<OutputConfig>& outputSchema();
 const SectionSchema<DivergenceLimits>& divergenceGuardSchema();
-/// kinematic_control's SRMTP settings and its task list (read by the loader); the context's
-/// model is the controller's robot.
+/// kinematic_control's SRMTP settings and its task list (read by the loader, each task by
+/// taskSchema of app/task_schema.hpp); the context's model is the controller's robot.
 const SectionSchema<KinematicControlConfig>& kinematicControlSchema();
 
-/// Keys of the structures the loader reads itself: a task, a task's filter, a schedule knot,
-/// the open_loop section and the controller section.
-const std::vector<std::string>& taskKeys();
-const std::vector<std::string>& filterKeys();
-const std::vector<std::string>& openLoopKeys();
+/// Keys of the controller section, which the loader reads itself.
 const std::vector<std::string>& controllerKeys();
 
-/// Every declared section in the order of docs/scenario.md ("top" is the top level).
+/// Every declared section in the order of docs/scenario.md ("top" is the top level), those of
+/// app/task_schema.hpp included.
 std::vector<SectionInfo> scenarioSections();
 
 /// The JSON Schema (draft 2020-12) of a scenario file.

@@ -2,7 +2,9 @@
 // drives the reader (values, the accessor of its range and that accessor's message, the
 // allowed-key check), the docs' key table and the JSON Schema; and every key the scenario's
 // sections declare is read by the loader at its key path.
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -11,6 +13,7 @@
 #include "aiauv/app/schema.hpp"
 #include "app/config_schema.hpp"
 #include "app/scenario_schema.hpp"
+#include "app/task_schema.hpp"
 #include "io/yaml_reader.hpp"
 #include "support/sim_support.hpp"
 
@@ -146,8 +149,12 @@ TEST(AppConfigSchema, TheLoaderReadsEveryKeyTheScenarioDeclares) {
   const std::string base =
       "robot: " + table1RobotPath() + "\nduration_s: 2\ncontrol_timing: {mode: sampled}\n";
   int checked = 0;
+  const std::vector<std::string> top_keys = app::scenarioTopLevelSchema().keys();
   for (const app::SectionInfo& section : app::scenarioSections()) {
-    if (section.name == "top" || section.name == "kinematic_control") continue;
+    // The sections inside kinematic_control and a schedule: the test below.
+    if (section.name == "top" || section.name == "kinematic_control" ||
+        std::find(top_keys.begin(), top_keys.end(), section.name) == top_keys.end())
+      continue;
     for (const app::FieldInfo& f : section.fields) {
       const std::string value = f.type == app::FieldType::kStructure ? "7" : "{x: [1]}";
       std::string text = base;
@@ -166,6 +173,82 @@ TEST(AppConfigSchema, TheLoaderReadsEveryKeyTheScenarioDeclares) {
     }
   }
   EXPECT_GT(checked, 30);
+}
+
+/// A map's text from (key, value) pairs, with key set to value (added if absent).
+std::string flowMap(std::vector<std::pair<std::string, std::string>> entries,
+                    const std::string& key = "", const std::string& value = "") {
+  bool found = false;
+  for (auto& [k, v] : entries)
+    if (k == key) v = value, found = true;
+  if (!key.empty() && !found) entries.emplace_back(key, value);
+  std::string out;
+  for (const auto& [k, v] : entries)
+    out += (out.empty() ? "{" : ", ") + k + ": " + v;
+  return out + "}";
+}
+
+/// Every declared key of a task, of its filter and of a set-point knot is read by the loader at
+/// its key path: a value of the wrong kind fails there (a type key the task's type does not
+/// take fails there too). The task is valid without the wrong value.
+TEST(AppConfigSchema, TheLoaderReadsEveryKeyATaskItsFilterAndAKnotDeclare) {
+  TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> knot = {{"time_s", "0"},
+                                                                 {"value", "[0.5]"}};
+  const std::vector<std::pair<std::string, std::string>> filter = {
+      {"natural_frequency_rad_s", "1"}};
+  const std::vector<std::pair<std::string, std::string>> task = {
+      {"name", "a"},
+      {"type", "link_pose"},
+      {"link", "link5"},
+      {"components", "[yaw]"},
+      {"gain", "[1]"},
+      {"priority", "1"},
+      {"setpoints", "[" + flowMap(knot) + "]"},
+      {"filter", flowMap(filter)}};
+  const auto load = [&](const std::vector<std::pair<std::string, std::string>>& t) {
+    const std::string text = "robot: " + table1RobotPath() +
+                             "\nduration_s: 2\ncontroller: {type: kinematic_only}\n"
+                             "kinematic_control: {tasks: [" +
+                             flowMap(t) + "]}\n";
+    return loadScenario(dir.write("s.yaml", text));
+  };
+  const std::string wrong = "{x: [1]}";
+  ASSERT_NO_THROW(load(task));
+  int checked = 0;
+  for (const char* name : {"task", "filter", "knot"}) {
+    const app::SectionInfo section = [&] {
+      for (const app::SectionInfo& s : app::scenarioSections())
+        if (s.name == name) return s;
+      throw std::logic_error(std::string("no section ") + name);
+    }();
+    for (const app::FieldInfo& f : section.fields) {
+      std::vector<std::pair<std::string, std::string>> t = task;
+      std::string path = "kinematic_control.tasks[0]." + f.key;
+      if (section.name == "filter") {
+        t.back().second = flowMap(filter, f.key, wrong);
+        path = "kinematic_control.tasks[0].filter." + f.key;
+      } else if (section.name == "knot") {
+        t[6].second = "[" + flowMap(knot, f.key, wrong) + "]";
+        path = "kinematic_control.tasks[0].setpoints[0]." + f.key;
+      } else {
+        bool found = false;
+        for (auto& [k, v] : t)
+          if (k == f.key) v = wrong, found = true;
+        if (!found) t.emplace_back(f.key, wrong);
+      }
+      try {
+        load(t);
+        ADD_FAILURE() << path << " read " << wrong << " without error";
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.keyPath().rfind(path, 0), 0u) << path << ": " << e.what();
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked,
+            static_cast<int>(app::taskSchema().keys().size() + app::filterSchema().keys().size() +
+                             app::knotSchema().keys().size()));
 }
 
 TEST(AppConfigSchema, TheSchemaCommandKindsNameTheirSections) {
