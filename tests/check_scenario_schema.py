@@ -5,7 +5,8 @@ shipped files and a set of wrong ones, with Debian's python3-jsonschema:
 - the schema is a valid draft 2020-12 schema;
 - every scenario under scenarios/ and examples/ validates, and so does every controller and
   task file under configs/ against the schema of the section it holds;
-- each wrong scenario below fails at the expected path with the expected keyword, and the
+- each wrong scenario below (a section's key, a task's, its type's, its filter's, a set-point's
+  or an open-loop schedule's) fails at the expected path with the expected keyword, and the
   loader (`aiauv-sim validate`) refuses it at the same key path (exit code 3).
 
 YAML is read as the YAML language server reads it (YAML 1.2's core schema: 1e-3 is a number,
@@ -77,6 +78,21 @@ duration_s: 1.5
 
 TASK = "{name: a, type: joint_configuration, gain: [1], priority: 1, setpoints: []}"
 
+
+def task(change="", add=""):
+    """kinematic_control with one valid task, a key of it replaced (change: 'key: value') or
+    one added (add: ', key: value')."""
+    keys = {"name": "a", "type": "joint_configuration", "components": "[joint1]", "gain": "[1]",
+            "priority": "1", "setpoints": "[{time_s: 0, value: [0]}]"}
+    if change:
+        key, value = change.split(": ", 1)
+        keys[key] = value
+    body = ", ".join(f"{k}: {v}" for k, v in keys.items())
+    return "kinematic_control: {tasks: [{" + body + add + "}]}\n"
+
+
+TASK_PATH = ["kinematic_control", "tasks", 0]
+
 # (what is added to BASE or replaces it, the path the schema reports, its keyword, the loader's
 # key path in its message)
 WRONG = [
@@ -108,6 +124,44 @@ WRONG = [
      ["kinematic_control", "null_space"], None, "kinematic_control.null_space"),
     ("kinematic_control: {tasks: [{name: a, type: joint, gain: [1], priority: 1, setpoints: []}]}\n",
      ["kinematic_control", "tasks", 0, "type"], None, "kinematic_control.tasks[0].type"),
+    # A task (its keys and its type's), its filter and its set-point knots.
+    (task(add=", gian: [1]"), TASK_PATH, "additionalProperties", "kinematic_control.tasks[0].gian"),
+    (task(add=", link: link5"), TASK_PATH + ["link"], "not", "kinematic_control.tasks[0].link"),
+    (task(add=", library: x.so"), TASK_PATH + ["library"], "not",
+     "kinematic_control.tasks[0].library"),
+    (task("type: link_pose", ", components: [yaw]").replace("components: [joint1], ", ""),
+     TASK_PATH, "required", "kinematic_control.tasks[0].link"),
+    (task("name: a b"), TASK_PATH + ["name"], "pattern", "kinematic_control.tasks[0].name"),
+    (task("gain: [0]"), TASK_PATH + ["gain", 0], "exclusiveMinimum",
+     "kinematic_control.tasks[0].gain[0]"),
+    (task("priority: 0"), TASK_PATH + ["priority"], "minimum", "kinematic_control.tasks[0].priority"),
+    (task("components: [joint1, joint1]"), TASK_PATH + ["components"], "uniqueItems",
+     "kinematic_control.tasks[0].components[1]"),
+    (task(add=", interpolation: cubic"), TASK_PATH + ["interpolation"], "enum",
+     "kinematic_control.tasks[0].interpolation"),
+    (task(add=", filter: {natural_frequency_rad_s: 1, dampng: 1}"), TASK_PATH + ["filter"], None,
+     "kinematic_control.tasks[0].filter.dampng"),
+    (task(add=", filter: {damping: 1}"), TASK_PATH + ["filter"], None,
+     "kinematic_control.tasks[0].filter.natural_frequency_rad_s"),
+    (task(add=", filter: {natural_frequency_rad_s: 1e5}"),
+     TASK_PATH + ["filter", "natural_frequency_rad_s"], None,
+     "kinematic_control.tasks[0].filter.natural_frequency_rad_s"),
+    (task(add=", filter: {natural_frequency_rad_s: 1, max_velocity: 0}"),
+     TASK_PATH + ["filter", "max_velocity"], None, "kinematic_control.tasks[0].filter.max_velocity"),
+    (task("setpoints: [{time_s: -1, value: [0]}]"), TASK_PATH + ["setpoints", 0, "time_s"],
+     "minimum", "kinematic_control.tasks[0].setpoints[0].time_s"),
+    (task("setpoints: [{time_s: 0, value: [0], t: 1}]"), TASK_PATH + ["setpoints", 0],
+     "additionalProperties", "kinematic_control.tasks[0].setpoints[0].t"),
+    (task("setpoints: [{value: [0]}]"), TASK_PATH + ["setpoints", 0], "required",
+     "kinematic_control.tasks[0].setpoints[0].time_s"),
+    # open_loop and its schedules.
+    ("open_loop: {thrust: []}\n", ["open_loop"], "additionalProperties", "open_loop.thrust"),
+    ("open_loop: {interpolation: cubic}\n", ["open_loop", "interpolation"], "enum",
+     "open_loop.interpolation"),
+    ("open_loop: {thrust_n: [{time_s: 0, value: [0, 0, 0, 0, 0, 0, 1e16]}]}\n",
+     ["open_loop", "thrust_n", 0, "value", 6], "maximum", "open_loop.thrust_n[0].value[6]"),
+    ("open_loop: {joint_torque_nm: [{value: [0, 0, 0, 0, 0, 0, 0, 0]}]}\n",
+     ["open_loop", "joint_torque_nm", 0], "required", "open_loop.joint_torque_nm[0].time_s"),
 ]
 
 
