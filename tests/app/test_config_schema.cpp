@@ -14,6 +14,7 @@
 #include "app/config_schema.hpp"
 #include "app/scenario_schema.hpp"
 #include "app/task_schema.hpp"
+#include "app/task_type_registry.hpp"
 #include "io/yaml_reader.hpp"
 #include "support/sim_support.hpp"
 
@@ -249,6 +250,53 @@ TEST(AppConfigSchema, TheLoaderReadsEveryKeyATaskItsFilterAndAKnotDeclare) {
   EXPECT_EQ(checked,
             static_cast<int>(app::taskSchema().keys().size() + app::filterSchema().keys().size() +
                              app::knotSchema().keys().size()));
+}
+
+/// Which type keys a task type takes follows from its registry entry's list of declared keys:
+/// a key it does not take is refused at the key, one it requires is missing at the task.
+TEST(AppConfigSchema, EachTaskTypeRefusesTheTypeKeysItDoesNotTakeAtTheKey) {
+  TempDir dir;
+  const std::vector<std::string>& type_keys = app::taskTypeKeys();
+  const std::vector<std::string> task_keys = app::taskSchema().keys();
+  const auto error = [&](const std::string& type, const std::string& extra) -> InputError {
+    const std::string text =
+        "robot: " + table1RobotPath() +
+        "\nduration_s: 2\ncontroller: {type: kinematic_only}\nkinematic_control: {tasks: "
+        "[{name: a, type: " +
+        type + ", gain: [1], priority: 1, setpoints: [{time_s: 0, value: [0]}]" + extra + "}]}\n";
+    try {
+      loadScenario(dir.write("s.yaml", text));
+    } catch (const InputError& e) {
+      return e;
+    }
+    return InputError("", "", 0, "(no error)");
+  };
+  int refused = 0, required = 0;
+  for (const app::TaskTypeEntry& entry : app::taskTypeRegistry().entries()) {
+    for (const std::string& k : entry.keys) {
+      EXPECT_NE(std::find(type_keys.begin(), type_keys.end(), k), type_keys.end())
+          << entry.name << " takes '" << k << "', which is not a declared type key";
+    }
+    for (const std::string& k : entry.required)
+      EXPECT_NE(std::find(entry.keys.begin(), entry.keys.end(), k), entry.keys.end()) << k;
+    for (const std::string& k : type_keys) {
+      EXPECT_NE(std::find(task_keys.begin(), task_keys.end(), k), task_keys.end()) << k;
+      if (std::find(entry.keys.begin(), entry.keys.end(), k) != entry.keys.end()) continue;
+      const InputError e = error(entry.name, ", " + k + ": 1");
+      EXPECT_EQ(e.keyPath(), "kinematic_control.tasks[0]." + k) << entry.name << ": " << e.what();
+      EXPECT_NE(e.message().find("task has"), std::string::npos) << e.what();
+      ++refused;
+    }
+    for (const std::string& k : entry.required) {
+      const InputError e = error(entry.name, "");
+      EXPECT_EQ(e.keyPath(), "kinematic_control.tasks[0]." + k) << entry.name << ": " << e.what();
+      EXPECT_NE(e.message().find("missing required key '" + k + "'"), std::string::npos)
+          << e.what();
+      ++required;
+    }
+  }
+  EXPECT_GT(refused, 10);
+  EXPECT_GE(required, 4);
 }
 
 TEST(AppConfigSchema, TheSchemaCommandKindsNameTheirSections) {
