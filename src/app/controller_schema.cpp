@@ -213,19 +213,22 @@ const SectionSchema<Scenario>& controllerSchema() {
 
 void readControllerSection(const YamlNode& node, const RobotModel& controller_model, Scenario& sc) {
   const ControllerDeclaration& c = controllerDeclaration();
-  node.checkKeys(c.schema.keys());
   const ReadContext context{&sc, &controller_model};
-  c.schema.readKey(node, "type", sc, context);
-  const ControllerEntry& entry = controllerRegistry().at(sc.controller_name);
-  sc.controller = entry.type;
-  for (const TypedKey& k : c.typed)
-    if (!k.takes(entry) && node.has(k.key)) node.required(k.key).fail(k.refused);
-  for (const TypedKey& k : c.typed)
-    if (k.needs(entry)) node.required(k.key);  // missing: an error at the section
-  if (entry.read) entry.read(node, controller_model, sc);
-  // The settings: every declared key with a reader (`type` once more; `library` and `gains`
-  // are structures the entry has read).
-  c.schema.read(node, sc, context);
+  // At the turn of `type` (the first key): the keys the type refuses or requires, then the
+  // entry's own read (its law, its gains); the settings after it by their declarations.
+  const io::LoaderSteps steps = {{"type", [&](const YamlNode& section) {
+                                    const ControllerEntry& entry =
+                                        controllerRegistry().at(sc.controller_name);
+                                    sc.controller = entry.type;
+                                    for (const TypedKey& k : c.typed)
+                                      if (!k.takes(entry) && section.has(k.key))
+                                        section.required(k.key).fail(k.refused);
+                                    for (const TypedKey& k : c.typed)
+                                      if (k.needs(entry))
+                                        section.required(k.key);  // at the section
+                                    if (entry.read) entry.read(section, controller_model, sc);
+                                  }}};
+  c.schema.read(node, sc, context, steps);
 }
 
 std::vector<SectionInfo> controllerSections() {

@@ -310,74 +310,86 @@ KinematicControlConfig readKinematicControl(const YamlNode& node, const RobotMod
   if (tasks.size() == 0) tasks.fail("expected at least one task");
   std::vector<std::string> names;
   std::vector<std::pair<int, int>> priorities;  // (priority, line) for the stacked check
-  const app::TaskSchema& schema = app::taskSchema();
   for (const YamlNode& t : tasks.elements()) {
-    t.checkKeys(schema.keys());
     app::TaskConfig task;
+    TaskSpec& spec = task.spec;
+    // The loader's steps fill in what the readers of the later keys consult (the type's
+    // component names, the task's dimension, the task as the task library checked it); read
+    // sees this context by reference.
     app::TaskReadContext context;
     context.model = &model;
     context.null_space = kc.srmtp.null_space;
     context.names = &names;
     context.priorities = &priorities;
-    schema.readKey(t, "name", task, context);
-    names.push_back(task.spec.name);
-    schema.readKey(t, "type", task, context);
-    const app::TaskTypeEntry& type = app::taskTypeRegistry().at(toString(task.spec.type));
-    context.component_names = type.component_names(model);
-    app::readTaskTypeKeys(type, t, task, context);
-    TaskSpec& spec = task.spec;
-    // A plug-in task names its own components.
-    std::vector<std::string> all_names = context.component_names;
-    if (spec.plugin)
-      for (int i = 0; i < spec.plugin->dimension(); ++i)
-        all_names.emplace_back(spec.plugin->componentName(i));
-    int m = static_cast<int>(spec.components.size());
-    if (m == 0) m = static_cast<int>(all_names.size());
-    const std::string count = taskCount(spec, all_names);
-    context.dimension = m;
-    context.count = count;
-    schema.readKey(t, "gain", task, context);
-    schema.readKey(t, "priority", task, context);
-    priorities.emplace_back(spec.priority, t.required("priority").line());
-    // The task library's remaining checks; the set-points below need the task's components.
+    const app::TaskTypeEntry* type = nullptr;
     std::optional<Task> checked;
-    try {
-      checked.emplace(model, spec);
-    } catch (const std::invalid_argument& e) {
-      t.fail(e.what());
-    }
-    context.task = &*checked;
-
     TaskSetpoints sp;
-    schema.readKey(t, "interpolation", task, context);
-    const YamlNode setpoints = t.required("setpoints");
-    const SetpointReader reader{*checked, count, initial_ws, initial.config};
-    std::vector<ScheduleKnot> knots =
-        app::readKnots(setpoints, [&](const YamlNode& value, const YamlNode& knot) {
-          std::optional<YAML::Node> written;
-          VecX v = reader.read(value, written);
-          if (written) {
-            YAML::Node knot_tree = knot.raw();  // shares the tree: the resolved scenario
-            knot_tree["value"] = *written;
-            resolved_from_initial = true;
-          }
-          return v;
-        });
-    if (knots.empty()) setpoints.fail("expected at least one set-point");
-    sp.setpoint = Schedule(std::move(knots), task.interpolation, m);
-    if (auto f = t.find("filter")) {
-      if (!(f->isScalar() && f->asString() == "none")) {
-        app::FilterConfig filter;
-        app::filterSchema().read(*f, filter, context);
-        for (size_t i = 0; i < static_cast<size_t>(m); ++i) {
-          ReferenceFilterComponent c;
-          c.natural_frequency_rad_s = filter.natural_frequency_rad_s[i];
-          c.damping = filter.damping[i];
-          c.max_velocity = filter.max_velocity[i];
-          sp.filter.push_back(c);
-        }
-      }
-    }
+    const io::LoaderSteps steps = {
+        {"name", [&](const YamlNode&) { names.push_back(spec.name); }},
+        {"type",
+         [&](const YamlNode& task_node) {
+           type = &app::taskTypeRegistry().at(toString(spec.type));
+           context.component_names = type->component_names(model);
+           app::checkTaskTypeKeys(*type, task_node);
+         }},
+        // After the type's keys: its own read, then the components the gains count.
+        {app::taskTypeKeys().back(),
+         [&](const YamlNode& task_node) {
+           if (type->read) type->read(task_node, model, spec);
+           // A plug-in task names its own components.
+           std::vector<std::string> all_names = context.component_names;
+           if (spec.plugin)
+             for (int i = 0; i < spec.plugin->dimension(); ++i)
+               all_names.emplace_back(spec.plugin->componentName(i));
+           context.dimension = spec.components.empty() ? static_cast<int>(all_names.size())
+                                                       : static_cast<int>(spec.components.size());
+           context.count = taskCount(spec, all_names);
+         }},
+        // The task library's remaining checks; the set-points and filter need its components.
+        {"priority",
+         [&](const YamlNode& task_node) {
+           priorities.emplace_back(spec.priority, task_node.required("priority").line());
+           try {
+             checked.emplace(model, spec);
+           } catch (const std::invalid_argument& e) {
+             task_node.fail(e.what());
+           }
+           context.task = &*checked;
+         }},
+        {"setpoints",
+         [&](const YamlNode& task_node) {
+           const YamlNode setpoints = task_node.required("setpoints");
+           const SetpointReader reader{*checked, context.count, initial_ws, initial.config};
+           std::vector<ScheduleKnot> knots =
+               app::readKnots(setpoints, [&](const YamlNode& value, const YamlNode& knot) {
+                 std::optional<YAML::Node> written;
+                 VecX v = reader.read(value, written);
+                 if (written) {
+                   YAML::Node knot_tree = knot.raw();  // shares the tree: the resolved scenario
+                   knot_tree["value"] = *written;
+                   resolved_from_initial = true;
+                 }
+                 return v;
+               });
+           if (knots.empty()) setpoints.fail("expected at least one set-point");
+           sp.setpoint = Schedule(std::move(knots), task.interpolation, context.dimension);
+         }},
+        {"filter",
+         [&](const YamlNode& task_node) {
+           const std::optional<YamlNode> f = task_node.find("filter");
+           if (!f || (f->isScalar() && f->asString() == "none")) return;
+           app::FilterConfig filter;
+           app::filterSchema().read(*f, filter, context);
+           for (size_t i = 0; i < static_cast<size_t>(context.dimension); ++i) {
+             ReferenceFilterComponent c;
+             c.natural_frequency_rad_s = filter.natural_frequency_rad_s[i];
+             c.damping = filter.damping[i];
+             c.max_velocity = filter.max_velocity[i];
+             sp.filter.push_back(c);
+           }
+         }},
+    };
+    app::taskSchema().read(t, task, context, steps);
     kc.tasks.push_back(std::move(spec));
     kc.setpoints.push_back(std::move(sp));
   }

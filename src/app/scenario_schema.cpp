@@ -29,17 +29,6 @@ Json pathOr(Json section) {
   return Json::object().set("anyOf", std::move(options));
 }
 
-/// An object with exactly these keys, each of any value unless given in `known`.
-Json keysOnly(const std::vector<std::string>& keys,
-              const std::vector<std::pair<std::string, Json>>& known = {}) {
-  Json properties = Json::object();
-  for (const std::string& k : keys)
-    properties.set(k, Json::object());
-  for (const auto& [k, v] : known)
-    properties.set(k, v);
-  return object().set("properties", std::move(properties)).set("additionalProperties", false);
-}
-
 /// The message of a rate whose sample count is limited: a sampled controller's or the output's.
 double readControlRate(const YamlNode& node, const ControlTimingConfig& c,
                        const ReadContext& context) {

@@ -273,7 +273,8 @@ TaskSchema makeTask() {
               "raw set-points σ_d(t), metres and radians, inertial frame (knots as in "
               "[`open_loop`](#open_loop); each value as under [Set-points](#set-points)); every "
               "`time_s` is an event")
-      .required();
+      .required()
+      .readAfter({"interpolation"});  // the schedule is built with its interpolation
   s.choice<Interpolation>("interpolation", at(&C::interpolation),
                           {{"step", Interpolation::kStep}, {"linear", Interpolation::kLinear}},
                           "of the set-point schedule");

@@ -168,18 +168,13 @@ const std::vector<std::string>& taskTypeKeys() {
   return keys;
 }
 
-void readTaskTypeKeys(const TaskTypeEntry& entry, const io::YamlNode& task, TaskConfig& out,
-                      const TaskReadContext& context) {
+void checkTaskTypeKeys(const TaskTypeEntry& entry, const io::YamlNode& task) {
   for (const std::string& k : taskTypeKeys())
     if (!takes(entry, k))
       if (auto v = task.find(k)) v->fail(refusal(entry, k));
-  for (const std::string& k : taskTypeKeys()) {
-    if (!takes(entry, k)) continue;
+  for (const std::string& k : taskTypeKeys())
     if (std::find(entry.required.begin(), entry.required.end(), k) != entry.required.end())
       task.required(k);  // a missing one is reported at the task
-    taskSchema().readKey(task, k, out, context);
-  }
-  if (entry.read) entry.read(task, *context.model, out.spec);
 }
 
 }  // namespace aiauv::app

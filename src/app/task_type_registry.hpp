@@ -40,10 +40,9 @@ void declareTaskTypeKeys(TaskSchema& schema);
 /// The keys declareTaskTypeKeys declares, in their order.
 const std::vector<std::string>& taskTypeKeys();
 
-/// Reads the type keys of one task of type `entry`: a declared type key the type does not take
-/// is an error at that key, one it requires and that is missing an error at the task; then the
-/// ones it takes, in their declared order, and the entry's own read.
-void readTaskTypeKeys(const TaskTypeEntry& entry, const io::YamlNode& task, TaskConfig& out,
-                      const TaskReadContext& context);
+/// The type keys of one task of type `entry`, before the schema reads them: a declared type key
+/// the type does not take is an error at that key, one it requires and that is missing an error
+/// at the task. The loader then runs the entry's own `read` after the last of taskTypeKeys().
+void checkTaskTypeKeys(const TaskTypeEntry& entry, const io::YamlNode& task);
 
 }  // namespace aiauv::app
