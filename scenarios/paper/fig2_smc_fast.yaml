@@ -13,5 +13,6 @@ robot: robots/eelume_table1.yaml
 controller: controllers/smc.yaml
 kinematic_control: tasks/paper_three_tasks.yaml
 duration_s: 160
-integrator: {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+# Stalled once 1000 steps average under 0.1 ms (docs/paper-reproduction.md, "Fast variants").
+integrator: {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8, min_mean_step_s: 1.0e-4}
 output: {path: results/paper/fig2_smc_fast.h5, rate_hz: 20}

@@ -17,5 +17,6 @@ kinematic_control: tasks/paper_three_tasks.yaml
 # its own (Table 1) kinematics, so it sees the centre link at x = 1.41 m (really 1.13 m on the
 # shorter Table 3 robot) and the recorded /tasks/* values are the controller's.
 duration_s: 160
-integrator: {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+# Stalled once 1000 steps average under 0.1 ms (docs/paper-reproduction.md, "Fast variants").
+integrator: {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8, min_mean_step_s: 1.0e-4}
 output: {path: results/paper/fig7_smc_table3_fast.h5, rate_hz: 20}

@@ -18,5 +18,6 @@ robot: {file: robots/eelume_table1.yaml, name: eelume_table1_cb6cm, restoring: {
 controller: controllers/pid.yaml
 kinematic_control: tasks/paper_three_tasks.yaml
 duration_s: 160
-integrator: {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+# Stalled once 1000 steps average under 0.1 ms (docs/paper-reproduction.md, "Fast variants").
+integrator: {method: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8, min_mean_step_s: 1.0e-4}
 output: {path: results/paper_restoring/fig4_pid_fast.h5, rate_hz: 20}

@@ -20,5 +20,6 @@ duration_s: 160
 # rtol 1e-7 / atol 1e-9 here, not the set's 1e-6 / 1e-8: at 1e-6 the roll transient after the
 # 110 s step (the allocation cannot produce the roll moment) departs from the RK4 1e-4 reference
 # by 1.3e-3 rad at 120.6 s; at 1e-7 by 2.3e-4 (docs/paper-reproduction.md, Fast variants).
-integrator: {method: cvode_bdf, rtol: 1.0e-7, atol: 1.0e-9}
+# Stalled once 1000 steps average under 0.1 ms (docs/paper-reproduction.md, "Fast variants").
+integrator: {method: cvode_bdf, rtol: 1.0e-7, atol: 1.0e-9, min_mean_step_s: 1.0e-4}
 output: {path: results/paper_restoring/fig5_fl_alloc_fast.h5, rate_hz: 20}
