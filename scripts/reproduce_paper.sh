@@ -168,15 +168,15 @@ export AIAUV_STUDY_REPLAYS=$replays
 # paper_claims.py reads the runs with the package aiauv of the simulator's build tree
 # (scripts/find_aiauv.py).
 export AIAUV_SIM=$bin
-# Longest first, so that no long run starts last: the fixed-step RK4 runs (the GSTA's in the
-# fast set) before the CVODE ones, of both sets in one pool; the summaries keep the
-# alphabetical order.
+# Longest first, so that no long run starts last: the fixed-step runs (RK4; the GSTA's
+# sliding_mode in the fast set, 0.5 s each) before the CVODE ones (0.25-0.7 s), of both sets in
+# one pool; the summaries keep the alphabetical order.
 order=()
-for pass in rk4 other; do
+for pass in fixed other; do
   for ((k = 0; k < ${#pairs[@]}; k += 2)); do
     i=${pairs[k]} f=${pairs[k + 1]}
-    if grep -q 'method: *rk4' "$f"; then is_rk4=1; else is_rk4=0; fi
-    if { [ $pass = rk4 ] && [ $is_rk4 = 1 ]; } || { [ $pass = other ] && [ $is_rk4 = 0 ]; }; then
+    if grep -Eq 'method: *(rk4|sliding_mode)' "$f"; then is_fixed=1; else is_fixed=0; fi
+    if { [ $pass = fixed ] && [ $is_fixed = 1 ]; } || { [ $pass = other ] && [ $is_fixed = 0 ]; }; then
       order+=("$f" "${dirs[$i]}" "${sets[$i]}")
     fi
   done
