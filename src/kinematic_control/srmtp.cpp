@@ -53,18 +53,45 @@ MatX dampedPseudoInverse(const MatX& J, double lambda_max, double threshold, dou
   if (damping_squared) *damping_squared = lambda2;
   const MatX A = JJt + lambda2 * MatX::Identity(J.rows(), J.rows());
   // A is symmetric positive definite unless J loses rank with no damping configured; the
-  // complete orthogonal decomposition then still gives the minimum-norm solution.
+  // complete orthogonal decomposition then still gives the minimum-norm solution. Undamped, A
+  // is inverted by LDL^T too while its condition number stays below 1e6 (the COD would invert
+  // every eigenvalue above its 1e-12 threshold alike, at several times the cost).
+  const bool conditioned = s_min * s_min >= 1e-6 * eig.eigenvalues().maxCoeff();
   Eigen::LDLT<MatX> ldlt(A);
-  if (ldlt.info() == Eigen::Success && lambda2 > 0.0)
+  if (ldlt.info() == Eigen::Success && (lambda2 > 0.0 || conditioned))
     return J.transpose() * ldlt.solve(MatX::Identity(J.rows(), J.rows()));
   Eigen::CompleteOrthogonalDecomposition<MatX> cod(A);
   cod.setThreshold(1e-12);
   return J.transpose() * cod.pseudoInverse();
 }
 
+double smallestSingularValue(const MatX& J) {
+  if (J.size() == 0) return 0.0;
+  // From the eigenvalues of the smaller Gram, a fraction of the SVD's cost, while
+  // sigma_min >= 1e-3 sigma_max: its rounding, eps sigma_max^2 / sigma_min, then stays below
+  // 1e-10 sigma_min. Closer to rank loss the SVD.
+  const MatX G = J.rows() <= J.cols() ? MatX(J * J.transpose()) : MatX(J.transpose() * J);
+  Eigen::SelfAdjointEigenSolver<MatX> eig(G, Eigen::EigenvaluesOnly);
+  const double g_min = eig.eigenvalues().minCoeff(), g_max = eig.eigenvalues().maxCoeff();
+  if (g_max > 0.0 && g_min >= 1e-6 * g_max) return std::sqrt(g_min);
+  Eigen::JacobiSVD<MatX> svd(J);
+  return svd.singularValues().minCoeff();
+}
+
 MatX nullSpaceProjector(const MatX& J, int n, double rel_tol) {
   MatX N = MatX::Identity(n, n);
   if (J.rows() == 0) return N;
+  if (J.rows() < n && rel_tol < 0.1) {
+    // Full row rank with sigma_min >= 0.1 sigma_max (far above rel_tol): I - J^T (J J^T)^-1 J,
+    // the same projector to a few eps at a fraction of the SVD's cost.
+    const MatX G = J * J.transpose();
+    Eigen::SelfAdjointEigenSolver<MatX> eig(G, Eigen::EigenvaluesOnly);
+    if (eig.eigenvalues().minCoeff() >= 1e-2 * eig.eigenvalues().maxCoeff() &&
+        eig.eigenvalues().maxCoeff() > 0.0) {
+      N.noalias() -= J.transpose() * G.llt().solve(J);
+      return N;
+    }
+  }
   Eigen::JacobiSVD<MatX> svd(J, Eigen::ComputeFullV);
   const auto& s = svd.singularValues();
   if (s.size() == 0 || s[0] <= 0.0) return N;
@@ -812,12 +839,11 @@ void Srmtp::computeExplicit(const SrmtpWorkspace& work, VecX* zeta_r,
   }
   if (zeta_r) toModelCoordinates(work, zeta_c, *zeta_r);
 
-  Eigen::JacobiSVD<MatX> svd(stacked);
-  diagnostics.stacked_sigma_min =
-      svd.singularValues().size() ? svd.singularValues().minCoeff() : 0.0;
+  diagnostics.stacked_sigma_min = smallestSingularValue(stacked);
   // P of eq. (16) from its definition J zeta_r = P sigma_tilde (feed-forward aside): block
   // (i, j) = J_i N_j J_j^+ Lambda_j with N_j the projector applied to task j. Blocks of a
   // lower-priority j in a higher row i vanish (J_i N_j = 0), which gives eq. 16's triangle.
+  // The column N_j J_j^+ Lambda_j is formed once per task j, not once per block.
   std::vector<int> offset(tasks_.size());
   int m = 0;
   for (int i = 0; i < numTasks(); ++i) {
@@ -825,10 +851,14 @@ void Srmtp::computeExplicit(const SrmtpWorkspace& work, VecX* zeta_r,
     m += tasks_[i].dimension();
   }
   MatX P(m, m);
-  for (int i = 0; i < numTasks(); ++i)
-    for (int j = 0; j < numTasks(); ++j)
-      P.block(offset[i], offset[j], tasks_[i].dimension(), tasks_[j].dimension()) =
-          work.J_[i] * projector_of_level[level_[j]] * pinv[j] * tasks_[j].spec().gain.asDiagonal();
+  MatX column;
+  for (int j = 0; j < numTasks(); ++j) {
+    column.noalias() = projector_of_level[level_[j]] * pinv[j];
+    column *= tasks_[j].spec().gain.asDiagonal();
+    for (int i = 0; i < numTasks(); ++i)
+      P.block(offset[i], offset[j], tasks_[i].dimension(), tasks_[j].dimension()).noalias() =
+          work.J_[i] * column;
+  }
   const MatX S = 0.5 * (P + P.transpose());
   Eigen::SelfAdjointEigenSolver<MatX> eig(S, Eigen::EigenvaluesOnly);
   diagnostics.p_min_eigenvalue = eig.eigenvalues().minCoeff();

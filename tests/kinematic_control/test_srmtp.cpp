@@ -589,6 +589,42 @@ TEST(SrmtpDampedInverse, UndampedIsTheMinimumNormInverse) {
   EXPECT_MATRIX_NEAR(MatX(J * Jp * J), J, 1e-9);
 }
 
+// Undamped and well conditioned: J^T (J J^T)^-1, the same inverse as the complete orthogonal
+// decomposition's to rounding.
+TEST(SrmtpDampedInverse, UndampedWellConditionedIsTheRightInverse) {
+  std::mt19937 rng(4711u);
+  const MatX J = randomVector(rng, 6 * 14, 1.0).reshaped(6, 14);
+  double s_min = -1.0, damping = -1.0;
+  const MatX Jp = dampedPseudoInverse(J, 0.0, 0.05, &s_min, &damping);
+  EXPECT_EQ(damping, 0.0);
+  EXPECT_MATRIX_NEAR(MatX(J * Jp), MatX::Identity(6, 6), 1e-13);
+  EXPECT_MATRIX_NEAR(Jp, MatX(J.completeOrthogonalDecomposition().pseudoInverse()), 1e-13);
+}
+
+// sigma_min from the Gram's eigenvalues agrees with the SVD's, wide or tall; near rank loss,
+// where the Gram would give ~sqrt(eps) sigma_max, it is the SVD's.
+TEST(SrmtpSmallestSingularValue, AgreesWithTheSvdAlsoNearRankLoss) {
+  std::mt19937 rng(2718u);
+  auto svdMin = [](const MatX& J) {
+    return Eigen::JacobiSVD<MatX>(J).singularValues().minCoeff();
+  };
+  for (int trial = 0; trial < 5; ++trial) {
+    const MatX wide = randomVector(rng, 10 * 14, 1.0).reshaped(10, 14);
+    EXPECT_NEAR(smallestSingularValue(wide), svdMin(wide), 1e-13);
+    const MatX tall = wide.transpose();
+    EXPECT_NEAR(smallestSingularValue(tall), svdMin(tall), 1e-13);
+    Eigen::JacobiSVD<MatX> svd(wide, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    for (double ratio : {2e-3, 1e-5, 1e-12, 0.0}) {
+      VecX s = svd.singularValues();
+      s[9] = ratio * s[0];
+      const MatX J = svd.matrixU() * s.asDiagonal() * svd.matrixV().transpose();
+      EXPECT_NEAR(smallestSingularValue(J), s[9], 1e-12 * s[0]) << "ratio " << ratio;
+    }
+  }
+  EXPECT_EQ(smallestSingularValue(MatX(0, 14)), 0.0);
+  EXPECT_EQ(smallestSingularValue(MatX::Zero(3, 14)), 0.0);
+}
+
 void expectExactProjector(const MatX& J, const MatX& N, int rank) {
   const int n = static_cast<int>(N.rows());
   EXPECT_MATRIX_NEAR(MatX(N * N), N, 1e-12);

@@ -195,7 +195,11 @@ class Srmtp {
 /// sigma_min(J) through *sigma_min and lambda^2 through *damping_squared (either may be null).
 MatX dampedPseudoInverse(const MatX& J, double lambda_max, double threshold, double* sigma_min,
                          double* damping_squared);
-/// I - J^+ J with an undamped pseudo-inverse, singular values below rel_tol * sigma_max dropped.
+/// sigma_min(J), the smallest of its min(rows, cols) singular values (0 for an empty J): from
+/// the eigenvalues of the smaller Gram while sigma_min >= 1e-3 sigma_max, else by an SVD.
+double smallestSingularValue(const MatX& J);
+/// I - J^+ J with an undamped pseudo-inverse, singular values below rel_tol * sigma_max dropped
+/// (by an SVD; by J^T (J J^T)^-1 J where J has full row rank and sigma_min >= 0.1 sigma_max).
 MatX nullSpaceProjector(const MatX& J, int n, double rel_tol);
 
 }  // namespace aiauv
