@@ -39,6 +39,7 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
              sunnonlinsolfixedpoint)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(ZLIB REQUIRED)  # the recorder deflates its chunks itself (src/io/hdf5_writer.cpp)
 
 if(AIAUV_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -143,7 +144,7 @@ aiauv_add_module(control DEPENDS kinematic_control actuation)
 aiauv_add_module(sim DEPENDS kinematic_control actuation system
                  PRIVATE_LIBS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
                               SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
-aiauv_add_module(io DEPENDS system PRIVATE_LIBS yaml-cpp HDF5::HDF5)
+aiauv_add_module(io DEPENDS system PRIVATE_LIBS yaml-cpp HDF5::HDF5 ZLIB::ZLIB)
 aiauv_add_module(analysis DEPENDS io PRIVATE_LIBS yaml-cpp)
 # Replays of run files (`aiauv-sim view`, docs/replay.md). The HTML page embeds three.js, read
 # at build time from Debian's libjs-three (scripts/setup.sh installs it); without it the module

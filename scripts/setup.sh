@@ -11,7 +11,7 @@ set -euo pipefail
 # and slurmd (the packages' system services are not used).
 packages=(
   g++ make cmake git pkg-config ca-certificates
-  libeigen3-dev libsundials-dev libyaml-cpp-dev libhdf5-dev libcli11-dev
+  libeigen3-dev libsundials-dev libyaml-cpp-dev libhdf5-dev zlib1g-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-h5py python3-numpy python3-matplotlib python3-yaml python3-jsonschema
   python3-dev pybind11-dev python3-pytest

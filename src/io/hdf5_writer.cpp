@@ -1,7 +1,10 @@
 #include "aiauv/io/hdf5_writer.hpp"
 
 #include <hdf5.h>
+#include <zlib.h>
 
+#include <cstdint>
+#include <memory>
 #include <numeric>
 
 #include "aiauv/system/output_layout.hpp"
@@ -27,6 +30,60 @@ struct Series {
                                // thrusters still records an N x 0 /actuators/thrust)
 };
 
+/// The dataset's filter pipeline (shuffle, then deflate) applied here, so that each chunk goes
+/// to the file by H5Dwrite_chunk: the same zlib stream format that HDF5's deflate filter
+/// writes and every reader inflates, from one z_stream reset per chunk instead of one set up
+/// and torn down per chunk, with zlib's largest hash (memLevel 9: fewer collisions, faster at
+/// level 1 than the default 8; docs/output.md, "Storage and reproducibility").
+class ChunkEncoder {
+ public:
+  explicit ChunkEncoder(int level) {
+    if (deflateInit2(&stream_, level, Z_DEFLATED, 15, 9, Z_DEFAULT_STRATEGY) != Z_OK)
+      throw Hdf5Error("HDF5: cannot set up deflate (zlib)");
+  }
+  ~ChunkEncoder() { deflateEnd(&stream_); }
+  ChunkEncoder(const ChunkEncoder&) = delete;
+  ChunkEncoder& operator=(const ChunkEncoder&) = delete;
+
+  /// Shuffles and deflates `count` doubles; returns the filter mask of H5Dwrite_chunk (bit 1:
+  /// deflate skipped, as HDF5 skips its optional filter when the output would not be smaller)
+  /// and the chunk's bytes in data()/size().
+  std::uint32_t encode(const double* values, std::size_t count) {
+    const std::size_t bytes = count * sizeof(double);
+    shuffled_.resize(bytes);
+    const auto* in = reinterpret_cast<const unsigned char*>(values);
+    for (std::size_t b = 0; b < sizeof(double); ++b) {
+      unsigned char* plane = shuffled_.data() + b * count;
+      for (std::size_t e = 0; e < count; ++e)
+        plane[e] = in[e * sizeof(double) + b];
+    }
+    deflated_.resize(bytes);
+    if (deflateReset(&stream_) != Z_OK) throw Hdf5Error("HDF5: cannot reset deflate (zlib)");
+    stream_.next_in = shuffled_.data();
+    stream_.avail_in = static_cast<uInt>(bytes);
+    stream_.next_out = deflated_.data();
+    stream_.avail_out = static_cast<uInt>(bytes);
+    const int status = deflate(&stream_, Z_FINISH);
+    if (status == Z_STREAM_END) {
+      size_ = bytes - stream_.avail_out;
+      data_ = deflated_.data();
+      return 0u;
+    }
+    if (status != Z_OK && status != Z_BUF_ERROR) throw Hdf5Error("HDF5: deflate (zlib) failed");
+    size_ = bytes;  // no smaller: stored shuffled only
+    data_ = shuffled_.data();
+    return 1u << 1;
+  }
+  const unsigned char* data() const { return data_; }
+  std::size_t size() const { return size_; }
+
+ private:
+  z_stream stream_{};
+  std::vector<unsigned char> shuffled_, deflated_;
+  const unsigned char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
 }  // namespace
 
 struct Hdf5Writer::Impl {
@@ -35,6 +92,7 @@ struct Hdf5Writer::Impl {
   int chunk_samples = 512;
   int deflate_level = 4;
   std::vector<Series> series;
+  std::unique_ptr<ChunkEncoder> encoder;
 
   Handle linkCreationPlist() const {
     Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "create a property list");
@@ -71,20 +129,18 @@ struct Hdf5Writer::Impl {
     std::vector<hsize_t> extent{static_cast<hsize_t>(s.written) + rows};
     extent.insert(extent.end(), s.sample_dims.begin(), s.sample_dims.end());
     check(H5Dset_extent(s.dataset.get(), extent.data()), "extend " + s.path);
-    // The file space must be fetched again after every extent change.
-    Handle fspace(H5Dget_space(s.dataset.get()), H5Sclose, "get space of " + s.path);
-    std::vector<hsize_t> start(extent.size(), 0), count = extent;
-    start[0] = static_cast<hsize_t>(s.written);
-    count[0] = rows;
-    check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
-                              nullptr),
-          "select in " + s.path);
-    Handle mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose,
-                  "create memory space");
-    if (s.sample_size > 0)
-      check(H5Dwrite(s.dataset.get(), H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT,
-                     s.buffer.data()),
+    if (s.sample_size > 0) {
+      // Every chunk starts at a chunk boundary (s.written) and is written whole through the
+      // encoder, the last one padded with zeros beyond the extent, which readers never see.
+      std::vector<hsize_t> offset(extent.size(), 0);
+      offset[0] = static_cast<hsize_t>(s.written);
+      s.buffer.resize(s.sample_size * static_cast<hsize_t>(chunk_samples), 0.0);
+      if (!encoder) encoder = std::make_unique<ChunkEncoder>(deflate_level);
+      const std::uint32_t mask = encoder->encode(s.buffer.data(), s.buffer.size());
+      check(H5Dwrite_chunk(s.dataset.get(), H5P_DEFAULT, mask, offset.data(), encoder->size(),
+                           encoder->data()),
             "write " + s.path);
+    }
     s.written += static_cast<std::int64_t>(rows);
     s.buffered = 0;
     s.buffer.clear();

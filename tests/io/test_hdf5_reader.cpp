@@ -1,13 +1,17 @@
 // Hdf5Reader on files written by Hdf5Writer: structure, shapes, numeric and string datasets,
 // attributes of every type, and errors for everything that is not there or not readable.
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include "aiauv/io/hdf5_reader.hpp"
 #include "aiauv/io/hdf5_writer.hpp"
@@ -132,6 +136,65 @@ TEST(SimHdf5Writer, ZeroWidthSeriesCountsItsSamples) {
   EXPECT_EQ(r.shape("/none"), (Shape{10, 0}));
   EXPECT_EQ(r.readDoubles("/none").size(), 0);
   EXPECT_EQ(r.shape("/time"), (Shape{10}));
+}
+
+// The writer shuffles and deflates each chunk itself (H5Dwrite_chunk): the datasets declare
+// HDF5's shuffle and deflate filters, and HDF5's own pipeline reads them back bit for bit at
+// every level, smooth data (deflated) and random bytes (deflate skipped, stored shuffled) alike,
+// whole chunks and the padded last one.
+TEST(SimHdf5Writer, ChunksAreShuffledAndDeflatedAsHdf5ReadsThem) {
+  TempDir dir;
+  std::mt19937_64 rng(17u);
+  std::vector<double> smooth, noise;
+  for (int k = 0; k < 11 * 3; ++k) {
+    smooth.push_back(0.25 * (k % 7));  // short mantissas: zero low bytes, deflated
+    const std::uint64_t bits = rng();
+    double d;
+    std::memcpy(&d, &bits, sizeof d);
+    noise.push_back(std::isfinite(d) ? d : 1.0);
+  }
+  for (int level : {0, 1, 9}) {
+    const std::string path = dir.file("filters" + std::to_string(level) + ".h5");
+    {
+      Hdf5Writer w(path, 4, level);
+      const int a = w.addSeries("/smooth", {3}, "", "");
+      const int b = w.addSeries("/noise", {3}, "", "");
+      for (int k = 0; k < 11; ++k) {  // two whole chunks and a last one of 3 samples
+        w.append(a, &smooth[3 * k]);
+        w.append(b, &noise[3 * k]);
+      }
+      w.close();
+    }
+    const Hdf5Reader r(path);
+    EXPECT_EQ(r.readDoubles("/smooth").data, smooth) << "level " << level;
+    EXPECT_EQ(r.readDoubles("/noise").data, noise) << "level " << level;
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    const hid_t ds = H5Dopen2(file, "/smooth", H5P_DEFAULT);
+    const hid_t dcpl = H5Dget_create_plist(ds);
+    ASSERT_EQ(H5Pget_nfilters(dcpl), 2);
+    unsigned flags = 0, cd[1] = {0};
+    size_t n_cd = 1;
+    EXPECT_EQ(H5Pget_filter2(dcpl, 0, &flags, &n_cd, cd, 0, nullptr, nullptr), H5Z_FILTER_SHUFFLE);
+    n_cd = 1;
+    EXPECT_EQ(H5Pget_filter2(dcpl, 1, &flags, &n_cd, cd, 0, nullptr, nullptr), H5Z_FILTER_DEFLATE);
+    EXPECT_EQ(cd[0], static_cast<unsigned>(level));
+    // A chunk read raw is a zlib stream where deflate paid off (level > 0, smooth data).
+    if (level > 0) {
+      std::uint32_t mask = 99;
+      hsize_t storage = 0;
+      const hsize_t offset[2] = {0, 0};
+      ASSERT_GE(H5Dget_chunk_storage_size(ds, offset, &storage), 0);
+      std::vector<unsigned char> raw(storage);
+      ASSERT_GE(H5Dread_chunk(ds, H5P_DEFAULT, offset, &mask, raw.data()), 0);
+      EXPECT_EQ(mask, 0u);
+      EXPECT_LT(storage, 4u * 3u * sizeof(double));
+      EXPECT_EQ(raw[0], 0x78);  // zlib's header: deflate, 32 kB window
+    }
+    H5Pclose(dcpl);
+    H5Dclose(ds);
+    H5Fclose(file);
+  }
 }
 
 TEST_F(SimHdf5Reader, StringDatasets) {
