@@ -13,7 +13,9 @@ the verdict on each of the paper's eight claims of Section 5 with the criterion 
 (claims() below), then one markdown table per claim. For several folders it prints one table of
 the eight claims with a column per folder (verdict and key numbers; plain text for a terminal,
 or markdown with --markdown; --table asks for it also for one folder):
-scripts/reproduce_paper.sh prints the nominal and the restoring set this way. A claim whose runs
+scripts/reproduce_paper.sh prints the nominal and the restoring set this way, with --reports,
+which also writes each folder's one-folder output into FOLDER/claims.md from the same reading
+of the runs. A claim whose runs
 are not in a folder is "not judged". Reads the runs with the package aiauv (docs/python.md:
 aiauv.read_run, and aiauv.summary for every number `aiauv-sim summary` defines: the final
 centre position error, the peak thrust, the required thrust, the peak joint torque, the
@@ -31,6 +33,7 @@ Windows (set-point schedule of configs/tasks/paper_three_tasks.yaml): the centre
 10 s, turns (pitch, yaw) at 60 s, the ends turn at 110 s, the run ends at 160 s.
 """
 import argparse
+import contextlib
 import math
 import os
 import sys
@@ -310,6 +313,9 @@ def parse_args(argv):
                         help="the side-by-side table as markdown instead of plain text")
     parser.add_argument("--check", action="store_true",
                         help="exit 1 unless every claim holds in every folder")
+    parser.add_argument("--reports", action="store_true",
+                        help="with the side-by-side table, also write each folder's one-folder "
+                             "output into FOLDER/claims.md (the runs are read once)")
     args = parser.parse_args(argv)
     if args.label is not None and len(args.label) != len(args.folders):
         parser.error(f"--label given {len(args.label)} times for {len(args.folders)} folders "
@@ -346,14 +352,25 @@ def main(argv=None):
             return 2
         loaded.append(runs)
     labels = args.label or list(args.folders)
-    if len(loaded) > 1 or args.table:
+    if len(loaded) > 1 or args.table or args.reports:
         columns = [claims(runs) for runs in loaded]
+        if args.reports:
+            for folder, runs, verdicts in zip(args.folders, loaded, columns):
+                with open(os.path.join(folder, "claims.md"), "w", encoding="utf-8") as out:
+                    with contextlib.redirect_stdout(out):
+                        print_report(runs, verdicts)
         print(side_by_side(columns, labels, args.markdown))
         if not args.check:
             return 0
         return max(check_status(col, lab) for col, lab in zip(columns, labels))
     runs = loaded[0]
     verdicts = claims(runs)
+    print_report(runs, verdicts)
+    return check_status(verdicts, labels[0]) if args.check else 0
+
+
+def print_report(runs, verdicts):
+    """The one-folder output: the claims, then the per-run tables."""
     print("### The paper's claims\n")
     print("| claim | criterion | reproduced? | numbers |")
     print("|---|---|---|---|")
@@ -438,7 +455,6 @@ def main(argv=None):
         sp = f.dataset("task_setpoint", "centre_pose").data[-1]
         print(f"| {n} | {fmt(p[0], 4)}, {fmt(p[1], 4)}, {fmt(p[2], 4)} "
               f"| {fmt(float(np.linalg.norm(p[:3] - sp[:3])))} |")
-    return check_status(verdicts, labels[0]) if args.check else 0
 
 
 if __name__ == "__main__":

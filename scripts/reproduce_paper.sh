@@ -225,7 +225,8 @@ if [ $plots = 1 ] && [ ${#all_files[@]} -gt 0 ]; then
   fi
 fi
 
-# Per set: the summary table and the full claims report (in the background, in parallel).
+# Per set the summary table (in the background, in parallel); the claims table of every set and
+# each set's full claims report (claims.md) from one reading of the runs.
 judged=()   # the folders with runs, for the claims table
 labels=()
 pids=()
@@ -236,21 +237,20 @@ for i in "${!sets[@]}"; do
   "$bin" summary "${files[@]}" --csv "$d/summary.csv" > "$d/summary.md" 2> "$d/logs/summary.err" &
   pids+=($!)
   if [ $have_claims = 1 ]; then
-    "$python" scripts/paper_claims.py "$d" > "$d/claims.md" 2> "$d/logs/claims.err" &
-    pids+=($!)
     judged+=("$d")
     labels+=(--label "$(label_of "${sets[$i]}")")
   fi
 done
 claims_table=""
 if [ ${#judged[@]} -gt 0 ]; then
-  claims_table=$("$python" scripts/paper_claims.py --table "${judged[@]}" "${labels[@]}") || status=1
+  claims_table=$("$python" scripts/paper_claims.py --table --reports "${judged[@]}" "${labels[@]}") \
+    || status=1
 elif [ ${#all_files[@]} -gt 0 ]; then
   echo "  claims skipped: $python lacks numpy, or no package aiauv next to $bin (bash scripts/setup.sh installs them; docs/python.md)" >&2
 fi
 for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 for d in "${dirs[@]}"; do
-  for what in summary claims; do
+  for what in summary; do
     if [ -s "$d/logs/$what.err" ]; then sed 's/^/  /' "$d/logs/$what.err" >&2; fi
   done
 done

@@ -53,6 +53,12 @@ for n in 2 5 8; do
   grep -q "^paper_claims.py: .*: claim $n no: " "$work/nominal.err" || fail "nominal set: claim $n not named: $(cat "$work/nominal.err")"
 done
 
+# The main job's claims.md per set (written by --reports from its one reading of both sets) is
+# the one-folder output.
+"$python" "$claims" "$restoring" > "$work/restoring_alone.md" || fail "restoring set alone"
+cmp -s "$restoring/claims.md" "$work/restoring_alone.md" || fail "restoring/claims.md is not the one-folder output"
+cmp -s "$nominal/claims.md" "$work/nominal.md" || fail "paper/claims.md is not the one-folder output"
+
 # Both folders at once: --check fails while one of them fails.
 rc=0
 "$python" "$claims" "$nominal" "$restoring" --check > /dev/null 2>&1 || rc=$?
