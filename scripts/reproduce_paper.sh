@@ -168,15 +168,15 @@ export AIAUV_STUDY_REPLAYS=$replays
 # paper_claims.py reads the runs with the package aiauv of the simulator's build tree
 # (scripts/find_aiauv.py).
 export AIAUV_SIM=$bin
-# Longest first, so that no long run starts last: the fixed-step RK4 runs (the GSTA's in the
-# fast set) before the CVODE ones, of both sets in one pool; the summaries keep the
-# alphabetical order.
+# Longest first, so that no long run starts last: the fixed-step runs (RK4; the GSTA's
+# sliding_mode in the fast set, 0.5 s each) before the CVODE ones (0.25-0.7 s), of both sets in
+# one pool; the summaries keep the alphabetical order.
 order=()
-for pass in rk4 other; do
+for pass in fixed other; do
   for ((k = 0; k < ${#pairs[@]}; k += 2)); do
     i=${pairs[k]} f=${pairs[k + 1]}
-    if grep -q 'method: *rk4' "$f"; then is_rk4=1; else is_rk4=0; fi
-    if { [ $pass = rk4 ] && [ $is_rk4 = 1 ]; } || { [ $pass = other ] && [ $is_rk4 = 0 ]; }; then
+    if grep -Eq 'method: *(rk4|sliding_mode)' "$f"; then is_fixed=1; else is_fixed=0; fi
+    if { [ $pass = fixed ] && [ $is_fixed = 1 ]; } || { [ $pass = other ] && [ $is_fixed = 0 ]; }; then
       order+=("$f" "${dirs[$i]}" "${sets[$i]}")
     fi
   done
@@ -225,7 +225,8 @@ if [ $plots = 1 ] && [ ${#all_files[@]} -gt 0 ]; then
   fi
 fi
 
-# Per set: the summary table and the full claims report (in the background, in parallel).
+# Per set the summary table (in the background, in parallel); the claims table of every set and
+# each set's full claims report (claims.md) from one reading of the runs.
 judged=()   # the folders with runs, for the claims table
 labels=()
 pids=()
@@ -236,21 +237,20 @@ for i in "${!sets[@]}"; do
   "$bin" summary "${files[@]}" --csv "$d/summary.csv" > "$d/summary.md" 2> "$d/logs/summary.err" &
   pids+=($!)
   if [ $have_claims = 1 ]; then
-    "$python" scripts/paper_claims.py "$d" > "$d/claims.md" 2> "$d/logs/claims.err" &
-    pids+=($!)
     judged+=("$d")
     labels+=(--label "$(label_of "${sets[$i]}")")
   fi
 done
 claims_table=""
 if [ ${#judged[@]} -gt 0 ]; then
-  claims_table=$("$python" scripts/paper_claims.py --table "${judged[@]}" "${labels[@]}") || status=1
+  claims_table=$("$python" scripts/paper_claims.py --table --reports "${judged[@]}" "${labels[@]}") \
+    || status=1
 elif [ ${#all_files[@]} -gt 0 ]; then
   echo "  claims skipped: $python lacks numpy, or no package aiauv next to $bin (bash scripts/setup.sh installs them; docs/python.md)" >&2
 fi
 for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 for d in "${dirs[@]}"; do
-  for what in summary claims; do
+  for what in summary; do
     if [ -s "$d/logs/$what.err" ]; then sed 's/^/  /' "$d/logs/$what.err" >&2; fi
   done
 done
