@@ -7,7 +7,10 @@
 //
 // The structures the loader reads with the task, filter, knot and open_loop declarations (every
 // task's keys, its set-points and filter, the open-loop schedules) are recorded the same way in
-// tests/data/scenario_task_values.txt.
+// tests/data/scenario_task_values.txt, and the controller (its type, the law's gains member by
+// member, the allocation, the restoring assumption, the zeta_r_dot method, a Python law's gains:
+// src/app/controller_schema.cpp, src/app/velocity_law_registry.cpp) in
+// tests/data/controller_values.txt.
 //
 // After an intended change of a shipped file's values, regenerate the records with
 //   AIAUV_WRITE_SCENARIO_VALUES=1 build/tests/aiauv_tests --gtest_filter='AppScenarioValues.*'
@@ -24,6 +27,7 @@
 
 #include "aiauv/app/scenario_loader.hpp"
 #include "aiauv/app/study.hpp"
+#include "aiauv/control/velocity_controllers.hpp"
 #include "aiauv/kinematic_control/task_function.hpp"
 #include "support/sim_support.hpp"
 
@@ -182,6 +186,56 @@ std::string located(std::string text, const std::string& tmp) {
   return text;
 }
 
+/// The gains of a built-in law, one "name: values" line each.
+std::string lawGains(const VelocityLaw& law) {
+  std::ostringstream o;
+  if (const auto* smc = dynamic_cast<const FirstOrderSmc*>(&law)) {
+    const SmcGains& g = smc->gains();
+    o << "  k: " << numbers(g.k) << "\n  k_d: " << numbers(g.k_d) << "\n  phi: " << numbers(g.phi)
+      << "\n  ideal_sign: " << g.ideal_sign << "\n";
+  } else if (const auto* gsta = dynamic_cast<const AdaptiveGsta*>(&law)) {
+    const GstaGains& g = gsta->gains();
+    o << "  beta: " << numbers(g.beta) << "\n  epsilon: " << numbers(g.epsilon)
+      << "\n  lambda: " << numbers(g.lambda) << "\n  gamma1: " << numbers(g.gamma1)
+      << "\n  omega1: " << numbers(g.omega1) << "\n  alpha_m: " << numbers(g.alpha_m)
+      << "\n  k1_0: " << numbers(g.k1_0) << "\n  sign: " << static_cast<int>(g.sign)
+      << "\n  sign_band: " << numbers(g.sign_band) << "\n";
+  } else if (const auto* pid = dynamic_cast<const Pid*>(&law)) {
+    const PidGains& g = pid->gains();
+    o << "  k_p: " << numbers(g.k_p) << "\n  k_i: " << numbers(g.k_i)
+      << "\n  k_d: " << numbers(g.k_d) << "\n";
+  } else if (const auto* fl = dynamic_cast<const FeedbackLinearisation*>(&law)) {
+    o << "  k_p: " << numbers(fl->gains().k_p) << "\n";
+  } else {
+    o << "  (a law of no built-in type)\n";
+  }
+  return o.str();
+}
+
+/// The controller of sc, one "key: value" line each.
+std::string describeController(const Scenario& sc) {
+  std::ostringstream o;
+  o << "controller: " << sc.controller_name << " type " << static_cast<int>(sc.controller) << "\n";
+  const DynamicControlConfig& dc = sc.dynamic_control;
+  o << "law: " << (dc.law ? dc.law->name() : "none") << "\n";
+  if (dc.law) o << lawGains(*dc.law);
+  o << "allocation: ideal " << dc.ideal_actuation << " mode "
+    << static_cast<int>(dc.allocation.mode) << " damping_squared "
+    << number(dc.allocation.damping_squared) << " singular_threshold "
+    << number(dc.allocation.singular_threshold) << "\n"
+    << "restoring_scale: " << (dc.restoring_scale ? number(*dc.restoring_scale) : "unset") << "\n"
+    << "zeta_r_dot: " << static_cast<int>(dc.zeta_r_dot) << " step " << number(dc.zeta_r_dot_step_s)
+    << "\n";
+  if (sc.velocity_law_plugin) o << "plugin: " << sc.velocity_law_plugin->name << "\n";
+  for (const PythonLawParameter& p : sc.python_law_gains) {
+    o << "python gain " << p.name << (p.scalar ? " scalar" : " list");
+    for (double v : p.values)
+      o << " " << number(v);
+    o << "\n";
+  }
+  return o.str();
+}
+
 /// The record of every shipped scenario and of the first cases of every study, each described
 /// by describe.
 std::string record(std::string (*describe)(const Scenario&)) {
@@ -244,6 +298,15 @@ TEST(AppScenarioValues, ShippedFilesReadToTheRecordedValues) {
 
 TEST(AppScenarioValues, ShippedTasksAndSchedulesReadToTheRecordedValues) {
   compareWithRecord("tests/data/scenario_task_values.txt", record(&describeTasks));
+}
+
+TEST(AppScenarioValues, ShippedControllersReadToTheRecordedValues) {
+  const std::string now = record(&describeController);
+  // The record holds every built-in law and the Python law's gains: worth comparing.
+  for (const char* law :
+       {"law: smc", "law: gsta", "law: pid", "law: feedback_linearisation", "python gain"})
+    EXPECT_NE(now.find(law), std::string::npos) << law;
+  compareWithRecord("tests/data/controller_values.txt", now);
 }
 
 }  // namespace
