@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -83,6 +84,7 @@ struct FileContent {
   std::vector<Attribute> root;
   std::vector<Group> groups;  // every group but the root, in depth-first order of names
   std::vector<Dataset> datasets;
+  std::vector<std::string> paths;  // every dataset of the file, read or not, sorted
 };
 
 std::vector<Attribute> readAttributes(const aiauv::Hdf5Reader& file, const std::string& object) {
@@ -120,12 +122,22 @@ void collectGroups(const aiauv::Hdf5Reader& file, const std::string& group,
   }
 }
 
-FileContent readFile(const std::string& path) {
+/// The file's attributes and groups, and the datasets of `only` that it has (every dataset
+/// without `only`): a dataset left out is not opened, so its chunks are neither read nor
+/// inflated.
+FileContent readFile(const std::string& path, const std::optional<std::vector<std::string>>& only) {
   const aiauv::Hdf5Reader file = openFile(path);
   FileContent content;
   content.root = readAttributes(file, "/");
   collectGroups(file, "/", content.groups);
-  for (const std::string& p : file.datasetPaths()) {
+  content.paths = file.datasetPaths();
+  std::vector<std::string> wanted;
+  if (only) {
+    wanted = *only;
+    std::sort(wanted.begin(), wanted.end());
+  }
+  for (const std::string& p : content.paths) {
+    if (only && !std::binary_search(wanted.begin(), wanted.end(), p)) continue;
     Dataset d;
     d.path = p;
     d.kind = file.valueKind(p);
@@ -206,11 +218,11 @@ py::object datasetValue(const Dataset& d) {
   return py::none();
 }
 
-py::dict readRun(const std::string& path) {
+py::dict readRun(const std::string& path, const std::optional<std::vector<std::string>>& only) {
   FileContent content;
   {
     py::gil_scoped_release release;
-    content = readFile(path);
+    content = readFile(path, only);
   }
   py::dict groups;
   for (const Group& g : content.groups)
@@ -222,6 +234,7 @@ py::dict readRun(const std::string& path) {
   out["attrs"] = attributeDict(content.root);
   out["groups"] = groups;
   out["datasets"] = datasets;
+  out["paths"] = py::cast(content.paths);
   return out;
 }
 
@@ -246,14 +259,17 @@ py::dict summary(const std::string& path, const aiauv::MetricsOptions& options) 
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "aiauv-sim's run-file reader, run metrics, robot model and in-process runs "
-            "(docs/python.md)";
+  m.doc() =
+      "aiauv-sim's run-file reader, run metrics, robot model and in-process runs "
+      "(docs/python.md)";
   // pybind11 tries the translators last registered first: the derived OpenError goes last.
   py::register_exception<aiauv::Hdf5Error>(m, "Hdf5Error", PyExc_RuntimeError);
   py::register_exception<OpenError>(m, "OpenError", PyExc_OSError);
   py::register_exception<CorruptError>(m, "CorruptError", PyExc_OSError);
-  m.def("read", &readRun, py::arg("path"),
-        "Every attribute, group and dataset of an HDF5 file: {'attrs', 'groups', 'datasets'}");
+  m.def("read", &readRun, py::arg("path"), py::arg("only") = py::none(),
+        "Every attribute and group of an HDF5 file, and every dataset or, with `only` (a list "
+        "of absolute paths), those of them that the file has: {'attrs', 'groups', 'datasets', "
+        "'paths'}, 'paths' every dataset of the file, read or not");
   m.def(
       "summary",
       [](const std::string& path, double settle_band, double settle_floor_m,

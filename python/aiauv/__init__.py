@@ -131,22 +131,27 @@ class Dataset:
 
 
 class Run:
-    """Everything in one run file (docs/output.md).
+    """One run file (docs/output.md): every attribute and group, and its datasets, all of them
+    or those read_run(path, datasets=...) asked for.
 
     path        the file as given
     attrs       the root attributes: status, provenance, integrator counters, ...
     status      attrs["status"]: completed, failed, interrupted (running while it runs)
     status_message
     time        /time (s)
-    datasets    {absolute path: Dataset}, every dataset of the file, sorted by path
+    datasets    {absolute path: Dataset} of the datasets read, sorted by path: every dataset
+                of the file, or those asked for, /time and the fixed datasets of /model and
+                /provenance
+    file_datasets  the path of every dataset of the file, read or not, sorted
     groups      {absolute path: attributes} of every group but the root (the tasks' type,
                 component_names, units, ...)
     tasks       the task names in the controller's stack order (stack_index), else by name
     provenance  the provenance root attributes and the /provenance datasets as str
 
     run.dataset("task_error", "centre_pose") is a Dataset by its key in the layout
-    (aiauv.layout, docs/python.md), run[path] one by its path; "/x" in run and
-    run.has(key, task) say whether it has one.
+    (aiauv.layout, docs/python.md), run[path] one by its path; one the file has but that was
+    not read is a KeyError that says so. "/x" in run and run.has(key, task) say whether the
+    file has one.
     run.provenance_yaml("scenario") is a provenance text parsed as YAML.
     """
 
@@ -156,6 +161,8 @@ class Run:
         self.path = path
         self.attrs = content["attrs"]
         self.groups = content["groups"]
+        self.file_datasets = tuple(content["paths"])
+        self._in_file = frozenset(self.file_datasets)
         self.datasets = {}
         for p, (data, attrs) in content["datasets"].items():
             names, units = _components(p, data, attrs, content)
@@ -185,25 +192,30 @@ class Run:
         return self._parsed[name]
 
     def __getitem__(self, path):
-        try:
-            return self.datasets[path if path.startswith("/") else "/" + path]
-        except KeyError:
-            raise KeyError(f"{self.path}: no dataset {path}") from None
+        absolute = path if path.startswith("/") else "/" + path
+        found = self.datasets.get(absolute)
+        if found is not None:
+            return found
+        if absolute in self._in_file:
+            raise KeyError(f"{self.path}: dataset {absolute} was not read (read_run was given "
+                           "datasets= without it)")
+        raise KeyError(f"{self.path}: no dataset {path}")
 
     def __contains__(self, path):
-        return (path if path.startswith("/") else "/" + path) in self.datasets
+        return (path if path.startswith("/") else "/" + path) in self._in_file
 
     def get(self, path, default=None):
         return self[path] if path in self else default
 
     def dataset(self, key, task=None):
         """The dataset `key` of the layout ("task_error", "thrust", ...; aiauv.layout.DATASETS),
-        of `task` for a task's dataset; a missing one is a KeyError naming the file."""
+        of `task` for a task's dataset; a missing one, or one not read, is a KeyError naming
+        the file."""
         return self[layout.path(key, task)]
 
     def has(self, key, task=None):
-        """Whether the file holds the dataset `key` (of `task`)."""
-        return layout.path(key, task) in self.datasets
+        """Whether the file holds the dataset `key` (of `task`), read or not."""
+        return layout.path(key, task) in self._in_file
 
     def __repr__(self):
         return f"Run({self.path!r}, status={self.status!r}, samples={self.time.shape[0]})"
@@ -270,19 +282,63 @@ def _checked(names, count):
     return list(names) if names is not None and len(names) == count else None
 
 
-def read_run(path):
-    """Every dataset, attribute and group of the run file `path` as a Run.
+# Read with any choice of datasets: /time and the small fixed datasets without a task
+# (/model: the names that give the series their component names; /provenance: the texts of
+# Run.provenance), so that a Run of a few datasets has the same names and provenance as a
+# whole one.
+ALWAYS_READ = tuple(sorted(
+    [layout.path("time")] + [d["path"] for d in layout.DATASETS.values()
+                             if d["kind"] != "series" and layout.PLACEHOLDER not in d["path"]]))
+
+
+def _dataset_paths(entries, argument):
+    """{absolute path: how it was asked for} of read_run's `datasets` or `optional`: layout
+    keys ("thrust"), (key, task) pairs and absolute paths ("/control/s")."""
+    if isinstance(entries, (str, bytes)):
+        raise TypeError(f"read_run: {argument} is a list of dataset keys, (key, task) pairs or "
+                        f"absolute paths, not the string {entries!r}")
+    out = {}
+    for entry in entries:
+        if isinstance(entry, str) and entry.startswith("/"):
+            out.setdefault(entry, "")
+            continue
+        key, task = (entry, None) if isinstance(entry, str) else tuple(entry)
+        if key not in layout.DATASETS:
+            raise ValueError(f"read_run: {argument}: {key!r} is neither a dataset key of the "
+                             "layout (aiauv.layout.DATASETS) nor an absolute path")
+        out.setdefault(layout.path(key, task), f" as {key}" + (f" of task {task}" if task else ""))
+    return out
+
+
+def read_run(path, datasets=None, optional=()):
+    """The run file `path` as a Run: every attribute and group, and every dataset, or with
+    `datasets` only those (and ALWAYS_READ: /time, /model, /provenance).
+
+    `datasets` and `optional` list layout keys ("tau_applied"), (key, task) pairs
+    (("task_error", "centre_pose")) and absolute paths ("/control/s"); the file must have each
+    of `datasets`, and `optional` ones are read when it has them. Datasets left out are not
+    read from the file at all (nothing is inflated).
 
     Raises MissingRunFileError (no such file), NotHdf5Error (not an HDF5 file),
     CorruptHdf5Error (an HDF5 file that cannot be opened: truncated or corrupt), NotARunError
     (no /time dataset or no status attribute) or RunFileError (a dataset or attribute that
-    cannot be read); every one is a RunFileError naming the file."""
+    cannot be read, a dataset of `datasets` that the file does not have); every one is a
+    RunFileError naming the file. A key that is not the layout's is a ValueError."""
     path = os.fspath(path)
-    content = _call(_core.read, path)
+    if datasets is None:
+        required = None
+        content = _call(_core.read, path)
+    else:
+        required = _dataset_paths(datasets, "datasets")
+        wanted = set(required) | set(_dataset_paths(optional, "optional")) | set(ALWAYS_READ)
+        content = _call(_core.read, path, sorted(wanted))
     if layout.path("time") not in content["datasets"]:
         raise NotARunError(path, "not a run file of aiauv-sim (no /time dataset)")
     if "status" not in content["attrs"]:
         raise NotARunError(path, "not a run file of aiauv-sim (no status attribute)")
+    for p, how in (required or {}).items():
+        if p not in content["datasets"]:
+            raise RunFileError(path, f"no dataset {p} (requested{how})")
     return Run(path, content)
 
 
