@@ -46,19 +46,21 @@ from find_aiauv import aiauv
 DEG = 180.0 / math.pi
 
 
-def read(path):
-    """A run file through the package's reader, with its `summary` metrics as run.metrics."""
-    run = aiauv.read_run(path)
+def read(path, datasets=None, optional=()):
+    """A run file through the package's reader (every dataset, or those of `datasets` and
+    `optional` as aiauv.read_run takes them), with its `summary` metrics as run.metrics."""
+    run = aiauv.read_run(path, datasets, optional)
     run.metrics = aiauv.summary(path)
     return run
 
 
 def load(folder, name):
-    """The run NAME (or NAME_fast) of a folder with its `summary` metrics, or None."""
+    """The run NAME (or NAME_fast) of a folder with its `summary` metrics and the datasets
+    of DATASETS, or None."""
     for candidate in (name, name + "_fast"):
         path = os.path.join(folder, candidate + ".h5")
         if os.path.exists(path):
-            return read(path)
+            return read(path, DATASETS, OPTIONAL_DATASETS)
     return None
 
 
@@ -79,6 +81,17 @@ def peak_tau(f):
     """Largest |tau_applied| component [N, N m] of an ideal-actuation run: summary's peak
     thrust and joint torque are of thrusters and joints, which ideal actuation does not use."""
     return float(np.abs(f.dataset("tau_applied").data).max())
+
+
+# The datasets that load() reads of each run (aiauv.read_run's datasets; /time comes with
+# every read), all that err(), peak_tau() and print_report() take from the runs; the numbers
+# of `summary` come from aiauv.summary. The task errors and values of the three tasks (the
+# Table 3 pairs compare all three values), the centre task's set-point and, where the
+# controller has its own model, its true value.
+TASKS = ("centre_pose", "front_orientation", "back_orientation")
+DATASETS = (tuple(("task_error", t) for t in TASKS) + tuple(("task_value", t) for t in TASKS) +
+            (("task_setpoint", "centre_pose"), "tau_applied"))
+OPTIONAL_DATASETS = (("task_value_plant", "centre_pose"),)
 
 
 def fmt(x, digits=3):
