@@ -44,7 +44,7 @@
 # at all (bad input, output error: its log is printed) or a figure, a summary or the claims
 # failed. 2 bad options, an unknown set, no scenario matching --only, or no simulator.
 set -euo pipefail
-export LC_ALL=C  # printf's %f and awk's numbers agree on the decimal point
+export LC_ALL=C  # printf's %f and EPOCHREALTIME agree on the decimal point
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 caller=$PWD  # --out, --bin and the default results/ are relative to where the user stands
@@ -128,7 +128,7 @@ pairs=()
 count=0
 for i in "${!sets[@]}"; do
   for f in scenarios/"${sets[$i]}"/*.yaml; do
-    name=$(basename "$f" .yaml)
+    name=${f##*/} name=${name%.yaml}
     case "$name" in *_fast) is_fast=1 ;; *) is_fast=0 ;; esac
     if { [ "$set_kind" = fast ] && [ $is_fast = 1 ]; } || { [ "$set_kind" = reference ] && [ $is_fast = 0 ]; }; then
       # shellcheck disable=SC2053
@@ -140,13 +140,14 @@ done
 
 echo "paper study ($set_kind variants), ${sets[*]}: $count runs, $jobs at a time"
 for i in "${!sets[@]}"; do echo "  ${sets[$i]} into $(shown "${dirs[$i]}")"; done
-start=$(date +%s.%N)
+# Times in microseconds from bash's clock, without a process per reading.
+start_us=${EPOCHREALTIME/./}
 
 # One run: its output file, its log and its exit code in the set's folder.
 run_one() {
-  local f=$1 out=$2 set=$3 name t0 rc
-  name=$(basename "$f" .yaml)
-  t0=$(date +%s.%N)
+  local f=$1 out=$2 set=$3 name t0_us rc
+  name=${f##*/} name=${name%.yaml}
+  t0_us=${EPOCHREALTIME/./}
   # No file of an earlier study may stand in for this run's (a run that exits 3 or 4 writes none).
   rm -f "$out/$name.h5" "$out/$name.png" "$out/$name.html"
   set +e
@@ -159,8 +160,7 @@ run_one() {
   fi
   set -e
   echo "$rc" > "$out/logs/$name.rc"
-  printf '  %-44s exit %d  %6.1f s wall\n' "$set/$name" "$rc" \
-    "$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')"
+  printf '  %-44s exit %d  %6.1f s wall\n' "$set/$name" "$rc" "$((${EPOCHREALTIME/./} - t0_us))e-6"
 }
 export -f run_one
 export AIAUV_STUDY_BIN=$bin
@@ -171,16 +171,25 @@ export AIAUV_SIM=$bin
 # Longest first, so that no long run starts last: the fixed-step runs (RK4; the GSTA's
 # sliding_mode in the fast set, 0.5 s each) before the CVODE ones (0.25-0.7 s), of both sets in
 # one pool; the summaries keep the alphabetical order.
+declare -A fixed_step=()  # the scenario files that name a fixed-step method, by one grep
+scenario_files=()
+for ((k = 1; k < ${#pairs[@]}; k += 2)); do scenario_files+=("${pairs[k]}"); done
+while IFS= read -r f; do fixed_step[$f]=1; done \
+  < <(grep -lE 'method: *(rk4|sliding_mode)' "${scenario_files[@]}" || true)
 order=()
 for pass in fixed other; do
   for ((k = 0; k < ${#pairs[@]}; k += 2)); do
     i=${pairs[k]} f=${pairs[k + 1]}
-    if grep -Eq 'method: *(rk4|sliding_mode)' "$f"; then is_fixed=1; else is_fixed=0; fi
+    if [ -n "${fixed_step[$f]:-}" ]; then is_fixed=1; else is_fixed=0; fi
     if { [ $pass = fixed ] && [ $is_fixed = 1 ]; } || { [ $pass = other ] && [ $is_fixed = 0 ]; }; then
       order+=("$f" "${dirs[$i]}" "${sets[$i]}")
     fi
   done
 done
+# Whether the claims and the figures can be made (numpy and the package aiauv), found out while
+# the runs start.
+"$python" -c "import sys; sys.path.insert(0, 'scripts'); import find_aiauv, numpy" 2>/dev/null &
+check_pid=$!
 printf '%s\n' "${order[@]}" | xargs -P "$jobs" -n 3 -d '\n' bash -c 'run_one "$@"' _ || true
 
 status=0
@@ -190,8 +199,8 @@ for i in "${!sets[@]}"; do
   files=""
   for ((k = 0; k < ${#pairs[@]}; k += 2)); do
     [ "${pairs[k]}" = "$i" ] || continue
-    d=${dirs[$i]} name=$(basename "${pairs[k + 1]}" .yaml)
-    rc=$(cat "$d/logs/$name.rc" 2>/dev/null || echo none)
+    d=${dirs[$i]} name=${pairs[k + 1]##*/} name=${name%.yaml} rc=none
+    if [ -r "$d/logs/$name.rc" ]; then read -r rc < "$d/logs/$name.rc" || true; fi
     # 0 completed, 1 failed (the controller went unstable), 130 interrupted: each leaves a file.
     if { [ "$rc" = 0 ] || [ "$rc" = 1 ] || [ "$rc" = 130 ]; } && [ -f "$d/$name.h5" ]; then
       all_files+=("$d/$name.h5")
@@ -209,8 +218,7 @@ done
 # The claims and the figures read the runs through the package aiauv of the simulator's build
 # tree.
 have_claims=0
-"$python" -c "import sys; sys.path.insert(0, 'scripts'); import find_aiauv, numpy" 2>/dev/null \
-  && have_claims=1
+if wait "$check_pid"; then have_claims=1; fi
 drew=0
 if [ $plots = 1 ] && [ ${#all_files[@]} -gt 0 ]; then
   if [ $have_claims = 1 ] && "$python" -c 'import matplotlib' 2>/dev/null; then
@@ -256,7 +264,8 @@ for d in "${dirs[@]}"; do
 done
 
 echo
-echo "done in $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s (${#all_files[@]} of $count runs wrote their file)"
+printf 'done in %.1f s (%d of %d runs wrote their file)\n' "$((${EPOCHREALTIME/./} - start_us))e-6" \
+  "${#all_files[@]}" "$count"
 if [ -n "$claims_table" ]; then
   echo
   echo "The paper's claims (scripts/paper_claims.py; criteria and every table in each set's claims.md):"
