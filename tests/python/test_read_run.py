@@ -166,3 +166,116 @@ def test_provenance_yaml(smc_run):
     assert run.provenance_yaml("no_such_text") is None
     with pytest.raises(TypeError, match="overrides"):
         run.provenance_yaml("overrides")  # a list, not one text
+
+
+SUBSET = [("task_error", "centre_pose"), ("task_value", "front_orientation"), "tau_applied",
+          "/actuators/thrust", "/control/s"]
+SUBSET_PATHS = {"/tasks/centre_pose/error", "/tasks/front_orientation/value",
+                "/control/tau_applied", "/actuators/thrust", "/control/s"}
+
+
+def test_a_subset_is_the_full_read_of_those_datasets(smc_run):
+    full = aiauv.read_run(smc_run)
+    part = aiauv.read_run(smc_run, datasets=SUBSET)
+    # The datasets asked for by key, by (key, task) and by path, /time and the fixed datasets
+    # of /model and /provenance, and no other.
+    always = {p for p in aiauv.ALWAYS_READ if p in full.datasets}
+    assert "/time" in always and "/model/thruster_names" in always
+    assert "/provenance/robot_file" in always
+    assert sorted(part.datasets) == sorted(SUBSET_PATHS | always)
+    assert part.file_datasets == full.file_datasets == tuple(sorted(full.datasets))
+    for path, d in part.datasets.items():
+        want = full[path]
+        if d.data.dtype.kind == "f":
+            assert np.array_equal(d.data.view(np.uint64), want.data.view(np.uint64)), path
+        else:
+            assert d.data.tolist() == want.data.tolist(), path
+        assert d.data.shape == want.data.shape and d.attrs == want.attrs, path
+        assert d.component_names == want.component_names, path
+        assert d.component_units == want.component_units, path
+    assert part["/actuators/thrust"].component_names == list(full["/model/thruster_names"].data)
+    assert part.dataset("task_value", "front_orientation").component_names == ["pitch", "yaw"]
+    assert part.attrs.keys() == full.attrs.keys()
+    assert all(str(part.attrs[k]) == str(full.attrs[k]) for k in full.attrs)
+    assert part.groups == full.groups and part.tasks == full.tasks
+    assert part.provenance == full.provenance
+    assert part.status == full.status and np.array_equal(part.time, full.time)
+
+
+def test_a_dataset_not_read_is_a_key_error_that_says_so(smc_run):
+    run = aiauv.read_run(smc_run, datasets=SUBSET)
+    with pytest.raises(KeyError, match=f"^'{smc_run}: dataset /velocity was not read "):
+        run["/velocity"]
+    with pytest.raises(KeyError, match="dataset /tasks/back_orientation/error was not read"):
+        run.dataset("task_error", "back_orientation")
+    with pytest.raises(KeyError, match="dataset /actuators/thrust_command was not read"):
+        run.get("actuators/thrust_command")
+    # The file has them: has() and `in` answer for the file, read or not.
+    assert run.has("velocity") and "/velocity" in run and "velocity" in run
+    assert not run.has("link_position") and "/links/position" not in run
+    with pytest.raises(KeyError, match=f"^'{smc_run}: no dataset /links/position'$"):
+        run["/links/position"]  # output.links: false
+
+
+def test_a_requested_dataset_the_file_lacks_is_named(smc_run):
+    with pytest.raises(aiauv.RunFileError) as e:
+        aiauv.read_run(smc_run, datasets=["thrust", ("task_error", "no_task")])
+    assert type(e.value) is aiauv.RunFileError and e.value.path == smc_run
+    assert str(e.value) == (f"{smc_run}: no dataset /tasks/no_task/error "
+                            "(requested as task_error of task no_task)")
+    with pytest.raises(aiauv.RunFileError, match=f"^{smc_run}: no dataset /links/position "
+                                                 "\\(requested as link_position\\)$"):
+        aiauv.read_run(smc_run, datasets=["link_position"])
+    with pytest.raises(aiauv.RunFileError, match=f"^{smc_run}: no dataset /x/y \\(requested\\)$"):
+        aiauv.read_run(smc_run, datasets=["/x/y"])
+    # Optional ones are read where the file has them.
+    run = aiauv.read_run(smc_run, datasets=["thrust"],
+                         optional=["link_position", ("task_error", "back_orientation")])
+    assert "/links/position" not in run.datasets
+    assert "/tasks/back_orientation/error" in run.datasets
+    # Entries that are neither keys nor paths, and a task where the layout has none.
+    with pytest.raises(ValueError, match="'thrusts' is neither a dataset key"):
+        aiauv.read_run(smc_run, datasets=["thrusts"])
+    with pytest.raises(ValueError, match="needs a task name"):
+        aiauv.read_run(smc_run, datasets=["task_error"])
+    with pytest.raises(TypeError, match="not the string 'thrust'"):
+        aiauv.read_run(smc_run, datasets="thrust")
+
+
+def test_a_subset_read_keeps_the_file_errors(smc_run, tmp_path):
+    missing = str(tmp_path / "nope.h5")
+    with pytest.raises(aiauv.MissingRunFileError, match=f"^{missing}: no such file$"):
+        aiauv.read_run(missing, datasets=["thrust"])
+    text = tmp_path / "text.h5"
+    text.write_text("not HDF5\n")
+    with pytest.raises(aiauv.NotHdf5Error, match=f"^{text}: not an HDF5 file$"):
+        aiauv.read_run(text, datasets=["thrust"])
+    cut = tmp_path / "cut.h5"
+    data = open(smc_run, "rb").read()
+    cut.write_bytes(data[: len(data) // 2])
+    with pytest.raises(aiauv.CorruptHdf5Error):
+        aiauv.read_run(cut, datasets=["thrust"])
+    other = str(tmp_path / "other.h5")
+    with h5py.File(other, "w") as f:
+        f["/x"] = np.arange(3.0)
+    with pytest.raises(aiauv.NotARunError, match="no /time dataset"):
+        aiauv.read_run(other, datasets=["/x"])
+
+
+def test_datasets_left_out_are_not_read_from_the_file(smc_run, tmp_path):
+    # Every chunk of /velocity overwritten with bytes that do not inflate: reading it fails, so
+    # a read that succeeds has not touched its chunks.
+    path = str(tmp_path / "broken.h5")
+    shutil.copyfile(smc_run, path)
+    with h5py.File(path, "r") as f:
+        d = f["/velocity"].id
+        chunks = [d.get_chunk_info(i) for i in range(d.get_num_chunks())]
+    with open(path, "r+b") as out:
+        for chunk in chunks:
+            out.seek(chunk.byte_offset)
+            out.write(b"\xff" * chunk.size)
+    with pytest.raises(aiauv.RunFileError, match=f"^{path}: /velocity: "):
+        aiauv.read_run(path)
+    run = aiauv.read_run(path, datasets=["thrust", "/control/s"])
+    assert "/velocity" in run.file_datasets and "/velocity" not in run.datasets
+    assert np.array_equal(run["/control/s"].data, aiauv.read_run(smc_run)["/control/s"].data)

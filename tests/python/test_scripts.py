@@ -173,3 +173,32 @@ def test_fast_vs_reference_errors(tmp_path):
     code, out, err = run_script("fast_vs_reference.py", tmp_path, tmp_path)
     assert code == 2 and out == ""
     assert err == f"fast_vs_reference.py: {tmp_path / 'fig2_smc.h5'}: not an HDF5 file\n"
+
+
+def test_paper_claims_reads_its_datasets_only_and_reports_as_from_whole_runs(
+        restoring_fast_set, monkeypatch, capsys):
+    sys.path.insert(0, SCRIPTS)
+    try:
+        import paper_claims
+    finally:
+        sys.path.remove(SCRIPTS)
+    read = paper_claims.read
+    seen = []
+
+    def recording(path, datasets=None, optional=()):
+        run = read(path, datasets, optional)
+        seen.append(run)
+        return run
+
+    monkeypatch.setattr(paper_claims, "read", recording)
+    assert paper_claims.main([str(restoring_fast_set)]) == 0
+    subset = capsys.readouterr().out
+    assert len(seen) == 10
+    for run in seen:
+        assert "/velocity" in run.file_datasets and "/velocity" not in run.datasets
+        assert "/tasks/back_orientation/value" in run.datasets
+    # The same report from runs read whole.
+    monkeypatch.setattr(paper_claims, "read", lambda path, datasets=None, optional=(): read(path))
+    assert paper_claims.main([str(restoring_fast_set)]) == 0
+    assert capsys.readouterr().out == subset
+    assert "### True centre-link position" in subset and "| fig7_smc_table3 | " in subset
