@@ -17,7 +17,7 @@ scripts/reproduce_paper.sh prints the nominal and the restoring set this way, wi
 which also writes each folder's one-folder output into FOLDER/claims.md from the same reading
 of the runs. A claim whose runs
 are not in a folder is "not judged". Reads the runs with the package aiauv (docs/python.md:
-aiauv.read_run, and aiauv.summary for every number `aiauv-sim summary` defines: the final
+aiauv.read_run of the datasets in DATASETS only, and aiauv.summary for every number `aiauv-sim summary` defines: the final
 centre position error, the peak thrust, the required thrust, the peak joint torque, the
 allocation gap and the IAE of a set-point segment), found in the build tree of the checkout or
 of AIAUV_SIM, or installed (scripts/find_aiauv.py); numpy as well (Debian's /usr/bin/python3
