@@ -14,17 +14,22 @@ namespace aiauv {
 
 namespace {
 
-std::vector<std::string> names(const std::vector<app::SectionInfo>& sections) {
-  std::vector<std::string> out;
-  for (const app::SectionInfo& s : sections)
-    out.push_back(s.name);
-  return out;
+using Sections = std::vector<app::SectionInfo> (*)();
+
+/// The names of a kind's sections.
+std::function<std::vector<std::string>()> names(Sections sections) {
+  return [sections] {
+    std::vector<std::string> out;
+    for (const app::SectionInfo& s : sections())
+      out.push_back(s.name);
+    return out;
+  };
 }
 
 /// The markdown table of one of sections.
-std::function<std::string(const std::string&)> tables(std::vector<app::SectionInfo> sections) {
-  return [sections = std::move(sections)](const std::string& section) {
-    for (const app::SectionInfo& s : sections)
+std::function<std::string(const std::string&)> tables(Sections sections) {
+  return [sections](const std::string& section) {
+    for (const app::SectionInfo& s : sections())
       if (s.name == section) return app::markdownTable(s);
     throw std::invalid_argument("no section '" + section + "'");
   };
@@ -43,17 +48,17 @@ std::vector<app::SectionInfo> scenarioKindSections() {
 const std::vector<SchemaKind>& schemaKinds() {
   static const std::vector<SchemaKind> kinds = {
       {"scenario", "scenario files (docs/scenario.md)",
-       [] { return app::scenarioJsonSchema().dump(); }, names(scenarioKindSections()),
-       tables(scenarioKindSections())},
+       [] { return app::scenarioJsonSchema().dump(); }, names(&scenarioKindSections),
+       tables(&scenarioKindSections)},
       {"robot", "robot files (docs/robot-format.md)", [] { return io::robotJsonSchema().dump(); },
-       names(io::robotSections()), tables(io::robotSections())},
+       names(&io::robotSections), tables(&io::robotSections)},
       {"study", "study files (docs/sweeps.md)", [] { return app::studyJsonSchema().dump(); },
-       names(app::studySections()), tables(app::studySections())},
+       names(&app::studySections), tables(&app::studySections)},
       {"state", "state files and a scenario's initial_state (docs/robot-format.md)",
-       [] { return io::stateJsonSchema().dump(); }, names(io::stateSections()),
-       tables(io::stateSections())},
+       [] { return io::stateJsonSchema().dump(); }, names(&io::stateSections),
+       tables(&io::stateSections)},
       {"output", "the run file's datasets, groups and attributes (docs/output.md)",
-       &outputLayoutJson, {}, nullptr},
+       &outputLayoutJson, nullptr, nullptr},
   };
   return kinds;
 }

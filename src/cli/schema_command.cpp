@@ -44,17 +44,18 @@ void registerSchema(CLI::App& app, int& exit_status) {
       if (k.name != opts->kind) continue;
       if (opts->markdown.empty()) {
         std::cout << k.json();
-      } else if (k.sections.empty()) {
+      } else if (!k.sections) {
         std::cerr << "error: schema " << k.name << ": --markdown: this kind has no key tables\n";
         exit_status = exit_code::kUsage;
         return;
       } else {
+        const std::vector<std::string> sections = k.sections();
         bool known = false;
-        for (const std::string& s : k.sections)
+        for (const std::string& s : sections)
           known = known || s == opts->markdown;
         if (!known) {
           std::cerr << "error: schema " << k.name << ": --markdown: no section '" << opts->markdown
-                    << "'; the sections are " << joined(k.sections) << "\n";
+                    << "'; the sections are " << joined(sections) << "\n";
           exit_status = exit_code::kUsage;
           return;
         }

@@ -3,6 +3,7 @@
 #include <hdf5.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <numeric>
@@ -238,11 +239,10 @@ int Hdf5Writer::addSeries(const std::string& path, const std::vector<int>& sampl
   }
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()),
                H5Sclose, "create space for " + path);
-  s.dataset = Handle(
-      H5Dcreate2(impl_->file.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
-                 impl_->linkCreationPlist().get(), impl_->datasetPlist(chunk).get(),
-                 impl_->datasetAccessPlist().get()),
-      H5Dclose, "create dataset " + path);
+  s.dataset = Handle(H5Dcreate2(impl_->file.get(), path.c_str(), H5T_IEEE_F64LE, space.get(),
+                                impl_->linkCreationPlist().get(), impl_->datasetPlist(chunk).get(),
+                                impl_->datasetAccessPlist().get()),
+                     H5Dclose, "create dataset " + path);
   s.buffer.reserve(s.sample_size * static_cast<hsize_t>(impl_->chunk_samples));
   impl_->series.push_back(std::move(s));
   const int id = static_cast<int>(impl_->series.size()) - 1;
@@ -292,9 +292,16 @@ void Hdf5Writer::writeStrings(const std::string& path, const std::vector<std::st
   std::vector<const char*> ptrs;
   for (const auto& v : values)
     ptrs.push_back(v.c_str());
-  if (n > 0)
-    check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()),
+  if (n > 0) {
+    // Variable-length strings always pass through HDF5's conversion buffer, 1 MiB by default,
+    // allocated and zeroed at every write: most of a short run's time went there. One
+    // element's conversion needs at most a few tens of bytes.
+    Handle xfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose, "create transfer list");
+    check(H5Pset_buffer(xfer.get(), std::max<size_t>(4096, 64 * values.size()), nullptr, nullptr),
+          "set conversion buffer");
+    check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, xfer.get(), ptrs.data()),
           "write " + path);
+  }
   check(ds.close(), "write " + path);
 }
 

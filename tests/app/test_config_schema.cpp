@@ -393,7 +393,7 @@ TEST(AppConfigSchema, TheSchemaCommandKindsNameTheirSections) {
   ASSERT_FALSE(schemaKinds().empty());
   const SchemaKind& scenario = schemaKinds().front();
   EXPECT_EQ(scenario.name, "scenario");
-  for (const std::string& section : scenario.sections)
+  for (const std::string& section : scenario.sections())
     EXPECT_EQ(scenario.markdown(section).rfind("| key | type | unit | default | meaning |", 0), 0u)
         << section;
   EXPECT_EQ(scenarioFileKeys(), app::scenarioTopLevelSchema().keys());

@@ -14,8 +14,9 @@ struct SchemaKind {
   std::string what;  ///< one line for the help text
   /// The JSON Schema document (draft 2020-12), as text.
   std::function<std::string()> json;
-  /// The sections that have a generated key table, in document order.
-  std::vector<std::string> sections;
+  /// The sections that have a generated key table, in document order (built when asked: every
+  /// command line has the kinds, few ask for their tables); none for a kind without tables.
+  std::function<std::vector<std::string>()> sections;
   /// The markdown key table of one of `sections` (docs/*.md hold these tables verbatim).
   std::function<std::string(const std::string& section)> markdown;
 };
