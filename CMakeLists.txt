@@ -66,18 +66,21 @@ if(AIAUV_NATIVE)
                                                   -ffp-contract=off)
 endif()
 
-# Version and git revision, for provenance in outputs and `aiauv-sim --version`.
+# Version and git revision, for provenance in outputs and `aiauv-sim --version`: written at
+# configure time and again at every build (cmake/git_revision.cmake), so that a commit in a
+# configured tree is what the next build's runs record.
 find_package(Git QUIET)
-set(AIAUV_GIT_REVISION "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
-                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                  OUTPUT_VARIABLE _rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rc)
-  if(_rc EQUAL 0 AND _rev)
-    set(AIAUV_GIT_REVISION "${_rev}")
-  endif()
-endif()
-configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
+set(AIAUV_VERSION_ARGS -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+    -DIN=${CMAKE_CURRENT_SOURCE_DIR}/src/version.cpp.in
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp -DGIT=${GIT_EXECUTABLE}
+    -DPROJECT_VERSION=${PROJECT_VERSION} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE})
+execute_process(COMMAND ${CMAKE_COMMAND} ${AIAUV_VERSION_ARGS} -P
+                        ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake)
+add_custom_target(aiauv_git_revision
+                  COMMAND ${CMAKE_COMMAND} ${AIAUV_VERSION_ARGS} -P
+                          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake
+                  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
+                  COMMENT "Git revision for the provenance" VERBATIM)
 
 # One static library per layer (docs/architecture.md), lowest first; each links only the layers
 # below it, so a symbol of a higher layer cannot be used, and cmake/check_layers.cmake (run on
@@ -96,6 +99,7 @@ set(AIAUV_PUBLIC_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
 add_library(aiauv_pic INTERFACE)
 target_compile_options(aiauv_pic INTERFACE -fno-semantic-interposition)
 add_library(aiauv_version STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_dependencies(aiauv_version aiauv_git_revision)
 set_target_properties(aiauv_version PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(aiauv_version PRIVATE $<BUILD_INTERFACE:aiauv_pic>)
 target_include_directories(aiauv_version PUBLIC ${AIAUV_PUBLIC_INCLUDE})
