@@ -3,7 +3,7 @@
 namespace aiauv {
 /// Semantic version of aiauv-sim, e.g. "0.1.0".
 const char* versionString();
-/// `git describe` of the source tree at configure time ("unknown" outside a git checkout).
+/// `git describe` of the source tree at the last build ("unknown" outside a git checkout).
 const char* gitRevision();
 /// CMake build type the library was compiled with (Release, Debug, ...).
 const char* buildType();

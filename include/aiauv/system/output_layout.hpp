@@ -515,7 +515,7 @@ inline constexpr OutputAttributeSpec kAttributes[] = {
    "end_time_s / wall_time_s"},
   {A::kVersion, O::kRoot, "version", V::kString, S::kProvenance, "aiauv-sim version"},
   {A::kGitRevision, O::kRoot, "git_revision", V::kString, S::kProvenance,
-   "git describe of the source tree at configure time"},
+   "git describe of the source tree at build time"},
   {A::kBuildType, O::kRoot, "build_type", V::kString, S::kProvenance, "CMake build type"},
   {A::kScenario, O::kRoot, "scenario", V::kString, S::kProvenance,
    "the resolved scenario YAML"},
