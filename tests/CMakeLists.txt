@@ -32,6 +32,19 @@ function(aiauv_python_extension_test test)
   endif()
 endfunction()
 
+# A test script of tests/ run by `shell` with the simulator and Debian's python3 as its
+# arguments, from the source tree: exit code 77 (a Python module missing) is a skip, and its
+# Python may load the package's extension.
+function(aiauv_python_script_test test shell script seconds)
+  add_test(NAME ${test}
+           COMMAND ${shell} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:aiauv-sim>
+                   /usr/bin/python3
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${test} PROPERTIES SKIP_RETURN_CODE 77)
+  aiauv_test_timeout(${test} ${seconds})
+  aiauv_python_extension_test(${test})
+endfunction()
+
 # The GoogleTest tests mirror the modules: tests/<module>/test_*.cpp tests src/<module>/ (the
 # module whose code a test exercises; end-to-end tests through the binary are in tests/cli/).
 # tests/support/ holds shared test support (reference implementations, test robots, matrix
@@ -105,12 +118,7 @@ gtest_discover_tests(aiauv_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVE
 
 # The figure script (scripts/plot_run.py) on a short run: Debian's python3 with h5py, numpy and
 # matplotlib (scripts/setup.sh installs them); skipped (77) where they are missing.
-add_test(NAME plot_run_script
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_run.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(plot_run_script PROPERTIES SKIP_RETURN_CODE 77)
-aiauv_test_timeout(plot_run_script 300)
-aiauv_python_extension_test(plot_run_script)
+aiauv_python_script_test(plot_run_script bash test_plot_run.sh 300)
 
 # The Python package (python/, docs/python.md): the pytest suite of tests/python with the build
 # tree's package and simulator; needs pytest and h5py (python3-pytest, python3-h5py).
@@ -182,12 +190,7 @@ foreach(name fig3_gsta fig8_gsta_table3)
 endforeach()
 
 # scripts/envelope_deviation.py on runs inside and outside an envelope of shifted references.
-add_test(NAME envelope_deviation_script
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_envelope_deviation.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(envelope_deviation_script PROPERTIES SKIP_RETURN_CODE 77)
-aiauv_test_timeout(envelope_deviation_script 300)
-aiauv_python_extension_test(envelope_deviation_script)
+aiauv_python_script_test(envelope_deviation_script sh test_envelope_deviation.sh 300)
 
 # Every scenario of scenarios/vms/ (docs/vms.md): its run matches tests/data/vms_short/NAME.h5
 # and its tasks converge (tests/vms_regression.sh). Tests are named vms_regression_NAME.
@@ -208,12 +211,7 @@ aiauv_test_timeout(sdk_example 300)
 
 # The paper's claims both ways on one run of the main job (both fast sets, ~20 s on 2 cores):
 # paper_claims.py --check exits 0 on the restoring set, 1 on the nominal set.
-add_test(NAME paper_restoring_claims
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restoring_claims.sh $<TARGET_FILE:aiauv-sim> /usr/bin/python3
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(paper_restoring_claims PROPERTIES SKIP_RETURN_CODE 77)
-aiauv_test_timeout(paper_restoring_claims 900)
-aiauv_python_extension_test(paper_restoring_claims)
+aiauv_python_script_test(paper_restoring_claims bash test_restoring_claims.sh 900)
 
 # The paper-study script itself (scripts/reproduce_paper.sh), on the fast fig2_smc run of each
 # set, from another working directory.
@@ -258,20 +256,10 @@ set_tests_properties(soak_sweep_small PROPERTIES ENVIRONMENT AIAUV_SIM=$<TARGET_
 aiauv_test_timeout(soak_sweep_small 300)
 # scripts/time_gsta_studies.sh on a reduced robustness study (4 cases each way): the variant
 # study it writes runs the GSTA on RK4, its table and ratios (tests/test_time_gsta_studies.sh).
-add_test(NAME time_gsta_studies_script
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_time_gsta_studies.sh
-                 $<TARGET_FILE:aiauv-sim> /usr/bin/python3)
-set_tests_properties(time_gsta_studies_script PROPERTIES SKIP_RETURN_CODE 77)
-aiauv_test_timeout(time_gsta_studies_script 300)
-aiauv_python_extension_test(time_gsta_studies_script)
+aiauv_python_script_test(time_gsta_studies_script bash test_time_gsta_studies.sh 300)
 # scripts/work_precision.sh on 0.2 s of a nominal and a restoring-set (SET/NAME) GSTA scenario
 # (tests/test_work_precision.sh).
-add_test(NAME work_precision_script
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_work_precision.sh
-                 $<TARGET_FILE:aiauv-sim> /usr/bin/python3)
-set_tests_properties(work_precision_script PROPERTIES SKIP_RETURN_CODE 77)
-aiauv_test_timeout(work_precision_script 300)
-aiauv_python_extension_test(work_precision_script)
+aiauv_python_script_test(work_precision_script bash test_work_precision.sh 300)
 
 # The layering rule (cmake/check_layers.cmake, also run on every build): on the real tree it must
 # pass; on tests/layering/fixture, with one planted upward include among allowed ones, it must
